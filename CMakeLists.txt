@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(sawtooth VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SAWTOOTH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SAWTOOTH_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(SAWTOOTH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Release: fast but IEEE-exact (no -ffast-math), so results are reproducible bit for bit.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# --- sim: the DEM solver. Eigen (and OpenMP for optional threads) only. -----------------------
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
+add_library(sawtooth_sim STATIC ${SIM_SOURCES})
+target_include_directories(sawtooth_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sawtooth_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(sawtooth_sim PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSION}")
+
+# --- render: OSMesa frames, PNG, movie encoder, plots, text. ------------------------------------
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
+if(RENDER_SOURCES)
+  pkg_check_modules(RENDER_DEPS REQUIRED IMPORTED_TARGET
+    osmesa libpng freetype2 libavcodec libavformat libavutil libswscale plplot-c++)
+  add_library(sawtooth_render STATIC ${RENDER_SOURCES})
+  target_link_libraries(sawtooth_render PUBLIC sawtooth_sim PRIVATE PkgConfig::RENDER_DEPS)
+endif()
+
+# --- app: scene reader (the only yaml-cpp user), commands, main. --------------------------------
+file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
+add_library(sawtooth_app STATIC ${APP_LIB_SOURCES})
+target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp)
+if(TARGET sawtooth_render)
+  target_link_libraries(sawtooth_app PUBLIC sawtooth_render)
+endif()
+target_compile_definitions(sawtooth_app PUBLIC SAWTOOTH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(sawtooth app/main.cpp)
+target_link_libraries(sawtooth PRIVATE sawtooth_app)
+
+# --- tests ----------------------------------------------------------------------------------------
+if(SAWTOOTH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,130 @@
+#include "app/bench_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "sim/world.h"
+
+namespace saw {
+
+Scene benchScene(int nBeads, Integrator integrator, Dimension dimension, int threads) {
+  Scene s = paperDefaultScene();
+  s.name = "bench";
+  s.species[0].count = nBeads / 2;
+  s.species[1].count = nBeads - nBeads / 2;
+  // Softened moduli of the peer deck (the real ones are unstable at dt = 1e-5 s, physics.md §2.4).
+  s.species[0].youngs = 1e10;
+  s.species[1].youngs = 1e9;
+  // Peer deck: walls of the steel-like type 3 (E = 1e10, nu = 0.276), friction 0.4 everywhere.
+  s.container.wallYoungs = 1e10;
+  s.container.wallPoisson = 0.276;
+  s.container.height = nBeads <= 2000 ? 0.20 : 0.40;
+  s.container.left.enabled = s.container.right.enabled = false;
+  for (Species& sp : s.species) sp.wallStatic = sp.wallDynamic = sp.plateStatic = sp.plateDynamic = 0.4;
+  s.friction.pairDynamic = {{0.4, 0.4}, {0.4, 0.4}};
+  s.model.damping = DampingMode::Tsuji;  // LIGGGHTS' Hertz damping (physics.md §1.4)
+  s.solver.integrator = integrator;
+  s.solver.dt = 1e-5;
+  s.solver.threads = threads;
+  s.solver.settleTime = 0.15;
+  s.drive = {DriveDirection::Horizontal, 15, 5e-3};
+  s.model.dimension = dimension;
+  return s;
+}
+
+namespace {
+
+struct BenchRow {
+  int n = 0;
+  double particleStepsPerSecond = 0, wall = 0;
+  StageProfile profile;
+  long steps = 0;
+  double contactsPerBead = 0;
+};
+
+BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps) {
+  World w(benchScene(n, integ, dim, threads), InitialFill::RandomLattice);
+  // Settle, then shake for 0.05 s so the measured steps see a driven bed (the peer deck warms up too).
+  w.advanceTo(0.05);
+  const StageProfile before = w.profile();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps && !w.aborted(); ++k) w.step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BenchRow r;
+  r.n = static_cast<int>(w.particles().size());
+  r.wall = wall;
+  r.steps = steps;
+  r.particleStepsPerSecond = r.n * static_cast<double>(steps) / wall;
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    r.profile.seconds[s] = w.profile().seconds[s] - before.seconds[s];
+  return r;
+}
+
+}  // namespace
+
+int runBenchCommand(const std::vector<std::string>& args) {
+  bool json = false;
+  int threads = 1;
+  long steps = 10000;
+  Integrator integ = Integrator::Verlet;
+  Dimension dim = Dimension::Slab;
+  std::vector<int> sizes = {500, 1000, 2000, 4000};
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "sawtooth bench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return args[++i];
+    };
+    if (a == "--json") json = true;
+    else if (a == "--threads") threads = std::stoi(value());
+    else if (a == "--steps") steps = std::stol(value());
+    else if (a == "--integrator") integ = value() == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
+    else if (a == "--planar") dim = Dimension::Planar;
+    else if (a == "--sizes") {
+      sizes.clear();
+      std::string v = value();
+      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(tok));
+    } else {
+      std::fprintf(stderr,
+                   "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
+                   "[--planar] [--sizes 500,1000]\n");
+      return 2;
+    }
+  }
+  std::vector<BenchRow> rows;
+  for (int n : sizes) rows.push_back(measure(n, integ, dim, threads, steps));
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const BenchRow& r = rows[k];
+      std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f",
+                  r.n, r.particleStepsPerSecond, r.steps, threads, r.wall);
+      for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+        std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
+      std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
+    }
+    std::printf("]\n");
+    return 0;
+  }
+  std::printf("sawtooth bench: peer scene (../shared/peers), dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
+              steps, threads, integ == Integrator::Gear5 ? "gear5" : "verlet",
+              dim == Dimension::Slab ? "slab" : "planar");
+  std::printf("%7s %14s", "N", "Mpart-steps/s");
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s) std::printf(" %11s", kStageNames[s]);
+  std::printf("\n");
+  for (const BenchRow& r : rows) {
+    std::printf("%7d %14.2f", r.n, r.particleStepsPerSecond / 1e6);
+    const double tot = r.profile.total();
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+      std::printf(" %10.1f%%", tot > 0 ? 100 * r.profile.seconds[s] / tot : 0);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace saw

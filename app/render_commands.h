@@ -1,0 +1,29 @@
+// The command-line front ends of the renderer: render, plot, panel, compare. Each takes the arguments
+// after the command name, prints a usage line on bad arguments, names the file and the reason when an
+// input is missing or unreadable, and returns the exit code: 0 success, 1 (compare only) images
+// differ beyond the tolerance, 2 bad input or usage.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace saw {
+
+// sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W] [--height H]
+//     [--frame lab|container] [--time T] [--supersample N] [--no-caption] [--set key=value ...]
+// The time defaults to the one in a particles_<t>.csv name (else 0); it sets the gates' state and, in
+// the lab frame, the container offset X(t).
+int runRenderCommand(const std::vector<std::string>& args);
+
+// sawtooth plot SERIES.csv [MORE.csv ...] --y COLUMN [--x COLUMN] [--err COLUMN] --out FILE.png|svg|pdf
+//     [--labels a,b,...] [--title T]
+int runPlotCommand(const std::vector<std::string>& args);
+
+// sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]
+int runPanelCommand(const std::vector<std::string>& args);
+
+// sawtooth compare A.png B.png [--tolerance N] [--threshold T] [--diff DIFF.png]
+// N: bad pixels allowed (default 8); T: per-channel difference that counts (default 48).
+int runCompareCommand(const std::vector<std::string>& args);
+
+}  // namespace saw

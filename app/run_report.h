@@ -1,0 +1,30 @@
+// run.json (resolved scene, version, seed, switches, steps, wall time, particle-steps per second,
+// diagnostics maxima, exit status) and the human-readable derived quantities of `check` and `run`.
+#pragma once
+
+#include <string>
+
+#include "sim/scene.h"
+#include "sim/world.h"
+
+namespace saw {
+
+class RunRenderer;
+
+struct RunReportInputs {
+  const Scene* scene = nullptr;
+  const World* world = nullptr;
+  std::string resolvedJson, sceneHash, status, abortReason;
+  int exitCode = 0;
+  double wallSeconds = 0, settleWallSeconds = 0;
+  long settleSteps = 0;
+  const RunRenderer* renderer = nullptr;
+};
+
+std::string runReportJson(const RunReportInputs& r);
+double runParticleStepsPerSecond(const RunReportInputs& r);
+std::string describeDerived(const Scene& scene, const World& world);
+const char* integratorName(Integrator i);
+const char* dampingName(DampingMode m);
+
+}  // namespace saw

@@ -1,0 +1,289 @@
+#include "render/frame_renderer.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/gl_context.h"
+
+namespace saw {
+
+namespace {
+
+constexpr int kBeadTextureSize = 128;  // texels across the bead sprite; mipmapped down for small beads
+
+// Drawn geometry that the outline leaves open [m].
+struct Cosmetics {
+  Real wall = 0;    // end-wall and top thickness
+  Real floor = 0;   // the base solid reaches down to y = -floor
+  Real margin = 0;  // empty space around the cell
+};
+
+Cosmetics cosmeticsFor(const ContainerOutline& o) {
+  Real toothHeight = 0;
+  for (const Vec2& p : o.base) toothHeight = std::max(toothHeight, p.y());
+  Cosmetics c;
+  c.wall = o.wallThickness > 0 ? o.wallThickness : 0.006;
+  c.floor = std::max(0.3 * toothHeight, 2 * c.wall);
+  c.margin = std::max(0.04 * o.length, 3 * c.wall);
+  return c;
+}
+
+void colour(const Rgb& c, float scale = 1.0f) {
+  glColor3f(std::min(1.0f, c.r * scale), std::min(1.0f, c.g * scale), std::min(1.0f, c.b * scale));
+}
+
+void rect(Real x0, Real y0, Real x1, Real y1, GLenum mode) {
+  glBegin(mode);
+  glVertex2d(x0, y0);
+  glVertex2d(x1, y0);
+  glVertex2d(x1, y1);
+  glVertex2d(x0, y1);
+  glEnd();
+}
+
+void filledRect(Real x0, Real y0, Real x1, Real y1, const Rgb& fill) {
+  colour(fill);
+  rect(x0, y0, x1, y1, GL_QUADS);
+  colour(fill, 0.45f);
+  rect(x0, y0, x1, y1, GL_LINE_LOOP);
+}
+
+// An arrow from (x, y) pointing along dir (+1 right, -1 left), of the given length and head width.
+void arrow(Real x, Real y, Real dir, Real length, Real width) {
+  const Real head = 0.45 * length;
+  glBegin(GL_QUADS);
+  glVertex2d(x, y - 0.18 * width);
+  glVertex2d(x + dir * (length - head), y - 0.18 * width);
+  glVertex2d(x + dir * (length - head), y + 0.18 * width);
+  glVertex2d(x, y + 0.18 * width);
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  glVertex2d(x + dir * (length - head), y - 0.5 * width);
+  glVertex2d(x + dir * length, y);
+  glVertex2d(x + dir * (length - head), y + 0.5 * width);
+  glEnd();
+}
+
+// The y intervals of one end wall between floor and top that are not gate openings.
+std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, bool left, Real bottom, Real top) {
+  std::vector<std::pair<Real, Real>> gaps;
+  for (const GateView& g : o.gates)
+    if (g.left == left) gaps.emplace_back(g.lower, g.upper);
+  std::sort(gaps.begin(), gaps.end());
+  std::vector<std::pair<Real, Real>> pieces;
+  Real y = bottom;
+  for (const auto& [lo, hi] : gaps) {
+    if (lo > y) pieces.emplace_back(y, lo);
+    y = std::max(y, hi);
+  }
+  if (top > y) pieces.emplace_back(y, top);
+  return pieces;
+}
+
+}  // namespace
+
+FrameStyle FrameStyle::fromScene(const Scene& scene) {
+  FrameStyle s;
+  s.width = scene.output.width;
+  s.height = scene.output.height;
+  s.labFrame = scene.output.labFrame;
+  s.background = scene.output.background;
+  s.wallColour = scene.output.wallColour;
+  s.driveAmplitude = scene.drive.amplitude;
+  s.driveHorizontal = scene.drive.direction == DriveDirection::Horizontal;
+  return s;
+}
+
+ViewBox fitView(const ContainerOutline& o, const FrameStyle& style) {
+  const Cosmetics c = cosmeticsFor(o);
+  const Real padX = style.labFrame && style.driveHorizontal ? style.driveAmplitude : 0;
+  const Real padY = style.labFrame && !style.driveHorizontal ? style.driveAmplitude : 0;
+  // The world extent: walls, floor, the gate arrows outside the walls, margins and drive padding.
+  const Real wx0 = -c.wall - c.margin - padX, wx1 = o.length + c.wall + c.margin + padX;
+  const Real wy0 = -c.floor - c.margin - padY, wy1 = o.height + c.wall + c.margin + padY;
+  const Real availW = style.width, availH = style.height * (1.0 - style.topBand);
+  ViewBox v;
+  v.pixelsPerMetre = std::min(availW / (wx1 - wx0), availH / (wy1 - wy0));
+  // Centre the extent horizontally and within the area below the caption band.
+  const Real spanX = style.width / v.pixelsPerMetre, spanY = availH / v.pixelsPerMetre;
+  v.x0 = 0.5 * (wx0 + wx1) - 0.5 * spanX;
+  v.x1 = v.x0 + spanX;
+  v.y0 = 0.5 * (wy0 + wy1) - 0.5 * spanY;
+  v.y1 = v.y0 + style.height / v.pixelsPerMetre;
+  return v;
+}
+
+FrameRenderer::FrameRenderer(const FrameStyle& style) : style_(style) {
+  if (style_.width <= 0 || style_.height <= 0) throw std::invalid_argument("frame size must be positive");
+  style_.supersample = std::clamp(style_.supersample, 1, 4);
+  gl_ = std::make_unique<GlContext>(style_.width * style_.supersample, style_.height * style_.supersample);
+}
+
+FrameRenderer::~FrameRenderer() {
+  if (!gl_) return;
+  gl_->makeCurrent(gl_->width(), gl_->height());
+  for (const SpeciesTexture& t : textures_) glDeleteTextures(1, &t.texture);
+}
+
+std::string FrameRenderer::rendererName() const { return gl_->rendererName(); }
+
+unsigned FrameRenderer::textureFor(const Rgb& c) {
+  for (const SpeciesTexture& t : textures_)
+    if (t.colour.r == c.r && t.colour.g == c.g && t.colour.b == c.b) return t.texture;
+  // A lit sphere seen from the front: ambient + Lambert + a small specular highlight, light from the
+  // upper left. Alpha is the disc coverage with a one-texel ramp; texels outside keep the rim colour so
+  // that mipmapping never bleeds dark fringes into the edge.
+  const int n = kBeadTextureSize;
+  std::vector<std::uint8_t> texels(static_cast<std::size_t>(n) * n * 4);
+  const Real lx = -0.42, ly = 0.52, lz = std::sqrt(1 - lx * lx - ly * ly);
+  const Real hx = lx, hy = ly, hz = lz + 1, hn = std::sqrt(hx * hx + hy * hy + hz * hz);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Real u = (i + 0.5) / n * 2 - 1, v = (j + 0.5) / n * 2 - 1;
+      const Real d = std::sqrt(u * u + v * v);
+      const Real du = d < 1 ? u : u / d * 0.999, dv = d < 1 ? v : v / d * 0.999;
+      const Real nz = std::sqrt(std::max(0.0, 1 - du * du - dv * dv));
+      const Real diffuse = std::max(0.0, du * lx + dv * ly + nz * lz);
+      const Real spec = 0.45 * std::pow(std::max(0.0, (du * hx + dv * hy + nz * hz) / hn), 24);
+      const Real shade = 0.38 + 0.62 * diffuse;
+      const Real alpha = std::clamp((1 - d) * n * 0.5 + 0.5, 0.0, 1.0);
+      std::uint8_t* t = &texels[(static_cast<std::size_t>(j) * n + i) * 4];
+      const Real rgb[3] = {c.r, c.g, c.b};
+      for (int k = 0; k < 3; ++k) t[k] = static_cast<std::uint8_t>(std::clamp((rgb[k] * shade + spec) * 255, 0.0, 255.0));
+      t[3] = static_cast<std::uint8_t>(alpha * 255 + 0.5);
+    }
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  textures_.push_back({c, tex});
+  return tex;
+}
+
+void FrameRenderer::drawContainer(const ContainerOutline& o) {
+  const Cosmetics c = cosmeticsFor(o);
+  const Rgb& wall = style_.wallColour;
+  const Real top = o.height + c.wall;
+
+  // Base: a solid from the sawtooth profile down to the floor (x is monotonic along the polyline, so a
+  // quad strip of vertical slices fills it), then its outline.
+  colour(wall);
+  glBegin(GL_QUAD_STRIP);
+  for (const Vec2& p : o.base) {
+    glVertex2d(p.x(), -c.floor);
+    glVertex2d(p.x(), p.y());
+  }
+  glEnd();
+  colour(wall, 0.45f);
+  glBegin(GL_LINE_LOOP);
+  glVertex2d(o.length, -c.floor);
+  glVertex2d(0, -c.floor);
+  for (const Vec2& p : o.base) glVertex2d(p.x(), p.y());
+  glEnd();
+
+  // End walls with the gate openings cut out, and the top bar.
+  for (bool left : {true, false}) {
+    const Real x0 = left ? -c.wall : o.length, x1 = left ? 0 : o.length + c.wall;
+    for (const auto& [lo, hi] : wallPieces(o, left, -c.floor, top)) filledRect(x0, lo, x1, hi, wall);
+  }
+  filledRect(0, o.height, o.length, top, wall);
+
+  // Gates: closed, a bar of the gate colour across the opening; open, the opening stays empty and an
+  // arrow outside the wall points the way the beads leave.
+  for (const GateView& g : o.gates) {
+    const Real x0 = g.left ? -c.wall : o.length, x1 = g.left ? 0 : o.length + c.wall;
+    if (!g.open) {
+      filledRect(x0, g.lower, x1, g.upper, style_.gateColour);
+      continue;
+    }
+    colour(style_.gateColour, 0.9f);
+    const Real opening = g.upper - g.lower;
+    const Real dir = g.left ? -1 : 1;
+    arrow(g.left ? x0 - 0.15 * c.wall : x1 + 0.15 * c.wall, 0.5 * (g.lower + g.upper), dir,
+          std::min(0.9 * opening, c.margin * 0.85), 0.6 * opening);
+  }
+
+  // Inlet: a downward funnel under the top bar at the insertion x.
+  if (o.inletEnabled) {
+    const Real w = std::max(1.2 * c.wall, 0.004);
+    colour(style_.gateColour, 0.75f);
+    glBegin(GL_TRIANGLES);
+    glVertex2d(o.inlet.x() - w, o.height);
+    glVertex2d(o.inlet.x() + w, o.height);
+    glVertex2d(o.inlet.x(), o.height - 1.3 * w);
+    glEnd();
+  }
+}
+
+void FrameRenderer::drawBeads(const FrameView& view) {
+  const std::size_t n = view.x.size();
+  if (n == 0) return;
+  const Scene& scene = *view.scene;
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  // One batch of quads per species, each with that species' sprite.
+  for (int s = 0; s < static_cast<int>(scene.species.size()); ++s) {
+    vertices_.clear();
+    texcoords_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (view.species[i] != s) continue;
+      const float x = static_cast<float>(view.x[i]), y = static_cast<float>(view.y[i]);
+      const float r = static_cast<float>(view.radius[i]);
+      const float quad[8] = {x - r, y - r, x + r, y - r, x + r, y + r, x - r, y + r};
+      const float uv[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+      vertices_.insert(vertices_.end(), quad, quad + 8);
+      texcoords_.insert(texcoords_.end(), uv, uv + 8);
+    }
+    if (vertices_.empty()) continue;
+    glBindTexture(GL_TEXTURE_2D, textureFor(scene.species[s].colour));
+    glVertexPointer(2, GL_FLOAT, 0, vertices_.data());
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords_.data());
+    glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(vertices_.size() / 2));
+  }
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_BLEND);
+  glDisable(GL_TEXTURE_2D);
+}
+
+Image FrameRenderer::render(const FrameView& view) {
+  if (!view.outline || !view.scene) throw std::invalid_argument("FrameRenderer: view without outline or scene");
+  const int ss = style_.supersample;
+  gl_->makeCurrent(style_.width * ss, style_.height * ss);
+  const ViewBox box = fitView(*view.outline, style_);
+
+  // Camera: an orthographic window on the lab frame; in the lab frame the container is shifted by
+  // its offset, in the container frame it stays put.
+  glViewport(0, 0, style_.width * ss, style_.height * ss);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(box.x0, box.x1, box.y0, box.y1, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  if (style_.labFrame) glTranslated(view.containerOffset.x(), view.containerOffset.y(), 0);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glLineWidth(std::max(1.0f, 1.4f * ss * style_.height / 720.0f));
+  glClearColor(style_.background.r, style_.background.g, style_.background.b, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  drawContainer(*view.outline);
+  drawBeads(view);
+
+  // Read back and filter the supersampled frame down to the output size.
+  return boxDownsample(gl_->readRgb(), ss);
+}
+
+}  // namespace saw

@@ -1,0 +1,74 @@
+// Draws one frame of the cell (base, end walls, top, gates, inlet, beads) into an off-screen OSMesa
+// buffer and reads it back. Orthographic front view; anti-aliasing by supersampling (the frame is drawn
+// at supersample x the output size and box-filtered on the CPU), which works on Mesa's software
+// rasteriser without multisample support. Beads are textured quads carrying a shaded, alpha-edged disc
+// of the bead's true radius, so they are smooth even at supersample 1.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "render/image.h"
+#include "sim/frame_view.h"
+#include "sim/scene.h"
+
+namespace saw {
+
+class GlContext;
+
+struct FrameStyle {
+  int width = 1280, height = 720;     // output pixels
+  int supersample = 2;                // 1..4; GL draws at supersample x the output size
+  bool labFrame = true;               // camera fixed in the lab: the container moves by containerOffset
+  Rgb background{1, 1, 1};
+  Rgb wallColour{0.55f, 0.55f, 0.6f};
+  Rgb gateColour{0.95f, 0.62f, 0.08f};  // closed-gate bars and open-gate arrows (contrasts with walls)
+  Real driveAmplitude = 0;            // [m]; the lab-frame view is padded by it along the drive
+  bool driveHorizontal = true;
+  float topBand = 0.09f;              // fraction of the height kept free above the cell for the captions
+
+  static FrameStyle fromScene(const Scene& scene);
+};
+
+// The lab-frame window the camera shows [m], and its placement in the output image.
+struct ViewBox {
+  Real x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // world window (lab frame)
+  Real pixelsPerMetre = 1;              // output pixels
+  // Output pixel coordinates (top-left origin) of a lab-frame point.
+  Real px(Real x) const { return (x - x0) * pixelsPerMetre; }
+  Real py(Real y, int imageHeight) const { return imageHeight - (y - y0) * pixelsPerMetre; }
+};
+
+// Fit the cell, its walls and margins (and, in the lab frame, the drive amplitude) into the image below
+// the caption band, aspect preserved and centred.
+ViewBox fitView(const ContainerOutline& outline, const FrameStyle& style);
+
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(const FrameStyle& style);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Render the view (view.outline and view.scene must be set) at the style's output size.
+  Image render(const FrameView& view);
+
+  const FrameStyle& style() const { return style_; }
+  std::string rendererName() const;
+
+ private:
+  struct SpeciesTexture {
+    Rgb colour;
+    unsigned texture = 0;
+  };
+  unsigned textureFor(const Rgb& colour);
+  void drawContainer(const ContainerOutline& outline);
+  void drawBeads(const FrameView& view);
+
+  FrameStyle style_;
+  std::unique_ptr<GlContext> gl_;
+  std::vector<SpeciesTexture> textures_;
+  std::vector<float> vertices_, texcoords_;  // scratch for the bead quads, reused every frame
+};
+
+}  // namespace saw

@@ -1,0 +1,205 @@
+#include "render/movie_encoder.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace saw {
+
+namespace {
+
+std::string avError(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+}  // namespace
+
+struct MovieEncoder::Impl {
+  std::string path, tmpPath, codecName;
+  RenderLog log;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* sws = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  std::int64_t frames = 0, lastPts = -1;
+  bool open = false, droppedReported = false;
+
+  void say(const std::string& m) const {
+    if (log) log(m);
+  }
+  [[noreturn]] void fail(const std::string& what, int code) {
+    release();
+    throw std::runtime_error("movie " + path + ": " + what + (code ? ": " + avError(code) : std::string()));
+  }
+  // Send one frame (or nullptr to flush) and write every packet the encoder hands back.
+  int encode(AVFrame* f) {
+    int rc = avcodec_send_frame(codec, f);
+    if (rc < 0) return rc;
+    while ((rc = avcodec_receive_packet(codec, packet)) >= 0) {
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      rc = av_interleaved_write_frame(format, packet);
+      if (rc < 0) return rc;
+    }
+    return rc == AVERROR(EAGAIN) || rc == AVERROR_EOF ? 0 : rc;
+  }
+  void release() {
+    if (format && format->pb) avio_closep(&format->pb);
+    avformat_free_context(format);
+    format = nullptr;
+    avcodec_free_context(&codec);
+    sws_freeContext(sws);
+    sws = nullptr;
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    open = false;
+  }
+};
+
+MovieEncoder::MovieEncoder(const std::string& path, const MovieSettings& s, RenderLog log)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path;
+  m.tmpPath = path + ".tmp";
+  m.log = std::move(log);
+  const int width = s.width & ~1, height = s.height & ~1;
+  if (width < 2 || height < 2) throw std::runtime_error("movie " + path + ": frame size too small");
+  if (!(s.frameRate > 0)) throw std::runtime_error("movie " + path + ": frame rate must be positive");
+
+  // Encoder: the requested one, else MPEG-4 part 2 (always built into libavcodec).
+  const AVCodec* codec = avcodec_find_encoder_by_name(s.codec.c_str());
+  if (!codec) {
+    codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+    if (!codec) throw std::runtime_error("movie " + path + ": neither " + s.codec + " nor mpeg4 is available");
+    m.say("movie: encoder " + s.codec + " not available in this libavcodec; falling back to MPEG-4 part 2 "
+          "(mpeg4) in MP4 — install libx264 support for smaller H.264 files");
+  }
+  m.codecName = codec->name;
+
+  // Container and stream.
+  int rc = avformat_alloc_output_context2(&m.format, nullptr, "mp4", m.tmpPath.c_str());
+  if (rc < 0 || !m.format) m.fail("cannot create the MP4 muxer", rc);
+  m.stream = avformat_new_stream(m.format, nullptr);
+  m.codec = avcodec_alloc_context3(codec);
+  m.frame = av_frame_alloc();
+  m.packet = av_packet_alloc();
+  if (!m.stream || !m.codec || !m.frame || !m.packet) m.fail("out of memory", 0);
+
+  // Codec: yuv420p at an even size, one tick per frame on a rational approximation of the rate.
+  const AVRational rate = av_d2q(s.frameRate, 65535);
+  m.codec->width = width;
+  m.codec->height = height;
+  m.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  m.codec->time_base = av_inv_q(rate);
+  m.codec->framerate = rate;
+  m.codec->gop_size = std::max(1, static_cast<int>(std::lround(2 * s.frameRate)));
+  m.codec->max_b_frames = codec->id == AV_CODEC_ID_MPEG4 ? 0 : 2;
+  if (m.format->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if (codec->id == AV_CODEC_ID_H264) {
+    av_opt_set(m.codec->priv_data, "preset", s.preset.c_str(), 0);
+    av_opt_set_double(m.codec->priv_data, "crf", std::clamp(s.quality, 0, 51), 0);
+  } else {
+    // CRF 23 ~ qscale 4; CRF 51 ~ qscale 31.
+    const int q = std::clamp(static_cast<int>(std::lround((s.quality - 11) / 3.0)), 2, 31);
+    m.codec->flags |= AV_CODEC_FLAG_QSCALE;
+    m.codec->global_quality = FF_QP2LAMBDA * q;
+  }
+  rc = avcodec_open2(m.codec, codec, nullptr);
+  if (rc < 0) m.fail("cannot open encoder " + m.codecName, rc);
+  rc = avcodec_parameters_from_context(m.stream->codecpar, m.codec);
+  if (rc < 0) m.fail("cannot set stream parameters", rc);
+  m.stream->time_base = m.codec->time_base;
+  m.stream->avg_frame_rate = rate;
+
+  // File: the header now, the index at the front on finish (faststart) for streaming playback.
+  rc = avio_open(&m.format->pb, m.tmpPath.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) m.fail("cannot open " + m.tmpPath + " for writing", rc);
+  AVDictionary* options = nullptr;
+  av_dict_set(&options, "movflags", "+faststart", 0);
+  rc = avformat_write_header(m.format, &options);
+  av_dict_free(&options);
+  if (rc < 0) m.fail("cannot write the MP4 header", rc);
+
+  // Pixel conversion RGB24 -> yuv420p, and the reusable frame.
+  m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
+                         nullptr, nullptr, nullptr);
+  m.frame->format = AV_PIX_FMT_YUV420P;
+  m.frame->width = width;
+  m.frame->height = height;
+  if (!m.sws || av_frame_get_buffer(m.frame, 0) < 0) m.fail("cannot set up the pixel conversion", 0);
+  m.open = true;
+}
+
+MovieEncoder::~MovieEncoder() {
+  try {
+    finish();
+  } catch (...) {
+    // A destructor must not throw; finish() already logged what went wrong.
+  }
+}
+
+void MovieEncoder::addFrame(const Image& img, std::int64_t k) {
+  Impl& m = *impl_;
+  if (!m.open) throw std::runtime_error("movie " + m.path + ": frame added after finish()");
+  if (k <= m.lastPts) {
+    if (!m.droppedReported) m.say("movie: frame index did not increase; dropping repeated frames");
+    m.droppedReported = true;
+    return;
+  }
+  if (img.width < m.codec->width || img.height < m.codec->height)
+    throw std::runtime_error("movie " + m.path + ": frame smaller than the movie size");
+  int rc = av_frame_make_writable(m.frame);
+  if (rc < 0) throw std::runtime_error("movie " + m.path + ": " + avError(rc));
+  const std::uint8_t* src[1] = {img.rgb.data()};
+  const int stride[1] = {img.width * 3};
+  sws_scale(m.sws, src, stride, 0, m.codec->height, m.frame->data, m.frame->linesize);
+  m.frame->pts = k;
+  rc = m.encode(m.frame);
+  if (rc < 0) throw std::runtime_error("movie " + m.path + ": encoding failed: " + avError(rc));
+  m.lastPts = k;
+  ++m.frames;
+}
+
+bool MovieEncoder::finish() {
+  Impl& m = *impl_;
+  if (!m.open) return false;
+  const std::int64_t frames = m.frames;
+  // Flush the encoder's delayed frames, write the index, close and publish the file.
+  int rc = frames > 0 ? m.encode(nullptr) : 0;
+  if (rc >= 0 && frames > 0) rc = av_write_trailer(m.format);
+  m.release();
+  std::error_code ec;
+  if (frames == 0) {
+    std::filesystem::remove(m.tmpPath, ec);
+    m.say("movie: no frames were rendered; " + m.path + " not written");
+    return false;
+  }
+  if (rc < 0) {
+    m.say("movie: finalising " + m.tmpPath + " failed: " + avError(rc));
+    return false;
+  }
+  std::filesystem::rename(m.tmpPath, m.path, ec);
+  if (ec) {
+    m.say("movie: cannot rename " + m.tmpPath + " to " + m.path + ": " + ec.message());
+    return false;
+  }
+  return true;
+}
+
+std::int64_t MovieEncoder::framesWritten() const { return impl_->frames; }
+const std::string& MovieEncoder::codecName() const { return impl_->codecName; }
+const std::string& MovieEncoder::path() const { return impl_->path; }
+
+}  // namespace saw

@@ -1,0 +1,38 @@
+// The figures of a run and of the plot command, built on PlotBackend: any series.csv column against t
+// (or another column) with several runs overlaid and a legend (Figs. 3, 4, 6b, 8), and a value against
+// a swept parameter with mean +- standard deviation error bars (Figs. 6a, 7).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/series_table.h"
+#include "sim/sample.h"
+
+namespace saw {
+
+struct SeriesPlotRequest {
+  std::vector<SeriesTable> tables;  // one curve per table
+  std::vector<std::string> labels;  // legend entries (default: each table's source); one per table
+  std::string xColumn = "t";
+  std::string yColumn = "q";
+  std::string errColumn;            // optional column of +- error bar sizes (sweep tables)
+  std::string title;
+};
+
+// Throws std::runtime_error naming the table and column when a column is missing.
+void plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
+
+// One point per parameter value: mean and standard deviation over repeats.
+struct SweepPoint {
+  double parameter = 0, mean = 0, stdDev = 0;
+};
+void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
+               const std::string& title, const std::string& outPath);
+
+// q.png, q.svg, dx_cm.png, dx_cm.svg of a run into outDir; returns the paths written.
+std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,
+                                       const std::string& sceneName);
+
+}  // namespace saw

@@ -1,0 +1,160 @@
+#include "render/png_io.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#ifndef SAWTOOTH_VERSION
+#define SAWTOOTH_VERSION "unknown"
+#endif
+
+namespace saw {
+
+namespace {
+
+// libpng reports errors by longjmp; the message is kept here so that the C++ side can throw after
+// the jump, outside any libpng frame.
+struct PngError {
+  char message[256] = "unknown libpng error";
+};
+
+void onError(png_structp png, png_const_charp msg) {
+  auto* err = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(err->message, sizeof err->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+void onWarning(png_structp, png_const_charp) {}
+
+// Only plain C objects live in this frame (the caller owns the text array), so the longjmp skips
+// no destructors.
+bool writeRaw(std::FILE* fp, const Image& img, png_text* chunks, int nChunks, PngError& err) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, onError, onWarning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 6);
+  if (nChunks > 0) png_set_text(png, info, chunks, nChunks);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height; ++y) png_write_row(png, img.pixel(0, y));
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+bool readRaw(std::FILE* fp, PngFile& out, PngError& err) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, onError, onWarning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_read_info(png, info);
+  // Normalise any PNG to 8-bit RGB: expand palettes and grey, strip 16 bits, composite alpha on white.
+  const png_byte type = png_get_color_type(png, info);
+  if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+  if (png_get_bit_depth(png, info) < 8) png_set_expand(png);
+  png_set_strip_16(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (type & PNG_COLOR_MASK_ALPHA || png_get_valid(png, info, PNG_INFO_tRNS)) {
+    png_color_16 white{0, 255, 255, 255, 255};
+    png_set_background(png, &white, PNG_BACKGROUND_GAMMA_SCREEN, 0, 1.0);
+  }
+  png_read_update_info(png, info);
+  out.image.width = static_cast<int>(png_get_image_width(png, info));
+  out.image.height = static_cast<int>(png_get_image_height(png, info));
+  out.image.rgb.resize(static_cast<std::size_t>(out.image.width) * out.image.height * 3);
+  for (int y = 0; y < out.image.height; ++y) png_read_row(png, out.image.pixel(0, y), nullptr);
+  png_read_end(png, info);
+  png_textp chunks = nullptr;
+  const int n = png_get_text(png, info, &chunks, nullptr);
+  for (int i = 0; i < n; ++i) out.text.emplace_back(chunks[i].key, std::string(chunks[i].text, chunks[i].text_length));
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& img, const TextChunks& text) {
+  if (img.empty()) throw std::runtime_error("cannot write " + path + ": empty image");
+  const std::string tmp = path + ".tmp";
+  std::FILE* fp = std::fopen(tmp.c_str(), "wb");
+  if (!fp) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  std::vector<png_text> chunks(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    chunks[i].key = const_cast<char*>(text[i].first.c_str());
+    chunks[i].text = const_cast<char*>(text[i].second.c_str());
+    chunks[i].text_length = text[i].second.size();
+  }
+  PngError err;
+  const bool ok = writeRaw(fp, img, chunks.data(), static_cast<int>(chunks.size()), err);
+  const bool closed = std::fclose(fp) == 0;
+  if (!ok || !closed) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + (ok ? std::string("close failed") : err.message));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  }
+}
+
+PngFile readPng(const std::string& path) {
+  std::FILE* fp = std::fopen(path.c_str(), "rb");
+  if (!fp) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  unsigned char sig[8] = {};
+  const bool isPng = std::fread(sig, 1, 8, fp) == 8 && png_sig_cmp(sig, 0, 8) == 0;
+  if (!isPng) {
+    std::fclose(fp);
+    throw std::runtime_error("cannot read " + path + ": not a PNG file");
+  }
+  std::rewind(fp);
+  PngFile out;
+  PngError err;
+  const bool ok = readRaw(fp, out, err);
+  std::fclose(fp);
+  if (!ok) throw std::runtime_error("cannot read " + path + ": " + err.message);
+  return out;
+}
+
+TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time) {
+  TextChunks t{{"Title", title}, {"Software", std::string("sawtooth ") + SAWTOOTH_VERSION}};
+  if (!sceneHash.empty()) t.emplace_back("sawtooth:scene-hash", sceneHash);
+  t.emplace_back("sawtooth:version", SAWTOOTH_VERSION);
+  if (std::isfinite(time)) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", time);
+    t.emplace_back("sawtooth:time", buf);
+  }
+  return t;
+}
+
+std::string fnv1a64Hex(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace saw

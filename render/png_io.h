@@ -1,0 +1,32 @@
+// PNG files through libpng: an atomic writer (FILE.tmp, then rename) that records provenance in tEXt
+// chunks, and a reader that returns the pixels as RGB8 plus the text chunks. libpng headers stay in
+// png_io.cpp. Both throw std::runtime_error naming the file and the reason.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/image.h"
+
+namespace saw {
+
+using TextChunks = std::vector<std::pair<std::string, std::string>>;  // keyword (1-79 Latin-1), text
+
+void writePng(const std::string& path, const Image& img, const TextChunks& text = {});
+
+struct PngFile {
+  Image image;       // converted to 8-bit RGB whatever the file's format (alpha composited on white)
+  TextChunks text;
+};
+PngFile readPng(const std::string& path);
+
+// The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
+// sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
+TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
+
+// FNV-1a 64 of s as 16 lower-case hex digits: a cheap, stable fingerprint of a resolved scene text.
+std::string fnv1a64Hex(const std::string& s);
+
+}  // namespace saw

@@ -1,0 +1,63 @@
+// Contact laws as small pure functions: overlap and relative velocity in, force out.
+// The damping law is a type (chosen once at scene load), so the inner loop has no mode switch.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/contact_params.h"
+#include "sim/real.h"
+
+namespace saw {
+
+// Paper eq. (1) with reading C: F = K delta^1.5 + c sqrt(delta) ddelta (Brilliantov form).
+struct SqrtDeltaDamping {
+  static Real profile(Real sqrtDelta) { return sqrtDelta; }
+};
+// Tsuji et al. (1992): F = K delta^1.5 + c delta^0.25 ddelta; restitution independent of speed.
+struct TsujiDamping {
+  static Real profile(Real sqrtDelta) { return std::sqrt(sqrtDelta); }
+};
+
+struct NormalContact {
+  Real force = 0;          // magnitude along n, >= clampFloor [N]
+  Real dissipation = 0;    // power removed by the damping part, (F - F_el) ddelta [W]
+  Real elasticEnergy = 0;  // (2/5) K delta^2.5 [J]
+};
+
+// overlap > 0; approachSpeed = d(overlap)/dt (positive while approaching).
+// clampFloor is 0 to forbid attraction (physics.md §1.4) or -infinity to allow it.
+template <class Damping>
+inline NormalContact normalContact(Real overlap, Real approachSpeed, const ContactParams& p, Real clampFloor) {
+  const Real s = std::sqrt(overlap);
+  const Real elastic = p.hertz * overlap * s;
+  const Real f = std::max(elastic + p.damping * Damping::profile(s) * approachSpeed, clampFloor);
+  return {f, (f - elastic) * approachSpeed, 0.4 * elastic * overlap};
+}
+
+// Haff-Werner (paper eq. 2): F_t = -min(gamma_t |v_t|, mu_d |F_n|) v_t/|v_t|; returns the factor k with
+// F_t = -k v_t (k = 0 when v_t = 0), so callers need no division or branch on the direction.
+inline Real haffWernerFactor(Real slipSpeedSquared, Real normalForce, Real gammaT, Real muDynamic) {
+  const Real slip = std::sqrt(slipSpeedSquared);
+  const Real cap = muDynamic * std::abs(normalForce);
+  return slip * gammaT <= cap ? gammaT : cap / slip;
+}
+
+// Kondic (1999) wall friction with the general rolling force of physics.md §1.7 (container frame, wall at
+// rest). Inputs are tangential vectors: otherForce (F_o projected), torqueCrossNormal = T_o x n, slip
+// velocity u_s of the contact point. Returns the friction force on the bead.
+inline Vec3 kondicFriction(const Vec3& otherForceTangential, const Vec3& torqueCrossNormal, const Vec3& slip,
+                           Real mass, Real radius, Real normalForce, Real muStatic, Real muDynamic, Real dt) {
+  // Force that keeps the contact rolling, plus a deadbeat term that removes residual slip in one step.
+  const Vec3 required =
+      (2.0 / 7.0) * (-otherForceTangential) + (5.0 / (7.0 * radius)) * torqueCrossNormal - (2.0 / 7.0) * mass / dt * slip;
+  const Real limit = muStatic * normalForce;
+  const Real req2 = required.squaredNorm();
+  if (req2 <= limit * limit) return required;
+  // Sliding (paper eq. 3): against the slip, or against the required force when there is no slip yet.
+  const Real slip2 = slip.squaredNorm();
+  const Vec3 dir = slip2 > 1e-24 ? Vec3(-slip / std::sqrt(slip2)) : Vec3(required / std::sqrt(req2));
+  return muDynamic * normalForce * dir;
+}
+
+}  // namespace saw

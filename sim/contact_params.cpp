@@ -1,0 +1,111 @@
+#include "sim/contact_params.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/restitution_calibration.h"
+
+namespace saw {
+namespace {
+
+Real inverseModulus(Real E, Real nu) { return E > 0 ? (1 - nu * nu) / E : 0; }
+
+Real mixRestitution(RestitutionMixing m, Real a, Real b) {
+  switch (m) {
+    case RestitutionMixing::Geometric: return std::sqrt(a * b);
+    case RestitutionMixing::Arithmetic: return 0.5 * (a + b);
+    case RestitutionMixing::Min: return std::min(a, b);
+  }
+  return std::sqrt(a * b);
+}
+
+// Fill K, the damping constant and t_c for one contact type (physics.md §1.3, §1.4).
+void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessCap) {
+  p.effModulus = stiffnessCap > 0 ? std::min(p.trueModulus, stiffnessCap) : p.trueModulus;
+  // Reading C: k_n = 4/3 E' sqrt(R_eff d), so eq. (1) is Hertz, K = 4/3 E' sqrt(R_eff).
+  // Reading B (literal OCR): k_n = 4/3 E' R_eff, so K = 4/3 E' R_eff / sqrt(d).
+  const Real K = model.knReading == KnReading::Hertz
+                     ? 4.0 / 3.0 * p.effModulus * std::sqrt(p.effRadius)
+                     : 4.0 / 3.0 * p.effModulus * p.effRadius / std::sqrt(diameter);
+  p.hertz = K;
+  const Real m = p.effMass, e = p.restitution;
+  switch (model.damping) {
+    case DampingMode::PaperLiteral: {
+      // gamma_n [1/s] = 2|ln e| sqrt(k_n/m)/sqrt(ln^2 e + pi^2); F_d = sqrt(delta/d) gamma_n m ddelta.
+      const Real kn = K * std::sqrt(diameter), l = std::log(e);
+      const Real gammaN = 2 * std::abs(l) * std::sqrt(kn / m) / std::sqrt(l * l + kPi * kPi);
+      p.damping = gammaN * m / std::sqrt(diameter);
+      break;
+    }
+    case DampingMode::PaperCalibrated: {
+      // beta = C/(m v) (m v^2/K)^(3/5) with C the constant of sqrt(delta) ddelta; exact at v_ref.
+      const Real beta = calibrateBeta(CollisionLaw::SqrtDelta, e, model.clampAttractive);
+      const Real v = model.calibrationSpeed;
+      p.damping = beta * m * v * std::pow(K / (m * v * v), 0.6);
+      break;
+    }
+    case DampingMode::Tsuji: {
+      const Real alpha = calibrateBeta(CollisionLaw::Tsuji, e, model.clampAttractive);
+      p.damping = alpha * std::sqrt(m * K);
+      break;
+    }
+  }
+  p.contactTimeCoef = kHertzUnitContactTime * std::pow(m / K, 0.4);
+}
+
+}  // namespace
+
+Real ContactParams::contactTime(Real speed) const { return contactTimeCoef * std::pow(speed, -0.2); }
+
+Real speciesMass(const Species& s) { return s.density * kPi * s.diameter * s.diameter * s.diameter / 6; }
+
+ContactTable buildContactTable(const Scene& scene) {
+  ContactTable t;
+  const int n = static_cast<int>(scene.species.size());
+  t.nSpecies = n;
+  t.tangentialDamping = scene.friction.tangentialDamping;
+  t.pair.resize(n * n);
+  t.wall.resize(n);
+  t.plate.resize(n);
+  const Container& c = scene.container;
+  const Real invWall = inverseModulus(c.wallYoungs, c.wallPoisson);
+  bool friction = t.tangentialDamping > 0;
+  for (int i = 0; i < n; ++i) {
+    const Species& a = scene.species[i];
+    const Real ma = speciesMass(a), ra = a.diameter / 2;
+    for (int j = 0; j < n; ++j) {
+      const Species& b = scene.species[j];
+      const Real mb = speciesMass(b), rb = b.diameter / 2;
+      ContactParams& p = t.pair[i * n + j];
+      p.label = a.name + "-" + b.name;
+      p.effMass = ma * mb / (ma + mb);
+      p.effRadius = ra * rb / (ra + rb);
+      p.trueModulus = 1 / (inverseModulus(a.youngs, a.poisson) + inverseModulus(b.youngs, b.poisson));
+      p.restitution = i == j ? a.restitution : mixRestitution(scene.friction.mixing, a.restitution, b.restitution);
+      p.muDynamic = scene.friction.pairDynamic.empty() ? 0 : scene.friction.pairDynamic[i][j];
+      finish(p, 0.5 * (a.diameter + b.diameter), scene.model, scene.solver.stiffnessCap);
+    }
+    // Walls: infinite mass (m_eff = m), flat (R_eff = R), PMMA or rigid.
+    ContactParams w;
+    w.effMass = ma;
+    w.effRadius = ra;
+    w.trueModulus = 1 / (inverseModulus(a.youngs, a.poisson) + invWall);
+    w.restitution = c.wallRestitution > 0 ? c.wallRestitution : a.restitution;
+    finish(w, a.diameter, scene.model, scene.solver.stiffnessCap);
+    ContactParams pl = w;
+    w.label = a.name + "-wall";
+    w.muStatic = a.wallStatic;
+    w.muDynamic = a.wallDynamic;
+    pl.label = a.name + "-plate";
+    pl.muStatic = a.plateStatic;
+    pl.muDynamic = a.plateDynamic;
+    t.wall[i] = w;
+    t.plate[i] = pl;
+    friction = friction || a.wallDynamic > 0 || a.wallStatic > 0;
+    if (scene.model.dimension == Dimension::Slab) friction = friction || a.plateDynamic > 0 || a.plateStatic > 0;
+  }
+  t.anyFriction = friction;
+  return t;
+}
+
+}  // namespace saw

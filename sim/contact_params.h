@@ -1,0 +1,42 @@
+// Per-contact-type constants derived once from the scene: Hertz prefactor, damping constant, friction.
+// One entry per species pair, per species-wall and per species-plate (physics.md §1.3-1.7).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/real.h"
+#include "sim/scene.h"
+
+namespace saw {
+
+struct ContactParams {
+  Real hertz = 0;          // K: elastic force K delta^1.5 [N/m^1.5]
+  Real damping = 0;        // sqrt-delta law: F_d = damping sqrt(delta) ddelta/dt; Tsuji: delta^0.25
+  Real muStatic = 0;       // walls only (Kondic rolling limit)
+  Real muDynamic = 0;      // Haff-Werner Coulomb cap (pairs), sliding friction (walls)
+  Real effMass = 0;        // m_eff [kg]
+  Real effRadius = 0;      // R_eff [m]
+  Real effModulus = 0;     // E' after the stiffness cap [Pa]
+  Real trueModulus = 0;    // E' before the cap [Pa]
+  Real restitution = 1;    // target e
+  Real contactTimeCoef = 0;  // elastic Hertz t_c = contactTimeCoef * v^(-1/5)
+  std::string label;       // "steel-steel", "plastic-wall", ...
+  Real contactTime(Real speed) const;
+};
+
+struct ContactTable {
+  int nSpecies = 0;
+  std::vector<ContactParams> pair;   // [i * nSpecies + j], symmetric
+  std::vector<ContactParams> wall;   // [species]: base, end walls, top
+  std::vector<ContactParams> plate;  // [species]: front/back plates
+  Real tangentialDamping = 0;        // gamma_t [kg/s]
+  bool anyFriction = false;          // false: no tangential forces anywhere, rotation not integrated
+  const ContactParams& of(int si, int sj) const { return pair[si * nSpecies + sj]; }
+};
+
+ContactTable buildContactTable(const Scene& scene);
+
+Real speciesMass(const Species& s);
+
+}  // namespace saw

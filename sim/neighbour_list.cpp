@@ -1,0 +1,85 @@
+#include "sim/neighbour_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace saw {
+
+void NeighbourList::configure(Real xMin, Real xMax, Real yMin, Real yMax, Real maxDiameter, Real skin) {
+  skin_ = skin;
+  cutoff_ = maxDiameter + skin;
+  cellSize_ = cutoff_;
+  xMin_ = xMin - cellSize_;
+  yMin_ = yMin - cellSize_;
+  nx_ = std::max(1, static_cast<int>(std::ceil((xMax - xMin) / cellSize_)) + 2);
+  ny_ = std::max(1, static_cast<int>(std::ceil((yMax - yMin) / cellSize_)) + 2);
+  cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  valid_ = false;
+}
+
+bool NeighbourList::stale(const Particles& p) const {
+  if (!valid_ || x0_.size() != p.size()) return true;
+  const Real limit2 = 0.25 * skin_ * skin_;
+  const Real* x = p.pos[0].data();
+  const Real* y = p.pos[1].data();
+  const Real* z = p.pos[2].data();
+  for (std::size_t i = 0; i < x0_.size(); ++i) {
+    const Real dx = x[i] - x0_[i], dy = y[i] - y0_[i], dz = z[i] - z0_[i];
+    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+  }
+  return false;
+}
+
+void NeighbourList::build(const Particles& p) {
+  const std::size_t n = p.size();
+  const Real* x = p.pos[0].data();
+  const Real* y = p.pos[1].data();
+  const Real* z = p.pos[2].data();
+  cellOf_.resize(n);
+  sorted_.resize(n);
+  std::fill(cellStart_.begin(), cellStart_.end(), 0);
+  // Counting sort of beads into cells (clamped, so an escaping bead never indexes out of range).
+  auto cellIndex = [&](Real px, Real py) {
+    const int cx = std::clamp(static_cast<int>((px - xMin_) / cellSize_), 0, nx_ - 1);
+    const int cy = std::clamp(static_cast<int>((py - yMin_) / cellSize_), 0, ny_ - 1);
+    return cy * nx_ + cx;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    // A NaN position maps to cell 0 instead of undefined behaviour; the monitor stops the run.
+    const Real px = std::isfinite(x[i]) ? x[i] : xMin_, py = std::isfinite(y[i]) ? y[i] : yMin_;
+    cellOf_[i] = cellIndex(px, py);
+    ++cellStart_[cellOf_[i] + 1];
+  }
+  for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+  {
+    std::vector<int>& fill = start_;  // reuse as a cursor before it holds the CSR offsets
+    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<int>(i);
+  }
+  // Full list: scan the 3x3 block of cells around each bead, in a fixed order.
+  start_.resize(n + 1);
+  list_.clear();
+  const Real cut2 = cutoff_ * cutoff_;
+  for (std::size_t i = 0; i < n; ++i) {
+    start_[i] = static_cast<int>(list_.size());
+    const int c = cellOf_[i], cx = c % nx_, cy = c / nx_;
+    for (int oy = std::max(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
+      for (int ox = std::max(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox) {
+        const int cell = oy * nx_ + ox;
+        for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+          const int j = sorted_[k];
+          if (j == static_cast<int>(i)) continue;
+          const Real dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+          if (dx * dx + dy * dy + dz * dz < cut2) list_.push_back(j);
+        }
+      }
+  }
+  start_[n] = static_cast<int>(list_.size());
+  x0_.assign(x, x + n);
+  y0_.assign(y, y + n);
+  z0_.assign(z, z + n);
+  valid_ = true;
+  ++builds_;
+}
+
+}  // namespace saw

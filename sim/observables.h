@@ -1,0 +1,24 @@
+// The paper's observables as pure functions of counts and positions: separation factor q (eq. 4) and
+// the centre-of-mass difference Delta x_cm (eq. 5). Always evaluated in the container frame.
+#pragma once
+
+#include <span>
+
+#include "sim/real.h"
+
+namespace saw {
+
+struct HalfCounts {
+  int leftHeavy = 0, leftLight = 0, rightHeavy = 0, rightLight = 0;
+};
+
+// q = (|Nh - Nl|_right + |Nh - Nl|_left) / (N_right + N_left) x 100 %; NaN when there are no beads.
+Real separationFactor(const HalfCounts& c);
+
+// Counts of heavy and light beads left and right of xMid (container frame). Other species are ignored.
+HalfCounts countHalves(std::span<const Real> x, std::span<const int> species, int heavy, int light, Real xMid);
+
+// x_cm,light - x_cm,heavy (equal masses within a species, so each x_cm is a mean); NaN if either is absent.
+Real centreOfMassDifference(std::span<const Real> x, std::span<const int> species, int heavy, int light);
+
+}  // namespace saw

@@ -1,0 +1,50 @@
+// Bead state as structure-of-arrays (hot: positions, velocities, forces; cold: identity, material).
+// Positions are in the container frame [m]; velocities relative to the container [m/s].
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "sim/real.h"
+
+namespace saw {
+
+struct Particles {
+  // Index space: 0 .. size()-1, compacted on removal (swap with the last bead).
+  std::array<std::vector<Real>, 3> pos, vel, force;   // x, y, z components
+  std::array<std::vector<Real>, 3> omega, torque;     // angular velocity [rad/s], torque [N m]
+  std::vector<Real> radius, mass, invMass, invInertia;
+  std::vector<int> species, id;
+  // Scratch filled by the force stage, per bead (pair terms count half to each bead).
+  std::vector<Real> dissipation;    // power dissipated in this bead's contacts [W]
+  std::vector<Real> elasticEnergy;  // elastic energy stored in this bead's contacts [J]
+  std::vector<Real> maxOverlap;     // largest overlap / d of this bead's contacts
+  std::vector<Real> minStepsPerCollision;  // smallest t_c(v)/dt of contacts that began this step
+
+  std::size_t size() const { return radius.size(); }
+
+  void reserve(std::size_t n);
+  // Append a bead at rest; returns its index.
+  std::size_t add(int speciesIndex, int beadId, Real r, Real m, const Vec3& p);
+  // Remove bead i by moving the last bead into its slot (extra arrays are permuted the same way).
+  template <class ExtraFn>
+  void removeSwap(std::size_t i, ExtraFn&& extra);
+};
+
+template <class ExtraFn>
+void Particles::removeSwap(std::size_t i, ExtraFn&& extra) {
+  const std::size_t last = size() - 1;
+  auto mv = [&](auto& v) {
+    v[i] = v[last];
+    v.pop_back();
+  };
+  for (int c = 0; c < 3; ++c) {
+    mv(pos[c]); mv(vel[c]); mv(force[c]); mv(omega[c]); mv(torque[c]);
+  }
+  mv(radius); mv(mass); mv(invMass); mv(invInertia); mv(species); mv(id);
+  mv(dissipation); mv(elasticEnergy); mv(maxOverlap); mv(minStepsPerCollision);
+  extra(i, last);
+}
+
+}  // namespace saw

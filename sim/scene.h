@@ -1,0 +1,158 @@
+// The plain, validated description of one run. Everything is SI. The YAML reader (app/) fills it;
+// the solver only reads it. Defaults are the paper's (Table 1, Fig. 1) or, where the paper is silent,
+// the readings of ../shared/physics.md §1.10 — each default says which.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/real.h"
+
+namespace saw {
+
+struct Rgb {
+  float r = 1, g = 1, b = 1;  // each in [0, 1]
+};
+
+// How the paper's eq. (1) damping is read (physics.md §1.4).
+enum class DampingMode {
+  PaperLiteral,     // gamma_n from the ln-e formula, as printed: e_eff ~ 0.93-0.99
+  PaperCalibrated,  // eq. (1) form, gamma_n chosen so that e_eff(calibrationSpeed) = e   (default)
+  Tsuji,            // F = K d^1.5 + alpha sqrt(mK) d^0.25 d': velocity-independent e
+};
+
+// Reading of the garbled k_n (physics.md §1.3).
+enum class KnReading {
+  Hertz,        // reading C: k_n = 4/3 E' sqrt(R_eff d): eq. (1) is exactly Hertz (default)
+  LiteralOcr,   // reading B: k_n = 4/3 E' R_eff, the literal OCR product (0.5x / 0.707x Hertz)
+};
+
+enum class Dimension {
+  Slab,    // 3D translation and rotation, front/back plate contacts
+  Planar,  // centres in the mid-plane z = G/2, rotation about z only, no plate contacts
+};
+
+enum class Integrator { Gear5, Verlet };
+enum class DriveDirection { Horizontal, Vertical };
+enum class ToothOrientation {
+  SteepLeft,   // each tooth rises over W from its left end (kappa = 0: vertical face on the left)
+  SteepRight,  // mirror image
+};
+enum class RestitutionMixing { Geometric, Arithmetic, Min };
+
+struct Species {
+  std::string name;
+  Real diameter = 6e-3;      // [m]
+  Real density = 7714;       // [kg/m^3]
+  Real youngs = 2.16e11;     // E [Pa]
+  Real poisson = 0.276;      // nu
+  Real restitution = 0.70;   // e against a bead of the same species and against the walls
+  Rgb colour{0.1f, 0.7f, 0.2f};
+  int count = 250;
+  // Kondic wall friction (base, end walls) and plate friction (front/back plates, Fig. 7).
+  Real wallStatic = 0.4, wallDynamic = 0.3;
+  Real plateStatic = 0.4, plateDynamic = 0.3;
+};
+
+struct Gate {
+  Real lower = 0.029;        // lower edge above the lowest point of the base [m] (physics.md §1.1: h1)
+  Real opening = 0.009;      // d1 = d2 = 9 mm
+  Real openTime = 30;        // [s]; gates are closed before this time
+  bool enabled = true;       // false: a plain wall, never opens
+};
+
+struct Container {
+  int teeth = 10;
+  Real period = 0.043;       // L [m]
+  Real toothHeight = 0.014;  // h [m]
+  Real asymmetry = 0;        // kappa = W/L in [0, 0.5]
+  // Paper Sec. 3.1: the left side of each tooth is inclined, the right side vertical (kappa = 0).
+  ToothOrientation orientation = ToothOrientation::SteepRight;
+  Real height = 0.20;        // cell height above the lowest base point [m] (physics.md §1.10)
+  Real gap = 6.6e-3;         // G = 1.1 d (physics.md §1.10)
+  Real wallYoungs = 3.2e9;   // PMMA (physics.md §1.5); 0 means rigid (1/E_w = 0)
+  Real wallPoisson = 0.35;
+  Real wallRestitution = -1; // < 0: use each bead's own e (physics.md §1.5)
+  Gate left, right;
+  Real length() const { return teeth * period; }
+};
+
+struct Inlet {
+  bool enabled = false;
+  Real x = -1;               // [m] from the left wall; < 0 means the middle of the cell
+  Real y = -1;               // [m] insertion height; < 0 means height - 2 d
+  Real jitter = 6e-3;        // uniform random +-jitter on x [m]
+  Real speed = 0;            // initial downward speed [m/s]
+};
+
+struct Friction {
+  Real tangentialDamping = 2e-3;  // gamma_t = 2 g/s (physics.md §1.6)
+  // Bead-bead mu_d, symmetric, indexed [species i][species j].
+  std::vector<std::vector<Real>> pairDynamic;
+  RestitutionMixing mixing = RestitutionMixing::Geometric;
+};
+
+struct Drive {
+  DriveDirection direction = DriveDirection::Horizontal;
+  Real frequency = 15;       // f [Hz]; omega = 2 pi f
+  Real amplitude = 5e-3;     // x0 [m]: X(t) = -x0 cos(omega t)
+};
+
+struct Model {
+  Dimension dimension = Dimension::Slab;
+  DampingMode damping = DampingMode::PaperCalibrated;
+  KnReading knReading = KnReading::Hertz;
+  Real calibrationSpeed = 0.5;    // v_ref for PaperCalibrated [m/s]
+  bool clampAttractive = true;    // F_n = max(F_n, 0) (physics.md §1.4)
+  Real gravity = 9.81;            // [m/s^2], along -y
+};
+
+struct Solver {
+  Integrator integrator = Integrator::Gear5;
+  Real dt = 1e-6;                 // [s]
+  Real duration = 5;              // simulated time after settling [s]
+  Real settleTime = 0.3;          // settling under gravity before t = 0, drive off [s]
+  std::uint64_t seed = 1;
+  int threads = 1;
+  Real stiffnessCap = 0;          // E'_cap [Pa]; 0 = none (real moduli)
+  bool allowUnresolved = false;   // run even below 5 steps per collision
+  Real impactSpeed = 0;           // largest expected impact speed [m/s]; 0 = estimate from the drive
+  Real maxOverlapAbort = 0.1;     // abort when any overlap exceeds this fraction of d
+};
+
+struct Output {
+  std::string dir;                // empty: outputs/<scene name>
+  Real sampleInterval = 0.01;     // series.csv row interval [s]
+  Real exitWindow = 2;            // sliding window for q_exit_window [s]
+  std::vector<Real> snapshots;    // times for particles_<t>.csv and snapshot PNGs [s]
+  bool render = true;
+  bool movie = true;
+  int width = 1280, height = 720;
+  Real fps = 30;                  // output frames per simulated second
+  Real slowMotion = 1;            // movie seconds per simulated second
+  int quality = 23;               // H.264 CRF
+  bool labFrame = true;           // the container visibly shakes
+  bool qInset = true;
+  Rgb background{1, 1, 1};
+  Rgb wallColour{0.55f, 0.55f, 0.6f};
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string sourcePath;         // the YAML file it came from (for messages)
+  Container container;
+  Inlet inlet;
+  std::vector<Species> species;   // at least one
+  Friction friction;
+  Drive drive;
+  Model model;
+  Solver solver;
+  Output output;
+};
+
+// The paper's two species (Table 1) with the friction defaults of physics.md §1.10.
+Scene paperDefaultScene();
+
+}  // namespace saw

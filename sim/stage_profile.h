@@ -1,0 +1,38 @@
+// Wall-clock time per stage of the step, for `sawtooth bench` and run.json.
+#pragma once
+
+#include <array>
+#include <chrono>
+
+namespace saw {
+
+enum class Stage : int { Integration = 0, Neighbours, PairForces, WallForces, Boundaries, Observers, Count };
+constexpr const char* kStageNames[] = {"integration", "neighbours", "forces", "walls", "boundaries", "observers"};
+
+struct StageProfile {
+  std::array<double, static_cast<int>(Stage::Count)> seconds{};
+  void add(Stage s, double dt) { seconds[static_cast<int>(s)] += dt; }
+  double total() const {
+    double t = 0;
+    for (double s : seconds) t += s;
+    return t;
+  }
+};
+
+// Adds the lifetime of the scope to one stage.
+class StageTimer {
+ public:
+  StageTimer(StageProfile& p, Stage s) : p_(p), s_(s), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    p_.add(s_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  StageProfile& p_;
+  Stage s_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace saw

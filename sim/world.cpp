@@ -1,0 +1,436 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/drive.h"
+#include "sim/observables.h"
+#include "sim/sim_error.h"
+
+namespace saw {
+namespace {
+
+std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+}  // namespace
+
+World::World(const Scene& scene, InitialFill fill, LogSink log)
+    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})), rng_(scene.solver.seed) {
+  if (scene_.species.empty()) throw SimError("the scene has no species");
+  table_ = buildContactTable(scene_);
+  stability_ = assessStability(scene_, table_);
+  for (const Species& s : scene_.species) maxDiameter_ = std::max(maxDiameter_, s.diameter);
+  geometry_ = buildGeometry(scene_, false, false, maxDiameter_ / 2);
+  outline_ = buildOutline(scene_, -1e300);
+
+  // Heavy = densest species, light = least dense (paper: steel and plastic).
+  const int n = static_cast<int>(scene_.species.size());
+  for (int i = 0; i < n; ++i) {
+    if (scene_.species[i].density > scene_.species[heavy_].density) heavy_ = i;
+  }
+  if (n > 1) {
+    light_ = heavy_ == 0 ? 1 : 0;
+    for (int i = 0; i < n; ++i)
+      if (i != heavy_ && scene_.species[i].density < scene_.species[light_].density) light_ = i;
+  }
+
+  const bool slab = scene_.model.dimension == Dimension::Slab;
+  kernel_ = {slab, table_.anyFriction, scene_.model.damping == DampingMode::Tsuji};
+  const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction, scene_.solver.threads};
+  if (scene_.solver.integrator == Integrator::Gear5)
+    integrator_ = Gear5(ic);
+  else
+    integrator_ = VelocityVerlet(ic);
+
+  forceCtx_.table = &table_;
+  forceCtx_.geometry = &geometry_;
+  forceCtx_.dt = scene_.solver.dt;
+  forceCtx_.clampFloor = scene_.model.clampAttractive ? 0 : -std::numeric_limits<Real>::infinity();
+  forceCtx_.threads = scene_.solver.threads;
+
+  // Skin of 10 % of a diameter: at ~1 m/s the list lasts ~300 steps of 1e-6 s.
+  const Container& c = scene_.container;
+  neighbours_.configure(-maxDiameter_, c.length() + maxDiameter_, -maxDiameter_, c.height + maxDiameter_,
+                        maxDiameter_, 0.1 * maxDiameter_);
+  // Runaway guard: far above any speed the drive or a fall through the cell can produce.
+  speedLimit_ = 10 * (2 * drivePeakSpeed(scene_.drive) + std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
+
+  int total = 0;
+  for (const Species& s : scene_.species) total += s.count;
+  for (const Species& s : scene_.species) speciesFraction_.push_back(total > 0 ? Real(s.count) / total : 1.0 / n);
+  p_.reserve(static_cast<std::size_t>(total) + 16);
+  if (fill == InitialFill::RandomLattice) {
+    fillRandomLattice();
+    time_ = startTime_ = -scene_.solver.settleTime;
+  }
+  counts_.initial = static_cast<int>(p_.size());
+}
+
+int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega) {
+  const Species& s = scene_.species.at(species);
+  const std::size_t i = p_.add(species, nextId_++, s.diameter / 2, speciesMass(s), position);
+  for (int c = 0; c < 3; ++c) {
+    p_.vel[c][i] = velocity[c];
+    p_.omega[c][i] = omega[c];
+  }
+  if (scene_.model.dimension == Dimension::Planar) {
+    p_.pos[2][i] = scene_.container.gap / 2;
+    p_.vel[2][i] = p_.omega[0][i] = p_.omega[1][i] = 0;
+  }
+  std::visit([&](auto& in) { in.onAdd(i); }, integrator_);
+  neighbours_.invalidate();
+  if (primed_) {
+    counts_.initial += 0;  // beads added after start are counted by the inlet, not here
+  } else {
+    counts_.initial = static_cast<int>(p_.size());
+  }
+  return static_cast<int>(i);
+}
+
+void World::fillRandomLattice() {
+  // Hexagonal lattice sites above the teeth, filled from the bottom; species assigned by a seeded
+  // shuffle, so the mixture is random but reproducible. 10 % spacing slack leaves room for jitter.
+  const Container& c = scene_.container;
+  const Real d = maxDiameter_, spacing = 1.1 * d, rowStep = spacing * std::sqrt(3.0) / 2;
+  std::vector<Vec3> sites;
+  int total = 0;
+  for (const Species& s : scene_.species) total += s.count;
+  for (int row = 0; static_cast<int>(sites.size()) < total; ++row) {
+    const Real y = c.toothHeight + 0.6 * d + row * rowStep;
+    if (y > c.height - 1.5 * d) break;
+    const Real x0 = 0.55 * d + (row % 2) * spacing / 2;
+    for (Real x = x0; x <= c.length() - 0.55 * d && static_cast<int>(sites.size()) < total; x += spacing)
+      sites.emplace_back(x, y, c.gap / 2);
+  }
+  if (static_cast<int>(sites.size()) < total)
+    throw SimError(fmt("%.0f beads do not fit in the initial lattice above the teeth (room for %.0f): "
+                       "make container.height larger or reduce species[].count",
+                       total, static_cast<double>(sites.size())));
+  std::vector<int> labels;
+  for (int s = 0; s < static_cast<int>(scene_.species.size()); ++s)
+    labels.insert(labels.end(), scene_.species[s].count, s);
+  std::shuffle(labels.begin(), labels.end(), rng_);
+  std::uniform_real_distribution<Real> jitter(-0.03 * d, 0.03 * d);
+  const Real zRoom = 0.3 * std::max(Real(0), c.gap - d) / 2;
+  std::uniform_real_distribution<Real> zJitter(-zRoom, zRoom);
+  const bool slab = scene_.model.dimension == Dimension::Slab;
+  for (int k = 0; k < total; ++k) {
+    Vec3 pos = sites[k] + Vec3(jitter(rng_), jitter(rng_), 0);
+    if (slab) pos.z() += zJitter(rng_);
+    addBead(labels[k], pos);
+  }
+}
+
+void World::primeIfNeeded() {
+  if (primed_) return;
+  primed_ = true;
+  // Forces at the initial state start both integrators (Gear needs r2 = dt^2 F/2m).
+  neighbours_.build(p_);
+  evaluateForces();
+  std::visit([&](auto& in) { in.start(p_); }, integrator_);
+}
+
+void World::evaluateForces() {
+  const Real g = scene_.model.gravity;
+  forceCtx_.bodyAcceleration = Vec3(0, -g, 0) - driveAt(scene_.drive, time_).acceleration;
+  {
+    StageTimer t(profile_, Stage::PairForces);
+    computePairForces(kernel_, p_, neighbours_, forceCtx_);
+  }
+  StageTimer t(profile_, Stage::WallForces);
+  computeWallForces(kernel_, p_, forceCtx_);
+}
+
+void World::step() {
+  if (aborted()) return;
+  primeIfNeeded();
+  {
+    StageTimer t(profile_, Stage::Integration);
+    std::visit([&](auto& in) { in.predict(p_); }, integrator_);
+  }
+  // Forces are evaluated at the end of the step (Gear: predicted state; Verlet: new positions).
+  // Time from the step count, not by accumulation: t = 0 (drive start) is hit exactly after settling.
+  ++steps_;
+  time_ = startTime_ + static_cast<Real>(steps_) * scene_.solver.dt;
+  {
+    StageTimer t(profile_, Stage::Neighbours);
+    if (neighbours_.stale(p_)) neighbours_.build(p_);
+  }
+  evaluateForces();
+  {
+    StageTimer t(profile_, Stage::Integration);
+    std::visit([&](auto& in) { in.correct(p_); }, integrator_);
+  }
+  {
+    StageTimer t(profile_, Stage::Boundaries);
+    boundaries();
+  }
+  StageTimer t(profile_, Stage::Observers);
+  observe();
+}
+
+void World::advanceTo(Real t) {
+  const Real dt = scene_.solver.dt;
+  while (time_ < t - 0.5 * dt && !aborted()) step();
+}
+
+void World::boundaries() {
+  const Container& c = scene_.container;
+  // Gates open at their time: the end walls get an opening with two convex edges.
+  const bool lo = c.left.enabled && time_ >= c.left.openTime, ro = c.right.enabled && time_ >= c.right.openTime;
+  if (lo != leftOpen_ || ro != rightOpen_) {
+    leftOpen_ = lo;
+    rightOpen_ = ro;
+    geometry_ = buildGeometry(scene_, lo, ro, maxDiameter_ / 2);
+    outline_ = buildOutline(scene_, time_);
+  }
+  // Beads leave through an open gate once wholly outside; anywhere else outside the cell is an error.
+  for (std::size_t k = p_.size(); k-- > 0;) {
+    const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
+    const bool outLeft = x < -r, outRight = x > geometry_.length + r;
+    if (outLeft || outRight) {
+      const bool open = outLeft ? leftOpen_ : rightOpen_;
+      const Real lower = outLeft ? geometry_.leftLower : geometry_.rightLower;
+      const Real upper = outLeft ? geometry_.leftUpper : geometry_.rightUpper;
+      if (open && y > lower - r && y < upper + r) {
+        const int side = outLeft ? 0 : 1, sp = p_.species[k];
+        if (sp == heavy_ || sp == light_) {
+          const int kind = sp == heavy_ ? 0 : 1;
+          ++counts_.exited[side][kind];
+          exitTimes_[side][kind].push_back(time_);
+        } else {
+          ++counts_.exitedOther;
+        }
+        injected_ -= beadEnergy(k);
+        removeBead(k);
+        ++counts_.pending;
+        continue;
+      }
+      abort(fmt("bead %.0f left the cell through a closed wall at x = %.4g m, y = %.4g m (t = %.6g s): the "
+                "time step or stiffness let it tunnel; reduce solver.dt or raise the stiffness",
+                p_.id[k], x, y, time_));
+      return;
+    }
+    if (y > geometry_.height + r || (y < c.toothHeight && y < baseHeight(c, x) - r)) {
+      abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or raise the "
+                "stiffness",
+                p_.id[k], x, y));
+      return;
+    }
+  }
+  if (scene_.inlet.enabled && counts_.pending > 0 && steps_ % 100 == 0) tryInsert();
+}
+
+void World::removeBead(std::size_t i) {
+  p_.removeSwap(i, [&](std::size_t a, std::size_t last) {
+    std::visit([&](auto& in) { in.onRemove(a, last); }, integrator_);
+  });
+  neighbours_.invalidate();
+}
+
+void World::tryInsert() {
+  // One random-species bead at the inlet once the insertion sphere is free (Sec. 2: the inflow equals
+  // the outflow, so N stays constant). No room: the bead stays pending and we retry in 100 steps.
+  const Container& c = scene_.container;
+  std::uniform_real_distribution<Real> u01(0, 1);
+  const Real pick = u01(rng_);
+  int sp = 0;
+  for (Real acc = 0; sp < static_cast<int>(speciesFraction_.size()) - 1; ++sp) {
+    acc += speciesFraction_[sp];
+    if (pick < acc) break;
+  }
+  const Real r = scene_.species[sp].diameter / 2;
+  const Real x0 = outline_.inlet.x(), y0 = outline_.inlet.y();
+  std::uniform_real_distribution<Real> jit(-scene_.inlet.jitter, scene_.inlet.jitter);
+  const Vec3 pos(std::clamp(x0 + jit(rng_), r, c.length() - r), std::min(y0, c.height - r), c.gap / 2);
+  for (std::size_t j = 0; j < p_.size(); ++j) {
+    const Vec3 d(p_.pos[0][j] - pos.x(), p_.pos[1][j] - pos.y(), p_.pos[2][j] - pos.z());
+    const Real minDist = 1.02 * (r + p_.radius[j]);
+    if (d.squaredNorm() < minDist * minDist) {
+      ++diag_.insertFailures;
+      return;
+    }
+  }
+  const int i = addBead(sp, pos, Vec3(0, -scene_.inlet.speed, 0));
+  // A new bead starts with the body force only; its contacts appear at the next force evaluation.
+  p_.force[1][i] = -p_.mass[i] * scene_.model.gravity;
+  injected_ += beadEnergy(static_cast<std::size_t>(i));
+  ++counts_.inserted;
+  --counts_.pending;
+}
+
+void World::observe() {
+  // Per-step monitor and energy bookkeeping: dissipation and pseudo-force work use force-time values.
+  const std::size_t n = p_.size();
+  const Vec3 A = driveAt(scene_.drive, time_).acceleration;
+  Real power = 0, diss = 0, maxOverlap = 0, minSteps = std::numeric_limits<Real>::infinity(), maxV2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real vx = p_.vel[0][i], vy = p_.vel[1][i], vz = p_.vel[2][i];
+    power -= p_.mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
+    diss += p_.dissipation[i];
+    maxOverlap = std::max(maxOverlap, p_.maxOverlap[i]);
+    minSteps = std::min(minSteps, p_.minStepsPerCollision[i]);
+    const Real v2 = vx * vx + vy * vy + vz * vz;
+    // NaN fails every comparison: !(v2 <= maxV2) keeps it.
+    if (!(v2 <= maxV2)) maxV2 = v2;
+  }
+  const Real dt = scene_.solver.dt;
+  work_ += power * dt;
+  dissipated_ += diss * dt;
+  intervalMaxOverlap_ = std::max(intervalMaxOverlap_, maxOverlap);
+  intervalMinSteps_ = std::min(intervalMinSteps_, minSteps);
+  diag_.maxOverlapOverD = std::max(diag_.maxOverlapOverD, maxOverlap);
+  diag_.minStepsPerCollision = std::min(diag_.minStepsPerCollision, minSteps);
+  diag_.neighbourBuilds = neighbours_.builds();
+  if (!std::isfinite(maxV2)) {
+    abort(fmt("a bead velocity became NaN or infinite at t = %.6g s (step %.0f): the contacts are not "
+              "resolved; reduce solver.dt or set solver.stiffness_cap",
+              time_, static_cast<double>(steps_)));
+    return;
+  }
+  diag_.maxSpeed = std::max(diag_.maxSpeed, std::sqrt(maxV2));
+  if (maxV2 > speedLimit_ * speedLimit_) {
+    abort(fmt("energy blow-up: a bead reached %.3g m/s (limit %.3g m/s) at t = %.6g s; the contacts are not "
+              "resolved (see `sawtooth check`): reduce solver.dt or set solver.stiffness_cap",
+              std::sqrt(maxV2), speedLimit_, time_));
+    return;
+  }
+  if (maxOverlap > scene_.solver.maxOverlapAbort) {
+    abort(fmt("overlap of %.3g %% of a diameter at t = %.6g s exceeds solver.max_overlap_abort = %.3g %%: the "
+              "beads are too soft or the step too large",
+              100 * maxOverlap, time_, 100 * scene_.solver.maxOverlapAbort));
+  }
+}
+
+void World::abort(std::string reason) {
+  if (!aborted()) {
+    abortReason_ = std::move(reason);
+    if (log_) log_(LogLevel::Error, abortReason_);
+  }
+}
+
+Real World::beadEnergy(std::size_t i) const {
+  Real v2 = 0, w2 = 0;
+  for (int c = 0; c < 3; ++c) {
+    v2 += p_.vel[c][i] * p_.vel[c][i];
+    w2 += p_.omega[c][i] * p_.omega[c][i];
+  }
+  return 0.5 * p_.mass[i] * v2 + 0.5 * w2 / p_.invInertia[i] + p_.mass[i] * scene_.model.gravity * p_.pos[1][i];
+}
+
+Real World::containerFrameEnergy() const {
+  Real e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) e += beadEnergy(i) + p_.elasticEnergy[i];
+  return e;
+}
+
+Real World::labKineticEnergy() const {
+  const Vec3 V = driveAt(scene_.drive, time_).velocity;
+  Real e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    Real v2 = 0, w2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      const Real v = p_.vel[c][i] + V[c];
+      v2 += v * v;
+      w2 += p_.omega[c][i] * p_.omega[c][i];
+    }
+    e += 0.5 * p_.mass[i] * v2 + 0.5 * w2 / p_.invInertia[i];
+  }
+  return e;
+}
+
+Sample World::sample() {
+  primeIfNeeded();
+  Sample s;
+  s.t = time_;
+  const std::span<const Real> x(p_.pos[0]);
+  const std::span<const int> sp(p_.species);
+  const HalfCounts hc = countHalves(x, sp, heavy_, light_, geometry_.length / 2);
+  s.nLeftHeavy = hc.leftHeavy;
+  s.nLeftLight = hc.leftLight;
+  s.nRightHeavy = hc.rightHeavy;
+  s.nRightLight = hc.rightLight;
+  if (light_ >= 0) {
+    s.q = separationFactor(hc);
+    s.dxCm = centreOfMassDifference(x, sp, heavy_, light_);
+    s.qExit = separationFactor({counts_.exited[0][0], counts_.exited[0][1], counts_.exited[1][0], counts_.exited[1][1]});
+    // Sliding window: exits within the last exitWindow seconds (exit times are sorted).
+    int win[2][2];
+    for (int side = 0; side < 2; ++side)
+      for (int kind = 0; kind < 2; ++kind) {
+        const auto& v = exitTimes_[side][kind];
+        win[side][kind] = static_cast<int>(v.end() - std::lower_bound(v.begin(), v.end(), time_ - scene_.output.exitWindow));
+      }
+    s.qExitWindow = separationFactor({win[0][0], win[0][1], win[1][0], win[1][1]});
+  }
+  s.exitedLeftHeavy = counts_.exited[0][0];
+  s.exitedLeftLight = counts_.exited[0][1];
+  s.exitedRightHeavy = counts_.exited[1][0];
+  s.exitedRightLight = counts_.exited[1][1];
+  s.inserted = counts_.inserted;
+  s.nBeads = static_cast<int>(p_.size());
+  s.kineticEnergy = labKineticEnergy();
+  s.maxOverlapOverD = intervalMaxOverlap_;
+  s.minStepsPerCollision = std::isfinite(intervalMinSteps_) ? intervalMinSteps_ : Sample::kNaN;
+  const Real e = containerFrameEnergy();
+  if (!energyStarted_) {
+    energyStarted_ = true;
+    energy0_ = e;
+    work_ = dissipated_ = injected_ = 0;
+  }
+  const Real scale = std::abs(work_) + dissipated_;
+  s.energyResidual = scale > 0 ? (e - energy0_ - work_ + dissipated_ - injected_) / scale : 0;
+  diag_.maxAbsEnergyResidual = std::max(diag_.maxAbsEnergyResidual, std::abs(s.energyResidual));
+  const DriveState ds = driveAt(scene_.drive, time_);
+  s.containerX = ds.displacement.x();
+  s.containerY = ds.displacement.y();
+  intervalMaxOverlap_ = 0;
+  intervalMinSteps_ = std::numeric_limits<Real>::infinity();
+  return s;
+}
+
+FrameView World::frame(std::span<const Sample> series) const {
+  FrameView f;
+  f.time = time_;
+  f.sceneName = scene_.name;
+  f.scene = &scene_;
+  f.outline = &outline_;
+  const DriveState ds = driveAt(scene_.drive, time_);
+  f.containerOffset = Vec2(ds.displacement.x(), ds.displacement.y());
+  f.x = p_.pos[0];
+  f.y = p_.pos[1];
+  f.z = p_.pos[2];
+  f.radius = p_.radius;
+  f.species = p_.species;
+  f.id = p_.id;
+  f.series = series;
+  f.heavySpecies = heavy_;
+  f.lightSpecies = light_;
+  return f;
+}
+
+std::uint64_t World::stateHash() const {
+  // FNV-1a over the bytes of everything that determines the trajectory's observable state.
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  for (int c = 0; c < 3; ++c) {
+    mix(p_.pos[c].data(), p_.pos[c].size() * sizeof(Real));
+    mix(p_.vel[c].data(), p_.vel[c].size() * sizeof(Real));
+    mix(p_.omega[c].data(), p_.omega[c].size() * sizeof(Real));
+  }
+  mix(p_.id.data(), p_.id.size() * sizeof(int));
+  mix(p_.species.data(), p_.species.size() * sizeof(int));
+  mix(&time_, sizeof time_);
+  mix(&steps_, sizeof steps_);
+  return h;
+}
+
+}  // namespace saw

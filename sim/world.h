@@ -1,0 +1,138 @@
+// The simulation: immutable model (scene, contact table, geometry) plus the mutable state that
+// determines the future (beads, integrator history, time, RNG, counters). The step is a short recipe.
+//
+// Frame: we integrate in the container frame. The walls are then static and the drive enters as the
+// pseudo-force -m A(t) on every bead (physics.md §1.8). This makes the Kondic "same time level" pitfall
+// (§1.7) impossible — the wall velocity is identically zero — and keeps positions in the frame the output
+// contract uses. Lab-frame quantities (kinetic energy, drawing) add the analytic X(t), V(t).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/container_geometry.h"
+#include "sim/contact_params.h"
+#include "sim/forces.h"
+#include "sim/frame_view.h"
+#include "sim/integrator.h"
+#include "sim/log_sink.h"
+#include "sim/neighbour_list.h"
+#include "sim/particles.h"
+#include "sim/sample.h"
+#include "sim/scene.h"
+#include "sim/stability.h"
+#include "sim/stage_profile.h"
+
+namespace saw {
+
+enum class InitialFill {
+  RandomLattice,  // randomly mixed, non-overlapping beads from the seed, then settling (Fig. 2a)
+  Empty,          // no beads; tests place them with addBead; time starts at 0
+};
+
+struct RunDiagnostics {
+  Real maxOverlapOverD = 0;
+  Real minStepsPerCollision = std::numeric_limits<Real>::infinity();
+  Real maxSpeed = 0;                 // container frame [m/s]
+  Real maxAbsEnergyResidual = 0;
+  long neighbourBuilds = 0;
+  long insertFailures = 0;           // inlet attempts without room
+};
+
+struct BeadCounts {
+  int exited[2][2] = {{0, 0}, {0, 0}};  // [left=0/right=1][heavy=0/light=1]
+  int exitedOther = 0;                  // exits of species that are neither heavy nor light
+  int inserted = 0;
+  int initial = 0;
+  int pending = 0;                      // removed but not yet re-inserted
+};
+
+class World {
+ public:
+  World(const Scene& scene, InitialFill fill = InitialFill::RandomLattice, LogSink log = {});
+
+  // One time step: predict -> neighbours -> forces -> walls -> correct -> boundaries -> observers.
+  void step();
+  // Steps until time() >= t (within dt/2) or the run aborts.
+  void advanceTo(Real t);
+
+  Real time() const { return time_; }
+  long steps() const { return steps_; }
+  bool aborted() const { return !abortReason_.empty(); }
+  const std::string& abortReason() const { return abortReason_; }
+
+  // Observables now; resets the interval maxima (max overlap, min steps per collision).
+  Sample sample();
+  FrameView frame(std::span<const Sample> series) const;
+  std::uint64_t stateHash() const;
+
+  // Tests place beads by hand (container frame).
+  int addBead(int species, const Vec3& position, const Vec3& velocity = Vec3::Zero(),
+              const Vec3& omega = Vec3::Zero());
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return p_; }
+  const ContactTable& contacts() const { return table_; }
+  const ContainerGeometry& geometry() const { return geometry_; }
+  const StabilityReport& stability() const { return stability_; }
+  const StageProfile& profile() const { return profile_; }
+  const RunDiagnostics& diagnostics() const { return diag_; }
+  const BeadCounts& counts() const { return counts_; }
+  const ForceKernelChoice& kernel() const { return kernel_; }
+  int heavySpecies() const { return heavy_; }
+  int lightSpecies() const { return light_; }
+  // Energy in the container frame: kinetic + rotational + gravitational + elastic [J].
+  Real containerFrameEnergy() const;
+  Real labKineticEnergy() const;
+  Real workDone() const { return work_; }
+  Real dissipated() const { return dissipated_; }
+
+ private:
+  void fillRandomLattice();
+  void primeIfNeeded();
+  void evaluateForces();
+  void integratePredict();
+  void integrateCorrect();
+  void boundaries();
+  void observe();
+  void removeBead(std::size_t i);
+  void tryInsert();
+  void abort(std::string reason);
+  Real beadEnergy(std::size_t i) const;
+
+  Scene scene_;
+  LogSink log_;
+  ContactTable table_;
+  ContainerGeometry geometry_;
+  ContainerOutline outline_;
+  StabilityReport stability_;
+  ForceKernelChoice kernel_;
+  ForceContext forceCtx_;
+  Particles p_;
+  NeighbourList neighbours_;
+  std::variant<VelocityVerlet, Gear5> integrator_;
+  std::mt19937_64 rng_;
+  Real time_ = 0, startTime_ = 0;
+  long steps_ = 0;
+  bool primed_ = false;
+  bool leftOpen_ = false, rightOpen_ = false;
+  int heavy_ = 0, light_ = -1, nextId_ = 0;
+  Real maxDiameter_ = 0, speedLimit_ = 0;
+  std::vector<Real> speciesFraction_;   // inlet species probabilities
+  std::vector<Real> exitTimes_[2][2];   // for the sliding-window q_exit
+  BeadCounts counts_;
+  RunDiagnostics diag_;
+  Real intervalMaxOverlap_ = 0, intervalMinSteps_ = std::numeric_limits<Real>::infinity();
+  // Energy bookkeeping (physics.md §2.5): W = pseudo-force work, D = dissipation, injected = net energy
+  // of inserted minus removed beads; residual = E - E0 - W + D - injected.
+  bool energyStarted_ = false;
+  Real energy0_ = 0, work_ = 0, dissipated_ = 0, injected_ = 0;
+  StageProfile profile_;
+  std::string abortReason_;
+};
+
+}  // namespace saw

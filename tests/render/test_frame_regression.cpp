@@ -1,0 +1,153 @@
+// Visual regression of fixed states (fixture particle files, not a simulation) against reference PNGs in
+// tests/render/data/, under the metric of render/image_compare.h with its default tolerance: channel
+// threshold 48, 1-pixel neighbourhood, at most 8 bad pixels. Planted one-bead changes and a moved gate
+// must fail the same comparison; a sub-pixel shift of every bead must pass.
+#include <gtest/gtest.h>
+
+#include "render/frame_annotations.h"
+#include "render/text_overlay.h"
+#include "render_fixtures.h"
+
+namespace saw {
+namespace {
+
+using test::expectMatchesReference;
+using test::fixtureOutline;
+using test::fixtureScene;
+using test::fixtureState;
+
+Image renderState(const Scene& scene, const ContainerOutline& outline, const ParticleState& state,
+                  Vec2 offset = {0, 0}, bool labFrame = false) {
+  FrameStyle style = FrameStyle::fromScene(scene);
+  style.labFrame = labFrame;
+  FrameRenderer renderer(style);
+  return renderer.render(frameViewOf(state, scene, outline, 1.0, offset));
+}
+
+// The mixed bed at kappa = 0, gates closed, container frame.
+struct Kappa0 {
+  Scene scene = fixtureScene(0);
+  ContainerOutline outline = fixtureOutline(0, false);
+  ParticleState state = fixtureState("bed_kappa0.csv", 0, 500, false);
+};
+
+TEST(FrameRegression, Kappa0GatesClosed) {
+  Kappa0 f;
+  expectMatchesReference(renderState(f.scene, f.outline, f.state), "cell_kappa0_closed.png");
+}
+
+TEST(FrameRegression, Kappa05GatesOpenInletLabFrame) {
+  const Scene scene = fixtureScene(0.5);
+  const ContainerOutline outline = fixtureOutline(0.5, true, true);
+  const ParticleState state = fixtureState("bed_kappa05_segregated.csv", 0.5, 400, true);
+  expectMatchesReference(renderState(scene, outline, state, {4e-3, 0}, true), "cell_kappa05_open_lab.png");
+}
+
+TEST(FrameRegression, DenseBedWithCaptionAndInset) {
+  const Scene scene = fixtureScene(0.2);
+  const ContainerOutline outline = fixtureOutline(0.2, false);
+  const ParticleState state = fixtureState("bed_dense_kappa02.csv", 0.2, 1800, false);
+  std::vector<Sample> series;
+  for (int i = 0; i <= 100; ++i) {
+    Sample s;
+    s.t = 0.05 * i;
+    s.q = 55 * (1 - std::exp(-s.t / 1.5));
+    series.push_back(s);
+  }
+  FrameRenderer renderer(FrameStyle::fromScene(scene));
+  FrameView view = frameViewOf(state, scene, outline, 5.0);
+  view.series = series;
+  Image img = renderer.render(view);
+  TextOverlay text;
+  AnnotationOptions a;
+  a.insetTimeSpan = 5;
+  annotateFrame(img, view, text, a);
+  expectMatchesReference(img, "dense_bed_caption_inset.png");
+}
+
+// Planted changes against the kappa = 0 reference: each must fail.
+class PlantedChange : public ::testing::Test {
+ protected:
+  void expectDiffers(const Image& img, const char* what) {
+    if (test::updatingReferences()) GTEST_SKIP() << "updating references";
+    const CompareResult r = compareImages(readPng(test::dataPath("cell_kappa0_closed.png")).image, img);
+    EXPECT_FALSE(r.match) << what << " went unnoticed: " << r.summary({});
+  }
+  Kappa0 f;
+};
+
+TEST_F(PlantedChange, RemovedBeadFails) {
+  const std::size_t i = f.state.size() / 2;
+  for (auto* v : {&f.state.x, &f.state.y, &f.state.z, &f.state.radius}) v->erase(v->begin() + i);
+  f.state.species.erase(f.state.species.begin() + i);
+  f.state.id.erase(f.state.id.begin() + i);
+  expectDiffers(renderState(f.scene, f.outline, f.state), "a removed bead");
+}
+
+TEST_F(PlantedChange, RecolouredBeadFails) {
+  const std::size_t i = f.state.size() / 3;
+  f.state.species[i] = 1 - f.state.species[i];
+  expectDiffers(renderState(f.scene, f.outline, f.state), "a recoloured bead");
+}
+
+TEST_F(PlantedChange, MovedGateFails) {
+  f.outline.gates[1].lower += 4e-3;
+  f.outline.gates[1].upper += 4e-3;
+  expectDiffers(renderState(f.scene, f.outline, f.state), "a gate moved by 4 mm");
+}
+
+TEST_F(PlantedChange, OpenedGateFails) {
+  f.outline.gates[0].open = true;
+  expectDiffers(renderState(f.scene, f.outline, f.state), "an opened gate");
+}
+
+TEST(FrameRegressionTolerance, SubPixelShiftOfEveryBeadPasses) {
+  if (test::updatingReferences()) GTEST_SKIP() << "updating references";
+  Kappa0 f;
+  for (Real& x : f.state.x) x += 0.25e-3;  // about a third of a pixel at 640 x 360
+  const CompareResult r = compareImages(readPng(test::dataPath("cell_kappa0_closed.png")).image,
+                                        renderState(f.scene, f.outline, f.state));
+  EXPECT_TRUE(r.match) << r.summary({});
+}
+
+TEST(FrameRenderer, LabFrameMovesTheContainerContainerFrameDoesNot) {
+  Kappa0 f;
+  const Image still = renderState(f.scene, f.outline, f.state, {0, 0}, false);
+  EXPECT_TRUE(compareImages(still, renderState(f.scene, f.outline, f.state, {5e-3, 0}, false)).match);
+  EXPECT_FALSE(compareImages(still, renderState(f.scene, f.outline, f.state, {5e-3, 0}, true)).match);
+}
+
+TEST(FrameRenderer, ViewFitsTheCellWithAspectPreserved) {
+  const ContainerOutline o = fixtureOutline(0, false);
+  FrameStyle s;
+  s.width = 1280;
+  s.height = 720;
+  s.labFrame = true;
+  s.driveAmplitude = 5e-3;
+  const ViewBox v = fitView(o, s);
+  EXPECT_NEAR((v.x1 - v.x0) * v.pixelsPerMetre, 1280, 1e-6);
+  EXPECT_NEAR((v.y1 - v.y0) * v.pixelsPerMetre, 720, 1e-6);
+  // Walls and drive travel inside the picture; the cell top below the caption band.
+  EXPECT_LT(v.px(-o.wallThickness - 5e-3), v.px(0));
+  EXPECT_GT(v.px(-o.wallThickness - 5e-3), 0);
+  EXPECT_LT(v.px(o.length + o.wallThickness + 5e-3), 1280);
+  EXPECT_GT(v.py(o.height + o.wallThickness, 720), 720 * s.topBand);
+  EXPECT_LT(v.py(-o.wallThickness, 720), 720);
+}
+
+TEST(FrameRenderer, BeadsHaveTheirSpeciesColours) {
+  Kappa0 f;
+  const Image img = renderState(f.scene, f.outline, f.state);
+  const ViewBox v = fitView(f.outline, FrameStyle::fromScene(f.scene));
+  // The centre pixel of each of the first beads is dominated by its species' channel (red or green).
+  for (std::size_t i = 0; i < 20; ++i) {
+    const std::uint8_t* p = img.pixel(static_cast<int>(v.px(f.state.x[i])), static_cast<int>(v.py(f.state.y[i], img.height)));
+    if (f.state.species[i] == 1)
+      EXPECT_GT(p[0], p[1] + 60) << "bead " << i;
+    else
+      EXPECT_GT(p[1], p[0] + 60) << "bead " << i;
+  }
+}
+
+}  // namespace
+}  // namespace saw

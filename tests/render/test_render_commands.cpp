@@ -1,0 +1,99 @@
+// The command front ends: compare's exit codes (0 match, 1 differ, 2 bad input) and diff image, render
+// of a saved state, plot and panel, and the messages on bad arguments or missing files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/render_commands.h"
+#include "render_fixtures.h"
+
+namespace saw {
+namespace {
+
+std::string tempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sawtooth_test_cmd_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+TEST(CompareCommand, ExitCodes) {
+  const std::string dir = tempDir("compare");
+  Image a(64, 48);
+  Image b = a;
+  b.fillRect(20, 20, 30, 30, {0, 0, 0});  // 100 bad pixels
+  writePng(dir + "/a.png", a);
+  writePng(dir + "/b.png", b);
+  writePng(dir + "/small.png", Image(32, 32));
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/a.png"}), 0);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--diff", dir + "/diff.png"}), 1);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/diff.png"));
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "100"}), 0);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "99"}), 1);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/small.png"}), 1);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/missing.png"}), 2);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png"}), 2);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "x"}), 2);
+  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--bogus"}), 2);
+}
+
+TEST(RenderCommand, DrawsASavedState) {
+  const std::string dir = tempDir("render");
+  const Scene scene = test::fixtureScene(0);
+  writeParticleCsv(dir + "/particles_31.000.csv", test::latticeBed(0, 200, true), scene);
+  std::ofstream(dir + "/scene.yaml") << "name: cmdtest\n";
+  const std::string out = dir + "/state.png";
+  ASSERT_EQ(runRenderCommand({dir + "/particles_31.000.csv", "--scene", dir + "/scene.yaml", "--out", out,
+                              "--width", "320", "--height", "180", "--frame", "container"}),
+            0);
+  const PngFile png = readPng(out);
+  EXPECT_EQ(png.image.width, 320);
+  EXPECT_EQ(png.image.height, 180);
+  bool haveTime = false, haveHash = false;
+  for (const auto& [k, v] : png.text) {
+    haveTime |= k == "sawtooth:time" && v == "31";
+    haveHash |= k == "sawtooth:scene-hash" && v.size() == 16;
+  }
+  EXPECT_TRUE(haveTime);
+  EXPECT_TRUE(haveHash);
+}
+
+TEST(RenderCommand, BadInputExitsTwo) {
+  const std::string dir = tempDir("render_bad");
+  std::ofstream(dir + "/scene.yaml") << "name: cmdtest\n";
+  std::ofstream(dir + "/bad_scene.yaml") << "container: {teeth: many}\n";
+  std::ofstream(dir + "/bad_state.csv") << "id,species,x,y,z,vx,vy,vz,wx,wy,wz\n0,glass,0.1,0.05,0,0,0,0,0,0,0\n";
+  const std::string out = dir + "/x.png";
+  EXPECT_EQ(runRenderCommand({dir + "/missing.csv", "--scene", dir + "/scene.yaml", "--out", out}), 2);
+  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/scene.yaml", "--out", out}), 2);
+  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/bad_scene.yaml", "--out", out}), 2);
+  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--out", out}), 2);
+  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/scene.yaml", "--out", out, "--frame", "x"}), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(PlotCommand, WritesAndRejects) {
+  const std::string dir = tempDir("plot");
+  std::ofstream(dir + "/series.csv") << "t,q\n0,nan\n0.5,10\n1,20\n1.5,25\n";
+  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.svg", "--title", "test"}), 0);
+  EXPECT_GT(std::filesystem::file_size(dir + "/q.svg"), 1000u);
+  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "nope", "--out", dir + "/q.png"}), 2);
+  EXPECT_EQ(runPlotCommand({dir + "/missing.csv", "--y", "q", "--out", dir + "/q.png"}), 2);
+  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--out", dir + "/q.png"}), 2);
+  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.png", "--labels", "a,b"}), 2);
+}
+
+TEST(PanelCommand, WritesAGrid) {
+  const std::string dir = tempDir("panel");
+  for (const char* n : {"a", "b", "c"}) writePng(dir + "/" + n + ".png", Image(80, 45, {200, 220, 240}));
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", dir + "/c.png", "--cols", "3", "--letters", "--out",
+                             dir + "/panel.png"}),
+            0);
+  EXPECT_EQ(readPng(dir + "/panel.png").image.width, 3 * 80 + 4 * 8);
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/missing.png", "--out", dir + "/p.png"}), 2);
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", "--cols", "0", "--out", dir + "/p.png"}), 2);
+}
+
+}  // namespace
+}  // namespace saw
