@@ -1,6 +1,7 @@
 #include "app/bench_command.h"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -39,6 +40,7 @@ namespace {
 struct BenchRow {
   int n = 0;
   double particleStepsPerSecond = 0, wall = 0;
+  double cpuParticleStepsPerSecond = 0;  // per second of process CPU time: robust on a shared machine
   StageProfile profile;
   long steps = 0;
   double contactsPerBead = 0;
@@ -49,14 +51,20 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   // Settle, then shake for 0.05 s so the measured steps see a driven bed (the peer deck warms up too).
   w.advanceTo(0.05);
   const StageProfile before = w.profile();
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps && !w.aborted(); ++k) w.step();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
   BenchRow r;
   r.n = static_cast<int>(w.particles().size());
   r.wall = wall;
   r.steps = steps;
   r.particleStepsPerSecond = r.n * static_cast<double>(steps) / wall;
+  // With T threads the CPU time is ~T x the wall time; scale back so both columns mean "per second".
+  r.cpuParticleStepsPerSecond = r.n * static_cast<double>(steps) * threads / cpu;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     r.profile.seconds[s] = w.profile().seconds[s] - before.seconds[s];
   return r;
@@ -102,8 +110,9 @@ int runBenchCommand(const std::vector<std::string>& args) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const BenchRow& r = rows[k];
-      std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f",
-                  r.n, r.particleStepsPerSecond, r.steps, threads, r.wall);
+      std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
+                  "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f",
+                  r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall);
       for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
         std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
       std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
@@ -114,11 +123,11 @@ int runBenchCommand(const std::vector<std::string>& args) {
   std::printf("sawtooth bench: peer scene (../shared/peers), dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
               steps, threads, integ == Integrator::Gear5 ? "gear5" : "verlet",
               dim == Dimension::Slab ? "slab" : "planar");
-  std::printf("%7s %14s", "N", "Mpart-steps/s");
+  std::printf("%7s %14s %14s", "N", "M p-steps/s", "(CPU-time)");
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) std::printf(" %11s", kStageNames[s]);
   std::printf("\n");
   for (const BenchRow& r : rows) {
-    std::printf("%7d %14.2f", r.n, r.particleStepsPerSecond / 1e6);
+    std::printf("%7d %14.2f %14.2f", r.n, r.particleStepsPerSecond / 1e6, r.cpuParticleStepsPerSecond / 1e6);
     const double tot = r.profile.total();
     for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
       std::printf(" %10.1f%%", tot > 0 ? 100 * r.profile.seconds[s] / tot : 0);

@@ -4,8 +4,11 @@
 #include <vector>
 
 #include "app/bench_command.h"
+#include "app/figures_command.h"
 #include "app/render_commands.h"
 #include "app/run_command.h"
+#include "app/sweep_command.h"
+#include "app/tradeoff_command.h"
 #include "render/render_bench.h"
 
 namespace {
@@ -16,6 +19,10 @@ const char* kHelp =
     "usage:\n"
     "  sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet]\n"
     "  sawtooth check SCENE.yaml [--set key.path=value]...\n"
+    "  sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
+    "                 [--aggregate-only] [--set key.path=value]...\n"
+    "  sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out outputs/paper]\n"
+    "  sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]\n"
     "  sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar] [--sizes 500,1000]\n"
     "  sawtooth bench-render [--json]\n"
     "  sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W --height H --frame lab|container]\n"
@@ -48,6 +55,9 @@ int main(int argc, char** argv) {
   }
   if (cmd == "run") return saw::runRunCommand(args);
   if (cmd == "check") return saw::runCheckCommand(args);
+  if (cmd == "sweep") return saw::runSweepCommand(args);
+  if (cmd == "figures") return saw::runFiguresCommand(args);
+  if (cmd == "tradeoff") return saw::runTradeoffCommand(args);
   if (cmd == "bench") return saw::runBenchCommand(args);
   if (cmd == "bench-render") return saw::runRenderBench(!args.empty() && args[0] == "--json");
   if (cmd == "render") return saw::runRenderCommand(args);

@@ -19,9 +19,11 @@ namespace detail {
 
 namespace {
 
+// "sweep" belongs to `sawtooth sweep` (app/sweep_spec.cpp parses and validates it); a single run
+// accepts and ignores it, so one file serves both.
 const std::vector<std::string> kRootKeys = {"name",     "include", "container", "gates",
                                             "inlet",    "species", "friction",  "drive",
-                                            "model",    "solver",  "output"};
+                                            "model",    "solver",  "output",    "sweep"};
 
 std::pair<std::string, std::string> orderedPair(const std::string& a, const std::string& b) {
   return a < b ? std::make_pair(a, b) : std::make_pair(b, a);

@@ -85,7 +85,7 @@ MapReader::MapReader(SceneBuilder& b, const YAML::Node& node, std::string path,
     b_.fail(b_.locOf(node, node), path_,
             keys.empty() ? "a map" : "a map with keys " + joinKeys(keys), describeFound(node));
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;  // a copy: the iterator yields a temporary pair
     const std::string keyPath = [&] {
       std::string k = key.IsScalar() ? key.Scalar() : "?";
       return path_.empty() ? k : path_ + "." + k;

@@ -173,13 +173,19 @@ void FrameRenderer::drawContainer(const ContainerOutline& o) {
   const Rgb& wall = style_.wallColour;
   const Real top = o.height + c.wall;
 
-  // Base: a solid from the sawtooth profile down to the floor (x is monotonic along the polyline, so a
-  // quad strip of vertical slices fills it), then its outline.
+  // Base: a solid from the sawtooth profile down to the floor, one trapezoid (two triangles) under each
+  // segment (x is monotonic along the polyline; vertical faces have no area), then its outline.
   colour(wall);
-  glBegin(GL_QUAD_STRIP);
-  for (const Vec2& p : o.base) {
-    glVertex2d(p.x(), -c.floor);
-    glVertex2d(p.x(), p.y());
+  glBegin(GL_TRIANGLES);
+  for (std::size_t i = 0; i + 1 < o.base.size(); ++i) {
+    const Vec2 &a = o.base[i], &b = o.base[i + 1];
+    if (b.x() == a.x()) continue;
+    glVertex2d(a.x(), -c.floor);
+    glVertex2d(b.x(), -c.floor);
+    glVertex2d(b.x(), b.y());
+    glVertex2d(a.x(), -c.floor);
+    glVertex2d(b.x(), b.y());
+    glVertex2d(a.x(), a.y());
   }
   glEnd();
   colour(wall, 0.45f);
@@ -283,7 +289,7 @@ Image FrameRenderer::render(const FrameView& view) {
   drawBeads(view);
 
   // Read back and filter the supersampled frame down to the output size.
-  return boxDownsample(gl_->readRgb(), ss);
+  return gl_->readRgb(ss);
 }
 
 }  // namespace saw

@@ -25,8 +25,10 @@ class GlContext {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Wait for GL and copy the colour buffer into an RGB image, top row first.
-  Image readRgb() const;
+  // Wait for GL and copy the colour buffer into an RGB image, top row first, averaging each
+  // factor x factor block into one pixel (the supersampling filter, fused with the readback so that
+  // the large frame is read once). The buffer size must be a multiple of factor.
+  Image readRgb(int factor = 1) const;
 
   // "Mesa llvmpipe (LLVM 15.0.6, 256 bits)" and the like, for bench output.
   std::string rendererName() const;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace saw {
 
@@ -46,40 +45,6 @@ void Image::paste(const Image& src, int x, int y) {
     if (sx1 <= sx0) continue;
     std::copy_n(src.pixel(sx0, sy), static_cast<std::size_t>(sx1 - sx0) * 3, pixel(x + sx0, ty));
   }
-}
-
-Image boxDownsample(const Image& src, int factor) {
-  if (factor <= 1) return src;
-  if (src.width % factor || src.height % factor)
-    throw std::invalid_argument("boxDownsample: size is not a multiple of the factor");
-  Image dst;
-  dst.width = src.width / factor;
-  dst.height = src.height / factor;
-  dst.rgb.resize(static_cast<std::size_t>(dst.width) * dst.height * 3);
-  const int area = factor * factor;
-  // Sum factor rows into one accumulator row, then average each factor-wide block of it.
-  std::vector<int> acc(static_cast<std::size_t>(src.width) * 3);
-  for (int y = 0; y < dst.height; ++y) {
-    std::fill(acc.begin(), acc.end(), 0);
-    for (int k = 0; k < factor; ++k) {
-      const std::uint8_t* row = src.pixel(0, y * factor + k);
-      for (std::size_t i = 0; i < acc.size(); ++i) acc[i] += row[i];
-    }
-    std::uint8_t* out = dst.pixel(0, y);
-    for (int x = 0; x < dst.width; ++x)
-      for (int ch = 0; ch < 3; ++ch) {
-        int s = 0;
-        for (int k = 0; k < factor; ++k) s += acc[(static_cast<std::size_t>(x) * factor + k) * 3 + ch];
-        out[x * 3 + ch] = static_cast<std::uint8_t>((s + area / 2) / area);
-      }
-  }
-  return dst;
-}
-
-void flipVertical(Image& img) {
-  const std::size_t stride = static_cast<std::size_t>(img.width) * 3;
-  for (int y = 0; y < img.height / 2; ++y)
-    std::swap_ranges(img.pixel(0, y), img.pixel(0, y) + stride, img.pixel(0, img.height - 1 - y));
 }
 
 void drawLine(Image& img, float x0, float y0, float x1, float y1, float width, Rgb8 c) {

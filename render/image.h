@@ -1,6 +1,6 @@
 // An 8-bit RGB raster, row 0 at the top, and the few CPU operations the renderer needs on it
-// (box downsampling for supersampled anti-aliasing, alpha blending for overlays, anti-aliased lines
-// for the q(t) inset). No C library headers: every other render module exchanges pixels through this.
+// (alpha blending for overlays, anti-aliased lines for the q(t) inset). No C library headers: the
+// render modules exchange pixels through it.
 #pragma once
 
 #include <cstdint>
@@ -33,13 +33,6 @@ struct Image {
   // Copy src with its top-left corner at (x, y), clipped.
   void paste(const Image& src, int x, int y);
 };
-
-// Average each factor x factor block of src (the supersampled frame) into one pixel. src's size must
-// be a multiple of factor; factor 1 returns a copy.
-Image boxDownsample(const Image& src, int factor);
-
-// Flip rows in place (GL reads bottom row first).
-void flipVertical(Image& img);
 
 // An anti-aliased line of the given width in pixels: coverage falls off linearly over one pixel at
 // the edge of the capsule around the segment. Coordinates are pixel centres (0.5, 0.5 = first pixel).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <vector>
 
 namespace saw {
 
@@ -14,12 +15,22 @@ int channelDistance(const std::uint8_t* p, const std::uint8_t* q) {
   return std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])});
 }
 
-// Whether colour c is within threshold of any pixel of img in the window around (x, y).
-bool closeInWindow(const std::uint8_t* c, const Image& img, int x, int y, int radius, int threshold) {
+// Whether colour c lies, channel by channel, within threshold of the range the window of img around
+// (x, y) spans. Taking the range rather than single pixels forgives anti-aliased edge pixels whose
+// coverage moved: their colour is a blend of neighbours present in the other image.
+bool withinWindowRange(const std::uint8_t* c, const Image& img, int x, int y, int radius, int threshold) {
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
   for (int yy = std::max(0, y - radius); yy <= std::min(img.height - 1, y + radius); ++yy)
-    for (int xx = std::max(0, x - radius); xx <= std::min(img.width - 1, x + radius); ++xx)
-      if (channelDistance(c, img.pixel(xx, yy)) <= threshold) return true;
-  return false;
+    for (int xx = std::max(0, x - radius); xx <= std::min(img.width - 1, x + radius); ++xx) {
+      const std::uint8_t* q = img.pixel(xx, yy);
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], static_cast<int>(q[k]));
+        hi[k] = std::max(hi[k], static_cast<int>(q[k]));
+      }
+    }
+  for (int k = 0; k < 3; ++k)
+    if (c[k] < lo[k] - threshold || c[k] > hi[k] + threshold) return false;
+  return true;
 }
 
 }  // namespace
@@ -30,8 +41,8 @@ std::string CompareResult::summary(const CompareOptions& o) const {
     std::snprintf(buf, sizeof buf, "differ: image sizes differ");
     return buf;
   }
-  char psnrText[32];
-  std::snprintf(psnrText, sizeof psnrText, std::isinf(psnr) ? "inf" : "%.1f", psnr);
+  char psnrText[32] = "inf";
+  if (!std::isinf(psnr)) std::snprintf(psnrText, sizeof psnrText, "%.1f", psnr);
   std::snprintf(buf, sizeof buf,
                 "%s: %lld bad pixels (limit %lld, threshold %d, neighbourhood %d), %lld raw, max diff %d, "
                 "mean %.3f, PSNR %s dB",
@@ -62,6 +73,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
         d[0] = d[1] = d[2] = g;
       }
   }
+  std::vector<std::uint8_t> bad(static_cast<std::size_t>(a.width) * a.height, 0);
   double sumAbs = 0, sumSq = 0;
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
@@ -77,14 +89,25 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
       if (d <= o.channelThreshold) continue;
       ++r.rawDifferent;
       // Forgiven when each image's colour appears in the other within the window.
-      const bool forgiven = closeInWindow(p, b, x, y, o.neighbourhood, o.channelThreshold) &&
-                            closeInWindow(q, a, x, y, o.neighbourhood, o.channelThreshold);
-      if (!forgiven) ++r.badPixels;
+      const bool forgiven = withinWindowRange(p, b, x, y, o.neighbourhood, o.channelThreshold) &&
+                            withinWindowRange(q, a, x, y, o.neighbourhood, o.channelThreshold);
+      if (!forgiven) bad[static_cast<std::size_t>(y) * a.width + x] = 1;
+    }
+  // Isolated bad pixels (no bad 8-neighbour) are forgiven too: a changed bead, bar or glyph is a blob.
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (channelDistance(a.pixel(x, y), b.pixel(x, y)) <= o.channelThreshold) continue;
+      bool counted = false;
+      if (bad[static_cast<std::size_t>(y) * a.width + x])
+        for (int yy = std::max(0, y - 1); yy <= std::min(a.height - 1, y + 1) && !counted; ++yy)
+          for (int xx = std::max(0, x - 1); xx <= std::min(a.width - 1, x + 1); ++xx)
+            if ((xx != x || yy != y) && bad[static_cast<std::size_t>(yy) * a.width + xx]) counted = true;
+      if (counted) ++r.badPixels;
       if (diff) {
         std::uint8_t* dp = diff->pixel(x, y);
         dp[0] = 255;
-        dp[1] = forgiven ? 210 : 0;
-        dp[2] = forgiven ? 0 : 255;
+        dp[1] = counted ? 0 : 210;
+        dp[2] = counted ? 255 : 0;
       }
     }
   const double n = 3.0 * a.width * a.height;

@@ -3,11 +3,14 @@
 // Metric: for each pixel, d = the largest of its three channel differences (0..255). A pixel is
 // "raw-different" when d > channelThreshold (default 48, about 19 % of full scale: anti-aliasing and
 // shading noise stays below it, a bead recoloured red <-> green or bead <-> background exceeds it by
-// far). A raw-different pixel is forgiven when its colour in A is within the threshold of some pixel in
-// the (2 * neighbourhood + 1)^2 window around it in B, and its colour in B is within the threshold of
-// some pixel in the same window in A (default neighbourhood 1: a 3 x 3 window, so edges that move by
-// one pixel pass). The rest are "bad pixels"; the images match when badPixels <= maxBadPixels
-// (default 8). A missing, added or recoloured bead at the reference size (640 x 360: about 8 px across)
+// far). A raw-different pixel is forgiven when its colour in A lies, in every channel, within the
+// threshold of the range spanned by the (2 * neighbourhood + 1)^2 window around it in B, and its
+// colour in B likewise within the range of the same window in A (default neighbourhood 1: a 3 x 3
+// window). So an edge that moves by up to a pixel passes, including its anti-aliased blend pixels,
+// while a colour that is nowhere near in the other image does not. Unforgiven pixels with no
+// unforgiven 8-neighbour are forgiven as well (isolated pixels at the triple points between touching
+// beads flip when all beads move by a fraction of a pixel; a real change is a blob). The rest are "bad
+// pixels"; the images match when badPixels <= maxBadPixels (default 8). A missing, added or recoloured bead at the reference size (640 x 360: about 8 px across)
 // leaves tens of bad pixels, a moved gate hundreds. Images of different sizes never match. Mean
 // absolute difference and PSNR over all channels are reported for information.
 #pragma once
@@ -32,7 +35,7 @@ struct CompareResult {
   double meanAbsDifference = 0;   // over all channels [0, 255]
   double psnr = 0;                // [dB]; +inf for identical images
   std::int64_t rawDifferent = 0;  // pixels with d > threshold
-  std::int64_t badPixels = 0;     // raw-different pixels not forgiven by the neighbourhood
+  std::int64_t badPixels = 0;     // raw-different pixels not forgiven (window range, not isolated)
   bool match = false;
 
   // One line: "match: 0 bad pixels (limit 8), 12 raw, max diff 31, mean 0.02, PSNR 61.3 dB".
@@ -40,7 +43,7 @@ struct CompareResult {
 };
 
 // Compare a (the reference) with b; when diff is given it receives the diff image: a dimmed grey copy
-// of a with bad pixels in magenta and forgiven raw differences in yellow.
+// of a with bad pixels in magenta and forgiven raw differences in orange.
 CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options = {},
                             Image* diff = nullptr);
 

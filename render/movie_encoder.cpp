@@ -78,6 +78,9 @@ MovieEncoder::MovieEncoder(const std::string& path, const MovieSettings& s, Rend
   if (width < 2 || height < 2) throw std::runtime_error("movie " + path + ": frame size too small");
   if (!(s.frameRate > 0)) throw std::runtime_error("movie " + path + ": frame rate must be positive");
 
+  // libav prints encoder statistics at the info level; only errors reach stderr (the level is global).
+  av_log_set_level(AV_LOG_ERROR);
+
   // Encoder: the requested one, else MPEG-4 part 2 (always built into libavcodec).
   const AVCodec* codec = avcodec_find_encoder_by_name(s.codec.c_str());
   if (!codec) {

@@ -99,12 +99,14 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     // Axes, labels and title; characters scaled up so that the figure reads at paper size.
     pls.schr(0, 1.35);
     pls.adv(0);
-    pls.vpor(0.12, 0.95, 0.14, 0.90);
+    pls.vpor(0.14, 0.95, 0.14, 0.90);
     pls.wind(xr.lo, xr.hi, yr.lo, yr.hi);
     pls.col0(1);
     pls.width(1.5);
     pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
-    pls.lab(spec.xLabel.c_str(), spec.yLabel.c_str(), spec.title.c_str());
+    pls.mtex("b", 3.2, 0.5, 0.5, spec.xLabel.c_str());
+    pls.mtex("l", 3.6, 0.5, 0.5, spec.yLabel.c_str());
+    pls.mtex("t", 1.4, 0.5, 0.5, spec.title.c_str());
     if (spec.zeroLine && yr.lo < 0 && yr.hi > 0) {
       pls.col0(15);
       const PLFLT zx[2] = {xr.lo, xr.hi}, zy[2] = {0, 0};
@@ -112,7 +114,7 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     }
 
     // Curves: finite runs as lines, optional markers and error bars.
-    std::vector<PLINT> optArray, colours, styles, symbolNumbers;
+    std::vector<PLINT> optArray, colours, textColours, styles, symbolNumbers;
     std::vector<PLFLT> widths, symbolScales;
     std::vector<const char*> labels, symbols;
     for (std::size_t k = 0; k < spec.curves.size(); ++k) {
@@ -144,6 +146,7 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
       if (c.label.empty()) continue;
       optArray.push_back(PL_LEGEND_LINE | (c.markers ? PL_LEGEND_SYMBOL : 0));
       colours.push_back(col);
+      textColours.push_back(1);
       styles.push_back(1);
       widths.push_back(2.5);
       symbolNumbers.push_back(1);
@@ -152,15 +155,15 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
       symbols.push_back("#(728)");
     }
 
-    // Legend in the upper right corner inside the frame.
+    // Legend in the lower right corner inside the frame (q and dx_cm curves rise towards the upper right).
     if (!labels.empty()) {
       PLFLT lw = 0, lh = 0;
       const PLINT n = static_cast<PLINT>(labels.size());
       pls.col0(1);
       pls.width(1);
       pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                 PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n,
-                 optArray.data(), 1.0, 0.85, 2.0, 0.0, colours.data(), labels.data(), nullptr, nullptr, nullptr,
+                 PL_POSITION_INSIDE | PL_POSITION_BOTTOM | PL_POSITION_RIGHT, 0.02, 0.03, 0.08, 0, 1, 1, 0, 0, n,
+                 optArray.data(), 1.0, 0.85, 2.0, 0.0, textColours.data(), labels.data(), nullptr, nullptr, nullptr,
                  nullptr, colours.data(), styles.data(), widths.data(), colours.data(), symbolScales.data(),
                  symbolNumbers.data(), symbols.data());
     }

@@ -147,7 +147,7 @@ TextChunks provenanceChunks(const std::string& title, const std::string& sceneHa
 }
 
 std::string fnv1a64Hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 14695981039346656037ULL;
   for (unsigned char c : s) {
     h ^= c;
     h *= 1099511628211ULL;

@@ -9,7 +9,7 @@ container:
   period: 4.3 cm             # L (Fig. 1, physics.md §1.1)
   tooth_height: 1.4 cm       # h (Fig. 1)
   asymmetry: 0.0             # kappa = W/L in [0, 0.5]; 0 = right-triangle teeth (Figs. 2-4)
-  orientation: steep_left    # which side the vertical face is on; sets the drift direction (physics.md §1.1)
+  orientation: steep_right   # Sec. 3.1: left side of each tooth inclined, right side vertical; sets the drift (physics.md §1.1)
   height: 20 cm              # not in the paper: headroom above the bed (physics.md §1.10)
   gap: 6.6 mm                # "slightly larger than d": G = 1.1 d keeps a monolayer (physics.md §1.10)
   wall:

@@ -38,19 +38,21 @@ inline NormalContact normalContact(Real overlap, Real approachSpeed, const Conta
 // Haff-Werner (paper eq. 2): F_t = -min(gamma_t |v_t|, mu_d |F_n|) v_t/|v_t|; returns the factor k with
 // F_t = -k v_t (k = 0 when v_t = 0), so callers need no division or branch on the direction.
 inline Real haffWernerFactor(Real slipSpeedSquared, Real normalForce, Real gammaT, Real muDynamic) {
-  const Real slip = std::sqrt(slipSpeedSquared);
   const Real cap = muDynamic * std::abs(normalForce);
-  return slip * gammaT <= cap ? gammaT : cap / slip;
+  // Viscous branch (almost every contact, physics.md §1.6) decided without a square root.
+  if (gammaT * gammaT * slipSpeedSquared <= cap * cap) return gammaT;
+  return cap / std::sqrt(slipSpeedSquared);
 }
 
 // Kondic (1999) wall friction with the general rolling force of physics.md §1.7 (container frame, wall at
 // rest). Inputs are tangential vectors: otherForce (F_o projected), torqueCrossNormal = T_o x n, slip
-// velocity u_s of the contact point. Returns the friction force on the bead.
+// velocity u_s of the contact point. relaxTime: the residual slip decays as exp(-t/relaxTime); dt makes it
+// deadbeat (Verlet), Gear needs >= ~10 dt (World). Returns the friction force on the bead.
 inline Vec3 kondicFriction(const Vec3& otherForceTangential, const Vec3& torqueCrossNormal, const Vec3& slip,
-                           Real mass, Real radius, Real normalForce, Real muStatic, Real muDynamic, Real dt) {
-  // Force that keeps the contact rolling, plus a deadbeat term that removes residual slip in one step.
-  const Vec3 required =
-      (2.0 / 7.0) * (-otherForceTangential) + (5.0 / (7.0 * radius)) * torqueCrossNormal - (2.0 / 7.0) * mass / dt * slip;
+                           Real mass, Real radius, Real normalForce, Real muStatic, Real muDynamic, Real relaxTime) {
+  // Force that keeps the contact rolling, plus a term that removes residual slip over relaxTime.
+  const Vec3 required = (2.0 / 7.0) * (-otherForceTangential) + (5.0 / (7.0 * radius)) * torqueCrossNormal -
+                        (2.0 / 7.0) * mass / relaxTime * slip;
   const Real limit = muStatic * normalForce;
   const Real req2 = required.squaredNorm();
   if (req2 <= limit * limit) return required;

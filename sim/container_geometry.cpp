@@ -121,6 +121,17 @@ ContainerGeometry buildGeometry(const Scene& scene, bool leftOpen, bool rightOpe
              false);
   g.faces.push_back(makeFace({g.length, c.height}, {0, c.height}, WallKind::Top));
 
+  // Wall-free core: inside the end walls, below the top, above every base feature.
+  g.coreXMin = 0;
+  g.coreXMax = g.length;
+  g.coreYMax = c.height;
+  g.coreYMin = 0;
+  for (const WallFace& f : g.faces)
+    if (f.kind == WallKind::Base) g.coreYMin = std::max(g.coreYMin, f.hi.y());
+  for (const WallVertex& v : g.vertices)
+    if (v.kind == WallKind::Base) g.coreYMin = std::max(g.coreYMin, v.p.y());
+  // Gate edges stick into the core only through the end walls, which the x-bounds already exclude.
+
   // Faces that end at each vertex (a bead inside a face's extent touches the face, not the corner).
   for (WallVertex& v : g.vertices) {
     int k = 0;

@@ -39,6 +39,8 @@ struct ContainerGeometry {
   Real leftLower = 0, leftUpper = 0, rightLower = 0, rightUpper = 0;
   // x-buckets of feature indices for O(1) lookup: bucket b covers [b*bucketWidth, (b+1)*bucketWidth).
   Real bucketWidth = 0;
+  // The wall-free core: a bead whose disc lies inside it touches no face or corner (plates aside).
+  Real coreXMin = 0, coreXMax = 0, coreYMin = 0, coreYMax = 0;
   std::vector<std::vector<int>> bucketFaces, bucketVertices;
 };
 

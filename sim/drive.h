@@ -32,6 +32,15 @@ inline DriveState driveAt(const Drive& d, Real t) {
   return s;
 }
 
+// The acceleration the drive switches on with at t = 0, A(0+) = x0 omega^2 along its axis; driveAt(0)
+// gives the resting container's A(0-) = 0. The integrators restart from A(0+) (World::step).
+inline Vec3 driveStartAcceleration(const Drive& d) {
+  const Real w = 2 * kPi * d.frequency;
+  Vec3 a(0, 0, 0);
+  a[d.direction == DriveDirection::Horizontal ? 0 : 1] = d.amplitude * w * w;
+  return a;
+}
+
 // Peak speed x0 omega and dimensionless acceleration Gamma = x0 omega^2 / g.
 inline Real drivePeakSpeed(const Drive& d) { return d.amplitude * 2 * kPi * d.frequency; }
 inline Real driveGamma(const Drive& d, Real g) {

@@ -15,6 +15,8 @@ struct WallContact {
   const ContactParams* params;
 };
 constexpr int kMaxWallContacts = 8;
+// Below this many beads a threaded loop costs more in fork/join than it saves (each step has two).
+constexpr long kMinBeadsPerThreadedLoop = 512;
 
 template <bool kSlab>
 inline Vec3 load(const std::array<std::vector<Real>, 3>& a, std::size_t i) {
@@ -27,12 +29,6 @@ inline Vec3 loadOmega(const Particles& p, std::size_t i) {
   if constexpr (!kFriction) return Vec3::Zero();
   if constexpr (kSlab) return {p.omega[0][i], p.omega[1][i], p.omega[2][i]};
   return {0, 0, p.omega[2][i]};
-}
-
-template <bool kSlab>
-inline Vec3 loadTorque(const Particles& p, std::size_t i) {
-  if constexpr (kSlab) return {p.torque[0][i], p.torque[1][i], p.torque[2][i]};
-  return {0, 0, p.torque[2][i]};
 }
 
 template <bool kSlab, bool kFriction>
@@ -49,27 +45,27 @@ inline void store(Particles& p, std::size_t i, const Vec3& f, const Vec3& torque
   }
 }
 
+// Pair pass: every slot owned by bead i (paper eqs. 1 and 2), written to the slot arrays.
 template <bool kSlab, bool kFriction, class Damping>
-void pairForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext& ctx, std::size_t i) {
+void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
+                     std::size_t i) {
   const ContactTable& table = *ctx.table;
-  const Real ri = p.radius[i], mi = p.mass[i];
+  const Real ri = p.radius[i];
   const int si = p.species[i];
   const Vec3 xi = load<kSlab>(p.pos, i), vi = load<kSlab>(p.vel, i);
   const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
-  Vec3 f = mi * ctx.bodyAcceleration;
-  Vec3 torque = Vec3::Zero();
-  Real dissipation = 0, elastic = 0, maxOverlap = 0;
-  Real minSteps = std::numeric_limits<Real>::infinity();
-  const Real invDt = 1 / ctx.dt;
-
-  // Bead-bead contacts over this bead's own neighbour list (paper eqs. 1 and 2).
+  const Real invDt = ctx.invDt;
   const int* nb = nl.neighbours();
   for (int k = nl.start(i), end = nl.start(i + 1); k < end; ++k) {
     const int j = nb[k];
     const Vec3 d = xi - load<kSlab>(p.pos, j);
     const Real sumR = ri + p.radius[j];
     const Real dist2 = d.squaredNorm();
-    if (dist2 >= sumR * sumR) continue;
+    if (dist2 >= sumR * sumR) {
+      sc.touching[k] = 0;
+      continue;
+    }
+    sc.touching[k] = 1;
     const Real dist = std::sqrt(dist2);
     const Vec3 n = d / dist;  // from j to i
     const Real overlap = sumR - dist;
@@ -77,12 +73,12 @@ void pairForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext&
     const Real approach = -vrel.dot(n);
     const ContactParams& cp = table.of(si, p.species[j]);
     const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
-    f += nc.force * n;
-    dissipation += 0.5 * nc.dissipation;
-    elastic += 0.5 * nc.elasticEnergy;
-    maxOverlap = std::max(maxOverlap, overlap / sumR);
+    Vec3 f = nc.force * n;
+    Real dissipation = nc.dissipation;
     // A contact that began within this step: its Hertz duration at the impact speed, in steps.
-    if (overlap < approach * ctx.dt) minSteps = std::min(minSteps, cp.contactTime(approach) * invDt);
+    sc.steps[k] = overlap < approach * ctx.dt ? cp.contactTime(approach) * invDt
+                                              : std::numeric_limits<Real>::infinity();
+    Vec3 c = Vec3::Zero();
     if constexpr (kFriction) {
       const Vec3 u = vrel - (ri * wi + p.radius[j] * loadOmega<kSlab, kFriction>(p, j)).cross(n);
       const Vec3 vt = u - u.dot(n) * n;
@@ -91,31 +87,80 @@ void pairForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext&
         const Real kt = haffWernerFactor(vt2, nc.force, table.tangentialDamping, cp.muDynamic);
         const Vec3 ft = -kt * vt;
         f += ft;
-        torque += (-ri * n).cross(ft);
-        dissipation += 0.5 * kt * vt2;
+        c = n.cross(ft);
+        dissipation += kt * vt2;
       }
     }
+    sc.fx[k] = f.x();
+    sc.fy[k] = f.y();
+    if constexpr (kSlab) sc.fz[k] = f.z();
+    if constexpr (kFriction) {
+      if constexpr (kSlab) {
+        sc.cx[k] = c.x();
+        sc.cy[k] = c.y();
+      }
+      sc.cz[k] = c.z();
+    }
+    sc.dissipation[k] = dissipation;
+    sc.elastic[k] = nc.elasticEnergy;
+    sc.overlap[k] = overlap / sumR;
   }
-
-  store<kSlab, kFriction>(p, i, f, torque);
-  p.dissipation[i] = dissipation;
-  p.elasticEnergy[i] = elastic;
-  p.maxOverlap[i] = maxOverlap;
-  p.minStepsPerCollision[i] = minSteps;
 }
 
+struct BeadTotals {
+  Vec3 force, torque;
+  Real dissipation = 0, elastic = 0, maxOverlap = 0;
+  Real minSteps = std::numeric_limits<Real>::infinity();
+};
+
+// Gather: body forces plus this bead's share of every slot it takes part in, in slot order.
+template <bool kSlab, bool kFriction>
+BeadTotals gatherPairForces(const Particles& p, const NeighbourList& nl, const ForceContext& ctx,
+                            const PairScratch& sc, std::size_t i) {
+  const Real ri = p.radius[i];
+  Vec3 f = p.mass[i] * ctx.bodyAcceleration;
+  Vec3 c = Vec3::Zero();
+  Real dissipation = 0, elastic = 0, maxOverlap = 0;
+  Real minSteps = std::numeric_limits<Real>::infinity();
+  const int* inc = nl.incidence();
+  for (int e = nl.incidenceStart(i), end = nl.incidenceStart(i + 1); e < end; ++e) {
+    const int k = inc[e] >> 1;
+    if (!sc.touching[k]) continue;
+    // Newton's third law: the second bead of a slot gets the opposite force, the same n x F_t.
+    const Real sign = (inc[e] & 1) ? -1 : 1;
+    f.x() += sign * sc.fx[k];
+    f.y() += sign * sc.fy[k];
+    if constexpr (kSlab) f.z() += sign * sc.fz[k];
+    if constexpr (kFriction) {
+      if constexpr (kSlab) {
+        c.x() += sc.cx[k];
+        c.y() += sc.cy[k];
+      }
+      c.z() += sc.cz[k];
+    }
+    dissipation += 0.5 * sc.dissipation[k];
+    elastic += 0.5 * sc.elastic[k];
+    maxOverlap = std::max(maxOverlap, sc.overlap[k]);
+    minSteps = std::min(minSteps, sc.steps[k]);
+  }
+  return {f, Vec3(-ri * c), dissipation, elastic, maxOverlap, minSteps};
+}
+
+// Per bead: the pair totals, then wall, corner and plate contacts, then Kondic friction.
 template <bool kSlab, bool kFriction, class Damping>
-void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
+void wallForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext& ctx, const PairScratch& sc,
+                      std::size_t i) {
   const ContactTable& table = *ctx.table;
   const Real ri = p.radius[i], mi = p.mass[i];
   const int si = p.species[i];
   const Vec3 xi = load<kSlab>(p.pos, i), vi = load<kSlab>(p.vel, i);
   const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
-  Vec3 f = load<kSlab>(p.force, i);
-  Vec3 torque = kFriction ? loadTorque<kSlab>(p, i) : Vec3::Zero();
-  Real dissipation = p.dissipation[i], elastic = p.elasticEnergy[i], maxOverlap = p.maxOverlap[i];
-  Real minSteps = p.minStepsPerCollision[i];
-  const Real invDt = 1 / ctx.dt;
+  const BeadTotals pair = gatherPairForces<kSlab, kFriction>(p, nl, ctx, sc, i);
+  Vec3 f = pair.force;
+  Vec3 torque = pair.torque;
+  Real dissipation = pair.dissipation, elastic = pair.elastic, maxOverlap = pair.maxOverlap;
+  Real minSteps = pair.minSteps;
+  const Real invDt = ctx.invDt;
 
   // Wall normal contacts: faces and convex corners near the bead (x-bucketed), then the plates.
   WallContact walls[kMaxWallContacts];
@@ -133,32 +178,38 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
   const ContainerGeometry& g = *ctx.geometry;
   const ContactParams& wallParams = table.wall[si];
   const Vec2 c2(xi.x(), xi.y());
-  const int bucket = std::clamp(static_cast<int>(xi.x() / g.bucketWidth), 0,
-                                static_cast<int>(g.bucketFaces.size()) - 1);
-  const std::vector<int>& faces = g.bucketFaces[bucket];
-  for (int fIndex : faces) {
-    const WallFace& face = g.faces[fIndex];
-    // Most beads are far from every wall: reject on the padded bounding box first.
-    if (c2.y() - ri > face.hi.y() || c2.y() + ri < face.lo.y() || c2.x() - ri > face.hi.x() ||
-        c2.x() + ri < face.lo.x())
-      continue;
-    const FaceDistance fd = distanceToFace(face, c2);
-    // One-sided: a bead more than R behind a face is on its far side (e.g. outside an open gate).
-    if (fd.inside && fd.signedDistance < ri && fd.signedDistance > -ri)
-      addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams);
-  }
-  for (int vIndex : g.bucketVertices[bucket]) {
-    const WallVertex& v = g.vertices[vIndex];
-    const Vec2 dv = c2 - v.p;
-    const Real dist2 = dv.squaredNorm();
-    if (dist2 >= ri * ri || dist2 == 0) continue;
-    // Inside the extent of a face ending here, the bead touches that face, not the corner.
-    bool onFace = false;
-    for (int a : v.adjacent)
-      if (a >= 0 && distanceToFace(g.faces[a], c2).inside) onFace = true;
-    if (onFace) continue;
-    const Real dist = std::sqrt(dist2);
-    addWall(Vec3(dv.x() / dist, dv.y() / dist, 0), ri - dist, wallParams);
+  // Beads inside the wall-free core of the cell (above the teeth, away from end walls and top) touch no
+  // wall feature: skip the feature search for them (most of the bed).
+  const bool nearWall = c2.y() - ri < g.coreYMin || c2.y() + ri > g.coreYMax || c2.x() - ri < g.coreXMin ||
+                        c2.x() + ri > g.coreXMax;
+  if (nearWall) {
+    const int bucket = std::clamp(static_cast<int>(xi.x() / g.bucketWidth), 0,
+                                  static_cast<int>(g.bucketFaces.size()) - 1);
+    const std::vector<int>& faces = g.bucketFaces[bucket];
+    for (int fIndex : faces) {
+      const WallFace& face = g.faces[fIndex];
+      // Most beads are far from every wall: reject on the padded bounding box first.
+      if (c2.y() - ri > face.hi.y() || c2.y() + ri < face.lo.y() || c2.x() - ri > face.hi.x() ||
+          c2.x() + ri < face.lo.x())
+        continue;
+      const FaceDistance fd = distanceToFace(face, c2);
+      // One-sided: a bead more than R behind a face is on its far side (e.g. outside an open gate).
+      if (fd.inside && fd.signedDistance < ri && fd.signedDistance > -ri)
+        addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams);
+    }
+    for (int vIndex : g.bucketVertices[bucket]) {
+      const WallVertex& v = g.vertices[vIndex];
+      const Vec2 dv = c2 - v.p;
+      const Real dist2 = dv.squaredNorm();
+      if (dist2 >= ri * ri || dist2 == 0) continue;
+      // Inside the extent of a face ending here, the bead touches that face, not the corner.
+      bool onFace = false;
+      for (int a : v.adjacent)
+        if (a >= 0 && distanceToFace(g.faces[a], c2).inside) onFace = true;
+      if (onFace) continue;
+      const Real dist = std::sqrt(dist2);
+      addWall(Vec3(dv.x() / dist, dv.y() / dist, 0), ri - dist, wallParams);
+    }
   }
   if constexpr (kSlab) {
     const ContactParams& plateParams = table.plate[si];
@@ -176,7 +227,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
       const Vec3 slip = slipFull - slipFull.dot(n) * n;
       const Vec3 fo = f - f.dot(n) * n;
       const Vec3 ft = kondicFriction(fo, torque.cross(n), slip, mi, ri, wc.normalForce, wc.params->muStatic,
-                                     wc.params->muDynamic, ctx.dt);
+                                     wc.params->muDynamic, ctx.slipRelaxation);
       f += ft;
       torque += (-ri * n).cross(ft);
       dissipation += -ft.dot(slip);
@@ -210,19 +261,28 @@ void dispatch(const ForceKernelChoice& c, Fn&& fn) {
 
 }  // namespace
 
-void computePairForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx) {
+void PairScratch::resize(std::size_t n) {
+  touching.resize(n);
+  for (auto* v : {&fx, &fy, &fz, &cx, &cy, &cz, &dissipation, &elastic, &overlap, &steps}) v->resize(n);
+}
+
+void computePairForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
+                       PairScratch& sc) {
+  if (sc.touching.size() < nl.slots()) sc.resize(nl.slots());
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
     const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1)
-    for (long i = 0; i < n; ++i) pairForcesOnBead<kSlab, kFriction, Damping>(p, nl, ctx, static_cast<std::size_t>(i));
+#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1 && n >= kMinBeadsPerThreadedLoop)
+    for (long i = 0; i < n; ++i)
+      pairSlotsOfBead<kSlab, kFriction, Damping>(p, nl, ctx, sc, static_cast<std::size_t>(i));
   });
 }
 
-void computeWallForces(const ForceKernelChoice& c, Particles& p, const ForceContext& ctx) {
+void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
+                       const PairScratch& sc) {
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
     const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1)
-    for (long i = 0; i < n; ++i) wallForcesOnBead<kSlab, kFriction, Damping>(p, ctx, static_cast<std::size_t>(i));
+#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1 && n >= kMinBeadsPerThreadedLoop)
+    for (long i = 0; i < n; ++i) wallForcesOnBead<kSlab, kFriction, Damping>(p, nl, ctx, sc, static_cast<std::size_t>(i));
   });
 }
 

@@ -14,9 +14,19 @@ struct ForceContext {
   const ContactTable* table = nullptr;
   const ContainerGeometry* geometry = nullptr;
   Vec3 bodyAcceleration{0, 0, 0};  // gravity minus the container's acceleration A(t) [m/s^2]
-  Real dt = 0;
+  Real dt = 0, invDt = 0;
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
+  Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
   int threads = 1;
+};
+
+// Per pair slot of the neighbour list: the contact's force on the slot's first bead and n x F_t
+// (each bead's torque is -R_bead (n x F_t)), filled by the pair pass, summed per bead afterwards.
+// Sized with the list, so the step allocates nothing once the list has reached its size.
+struct PairScratch {
+  std::vector<unsigned char> touching;
+  std::vector<Real> fx, fy, fz, cx, cy, cz, dissipation, elastic, overlap, steps;
+  void resize(std::size_t n);
 };
 
 // Which kernel a scene needs, fixed at load ("model only what a scene requires").
@@ -26,10 +36,12 @@ struct ForceKernelChoice {
   bool tsuji = false;      // damping profile delta^0.25 instead of delta^0.5
 };
 
-// Stage 1: body forces (gravity, pseudo-force) and bead-bead contacts; overwrites force and torque.
+// Stage 1: bead-bead contacts, one evaluation per pair slot, into the scratch.
 void computePairForces(const ForceKernelChoice& choice, Particles& p, const NeighbourList& nl,
-                       const ForceContext& ctx);
-// Stage 2: wall, corner and plate contacts, then Kondic wall friction; adds to force and torque.
-void computeWallForces(const ForceKernelChoice& choice, Particles& p, const ForceContext& ctx);
+                       const ForceContext& ctx, PairScratch& scratch);
+// Stage 2, per bead: body forces (gravity, pseudo-force) plus the bead's pair slots, then wall, corner
+// and plate contacts, then Kondic wall friction; writes force, torque and the diagnostics scratch.
+void computeWallForces(const ForceKernelChoice& choice, Particles& p, const NeighbourList& nl,
+                       const ForceContext& ctx, const PairScratch& scratch);
 
 }  // namespace saw

@@ -19,7 +19,6 @@ void VelocityVerlet::predict(Particles& p) {
     Real* v = p.vel[c].data();
     const Real* f = p.force[c].data();
     const Real* im = p.invMass.data();
-#pragma omp parallel for schedule(static) num_threads(cfg_.threads) if (cfg_.threads > 1)
     for (long i = 0; i < n; ++i) {
       v[i] += h * f[i] * im[i];
       x[i] += dt * v[i];
@@ -76,7 +75,6 @@ void Gear5::predict(Particles& p) {
     Real* r3 = pos_[1][c].data();
     Real* r4 = pos_[2][c].data();
     Real* r5 = pos_[3][c].data();
-#pragma omp parallel for schedule(static) num_threads(cfg_.threads) if (cfg_.threads > 1)
     for (long i = 0; i < n; ++i) {
       // Pascal-triangle predictor (Taylor series of the scaled derivatives).
       const Real r1 = dt * v[i];
@@ -117,7 +115,6 @@ void Gear5::correct(Particles& p) {
     Real* r5 = pos_[3][c].data();
     const Real* f = p.force[c].data();
     const Real* im = p.invMass.data();
-#pragma omp parallel for schedule(static) num_threads(cfg_.threads) if (cfg_.threads > 1)
     for (long i = 0; i < n; ++i) {
       const Real delta = half * f[i] * im[i] - r2[i];
       r0[i] += kC2[0] * delta;

@@ -15,7 +15,6 @@ struct IntegratorConfig {
   Real dt = 1e-6;
   bool slab = true;       // integrate z
   bool rotation = true;   // integrate omega (only when there is friction)
-  int threads = 1;
 };
 
 class VelocityVerlet {

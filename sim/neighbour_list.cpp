@@ -56,7 +56,7 @@ void NeighbourList::build(const Particles& p) {
     fill.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<int>(i);
   }
-  // Full list: scan the 3x3 block of cells around each bead, in a fixed order.
+  // Half list: scan the 3x3 block of cells around each bead, in a fixed order, keeping j > i.
   start_.resize(n + 1);
   list_.clear();
   const Real cut2 = cutoff_ * cutoff_;
@@ -68,13 +68,27 @@ void NeighbourList::build(const Particles& p) {
         const int cell = oy * nx_ + ox;
         for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
           const int j = sorted_[k];
-          if (j == static_cast<int>(i)) continue;
+          if (j <= static_cast<int>(i)) continue;
           const Real dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
           if (dx * dx + dy * dy + dz * dz < cut2) list_.push_back(j);
         }
       }
   }
   start_[n] = static_cast<int>(list_.size());
+  // Incidence lists: slot k belongs to its owner i and to list_[k]; filled in slot order.
+  incStart_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    incStart_[i + 1] += start_[i + 1] - start_[i];
+    for (int k = start_[i]; k < start_[i + 1]; ++k) ++incStart_[list_[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) incStart_[i + 1] += incStart_[i];
+  inc_.resize(2 * list_.size());
+  incFill_.assign(incStart_.begin(), incStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = start_[i]; k < start_[i + 1]; ++k) {
+      inc_[incFill_[i]++] = 2 * k;
+      inc_[incFill_[list_[k]]++] = 2 * k + 1;
+    }
   x0_.assign(x, x + n);
   y0_.assign(y, y + n);
   z0_.assign(z, z + n);

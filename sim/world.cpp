@@ -41,7 +41,8 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
 
   const bool slab = scene_.model.dimension == Dimension::Slab;
   kernel_ = {slab, table_.anyFriction, scene_.model.damping == DampingMode::Tsuji};
-  const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction, scene_.solver.threads};
+  // The integrator loops stay serial: they are cheap, and a fork/join per loop costs more.
+  const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction};
   if (scene_.solver.integrator == Integrator::Gear5)
     integrator_ = Gear5(ic);
   else
@@ -50,7 +51,12 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   forceCtx_.table = &table_;
   forceCtx_.geometry = &geometry_;
   forceCtx_.dt = scene_.solver.dt;
+  forceCtx_.invDt = 1 / scene_.solver.dt;
   forceCtx_.clampFloor = scene_.model.clampAttractive ? 0 : -std::numeric_limits<Real>::infinity();
+  // Kondic's deadbeat slip removal (physics.md §1.7, item 2) is exact for Verlet, but with Gear's
+  // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
+  // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
+  forceCtx_.slipRelaxation = scene_.solver.dt * (scene_.solver.integrator == Integrator::Gear5 ? 20 : 1);
   forceCtx_.threads = scene_.solver.threads;
 
   // Skin of 10 % of a diameter: at ~1 m/s the list lasts ~300 steps of 1e-6 s.
@@ -84,6 +90,8 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
   }
   std::visit([&](auto& in) { in.onAdd(i); }, integrator_);
   neighbours_.invalidate();
+  // The runaway guard must also stay far above the speeds beads are given (tests, inlet).
+  speedLimit_ = std::max(speedLimit_, 10 * velocity.norm() + 1);
   if (primed_) {
     counts_.initial += 0;  // beads added after start are counted by the inlet, not here
   } else {
@@ -129,21 +137,23 @@ void World::fillRandomLattice() {
 void World::primeIfNeeded() {
   if (primed_) return;
   primed_ = true;
-  // Forces at the initial state start both integrators (Gear needs r2 = dt^2 F/2m).
+  // Forces at the initial state start both integrators (Gear needs r2 = dt^2 F/2m). A run that starts
+  // at t = 0 starts with the drive's A(0+).
   neighbours_.build(p_);
-  evaluateForces();
+  evaluateForces(time_ == 0);
   std::visit([&](auto& in) { in.start(p_); }, integrator_);
 }
 
-void World::evaluateForces() {
+void World::evaluateForces(bool driveStart) {
   const Real g = scene_.model.gravity;
-  forceCtx_.bodyAcceleration = Vec3(0, -g, 0) - driveAt(scene_.drive, time_).acceleration;
+  const Vec3 A = driveStart ? driveStartAcceleration(scene_.drive) : driveAt(scene_.drive, time_).acceleration;
+  forceCtx_.bodyAcceleration = Vec3(0, -g, 0) - A;
   {
     StageTimer t(profile_, Stage::PairForces);
-    computePairForces(kernel_, p_, neighbours_, forceCtx_);
+    computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_);
   }
   StageTimer t(profile_, Stage::WallForces);
-  computeWallForces(kernel_, p_, forceCtx_);
+  computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_);
 }
 
 void World::step() {
@@ -156,7 +166,11 @@ void World::step() {
   // Forces are evaluated at the end of the step (Gear: predicted state; Verlet: new positions).
   // Time from the step count, not by accumulation: t = 0 (drive start) is hit exactly after settling.
   ++steps_;
+  const Real before = time_;
   time_ = startTime_ + static_cast<Real>(steps_) * scene_.solver.dt;
+  // The step that ends at the drive start (t = 0 after settling, up to rounding) ends exactly there.
+  const bool driveStarts = before < 0 && time_ > -0.5 * scene_.solver.dt;
+  if (driveStarts) time_ = 0;
   {
     StageTimer t(profile_, Stage::Neighbours);
     if (neighbours_.stale(p_)) neighbours_.build(p_);
@@ -165,6 +179,13 @@ void World::step() {
   {
     StageTimer t(profile_, Stage::Integration);
     std::visit([&](auto& in) { in.correct(p_); }, integrator_);
+  }
+  // A jumps from A(0-) = 0 to a0 at t = 0: the step ending there used A(0-); the integrators restart
+  // from A(0+), otherwise the integrated pseudo-velocity starts at a0 dt/2 instead of V(0) = 0 and
+  // every bead drifts relative to the container (physics.md §1.8, test T8).
+  if (driveStarts && scene_.drive.amplitude != 0) {
+    evaluateForces(true);
+    std::visit([&](auto& in) { in.start(p_); }, integrator_);
   }
   {
     StageTimer t(profile_, Stage::Boundaries);

@@ -94,7 +94,7 @@ class World {
  private:
   void fillRandomLattice();
   void primeIfNeeded();
-  void evaluateForces();
+  void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
   void integratePredict();
   void integrateCorrect();
   void boundaries();
@@ -114,6 +114,7 @@ class World {
   ForceContext forceCtx_;
   Particles p_;
   NeighbourList neighbours_;
+  PairScratch pairScratch_;
   std::variant<VelocityVerlet, Gear5> integrator_;
   std::mt19937_64 rng_;
   Real time_ = 0, startTime_ = 0;

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +20,7 @@
 #include "render/image_compare.h"
 #include "render/particle_state.h"
 #include "render/png_io.h"
-#include "sim/container_geometry.h"
+#include "sim/frame_view.h"
 
 namespace saw::test {
 
@@ -80,15 +81,22 @@ inline std::uint64_t mix(std::uint64_t z) {
 // Beads of diameter d on a hexagonal lattice with spacing 1.04 d above the sawtooth profile, rows
 // from the valleys up, until n beads are placed. segregated: light (plastic, species 1) left of the
 // middle, heavy right; else species from a hash of the id.
+// The base height of fixtureOutline at x: rises over W to h, falls over L - W.
+inline Real fixtureBaseHeight(Real kappa, Real x) {
+  const Real L = 0.043, h = 0.014, W = kappa * L;
+  const Real u = std::fmod(std::clamp(x, 0.0, 10 * L), L);
+  return W > 0 && u < W ? h * u / W : h * (L - u) / (L - W);
+}
+
 inline ParticleState latticeBed(Real kappa, int n, bool segregated) {
-  Container c = fixtureScene(kappa).container;
-  const Real d = 6e-3, r = 0.5 * d, pitch = 1.04 * d, length = c.length();
+  const Real d = 6e-3, r = 0.5 * d, pitch = 1.04 * d, length = 10 * 0.043;
   ParticleState s;
   for (int row = 0; static_cast<int>(s.size()) < n && row < 60; ++row) {
     const Real y = r + 0.2e-3 + row * pitch * 0.866;
     for (Real x = r + 0.3e-3 + (row % 2) * 0.5 * pitch; x < length - r && static_cast<int>(s.size()) < n; x += pitch) {
       // Clear of the profile: the lowest point of the bead above the base at x +- r.
-      const Real base = std::max({baseHeight(c, x), baseHeight(c, std::max(0.0, x - r)), baseHeight(c, std::min(length, x + r))});
+      Real base = 0;
+      for (int k = -4; k <= 4; ++k) base = std::max(base, fixtureBaseHeight(kappa, x + 0.25 * k * r));
       if (y - r < base + 0.5e-3) continue;
       const int id = static_cast<int>(s.size());
       s.id.push_back(id);

@@ -4,6 +4,8 @@
 // must fail the same comparison; a sub-pixel shift of every bead must pass.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "render/frame_annotations.h"
 #include "render/text_overlay.h"
 #include "render_fixtures.h"
@@ -72,6 +74,7 @@ class PlantedChange : public ::testing::Test {
     if (test::updatingReferences()) GTEST_SKIP() << "updating references";
     const CompareResult r = compareImages(readPng(test::dataPath("cell_kappa0_closed.png")).image, img);
     EXPECT_FALSE(r.match) << what << " went unnoticed: " << r.summary({});
+    std::printf("%s: %s\n", what, r.summary({}).c_str());
   }
   Kappa0 f;
 };
@@ -105,9 +108,10 @@ TEST(FrameRegressionTolerance, SubPixelShiftOfEveryBeadPasses) {
   if (test::updatingReferences()) GTEST_SKIP() << "updating references";
   Kappa0 f;
   for (Real& x : f.state.x) x += 0.25e-3;  // about a third of a pixel at 640 x 360
-  const CompareResult r = compareImages(readPng(test::dataPath("cell_kappa0_closed.png")).image,
-                                        renderState(f.scene, f.outline, f.state));
-  EXPECT_TRUE(r.match) << r.summary({});
+  const Image shifted = renderState(f.scene, f.outline, f.state);
+  expectMatchesReference(shifted, "cell_kappa0_closed.png");
+  const CompareResult r = compareImages(readPng(test::dataPath("cell_kappa0_closed.png")).image, shifted);
+  std::printf("all beads shifted by 0.25 mm: %s\n", r.summary({}).c_str());
 }
 
 TEST(FrameRenderer, LabFrameMovesTheContainerContainerFrameDoesNot) {

@@ -95,7 +95,9 @@ TEST(MovieEncoder, OddSizesAreCroppedToEven) {
   MovieEncoder m(path, s);
   m.addFrame(gradient(161, 91, 0), 0);
   EXPECT_TRUE(m.finish());
-  if (haveFfprobe()) EXPECT_EQ(probe(path, "stream=width,height"), "160,90");
+  if (haveFfprobe()) {
+    EXPECT_EQ(probe(path, "stream=width,height"), "160,90");
+  }
 }
 
 // The run renderer's movie under an early stop: frames for 10 slots, then the renderer is destroyed

@@ -1,0 +1,104 @@
+#include "app/sweep_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "app/cli_args.h"
+#include "app/output_files.h"
+#include "app/scene_error.h"
+#include "app/sweep_aggregate.h"
+#include "app/sweep_plan.h"
+
+namespace saw {
+namespace {
+
+const char* kUsage =
+    "usage: sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
+    "                      [--aggregate-only] [--quick] [--set key.path=value]...\n"
+    "  The scene's top-level 'sweep:' block says what varies, e.g.\n"
+    "    sweep: {vary: {container.asymmetry: [0, 0.25, 0.5]}, seeds: 3, average_from: 5 s}\n"
+    "  (seeds: a list, or a count N for 1..N; linked keys: NAME: {keys: [k1, k2], values: [...]};\n"
+    "  species[*] stands for every species; quick: {...} overrides for --quick; set: [k=v] for all runs).\n"
+    "  Runs go to DIR/<key=value>_seed<s> (default DIR: outputs/<scene name>-sweep); finished runs are\n"
+    "  reused; DIR/aggregate.csv collects <q>_t over [average_from, end], final q, dx_cm, q_exit, runtime.\n";
+
+int parseJobs(const std::string& text) {
+  int j = 0;
+  try {
+    j = std::stoi(text);
+  } catch (const std::exception&) {
+    j = 0;
+  }
+  if (j < 1) throw std::invalid_argument("--jobs expects a positive integer, found '" + text + "'");
+  return j;
+}
+
+}  // namespace
+
+int runSweepCommand(const std::vector<std::string>& rawArgs) {
+  CliArgs args;
+  int jobs = 1;
+  try {
+    args = parseCliArgs(rawArgs, {"--jobs", "--out", "--slurm", "--parallel", "--set"},
+                        {"--dry-run", "--aggregate-only", "--quick", "--quiet"});
+    if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    jobs = parseJobs(args.value("--jobs", std::to_string(hw)));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sawtooth sweep: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  const std::string scenePath = args.positional[0];
+  SweepPlan plan;
+  try {
+    const std::string stem = std::filesystem::path(scenePath).stem().string();
+    plan = planSweep(scenePath, args.value("--out", "outputs/" + stem + "-sweep"), args.all("--set"),
+                     args.has("--quick"));
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  const std::string exe = selfExecutable();
+  const std::string cwd = std::filesystem::current_path().string();
+  std::fprintf(stderr, "sweep %s: %zu runs (%zu parameter points x %zu seeds) into %s\n", scenePath.c_str(),
+               plan.runs.size(), plan.runs.size() / std::max<std::size_t>(plan.spec.seeds.size(), 1),
+               plan.spec.seeds.size(), plan.outDir.c_str());
+
+  if (args.has("--dry-run")) {
+    for (const ChildRun& c : plan.children)
+      std::printf("%s%s\n", runIsDone(c) ? "# done: " : "", commandLine(exe, c).c_str());
+    return 0;
+  }
+  try {
+    if (args.options.count("--slurm") || args.options.count("--parallel")) {
+      writeFrozenScene(plan);
+      if (args.options.count("--slurm")) writeFileAtomic(args.value("--slurm", ""), slurmScript(plan, exe, cwd));
+      if (args.options.count("--parallel"))
+        writeFileAtomic(args.value("--parallel", ""), parallelJobList(plan, exe, cwd));
+      std::fprintf(stderr, "wrote job files for %zu runs; run them, then: sawtooth sweep %s --out %s --aggregate-only\n",
+                   plan.runs.size(), scenePath.c_str(), plan.outDir.c_str());
+      return 0;
+    }
+    int code = 0;
+    if (!args.has("--aggregate-only")) {
+      writeFrozenScene(plan);
+      const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
+      std::fprintf(stderr, "sweep: %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
+                   formatDuration(r.wallSeconds).c_str());
+      if (r.interrupted) code = 130;
+      else if (r.failed) code = 3;
+    }
+    const std::vector<RunSummary> rows = writeAggregate(plan);
+    int missing = 0;
+    for (const RunSummary& s : rows) missing += s.status != "completed";
+    std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %d not completed)\n", plan.outDir.c_str(), rows.size(),
+                 missing);
+    return code;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace saw

@@ -1,0 +1,15 @@
+# Fig. 2(a, b), Figs. 3 and 4 (horizontal curves): horizontal shaking, f = 15 Hz, x0 = 0.5 cm, kappa = 0,
+# gates closed ("in all simulations in this section, gates are closed"). Fig. 2(a) is the t = 0 snapshot
+# (after settling, before the drive starts) of seed 1; fig2b.mp4 is its movie.
+name: fig2_horizontal
+include: paper_common.yaml
+container: {asymmetry: 0.0}
+gates: {left: {open_time: never}, right: {open_time: never}}
+drive: {direction: horizontal, frequency: 15 Hz, amplitude: 0.5 cm}
+solver: {duration: 8 s}      # Fig. 3 saturates "after a few seconds"
+output: {movie: true}
+sweep:
+  seeds: 3                   # spread over repetitions for the horizontal-vs-vertical claims
+  average_from: 4 s          # stationary window [4 s, 8 s]
+  render: true               # snapshots for Fig. 2 and the movie fig2b.mp4
+  quick: {seeds: 1, average_from: 1 s, set: ["solver.duration=2 s"]}

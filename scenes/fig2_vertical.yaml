@@ -1,0 +1,15 @@
+# Fig. 2(c), Figs. 3 and 4 (vertical curves): vertical shaking, f = 15 Hz, x0 = 0.5 cm, kappa = 0,
+# gates closed ("in all simulations in this section, gates are closed"). Fig. 2(a) is the t = 0 snapshot
+# (settled, before the drive starts) of the horizontal run; fig2c.mp4 is the movie of seed 1 here.
+name: fig2_vertical
+include: paper_common.yaml
+container: {asymmetry: 0.0}
+gates: {left: {open_time: never}, right: {open_time: never}}
+drive: {direction: vertical, frequency: 15 Hz, amplitude: 0.5 cm}
+solver: {duration: 8 s}      # Fig. 3 saturates "after a few seconds"
+output: {movie: true}
+sweep:
+  seeds: 3                   # spread over repetitions for the horizontal-vs-vertical claims
+  average_from: 4 s          # stationary window [4 s, 8 s]
+  render: true               # snapshots for Fig. 2 and the movie fig2b.mp4
+  quick: {seeds: 1, average_from: 1 s, set: ["solver.duration=2 s"]}

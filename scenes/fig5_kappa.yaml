@@ -1,0 +1,16 @@
+# Figs. 5 and 6: the asymmetry kappa = W/L = 0, 0.1, ..., 0.5 under horizontal shaking at 10 Hz, 1 cm
+# (Fig. 5 caption), gates closed. Fig. 5 shows the final snapshot of seed 1 per kappa; Fig. 6(a) <q>_t
+# against kappa with mean +- std over seeds, Fig. 6(b) q(t) per kappa.
+name: fig5_kappa
+include: paper_common.yaml
+gates: {left: {open_time: never}, right: {open_time: never}}
+drive: {direction: horizontal, frequency: 10 Hz, amplitude: 1 cm}
+solver: {duration: 8 s}
+output: {movie: false}       # snapshots only
+sweep:
+  vary:
+    container.asymmetry: [0, 0.1, 0.2, 0.3, 0.4, 0.5]
+  seeds: 3
+  average_from: 4 s          # the paper does not state its averaging window: the second half of the run
+  render: true
+  quick: {seeds: 1, average_from: 0.5 s, set: ["solver.duration=1 s"]}

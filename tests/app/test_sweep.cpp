@@ -1,0 +1,235 @@
+// The sweep command's pieces: spec parsing and validation (errors before any run), expansion,
+// resume, aggregation from hand-written run folders, and the Slurm / GNU parallel job files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/scene_error.h"
+#include "app/sweep_aggregate.h"
+#include "app/sweep_plan.h"
+#include "app/sweep_runner.h"
+#include "app/sweep_spec.h"
+
+namespace fs = std::filesystem;
+
+namespace saw {
+namespace {
+
+// Inline scenes resolve `include: defaults.yaml` against the repository's scenes/ folder.
+const std::string kScenePath = std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/inline_test.yaml";
+
+std::string scene(const std::string& sweepBlock) {
+  return "name: t\ninclude: defaults.yaml\nsolver: {integrator: verlet, dt: 1e-5 s, stiffness_cap: 2e7 Pa}\n" +
+         sweepBlock;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("sawtooth_test_sweep_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+void writeText(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+TEST(SweepSpec, ParsesAxesSeedsAndWindow) {
+  const SweepSpec s = readSweepSpecFromString(
+      scene("sweep:\n  vary:\n    container.asymmetry: [0, 0.25, 0.5]\n    drive.frequency: [10 Hz, 15 Hz]\n"
+            "  seeds: [3, 7]\n  average_from: 500 ms\n"),
+      kScenePath);
+  ASSERT_EQ(s.axes.size(), 2u);
+  EXPECT_EQ(s.axes[0].name, "container.asymmetry");
+  EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"0", "0.25", "0.5"}));
+  EXPECT_EQ(s.axes[1].values[1], "15 Hz");
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{3, 7}));
+  EXPECT_DOUBLE_EQ(s.averageFrom, 0.5);
+  EXPECT_FALSE(s.render);
+}
+
+TEST(SweepSpec, SeedCountMeansOneToN) {
+  const SweepSpec s = readSweepSpecFromString(scene("sweep: {seeds: 4}\n"), kScenePath);
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  EXPECT_TRUE(s.axes.empty());
+}
+
+TEST(SweepSpec, SweepBlockIsBlankedKeepingLineNumbers) {
+  const std::string text = scene("sweep:\n  seeds: 2\n# trailing comment\n");
+  const SweepSpec s = readSweepSpecFromString(text, kScenePath);
+  EXPECT_EQ(s.sceneText.find("sweep"), std::string::npos);
+  EXPECT_EQ(std::count(s.sceneText.begin(), s.sceneText.end(), '\n'), std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(SweepSpec, UnknownKeyFailsWithLine) {
+  try {
+    readSweepSpecFromString(scene("sweep:\n  seeds: 2\n  avrage_from: 1 s\n"), kScenePath);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line, 6);
+    EXPECT_EQ(e.keyPath, "sweep.avrage_from");
+    EXPECT_NE(std::string(e.what()).find("inline_test.yaml:6"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepSpec, EmptyValueListFails) {
+  try {
+    readSweepSpecFromString(scene("sweep:\n  vary:\n    container.asymmetry: []\n"), kScenePath);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line, 6);
+    EXPECT_NE(e.found.find("empty"), std::string::npos);
+  }
+}
+
+TEST(SweepSpec, MisspelledVariedKeyFailsBeforeAnyRun) {
+  try {
+    readSweepSpecFromString(scene("sweep:\n  vary:\n    container.asymetry: [0, 0.1]\n"), kScenePath);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line, 6);
+    EXPECT_EQ(e.keyPath, "sweep.vary.container.asymetry");
+    EXPECT_NE(std::string(e.what()).find("asymetry"), std::string::npos);
+  }
+}
+
+TEST(SweepSpec, OutOfRangeValueFailsNamingIt) {
+  try {
+    readSweepSpecFromString(scene("sweep:\n  vary:\n    container.asymmetry: [0, 0.7]\n"), kScenePath);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.found, "'0.7'");
+  }
+}
+
+TEST(SweepSpec, LinkedKeysExpandSpeciesWildcard) {
+  const SweepSpec s = readSweepSpecFromString(
+      scene("sweep:\n  vary:\n    mu:\n      keys: [\"species[*].plate_friction.static\", "
+            "\"species[*].plate_friction.dynamic\"]\n      values: [0, 1.0]\n"),
+      kScenePath);
+  ASSERT_EQ(s.axes.size(), 1u);
+  EXPECT_EQ(s.axes[0].keys, (std::vector<std::string>{"species[0].plate_friction.static",
+                                                      "species[1].plate_friction.static",
+                                                      "species[0].plate_friction.dynamic",
+                                                      "species[1].plate_friction.dynamic"}));
+}
+
+TEST(SweepSpec, QuickBlockReplacesSeedsAndAddsOverrides) {
+  const std::string text = scene("sweep:\n  seeds: 5\n  quick: {seeds: 1, set: [\"solver.duration=1 s\"]}\n");
+  EXPECT_EQ(readSweepSpecFromString(text, kScenePath).seeds.size(), 5u);
+  const SweepSpec q = readSweepSpecFromString(text, kScenePath, {}, true);
+  EXPECT_EQ(q.seeds.size(), 1u);
+  EXPECT_EQ(q.overrides, (std::vector<std::string>{"solver.duration=1 s"}));
+}
+
+TEST(SweepExpand, CartesianProductTimesSeeds) {
+  const SweepSpec s = readSweepSpecFromString(
+      scene("sweep:\n  vary:\n    container.asymmetry: [0, 0.5]\n    drive.frequency: [10 Hz, 12 Hz, 15 Hz]\n"
+            "  seeds: 2\n"),
+      kScenePath);
+  const std::vector<SweepRun> runs = expandSweep(s);
+  ASSERT_EQ(runs.size(), 12u);
+  EXPECT_EQ(runs[0].folder, "container.asymmetry=0_drive.frequency=10_Hz_seed1");
+  EXPECT_EQ(runs[1].folder, "container.asymmetry=0_drive.frequency=10_Hz_seed2");
+  EXPECT_EQ(runs[2].folder, "container.asymmetry=0_drive.frequency=12_Hz_seed1");
+  EXPECT_EQ(runs[11].folder, "container.asymmetry=0.5_drive.frequency=15_Hz_seed2");
+  EXPECT_EQ(runs[11].overrides, (std::vector<std::string>{"container.asymmetry=0.5", "drive.frequency=15 Hz",
+                                                          "solver.seed=2"}));
+  std::set<std::string> unique;
+  for (const SweepRun& r : runs) unique.insert(r.folder);
+  EXPECT_EQ(unique.size(), runs.size());
+}
+
+TEST(SweepResume, CompletedRunJsonIsDoneOthersAreNot) {
+  const fs::path d = tempDir("resume");
+  writeText(d / "a/run.json", "{\n  \"scene_hash\": \"abc\",\n  \"status\": \"completed\",\n  \"exit_code\": 0\n}\n");
+  writeText(d / "b/run.json", "{\n  \"status\": \"interrupted\",\n  \"exit_code\": 130\n}\n");
+  writeText(d / "c/series.csv", "t,q\n0,1\n");  // killed before run.json
+  EXPECT_TRUE(runIsDone({(d / "a").string(), {}, 1, ""}));
+  EXPECT_TRUE(runIsDone({(d / "a").string(), {}, 1, "abc"}));
+  EXPECT_FALSE(runIsDone({(d / "a").string(), {}, 1, "other"}));  // scene changed since: redo
+  EXPECT_FALSE(runIsDone({(d / "b").string(), {}, 1, ""}));
+  EXPECT_FALSE(runIsDone({(d / "c").string(), {}, 1, ""}));
+  // A runner over done folders only reuses them; it never spawns (the executable does not exist).
+  const RunnerResult r =
+      runChildren({{(d / "a").string(), {"run"}, 1, ""}}, 2, "/nonexistent/sawtooth", nullptr, "test");
+  EXPECT_EQ(r.reused, 1);
+  EXPECT_EQ(r.completed + r.failed, 0);
+}
+
+TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
+  const fs::path d = tempDir("aggregate");
+  writeText(d / "container.asymmetry=0_seed1/series.csv",
+            "t,q,q_exit,dx_cm\n0,2,nan,0\n0.25,10,nan,0.001\n0.5,20,50,0.002\n0.75,30,60,0.003\n1.0,40,nan,0.004\n");
+  writeText(d / "container.asymmetry=0_seed1/run.json", "{\"status\": \"completed\", \"wall_time_s\": 12.5}\n");
+  const RunSummary s = summarizeRun((d / "container.asymmetry=0_seed1").string(), 0.5);
+  EXPECT_DOUBLE_EQ(s.qMean, (20.0 + 30.0 + 40.0) / 3);  // rows with t >= 0.5
+  EXPECT_DOUBLE_EQ(s.qFinal, 40);
+  EXPECT_DOUBLE_EQ(s.qExitFinal, 60);                   // the last finite value
+  EXPECT_DOUBLE_EQ(s.dxFinal, 0.004);
+  EXPECT_DOUBLE_EQ(s.runtime, 12.5);
+  EXPECT_EQ(s.status, "completed");
+
+  const SweepSpec spec = readSweepSpecFromString(
+      scene("sweep:\n  vary: {container.asymmetry: [0]}\n  seeds: 2\n  average_from: 0.5 s\n"), kScenePath);
+  const auto rows = aggregateSweep(spec, expandSweep(spec), d.string());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].status, "missing");
+  const std::string csv = aggregateCsv(spec, rows);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status");
+  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing\n"), std::string::npos) << csv;
+}
+
+TEST(SweepAggregate, SpreadOfSeeds) {
+  const Spread s = spreadOf({1, 2, 3, NAN});
+  EXPECT_EQ(s.n, 3);
+  EXPECT_DOUBLE_EQ(s.mean, 2);
+  EXPECT_DOUBLE_EQ(s.stdDev, 1);
+  EXPECT_NEAR(s.stdErr, 1 / std::sqrt(3.0), 1e-12);
+}
+
+TEST(SweepScripts, SlurmAndParallelRunTheSameCommands) {
+  const fs::path d = tempDir("scripts");
+  const fs::path scenePath = d / "s.yaml";
+  writeText(scenePath, "name: s\ninclude: " + std::string(SAWTOOTH_SOURCE_DIR) +
+                           "/scenes/defaults.yaml\nsweep:\n  vary: {container.asymmetry: [0, 0.5]}\n  seeds: 3\n");
+  const SweepPlan plan = planSweep(scenePath.string(), (d / "out").string(), {"solver.duration=1 s"}, false);
+  ASSERT_EQ(plan.children.size(), 6u);
+  EXPECT_EQ(plan.children[0].args[1], (d / "out/sweep_scene.json").string());
+  const std::string par = parallelJobList(plan, "/bin/sawtooth", "/work dir");
+  EXPECT_EQ(std::count(par.begin(), par.end(), '\n'), 6);
+  EXPECT_NE(par.find("cd '/work dir' && /bin/sawtooth run "), std::string::npos) << par;
+  EXPECT_NE(par.find("--set container.asymmetry=0.5 --set solver.seed=3 --no-render --quiet\n"), std::string::npos);
+  const std::string sl = slurmScript(plan, "/bin/sawtooth", "/work dir");
+  EXPECT_NE(sl.find("#SBATCH --array=0-5\n"), std::string::npos);
+  EXPECT_NE(sl.find("  5) " + commandLine("/bin/sawtooth", plan.children[5]) + " ;;\n"), std::string::npos) << sl;
+  // The sweep-wide --set is baked into the frozen scene, not repeated per run.
+  EXPECT_EQ(par.find("solver.duration"), std::string::npos);
+  EXPECT_NE(plan.frozenText.find("\"duration\": 1"), std::string::npos);
+}
+
+TEST(SweepRunner, OneTinyRealRunThroughTheBinary) {
+  const fs::path d = tempDir("real");
+  writeText(d / "tiny.yaml",
+            "name: tiny\ninclude: " + std::string(SAWTOOTH_SOURCE_DIR) +
+                "/scenes/defaults.yaml\ncontainer: {teeth: 2, height: 8 cm}\n"
+                "gates: {left: {open_time: never}, right: {open_time: never}}\n"
+                "species: [{name: steel, count: 10}, {name: plastic, count: 10}]\n"
+                "solver: {integrator: verlet, dt: 1e-5 s, stiffness_cap: 2e7 Pa, duration: 0.002 s, settle_time: 0.001 s}\n"
+                "output: {render: false, snapshots: []}\nsweep: {seeds: 1}\n");
+  const SweepPlan plan = planSweep((d / "tiny.yaml").string(), (d / "out").string(), {}, false);
+  writeFrozenScene(plan);
+  const RunnerResult r = runChildren(plan.children, 1, SAWTOOTH_BINARY, nullptr, "test");
+  EXPECT_EQ(r.completed, 1) << "see " << plan.children[0].dir << "/log.txt";
+  EXPECT_TRUE(runIsDone(plan.children[0]));  // the hash we expect is the one the run wrote
+  const RunnerResult again = runChildren(plan.children, 1, SAWTOOTH_BINARY, nullptr, "test");
+  EXPECT_EQ(again.reused, 1);
+}
+
+}  // namespace
+}  // namespace saw

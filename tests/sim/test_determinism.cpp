@@ -1,0 +1,56 @@
+// Determinism (STYLE.md 15): the same scene twice, and with 1 and 2 threads, gives the same state hash.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "sim/world.h"
+#include "tests/sim/sim_test_support.h"
+
+namespace saw {
+namespace {
+
+// ~200 beads from the seeded random lattice, softened to the paper's dt (E'_cap = 2e7 Pa at dt = 1e-5 s,
+// physics.md §2.6) so that 2000 steps include the fall onto the teeth, bead-bead contacts, friction and
+// (after 10 ms of settling) the drive.
+Scene latticeScene(int threads) {
+  Scene s = paperDefaultScene();
+  s.species[test::kSteel].count = 100;
+  s.species[test::kPlastic].count = 100;
+  s.solver.dt = 1e-5;
+  s.solver.stiffnessCap = 2e7;
+  s.solver.settleTime = 0.01;
+  s.solver.seed = 12345;
+  s.solver.threads = threads;
+  return s;
+}
+
+std::uint64_t run(int threads, long steps) {
+  World w(latticeScene(threads), InitialFill::RandomLattice);
+  for (long k = 0; k < steps; ++k) w.step();
+  EXPECT_FALSE(w.aborted()) << w.abortReason();
+  EXPECT_GT(w.time(), 0) << "the drive never started";
+  return w.stateHash();
+}
+
+TEST(Determinism, SameSceneSameHash) {
+  const long steps = test::slowBuild() ? 1200 : 2000;
+  const std::uint64_t a = run(1, steps), b = run(1, steps);
+  EXPECT_EQ(a, b);
+  // The hash does see the state: one step more changes it.
+  EXPECT_NE(a, run(1, steps + 1));
+}
+
+TEST(Determinism, ThreadCountDoesNotChangeTheHash) {
+  const long steps = test::slowBuild() ? 1200 : 2000;
+  EXPECT_EQ(run(1, steps), run(2, steps));
+}
+
+// A different seed gives a different lattice mixture (the seed is used).
+TEST(Determinism, SeedMatters) {
+  Scene a = latticeScene(1), b = latticeScene(1);
+  b.solver.seed = 54321;
+  EXPECT_NE(World(a, InitialFill::RandomLattice).stateHash(), World(b, InitialFill::RandomLattice).stateHash());
+}
+
+}  // namespace
+}  // namespace saw
