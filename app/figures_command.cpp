@@ -20,6 +20,7 @@ namespace {
 
 const char* kUsage =
     "usage: sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
+    "                        [--compose-only]\n"
     "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ... fig8.png,\n"
     "  fig2b.mp4, fig2c.mp4, fig8.mp4 and the report (default DIR outputs/paper, quick: outputs/paper-quick;\n"
     "  report: REPRODUCTION.md for a full run of all figures, else DIR/REPRODUCTION.md).\n";
@@ -36,7 +37,8 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   FiguresContext ctx;
   try {
-    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes"}, {"--quick"});
+    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes"},
+                        {"--quick", "--compose-only"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
     ctx.quick = args.has("--quick");
     ctx.figures = args.options.count("--only") ? parseFigureList(args.value("--only", "")) : figureNames();
@@ -63,7 +65,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   }
   std::vector<ChildRun> all;
   for (auto& [stem, s] : ctx.sweeps) {
-    writeFrozenScene(s.plan);
+    if (!args.has("--compose-only")) writeFrozenScene(s.plan);
     all.insert(all.end(), s.plan.children.begin(), s.plan.children.end());
   }
   // Longest runs first, so that the two job slots finish together.
@@ -73,7 +75,9 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   std::fprintf(stderr, "figures %s%s: %zu runs from %zu scenes into %s, %d at once\n", names.c_str(),
                ctx.quick ? " (quick)" : "", all.size(), ctx.sweeps.size(), ctx.outDir.c_str(), ctx.jobs);
 
-  const RunnerResult r = runChildren(all, ctx.jobs, "/proc/self/exe", stderr, "figures");
+  // --compose-only: draw from the run folders as they are (e.g. after a run elsewhere), run nothing.
+  RunnerResult r;
+  if (!args.has("--compose-only")) r = runChildren(all, ctx.jobs, "/proc/self/exe", stderr, "figures");
   ctx.runWallSeconds = r.wallSeconds;
   ctx.failedRuns = r.failed;
   std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,

@@ -1,4 +1,5 @@
-// `sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]`:
+// `sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]
+//                   [--compose-only]`:
 // runs (or reuses) every run the requested figures need, composes DIR/fig2.png ... fig8.png and the
 // movies, and writes REPRODUCTION.md. Exit codes: 0 ok, 2 bad input (nothing ran), 3 some run failed
 // or a figure could not be drawn, 130/143 interrupted.

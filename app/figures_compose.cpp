@@ -204,11 +204,27 @@ FigureOutput fig8(const FiguresContext& ctx) {
   FigureOutput out{"fig8", {}, {}};
   const FigureSweep* s = sweepOf(ctx, "fig8_continuous", out);
   if (!s) return out;
+  // Completed runs only; when fewer than two completed, stopped runs join, truncated to the shortest.
   std::vector<SeriesTable> tabs;
+  std::size_t movieRun = firstSeedRuns(*s)[0];
+  bool haveMovieRun = false;
   for (std::size_t i = 0; i < s->plan.runs.size(); ++i) {
+    if (i >= s->rows.size() || s->rows[i].status != "completed") continue;
     SeriesTable t = loadSeries(*s, i);
     if (t.rows() > 0) tabs.push_back(std::move(t));
+    if (!haveMovieRun) movieRun = i, haveMovieRun = true;
   }
+  if (tabs.size() < 2) {
+    tabs.clear();
+    for (std::size_t i = 0; i < s->plan.runs.size(); ++i) {
+      SeriesTable t = loadSeries(*s, i);
+      if (t.rows() > 0) tabs.push_back(std::move(t));
+    }
+    out.problems.push_back("fewer than 2 completed runs: Fig. 8 averages the stopped runs up to the earliest stop");
+  }
+  for (std::size_t i = 0; i < s->rows.size(); ++i)
+    if (s->rows[i].status != "completed")
+      out.problems.push_back(s->plan.runs[i].folder + " is " + s->rows[i].status + " (see its log.txt)");
   if (tabs.empty()) {
     out.problems.push_back("fig8: no series");
   } else {
@@ -218,7 +234,7 @@ FigureOutput fig8(const FiguresContext& ctx) {
     win.columns = cum.columns;  // same column names, so one request plots both
     SeriesPlotRequest req;
     req.tables = {cum, win};
-    req.labels = {"exit flows, all so far (mean +- std, " + std::to_string(tabs.size()) + " seeds)",
+    req.labels = {"exit flows, all so far (mean +- std, " + std::to_string(tabs.size()) + " runs)",
                   "exit flows, last 2 s (mean +- std)"};
     req.yColumn = "q_exit";
     req.errColumn = "q_exit_err";
@@ -227,7 +243,7 @@ FigureOutput fig8(const FiguresContext& ctx) {
     plotSeries(req, ctx.outDir + "/fig8.png");
     out.files.push_back("fig8.png");
   }
-  copyMovie(ctx, out, runFolder(*s, firstSeedRuns(*s)[0]), "fig8.mp4");
+  copyMovie(ctx, out, runFolder(*s, movieRun), "fig8.mp4");
   return out;
 }
 

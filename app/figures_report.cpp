@@ -362,7 +362,10 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
       for (std::size_t i = 0; i < a.values.size(); ++i) axes += (i ? ", " : "") + a.values[i];
       axes += "}";
     }
-    o << "| `scenes/" << stem << ".yaml` | " << s.plan.runs.size() << " | " << s.plan.spec.seeds.size() << " | ["
+    int stopped = 0;
+    for (const RunSummary& r : s.rows) stopped += r.status != "completed";
+    o << "| `scenes/" << stem << ".yaml` | " << s.plan.runs.size()
+      << (stopped ? " (**" + std::to_string(stopped) + " not completed**, excluded)" : std::string()) << " | " << s.plan.spec.seeds.size() << " | ["
       << fmt("%.3g", s.plan.spec.averageFrom) << " s, end] | " << b << axes << " |\n";
   }
 

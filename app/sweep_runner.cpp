@@ -164,7 +164,7 @@ RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std:
     std::fflush(progress);
   };
 
-  report(true);
+  bool reportNow = true;
   while ((next < todo.size() || !running.empty())) {
     // Start runs up to the job limit.
     while (!gStop.load() && next < todo.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
@@ -180,6 +180,7 @@ RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std:
       }
       ++next;
     }
+    if (reportNow) report(true), reportNow = false;
     if (gStop.load()) {
       for (auto& [pid, i] : running) kill(pid, SIGTERM);
     }
@@ -200,12 +201,13 @@ RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std:
       doneCost += r.cost;
       running.erase(pid);
       started.erase(pid);
-      report(true);
+      reportNow = true;  // after the free slot is refilled, so the line counts the new run
       continue;
     }
     report(false);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  if (reportNow) report(true);
   res.interrupted = gStop.load() != 0;
   std::signal(SIGINT, oldInt);
   std::signal(SIGTERM, oldTerm);

@@ -305,7 +305,8 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
          " steps per shortest collision, E'_cap = " + capText(r.candidate.stiffnessCap) + ", " +
          dimensionWord(r.candidate.dimension) + ", " + dampingWord(r.candidate.damping) + "). Score " +
          fmt("%.2f", r.score) + " (limited by " + r.limitedBy + "), max overlap " +
-         fmt("%.2g", 100 * r.cellMaxOverlapOverD) + " % of d, |Δe| ≤ " + fmt("%.2g", r.restitutionErrorMax) +
+         fmt("%.2g", 100 * r.cellMaxOverlapOverD) + " % of d in the cell and " +
+         fmt("%.2g", 100 * r.dropMaxOverlapOverD) + " % in the head-on impacts, |Δe| ≤ " + fmt("%.2g", r.restitutionErrorMax) +
          "; cost " + fmt("%.3g", r.costPerSimSecond) + " s per simulated second for " + std::to_string(r.beads) +
          " beads (" + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " M particle-steps/s)";
     if (ref && std::isfinite(ref->costPerSimSecond))
@@ -345,11 +346,13 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
   for (std::size_t i : order) {
     const TradeoffResult& r = results[i];
     const TradeoffCandidate& c = r.candidate;
+    // An aborted run's cell-run distances cover only its first moments: not shown.
+    auto cell = [&](const char* f, double v) { return r.aborted ? std::string("–") : fmt(f, v); };
     s += "| " + r.name + " | " + nText(r) + " | " + fmt("%.3g", r.dt) + " | " + capText(c.stiffnessCap) + " | " +
          dimensionWord(c.dimension) + " | " + dampingWord(c.damping) + " | " + fmt("%.2g", r.restitutionErrorMax) +
          " | " + fmt("%.2g", std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD)) + " | " +
-         fmt("%.2g", r.energyResidual) + " | " + fmt("%.3g", r.rmsQ) + " | " + fmt("%+.3g", r.meanQDiff) + " | " +
-         fmt("%.3g", 1e3 * r.rmsDxCm) + " | " + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " | " +
+         cell("%.2g", r.energyResidual) + " | " + cell("%.3g", r.rmsQ) + " | " + cell("%+.3g", r.meanQDiff) + " | " +
+         cell("%.3g", 1e3 * r.rmsDxCm) + " | " + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " | " +
          fmt("%.3g", r.costPerSimSecond) + " | " + fmt("%.2g", r.score) + " | " + r.limitedBy + " | " +
          (r.onFront ? "**yes**" : "") + " | " + status(r) + " |\n";
   }
@@ -397,6 +400,17 @@ void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& p
   const double pad = 0.05 * std::max(xhi - xlo, 0.5);
   tol.x = {xlo - pad, xhi + pad};
   tol.y = {0, 0};
+  // An isolated point (NaN on both sides, no marker) is not drawn but widens the y range, so that the
+  // legend (drawn in the lower right) sits below the data.
+  double ylo = 0, yhi = 0;
+  for (const PlotCurve* c : {&gear, &verlet, &refc})
+    for (double y : c->y)
+      if (std::isfinite(y)) {
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+  tol.x.insert(tol.x.end(), {xhi, xhi, xhi});
+  tol.y.insert(tol.y.end(), {Sample::kNaN, ylo - 1.2 * (yhi - ylo), Sample::kNaN});
   PlotSpec spec;
   spec.title = "Speed against accuracy (aborted runs not shown)";
   spec.xLabel = "log#d10#u cost [wall s per simulated s]";

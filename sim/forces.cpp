@@ -61,7 +61,8 @@ void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceCon
     const Vec3 d = xi - load<kSlab>(p.pos, j);
     const Real sumR = ri + p.radius[j];
     const Real dist2 = d.squaredNorm();
-    if (dist2 >= sumR * sumR) {
+    // Coincident centres (dist2 = 0) have no normal: skipped rather than turned into NaN.
+    if (dist2 >= sumR * sumR || dist2 == 0) {
       sc.touching[k] = 0;
       continue;
     }

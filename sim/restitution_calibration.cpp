@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace saw {
 namespace {
@@ -54,6 +57,15 @@ CollisionOutcome simulateUnitCollision(CollisionLaw law, Real beta, bool clampAt
 
 Real calibrateBeta(CollisionLaw law, Real e, bool clampAttractive) {
   if (e >= 1) return 0;
+  // A pure function of its arguments that costs ~0.1 s: remember results (sweeps and tests build many
+  // worlds with the same few restitution coefficients).
+  static std::mutex mutex;
+  static std::map<std::tuple<int, Real, bool>, Real> cache;
+  const auto key = std::make_tuple(static_cast<int>(law), e, clampAttractive);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
   Real lo = 0, hi = 0.5;
   while (simulateUnitCollision(law, hi, clampAttractive).restitution > e && hi < 1e3) hi *= 2;
   for (int it = 0; it < 60 && hi - lo > 1e-12 * hi; ++it) {
@@ -63,7 +75,10 @@ Real calibrateBeta(CollisionLaw law, Real e, bool clampAttractive) {
     else
       hi = mid;
   }
-  return 0.5 * (lo + hi);
+  const Real beta = 0.5 * (lo + hi);
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.emplace(key, beta);
+  return beta;
 }
 
 Real tsujiAlpha(Real e) {

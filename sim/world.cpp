@@ -64,7 +64,8 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   neighbours_.configure(-maxDiameter_, c.length() + maxDiameter_, -maxDiameter_, c.height + maxDiameter_,
                         maxDiameter_, 0.1 * maxDiameter_);
   // Runaway guard: far above any speed the drive or a fall through the cell can produce.
-  speedLimit_ = 10 * (2 * drivePeakSpeed(scene_.drive) + std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
+  speedLimit_ = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
+                                                      std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
 
   int total = 0;
   for (const Species& s : scene_.species) total += s.count;

@@ -2,8 +2,13 @@
 // solver's own contact table) and a scale knob for slow (sanitizer / Debug) builds.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "sim/scene.h"
 #include "sim/world.h"
@@ -85,6 +90,20 @@ inline Hertz hertzPair(const Scene& s, int i, int j) {
   h.modulus = 1 / (invModulus(a.youngs, a.poisson) + invModulus(b.youngs, b.poisson));
   h.K = 4.0 / 3.0 * h.modulus * std::sqrt(h.rEff);
   return h;
+}
+
+// A measured value in the test report (--gtest_output=xml/json), for comparing with physics.md.
+inline void record(const std::string& key, double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", value);
+  ::testing::Test::RecordProperty(key, buf);
+}
+
+// Both integrators; slow builds run the heavy physics tests with Gear only (the paper's scheme; the
+// Verlet paths stay covered by the cheaper T1, T3, T6 and T8 tests).
+inline std::vector<Integrator> heavyIntegrators() {
+  if (slowBuild()) return {Integrator::Gear5};
+  return {Integrator::Gear5, Integrator::Verlet};
 }
 
 inline const char* name(Integrator i) { return i == Integrator::Gear5 ? "Gear5" : "Verlet"; }

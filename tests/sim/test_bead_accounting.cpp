@@ -35,7 +35,7 @@ TEST(BeadAccounting, InletBalancesExits) {
   for (int k = 0; k < 10; ++k) w.addBead(k % 2, Vec3(0.12 + 0.02 * k, 0.025, z));
   const BeadCounts& c = w.counts();
   ASSERT_EQ(c.initial, 18);
-  const long steps = test::slowBuild() ? 3000 : 8000;
+  const long steps = 8000;  // cheap (18 beads): the same in slow builds
   for (long k = 0; k < steps; ++k) {
     w.step();
     ASSERT_FALSE(w.aborted()) << w.abortReason();

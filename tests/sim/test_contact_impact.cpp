@@ -85,6 +85,10 @@ TEST(T1NormalImpact, ElasticMatchesHertz) {
       EXPECT_NEAR(hz.maxOverlap(c.v0), c.dmax, 5e-4 * c.dmax);
       const Impact r = floorImpact(s, c.sp, c.v0, integ);
       const Real dt = hz.contactTime(c.v0) / 50;
+      const std::string key = std::string("T1a_") + test::name(integ) + "_" + s.species[c.sp].name + "_v" + std::to_string(c.v0);
+      test::record(key + "_e", r.restitution);
+      test::record(key + "_tc", r.contactTime);
+      test::record(key + "_dmax", r.maxOverlap);
       EXPECT_NEAR(r.restitution, 1.0, 1e-4);
       EXPECT_NEAR(r.contactTime, c.tc, 2 * dt + 1e-3 * c.tc);
       EXPECT_NEAR(r.maxOverlap, c.dmax, 2e-3 * c.dmax);
@@ -112,6 +116,11 @@ TEST(T1NormalImpact, DampedHitsTargetRestitution) {
         const test::Hertz hz = test::hertzWall(s, sp);
         const bool steel = sp == kSteel;
         const Real e = steel ? 0.700 : 0.870;
+        const std::string key = std::string("T1b_") + (mode == DampingMode::Tsuji ? "tsuji_" : "calibrated_") +
+                                test::name(integ) + "_" + s.species[sp].name;
+        test::record(key + "_e", r.restitution);
+        test::record(key + "_tcRatio", r.contactTime / hz.contactTime(v0));
+        test::record(key + "_dmaxRatio", r.maxOverlap / hz.maxOverlap(v0));
         EXPECT_NEAR(r.restitution, e, 3e-3);
         const CollisionLaw law = mode == DampingMode::Tsuji ? CollisionLaw::Tsuji : CollisionLaw::SqrtDelta;
         const CollisionOutcome unit = simulateUnitCollision(law, calibrateBeta(law, e, true), true);
@@ -137,7 +146,9 @@ TEST(T1NormalImpact, PaperLiteralRestitution) {
       Scene s = test::flatFloorScene();
       s.model.damping = DampingMode::PaperLiteral;
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " " << s.species[c.sp].name << " v0=" << c.v0);
-      EXPECT_NEAR(floorImpact(s, c.sp, c.v0, integ).restitution, c.e, 3e-3);
+      const Real e = floorImpact(s, c.sp, c.v0, integ).restitution;
+      test::record(std::string("T1c_") + test::name(integ) + "_" + s.species[c.sp].name + "_v" + std::to_string(c.v0), e);
+      EXPECT_NEAR(e, c.e, 3e-3);
     }
 }
 
@@ -152,7 +163,9 @@ TEST(T1NormalImpact, PaperCalibratedVelocityScaling) {
       s.model.calibrationSpeed = 0.5;
       s.model.clampAttractive = false;
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " v0=" << v0);
-      EXPECT_NEAR(floorImpact(s, kSteel, v0, integ).restitution, e, 3e-3);
+      const Real eMeasured = floorImpact(s, kSteel, v0, integ).restitution;
+      test::record(std::string("T1d_") + test::name(integ) + "_v" + std::to_string(v0), eMeasured);
+      EXPECT_NEAR(eMeasured, e, 3e-3);
     }
 }
 
@@ -169,14 +182,17 @@ TEST(T1NormalImpact, PaperCalibratedVelocityScalingClamped) {
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " v0=" << v0);
       const Real e = simulateUnitCollision(CollisionLaw::SqrtDelta, bStar * std::pow(v0 / 0.5, 0.2), true).restitution;
       EXPECT_NEAR(e, v0 < 1 ? 0.771 : 0.626, 6e-3);
-      EXPECT_NEAR(floorImpact(s, kSteel, v0, integ).restitution, e, 3e-3);
+      const Real eMeasured = floorImpact(s, kSteel, v0, integ).restitution;
+      test::record(std::string("T1d_clamped_") + test::name(integ) + "_v" + std::to_string(v0), eMeasured);
+      test::record(std::string("T1d_clamped_expected_v") + std::to_string(v0), e);
+      EXPECT_NEAR(eMeasured, e, 3e-3);
     }
 }
 
 // T2: drop test with gravity (physics.md §3 T2). Tsuji damping, so e = 0.7 at every impact speed.
 TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
   const Real H = 0.05, g = 9.81;
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     Scene s = test::flatFloorScene();
     s.model.damping = DampingMode::Tsuji;
@@ -198,6 +214,9 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
       vBefore = p.vel[1][0];
       w.step();
     }
+    const std::string key = std::string("T2_") + test::name(integ);
+    test::record(key + "_tImpact", w.time());
+    test::record(key + "_vImpact", -vBefore);
     EXPECT_NEAR(w.time(), tImpact, dt);
     EXPECT_NEAR(-vBefore, vImpact, g * dt);
     // Rebound apex H1 = e^2 H = 24.50 mm. Tolerance (physics.md §3 T2): 2 de (de = 2.1e-3, damped
@@ -208,6 +227,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
       w.step();
       apex = std::max(apex, p.pos[1][0] - R);
     }
+    test::record(key + "_apex", apex);
     EXPECT_NEAR(apex, 0.49 * H, 0.49 * H * (2 * 2.1e-3 / 0.7 + 1e-3));
     EXPECT_NEAR(0.49 * H, 0.02450, 1e-6);
     // Settling: the bounces form a geometric series that ends (Zeno) after t0 (1 + 2e/(1 - e)) =
@@ -215,6 +235,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
     w.advanceTo(test::slowBuild() ? 0.65 : 0.8);
     const Real deltaS = std::pow(test::massOf(s.species[kSteel]) * g / hz.K, 2.0 / 3.0);
     EXPECT_NEAR(deltaS, 1.021e-7, 1e-3 * 1.021e-7);
+    test::record(key + "_staticOverlap", R - p.pos[1][0]);
     EXPECT_NEAR(R - p.pos[1][0], deltaS, 0.01 * deltaS);
     EXPECT_LT(std::abs(p.vel[1][0]), 1e-5);
   }
@@ -223,7 +244,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
 // T2 static overlap for plastic: placed touching the floor, settled for 20 ms (the contact oscillation
 // at ~1e4 rad/s is damped within ~5 ms), overlap (m g / K)^(2/3) = 4.43e-8 m +-1 % (physics.md §3 T2).
 TEST(T2DropTest, PlasticStaticOverlap) {
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     Scene s = test::flatFloorScene();
     s.solver.integrator = integ;
@@ -235,6 +256,7 @@ TEST(T2DropTest, PlasticStaticOverlap) {
     const test::Hertz hz = test::hertzWall(s, kPlastic);
     const Real deltaS = std::pow(test::massOf(s.species[kPlastic]) * 9.81 / hz.K, 2.0 / 3.0);
     EXPECT_NEAR(deltaS, 4.43e-8, 0.01 * 4.43e-8);
+    test::record(std::string("T2_plastic_staticOverlap_") + test::name(integ), R - w.particles().pos[1][0]);
     EXPECT_NEAR(R - w.particles().pos[1][0], deltaS, 0.01 * deltaS);
   }
 }
@@ -313,6 +335,11 @@ TEST(T3HeadOn, SteelOnPlastic) {
       Scene s = test::flatFloorScene();
       for (Species& sp : s.species) sp.restitution = 1;
       const HeadOn r = headOn(s, kSteel, 0.5, kPlastic, 0, integ);
+      const std::string key = std::string("T3_e1_") + test::name(integ);
+      test::record(key + "_vs", r.v1);
+      test::record(key + "_vp", r.v2);
+      test::record(key + "_dP", r.maxMomentumError);
+      test::record(key + "_tc", r.contactTime);
       EXPECT_LT(r.maxMomentumError, 1e-12);
       EXPECT_NEAR(r.v1, postVelocity(s, 1, true), 4e-5 * 0.5);
       EXPECT_NEAR(r.v2, postVelocity(s, 1, false), 4e-5 * 0.5);
@@ -326,6 +353,10 @@ TEST(T3HeadOn, SteelOnPlastic) {
       // Geometric mixing sqrt(0.70 * 0.87) = 0.7804, calibrated at the impact speed 0.5 m/s.
       Scene s = test::flatFloorScene();
       const HeadOn r = headOn(s, kSteel, 0.5, kPlastic, 0, integ);
+      const std::string key = std::string("T3_e07804_") + test::name(integ);
+      test::record(key + "_vs", r.v1);
+      test::record(key + "_vp", r.v2);
+      test::record(key + "_dP", r.maxMomentumError);
       EXPECT_LT(r.maxMomentumError, 1e-12);
       EXPECT_NEAR(r.v1, postVelocity(s, std::sqrt(0.70 * 0.87), true), 3e-3 * 0.5);
       EXPECT_NEAR(r.v2, postVelocity(s, std::sqrt(0.70 * 0.87), false), 3e-3 * 0.5);
@@ -341,6 +372,8 @@ TEST(T3HeadOn, SteelSteelSwap) {
     Scene s = test::flatFloorScene();
     for (Species& sp : s.species) sp.restitution = 1;
     const HeadOn r = headOn(s, kSteel, 0.25, kSteel, -0.25, integ);
+    test::record(std::string("T3_ss_") + test::name(integ) + "_v1", r.v1);
+    test::record(std::string("T3_ss_") + test::name(integ) + "_tc", r.contactTime);
     EXPECT_NEAR(r.v1, -0.25, 4e-5 * 0.5);
     EXPECT_NEAR(r.v2, 0.25, 4e-5 * 0.5);
     const Real tc = test::hertzPair(s, kSteel, kSteel).contactTime(0.5);

@@ -145,6 +145,7 @@ StaticProbe probeScene() {
   s.scene.container.asymmetry = 0.3;
   s.scene.container.orientation = ToothOrientation::SteepLeft;
   s.scene.model.gravity = 0;
+  s.scene.model.damping = DampingMode::PaperLiteral;  // beads at rest: damping plays no role
   test::removeFriction(s.scene);
   const Real L = s.scene.container.period, W = 0.3 * L, h = 0.014;
   auto normal = [](Vec2 a, Vec2 b) {

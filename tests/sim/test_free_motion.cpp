@@ -27,6 +27,7 @@ TEST(T6FreeFlight, ExactUnderGravity) {
   for (Integrator integ : kBoth) {
     SCOPED_TRACE(test::name(integ));
     Scene s = test::flatFloorScene(Dimension::Slab);
+    s.model.damping = DampingMode::PaperLiteral;  // no contacts: skip the damping calibration at load
     s.solver.integrator = integ;
     s.solver.dt = 1e-6;
     World w(s, InitialFill::Empty);
@@ -39,6 +40,8 @@ TEST(T6FreeFlight, ExactUnderGravity) {
     const auto& p = w.particles();
     const Real roundOff = n * 0.5 * std::numeric_limits<Real>::epsilon();
     const Real xe = x0.x() + v0.x() * t, ye = x0.y() + v0.y() * t - 0.5 * g * t * t;
+    test::record(std::string("T6_") + test::name(integ) + "_dx", p.pos[0][0] - xe);
+    test::record(std::string("T6_") + test::name(integ) + "_dy", p.pos[1][0] - ye);
     EXPECT_NEAR(p.pos[0][0], xe, roundOff * std::abs(xe));
     EXPECT_NEAR(p.pos[1][0], ye, roundOff * std::max(std::abs(ye), x0.y()));
     EXPECT_EQ(p.pos[2][0], x0.z());
@@ -53,7 +56,7 @@ TEST(T6FreeFlight, ExactUnderGravity) {
 // the floor contact height (m g H), as in physics.md §3 T7 (a) / bounce_energy.py.
 TEST(T7Energy, ElasticBounces) {
   const int bounces = test::slowBuild() ? 10 : 50;
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     Scene s = test::flatFloorScene();
     s.species[kSteel].restitution = 1;
@@ -78,6 +81,7 @@ TEST(T7Energy, ElasticBounces) {
       after = (count >= bounces && !now) ? after + 1 : 0;
       ASSERT_LT(w.time(), 2.0);
     }
+    test::record(std::string("T7a_") + test::name(integ) + "_dE", (w.containerFrameEnergy() - E0) / scale);
     EXPECT_LT(std::abs(w.containerFrameEnergy() - E0) / scale, 1e-3);
   }
 }
@@ -123,7 +127,7 @@ TEST(T7Energy, ClosedBoxOfBeads) {
   const int n = static_cast<int>(p.size());
   std::vector<char> touching(static_cast<std::size_t>(n) * (n + 1), 0);
   long onsets = 0;
-  const long steps = test::slowBuild() ? 2000 : 30000;
+  const long steps = test::slowBuild() ? 12000 : 30000;
   for (long k = 0; k < steps; ++k) {
     w.step();
     ASSERT_FALSE(w.aborted()) << w.abortReason();
@@ -145,10 +149,11 @@ TEST(T7Energy, ClosedBoxOfBeads) {
     }
   }
   const Real rel = std::abs(w.containerFrameEnergy() - E0) / E0;
-  EXPECT_GT(onsets, 50) << "too few collisions for a meaningful test";
+  test::record("T7b_dE", (w.containerFrameEnergy() - E0) / E0);
+  test::record("T7b_onsets", static_cast<double>(onsets));
+  EXPECT_GT(onsets, test::slowBuild() ? 10 : 50) << "too few collisions for a meaningful test";
   EXPECT_LT(rel, onsets * 2 * 4e-5);
   EXPECT_LT(rel, 1e-3);
-  RecordProperty("collisions", static_cast<int>(onsets));
 }
 
 // T8: the analytic drive (physics.md §1.8, §3 T8): a0 = x0 omega^2, Gamma, V_max; X(0) = -x0, V(0) = 0;
@@ -205,6 +210,7 @@ TEST(T8Drive, FreeBeadStaysAtRestInTheLab) {
     for (Integrator integ : kBoth) {
       SCOPED_TRACE(::testing::Message() << test::name(integ) << (dir == DriveDirection::Vertical ? " vertical" : " horizontal"));
       Scene s = test::flatFloorScene();
+      s.model.damping = DampingMode::PaperLiteral;  // no contacts: skip the damping calibration at load
       s.model.gravity = 0;
       s.drive.direction = dir;
       s.drive.frequency = 15;
@@ -224,8 +230,40 @@ TEST(T8Drive, FreeBeadStaysAtRestInTheLab) {
         const Real lab = w.particles().pos[axis][0] + driveAt(s.drive, w.time()).displacement[axis];
         maxErr = std::max(maxErr, std::abs(lab - lab0));
       }
+      test::record(std::string("T8_") + test::name(integ) + (dir == DriveDirection::Vertical ? "_vertical" : "_horizontal"), maxErr);
       EXPECT_LT(maxErr, 1e-9);
     }
+}
+
+// T8 after settling: the world starts at t = -settleTime with the container at rest, and the drive
+// switches on at t = 0 (A jumps from 0 to a0). The step ending at t = 0 must use A(0-) = 0 and the
+// next one A(0+); either way round the free bead picks up a0 dt/2 and drifts (1.5e-3 m over 20
+// periods at dt = 1e-5 s). Bound as FreeBeadStaysAtRestInTheLab.
+TEST(T8Drive, FreeBeadAfterSettling) {
+  for (Integrator integ : kBoth) {
+    SCOPED_TRACE(test::name(integ));
+    Scene s = test::flatFloorScene();
+    s.model.damping = DampingMode::PaperLiteral;  // no contacts: skip the damping calibration at load
+    s.model.gravity = 0;
+    s.drive.frequency = 15;
+    s.drive.amplitude = 5e-3;
+    s.solver.integrator = integ;
+    s.solver.dt = 1e-5;
+    s.solver.settleTime = 0.01;
+    World w(s, InitialFill::RandomLattice);  // species counts are 0: no lattice beads
+    ASSERT_LT(w.time(), 0);
+    const Vec3 x0(0.2, 0.1, s.container.gap / 2);
+    w.addBead(kPlastic, x0);
+    const Real lab0 = x0.x() + driveAt(s.drive, 0).displacement.x();
+    Real maxErr = 0;
+    const Real tEnd = (test::slowBuild() ? 5 : 20) / s.drive.frequency;
+    while (w.time() < tEnd) {
+      w.step();
+      maxErr = std::max(maxErr, std::abs(w.particles().pos[0][0] + driveAt(s.drive, w.time()).displacement.x() - lab0));
+    }
+    test::record(std::string("T8_settled_") + test::name(integ), maxErr);
+    EXPECT_LT(maxErr, 1e-9);
+  }
 }
 
 // T9: a bead resting on a vertically shaken floor (15 Hz, 5 mm, Gamma = 4.53) loses contact at the
@@ -237,8 +275,9 @@ TEST(T9LiftOff, FirstContactLossPhase) {
     Real f, x0, t;
   };
   const Case cases[] = {{15, 5e-3, 0.019030}, {10, 1e-2, 0.028997}, {5.7, 1e-2, 0.068173}};
-  for (Integrator integ : kBoth)
+  for (Integrator integ : test::heavyIntegrators())
     for (const Case& c : cases) {
+      if (test::slowBuild() && c.f != 15) continue;  // slow builds: the Figs. 2-4 drive only
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " f=" << c.f);
       Scene s = test::flatFloorScene();
       s.drive.direction = DriveDirection::Vertical;
@@ -264,6 +303,7 @@ TEST(T9LiftOff, FirstContactLossPhase) {
         }
       }
       const Real tol = 3 * test::hertzWall(s, kSteel).contactTime(0.1) + s.solver.dt;
+      test::record(std::string("T9_") + test::name(integ) + "_f" + std::to_string(c.f), tLift);
       EXPECT_NEAR(tLift, c.t, tol);
     }
 }

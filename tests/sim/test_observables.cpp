@@ -42,6 +42,7 @@ TEST(T11Diagnostics, HalvesAndCentreOfMass) {
 // Delta x_cm equal to the mean-x difference of the placed beads (1e-12 m: sums of 50 numbers).
 TEST(T11Diagnostics, SampleOnHandPlacedBeads) {
   Scene s = test::flatFloorScene();
+  s.model.damping = DampingMode::PaperLiteral;  // no contacts: skip the damping calibration at load
   s.model.gravity = 0;
   World w(s, InitialFill::Empty);
   ASSERT_EQ(w.heavySpecies(), kSteel);
@@ -78,17 +79,20 @@ TEST(T11Diagnostics, SampleOnHandPlacedBeads) {
 // midline. Margins are 0.5 x0 = 2.5 mm, far above the integration error of a free bead (T8).
 TEST(T11Diagnostics, ContainerFrameHalvesWhileDisplaced) {
   Scene s = test::flatFloorScene();
+  s.model.damping = DampingMode::PaperLiteral;  // no contacts: skip the damping calibration at load
   s.model.gravity = 0;
   s.drive.frequency = 15;
   s.drive.amplitude = 5e-3;
-  s.solver.dt = 1e-5;
   const Real x0 = s.drive.amplitude, T = 1 / s.drive.frequency;
+  s.solver.dt = T / 6000;  // T/2 and T are whole steps
   World w(s, InitialFill::Empty);
   const Real mid = s.container.length() / 2, z = s.container.gap / 2;
   w.addBead(kSteel, Vec3(mid + 1.5 * x0, 0.1, z));
-  w.addBead(kPlastic, Vec3(mid + 0.5 * x0, 0.1, z));
+  w.addBead(kPlastic, Vec3(mid + 0.5 * x0, 0.12, z));  // 2 cm higher: the two never touch
   const auto& p = w.particles();
   w.advanceTo(T / 2);
+  ASSERT_FALSE(w.aborted()) << w.abortReason();
+  EXPECT_NEAR(w.time(), T / 2, 1e-12);
   Sample a = w.sample();
   EXPECT_NEAR(a.containerX, x0, 1e-9);
   EXPECT_EQ(a.nLeftHeavy, 1);

@@ -90,19 +90,32 @@ TEST(RuntimeMonitor, HugeOverlapStops) {
   expectFrozen(w);
 }
 
-// Two beads at the same centre have no contact normal (0/0): the force is NaN. Without the guard the
-// NaN would spread to every bead it touches and into the output; the monitor stops at the first
-// non-finite velocity and names it.
+// A non-finite velocity (here planted directly, as corrupted input or an overflow would leave it).
+// Without the guard the NaN would spread to every bead it touches and into the output; the monitor
+// stops at the first non-finite velocity and names it.
 TEST(RuntimeMonitor, NanIsCaught) {
+  Scene s = test::flatFloorScene();
+  s.solver.dt = 1e-6;
+  World w(s, InitialFill::Empty);
+  w.addBead(kSteel, Vec3(0.2, 0.05, s.container.gap / 2));
+  w.addBead(kSteel, Vec3(0.1, 0.05, s.container.gap / 2), Vec3(std::nan(""), 0, 0));
+  runUntilAbort(w, 10);
+  ASSERT_TRUE(w.aborted());
+  EXPECT_TRUE(contains(w.abortReason(), "NaN")) << w.abortReason();
+  expectFrozen(w);
+}
+
+// Two beads at the same centre have no contact normal (0/0). The pair kernel skips such a pair
+// instead of producing a NaN force, so the run goes on with finite state.
+TEST(RuntimeMonitor, CoincidentCentresGiveNoNan) {
   Scene s = test::flatFloorScene();
   s.solver.dt = 1e-6;
   World w(s, InitialFill::Empty);
   w.addBead(kSteel, Vec3(0.2, 0.05, s.container.gap / 2));
   w.addBead(kSteel, Vec3(0.2, 0.05, s.container.gap / 2));
   runUntilAbort(w, 10);
-  ASSERT_TRUE(w.aborted());
-  EXPECT_TRUE(contains(w.abortReason(), "NaN")) << w.abortReason();
-  expectFrozen(w);
+  EXPECT_FALSE(w.aborted()) << w.abortReason();
+  EXPECT_TRUE(stateFinite(w));
 }
 
 // A resolved run (50 steps per collision) is not stopped and reports its diagnostics.

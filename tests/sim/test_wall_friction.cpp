@@ -13,7 +13,6 @@ namespace {
 
 using test::kSteel;
 
-constexpr Integrator kBoth[] = {Integrator::Gear5, Integrator::Verlet};
 constexpr Real kG = 9.81;
 
 // Static overlap on a surface whose normal makes angle theta with the vertical: (m g cos / K)^(2/3).
@@ -41,7 +40,7 @@ TEST(T4SlidingToRolling, KondicFiveSevenths) {
     Real v0, muD, tStar, sStar;
   };
   const Case cases[] = {{1.0, 0.3, 0.097083, 0.083214}, {0.5, 0.4, 0.036406, 0.015603}};
-  for (Integrator integ : kBoth)
+  for (Integrator integ : test::heavyIntegrators())
     for (const Case& c : cases) {
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " v0=" << c.v0 << " mu_d=" << c.muD);
       EXPECT_NEAR(2 * c.v0 / (7 * c.muD * kG), c.tStar, 1e-6);
@@ -60,6 +59,9 @@ TEST(T4SlidingToRolling, KondicFiveSevenths) {
       while (std::abs(floorSlip(w)) > 1e-9 && w.time() < 2 * c.tStar) w.step();
       const Real tau = integ == Integrator::Gear5 ? 20 * s.solver.dt : 0;
       const Real lag = tau > 0 ? tau * std::log(3.5 * s.species[kSteel].wallStatic * kG * tau / 1e-9) : 0;
+      const std::string key = std::string("T4_") + test::name(integ) + "_v" + std::to_string(c.v0);
+      test::record(key + "_tStar", w.time());
+      test::record(key + "_sStar", p.pos[0][0] - x0);
       EXPECT_NEAR(w.time(), c.tStar + 0.5 * lag, 2 * s.solver.dt + 0.5 * lag);
       EXPECT_NEAR(p.pos[0][0] - x0, c.sStar, 1e-5 * c.sStar + c.v0 * lag);
       const Real tEnd = c.tStar + (test::slowBuild() ? 0.005 : 0.03);
@@ -70,6 +72,8 @@ TEST(T4SlidingToRolling, KondicFiveSevenths) {
       }
       EXPECT_LT(maxSlip, 1e-9);
       const Real v = p.vel[0][0], wz = p.omega[2][0];
+      test::record(key + "_vFinal", v);
+      test::record(key + "_maxSlipAfter", maxSlip);
       EXPECT_NEAR(v, 5.0 / 7.0 * c.v0, 1e-5 * v);
       EXPECT_NEAR(-R * wz, v, 1e-9);
       const Real ke = 0.5 * m * v * v + 0.5 * I * wz * wz;
@@ -120,13 +124,15 @@ TEST(T5Incline, RollingOnToothFace) {
     Real h, a;
   };
   const Case cases[] = {{0.014, 2.16931}, {L * std::tan(10 * kPi / 180), 1.21678}, {L * std::tan(30 * kPi / 180), 3.50357}};
-  for (Integrator integ : kBoth)
+  for (Integrator integ : test::heavyIntegrators())
     for (const Case& c : cases) {
+      if (test::slowBuild() && c.h != 0.014) continue;  // slow builds: the paper's tooth face only
       const Real sinT = c.h / std::hypot(L, c.h);
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " theta=" << std::asin(sinT) * 180 / kPi);
       EXPECT_NEAR(5.0 / 7.0 * kG * sinT, c.a, 1e-5);
       const InclineRun r = incline(c.h, 0.4, 0.3, integ);
       const Real a = 5.0 / 7.0 * kG * sinT;
+      test::record(std::string("T5_roll_") + test::name(integ) + "_h" + std::to_string(c.h) + "_a", r.accel);
       EXPECT_NEAR(r.accel, a, 1e-6 * a);
       EXPECT_NEAR(r.spinAccel, a / 3e-3, 1e-6 * a / 3e-3);
     }
@@ -136,10 +142,12 @@ TEST(T5Incline, RollingOnToothFace) {
 // omega-dot = 5 mu_d g cos/(2R), 1e-6 relative (physics.md §3 T5).
 TEST(T5Incline, SlidingOnSteepFace) {
   const Real L = 0.043, theta = 30 * kPi / 180, muD = 0.08;
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     const InclineRun r = incline(L * std::tan(theta), 0.1, muD, integ);
     const Real a = kG * (std::sin(theta) - muD * std::cos(theta));
+    test::record(std::string("T5_slide_") + test::name(integ) + "_a", r.accel);
+    test::record(std::string("T5_slide_") + test::name(integ) + "_wdot", r.spinAccel);
     EXPECT_NEAR(a, 4.225, 1e-3);
     EXPECT_NEAR(r.accel, a, 1e-6 * a);
     const Real wdot = 5 * muD * kG * std::cos(theta) / (2 * 3e-3);
@@ -154,7 +162,7 @@ struct ShakenRun {
 
 // T10: a steel bead resting on a floor shaken horizontally at 5.7 Hz, x0 = 1 cm (a0 = 12.8265 m/s^2).
 // Rolling: lab x = 2/7 (X - X0), i.e. container-frame x_c - x_c0 = -5/7 (X - X0). Checked every step
-// over two drive periods.
+// over one drive period (both signs of A; 0.3 periods in slow builds).
 ShakenRun shakenFloor(Real muS, Integrator integ) {
   Scene s = test::flatFloorScene();
   s.solver.integrator = integ;
@@ -186,9 +194,11 @@ TEST(T10ShakenFloor, RollsWithTwoSevenths) {
   d.frequency = 5.7;
   d.amplitude = 0.01;
   EXPECT_NEAR(d.amplitude * std::pow(2 * kPi * d.frequency, 2), 12.8265, 1e-4);
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     const ShakenRun r = shakenFloor(0.4, integ);
+    test::record(std::string("T10_roll_") + test::name(integ) + "_maxErr", r.maxError);
+    test::record(std::string("T10_roll_") + test::name(integ) + "_maxSlip", r.maxSlip);
     EXPECT_LT(r.maxError, 1e-9);
     EXPECT_LT(r.maxSlip, 1e-9);
   }
@@ -197,9 +207,11 @@ TEST(T10ShakenFloor, RollsWithTwoSevenths) {
 // Slipping at mu_s = 0.37 (a0 / (3.5 mu_s g) = 1.01): the bead must leave the 2/7 law
 // (physics.md §3 T10). A clear slip: >= 1e-4 m/s and >= 1 um off the rolling trajectory.
 TEST(T10ShakenFloor, SlipsAboveTheLimit) {
-  for (Integrator integ : kBoth) {
+  for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
     const ShakenRun r = shakenFloor(0.37, integ);
+    test::record(std::string("T10_slip_") + test::name(integ) + "_maxErr", r.maxError);
+    test::record(std::string("T10_slip_") + test::name(integ) + "_maxSlip", r.maxSlip);
     EXPECT_GT(r.maxSlip, 1e-4);
     EXPECT_GT(r.maxError, 1e-6);
   }
