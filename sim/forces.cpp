@@ -194,8 +194,11 @@ void wallForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext&
           c2.x() + ri < face.lo.x())
         continue;
       const FaceDistance fd = distanceToFace(face, c2);
-      // One-sided: a bead more than R behind a face is on its far side (e.g. outside an open gate).
-      if (fd.inside && fd.signedDistance < ri && fd.signedDistance > -ri)
+      // One-sided. End walls act only on beads whose centre is inside the cell: a bead whose centre has
+      // crossed an end wall is leaving through a gate (or has tunnelled, which boundaries() reports) and
+      // must not be pushed back through the wall. Base and top also catch a centre up to R behind them.
+      const Real behind = face.kind == WallKind::EndWall ? 0 : -ri;
+      if (fd.inside && fd.signedDistance < ri && fd.signedDistance > behind)
         addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams);
     }
     for (int vIndex : g.bucketVertices[bucket]) {

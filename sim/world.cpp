@@ -76,6 +76,8 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
     time_ = startTime_ = -scene_.solver.settleTime;
   }
   counts_.initial = static_cast<int>(p_.size());
+  // A gate whose time has already come is open from the first force evaluation.
+  updateGates();
 }
 
 int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega) {
@@ -203,23 +205,18 @@ void World::advanceTo(Real t) {
 
 void World::boundaries() {
   const Container& c = scene_.container;
-  // Gates open at their time: the end walls get an opening with two convex edges.
-  const bool lo = c.left.enabled && time_ >= c.left.openTime, ro = c.right.enabled && time_ >= c.right.openTime;
-  if (lo != leftOpen_ || ro != rightOpen_) {
-    leftOpen_ = lo;
-    rightOpen_ = ro;
-    geometry_ = buildGeometry(scene_, lo, ro, maxDiameter_ / 2);
-    outline_ = buildOutline(scene_, time_);
-  }
-  // Beads leave through an open gate once wholly outside; anywhere else outside the cell is an error.
+  updateGates();
+  // A bead leaves through an open gate when its centre crosses the end wall's plane inside the opening
+  // (it is then half out and moving out; the end wall no longer acts on it). A centre crossing the plane
+  // anywhere else has tunnelled through a wall: an error.
   for (std::size_t k = p_.size(); k-- > 0;) {
     const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
-    const bool outLeft = x < -r, outRight = x > geometry_.length + r;
+    const bool outLeft = x < 0, outRight = x > geometry_.length;
     if (outLeft || outRight) {
       const bool open = outLeft ? leftOpen_ : rightOpen_;
       const Real lower = outLeft ? geometry_.leftLower : geometry_.rightLower;
       const Real upper = outLeft ? geometry_.leftUpper : geometry_.rightUpper;
-      if (open && y > lower - r && y < upper + r) {
+      if (open && y > lower && y < upper) {
         const int side = outLeft ? 0 : 1, sp = p_.species[k];
         if (sp == heavy_ || sp == light_) {
           const int kind = sp == heavy_ ? 0 : 1;
@@ -246,6 +243,18 @@ void World::boundaries() {
     }
   }
   if (scene_.inlet.enabled && counts_.pending > 0 && steps_ % 100 == 0) tryInsert();
+}
+
+void World::updateGates() {
+  // Gates open at their time: the end walls get an opening with two convex edges.
+  const Container& c = scene_.container;
+  const bool lo = c.left.enabled && time_ >= c.left.openTime, ro = c.right.enabled && time_ >= c.right.openTime;
+  if (lo != leftOpen_ || ro != rightOpen_) {
+    leftOpen_ = lo;
+    rightOpen_ = ro;
+    geometry_ = buildGeometry(scene_, lo, ro, maxDiameter_ / 2);
+    outline_ = buildOutline(scene_, time_);
+  }
 }
 
 void World::removeBead(std::size_t i) {

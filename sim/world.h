@@ -98,6 +98,7 @@ class World {
   void integratePredict();
   void integrateCorrect();
   void boundaries();
+  void updateGates();
   void observe();
   void removeBead(std::size_t i);
   void tryInsert();

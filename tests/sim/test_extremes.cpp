@@ -219,3 +219,32 @@ TEST(Extremes, InletWithoutRoomKeepsBeadsPending) {
 
 }  // namespace
 }  // namespace saw
+
+namespace saw {
+namespace {
+
+// A bead rolling out over a gate's lower edge. Two fig. 8 runs aborted with overlaps near 100 % of d:
+// the end wall below an opening also acted on a bead whose centre was already outside (pushed out by
+// the crowd behind it), shoving it back through the wall. Now a bead exits as soon as its centre crosses
+// the wall plane inside the opening, and end walls act only on centres inside the cell. This case (a
+// single bead, no crowd) passes with either rule; it pins the exit path: counted once, small overlaps,
+// no abort.
+TEST(Extremes, BeadLeavesThroughGateEdgeCleanly) {
+  Scene s = test::flatFloorScene();
+  s.container.left.enabled = true;
+  s.container.left.openTime = 0;
+  s.solver.dt = 1e-6;
+  World w(s, InitialFill::Empty);
+  const Real r = s.species[0].diameter / 2;
+  // Resting on the gate's lower edge, just inside, rolling slowly out: it tips over the edge and falls.
+  const Real y = s.container.left.lower + std::sqrt(1 - 0.05 * 0.05) * r;
+  w.addBead(test::kSteel, Vec3(0.05 * r, y, s.container.gap / 2), Vec3(-0.1, 0, 0));
+  for (int k = 0; k < 200000 && w.particles().size() == 1 && !w.aborted(); ++k) w.step();
+  EXPECT_FALSE(w.aborted()) << w.abortReason();
+  EXPECT_EQ(w.particles().size(), 0u);
+  EXPECT_EQ(w.counts().exited[0][0], 1);
+  EXPECT_LT(w.diagnostics().maxOverlapOverD, 0.02);
+}
+
+}  // namespace
+}  // namespace saw
