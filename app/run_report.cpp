@@ -125,8 +125,9 @@ std::string describeDerived(const Scene& s, const World& w) {
                 drivePeakSpeed(s.drive));
   o += b;
   const StabilityReport& st = w.stability();
-  std::snprintf(b, sizeof b, "contacts at the expected impact speed %.3g m/s (stiffness cap %s):\n", st.impactSpeed,
-                s.solver.stiffnessCap > 0 ? (std::to_string(s.solver.stiffnessCap) + " Pa").c_str() : "none");
+  char cap[32] = "none";
+  if (s.solver.stiffnessCap > 0) std::snprintf(cap, sizeof cap, "%.3g Pa", s.solver.stiffnessCap);
+  std::snprintf(b, sizeof b, "contacts at the expected impact speed %.3g m/s (stiffness cap %s):\n", st.impactSpeed, cap);
   o += b;
   std::snprintf(b, sizeof b, "  %-22s %12s %12s %11s %10s %12s\n", "pair", "E' [Pa]", "t_c [s]", "steps/coll",
                 "dmax/d", "dt(20) [s]");

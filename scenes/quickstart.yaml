@@ -18,12 +18,13 @@ species:                     # materials come from defaults.yaml (entries named 
 drive: {direction: horizontal, frequency: 15 Hz, amplitude: 5 mm}
 
 solver:
+  # The accuracy study's recommendation (docs/TRADEOFF.md): Verlet at 20 steps per shortest collision
+  # with every contact's E' capped at 1.2e9 Pa. DOCUMENTED DEVIATION from the real moduli (steel-steel
+  # is softened 97x): restitution stays exact (calibrated damping) and overlaps stay below 1 % of d,
+  # while contacts last longer. The paper's dt = 1e-5 s with the real moduli creates energy (§2.4).
   integrator: verlet
-  dt: 1e-5 s                 # the paper's step
-  # DOCUMENTED DEVIATION: the real moduli need dt ~ 1e-6 s. Capping every pair's E' at 2e7 Pa gives
-  # ~20 steps per collision at dt = 1e-5 s (physics.md §2.6), at the price of overlaps of several per
-  # cent of d. Restitution is unchanged (calibrated damping); contact times and static overlaps are not.
-  stiffness_cap: 2e7 Pa
+  dt: 2e-6 s
+  stiffness_cap: 1.2e9 Pa
   duration: 4 s
   settle_time: 0.3 s
 

@@ -440,8 +440,8 @@ TEST(SceneShipped, QuickstartReads) {
   EXPECT_FALSE(s.container.left.enabled);
   EXPECT_FALSE(s.container.right.enabled);
   EXPECT_EQ(s.solver.integrator, Integrator::Verlet);
-  EXPECT_DOUBLE_EQ(s.solver.dt, 1e-5);
-  EXPECT_DOUBLE_EQ(s.solver.stiffnessCap, 2e7);
+  EXPECT_DOUBLE_EQ(s.solver.dt, 2e-6);
+  EXPECT_DOUBLE_EQ(s.solver.stiffnessCap, 1.2e9);
   EXPECT_DOUBLE_EQ(s.solver.duration, 4);
   EXPECT_EQ(s.output.snapshots, (std::vector<Real>{0, 4}));
   EXPECT_DOUBLE_EQ(s.output.fps, 30);
@@ -454,7 +454,7 @@ TEST(SceneJson, DeterministicAndComplete) {
   const Scene s = readScene(kScenes + "quickstart.yaml");
   const std::string a = resolvedSceneJson(s), b = resolvedSceneJson(readScene(kScenes + "quickstart.yaml"));
   EXPECT_EQ(a, b);
-  for (const char* key : {"\"dt\": 1e-05", "\"name\": \"quickstart\"", "\"stiffness_cap\": 2e+07",
+  for (const char* key : {"\"dt\": 2e-06", "\"name\": \"quickstart\"", "\"stiffness_cap\": 1.2e+09",
                           "\"open_time\": \"never\"", "\"steel-plastic\": 0.3", "\"snapshots\": [0, 4]",
                           "\"colour\": [0.13, 0.7, 0.2]", "\"youngs\": 2.16e+11"})
     EXPECT_NE(a.find(key), std::string::npos) << key << " not in\n" << a;
