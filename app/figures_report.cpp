@@ -1,3 +1,4 @@
+#include "app/provenance.h"
 #include "app/figures_report.h"
 
 #include <cmath>
@@ -66,24 +67,6 @@ std::vector<std::size_t> allRuns(const FigureSweep& s) {
   std::vector<std::size_t> v(s.plan.runs.size());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = i;
   return completed(s, v);
-}
-
-std::string shell(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char b[256];
-    while (std::fgets(b, sizeof b, p)) out += b;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
-
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
 }
 
 }  // namespace
@@ -386,8 +369,8 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
        "`scenes/paper_common.yaml`.\n";
 
   o << "\n## Provenance and run time\n\n";
-  const std::string commit = shell("git rev-parse HEAD 2>/dev/null");
-  const std::string dirty = shell("git status --porcelain 2>/dev/null | head -1");
+  const std::string commit = shellOutput("git rev-parse HEAD 2>/dev/null");
+  const std::string dirty = shellOutput("git status --porcelain 2>/dev/null | head -1");
   o << "- commit: " << (commit.empty() ? "unknown (no git)" : commit) << (dirty.empty() ? "" : " (working tree has changes)")
     << "\n";
   o << "- machine: " << std::thread::hardware_concurrency() << " cores (nproc), " << cpuModel() << "\n";

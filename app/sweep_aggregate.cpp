@@ -1,3 +1,4 @@
+#include "app/provenance.h"
 #include "app/sweep_aggregate.h"
 
 #include <cmath>
@@ -14,14 +15,6 @@ namespace saw {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 double lastFinite(const std::vector<double>& y) {
   for (std::size_t i = y.size(); i-- > 0;)
@@ -53,7 +46,7 @@ double windowMean(const std::vector<double>& t, const std::vector<double>& y, do
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
   s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = kNaN;
-  const std::string json = slurp(dir + "/run.json");
+  const std::string json = readFileOrEmpty(dir + "/run.json");
   s.status = json.empty() ? "incomplete" : jsonField(json, "status");
   if (!json.empty()) {
     const std::string w = jsonField(json, "wall_time_s");

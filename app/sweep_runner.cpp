@@ -1,3 +1,4 @@
+#include "app/provenance.h"
 #include "app/sweep_runner.h"
 
 #include <fcntl.h>
@@ -22,14 +23,6 @@ namespace {
 
 std::atomic<int> gStop{0};
 extern "C" void onStopSignal(int sig) { gStop.store(sig); }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 pid_t spawnChild(const ChildRun& run, const std::string& exe) {
   std::filesystem::create_directories(run.dir);
@@ -110,10 +103,10 @@ std::string jsonField(const std::string& text, const std::string& key) {
   return text.substr(p, e == std::string::npos ? std::string::npos : e - p);
 }
 
-std::string runStatus(const std::string& dir) { return jsonField(slurp(dir + "/run.json"), "status"); }
+std::string runStatus(const std::string& dir) { return jsonField(readFileOrEmpty(dir + "/run.json"), "status"); }
 
 bool runIsDone(const ChildRun& run) {
-  const std::string j = slurp(run.dir + "/run.json");
+  const std::string j = readFileOrEmpty(run.dir + "/run.json");
   if (jsonField(j, "status") != "completed") return false;
   return run.expectedHash.empty() || jsonField(j, "scene_hash") == run.expectedHash;
 }

@@ -1,3 +1,4 @@
+#include "app/provenance.h"
 #include "app/tradeoff_command.h"
 
 #include <chrono>
@@ -73,35 +74,8 @@ TradeoffCandidate settleCandidate(Dimension dim) {
   return c;
 }
 
-std::string shellOutput(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
-
-std::string commitId() {
-  const std::string dir = SAWTOOTH_SOURCE_DIR;
-  std::string head = shellOutput("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
-  if (head.empty()) return "unknown";
-  if (!shellOutput("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
-    head += " (with uncommitted changes)";
-  return head;
-}
-
 std::string machineDescription() {
-  std::string model = "unknown CPU";
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  return model + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
+  return cpuModel() + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
 }
 
 std::string nowText() {
@@ -384,7 +358,7 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   if (!args.positional.empty()) info.command += " " + args.positional[0];
   if (quick) info.command += " --quick";
   info.command += " --out " + dir;
-  info.commit = commitId();
+  info.commit = sourceCommit();
   info.machine = machineDescription();
   info.started = nowText();
   info.baseScene = baseText;
