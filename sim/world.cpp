@@ -95,11 +95,8 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
   neighbours_.invalidate();
   // The runaway guard must also stay far above the speeds beads are given (tests, inlet).
   speedLimit_ = std::max(speedLimit_, 10 * velocity.norm() + 1);
-  if (primed_) {
-    counts_.initial += 0;  // beads added after start are counted by the inlet, not here
-  } else {
-    counts_.initial = static_cast<int>(p_.size());
-  }
+  // Beads added after the start are counted by the inlet (counts_.inserted), not as initial ones.
+  if (!primed_) counts_.initial = static_cast<int>(p_.size());
   return static_cast<int>(i);
 }
 
