@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "sim/drive.h"
 #include <stdexcept>
 
 namespace saw {
@@ -114,8 +116,9 @@ FrameView frameViewOf(const ParticleState& s, const Scene& scene, const Containe
 }
 
 Vec2 driveOffset(const Scene& scene, Real t) {
-  const Real X = -scene.drive.amplitude * std::cos(2 * kPi * scene.drive.frequency * t);
-  return scene.drive.direction == DriveDirection::Horizontal ? Vec2(X, 0) : Vec2(0, X);
+  // The solver's own analytic drive, so a re-rendered state sits exactly where the run drew it.
+  const Vec3 d = driveAt(scene.drive, t).displacement;
+  return {d.x(), d.y()};
 }
 
 }  // namespace saw

@@ -27,7 +27,7 @@ void writeParticleCsv(const std::string& path, const ParticleState& state, const
 FrameView frameViewOf(const ParticleState& state, const Scene& scene, const ContainerOutline& outline, Real t,
                       Vec2 containerOffset = {0, 0});
 
-// The drive's container offset at time t, X(t) = -x0 cos(2 pi f t) along the drive direction.
+// The drive's container offset at time t (sim/drive.h: X(t) = -x0 cos(2 pi f t), at rest at -x0 before t = 0).
 Vec2 driveOffset(const Scene& scene, Real t);
 
 }  // namespace saw
