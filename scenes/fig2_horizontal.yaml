@@ -6,10 +6,10 @@ include: paper_common.yaml
 container: {asymmetry: 0.0}
 gates: {left: {open_time: never}, right: {open_time: never}}
 drive: {direction: horizontal, frequency: 15 Hz, amplitude: 0.5 cm}
-solver: {duration: 8 s}      # Fig. 3 saturates "after a few seconds"
+solver: {duration: 20 s}     # Fig. 3 saturates "after a few seconds"; 20 s shows whether ours does
 output: {movie: true}
 sweep:
   seeds: 3                   # spread over repetitions for the horizontal-vs-vertical claims
-  average_from: 4 s          # stationary window [4 s, 8 s]
+  average_from: 10 s         # stationary window [10 s, 20 s]
   render: true               # snapshots for Fig. 2 and the movie fig2b.mp4
   quick: {seeds: 1, average_from: 1 s, set: ["solver.duration=2 s"]}

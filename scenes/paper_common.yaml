@@ -50,15 +50,16 @@ model:
   clamp_attractive: true
 
 solver:
-  # DOCUMENTED DEVIATION (physics.md §2.6): the real moduli need dt ~ 1e-6 s with the Gear corrector
-  # (~20 steps per steel-steel contact). The figure runs use the fast setting of scenes/quickstart.yaml:
-  # velocity Verlet at the paper's dt = 1e-5 s with every pair's E' capped at 2e7 Pa (20-60 steps per
-  # collision, overlaps up to ~6 % of d at the fastest impacts). Restitution stays calibrated; contact
-  # times and static overlaps do not match steel. The accuracy study may recommend other values: change
-  # them here, in one place.
+  # DOCUMENTED DEVIATION (physics.md §2.4, §2.6): the paper's dt = 1e-5 s gives ~1.6 steps per steel-steel
+  # collision at the real moduli and creates energy (docs/TRADEOFF.md). The figure runs use the accuracy
+  # study's recommended production setting: velocity Verlet, every pair's E' capped at 1.2e9 Pa, dt = 2e-6 s
+  # (>= 21 steps per collision at the 1.71 m/s impact speed; the study's dt for 20 steps is 2.15e-6 s,
+  # rounded down). Study score 0.93: restitution within 0.0014 of the converged value, peak overlap
+  # 0.93 % of d; contact times are ~3x those of real steel. The session-1 figures used the fast setting
+  # (verlet, dt = 1e-5 s, cap 2e7 Pa, overlaps 4-5 % of d); set it back here to compare.
   integrator: verlet
-  dt: 1e-5 s
-  stiffness_cap: 2e7 Pa
+  dt: 2e-6 s
+  stiffness_cap: 1.2e9 Pa
   settle_time: 0.3 s
   threads: 1                 # one core per run; parallelism comes from running seeds side by side
 
