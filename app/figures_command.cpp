@@ -11,7 +11,9 @@
 #include "app/figures_plan.h"
 #include "app/figures_report.h"
 #include "app/output_files.h"
+#include "app/provenance.h"
 #include "app/scene_error.h"
+#include "app/sweep_runner.h"
 
 namespace fs = std::filesystem;
 
@@ -80,6 +82,22 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   if (!args.has("--compose-only")) r = runChildren(all, ctx.jobs, "/proc/self/exe", stderr, "figures");
   ctx.runWallSeconds = r.wallSeconds;
   ctx.failedRuns = r.failed;
+  // The run phase that simulated something is recorded, so that a later --compose-only or all-reused
+  // invocation still reports what the whole paper cost.
+  const std::string phasePath = ctx.outDir + "/last_run_phase.json";
+  if (r.completed > 0) {
+    fs::create_directories(ctx.outDir);
+    char b[256];
+    std::snprintf(b, sizeof b, "{\"wall_s\": %.1f, \"jobs\": %d, \"completed\": %d, \"reused\": %d, \"failed\": %d}\n",
+                  r.wallSeconds, ctx.jobs, r.completed, r.reused, r.failed);
+    writeFileAtomic(phasePath, b);
+  }
+  if (const std::string j = readFileOrEmpty(phasePath); !j.empty()) {
+    const int completed = std::atoi(jsonField(j, "completed").c_str()), reused = std::atoi(jsonField(j, "reused").c_str());
+    ctx.lastRunPhase = formatDuration(std::atof(jsonField(j, "wall_s").c_str())) + " wall with " +
+                       jsonField(j, "jobs") + " jobs, " + std::to_string(completed) + " runs simulated, " +
+                       std::to_string(reused) + " reused (" + phasePath + ")";
+  }
   std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
                formatDuration(r.wallSeconds).c_str());
   if (r.interrupted) return 130;

@@ -35,6 +35,7 @@ struct FiguresContext {
   double runWallSeconds = 0;       // wall time of the run phase (this invocation)
   double totalRunSeconds = 0;      // sum of the runs' own wall times (reused ones included)
   int failedRuns = 0;
+  std::string lastRunPhase;        // the last invocation that simulated runs (last_run_phase.json), or empty
 };
 
 // Plan every sweep the figures need (SceneError on bad scenes, before anything runs).

@@ -352,14 +352,46 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
       << fmt("%.3g", s.plan.spec.averageFrom) << " s, end] | " << b << axes << " |\n";
   }
 
+  // The numerical setting as it ran (the first scene; paper_common.yaml gives all of them the same) and
+  // what the runs' own monitors measured over every run.
+  double worstOverlap = 0, fewestSteps = std::numeric_limits<double>::infinity(), stiffening = 1;
+  std::string setting = "(no runs)";
+  for (const auto& [stem, s] : ctx.sweeps) {
+    for (const RunSummary& r : s.rows) {
+      const std::string j = readFileOrEmpty(s.plan.outDir + "/" + r.folder + "/run.json");
+      const std::string ov = jsonField(j, "max_overlap_over_d"), st = jsonField(j, "min_steps_per_collision");
+      if (!ov.empty() && ov != "null") worstOverlap = std::max(worstOverlap, std::atof(ov.c_str()));
+      if (!st.empty() && st != "null") fewestSteps = std::min(fewestSteps, std::atof(st.c_str()));
+    }
+    if (setting != "(no runs)") continue;
+    const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);
+    setting = std::string(sc.solver.integrator == Integrator::Verlet ? "velocity Verlet" : "Gear 5") + " at dt = " +
+              fmt("%.3g s", sc.solver.dt) +
+              (sc.solver.stiffnessCap > 0 ? " with every pair's E' capped at " + fmt("%.3g Pa", sc.solver.stiffnessCap)
+                                          : std::string(" at the real moduli"));
+    // Hertz contact time ~ E'^(-2/5): how much longer the stiffest capped bead pair touches than real.
+    for (const Species& a : sc.species)
+      for (const Species& b : sc.species) {
+        const double e = 1 / ((1 - a.poisson * a.poisson) / a.youngs + (1 - b.poisson * b.poisson) / b.youngs);
+        if (sc.solver.stiffnessCap > 0 && e > sc.solver.stiffnessCap)
+          stiffening = std::max(stiffening, std::pow(e / sc.solver.stiffnessCap, 0.4));
+      }
+  }
   o << "\n## Deviations from the paper and why\n\n"
        "- **Contact stiffness and time step.** The paper's dt = 1e-5 s does not resolve steel contacts at the "
-       "real modulus (physics.md §2.4: ~1 step per steel–steel collision). The runs cap every pair's E' at "
-       "2e7 Pa with velocity Verlet at dt = 1e-5 s (physics.md §2.6), so each collision has 20–60 steps. "
-       "Restitution is calibrated and unchanged; contact durations are ~100× longer and overlaps reach a few "
-       "per cent of d. Dense, slowly sheared packings (the stationary separated state, the flow through the "
-       "gates) are where this softening may matter most; the accuracy study decides whether the converged "
-       "settings change the verdicts.\n"
+       "real modulus (physics.md §2.4: ~1.6 steps per steel–steel collision; docs/TRADEOFF.md: such a collision "
+       "creates energy). These runs use "
+    << setting
+    << " (physics.md §2.6; scenes/paper_common.yaml, chosen by the accuracy study of docs/TRADEOFF.md). "
+       "Measured over all runs by the runtime monitor: the fewest steps per collision was "
+    << (std::isfinite(fewestSteps) ? fmt("%.1f", fewestSteps) : std::string("n/a")) << " and the largest overlap "
+    << fmt("%.2g", 100 * worstOverlap)
+    << " % of d. Restitution is calibrated and does not change with the cap; the stiffest pairs' contacts last "
+    << fmt("%.2g", stiffening)
+    << "× longer than at the real moduli ((E'/E'_cap)^(2/5)) and their static overlaps are larger by "
+       "(E'/E'_cap)^(2/3). Dense, slowly sheared packings (the separated state, the flow through the "
+       "gates) are where such softening could matter most; README.md (\"Reproducing the paper\") compares these "
+       "verdicts with a run at a 60× softer setting.\n"
        "- **Run lengths and seeds** are set by the 2-hour budget on 2 cores (see the table above), not by "
        "the paper, which does not state them. <q>_t is averaged over the second part of each run.\n"
        "- **Fig. 7** varies the bead–plate (front/back side wall) friction, static = dynamic, both species "
@@ -378,6 +410,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   o << "- this invocation: " << formatDuration(totalWall) << " wall (run phase " << formatDuration(ctx.runWallSeconds)
     << "); the runs' own wall times add up to " << formatDuration(ctx.totalRunSeconds)
     << " (reused runs included)\n";
+  if (!ctx.lastRunPhase.empty()) o << "- last invocation that simulated runs: " << ctx.lastRunPhase << "\n";
   if (ctx.failedRuns) o << "- **" << ctx.failedRuns << " runs failed**: see their log.txt\n";
   return o.str();
 }

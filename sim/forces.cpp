@@ -45,7 +45,8 @@ inline void store(Particles& p, std::size_t i, const Vec3& f, const Vec3& torque
   }
 }
 
-// Pair pass: every slot owned by bead i (paper eqs. 1 and 2), written to the slot arrays.
+// Pair pass: every slot owned by bead i (paper eqs. 1 and 2). The owner's side is summed here; the second
+// bead's share goes to the slot's record.
 template <bool kSlab, bool kFriction, class Damping>
 void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
                      std::size_t i) {
@@ -56,6 +57,7 @@ void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceCon
   const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
   const Real invDt = ctx.invDt;
   const int* nb = nl.neighbours();
+  BeadTotals own;
   for (int k = nl.start(i), end = nl.start(i + 1); k < end; ++k) {
     const int j = nb[k];
     const Vec3 d = xi - load<kSlab>(p.pos, j);
@@ -75,10 +77,9 @@ void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceCon
     const ContactParams& cp = table.of(si, p.species[j]);
     const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
     Vec3 f = nc.force * n;
-    Real dissipation = nc.dissipation;
+    own.dissipation += nc.dissipation;
     // A contact that began within this step: its Hertz duration at the impact speed, in steps.
-    sc.steps[k] = overlap < approach * ctx.dt ? cp.contactTime(approach) * invDt
-                                              : std::numeric_limits<Real>::infinity();
+    if (overlap < approach * ctx.dt) own.minSteps = std::min(own.minSteps, cp.contactTime(approach) * invDt);
     Vec3 c = Vec3::Zero();
     if constexpr (kFriction) {
       const Vec3 u = vrel - (ri * wi + p.radius[j] * loadOmega<kSlab, kFriction>(p, j)).cross(n);
@@ -89,62 +90,45 @@ void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceCon
         const Vec3 ft = -kt * vt;
         f += ft;
         c = n.cross(ft);
-        dissipation += kt * vt2;
+        own.dissipation += kt * vt2;
       }
     }
-    sc.fx[k] = f.x();
-    sc.fy[k] = f.y();
-    if constexpr (kSlab) sc.fz[k] = f.z();
-    if constexpr (kFriction) {
-      if constexpr (kSlab) {
-        sc.cx[k] = c.x();
-        sc.cy[k] = c.y();
-      }
-      sc.cz[k] = c.z();
-    }
-    sc.dissipation[k] = dissipation;
-    sc.elastic[k] = nc.elasticEnergy;
-    sc.overlap[k] = overlap / sumR;
+    own.force += f;
+    own.torqueTerm += c;
+    own.elastic += nc.elasticEnergy;
+    own.maxOverlap = std::max(own.maxOverlap, overlap / sumR);
+    sc.share[k] = {f.x(), f.y(), f.z(), c.x(), c.y(), c.z()};
   }
+  sc.owner[i] = own;
 }
 
-struct BeadTotals {
-  Vec3 force, torque;
-  Real dissipation = 0, elastic = 0, maxOverlap = 0;
-  Real minSteps = std::numeric_limits<Real>::infinity();
-};
-
-// Gather: body forces plus this bead's share of every slot it takes part in, in slot order.
+// Gather: body forces plus the bead's own side plus, by Newton's third law, the opposite of every force it
+// receives as a second bead (and the same n x F_t), in slot order. Returns the torque itself in torqueTerm.
 template <bool kSlab, bool kFriction>
 BeadTotals gatherPairForces(const Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                             const PairScratch& sc, std::size_t i) {
-  const Real ri = p.radius[i];
-  Vec3 f = p.mass[i] * ctx.bodyAcceleration;
-  Vec3 c = Vec3::Zero();
-  Real dissipation = 0, elastic = 0, maxOverlap = 0;
-  Real minSteps = std::numeric_limits<Real>::infinity();
-  const int* inc = nl.incidence();
-  for (int e = nl.incidenceStart(i), end = nl.incidenceStart(i + 1); e < end; ++e) {
-    const int k = inc[e] >> 1;
+  BeadTotals t = sc.owner[i];
+  Vec3 f = p.mass[i] * ctx.bodyAcceleration + t.force;
+  Vec3 c = t.torqueTerm;
+  const int* slots = nl.partnerSlots();
+  for (int e = nl.partnerStart(i), end = nl.partnerStart(i + 1); e < end; ++e) {
+    const int k = slots[e];
     if (!sc.touching[k]) continue;
-    // Newton's third law: the second bead of a slot gets the opposite force, the same n x F_t.
-    const Real sign = (inc[e] & 1) ? -1 : 1;
-    f.x() += sign * sc.fx[k];
-    f.y() += sign * sc.fy[k];
-    if constexpr (kSlab) f.z() += sign * sc.fz[k];
+    const PartnerShare& s = sc.share[k];
+    f.x() -= s.fx;
+    f.y() -= s.fy;
+    if constexpr (kSlab) f.z() -= s.fz;
     if constexpr (kFriction) {
       if constexpr (kSlab) {
-        c.x() += sc.cx[k];
-        c.y() += sc.cy[k];
+        c.x() += s.cx;
+        c.y() += s.cy;
       }
-      c.z() += sc.cz[k];
+      c.z() += s.cz;
     }
-    dissipation += 0.5 * sc.dissipation[k];
-    elastic += 0.5 * sc.elastic[k];
-    maxOverlap = std::max(maxOverlap, sc.overlap[k]);
-    minSteps = std::min(minSteps, sc.steps[k]);
   }
-  return {f, Vec3(-ri * c), dissipation, elastic, maxOverlap, minSteps};
+  t.force = f;
+  t.torqueTerm = -p.radius[i] * c;
+  return t;
 }
 
 // Per bead: the pair totals, then wall, corner and plate contacts, then Kondic friction.
@@ -158,7 +142,7 @@ void wallForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext&
   const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
   const BeadTotals pair = gatherPairForces<kSlab, kFriction>(p, nl, ctx, sc, i);
   Vec3 f = pair.force;
-  Vec3 torque = pair.torque;
+  Vec3 torque = pair.torqueTerm;
   Real dissipation = pair.dissipation, elastic = pair.elastic, maxOverlap = pair.maxOverlap;
   Real minSteps = pair.minSteps;
   const Real invDt = ctx.invDt;
@@ -265,14 +249,17 @@ void dispatch(const ForceKernelChoice& c, Fn&& fn) {
 
 }  // namespace
 
-void PairScratch::resize(std::size_t n) {
-  touching.resize(n);
-  for (auto* v : {&fx, &fy, &fz, &cx, &cy, &cz, &dissipation, &elastic, &overlap, &steps}) v->resize(n);
+void PairScratch::fit(std::size_t slots, std::size_t beads) {
+  if (touching.size() < slots) {
+    touching.resize(slots);
+    share.resize(slots);
+  }
+  if (owner.size() < beads) owner.resize(beads);
 }
 
 void computePairForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                        PairScratch& sc) {
-  if (sc.touching.size() < nl.slots()) sc.resize(nl.slots());
+  sc.fit(nl.slots(), p.size());
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
     const long n = static_cast<long>(p.size());
 #pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1 && n >= kMinBeadsPerThreadedLoop)

@@ -2,6 +2,9 @@
 // gravity and the drive's pseudo-force (we integrate in the container frame). One call per step.
 #pragma once
 
+#include <limits>
+#include <vector>
+
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/neighbour_list.h"
@@ -20,13 +23,26 @@ struct ForceContext {
   int threads = 1;
 };
 
-// Per pair slot of the neighbour list: the contact's force on the slot's first bead and n x F_t
-// (each bead's torque is -R_bead (n x F_t)), filled by the pair pass, summed per bead afterwards.
-// Sized with the list, so the step allocates nothing once the list has reached its size.
+// A bead's own side of its contacts, summed while the owner walks its slots: forces, the sum of n x F_t
+// (the bead's torque is -R sum), and the diagnostics, which the owner takes whole (only their totals and
+// extremes are used, so neither bead of a pair needs to count half).
+struct BeadTotals {
+  Vec3 force = Vec3::Zero(), torqueTerm = Vec3::Zero();
+  Real dissipation = 0, elastic = 0, maxOverlap = 0;
+  Real minSteps = std::numeric_limits<Real>::infinity();
+};
+// What the second bead of a touching slot receives: -force and the same n x F_t. One record per slot, so
+// the gather reads one or two cache lines per contact instead of one per component.
+struct PartnerShare {
+  Real fx, fy, fz, cx, cy, cz;
+};
+// Filled by the pair pass, read by the per-bead pass. It only grows (fit, called by the pair pass before
+// its threaded loop), so the step allocates nothing once the list and the bead count have reached their size.
 struct PairScratch {
-  std::vector<unsigned char> touching;
-  std::vector<Real> fx, fy, fz, cx, cy, cz, dissipation, elastic, overlap, steps;
-  void resize(std::size_t n);
+  std::vector<unsigned char> touching;  // per slot
+  std::vector<PartnerShare> share;      // per slot, valid where touching
+  std::vector<BeadTotals> owner;        // per bead
+  void fit(std::size_t slots, std::size_t beads);
 };
 
 // Which kernel a scene needs, fixed at load ("model only what a scene requires").

@@ -75,20 +75,13 @@ void NeighbourList::build(const Particles& p) {
       }
   }
   start_[n] = static_cast<int>(list_.size());
-  // Incidence lists: slot k belongs to its owner i and to list_[k]; filled in slot order.
-  incStart_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    incStart_[i + 1] += start_[i + 1] - start_[i];
-    for (int k = start_[i]; k < start_[i + 1]; ++k) ++incStart_[list_[k] + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) incStart_[i + 1] += incStart_[i];
-  inc_.resize(2 * list_.size());
-  incFill_.assign(incStart_.begin(), incStart_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = start_[i]; k < start_[i + 1]; ++k) {
-      inc_[incFill_[i]++] = 2 * k;
-      inc_[incFill_[list_[k]]++] = 2 * k + 1;
-    }
+  // Partner lists: for each bead, the slots whose second bead it is, filled in slot order.
+  partnerStart_.assign(n + 1, 0);
+  for (const int j : list_) ++partnerStart_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) partnerStart_[i + 1] += partnerStart_[i];
+  partnerSlots_.resize(list_.size());
+  partnerFill_.assign(partnerStart_.begin(), partnerStart_.end() - 1);
+  for (std::size_t k = 0; k < list_.size(); ++k) partnerSlots_[partnerFill_[list_[k]]++] = static_cast<int>(k);
   x0_.assign(x, x + n);
   y0_.assign(y, y + n);
   z0_.assign(z, z + n);

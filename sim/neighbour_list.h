@@ -1,7 +1,8 @@
 // O(N) neighbour search: a uniform cell grid in the x-y plane (the slab is one bead thick) builds a
-// half Verlet list (each pair once, j > i) with a skin, stored as CSR, plus the incidence lists that
-// tell each bead which pair slots it belongs to. Pair forces are computed once per slot; each bead then
-// sums its slots in slot order, so the result does not depend on the thread count.
+// half Verlet list (each pair once, j > i) with a skin, stored as CSR, plus the partner lists that tell
+// each bead which slots it is the second bead of. Pair forces are computed once per slot by the slot's
+// owner, which sums its own side on the way; each bead then adds its partner shares in slot order, so the
+// result does not depend on the thread count.
 // The list is rebuilt only when some bead has moved more than skin/2 since the last build.
 #pragma once
 
@@ -25,10 +26,10 @@ class NeighbourList {
   int start(std::size_t i) const { return start_[i]; }
   const int* neighbours() const { return list_.data(); }
   std::size_t slots() const { return list_.size(); }
-  // Slots bead i takes part in: incidence()[incidenceStart(i) .. incidenceStart(i+1)), each entry
-  // 2*slot + (1 if i is the slot's second bead), in increasing slot order.
-  int incidenceStart(std::size_t i) const { return incStart_[i]; }
-  const int* incidence() const { return inc_.data(); }
+  // Slots in which bead j is the second bead: partnerSlots()[partnerStart(j) .. partnerStart(j+1)), in
+  // increasing slot order.
+  int partnerStart(std::size_t j) const { return partnerStart_[j]; }
+  const int* partnerSlots() const { return partnerSlots_.data(); }
   int builds() const { return builds_; }
   Real skin() const { return skin_; }
 
@@ -39,7 +40,7 @@ class NeighbourList {
   int builds_ = 0;
   std::vector<int> cellStart_, cellOf_, sorted_;  // counting sort of beads by cell
   std::vector<int> start_, list_;                 // CSR half neighbour list
-  std::vector<int> incStart_, inc_, incFill_;     // CSR incidence lists
+  std::vector<int> partnerStart_, partnerSlots_, partnerFill_;  // CSR partner lists
   std::vector<Real> x0_, y0_, z0_;                // positions at the last build
 };
 
