@@ -82,11 +82,6 @@ void copyMovie(const FiguresContext& ctx, FigureOutput& out, const std::string& 
   else out.files.push_back(name);
 }
 
-std::string axisLabel(const FigureSweep& s, std::size_t run) {
-  if (s.plan.spec.axes.empty()) return "seed " + std::to_string(s.plan.runs[run].seed);
-  return s.plan.spec.axes[0].name + " = " + s.plan.runs[run].axisValues[0];
-}
-
 // Time series of every completed run of the given sweeps, one curve each.
 void seriesFigure(const FiguresContext& ctx, FigureOutput& out, const std::vector<std::string>& stems,
                   const std::vector<std::string>& names, const std::string& column, const std::string& file,

@@ -12,4 +12,6 @@ sweep:
   seeds: 3                   # spread over repetitions for the horizontal-vs-vertical claims
   average_from: 10 s         # stationary window [10 s, 20 s]
   render: true               # snapshots for Fig. 2 and the movie fig2b.mp4
-  quick: {seeds: 1, average_from: 1 s, set: ["solver.duration=2 s"]}
+  # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
+  # keeps it under 10 minutes.
+  quick: {seeds: 1, average_from: 1 s, set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=2 s"]}

@@ -13,4 +13,6 @@ sweep:
   seeds: 3
   average_from: 4 s          # the paper does not state its averaging window: the second half of the run
   render: true
-  quick: {seeds: 1, average_from: 0.5 s, set: ["solver.duration=1 s"]}
+  # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
+  # keeps it under 10 minutes.
+  quick: {seeds: 1, average_from: 0.5 s, set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=1 s"]}

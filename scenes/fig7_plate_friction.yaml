@@ -14,10 +14,12 @@ sweep:
       values: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 1.0]
   seeds: 2
   average_from: 3 s
+  # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
+  # keeps it under 10 minutes.
   quick:
     seeds: 1
     average_from: 0.5 s
-    set: ["solver.duration=1 s"]
+    set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=1 s"]
     vary:
       plate_friction:
         keys: ["species[*].plate_friction.static", "species[*].plate_friction.dynamic"]

@@ -16,7 +16,9 @@ sweep:
   seeds: 5
   average_from: 35 s         # q and the exit rate are judged over [35 s, 50 s], after the opening transient
   render: true               # fig8.mp4 is seed 1's movie
+  # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
+  # keeps it under 10 minutes.
   quick:
     seeds: 2
     average_from: 1 s
-    set: ["solver.duration=2.5 s", "gates.left.open_time=1 s", "gates.right.open_time=1 s"]
+    set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=2.5 s", "gates.left.open_time=1 s", "gates.right.open_time=1 s"]
