@@ -10,6 +10,7 @@
 
 #include "app/scene_reader.h"
 #include "app/sweep_runner.h"
+#include "sim/contact_params.h"
 
 namespace saw {
 namespace {
@@ -369,13 +370,10 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
               fmt("%.3g s", sc.solver.dt) +
               (sc.solver.stiffnessCap > 0 ? " with every pair's E' capped at " + fmt("%.3g Pa", sc.solver.stiffnessCap)
                                           : std::string(" at the real moduli"));
-    // Hertz contact time ~ E'^(-2/5): how much longer the stiffest capped bead pair touches than real.
-    for (const Species& a : sc.species)
-      for (const Species& b : sc.species) {
-        const double e = 1 / ((1 - a.poisson * a.poisson) / a.youngs + (1 - b.poisson * b.poisson) / b.youngs);
-        if (sc.solver.stiffnessCap > 0 && e > sc.solver.stiffnessCap)
-          stiffening = std::max(stiffening, std::pow(e / sc.solver.stiffnessCap, 0.4));
-      }
+    // Hertz contact time ~ E'^(-2/5): how much longer the stiffest capped contact lasts than at the real E'.
+    const ContactTable table = buildContactTable(sc);
+    for (const auto* list : {&table.pair, &table.wall, &table.plate})
+      for (const ContactParams& cp : *list) stiffening = std::max(stiffening, std::pow(cp.trueModulus / cp.effModulus, 0.4));
   }
   o << "\n## Deviations from the paper and why\n\n"
        "- **Contact stiffness and time step.** The paper's dt = 1e-5 s does not resolve steel contacts at the "
@@ -386,7 +384,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
        "Measured over all runs by the runtime monitor: the fewest steps per collision was "
     << (std::isfinite(fewestSteps) ? fmt("%.1f", fewestSteps) : std::string("n/a")) << " and the largest overlap "
     << fmt("%.2g", 100 * worstOverlap)
-    << " % of d. Restitution is calibrated and does not change with the cap; the stiffest pairs' contacts last "
+    << " % of d. Restitution is calibrated and does not change with the cap; the stiffest contacts last "
     << fmt("%.2g", stiffening)
     << "× longer than at the real moduli ((E'/E'_cap)^(2/5)) and their static overlaps are larger by "
        "(E'/E'_cap)^(2/3). Dense, slowly sheared packings (the separated state, the flow through the "

@@ -55,7 +55,7 @@ solver:
   # study's recommended production setting: velocity Verlet, every pair's E' capped at 1.2e9 Pa, dt = 2e-6 s
   # (>= 21 steps per collision at the 1.71 m/s impact speed; the study's dt for 20 steps is 2.15e-6 s,
   # rounded down). Study score 0.93: restitution within 0.0014 of the converged value, peak overlap
-  # 0.93 % of d; contact times are ~3x those of real steel. The session-1 figures used the fast setting
+  # 0.93 % of d; steel-steel contacts last ~6x longer than at the real modulus ((E'/E'_cap)^(2/5)). The session-1 figures used the fast setting
   # (verlet, dt = 1e-5 s, cap 2e7 Pa, overlaps 4-5 % of d); set it back here to compare.
   integrator: verlet
   dt: 2e-6 s

@@ -103,7 +103,7 @@ void pairSlotsOfBead(const Particles& p, const NeighbourList& nl, const ForceCon
 }
 
 // Gather: body forces plus the bead's own side plus, by Newton's third law, the opposite of every force it
-// receives as a second bead (and the same n x F_t), in slot order. Returns the torque itself in torqueTerm.
+// receives as a second bead (and the same n x F_t), in slot order.
 template <bool kSlab, bool kFriction>
 BeadTotals gatherPairForces(const Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                             const PairScratch& sc, std::size_t i) {
@@ -127,7 +127,7 @@ BeadTotals gatherPairForces(const Particles& p, const NeighbourList& nl, const F
     }
   }
   t.force = f;
-  t.torqueTerm = -p.radius[i] * c;
+  t.torqueTerm = c;
   return t;
 }
 
@@ -142,7 +142,7 @@ void wallForcesOnBead(Particles& p, const NeighbourList& nl, const ForceContext&
   const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
   const BeadTotals pair = gatherPairForces<kSlab, kFriction>(p, nl, ctx, sc, i);
   Vec3 f = pair.force;
-  Vec3 torque = pair.torqueTerm;
+  Vec3 torque = -ri * pair.torqueTerm;
   Real dissipation = pair.dissipation, elastic = pair.elastic, maxOverlap = pair.maxOverlap;
   Real minSteps = pair.minSteps;
   const Real invDt = ctx.invDt;
