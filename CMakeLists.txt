@@ -10,6 +10,10 @@ endif()
 
 option(SAWTOOTH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SAWTOOTH_TESTS "Build the test suite" ON)
+# The solver is compiled for the building machine's CPU (AVX2/AVX-512 encodings; 5-10 % faster in
+# `sawtooth bench` here). Floating-point contraction stays off (ISO C++ mode), so results are the same
+# IEEE operations as a generic build. Turn off to build a binary for other machines.
+option(SAWTOOTH_NATIVE "Compile the solver with -march=native" ON)
 
 add_compile_options(-Wall -Wextra)
 if(SAWTOOTH_SANITIZE)
@@ -30,6 +34,9 @@ add_library(sawtooth_sim STATIC ${SIM_SOURCES})
 target_include_directories(sawtooth_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sawtooth_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(sawtooth_sim PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSION}")
+if(SAWTOOTH_NATIVE)
+  target_compile_options(sawtooth_sim PRIVATE -march=native)
+endif()
 
 # --- render: OSMesa frames, PNG, movie encoder, plots, text. ------------------------------------
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)

@@ -43,7 +43,7 @@ struct BenchRow {
   double cpuParticleStepsPerSecond = 0;  // per second of process CPU time: robust on a shared machine
   StageProfile profile;
   long steps = 0;
-  double contactsPerBead = 0;
+  long builds = 0;  // neighbour-list builds during the measured steps
 };
 
 BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps) {
@@ -51,6 +51,7 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   // Settle, then shake for 0.05 s so the measured steps see a driven bed (the peer deck warms up too).
   w.advanceTo(0.05);
   const StageProfile before = w.profile();
+  const long buildsBefore = w.diagnostics().neighbourBuilds;
   timespec c0{}, c1{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -62,6 +63,7 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   r.n = static_cast<int>(w.particles().size());
   r.wall = wall;
   r.steps = steps;
+  r.builds = w.diagnostics().neighbourBuilds - buildsBefore;
   r.particleStepsPerSecond = r.n * static_cast<double>(steps) / wall;
   // With T threads the CPU time is ~T x the wall time; scale back so both columns mean "per second".
   r.cpuParticleStepsPerSecond = r.n * static_cast<double>(steps) * threads / cpu;
@@ -111,8 +113,8 @@ int runBenchCommand(const std::vector<std::string>& args) {
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const BenchRow& r = rows[k];
       std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
-                  "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f",
-                  r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall);
+                  "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f, \"neighbour_builds\": %ld",
+                  r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall, r.builds);
       for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
         std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
       std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
@@ -125,13 +127,13 @@ int runBenchCommand(const std::vector<std::string>& args) {
               dim == Dimension::Slab ? "slab" : "planar");
   std::printf("%7s %14s %14s", "N", "M p-steps/s", "(CPU-time)");
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) std::printf(" %11s", kStageNames[s]);
-  std::printf("\n");
+  std::printf(" %11s\n", "steps/build");
   for (const BenchRow& r : rows) {
     std::printf("%7d %14.2f %14.2f", r.n, r.particleStepsPerSecond / 1e6, r.cpuParticleStepsPerSecond / 1e6);
     const double tot = r.profile.total();
     for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
       std::printf(" %10.1f%%", tot > 0 ? 100 * r.profile.seconds[s] / tot : 0);
-    std::printf("\n");
+    std::printf(" %11.0f\n", r.builds > 0 ? static_cast<double>(r.steps) / r.builds : 0.0);
   }
   return 0;
 }

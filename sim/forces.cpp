@@ -15,8 +15,6 @@ struct WallContact {
   const ContactParams* params;
 };
 constexpr int kMaxWallContacts = 8;
-// Below this many beads a threaded loop costs more in fork/join than it saves (each step has two).
-constexpr long kMinBeadsPerThreadedLoop = 512;
 
 template <bool kSlab>
 inline Vec3 load(const std::array<std::vector<Real>, 3>& a, std::size_t i) {
@@ -257,23 +255,19 @@ void PairScratch::fit(std::size_t slots, std::size_t beads) {
   if (owner.size() < beads) owner.resize(beads);
 }
 
-void computePairForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
-                       PairScratch& sc) {
-  sc.fit(nl.slots(), p.size());
+void computePairForces(const ForceKernelChoice& c, const Particles& p, const NeighbourList& nl,
+                       const ForceContext& ctx, PairScratch& sc, BeadRange r) {
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
-    const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1 && n >= kMinBeadsPerThreadedLoop)
-    for (long i = 0; i < n; ++i)
+    for (long i = r.begin; i < r.end; ++i)
       pairSlotsOfBead<kSlab, kFriction, Damping>(p, nl, ctx, sc, static_cast<std::size_t>(i));
   });
 }
 
 void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
-                       const PairScratch& sc) {
+                       const PairScratch& sc, BeadRange r) {
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
-    const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(ctx.threads) if (ctx.threads > 1 && n >= kMinBeadsPerThreadedLoop)
-    for (long i = 0; i < n; ++i) wallForcesOnBead<kSlab, kFriction, Damping>(p, nl, ctx, sc, static_cast<std::size_t>(i));
+    for (long i = r.begin; i < r.end; ++i)
+      wallForcesOnBead<kSlab, kFriction, Damping>(p, nl, ctx, sc, static_cast<std::size_t>(i));
   });
 }
 

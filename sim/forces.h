@@ -10,6 +10,7 @@
 #include "sim/neighbour_list.h"
 #include "sim/particles.h"
 #include "sim/scene.h"
+#include "sim/threading.h"
 
 namespace saw {
 
@@ -20,7 +21,6 @@ struct ForceContext {
   Real dt = 0, invDt = 0;
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
   Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
-  int threads = 1;
 };
 
 // A bead's own side of its contacts, summed while the owner walks its slots: forces, the sum of n x F_t
@@ -36,8 +36,8 @@ struct BeadTotals {
 struct PartnerShare {
   Real fx, fy, fz, cx, cy, cz;
 };
-// Filled by the pair pass, read by the per-bead pass. It only grows (fit, called by the pair pass before
-// its threaded loop), so the step allocates nothing once the list and the bead count have reached their size.
+// Filled by the pair pass, read by the per-bead pass. It only grows (fit, called after each neighbour
+// build), so the step allocates nothing once the list and the bead count have reached their size.
 struct PairScratch {
   std::vector<unsigned char> touching;  // per slot
   std::vector<PartnerShare> share;      // per slot, valid where touching
@@ -52,12 +52,15 @@ struct ForceKernelChoice {
   bool tsuji = false;      // damping profile delta^0.25 instead of delta^0.5
 };
 
-// Stage 1: bead-bead contacts, one evaluation per pair slot, into the scratch.
-void computePairForces(const ForceKernelChoice& choice, Particles& p, const NeighbourList& nl,
-                       const ForceContext& ctx, PairScratch& scratch);
-// Stage 2, per bead: body forces (gravity, pseudo-force) plus the bead's pair slots, then wall, corner
-// and plate contacts, then Kondic wall friction; writes force, torque and the diagnostics scratch.
+// Both stages run over one thread's block of beads (sim/threading.h); stage 2 of any bead needs stage 1
+// of every bead done (a barrier between them).
+// Stage 1: bead-bead contacts, one evaluation per pair slot owned by a bead of r, into the scratch
+// (sized by scratch.fit for the current list).
+void computePairForces(const ForceKernelChoice& choice, const Particles& p, const NeighbourList& nl,
+                       const ForceContext& ctx, PairScratch& scratch, BeadRange r);
+// Stage 2, per bead of r: body forces (gravity, pseudo-force) plus the bead's pair slots, then wall,
+// corner and plate contacts, then Kondic wall friction; writes force, torque and the diagnostics scratch.
 void computeWallForces(const ForceKernelChoice& choice, Particles& p, const NeighbourList& nl,
-                       const ForceContext& ctx, const PairScratch& scratch);
+                       const ForceContext& ctx, const PairScratch& scratch, BeadRange r);
 
 }  // namespace saw

@@ -9,47 +9,46 @@ int components(bool slab) { return slab ? 3 : 2; }
 constexpr Real kC2[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
 constexpr Real kC1[6] = {95.0 / 288.0, 1.0, 25.0 / 24.0, 35.0 / 72.0, 5.0 / 48.0, 1.0 / 120.0};
 
-}  // namespace
-
-void VelocityVerlet::predict(Particles& p) {
-  const Real dt = cfg_.dt, h = 0.5 * dt;
-  const long n = static_cast<long>(p.size());
-  for (int c = 0; c < components(cfg_.slab); ++c) {
-    Real* x = p.pos[c].data();
-    Real* v = p.vel[c].data();
-    const Real* f = p.force[c].data();
-    const Real* im = p.invMass.data();
-    for (long i = 0; i < n; ++i) {
+template <bool kSlab, bool kRotation, bool kDrift>
+void verletKick(Particles& p, const IntegratorConfig& cfg, BeadRange r) {
+  const Real dt = cfg.dt, h = 0.5 * dt;
+  constexpr int kComponents = kSlab ? 3 : 2;
+  const Real* __restrict im = p.invMass.data();
+  for (int c = 0; c < kComponents; ++c) {
+    Real* __restrict v = p.vel[c].data();
+    Real* __restrict x = p.pos[c].data();
+    const Real* __restrict f = p.force[c].data();
+    for (long i = r.begin; i < r.end; ++i) {
       v[i] += h * f[i] * im[i];
-      x[i] += dt * v[i];
+      if constexpr (kDrift) x[i] += dt * v[i];
     }
   }
-  if (!cfg_.rotation) return;
-  for (int c = cfg_.slab ? 0 : 2; c < 3; ++c) {
-    Real* w = p.omega[c].data();
-    const Real* t = p.torque[c].data();
-    const Real* ii = p.invInertia.data();
-    for (long i = 0; i < n; ++i) w[i] += h * t[i] * ii[i];
+  if constexpr (kRotation) {
+    const Real* __restrict ii = p.invInertia.data();
+    for (int c = kSlab ? 0 : 2; c < 3; ++c) {
+      Real* __restrict w = p.omega[c].data();
+      const Real* __restrict t = p.torque[c].data();
+      for (long i = r.begin; i < r.end; ++i) w[i] += h * t[i] * ii[i];
+    }
   }
 }
 
-void VelocityVerlet::correct(Particles& p) {
-  const Real h = 0.5 * cfg_.dt;
-  const long n = static_cast<long>(p.size());
-  for (int c = 0; c < components(cfg_.slab); ++c) {
-    Real* v = p.vel[c].data();
-    const Real* f = p.force[c].data();
-    const Real* im = p.invMass.data();
-    for (long i = 0; i < n; ++i) v[i] += h * f[i] * im[i];
-  }
-  if (!cfg_.rotation) return;
-  for (int c = cfg_.slab ? 0 : 2; c < 3; ++c) {
-    Real* w = p.omega[c].data();
-    const Real* t = p.torque[c].data();
-    const Real* ii = p.invInertia.data();
-    for (long i = 0; i < n; ++i) w[i] += h * t[i] * ii[i];
+template <bool kDrift>
+void verletStage(Particles& p, const IntegratorConfig& cfg, BeadRange r) {
+  if (cfg.slab) {
+    if (cfg.rotation) verletKick<true, true, kDrift>(p, cfg, r);
+    else verletKick<true, false, kDrift>(p, cfg, r);
+  } else {
+    if (cfg.rotation) verletKick<false, true, kDrift>(p, cfg, r);
+    else verletKick<false, false, kDrift>(p, cfg, r);
   }
 }
+
+}  // namespace
+
+void VelocityVerlet::predict(Particles& p, BeadRange r) { verletStage<true>(p, cfg_, r); }
+
+void VelocityVerlet::correct(Particles& p, BeadRange r) { verletStage<false>(p, cfg_, r); }
 
 void Gear5::start(Particles& p) {
   const std::size_t n = p.size();
@@ -65,9 +64,8 @@ void Gear5::start(Particles& p) {
     }
 }
 
-void Gear5::predict(Particles& p) {
+void Gear5::predict(Particles& p, BeadRange range) {
   const Real dt = cfg_.dt;
-  const long n = static_cast<long>(p.size());
   for (int c = 0; c < components(cfg_.slab); ++c) {
     Real* r0 = p.pos[c].data();
     Real* v = p.vel[c].data();
@@ -75,7 +73,7 @@ void Gear5::predict(Particles& p) {
     Real* r3 = pos_[1][c].data();
     Real* r4 = pos_[2][c].data();
     Real* r5 = pos_[3][c].data();
-    for (long i = 0; i < n; ++i) {
+    for (long i = range.begin; i < range.end; ++i) {
       // Pascal-triangle predictor (Taylor series of the scaled derivatives).
       const Real r1 = dt * v[i];
       r0[i] += r1 + r2[i] + r3[i] + r4[i] + r5[i];
@@ -93,7 +91,7 @@ void Gear5::predict(Particles& p) {
     Real* w3 = rot_[2][c].data();
     Real* w4 = rot_[3][c].data();
     Real* w5 = rot_[4][c].data();
-    for (long i = 0; i < n; ++i) {
+    for (long i = range.begin; i < range.end; ++i) {
       w0[i] += w1[i] + w2[i] + w3[i] + w4[i] + w5[i];
       w1[i] += 2 * w2[i] + 3 * w3[i] + 4 * w4[i] + 5 * w5[i];
       w2[i] += 3 * w3[i] + 6 * w4[i] + 10 * w5[i];
@@ -103,9 +101,8 @@ void Gear5::predict(Particles& p) {
   }
 }
 
-void Gear5::correct(Particles& p) {
+void Gear5::correct(Particles& p, BeadRange range) {
   const Real dt = cfg_.dt, half = 0.5 * dt * dt;
-  const long n = static_cast<long>(p.size());
   for (int c = 0; c < components(cfg_.slab); ++c) {
     Real* r0 = p.pos[c].data();
     Real* v = p.vel[c].data();
@@ -115,7 +112,7 @@ void Gear5::correct(Particles& p) {
     Real* r5 = pos_[3][c].data();
     const Real* f = p.force[c].data();
     const Real* im = p.invMass.data();
-    for (long i = 0; i < n; ++i) {
+    for (long i = range.begin; i < range.end; ++i) {
       const Real delta = half * f[i] * im[i] - r2[i];
       r0[i] += kC2[0] * delta;
       v[i] += kC2[1] * delta / dt;
@@ -135,7 +132,7 @@ void Gear5::correct(Particles& p) {
     Real* w5 = rot_[4][c].data();
     const Real* t = p.torque[c].data();
     const Real* ii = p.invInertia.data();
-    for (long i = 0; i < n; ++i) {
+    for (long i = range.begin; i < range.end; ++i) {
       const Real delta = dt * t[i] * ii[i] - w1[i];
       w0[i] += kC1[0] * delta;
       w1[i] += delta;
@@ -165,6 +162,13 @@ void Gear5::onRemove(std::size_t i, std::size_t last) {
       c[i] = c[last];
       c.pop_back();
     }
+}
+
+void Gear5::permute(const std::vector<int>& order) {
+  for (auto& k : pos_)
+    for (auto& c : k) permuteArray(c, order, scratch_);
+  for (auto& k : rot_)
+    for (auto& c : k) permuteArray(c, order, scratch_);
 }
 
 }  // namespace saw

@@ -1,6 +1,7 @@
 // Time integrators on the structure-of-arrays state. Each has two stages around the force stage:
 // predict (Gear: Taylor predictor; Verlet: half kick + drift) and correct (Gear: corrector; Verlet:
 // second half kick). Both are exact for free flight under constant acceleration (test T6).
+// Both stages are per bead, over one thread's block of beads (sim/threading.h).
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 
 #include "sim/particles.h"
 #include "sim/real.h"
+#include "sim/threading.h"
 
 namespace saw {
 
@@ -17,14 +19,16 @@ struct IntegratorConfig {
   bool rotation = true;   // integrate omega (only when there is friction)
 };
 
+
 class VelocityVerlet {
  public:
   explicit VelocityVerlet(const IntegratorConfig& c) : cfg_(c) {}
   void start(Particles&) {}
-  void predict(Particles& p);
-  void correct(Particles& p);
+  void predict(Particles& p, BeadRange r);
+  void correct(Particles& p, BeadRange r);
   void onAdd(std::size_t) {}
   void onRemove(std::size_t, std::size_t) {}
+  void permute(const std::vector<int>&) {}
 
  private:
   IntegratorConfig cfg_;
@@ -38,10 +42,11 @@ class Gear5 {
   explicit Gear5(const IntegratorConfig& c) : cfg_(c) {}
   // Initialise r2 from the current forces (call after a force evaluation), r3..r5 = 0.
   void start(Particles& p);
-  void predict(Particles& p);
-  void correct(Particles& p);
+  void predict(Particles& p, BeadRange r);
+  void correct(Particles& p, BeadRange r);
   void onAdd(std::size_t i);                    // a new bead at rest: zero history
   void onRemove(std::size_t i, std::size_t last);
+  void permute(const std::vector<int>& order);  // follows Particles::permute
 
  private:
   IntegratorConfig cfg_;
@@ -49,6 +54,7 @@ class Gear5 {
   std::array<std::array<std::vector<Real>, 3>, 4> pos_;
   // rot_[k][c]: scaled derivative k = 1..5 of omega component c (index k-1).
   std::array<std::array<std::vector<Real>, 3>, 5> rot_;
+  std::vector<Real> scratch_;  // permute buffer
 };
 
 }  // namespace saw

@@ -18,23 +18,32 @@ void NeighbourList::configure(Real xMin, Real xMax, Real yMin, Real yMax, Real m
 }
 
 bool NeighbourList::stale(const Particles& p) const {
+  return !valid_ || x0_.size() != p.size() || movedTooFar(p, {0, static_cast<long>(p.size())});
+}
+
+bool NeighbourList::movedTooFar(const Particles& p, BeadRange r) const {
   if (!valid_ || x0_.size() != p.size()) return true;
   const Real limit2 = 0.25 * skin_ * skin_;
   const Real* x = p.pos[0].data();
   const Real* y = p.pos[1].data();
   const Real* z = p.pos[2].data();
-  for (std::size_t i = 0; i < x0_.size(); ++i) {
+  bool moved = false;
+  for (long i = r.begin; i < r.end; ++i) {
     const Real dx = x[i] - x0_[i], dy = y[i] - y0_[i], dz = z[i] - z0_[i];
-    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+    moved |= dx * dx + dy * dy + dz * dz > limit2;
   }
-  return false;
+  return moved;
 }
 
-void NeighbourList::build(const Particles& p) {
+void NeighbourList::spatialOrder(const Particles& p, std::vector<int>& order) {
+  sortIntoCells(p);
+  order.assign(sorted_.begin(), sorted_.end());
+}
+
+void NeighbourList::sortIntoCells(const Particles& p) {
   const std::size_t n = p.size();
   const Real* x = p.pos[0].data();
   const Real* y = p.pos[1].data();
-  const Real* z = p.pos[2].data();
   cellOf_.resize(n);
   sorted_.resize(n);
   std::fill(cellStart_.begin(), cellStart_.end(), 0);
@@ -42,7 +51,7 @@ void NeighbourList::build(const Particles& p) {
   auto cellIndex = [&](Real px, Real py) {
     const int cx = std::clamp(static_cast<int>((px - xMin_) / cellSize_), 0, nx_ - 1);
     const int cy = std::clamp(static_cast<int>((py - yMin_) / cellSize_), 0, ny_ - 1);
-    return cy * nx_ + cx;
+    return cx * ny_ + cy;  // column-major: see spatialOrder
   };
   for (std::size_t i = 0; i < n; ++i) {
     // A NaN position maps to cell 0 instead of undefined behaviour; the monitor stops the run.
@@ -56,16 +65,24 @@ void NeighbourList::build(const Particles& p) {
     fill.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) sorted_[fill[cellOf_[i]]++] = static_cast<int>(i);
   }
+}
+
+void NeighbourList::build(const Particles& p) {
+  const std::size_t n = p.size();
+  const Real* x = p.pos[0].data();
+  const Real* y = p.pos[1].data();
+  const Real* z = p.pos[2].data();
+  sortIntoCells(p);
   // Half list: scan the 3x3 block of cells around each bead, in a fixed order, keeping j > i.
   start_.resize(n + 1);
   list_.clear();
   const Real cut2 = cutoff_ * cutoff_;
   for (std::size_t i = 0; i < n; ++i) {
     start_[i] = static_cast<int>(list_.size());
-    const int c = cellOf_[i], cx = c % nx_, cy = c / nx_;
-    for (int oy = std::max(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
-      for (int ox = std::max(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox) {
-        const int cell = oy * nx_ + ox;
+    const int c = cellOf_[i], cx = c / ny_, cy = c % ny_;
+    for (int ox = std::max(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox)
+      for (int oy = std::max(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy) {
+        const int cell = ox * ny_ + oy;
         for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
           const int j = sorted_[k];
           if (j <= static_cast<int>(i)) continue;

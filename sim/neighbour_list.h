@@ -10,6 +10,7 @@
 
 #include "sim/particles.h"
 #include "sim/real.h"
+#include "sim/threading.h"
 
 namespace saw {
 
@@ -19,8 +20,15 @@ class NeighbourList {
   void configure(Real xMin, Real xMax, Real yMin, Real yMax, Real maxDiameter, Real skin);
   // True when the list must be rebuilt (a bead moved more than skin/2, or the bead set changed).
   bool stale(const Particles& p) const;
+  // The same test for the beads of r only (each thread its block; the list is stale if any block says so).
+  bool movedTooFar(const Particles& p, BeadRange r) const;
   void invalidate() { valid_ = false; }
   void build(const Particles& p);
+  // The beads in cell order, columns left to right and each column bottom to top: order[k] is the bead
+  // that should sit at index k. Applied before a build (World), beads that touch sit close in memory and
+  // each thread's block of beads is a vertical strip of the cell, which it shares with the next thread
+  // only along one edge.
+  void spatialOrder(const Particles& p, std::vector<int>& order);
 
   // Pair slots owned by bead i are [start(i), start(i+1)); slot k pairs i with neighbours()[k] > i.
   int start(std::size_t i) const { return start_[i]; }
@@ -39,6 +47,7 @@ class NeighbourList {
   bool valid_ = false;
   int builds_ = 0;
   std::vector<int> cellStart_, cellOf_, sorted_;  // counting sort of beads by cell
+  void sortIntoCells(const Particles& p);
   std::vector<int> start_, list_;                 // CSR half neighbour list
   std::vector<int> partnerStart_, partnerSlots_, partnerFill_;  // CSR partner lists
   std::vector<Real> x0_, y0_, z0_;                // positions at the last build

@@ -30,4 +30,15 @@ std::size_t Particles::add(int speciesIndex, int beadId, Real r, Real m, const V
   return size() - 1;
 }
 
+void Particles::permute(const std::vector<int>& order) {
+  for (int c = 0; c < 3; ++c) {
+    for (auto* v : {&pos[c], &vel[c], &force[c], &omega[c], &torque[c]}) permuteArray(*v, order, scratchReal_);
+  }
+  for (auto* v : {&radius, &mass, &invMass, &invInertia, &dissipation, &elasticEnergy, &maxOverlap,
+                  &minStepsPerCollision})
+    permuteArray(*v, order, scratchReal_);
+  permuteArray(species, order, scratchInt_);
+  permuteArray(id, order, scratchInt_);
+}
+
 }  // namespace saw

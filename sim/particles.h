@@ -11,7 +11,8 @@
 namespace saw {
 
 struct Particles {
-  // Index space: 0 .. size()-1, compacted on removal (swap with the last bead).
+  // Index space: 0 .. size()-1, compacted on removal (swap with the last bead). Indices are not stable
+  // names: large scenes are re-sorted spatially at neighbour-list builds (World); `id` is the name.
   std::array<std::vector<Real>, 3> pos, vel, force;   // x, y, z components
   std::array<std::vector<Real>, 3> omega, torque;     // angular velocity [rad/s], torque [N m]
   std::vector<Real> radius, mass, invMass, invInertia;
@@ -30,7 +31,21 @@ struct Particles {
   // Remove bead i by moving the last bead into its slot (extra arrays are permuted the same way).
   template <class ExtraFn>
   void removeSwap(std::size_t i, ExtraFn&& extra);
+  // Reorder every array: the bead at index order[k] moves to index k (order is a permutation).
+  void permute(const std::vector<int>& order);
+
+ private:
+  std::vector<Real> scratchReal_;  // permute's buffers: grow once, so a re-sort allocates nothing
+  std::vector<int> scratchInt_;
 };
+
+// Applies new[k] = v[order[k]] through a scratch buffer of the same element type.
+template <class T>
+void permuteArray(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[static_cast<std::size_t>(order[k])];
+  v.swap(scratch);
+}
 
 template <class ExtraFn>
 void Particles::removeSwap(std::size_t i, ExtraFn&& extra) {

@@ -19,12 +19,15 @@ struct StageProfile {
   }
 };
 
-// Adds the lifetime of the scope to one stage.
+// Adds the lifetime of the scope to one stage. In a threaded step only thread 0 times (active); its
+// stages end at barriers, so its time is the wall time of the stage.
 class StageTimer {
  public:
-  StageTimer(StageProfile& p, Stage s) : p_(p), s_(s), start_(std::chrono::steady_clock::now()) {}
+  StageTimer(StageProfile& p, Stage s, bool active = true) : p_(p), s_(s), active_(active) {
+    if (active_) start_ = std::chrono::steady_clock::now();
+  }
   ~StageTimer() {
-    p_.add(s_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    if (active_) p_.add(s_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
   }
   StageTimer(const StageTimer&) = delete;
   StageTimer& operator=(const StageTimer&) = delete;
@@ -32,6 +35,7 @@ class StageTimer {
  private:
   StageProfile& p_;
   Stage s_;
+  bool active_;
   std::chrono::steady_clock::time_point start_;
 };
 

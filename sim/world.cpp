@@ -41,7 +41,6 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
 
   const bool slab = scene_.model.dimension == Dimension::Slab;
   kernel_ = {slab, table_.anyFriction, scene_.model.damping == DampingMode::Tsuji};
-  // The integrator loops stay serial: they are cheap, and a fork/join per loop costs more.
   const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction};
   if (scene_.solver.integrator == Integrator::Gear5)
     integrator_ = Gear5(ic);
@@ -57,12 +56,14 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
   forceCtx_.slipRelaxation = scene_.solver.dt * (scene_.solver.integrator == Integrator::Gear5 ? 20 : 1);
-  forceCtx_.threads = scene_.solver.threads;
+  movedFlags_.assign(static_cast<std::size_t>(scene_.solver.threads), 0);
 
-  // Skin of 10 % of a diameter: at ~1 m/s the list lasts ~300 steps of 1e-6 s.
+  // Skin of 20 % of a diameter. In the shaken bed of `sawtooth bench` (dt = 1e-5 s) a 10 % skin needed a
+  // rebuild every 14-21 steps and 20 % every ~40: the 1.4x more pair candidates cost less than the builds
+  // (1-thread median 18.0 vs 15.3 M particle-steps/s at N = 2000; 30 % was no better).
   const Container& c = scene_.container;
   neighbours_.configure(-maxDiameter_, c.length() + maxDiameter_, -maxDiameter_, c.height + maxDiameter_,
-                        maxDiameter_, 0.1 * maxDiameter_);
+                        maxDiameter_, 0.2 * maxDiameter_);
   // Runaway guard: far above any speed the drive or a fall through the cell can produce.
   speedLimit_ = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
                                                       std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
@@ -139,30 +140,49 @@ void World::primeIfNeeded() {
   primed_ = true;
   // Forces at the initial state start both integrators (Gear needs r2 = dt^2 F/2m). A run that starts
   // at t = 0 starts with the drive's A(0+).
-  neighbours_.build(p_);
+  rebuildNeighbours();
   evaluateForces(time_ == 0);
   std::visit([&](auto& in) { in.start(p_); }, integrator_);
 }
 
-void World::evaluateForces(bool driveStart) {
-  const Real g = scene_.model.gravity;
-  const Vec3 A = driveStart ? driveStartAcceleration(scene_.drive) : driveAt(scene_.drive, time_).acceleration;
-  forceCtx_.bodyAcceleration = Vec3(0, -g, 0) - A;
-  {
-    StageTimer t(profile_, Stage::PairForces);
-    computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_);
+void World::rebuildNeighbours() {
+  // Large scenes are first re-sorted into cell order (NeighbourList::spatialOrder): contacts become
+  // neighbours in memory, and the threads' blocks of beads become strips. The order depends only on the
+  // positions, so results stay independent of the thread count. Small scenes (tests that follow a bead by
+  // its index) keep their order: they gain nothing from it.
+  if (static_cast<long>(p_.size()) >= kMinBeadsForSpatialOrder) {
+    neighbours_.spatialOrder(p_, order_);
+    p_.permute(order_);
+    std::visit([&](auto& in) { in.permute(order_); }, integrator_);
   }
-  StageTimer t(profile_, Stage::WallForces);
-  computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_);
+  neighbours_.build(p_);
+  pairScratch_.fit(neighbours_.slots(), p_.size());
+}
+
+void World::setBodyAcceleration(bool driveStart) {
+  const Vec3 A = driveStart ? driveStartAcceleration(scene_.drive) : driveAt(scene_.drive, time_).acceleration;
+  forceCtx_.bodyAcceleration = Vec3(0, -scene_.model.gravity, 0) - A;
+}
+
+void World::forcesOnBlock(BeadRange r, bool lead) {
+  {
+    StageTimer t(profile_, Stage::PairForces, lead);
+    computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
+    teamBarrier();  // the per-bead pass reads the pair records of every block
+  }
+  StageTimer t(profile_, Stage::WallForces, lead);
+  computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
+}
+
+void World::evaluateForces(bool driveStart) {
+  setBodyAcceleration(driveStart);
+  runTeam(scene_.solver.threads, static_cast<long>(p_.size()),
+          [&](BeadRange r, int t, int) { forcesOnBlock(r, t == 0); });
 }
 
 void World::step() {
   if (aborted()) return;
   primeIfNeeded();
-  {
-    StageTimer t(profile_, Stage::Integration);
-    std::visit([&](auto& in) { in.predict(p_); }, integrator_);
-  }
   // Forces are evaluated at the end of the step (Gear: predicted state; Verlet: new positions).
   // Time from the step count, not by accumulation: t = 0 (drive start) is hit exactly after settling.
   ++steps_;
@@ -171,21 +191,45 @@ void World::step() {
   // The step that ends at the drive start (t = 0 after settling, up to rounding) ends exactly there.
   const bool driveStarts = before < 0 && time_ > -0.5 * scene_.solver.dt;
   if (driveStarts) time_ = 0;
-  {
-    StageTimer t(profile_, Stage::Neighbours);
-    if (neighbours_.stale(p_)) neighbours_.build(p_);
-  }
-  evaluateForces();
-  {
-    StageTimer t(profile_, Stage::Integration);
-    std::visit([&](auto& in) { in.correct(p_); }, integrator_);
-  }
+  setBodyAcceleration(false);
+  const Vec3 A = driveAt(scene_.drive, time_).acceleration;  // for the monitors' pseudo-force power
+  const long n = static_cast<long>(p_.size());
+  monitors_.resize(static_cast<std::size_t>((n + kBeadChunk - 1) / kBeadChunk));
+
+  // The recipe, per thread on its block of beads; barriers where a stage reads other blocks.
+  runTeam(scene_.solver.threads, n, [&](BeadRange r, int t, int team) {
+    const bool lead = t == 0;  // thread 0 does the serial parts and times the stages
+    {
+      StageTimer timer(profile_, Stage::Integration, lead);
+      std::visit([&](auto& in) { in.predict(p_, r); }, integrator_);
+    }
+    {
+      StageTimer timer(profile_, Stage::Neighbours, lead);
+      movedFlags_[t] = neighbours_.movedTooFar(p_, r);
+      teamBarrier();
+      bool stale = false;
+      for (int k = 0; k < team; ++k) stale = stale || movedFlags_[k];
+      if (stale) {
+        if (lead) rebuildNeighbours();
+        teamBarrier();
+      }
+    }
+    forcesOnBlock(r, lead);
+    {
+      StageTimer timer(profile_, Stage::Integration, lead);
+      std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);
+    }
+    StageTimer timer(profile_, Stage::Observers, lead);
+    monitorBlock(r, A);
+  });
+
   // A jumps from A(0-) = 0 to a0 at t = 0: the step ending there used A(0-); the integrators restart
   // from A(0+), otherwise the integrated pseudo-velocity starts at a0 dt/2 instead of V(0) = 0 and
   // every bead drifts relative to the container (physics.md §1.8, test T8).
   if (driveStarts && scene_.drive.amplitude != 0) {
     evaluateForces(true);
     std::visit([&](auto& in) { in.start(p_); }, integrator_);
+    monitorBlock({0, n}, A);
   }
   {
     StageTimer t(profile_, Stage::Boundaries);
@@ -200,14 +244,46 @@ void World::advanceTo(Real t) {
   while (time_ < t - 0.5 * dt && !aborted()) step();
 }
 
-void World::boundaries() {
+bool World::outsideCell(std::size_t k) const {
+  const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
   const Container& c = scene_.container;
+  return x < 0 || x > geometry_.length || y > geometry_.height + r ||
+         (y < c.toothHeight && y < baseHeight(c, x) - r);
+}
+
+void World::monitorBlock(BeadRange r, const Vec3& A) {
+  // Per chunk of kBeadChunk beads (blocks are whole chunks), so observe() sums the same partial sums in
+  // the same order for any thread count.
+  const std::size_t n = p_.size();
+  for (long c = r.begin / kBeadChunk; c * kBeadChunk < r.end; ++c) {
+    ChunkMonitor m;
+    const std::size_t end = std::min(n, static_cast<std::size_t>((c + 1) * kBeadChunk));
+    for (std::size_t i = static_cast<std::size_t>(c * kBeadChunk); i < end; ++i) {
+      const Real vx = p_.vel[0][i], vy = p_.vel[1][i], vz = p_.vel[2][i];
+      m.power -= p_.mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
+      m.dissipation += p_.dissipation[i];
+      m.maxOverlap = std::max(m.maxOverlap, p_.maxOverlap[i]);
+      m.minSteps = std::min(m.minSteps, p_.minStepsPerCollision[i]);
+      const Real v2 = vx * vx + vy * vy + vz * vz;
+      // NaN fails every comparison: !(v2 <= maxV2) keeps it.
+      if (!(v2 <= m.maxV2)) m.maxV2 = v2;
+      m.outside = m.outside || outsideCell(i);
+    }
+    monitors_[static_cast<std::size_t>(c)] = m;
+  }
+}
+
+void World::boundaries() {
   updateGates();
+  // The step's monitors flagged every chunk holding a centre outside the cell; most steps have none.
+  bool anyOutside = false;
+  for (const ChunkMonitor& m : monitors_) anyOutside = anyOutside || m.outside;
   // A bead leaves through an open gate when its centre crosses the end wall's plane inside the opening
   // (it is then half out and moving out; the end wall no longer acts on it). A centre crossing the plane
   // anywhere else has tunnelled through a wall: an error.
-  for (std::size_t k = p_.size(); k-- > 0;) {
-    const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
+  for (std::size_t k = anyOutside ? p_.size() : 0; k-- > 0;) {
+    if (!outsideCell(k)) continue;
+    const Real x = p_.pos[0][k], y = p_.pos[1][k];
     const bool outLeft = x < 0, outRight = x > geometry_.length;
     if (outLeft || outRight) {
       const bool open = outLeft ? leftOpen_ : rightOpen_;
@@ -232,12 +308,10 @@ void World::boundaries() {
                 p_.id[k], x, y, time_));
       return;
     }
-    if (y > geometry_.height + r || (y < c.toothHeight && y < baseHeight(c, x) - r)) {
-      abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or raise the "
-                "stiffness",
-                p_.id[k], x, y));
-      return;
-    }
+    abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or raise the "
+              "stiffness",
+              p_.id[k], x, y));
+    return;
   }
   if (scene_.inlet.enabled && counts_.pending > 0 && steps_ % 100 == 0) tryInsert();
 }
@@ -294,18 +368,15 @@ void World::tryInsert() {
 
 void World::observe() {
   // Per-step monitor and energy bookkeeping: dissipation and pseudo-force work use force-time values.
-  const std::size_t n = p_.size();
-  const Vec3 A = driveAt(scene_.drive, time_).acceleration;
+  // The step's per-chunk partials (monitorBlock), summed in chunk order. They describe the beads before
+  // boundaries() removed any: a leaving bead's last contacts still count.
   Real power = 0, diss = 0, maxOverlap = 0, minSteps = std::numeric_limits<Real>::infinity(), maxV2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Real vx = p_.vel[0][i], vy = p_.vel[1][i], vz = p_.vel[2][i];
-    power -= p_.mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
-    diss += p_.dissipation[i];
-    maxOverlap = std::max(maxOverlap, p_.maxOverlap[i]);
-    minSteps = std::min(minSteps, p_.minStepsPerCollision[i]);
-    const Real v2 = vx * vx + vy * vy + vz * vz;
-    // NaN fails every comparison: !(v2 <= maxV2) keeps it.
-    if (!(v2 <= maxV2)) maxV2 = v2;
+  for (const ChunkMonitor& m : monitors_) {
+    power += m.power;
+    diss += m.dissipation;
+    maxOverlap = std::max(maxOverlap, m.maxOverlap);
+    minSteps = std::min(minSteps, m.minSteps);
+    if (!(m.maxV2 <= maxV2)) maxV2 = m.maxV2;
   }
   const Real dt = scene_.solver.dt;
   work_ += power * dt;

@@ -29,6 +29,9 @@
 
 namespace saw {
 
+// Scenes with at least this many beads are kept in spatial order (World::rebuildNeighbours).
+constexpr long kMinBeadsForSpatialOrder = 256;
+
 enum class InitialFill {
   RandomLattice,  // randomly mixed, non-overlapping beads from the seed, then settling (Fig. 2a)
   Empty,          // no beads; tests place them with addBead; time starts at 0
@@ -95,12 +98,17 @@ class World {
   void fillRandomLattice();
   void primeIfNeeded();
   void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
+  void setBodyAcceleration(bool driveStart);
+  void forcesOnBlock(BeadRange r, bool lead);      // pair pass, barrier, per-bead pass
+  void monitorBlock(BeadRange r, const Vec3& A);   // per-chunk monitor partials of the block's beads
+  bool outsideCell(std::size_t k) const;           // centre beyond an end wall, the top or the base
   void integratePredict();
   void integrateCorrect();
   void boundaries();
   void updateGates();
   void observe();
   void removeBead(std::size_t i);
+  void rebuildNeighbours();
   void tryInsert();
   void abort(std::string reason);
   Real beadEnergy(std::size_t i) const;
@@ -116,6 +124,14 @@ class World {
   Particles p_;
   NeighbourList neighbours_;
   PairScratch pairScratch_;
+  std::vector<int> order_;  // spatial order of the beads, refilled at each neighbour build
+  // Per-step partial sums of the monitors, per chunk of kBeadChunk beads (thread-count independent).
+  struct ChunkMonitor {
+    Real power = 0, dissipation = 0, maxOverlap = 0, minSteps = std::numeric_limits<Real>::infinity(), maxV2 = 0;
+    bool outside = false;  // some bead's centre is outside the cell: boundaries() must look
+  };
+  std::vector<ChunkMonitor> monitors_;
+  std::vector<unsigned char> movedFlags_;  // per thread: a bead of its block moved beyond skin/2
   std::variant<VelocityVerlet, Gear5> integrator_;
   std::mt19937_64 rng_;
   Real time_ = 0, startTime_ = 0;

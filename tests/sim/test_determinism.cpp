@@ -12,10 +12,12 @@ namespace {
 // ~200 beads from the seeded random lattice, softened to the paper's dt (E'_cap = 2e7 Pa at dt = 1e-5 s,
 // physics.md §2.6) so that 2000 steps include the fall onto the teeth, bead-bead contacts, friction and
 // (after 10 ms of settling) the drive.
-Scene latticeScene(int threads) {
+// perSpecies = 320 (640 beads) is above kMinBeadsPerThreadedLoop, so a threaded run really runs the
+// threaded step (blocks, barriers, spatial re-sorting at every build).
+Scene latticeScene(int threads, int perSpecies = 100) {
   Scene s = paperDefaultScene();
-  s.species[test::kSteel].count = 100;
-  s.species[test::kPlastic].count = 100;
+  s.species[test::kSteel].count = perSpecies;
+  s.species[test::kPlastic].count = perSpecies;
   s.solver.dt = 1e-5;
   s.solver.stiffnessCap = 2e7;
   s.solver.settleTime = 0.01;
@@ -24,11 +26,12 @@ Scene latticeScene(int threads) {
   return s;
 }
 
-std::uint64_t run(int threads, long steps) {
-  World w(latticeScene(threads), InitialFill::RandomLattice);
+std::uint64_t run(int threads, long steps, int perSpecies = 100) {
+  World w(latticeScene(threads, perSpecies), InitialFill::RandomLattice);
   for (long k = 0; k < steps; ++k) w.step();
   EXPECT_FALSE(w.aborted()) << w.abortReason();
   EXPECT_GT(w.time(), 0) << "the drive never started";
+  EXPECT_GT(w.diagnostics().neighbourBuilds, 2) << "the run must cross re-sorts of the bead order";
   return w.stateHash();
 }
 
@@ -41,8 +44,12 @@ TEST(Determinism, SameSceneSameHash) {
 }
 
 TEST(Determinism, ThreadCountDoesNotChangeTheHash) {
+  static_assert(2 * 320 >= kMinBeadsPerThreadedLoop);
   const long steps = test::slowBuild() ? 1200 : 2000;
-  EXPECT_EQ(run(1, steps), run(2, steps));
+  const std::uint64_t one = run(1, steps, 320);
+  EXPECT_EQ(one, run(2, steps, 320));
+  // Three threads: blocks whose edges fall elsewhere in the bead order.
+  EXPECT_EQ(one, run(3, steps, 320));
 }
 
 // A different seed gives a different lattice mixture (the seed is used).
