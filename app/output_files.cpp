@@ -1,8 +1,10 @@
 #include "app/output_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <numeric>
 #include <stdexcept>
 
 namespace saw {
@@ -74,7 +76,11 @@ std::string particlesCsv(const World& w) {
   const Particles& p = w.particles();
   std::string out = "id,species,x,y,z,vx,vy,vz,wx,wy,wz\n";
   char buf[512];
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // In id order: the solver keeps large scenes in spatial order, which changes from build to build.
+  std::vector<std::size_t> byId(p.size());
+  std::iota(byId.begin(), byId.end(), std::size_t{0});
+  std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  for (const std::size_t i : byId) {
     std::snprintf(buf, sizeof buf, "%d,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", p.id[i],
                   w.scene().species[p.species[i]].name.c_str(), p.pos[0][i], p.pos[1][i], p.pos[2][i], p.vel[0][i],
                   p.vel[1][i], p.vel[2][i], p.omega[0][i], p.omega[1][i], p.omega[2][i]);

@@ -17,7 +17,7 @@ struct WallContact {
 constexpr int kMaxWallContacts = 8;
 
 template <bool kSlab>
-inline Vec3 load(const std::array<std::vector<Real>, 3>& a, std::size_t i) {
+inline Vec3 load(const std::array<AlignedVector<Real>, 3>& a, std::size_t i) {
   if constexpr (kSlab) return {a[0][i], a[1][i], a[2][i]};
   return {a[0][i], a[1][i], 0};
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "sim/cache_aligned.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/neighbour_list.h"
@@ -39,9 +40,9 @@ struct PartnerShare {
 // Filled by the pair pass, read by the per-bead pass. It only grows (fit, called after each neighbour
 // build), so the step allocates nothing once the list and the bead count have reached their size.
 struct PairScratch {
-  std::vector<unsigned char> touching;  // per slot
-  std::vector<PartnerShare> share;      // per slot, valid where touching
-  std::vector<BeadTotals> owner;        // per bead
+  AlignedVector<unsigned char> touching;  // per slot
+  AlignedVector<PartnerShare> share;      // per slot, valid where touching
+  AlignedVector<BeadTotals> owner;        // per bead
   void fit(std::size_t slots, std::size_t beads);
 };
 

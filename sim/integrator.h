@@ -51,10 +51,10 @@ class Gear5 {
  private:
   IntegratorConfig cfg_;
   // pos_[k][c]: scaled derivative k = 2..5 of coordinate c (index k-2); vel stays in Particles.
-  std::array<std::array<std::vector<Real>, 3>, 4> pos_;
+  std::array<std::array<AlignedVector<Real>, 3>, 4> pos_;
   // rot_[k][c]: scaled derivative k = 1..5 of omega component c (index k-1).
-  std::array<std::array<std::vector<Real>, 3>, 5> rot_;
-  std::vector<Real> scratch_;  // permute buffer
+  std::array<std::array<AlignedVector<Real>, 3>, 5> rot_;
+  AlignedVector<Real> scratch_;  // permute buffer
 };
 
 }  // namespace saw

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim/cache_aligned.h"
 #include "sim/real.h"
 
 namespace saw {
@@ -13,15 +14,15 @@ namespace saw {
 struct Particles {
   // Index space: 0 .. size()-1, compacted on removal (swap with the last bead). Indices are not stable
   // names: large scenes are re-sorted spatially at neighbour-list builds (World); `id` is the name.
-  std::array<std::vector<Real>, 3> pos, vel, force;   // x, y, z components
-  std::array<std::vector<Real>, 3> omega, torque;     // angular velocity [rad/s], torque [N m]
-  std::vector<Real> radius, mass, invMass, invInertia;
-  std::vector<int> species, id;
+  std::array<AlignedVector<Real>, 3> pos, vel, force;   // x, y, z components
+  std::array<AlignedVector<Real>, 3> omega, torque;     // angular velocity [rad/s], torque [N m]
+  AlignedVector<Real> radius, mass, invMass, invInertia;
+  AlignedVector<int> species, id;
   // Scratch filled by the force stage, per bead (pair terms count half to each bead).
-  std::vector<Real> dissipation;    // power dissipated in this bead's contacts [W]
-  std::vector<Real> elasticEnergy;  // elastic energy stored in this bead's contacts [J]
-  std::vector<Real> maxOverlap;     // largest overlap / d of this bead's contacts
-  std::vector<Real> minStepsPerCollision;  // smallest t_c(v)/dt of contacts that began this step
+  AlignedVector<Real> dissipation;    // power dissipated in this bead's contacts [W]
+  AlignedVector<Real> elasticEnergy;  // elastic energy stored in this bead's contacts [J]
+  AlignedVector<Real> maxOverlap;     // largest overlap / d of this bead's contacts
+  AlignedVector<Real> minStepsPerCollision;  // smallest t_c(v)/dt of contacts that began this step
 
   std::size_t size() const { return radius.size(); }
 
@@ -35,13 +36,13 @@ struct Particles {
   void permute(const std::vector<int>& order);
 
  private:
-  std::vector<Real> scratchReal_;  // permute's buffers: grow once, so a re-sort allocates nothing
-  std::vector<int> scratchInt_;
+  AlignedVector<Real> scratchReal_;  // permute's buffers: grow once, so a re-sort allocates nothing
+  AlignedVector<int> scratchInt_;
 };
 
 // Applies new[k] = v[order[k]] through a scratch buffer of the same element type.
-template <class T>
-void permuteArray(std::vector<T>& v, const std::vector<int>& order, std::vector<T>& scratch) {
+template <class Vector>
+void permuteArray(Vector& v, const std::vector<int>& order, Vector& scratch) {
   scratch.resize(v.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[static_cast<std::size_t>(order[k])];
   v.swap(scratch);

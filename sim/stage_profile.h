@@ -39,4 +39,22 @@ class StageTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
+// A thread's busy time within a step, without the time it waits at barriers (for BlockBalancer).
+class BusyClock {
+ public:
+  explicit BusyClock(bool active) : active_(active) { resume(); }
+  void pause() {
+    if (active_) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void resume() {
+    if (active_) start_ = std::chrono::steady_clock::now();
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  bool active_;
+  double seconds_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace saw

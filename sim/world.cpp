@@ -57,6 +57,7 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
   forceCtx_.slipRelaxation = scene_.solver.dt * (scene_.solver.integrator == Integrator::Gear5 ? 20 : 1);
   movedFlags_.assign(static_cast<std::size_t>(scene_.solver.threads), 0);
+  balancer_ = BlockBalancer(scene_.solver.threads);
 
   // Skin of 20 % of a diameter. In the shaken bed of `sawtooth bench` (dt = 1e-5 s) a 10 % skin needed a
   // rebuild every 14-21 steps and 20 % every ~40: the 1.4x more pair candidates cost less than the builds
@@ -197,8 +198,12 @@ void World::step() {
   monitors_.resize(static_cast<std::size_t>((n + kBeadChunk - 1) / kBeadChunk));
 
   // The recipe, per thread on its block of beads; barriers where a stage reads other blocks.
-  runTeam(scene_.solver.threads, n, [&](BeadRange r, int t, int team) {
+  int team = 1;
+  runTeam(scene_.solver.threads, n, [&](BeadRange, int t, int teamSize) {
     const bool lead = t == 0;  // thread 0 does the serial parts and times the stages
+    if (lead) team = teamSize;
+    const BeadRange r = balancer_.block(t, teamSize, n);
+    BusyClock busy(teamSize > 1);
     {
       StageTimer timer(profile_, Stage::Integration, lead);
       std::visit([&](auto& in) { in.predict(p_, r); }, integrator_);
@@ -206,22 +211,39 @@ void World::step() {
     {
       StageTimer timer(profile_, Stage::Neighbours, lead);
       movedFlags_[t] = neighbours_.movedTooFar(p_, r);
+      busy.pause();
       teamBarrier();
       bool stale = false;
-      for (int k = 0; k < team; ++k) stale = stale || movedFlags_[k];
+      for (int k = 0; k < teamSize; ++k) stale = stale || movedFlags_[k];
       if (stale) {
         if (lead) rebuildNeighbours();
         teamBarrier();
       }
     }
-    forcesOnBlock(r, lead);
+    busy.resume();
+    {
+      StageTimer timer(profile_, Stage::PairForces, lead);
+      computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
+      busy.pause();
+      teamBarrier();  // the per-bead pass reads the pair records of every block
+    }
+    busy.resume();
+    {
+      StageTimer timer(profile_, Stage::WallForces, lead);
+      computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
+    }
     {
       StageTimer timer(profile_, Stage::Integration, lead);
       std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);
     }
-    StageTimer timer(profile_, Stage::Observers, lead);
-    monitorBlock(r, A);
+    {
+      StageTimer timer(profile_, Stage::Observers, lead);
+      monitorBlock(r, A);
+    }
+    busy.pause();
+    if (teamSize > 1) balancer_.record(t, busy.seconds());
   });
+  if (team > 1) balancer_.rebalance(team, n);
 
   // A jumps from A(0-) = 0 to a0 at t = 0: the step ending there used A(0-); the integrators restart
   // from A(0+), otherwise the integrated pseudo-velocity starts at a0 dt/2 instead of V(0) = 0 and

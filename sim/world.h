@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/block_balancer.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/forces.h"
@@ -132,6 +133,7 @@ class World {
   };
   std::vector<ChunkMonitor> monitors_;
   std::vector<unsigned char> movedFlags_;  // per thread: a bead of its block moved beyond skin/2
+  BlockBalancer balancer_;                 // which beads each thread handles
   std::variant<VelocityVerlet, Gear5> integrator_;
   std::mt19937_64 rng_;
   Real time_ = 0, startTime_ = 0;
