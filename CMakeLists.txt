@@ -35,7 +35,7 @@ target_include_directories(sawtooth_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sawtooth_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(sawtooth_sim PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSION}")
 if(SAWTOOTH_NATIVE)
-  target_compile_options(sawtooth_sim PRIVATE -march=native)
+  target_compile_options(sawtooth_sim PRIVATE -march=native -ffp-contract=off)
 endif()
 
 # --- render: OSMesa frames, PNG, movie encoder, plots, text. ------------------------------------

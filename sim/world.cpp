@@ -269,8 +269,9 @@ void World::advanceTo(Real t) {
 bool World::outsideCell(std::size_t k) const {
   const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
   const Container& c = scene_.container;
+  // baseHeight <= toothHeight: the cheap test first spares most beads on the teeth its fmod.
   return x < 0 || x > geometry_.length || y > geometry_.height + r ||
-         (y < c.toothHeight && y < baseHeight(c, x) - r);
+         (y < c.toothHeight - r && y < baseHeight(c, x) - r);
 }
 
 void World::monitorBlock(BeadRange r, const Vec3& A) {
