@@ -1,8 +1,8 @@
 // Which beads each thread of the step handles. Blocks are contiguous, start at multiples of kBeadChunk
 // and are the same in every stage of a step. Their edges move so that the threads' measured busy times
 // even out: the work per bead is far from uniform (beads on the teeth have wall contacts, a bed
-// compressed against one end wall has more contacts), and an even split left one thread waiting ~15 %
-// of the step at a barrier. The split only decides who computes what; results never depend on it.
+// compressed against one end wall has more contacts), and an even split left one thread waiting ~10 %
+// of the step at a barrier (balancing gave +9-15 % at N = 1000-4000 with two threads). The split only decides who computes what; results never depend on it.
 #pragma once
 
 #include <vector>

@@ -1,7 +1,8 @@
 // Per-bead and per-slot arrays start on a cache line and are padded to whole cache lines. Two threads
 // write the two ends of their blocks in every array; with plain heap blocks the last line of one array
-// and the first line of the next are often the same line, written by different threads (false sharing:
-// the threaded step measured ~40 % slower per bead before this).
+// and the first line of the next are often the same line, written by different threads (false sharing).
+// Measured at N = 1000 with two threads: the per-bead wall pass took 38 ns per bead (27 ns with one
+// thread) before, 31 ns after.
 #pragma once
 
 #include <cstddef>
