@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "render/gl_context.h"
@@ -239,11 +240,18 @@ void FrameRenderer::drawBeads(const FrameView& view) {
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  // Beads overlap in projection (the gap is wider than a bead) and blend at their edges, so they are
+  // drawn in id order: the picture must not depend on the solver's internal bead order, which it
+  // re-sorts spatially.
+  drawOrder_.resize(n);
+  std::iota(drawOrder_.begin(), drawOrder_.end(), std::size_t{0});
+  if (view.id.size() == n)
+    std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::size_t a, std::size_t b) { return view.id[a] < view.id[b]; });
   // One batch of quads per species, each with that species' sprite.
   for (int s = 0; s < static_cast<int>(scene.species.size()); ++s) {
     vertices_.clear();
     texcoords_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::size_t i : drawOrder_) {
       if (view.species[i] != s) continue;
       const float x = static_cast<float>(view.x[i]), y = static_cast<float>(view.y[i]);
       const float r = static_cast<float>(view.radius[i]);

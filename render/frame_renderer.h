@@ -69,6 +69,7 @@ class FrameRenderer {
   std::unique_ptr<GlContext> gl_;
   std::vector<SpeciesTexture> textures_;
   std::vector<float> vertices_, texcoords_;  // scratch for the bead quads, reused every frame
+  std::vector<std::size_t> drawOrder_;       // bead indices in id order, reused every frame
 };
 
 }  // namespace saw

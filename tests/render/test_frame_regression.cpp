@@ -4,6 +4,7 @@
 // must fail the same comparison; a sub-pixel shift of every bead must pass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "render/frame_annotations.h"
@@ -151,6 +152,38 @@ TEST(FrameRenderer, BeadsHaveTheirSpeciesColours) {
     else
       EXPECT_GT(p[1], p[0] + 60) << "bead " << i;
   }
+}
+
+// The solver re-sorts its beads spatially, so the same state can arrive in any index order. Beads that
+// overlap in projection (the gap is wider than a bead) blend at their antialiased edges, which depends on
+// the drawing order; the renderer draws in id order, so the picture must be the same pixel for pixel.
+TEST(FrameRenderer, PictureDoesNotDependOnBeadOrder) {
+  const Scene scene = fixtureScene(0);
+  const ContainerOutline outline = fixtureOutline(0, false);
+  ParticleState a;
+  for (int k = 0; k < 40; ++k) {
+    // Pairs of same-species beads half a radius apart in x, one at the front and one at the back plate.
+    const Real x = 0.02 + 0.009 * (k / 2) + (k % 2) * 1.5e-3, y = 0.05 + 0.004 * (k % 3);
+    a.id.push_back(k);
+    a.x.push_back(x);
+    a.y.push_back(y);
+    a.z.push_back(k % 2 ? 3.3e-3 : 3.3e-3 - 0.3e-3);
+    a.radius.push_back(3e-3);
+    a.species.push_back((k / 2) % 2);
+  }
+  ParticleState b = a;
+  auto reverse = [](auto& v) { std::reverse(v.begin(), v.end()); };
+  reverse(b.id);
+  reverse(b.x);
+  reverse(b.y);
+  reverse(b.z);
+  reverse(b.radius);
+  reverse(b.species);
+  const Image ia = renderState(scene, outline, a), ib = renderState(scene, outline, b);
+  ASSERT_EQ(ia.rgb.size(), ib.rgb.size());
+  long differing = 0;
+  for (std::size_t k = 0; k < ia.rgb.size(); ++k) differing += ia.rgb[k] != ib.rgb[k];
+  EXPECT_EQ(differing, 0) << "bytes that differ between the two bead orders";
 }
 
 }  // namespace
