@@ -17,10 +17,6 @@ void NeighbourList::configure(Real xMin, Real xMax, Real yMin, Real yMax, Real m
   valid_ = false;
 }
 
-bool NeighbourList::stale(const Particles& p) const {
-  return !valid_ || x0_.size() != p.size() || movedTooFar(p, {0, static_cast<long>(p.size())});
-}
-
 bool NeighbourList::movedTooFar(const Particles& p, BeadRange r) const {
   if (!valid_ || x0_.size() != p.size()) return true;
   const Real limit2 = 0.25 * skin_ * skin_;

@@ -18,9 +18,8 @@ class NeighbourList {
  public:
   // domain: the container's x-y extent [m] (beads slightly outside are clamped into edge cells).
   void configure(Real xMin, Real xMax, Real yMin, Real yMax, Real maxDiameter, Real skin);
-  // True when the list must be rebuilt (a bead moved more than skin/2, or the bead set changed).
-  bool stale(const Particles& p) const;
-  // The same test for the beads of r only (each thread its block; the list is stale if any block says so).
+  // True when the list must be rebuilt because of the beads of r (one moved more than skin/2), or
+  // because the bead set changed. Each thread asks for its block; the list is stale if any block is.
   bool movedTooFar(const Particles& p, BeadRange r) const;
   void invalidate() { valid_ = false; }
   void build(const Particles& p);

@@ -18,7 +18,7 @@ struct Particles {
   std::array<AlignedVector<Real>, 3> omega, torque;     // angular velocity [rad/s], torque [N m]
   AlignedVector<Real> radius, mass, invMass, invInertia;
   AlignedVector<int> species, id;
-  // Scratch filled by the force stage, per bead (pair terms count half to each bead).
+  // Scratch filled by the force stage, per bead (a pair's diagnostics go whole to its first bead).
   AlignedVector<Real> dissipation;    // power dissipated in this bead's contacts [W]
   AlignedVector<Real> elasticEnergy;  // elastic energy stored in this bead's contacts [J]
   AlignedVector<Real> maxOverlap;     // largest overlap / d of this bead's contacts
