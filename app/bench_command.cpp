@@ -44,6 +44,7 @@ struct BenchRow {
   StageProfile profile;
   long steps = 0;
   long builds = 0;  // neighbour-list builds during the measured steps
+  std::string abortReason;  // the run stopped: its rate means nothing
 };
 
 BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps) {
@@ -63,6 +64,7 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   r.n = static_cast<int>(w.particles().size());
   r.wall = wall;
   r.steps = steps;
+  if (w.aborted()) r.abortReason = w.abortReason();
   r.builds = w.diagnostics().neighbourBuilds - buildsBefore;
   r.particleStepsPerSecond = r.n * static_cast<double>(steps) / wall;
   // With T threads the CPU time is ~T x the wall time; scale back so both columns mean "per second".
@@ -107,7 +109,14 @@ int runBenchCommand(const std::vector<std::string>& args) {
     }
   }
   std::vector<BenchRow> rows;
-  for (int n : sizes) rows.push_back(measure(n, integ, dim, threads, steps));
+  for (int n : sizes) {
+    rows.push_back(measure(n, integ, dim, threads, steps));
+    if (!rows.back().abortReason.empty()) {
+      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
+                   rows.back().abortReason.c_str());
+      return 3;
+    }
+  }
   if (json) {
     std::printf("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
