@@ -22,25 +22,25 @@ struct BeadRange {
   long begin = 0, end = 0;
 };
 
-// Thread t's block of n beads when T threads share them.
+// How many chunks n beads fill (the last one may be short).
+inline long chunksOf(long n) { return (n + kBeadChunk - 1) / kBeadChunk; }
+
+// Thread t's block of n beads when T threads share them evenly (BlockBalancer moves the edges).
 inline BeadRange blockOf(long n, int t, int threads) {
-  const long chunks = (n + kBeadChunk - 1) / kBeadChunk;
+  const long chunks = chunksOf(n);
   auto edge = [&](int k) { return std::min(n, chunks * k / threads * kBeadChunk); };
   return {edge(t), edge(t + 1)};
 }
 
-// Runs body(range, t, T) once per thread of a team of T, range being thread t's block; serially (T = 1,
-// no OpenMP call) for a single thread or a small scene. Inside, teamBarrier() separates stages.
+// Runs body(t, T) once per thread t of a team of T; serially (T = 1, no OpenMP call) for a single
+// thread or a scene of fewer than kMinBeadsPerThreadedLoop beads. Inside, teamBarrier() separates stages.
 template <class Body>
 void runTeam(int threads, long n, Body&& body) {
   if (threads > 1 && n >= kMinBeadsPerThreadedLoop) {
 #pragma omp parallel num_threads(threads)
-    {
-      const int t = omp_get_thread_num(), team = omp_get_num_threads();
-      body(blockOf(n, t, team), t, team);
-    }
+    body(omp_get_thread_num(), omp_get_num_threads());
   } else {
-    body(BeadRange{0, n}, 0, 1);
+    body(0, 1);
   }
 }
 

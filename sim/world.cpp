@@ -165,11 +165,13 @@ void World::setBodyAcceleration(bool driveStart) {
   forceCtx_.bodyAcceleration = Vec3(0, -scene_.model.gravity, 0) - A;
 }
 
-void World::forcesOnBlock(BeadRange r, bool lead) {
+void World::forcesOnBlock(BeadRange r, bool lead, BusyClock& busy) {
   {
     StageTimer t(profile_, Stage::PairForces, lead);
     computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
+    busy.pause();
     teamBarrier();  // the per-bead pass reads the pair records of every block
+    busy.resume();
   }
   StageTimer t(profile_, Stage::WallForces, lead);
   computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
@@ -177,8 +179,11 @@ void World::forcesOnBlock(BeadRange r, bool lead) {
 
 void World::evaluateForces(bool driveStart) {
   setBodyAcceleration(driveStart);
-  runTeam(scene_.solver.threads, static_cast<long>(p_.size()),
-          [&](BeadRange r, int t, int) { forcesOnBlock(r, t == 0); });
+  const long n = static_cast<long>(p_.size());
+  runTeam(scene_.solver.threads, n, [&](int t, int team) {
+    BusyClock idle(false);
+    forcesOnBlock(balancer_.block(t, team, n), t == 0, idle);
+  });
 }
 
 void World::step() {
@@ -195,11 +200,11 @@ void World::step() {
   setBodyAcceleration(false);
   const Vec3 A = driveAt(scene_.drive, time_).acceleration;  // for the monitors' pseudo-force power
   const long n = static_cast<long>(p_.size());
-  monitors_.resize(static_cast<std::size_t>((n + kBeadChunk - 1) / kBeadChunk));
+  monitors_.resize(static_cast<std::size_t>(chunksOf(n)));
 
   // The recipe, per thread on its block of beads; barriers where a stage reads other blocks.
   int team = 1;
-  runTeam(scene_.solver.threads, n, [&](BeadRange, int t, int teamSize) {
+  runTeam(scene_.solver.threads, n, [&](int t, int teamSize) {
     const bool lead = t == 0;  // thread 0 does the serial parts and times the stages
     if (lead) team = teamSize;
     const BeadRange r = balancer_.block(t, teamSize, n);
@@ -221,17 +226,7 @@ void World::step() {
       }
     }
     busy.resume();
-    {
-      StageTimer timer(profile_, Stage::PairForces, lead);
-      computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
-      busy.pause();
-      teamBarrier();  // the per-bead pass reads the pair records of every block
-    }
-    busy.resume();
-    {
-      StageTimer timer(profile_, Stage::WallForces, lead);
-      computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
-    }
+    forcesOnBlock(r, lead, busy);
     {
       StageTimer timer(profile_, Stage::Integration, lead);
       std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);

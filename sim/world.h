@@ -100,7 +100,7 @@ class World {
   void primeIfNeeded();
   void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
   void setBodyAcceleration(bool driveStart);
-  void forcesOnBlock(BeadRange r, bool lead);      // pair pass, barrier, per-bead pass
+  void forcesOnBlock(BeadRange r, bool lead, BusyClock& busy);  // pair pass, barrier, per-bead pass
   void monitorBlock(BeadRange r, const Vec3& A);   // per-chunk monitor partials of the block's beads
   bool outsideCell(std::size_t k) const;           // centre beyond an end wall, the top or the base
   void integratePredict();
