@@ -42,7 +42,9 @@ struct PartnerShare {
 struct PairScratch {
   AlignedVector<unsigned char> touching;  // per slot
   AlignedVector<PartnerShare> share;      // per slot, valid where touching
+  AlignedVector<int> contacts;            // the touching slots of each block, from the block's first slot
   AlignedVector<BeadTotals> owner;        // per bead
+  AlignedVector<int> wallCandidates;      // per bead: beads near a wall or plate, from each block's first bead
   void fit(std::size_t slots, std::size_t beads);
 };
 
@@ -62,6 +64,6 @@ void computePairForces(const ForceKernelChoice& choice, const Particles& p, cons
 // Stage 2, per bead of r: body forces (gravity, pseudo-force) plus the bead's pair slots, then wall,
 // corner and plate contacts, then Kondic wall friction; writes force, torque and the diagnostics scratch.
 void computeWallForces(const ForceKernelChoice& choice, Particles& p, const NeighbourList& nl,
-                       const ForceContext& ctx, const PairScratch& scratch, BeadRange r);
+                       const ForceContext& ctx, PairScratch& scratch, BeadRange r);
 
 }  // namespace saw

@@ -32,6 +32,9 @@ class NeighbourList {
   // Pair slots owned by bead i are [start(i), start(i+1)); slot k pairs i with neighbours()[k] > i.
   int start(std::size_t i) const { return start_[i]; }
   const int* neighbours() const { return list_.data(); }
+  // slotOwners()[k] is the first bead i of slot k (the inverse of start), so a pass can run over a block's
+  // slots as one flat loop.
+  const int* slotOwners() const { return owner_.data(); }
   std::size_t slots() const { return list_.size(); }
   // Slots in which bead j is the second bead: partnerSlots()[partnerStart(j) .. partnerStart(j+1)), in
   // increasing slot order.
@@ -47,7 +50,7 @@ class NeighbourList {
   int builds_ = 0;
   std::vector<int> cellStart_, cellOf_, sorted_;  // counting sort of beads by cell
   void sortIntoCells(const Particles& p);
-  std::vector<int> start_, list_;                 // CSR half neighbour list
+  std::vector<int> start_, list_, owner_;         // CSR half neighbour list, owner of each slot
   std::vector<int> partnerStart_, partnerSlots_, partnerFill_;  // CSR partner lists
   std::vector<Real> x0_, y0_, z0_;                // positions at the last build
 };
