@@ -25,14 +25,18 @@ struct NormalContact {
   Real elasticEnergy = 0;  // (2/5) K delta^2.5 [J]
 };
 
-// overlap > 0; approachSpeed = d(overlap)/dt (positive while approaching).
-// clampFloor is 0 to forbid attraction (physics.md §1.4) or -infinity to allow it.
+// overlap > 0; approachSpeed = d(overlap)/dt (positive while approaching); hertz and damping are
+// ContactParams' K and c. clampFloor is 0 to forbid attraction (physics.md §1.4) or -infinity to allow it.
+template <class Damping>
+inline NormalContact normalContact(Real overlap, Real approachSpeed, Real hertz, Real damping, Real clampFloor) {
+  const Real s = std::sqrt(overlap);
+  const Real elastic = hertz * overlap * s;
+  const Real f = std::max(elastic + damping * Damping::profile(s) * approachSpeed, clampFloor);
+  return {f, (f - elastic) * approachSpeed, 0.4 * elastic * overlap};
+}
 template <class Damping>
 inline NormalContact normalContact(Real overlap, Real approachSpeed, const ContactParams& p, Real clampFloor) {
-  const Real s = std::sqrt(overlap);
-  const Real elastic = p.hertz * overlap * s;
-  const Real f = std::max(elastic + p.damping * Damping::profile(s) * approachSpeed, clampFloor);
-  return {f, (f - elastic) * approachSpeed, 0.4 * elastic * overlap};
+  return normalContact<Damping>(overlap, approachSpeed, p.hertz, p.damping, clampFloor);
 }
 
 // Haff-Werner (paper eq. 2): F_t = -min(gamma_t |v_t|, mu_d |F_n|) v_t/|v_t|; returns the factor k with

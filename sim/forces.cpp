@@ -43,45 +43,118 @@ inline void store(Particles& p, std::size_t i, const Vec3& f, const Vec3& torque
   }
 }
 
-// One touching slot k (bead i, its owner, and j; paper eqs. 1 and 2). The owner's side is summed into its
-// totals; the second bead's share goes to the slot's record.
+// The contact laws of touching slots contacts[e0..e1) (paper eqs. 1 and 2), written in components so the
+// loop vectorizes (one contact per lane: no contact depends on another). The force on the first bead i,
+// n x F_t and the diagnostics go to sc.results, indexed like the contact list (plain vector stores: a
+// scatter into the slots' records does not vectorize); ownerSums moves them on. The
+// operations and their order are those of the Vec3 expressions (d.squaredNorm(), vrel.dot(n), n.cross(ft),
+// ...), and branches are selects, so the results are bitwise those of one contact at a time.
 template <bool kSlab, bool kFriction, class Damping>
-inline void pairContact(const Particles& p, const ForceContext& ctx, PairScratch& sc, int k, std::size_t i,
-                        std::size_t j) {
-  const ContactTable& table = *ctx.table;
-  const Real ri = p.radius[i];
-  const Vec3 d = load<kSlab>(p.pos, i) - load<kSlab>(p.pos, j);
-  const Real sumR = ri + p.radius[j];
-  const Real dist = std::sqrt(d.squaredNorm());
-  const Vec3 n = d / dist;  // from j to i
-  const Real overlap = sumR - dist;
-  const Vec3 vrel = load<kSlab>(p.vel, i) - load<kSlab>(p.vel, j);
-  const Real approach = -vrel.dot(n);
-  const ContactParams& cp = table.of(p.species[i], p.species[j]);
-  const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
-  BeadTotals& own = sc.owner[i];
-  Vec3 f = nc.force * n;
-  own.dissipation += nc.dissipation;
-  // A contact that began within this step: its Hertz duration at the impact speed, in steps.
-  if (overlap < approach * ctx.dt) own.minSteps = std::min(own.minSteps, cp.contactTime(approach) * ctx.invDt);
-  Vec3 c = Vec3::Zero();
-  if constexpr (kFriction) {
-    const Vec3 u = vrel - (ri * loadOmega<kSlab, kFriction>(p, i) + p.radius[j] * loadOmega<kSlab, kFriction>(p, j)).cross(n);
-    const Vec3 vt = u - u.dot(n) * n;
-    const Real vt2 = vt.squaredNorm();
-    if (vt2 > 0) {
-      const Real kt = haffWernerFactor(vt2, nc.force, table.tangentialDamping, cp.muDynamic);
-      const Vec3 ft = -kt * vt;
-      f += ft;
-      c = n.cross(ft);
-      own.dissipation += kt * vt2;
+void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
+                 int e0, int e1) {
+  const Real* x = p.pos[0].data();
+  const Real* y = p.pos[1].data();
+  const Real* z = p.pos[2].data();
+  const Real* vx = p.vel[0].data();
+  const Real* vy = p.vel[1].data();
+  const Real* vz = p.vel[2].data();
+  const Real* wx = p.omega[0].data();
+  const Real* wy = p.omega[1].data();
+  const Real* wz = p.omega[2].data();
+  const Real* radius = p.radius.data();
+  const int* species = p.species.data();
+  const ContactParams* params = ctx.table->pair.data();
+  const int nSpecies = ctx.table->nSpecies;
+  const Real gammaT = ctx.table->tangentialDamping, clampFloor = ctx.clampFloor, dt = ctx.dt;
+  const int* contacts = sc.contacts.data();
+  ContactResults& out = sc.results;
+  Real* forceX = out.force[0].data();
+  Real* forceY = out.force[1].data();
+  Real* forceZ = out.force[2].data();
+  Real* crossX = out.cross[0].data();
+  Real* crossY = out.cross[1].data();
+  Real* crossZ = out.cross[2].data();
+  Real* dissNormal = out.dissNormal.data();
+  Real* dissTangential = out.dissTangential.data();
+  Real* elastic = out.elastic.data();
+  Real* overlapRatio = out.overlapRatio.data();
+  Real* approachSpeed = out.approach.data();
+  unsigned char* fresh = out.fresh.data();
+#pragma omp simd
+  for (int e = e0; e < e1; ++e) {
+    const int k = contacts[e], i = owner[k], j = nb[k];
+    const Real dx = x[i] - x[j], dy = y[i] - y[j], dz = kSlab ? z[i] - z[j] : Real(0);
+    const Real ri = radius[i], rj = radius[j];
+    const Real sumR = ri + rj;
+    const Real dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const Real nx = dx / dist, ny = dy / dist, nz = dz / dist;  // from j to i
+    const Real overlap = sumR - dist;
+    const Real ux = vx[i] - vx[j], uy = vy[i] - vy[j], uz = kSlab ? vz[i] - vz[j] : Real(0);
+    const Real approach = -(ux * nx + uy * ny + uz * nz);
+    const ContactParams* cp = params + (species[i] * nSpecies + species[j]);
+    const NormalContact nc = normalContact<Damping>(overlap, approach, cp->hertz, cp->damping, clampFloor);
+    Real fx = nc.force * nx, fy = nc.force * ny, fz = nc.force * nz;
+    Real cx = 0, cy = 0, cz = 0, dissT = 0;
+    if constexpr (kFriction) {
+      // Contact-point slip u = vrel - (R_i w_i + R_j w_j) x n, and its tangential part.
+      const Real ax = kSlab ? ri * wx[i] + rj * wx[j] : Real(0), ay = kSlab ? ri * wy[i] + rj * wy[j] : Real(0);
+      const Real az = ri * wz[i] + rj * wz[j];
+      const Real sx = ux - (ay * nz - az * ny), sy = uy - (az * nx - ax * nz), sz = uz - (ax * ny - ay * nx);
+      const Real un = sx * nx + sy * ny + sz * nz;
+      const Real tx = sx - un * nx, ty = sy - un * ny, tz = sz - un * nz;
+      const Real vt2 = tx * tx + ty * ty + tz * tz;
+      const Real kt = haffWernerFactor(vt2, nc.force, gammaT, cp->muDynamic);
+      const Real ftx = -kt * tx, fty = -kt * ty, ftz = -kt * tz;
+      const bool slips = vt2 > 0;
+      fx = slips ? fx + ftx : fx;
+      fy = slips ? fy + fty : fy;
+      fz = slips ? fz + ftz : fz;
+      cx = slips ? ny * ftz - nz * fty : Real(0);
+      cy = slips ? nz * ftx - nx * ftz : Real(0);
+      cz = slips ? nx * fty - ny * ftx : Real(0);
+      dissT = slips ? kt * vt2 : Real(0);
     }
+    forceX[e] = fx;
+    forceY[e] = fy;
+    forceZ[e] = fz;
+    crossX[e] = cx;
+    crossY[e] = cy;
+    crossZ[e] = cz;
+    dissNormal[e] = nc.dissipation;
+    dissTangential[e] = dissT;
+    elastic[e] = nc.elasticEnergy;
+    overlapRatio[e] = overlap / sumR;
+    approachSpeed[e] = approach;
+    fresh[e] = overlap < approach * dt;  // began within this step
   }
-  own.force += f;
-  own.torqueTerm += c;
-  own.elastic += nc.elasticEnergy;
-  own.maxOverlap = std::max(own.maxOverlap, overlap / sumR);
-  sc.share[static_cast<std::size_t>(k)] = {f.x(), f.y(), f.z(), c.x(), c.y(), c.z()};
+}
+
+// Adds the contacts of contacts[e0..e1) to their owners' totals, in slot order (sc.owner of the block's
+// beads must be zeroed first), and copies each one's force and n x F_t into its slot's record. A contact that began within this step also gives its Hertz duration at
+// the impact speed, in steps.
+inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
+                      int e0, int e1) {
+  const ContactTable& table = *ctx.table;
+  const ContactResults& in = sc.results;
+  for (int e = e0; e < e1; ++e) {
+    const std::size_t k = static_cast<std::size_t>(sc.contacts[static_cast<std::size_t>(e)]);
+    const std::size_t i = static_cast<std::size_t>(owner[k]);
+    const std::size_t ue = static_cast<std::size_t>(e);
+    BeadTotals& own = sc.owner[i];
+    own.dissipation += in.dissNormal[ue];
+    if (in.fresh[ue]) {
+      const ContactParams& cp = table.of(p.species[i], p.species[static_cast<std::size_t>(nb[k])]);
+      own.minSteps = std::min(own.minSteps, cp.contactTime(in.approach[ue]) * ctx.invDt);
+    }
+    own.dissipation += in.dissTangential[ue];
+    const Vec3 force(in.force[0][ue], in.force[1][ue], in.force[2][ue]);
+    const Vec3 cross(in.cross[0][ue], in.cross[1][ue], in.cross[2][ue]);
+    sc.share[k] = {force.x(), force.y(), force.z(), cross.x(), cross.y(), cross.z()};
+    own.force += force;
+    own.torqueTerm += cross;
+    own.elastic += in.elastic[ue];
+    own.maxOverlap = std::max(own.maxOverlap, in.overlapRatio[ue]);
+  }
 }
 
 // Pair pass over the slots owned by the beads of r, as three flat loops. In the shaken bed only 20-40 % of
@@ -118,12 +191,9 @@ void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& c
     contacts[m] = k;
     m += touching[k];
   }
+  contactLaws<kSlab, kFriction, Damping>(p, ctx, sc, owner, nb, k0, m);
   for (long i = r.begin; i < r.end; ++i) sc.owner[static_cast<std::size_t>(i)] = BeadTotals{};
-  for (int e = k0; e < m; ++e) {
-    const int k = contacts[e];
-    pairContact<kSlab, kFriction, Damping>(p, ctx, sc, k, static_cast<std::size_t>(owner[k]),
-                                           static_cast<std::size_t>(nb[k]));
-  }
+  ownerSums(p, ctx, sc, owner, nb, k0, m);
 }
 
 // Gather, per bead of r: body forces plus the bead's own side plus, by Newton's third law, the opposite of
@@ -292,6 +362,7 @@ void PairScratch::fit(std::size_t slots, std::size_t beads) {
     touching.resize(slots);
     share.resize(slots);
     contacts.resize(slots);
+    results.resize(slots);
   }
   if (owner.size() < beads) {
     owner.resize(beads);

@@ -2,6 +2,7 @@
 // gravity and the drive's pseudo-force (we integrate in the container frame). One call per step.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -37,12 +38,25 @@ struct BeadTotals {
 struct PartnerShare {
   Real fx, fy, fz, cx, cy, cz;
 };
+// Per touching contact of the pair pass (indexed like PairScratch::contacts), for the owners' totals.
+struct ContactResults {
+  std::array<AlignedVector<Real>, 3> force, cross;  // on the first bead; n x F_t
+  AlignedVector<Real> dissNormal, dissTangential, elastic, overlapRatio, approach;
+  AlignedVector<unsigned char> fresh;  // the contact began within this step
+  void resize(std::size_t n) {
+    for (auto* v : {&force[0], &force[1], &force[2], &cross[0], &cross[1], &cross[2], &dissNormal,
+                    &dissTangential, &elastic, &overlapRatio, &approach})
+      v->resize(n);
+    fresh.resize(n);
+  }
+};
 // Filled by the pair pass, read by the per-bead pass. It only grows (fit, called after each neighbour
 // build), so the step allocates nothing once the list and the bead count have reached their size.
 struct PairScratch {
   AlignedVector<unsigned char> touching;  // per slot
   AlignedVector<PartnerShare> share;      // per slot, valid where touching
   AlignedVector<int> contacts;            // the touching slots of each block, from the block's first slot
+  ContactResults results;                 // per entry of contacts
   AlignedVector<BeadTotals> owner;        // per bead
   AlignedVector<int> wallCandidates;      // per bead: beads near a wall or plate, from each block's first bead
   void fit(std::size_t slots, std::size_t beads);
