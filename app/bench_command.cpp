@@ -56,7 +56,7 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   timespec c0{}, c1{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps && !w.aborted(); ++k) w.step();
+  w.advanceSteps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
   const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);

@@ -165,100 +165,134 @@ void World::setBodyAcceleration(bool driveStart) {
   forceCtx_.bodyAcceleration = Vec3(0, -scene_.model.gravity, 0) - A;
 }
 
-void World::forcesOnBlock(BeadRange r, bool lead, BusyClock& busy) {
+void World::forcesOnBlock(const Team& team, BeadRange r, BusyClock& busy) {
   {
-    StageTimer t(profile_, Stage::PairForces, lead);
+    StageTimer t(profile_, Stage::PairForces, team.lead());
     computePairForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
     busy.pause();
-    teamBarrier();  // the per-bead pass reads the pair records of every block
+    team.barrier();  // the per-bead pass reads the pair records of every block
     busy.resume();
   }
-  StageTimer t(profile_, Stage::WallForces, lead);
+  StageTimer t(profile_, Stage::WallForces, team.lead());
   computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
 }
 
 void World::evaluateForces(bool driveStart) {
   setBodyAcceleration(driveStart);
   const long n = static_cast<long>(p_.size());
-  runTeam(scene_.solver.threads, n, [&](int t, int team) {
+  runTeam(scene_.solver.threads, n, [&](const Team& team) {
     BusyClock idle(false);
-    forcesOnBlock(balancer_.block(t, team, n), t == 0, idle);
+    forcesOnBlock(team, balancer_.block(team.thread(), team.size(), n), idle);
   });
 }
 
-void World::step() {
-  if (aborted()) return;
+void World::step() { runSteps(1, std::numeric_limits<Real>::infinity()); }
+
+void World::advanceTo(Real t) { runSteps(std::numeric_limits<long>::max(), t); }
+
+void World::advanceSteps(long count) { runSteps(count, std::numeric_limits<Real>::infinity()); }
+
+void World::runSteps(long count, Real until) {
+  if (aborted() || count <= 0) return;
   primeIfNeeded();
+  const Real dt = scene_.solver.dt;
+  // One team for the whole series of steps (sim/threading.h): the lead thread does the serial parts
+  // between two barriers; `more` is written by the lead only before the barrier that the others read it
+  // after, and rewritten only after the next barrier.
+  long done = 0;
+  bool more = false;
+  runTeam(scene_.solver.threads, static_cast<long>(p_.size()), [&](const Team& team) {
+    for (;;) {
+      if (team.lead()) {
+        more = done < count && time_ < until - 0.5 * dt && !aborted();
+        if (more) beginStep();
+      }
+      team.barrier();
+      if (!more) break;
+      stepOnTeam(team);
+      team.barrier();  // the lead's serial part reads every block's monitors and may remove beads
+      if (team.lead()) {
+        endStep(team.size());
+        ++done;
+      }
+    }
+  });
+}
+
+void World::beginStep() {
   // Forces are evaluated at the end of the step (Gear: predicted state; Verlet: new positions).
   // Time from the step count, not by accumulation: t = 0 (drive start) is hit exactly after settling.
   ++steps_;
   const Real before = time_;
   time_ = startTime_ + static_cast<Real>(steps_) * scene_.solver.dt;
   // The step that ends at the drive start (t = 0 after settling, up to rounding) ends exactly there.
-  const bool driveStarts = before < 0 && time_ > -0.5 * scene_.solver.dt;
-  if (driveStarts) time_ = 0;
+  driveStarts_ = before < 0 && time_ > -0.5 * scene_.solver.dt;
+  if (driveStarts_) time_ = 0;
   setBodyAcceleration(false);
-  const Vec3 A = driveAt(scene_.drive, time_).acceleration;  // for the monitors' pseudo-force power
-  const long n = static_cast<long>(p_.size());
-  monitors_.resize(static_cast<std::size_t>(chunksOf(n)));
+  stepAcceleration_ = driveAt(scene_.drive, time_).acceleration;  // for the monitors' pseudo-force power
+  monitors_.resize(static_cast<std::size_t>(chunksOf(static_cast<long>(p_.size()))));
+}
 
+void World::stepOnTeam(const Team& team) {
   // The recipe, per thread on its block of beads; barriers where a stage reads other blocks.
-  int team = 1;
-  runTeam(scene_.solver.threads, n, [&](int t, int teamSize) {
-    const bool lead = t == 0;  // thread 0 does the serial parts and times the stages
-    if (lead) team = teamSize;
-    const BeadRange r = balancer_.block(t, teamSize, n);
-    BusyClock busy(teamSize > 1);
-    {
-      StageTimer timer(profile_, Stage::Integration, lead);
-      std::visit([&](auto& in) { in.predict(p_, r); }, integrator_);
-    }
-    {
-      StageTimer timer(profile_, Stage::Neighbours, lead);
-      movedFlags_[t] = neighbours_.movedTooFar(p_, r);
-      busy.pause();
-      teamBarrier();
-      bool stale = false;
-      for (int k = 0; k < teamSize; ++k) stale = stale || movedFlags_[k];
-      if (stale) {
-        if (lead) rebuildNeighbours();
-        teamBarrier();
-      }
-    }
-    busy.resume();
-    forcesOnBlock(r, lead, busy);
-    {
-      StageTimer timer(profile_, Stage::Integration, lead);
-      std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);
-    }
-    {
-      StageTimer timer(profile_, Stage::Observers, lead);
-      monitorBlock(r, A);
-    }
+  const bool lead = team.lead();
+  const long n = static_cast<long>(p_.size());
+  const BeadRange r = balancer_.block(team.thread(), team.size(), n);
+  BusyClock busy(team.size() > 1);
+  {
+    StageTimer timer(profile_, Stage::Integration, lead);
+    std::visit([&](auto& in) { in.predict(p_, r); }, integrator_);
+  }
+  {
+    StageTimer timer(profile_, Stage::Neighbours, lead);
+    movedFlags_[static_cast<std::size_t>(team.thread())] = neighbours_.movedTooFar(p_, r);
     busy.pause();
-    if (teamSize > 1) balancer_.record(t, busy.seconds());
-  });
-  if (team > 1) balancer_.rebalance(team, n);
+    team.barrier();
+    bool stale = false;
+    for (int k = 0; k < team.size(); ++k) stale = stale || movedFlags_[static_cast<std::size_t>(k)];
+    if (stale) {
+      if (lead) rebuildNeighbours();
+      team.barrier();
+    }
+  }
+  busy.resume();
+  forcesOnBlock(team, r, busy);
+  {
+    StageTimer timer(profile_, Stage::Integration, lead);
+    std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);
+  }
+  {
+    StageTimer timer(profile_, Stage::Observers, lead);
+    monitorBlock(r, stepAcceleration_);
+  }
+  busy.pause();
+  if (team.size() > 1) balancer_.record(team.thread(), busy.seconds());
 
   // A jumps from A(0-) = 0 to a0 at t = 0: the step ending there used A(0-); the integrators restart
   // from A(0+), otherwise the integrated pseudo-velocity starts at a0 dt/2 instead of V(0) = 0 and
-  // every bead drifts relative to the container (physics.md §1.8, test T8).
-  if (driveStarts && scene_.drive.amplitude != 0) {
-    evaluateForces(true);
-    std::visit([&](auto& in) { in.start(p_); }, integrator_);
-    monitorBlock({0, n}, A);
+  // every bead drifts relative to the container (physics.md §1.8, test T8). Once per run.
+  if (driveStarts_ && scene_.drive.amplitude != 0) {
+    team.barrier();  // every block corrected before the new forces
+    if (lead) setBodyAcceleration(true);
+    team.barrier();
+    BusyClock idle(false);
+    forcesOnBlock(team, r, idle);
+    team.barrier();
+    if (lead) {
+      std::visit([&](auto& in) { in.start(p_); }, integrator_);
+      monitorBlock({0, n}, stepAcceleration_);
+    }
   }
+}
+
+void World::endStep(int teamSize) {
+  if (teamSize > 1) balancer_.rebalance(teamSize, static_cast<long>(p_.size()));
   {
     StageTimer t(profile_, Stage::Boundaries);
     boundaries();
   }
   StageTimer t(profile_, Stage::Observers);
   observe();
-}
-
-void World::advanceTo(Real t) {
-  const Real dt = scene_.solver.dt;
-  while (time_ < t - 0.5 * dt && !aborted()) step();
 }
 
 bool World::outsideCell(std::size_t k) const {

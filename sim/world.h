@@ -61,8 +61,11 @@ class World {
 
   // One time step: predict -> neighbours -> forces -> walls -> correct -> boundaries -> observers.
   void step();
-  // Steps until time() >= t (within dt/2) or the run aborts.
+  // Steps until time() >= t (within dt/2) or the run aborts. Prefer it (or advanceSteps) to a loop of
+  // step(): a threaded series of steps starts its team of threads once.
   void advanceTo(Real t);
+  // `count` steps, fewer if the run aborts.
+  void advanceSteps(long count);
 
   Real time() const { return time_; }
   long steps() const { return steps_; }
@@ -100,11 +103,14 @@ class World {
   void primeIfNeeded();
   void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
   void setBodyAcceleration(bool driveStart);
-  void forcesOnBlock(BeadRange r, bool lead, BusyClock& busy);  // pair pass, barrier, per-bead pass
+  void forcesOnBlock(const Team& team, BeadRange r, BusyClock& busy);  // pair pass, barrier, per-bead pass
+  // Up to `count` steps, stopping once time() >= until - dt/2 or on abort, with one team of threads.
+  void runSteps(long count, Real until);
+  void beginStep();                  // serial: the step's time and drive acceleration
+  void stepOnTeam(const Team& team); // each thread: the stages on its block of beads
+  void endStep(int teamSize);        // serial: rebalancing, boundaries, observers
   void monitorBlock(BeadRange r, const Vec3& A);   // per-chunk monitor partials of the block's beads
   bool outsideCell(std::size_t k) const;           // centre beyond an end wall, the top or the base
-  void integratePredict();
-  void integrateCorrect();
   void boundaries();
   void updateGates();
   void observe();
@@ -138,6 +144,8 @@ class World {
   std::mt19937_64 rng_;
   Real time_ = 0, startTime_ = 0;
   long steps_ = 0;
+  bool driveStarts_ = false;    // this step ends at the drive start, t = 0
+  Vec3 stepAcceleration_{0, 0, 0};  // A(t) at the step's end, for the monitors' pseudo-force power
   bool primed_ = false;
   bool leftOpen_ = false, rightOpen_ = false;
   int heavy_ = 0, light_ = -1, nextId_ = 0;
