@@ -32,7 +32,7 @@ int runCheckCommand(const std::vector<std::string>& raw) {
     // Estimate the cost from a short timed burst of real steps on this scene.
     const int probe = 300;
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < probe && !world.aborted(); ++k) world.step();
+    world.advanceSteps(probe);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / probe;
     const double steps = (scene.solver.settleTime + scene.solver.duration) / scene.solver.dt;
     std::printf("estimated solver time: %.3g s (%.3g steps at %.3g ms per step, rendering extra)\n", steps * sec,

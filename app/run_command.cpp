@@ -1,5 +1,6 @@
 #include "app/run_command.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -98,7 +99,11 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto lastProgress = wall0;
   // Settling (t < 0): drive off, gates closed; not sampled and not in the movie.
-  while (world->time() < -0.5 * dt && !world->aborted() && !gSignal.load()) world->step();
+  // In slices of kSliceSteps: one team of threads per slice (World::advanceTo), and a signal is noticed
+  // within a slice.
+  constexpr Real kSliceSteps = 2000;
+  while (world->time() < -0.5 * dt && !world->aborted() && !gSignal.load())
+    world->advanceTo(std::min<Real>(0, world->time() + kSliceSteps * dt));
   const long settleSteps = world->steps();
   const auto wallSettled = std::chrono::steady_clock::now();
   while (!world->aborted() && !gSignal.load()) {
@@ -115,7 +120,15 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     }
     if (renderer.wantsFrame(t)) renderer.frame(world->frame(samples));
     if (t >= duration - 0.5 * dt) break;
-    world->step();
+    // Run up to the next time anything is due: a sample, a snapshot, a movie frame, the end. advanceTo
+    // stops at the first step with t >= target - dt/2, the step at which the checks above fire; a target
+    // within half a step (a frame slot between two steps) gets one step, as before.
+    Real target = std::min({duration, nextSample * scene.output.sampleInterval, renderer.nextFrameTime(),
+                            t + kSliceSteps * dt});
+    if (nextSnap < snaps.size()) target = std::min(target, snaps[nextSnap]);
+    const long stepsBefore = world->steps();
+    world->advanceTo(target);
+    if (world->steps() == stepsBefore) world->step();
     const auto now = std::chrono::steady_clock::now();
     if (!quiet && std::chrono::duration<double>(now - lastProgress).count() > 5) {
       lastProgress = now;

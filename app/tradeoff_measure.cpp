@@ -187,8 +187,9 @@ CellRunResult runCell(const Scene& scene, const std::vector<BeadState>& initial,
   // Timing bursts on the driven bed: the machine is shared, so keep the median of a few.
   for (int b = 0; b < bursts && !w.aborted(); ++b) {
     const auto tb = Clock::now();
-    long k = 0;
-    for (; k < burstSteps && !w.aborted(); ++k) w.step();
+    const long before = w.steps();
+    w.advanceSteps(burstSteps);
+    const long k = w.steps() - before;
     const double el = secondsSince(tb);
     if (!w.aborted() && el > 0) r.burstRates.push_back(static_cast<double>(w.particles().size()) * k / el);
   }

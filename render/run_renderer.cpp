@@ -1,5 +1,7 @@
 #include "render/run_renderer.h"
 
+#include <limits>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -81,6 +83,11 @@ Image RunRenderer::renderAnnotated(const FrameView& view, bool inset) {
 bool RunRenderer::wantsFrame(Real t) const {
   if (!active_ || finished_ || movieFailed_ || !scene_.output.movie || t < 0) return false;
   return t * scene_.output.fps + 1e-6 >= static_cast<Real>(nextSlot_);
+}
+
+Real RunRenderer::nextFrameTime() const {
+  if (!active_ || finished_ || movieFailed_ || !scene_.output.movie) return std::numeric_limits<Real>::infinity();
+  return std::max<Real>(0, (static_cast<Real>(nextSlot_) - 1e-6) / scene_.output.fps);
 }
 
 void RunRenderer::frame(const FrameView& view) {

@@ -38,6 +38,9 @@ class RunRenderer {
 
   // True when the movie wants a frame at simulated time t (the next slot t_k has been reached).
   bool wantsFrame(Real t) const;
+  // The earliest time at which wantsFrame can be true (+infinity without a movie), so a caller can run
+  // the solver up to it in one go.
+  Real nextFrameTime() const;
   // Render view and encode it as the movie frame of slot k = round(view.time * fps).
   void frame(const FrameView& view);
   // Write outDir/snapshot_<t>.png (t as %.3f) of view.

@@ -40,9 +40,10 @@ inline BeadRange blockOf(long n, int t, int threads) {
 // A sense-counting barrier for a team of fixed size that waits by spinning. Measured on this project's
 // 2-core machines (2e5 barriers, 2 threads): 0.4 us per barrier, against 1.5 us for `omp barrier` and
 // 1.9 us for std::barrier, both of which make a futex call at each completion; an `omp parallel`
-// fork/join costs 3.3-3.8 us. After kSpins polls it yields the core at every poll, so a team that
-// shares its cores with other work (sweeps running jobs side by side) does not starve the thread it
-// waits for.
+// fork/join costs 3.3-3.8 us. After kSpins polls (a PAUSE is ~65 cycles on Zen, so ~20-40 us, longer
+// than the waits of a step but for a neighbour rebuild) it yields the core at every poll, so a team that
+// shares its cores with other work (more threads than cores, sweeps running jobs side by side) does not
+// starve the thread it waits for. With 16384 polls, 3 threads on 2 cores took ~0.3 ms per barrier.
 class SpinBarrier {
  public:
   explicit SpinBarrier(int team) : team_(team) {}
@@ -62,7 +63,7 @@ class SpinBarrier {
   }
 
  private:
-  static constexpr int kSpins = 1 << 14;
+  static constexpr int kSpins = 1 << 10;
   static void pause() {
 #if defined(__x86_64__) || defined(__i386__)
     __builtin_ia32_pause();

@@ -26,9 +26,17 @@ Scene latticeScene(int threads, int perSpecies = 100) {
   return s;
 }
 
-std::uint64_t run(int threads, long steps, int perSpecies = 100) {
+// How the steps are driven: one step() at a time (a team of threads per step), or one advanceSteps call
+// (one team for the whole series, including the drive-start force re-evaluation inside the team).
+enum class Drive { StepByStep, OneSeries };
+
+std::uint64_t run(int threads, long steps, int perSpecies = 100, Drive drive = Drive::StepByStep) {
   World w(latticeScene(threads, perSpecies), InitialFill::RandomLattice);
-  for (long k = 0; k < steps; ++k) w.step();
+  if (drive == Drive::OneSeries)
+    w.advanceSteps(steps);
+  else
+    for (long k = 0; k < steps; ++k) w.step();
+  EXPECT_EQ(w.steps(), steps);
   EXPECT_FALSE(w.aborted()) << w.abortReason();
   EXPECT_GT(w.time(), 0) << "the drive never started";
   // Builds at steps 0 and 1049, then 1397, ... (the slow sanitizer build runs 1200 steps): every run
@@ -52,6 +60,15 @@ TEST(Determinism, ThreadCountDoesNotChangeTheHash) {
   EXPECT_EQ(one, run(2, steps, 320));
   // Three threads: blocks whose edges fall elsewhere in the bead order.
   EXPECT_EQ(one, run(3, steps, 320));
+}
+
+// advanceSteps runs the whole series in one team of threads; it must give what step() by step() gives.
+TEST(Determinism, OneTeamForTheSeriesGivesTheSameHash) {
+  const long steps = test::slowBuild() ? 1200 : 2000;
+  const std::uint64_t stepwise = run(1, steps, 320);
+  EXPECT_EQ(stepwise, run(1, steps, 320, Drive::OneSeries));
+  EXPECT_EQ(stepwise, run(2, steps, 320, Drive::OneSeries));
+  EXPECT_EQ(stepwise, run(3, steps, 320, Drive::OneSeries));
 }
 
 // A different seed gives a different lattice mixture (the seed is used).
