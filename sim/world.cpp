@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "sim/drive.h"
 #include "sim/observables.h"
@@ -198,13 +199,15 @@ void World::runSteps(long count, Real until) {
   const Real dt = scene_.solver.dt;
   // One team for the whole series of steps (sim/threading.h): the lead thread does the serial parts
   // between two barriers; `more` is written by the lead only before the barrier that the others read it
-  // after, and rewritten only after the next barrier.
+  // after, and rewritten only after the next barrier. An exception must not leave an OpenMP region: the
+  // lead keeps it, the team stops, and it is rethrown outside.
   long done = 0;
   bool more = false;
+  std::exception_ptr failure;
   runTeam(scene_.solver.threads, static_cast<long>(p_.size()), [&](const Team& team) {
     for (;;) {
       if (team.lead()) {
-        more = done < count && time_ < until - 0.5 * dt && !aborted();
+        more = !failure && done < count && time_ < until - 0.5 * dt && !aborted();
         if (more) beginStep();
       }
       team.barrier();
@@ -212,11 +215,16 @@ void World::runSteps(long count, Real until) {
       stepOnTeam(team);
       team.barrier();  // the lead's serial part reads every block's monitors and may remove beads
       if (team.lead()) {
-        endStep(team.size());
+        try {
+          endStep(team.size());
+        } catch (...) {
+          failure = std::current_exception();
+        }
         ++done;
       }
     }
   });
+  if (failure) std::rethrow_exception(failure);
 }
 
 void World::beginStep() {
