@@ -233,9 +233,10 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     p.minStepsPerCollision[i] = t.minSteps;
     // Beads inside the wall-free core of the cell (above the teeth, away from end walls and top) and away
     // from both plates touch no wall.
+    // Bitwise | (no short circuit): a third of the beads touch a plate, so branches here mispredict.
     const Real x = p.pos[0][i], y = p.pos[1][i], ri = p.radius[i];
-    bool near = y - ri < g.coreYMin || y + ri > g.coreYMax || x - ri < g.coreXMin || x + ri > g.coreXMax;
-    if constexpr (kSlab) near = near || p.pos[2][i] < ri || p.pos[2][i] > g.gap - ri;
+    bool near = (y - ri < g.coreYMin) | (y + ri > g.coreYMax) | (x - ri < g.coreXMin) | (x + ri > g.coreXMax);
+    if constexpr (kSlab) near = near | (p.pos[2][i] < ri) | (p.pos[2][i] > g.gap - ri);
     candidates[m] = static_cast<int>(b);
     m += near;
   }
