@@ -86,7 +86,8 @@ bool RunRenderer::wantsFrame(Real t) const {
 }
 
 Real RunRenderer::nextFrameTime() const {
-  if (!active_ || finished_ || movieFailed_ || !scene_.output.movie) return std::numeric_limits<Real>::infinity();
+  if (!active_ || finished_ || movieFailed_ || !scene_.output.movie)
+    return std::numeric_limits<Real>::infinity();
   return std::max<Real>(0, (static_cast<Real>(nextSlot_) - 1e-6) / scene_.output.fps);
 }
 

@@ -28,7 +28,8 @@ struct NormalContact {
 // overlap > 0; approachSpeed = d(overlap)/dt (positive while approaching); hertz and damping are
 // ContactParams' K and c. clampFloor is 0 to forbid attraction (physics.md §1.4) or -infinity to allow it.
 template <class Damping>
-inline NormalContact normalContact(Real overlap, Real approachSpeed, Real hertz, Real damping, Real clampFloor) {
+inline NormalContact normalContact(Real overlap, Real approachSpeed, Real hertz, Real damping,
+                                   Real clampFloor) {
   const Real s = std::sqrt(overlap);
   const Real elastic = hertz * overlap * s;
   const Real f = std::max(elastic + damping * Damping::profile(s) * approachSpeed, clampFloor);

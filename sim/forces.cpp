@@ -130,10 +130,10 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
 }
 
 // Adds the contacts of contacts[e0..e1) to their owners' totals, in slot order (sc.owner of the block's
-// beads must be zeroed first), and copies each one's force and n x F_t into its slot's record. A contact that began within this step also gives its Hertz duration at
-// the impact speed, in steps.
-inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
-                      int e0, int e1) {
+// beads must be zeroed first), and copies each one's force and n x F_t into its slot's record. A contact
+// that began within this step also gives its Hertz duration at the impact speed, in steps.
+inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner,
+                      const int* nb, int e0, int e1) {
   const ContactTable& table = *ctx.table;
   const ContactResults& in = sc.results;
   for (int e = e0; e < e1; ++e) {
@@ -162,7 +162,8 @@ inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& 
 // touching flag, branch-free, (2) the touching slots compacted into a list, (3) the contact laws on that
 // list. The owner's totals still add its contacts in slot order.
 template <bool kSlab, bool kFriction, class Damping>
-void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc, BeadRange r) {
+void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
+              BeadRange r) {
   const int k0 = nl.start(static_cast<std::size_t>(r.begin)), k1 = nl.start(static_cast<std::size_t>(r.end));
   const int* owner = nl.slotOwners();
   const int* nb = nl.neighbours();
@@ -373,15 +374,19 @@ void PairScratch::fit(std::size_t slots, std::size_t beads) {
 
 void computePairForces(const ForceKernelChoice& c, const Particles& p, const NeighbourList& nl,
                        const ForceContext& ctx, PairScratch& sc, BeadRange r) {
-  dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() { pairPass<kSlab, kFriction, Damping>(p, nl, ctx, sc, r); });
+  dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
+    pairPass<kSlab, kFriction, Damping>(p, nl, ctx, sc, r);
+  });
 }
 
 void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                        PairScratch& sc, BeadRange r) {
   dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
     const long candidates = gatherPass<kSlab, kFriction>(p, nl, ctx, sc, r);
-    for (long e = 0; e < candidates; ++e)
-      wallForcesOnBead<kSlab, kFriction, Damping>(p, ctx, static_cast<std::size_t>(sc.wallCandidates[r.begin + e]));
+    for (long e = 0; e < candidates; ++e) {
+      const std::size_t i = static_cast<std::size_t>(sc.wallCandidates[static_cast<std::size_t>(r.begin + e)]);
+      wallForcesOnBead<kSlab, kFriction, Damping>(p, ctx, i);
+    }
   });
 }
 

@@ -89,7 +89,8 @@ void NeighbourList::build(const Particles& p) {
   }
   start_[n] = static_cast<int>(list_.size());
   owner_.resize(list_.size());
-  for (std::size_t i = 0; i < n; ++i) std::fill(owner_.begin() + start_[i], owner_.begin() + start_[i + 1], static_cast<int>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(owner_.begin() + start_[i], owner_.begin() + start_[i + 1], static_cast<int>(i));
   // Partner lists: for each bead, the slots whose second bead it is, filled in slot order.
   partnerStart_.assign(n + 1, 0);
   for (const int j : list_) ++partnerStart_[j + 1];
