@@ -35,7 +35,7 @@ target_include_directories(sawtooth_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sawtooth_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(sawtooth_sim PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSION}")
 # The solver never reads errno: without this, every std::sqrt is a call guarded by a branch, and the
-# pair pass's contact loop (sim/forces.cpp) cannot be vectorized. Results are unchanged (IEEE sqrt).
+# pair pass's contact loop (sim/pair_forces.cpp) cannot be vectorized. Results are unchanged (IEEE sqrt).
 target_compile_options(sawtooth_sim PRIVATE -fno-math-errno)
 if(SAWTOOTH_NATIVE)
   target_compile_options(sawtooth_sim PRIVATE -march=native -ffp-contract=off)

@@ -1,5 +1,6 @@
-// The force stage: pair contacts (eq. 1 + Haff-Werner eq. 2), wall and plate contacts (eq. 1 + Kondic),
-// gravity and the drive's pseudo-force (we integrate in the container frame). One call per step.
+// The force stage: pair contacts (eq. 1 + Haff-Werner eq. 2; sim/pair_forces.cpp), wall and plate contacts
+// (eq. 1 + Kondic; sim/wall_forces.cpp), gravity and the drive's pseudo-force (we integrate in the
+// container frame). One evaluation per step.
 #pragma once
 
 #include <array>

@@ -1,0 +1,177 @@
+// Stage 2 of the force evaluation, per bead of a block: the gather of the pair forces, then wall, corner and
+// plate contacts and Kondic wall friction for the beads near a wall.
+#include "sim/forces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/force_kernels.h"
+
+namespace saw {
+namespace {
+
+using namespace force_detail;
+
+struct WallContact {
+  Vec3 normal;          // into the bead
+  Real normalForce;
+  const ContactParams* params;
+};
+constexpr int kMaxWallContacts = 8;
+
+// Gather, per bead of r: body forces plus the bead's own side plus, by Newton's third law, the opposite of
+// every force it receives as a second bead (and the same n x F_t), in slot order. Writes the bead's force,
+// torque and diagnostics, and lists the beads that may touch a wall or plate (wallCandidates, from r.begin):
+// in the shaken bed most beads touch none, and they need nothing more.
+template <bool kSlab, bool kFriction>
+long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc, BeadRange r) {
+  const ContainerGeometry& g = *ctx.geometry;
+  const int* slots = nl.partnerSlots();
+  int* candidates = sc.wallCandidates.data() + r.begin;
+  long m = 0;
+  for (long b = r.begin; b < r.end; ++b) {
+    const std::size_t i = static_cast<std::size_t>(b);
+    const BeadTotals& t = sc.owner[i];
+    Vec3 f = p.mass[i] * ctx.bodyAcceleration + t.force;
+    Vec3 c = t.torqueTerm;
+    for (int e = nl.partnerStart(i), end = nl.partnerStart(i + 1); e < end; ++e) {
+      const int k = slots[e];
+      if (!sc.touching[static_cast<std::size_t>(k)]) continue;
+      const PartnerShare& s = sc.share[static_cast<std::size_t>(k)];
+      f.x() -= s.fx;
+      f.y() -= s.fy;
+      if constexpr (kSlab) f.z() -= s.fz;
+      if constexpr (kFriction) {
+        if constexpr (kSlab) {
+          c.x() += s.cx;
+          c.y() += s.cy;
+        }
+        c.z() += s.cz;
+      }
+    }
+    store<kSlab, kFriction>(p, i, f, -p.radius[i] * c);
+    p.dissipation[i] = t.dissipation;
+    p.elasticEnergy[i] = t.elastic;
+    p.maxOverlap[i] = t.maxOverlap;
+    p.minStepsPerCollision[i] = t.minSteps;
+    // Beads inside the wall-free core of the cell (above the teeth, away from end walls and top) and away
+    // from both plates touch no wall.
+    // Bitwise | (no short circuit): a third of the beads touch a plate, so branches here mispredict.
+    const Real x = p.pos[0][i], y = p.pos[1][i], ri = p.radius[i];
+    bool near = (y - ri < g.coreYMin) | (y + ri > g.coreYMax) | (x - ri < g.coreXMin) | (x + ri > g.coreXMax);
+    if constexpr (kSlab) near = near | (p.pos[2][i] < ri) | (p.pos[2][i] > g.gap - ri);
+    candidates[m] = static_cast<int>(b);
+    m += near;
+  }
+  return m;
+}
+
+// Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then Kondic friction.
+template <bool kSlab, bool kFriction, class Damping>
+void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
+  const ContactTable& table = *ctx.table;
+  const Real ri = p.radius[i], mi = p.mass[i];
+  const int si = p.species[i];
+  const Vec3 xi = load<kSlab>(p.pos, i), vi = load<kSlab>(p.vel, i);
+  const Vec3 wi = loadOmega<kSlab, kFriction>(p, i);
+  Vec3 f = load<kSlab>(p.force, i);
+  Vec3 torque = Vec3::Zero();
+  if constexpr (kFriction) torque = kSlab ? load<true>(p.torque, i) : Vec3(0, 0, p.torque[2][i]);
+  Real dissipation = p.dissipation[i], elastic = p.elasticEnergy[i], maxOverlap = p.maxOverlap[i];
+  Real minSteps = p.minStepsPerCollision[i];
+  const Real invDt = ctx.invDt;
+
+  // Wall normal contacts: faces and convex corners near the bead (x-bucketed), then the plates.
+  WallContact walls[kMaxWallContacts];
+  int nWalls = 0;
+  auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp) {
+    const Real approach = -vi.dot(n);
+    const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
+    f += nc.force * n;
+    dissipation += nc.dissipation;
+    elastic += nc.elasticEnergy;
+    maxOverlap = std::max(maxOverlap, overlap / (2 * ri));
+    if (overlap < approach * ctx.dt) minSteps = std::min(minSteps, cp.contactTime(approach) * invDt);
+    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, &cp};
+  };
+  const ContainerGeometry& g = *ctx.geometry;
+  const ContactParams& wallParams = table.wall[si];
+  const Vec2 c2(xi.x(), xi.y());
+  const bool nearWall = c2.y() - ri < g.coreYMin || c2.y() + ri > g.coreYMax || c2.x() - ri < g.coreXMin ||
+                        c2.x() + ri > g.coreXMax;
+  if (nearWall) {
+    const int bucket = std::clamp(static_cast<int>(xi.x() / g.bucketWidth), 0,
+                                  static_cast<int>(g.bucketFaces.size()) - 1);
+    const std::vector<int>& faces = g.bucketFaces[bucket];
+    for (int fIndex : faces) {
+      const WallFace& face = g.faces[fIndex];
+      // Most beads are far from every wall: reject on the padded bounding box first.
+      if (c2.y() - ri > face.hi.y() || c2.y() + ri < face.lo.y() || c2.x() - ri > face.hi.x() ||
+          c2.x() + ri < face.lo.x())
+        continue;
+      const FaceDistance fd = distanceToFace(face, c2);
+      // One-sided. End walls act only on beads whose centre is inside the cell: a bead whose centre has
+      // crossed an end wall is leaving through a gate (or has tunnelled, which boundaries() reports) and
+      // must not be pushed back through the wall. Base and top also catch a centre up to R behind them.
+      const Real behind = face.kind == WallKind::EndWall ? 0 : -ri;
+      if (fd.inside && fd.signedDistance < ri && fd.signedDistance > behind)
+        addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams);
+    }
+    for (int vIndex : g.bucketVertices[bucket]) {
+      const WallVertex& v = g.vertices[vIndex];
+      const Vec2 dv = c2 - v.p;
+      const Real dist2 = dv.squaredNorm();
+      if (dist2 >= ri * ri || dist2 == 0) continue;
+      // Inside the extent of a face ending here, the bead touches that face, not the corner.
+      bool onFace = false;
+      for (int a : v.adjacent)
+        if (a >= 0 && distanceToFace(g.faces[a], c2).inside) onFace = true;
+      if (onFace) continue;
+      const Real dist = std::sqrt(dist2);
+      addWall(Vec3(dv.x() / dist, dv.y() / dist, 0), ri - dist, wallParams);
+    }
+  }
+  if constexpr (kSlab) {
+    const ContactParams& plateParams = table.plate[si];
+    if (xi.z() < ri) addWall(Vec3(0, 0, 1), ri - xi.z(), plateParams);
+    if (xi.z() > g.gap - ri) addWall(Vec3(0, 0, -1), xi.z() + ri - g.gap, plateParams);
+  }
+
+  // Kondic wall friction last: the rolling force needs every other force and torque on the bead.
+  // Several wall contacts are treated one after another (physics.md §1.7, item 5).
+  if constexpr (kFriction) {
+    for (int k = 0; k < nWalls; ++k) {
+      const WallContact& wc = walls[k];
+      const Vec3& n = wc.normal;
+      const Vec3 slipFull = vi - ri * wi.cross(n);
+      const Vec3 slip = slipFull - slipFull.dot(n) * n;
+      const Vec3 fo = f - f.dot(n) * n;
+      const Vec3 ft = kondicFriction(fo, torque.cross(n), slip, mi, ri, wc.normalForce, wc.params->muStatic,
+                                     wc.params->muDynamic, ctx.slipRelaxation);
+      f += ft;
+      torque += (-ri * n).cross(ft);
+      dissipation += -ft.dot(slip);
+    }
+  }
+
+  store<kSlab, kFriction>(p, i, f, torque);
+  p.dissipation[i] = dissipation;
+  p.elasticEnergy[i] = elastic;
+  p.maxOverlap[i] = maxOverlap;
+  p.minStepsPerCollision[i] = minSteps;
+}
+
+}  // namespace
+
+void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
+                       PairScratch& sc, BeadRange r) {
+  dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
+    const long candidates = gatherPass<kSlab, kFriction>(p, nl, ctx, sc, r);
+    for (long e = 0; e < candidates; ++e) {
+      const std::size_t i = static_cast<std::size_t>(sc.wallCandidates[static_cast<std::size_t>(r.begin + e)]);
+      wallForcesOnBead<kSlab, kFriction, Damping>(p, ctx, i);
+    }
+  });
+}
+
+}  // namespace saw
