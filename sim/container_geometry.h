@@ -41,6 +41,11 @@ struct ContainerGeometry {
   Real bucketWidth = 0;
   // The wall-free core: a bead whose disc lies inside it touches no face or corner (plates aside).
   Real coreXMin = 0, coreXMax = 0, coreYMin = 0, coreYMax = 0;
+  // True when a disc of radius r at (x, y) may reach a wall feature (it is not inside the core).
+  // Bitwise | instead of ||: the force pass calls it for every bead, and short-circuit branches mispredict.
+  bool nearWall(Real x, Real y, Real r) const {
+    return (y - r < coreYMin) | (y + r > coreYMax) | (x - r < coreXMin) | (x + r > coreXMax);
+  }
   std::vector<std::vector<int>> bucketFaces, bucketVertices;
 };
 

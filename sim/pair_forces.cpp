@@ -125,10 +125,10 @@ inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& 
   }
 }
 
-// Pair pass over the slots owned by the beads of r, as three flat loops. In the shaken bed only 20-40 % of
-// the slots touch, so a branch on each slot's distance is mispredicted often. Instead: (1) every slot's
+// Pair pass over the slots owned by the beads of r, as flat loops. In the shaken bed only 20-40 % of the
+// slots touch, so a branch on each slot's distance is mispredicted often. Instead: (1) every slot's
 // touching flag, branch-free, (2) the touching slots compacted into a list, (3) the contact laws on that
-// list. The owner's totals still add its contacts in slot order.
+// list, (4) the owners' totals, which still add their contacts in slot order.
 template <bool kSlab, bool kFriction, class Damping>
 void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
               BeadRange r) {

@@ -55,10 +55,9 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     p.maxOverlap[i] = t.maxOverlap;
     p.minStepsPerCollision[i] = t.minSteps;
     // Beads inside the wall-free core of the cell (above the teeth, away from end walls and top) and away
-    // from both plates touch no wall.
-    // Bitwise | (no short circuit): a third of the beads touch a plate, so branches here mispredict.
-    const Real x = p.pos[0][i], y = p.pos[1][i], ri = p.radius[i];
-    bool near = (y - ri < g.coreYMin) | (y + ri > g.coreYMax) | (x - ri < g.coreXMin) | (x + ri > g.coreXMax);
+    // from both plates touch no wall. Bitwise |: a third of the beads touch a plate, so branches mispredict.
+    const Real ri = p.radius[i];
+    bool near = g.nearWall(p.pos[0][i], p.pos[1][i], ri);
     if constexpr (kSlab) near = near | (p.pos[2][i] < ri) | (p.pos[2][i] > g.gap - ri);
     candidates[m] = static_cast<int>(b);
     m += near;
@@ -97,9 +96,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
   const ContainerGeometry& g = *ctx.geometry;
   const ContactParams& wallParams = table.wall[si];
   const Vec2 c2(xi.x(), xi.y());
-  const bool nearWall = c2.y() - ri < g.coreYMin || c2.y() + ri > g.coreYMax || c2.x() - ri < g.coreXMin ||
-                        c2.x() + ri > g.coreXMax;
-  if (nearWall) {
+  if (g.nearWall(c2.x(), c2.y(), ri)) {
     const int bucket = std::clamp(static_cast<int>(xi.x() / g.bucketWidth), 0,
                                   static_cast<int>(g.bucketFaces.size()) - 1);
     const std::vector<int>& faces = g.bucketFaces[bucket];

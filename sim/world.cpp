@@ -178,13 +178,16 @@ void World::forcesOnBlock(const Team& team, BeadRange r, BusyClock& busy) {
   computeWallForces(kernel_, p_, neighbours_, forceCtx_, pairScratch_, r);
 }
 
+void World::forcesOnTeam(const Team& team, bool driveStart) {
+  if (team.lead()) setBodyAcceleration(driveStart);
+  team.barrier();  // every thread reads the body acceleration (and every block's state)
+  BusyClock idle(false);
+  forcesOnBlock(team, balancer_.block(team.thread(), team.size(), static_cast<long>(p_.size())), idle);
+}
+
 void World::evaluateForces(bool driveStart) {
-  setBodyAcceleration(driveStart);
-  const long n = static_cast<long>(p_.size());
-  runTeam(scene_.solver.threads, n, [&](const Team& team) {
-    BusyClock idle(false);
-    forcesOnBlock(team, balancer_.block(team.thread(), team.size(), n), idle);
-  });
+  runTeam(scene_.solver.threads, static_cast<long>(p_.size()),
+          [&](const Team& team) { forcesOnTeam(team, driveStart); });
 }
 
 void World::step() { runSteps(1, std::numeric_limits<Real>::infinity()); }
@@ -281,10 +284,7 @@ void World::stepOnTeam(const Team& team) {
   // every bead drifts relative to the container (physics.md §1.8, test T8). Once per run.
   if (driveStarts_ && scene_.drive.amplitude != 0) {
     team.barrier();  // every block corrected before the new forces
-    if (lead) setBodyAcceleration(true);
-    team.barrier();
-    BusyClock idle(false);
-    forcesOnBlock(team, r, idle);
+    forcesOnTeam(team, true);
     team.barrier();
     if (lead) {
       std::visit([&](auto& in) { in.start(p_); }, integrator_);

@@ -102,6 +102,7 @@ class World {
   void fillRandomLattice();
   void primeIfNeeded();
   void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
+  void forcesOnTeam(const Team& team, bool driveStart);  // the same, by one thread of a running team
   void setBodyAcceleration(bool driveStart);
   void forcesOnBlock(const Team& team, BeadRange r, BusyClock& busy);  // pair pass, barrier, per-bead pass
   // Up to `count` steps, stopping once time() >= until - dt/2 or on abort, with one team of threads.
