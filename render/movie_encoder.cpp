@@ -131,6 +131,13 @@ MovieEncoder::MovieEncoder(const std::string& path, const MovieSettings& s, Rend
   if (rc < 0) m.fail("cannot open " + m.tmpPath + " for writing", rc);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);
+  // A movie segment that starts at frame k > 0 (a run resumed from a checkpoint) records the start
+  // as an edit list entry in the movie timescale (1000 by default): 1/1000 s rounding would move its
+  // frames off the k / frameRate grid. The track's own timescale (the muxer doubles the time base
+  // denominator until it reaches 10000) keeps the start exact.
+  int timescale = m.stream->time_base.den;
+  while (timescale < 10000) timescale *= 2;
+  av_dict_set_int(&options, "movie_timescale", timescale, 0);
   rc = avformat_write_header(m.format, &options);
   av_dict_free(&options);
   if (rc < 0) m.fail("cannot write the MP4 header", rc);
@@ -199,6 +206,11 @@ bool MovieEncoder::finish() {
     return false;
   }
   return true;
+}
+
+bool MovieEncoder::finishAs(const std::string& finalPath) {
+  if (impl_->open) impl_->path = finalPath;
+  return finish();
 }
 
 std::int64_t MovieEncoder::framesWritten() const { return impl_->frames; }

@@ -41,6 +41,9 @@ class MovieEncoder {
   // Flush, write the trailer and rename PATH.tmp to PATH. Safe to call twice; returns true when a
   // movie with at least one frame was written. A movie with no frames leaves no file.
   bool finish();
+  // finish(), publishing PATH.tmp as finalPath instead of PATH (path() then returns finalPath): a
+  // movie that turns out to be the first of several segments keeps one encoder and one rename.
+  bool finishAs(const std::string& finalPath);
 
   std::int64_t framesWritten() const;
   const std::string& codecName() const;  // "libx264" or the fallback

@@ -1,14 +1,16 @@
 #include "render/run_renderer.h"
 
-#include <limits>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
 
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
+#include "render/movie_concat.h"
 #include "render/movie_encoder.h"
 #include "render/plots.h"
 #include "render/png_io.h"
@@ -22,6 +24,20 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+constexpr const char* kProgressTag = "movie-progress";
+constexpr int kProgressVersion = 1;
+
+// The index NNNN of a finished segment file name "movie.part-NNNN.mp4", or -1.
+int segmentIndex(const std::string& name) {
+  const std::string head = "movie.part-", tail = ".mp4";
+  if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return -1;
+  const std::string digits = name.substr(head.size(), name.size() - head.size() - tail.size());
+  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stoi(digits);
+}
+
 }  // namespace
 
 RunRenderer::RunRenderer(const Scene& scene, const std::string& outDir, std::string sceneHash, RenderLog log)
@@ -31,9 +47,9 @@ RunRenderer::RunRenderer(const Scene& scene, const std::string& outDir, std::str
 
 RunRenderer::~RunRenderer() {
   // An early stop: finalise the movie so that the file is valid; plots need the series, so none.
-  if (finished_ || !movie_) return;
+  if (finished_) return;
   try {
-    movie_->finish();
+    finishMovie();
   } catch (...) {
   }
 }
@@ -113,7 +129,10 @@ void RunRenderer::frame(const FrameView& view) {
       m.height = img.height;
       m.frameRate = scene_.output.fps / scene_.output.slowMotion;
       m.quality = scene_.output.quality;
-      movie_ = std::make_unique<MovieEncoder>((std::filesystem::path(outDir_) / "movie.mp4").string(), m, log_);
+      // The first segment of a run never checkpointed is the movie itself (see finishMovie).
+      const std::string path = segments_ == 0 ? (std::filesystem::path(outDir_) / "movie.mp4").string()
+                                              : segmentPath(segments_);
+      movie_ = std::make_unique<MovieEncoder>(path, m, log_);
     }
     movie_->addFrame(img, slot);
     ++timing_.frames;
@@ -145,15 +164,7 @@ void RunRenderer::finish(std::span<const Sample> series) {
   if (!scene_.output.render) return;
   const auto start = std::chrono::steady_clock::now();
   // The movie first: it is the output most likely to be lost by a later failure.
-  if (movie_) {
-    try {
-      if (movie_->finish() && log_)
-        log_("render: wrote " + movie_->path() + " (" + std::to_string(movie_->framesWritten()) + " frames, " +
-             movie_->codecName() + ")");
-    } catch (const std::exception& e) {
-      if (log_) log_(std::string("render: movie not finalised: ") + e.what());
-    }
-  }
+  finishMovie();
   // Plots of the series.
   if (!series.empty()) {
     try {
@@ -164,6 +175,184 @@ void RunRenderer::finish(std::span<const Sample> series) {
     }
   }
   timing_.outputSeconds += secondsSince(start);
+}
+
+std::string RunRenderer::segmentPath(int index) const {
+  if (index == 0 && movieEnd_ > 0) return (std::filesystem::path(outDir_) / "movie.mp4").string();
+  char name[32];
+  std::snprintf(name, sizeof name, "movie.part-%04d.mp4", index);
+  return (std::filesystem::path(outDir_) / name).string();
+}
+
+void RunRenderer::checkpoint() {
+  if (movie_ && movie_->framesWritten() > 0) {
+    try {
+      // The first segment of a run was opened as movie.mp4 (in case no checkpoint came).
+      const std::string part = segmentPath(segments_);
+      const bool ok = movie_->path() == part ? movie_->finish() : movie_->finishAs(part);
+      if (ok) {
+        fileFrames_ += movie_->framesWritten();
+        ++segments_;
+      } else {
+        movieFailed_ = true;
+        if (log_) log_("render: movie segment " + part + " not written; the movie is off for the rest of the run");
+      }
+    } catch (const std::exception& e) {
+      movieFailed_ = true;
+      if (log_) log_(std::string("render: movie segment not written: ") + e.what());
+    }
+    movie_.reset();
+  }
+  fileSlot_ = nextSlot_;
+}
+
+std::string RunRenderer::progress() const {
+  return std::string(kProgressTag) + " " + std::to_string(kProgressVersion) + " " + std::to_string(fileSlot_) +
+         " " + std::to_string(segments_) + " " + std::to_string(fileFrames_) + " " + std::to_string(movieEnd_);
+}
+
+// Delete segment files with index >= keep and the temporary files of unfinished movies or segments.
+void RunRenderer::removeLeftovers(int keep) const {
+  std::vector<std::filesystem::path> stale;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(outDir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool tmp = name == "movie.mp4.tmp" || (name.starts_with("movie.part-") && name.ends_with(".tmp"));
+    if (tmp || segmentIndex(name) >= keep) stale.push_back(entry.path());
+  }
+  for (const auto& path : stale) {
+    std::filesystem::remove(path, ec);
+    if (ec && log_) log_("render: cannot remove " + path.string() + ": " + ec.message());
+  }
+}
+
+// The slot after the last frame of a movie written at this run's frame rate.
+std::int64_t RunRenderer::movieEndSlot(const MovieExtent& e) const {
+  if (e.frames == 0) return 0;
+  return std::llround(e.lastSeconds * scene_.output.fps / scene_.output.slowMotion) + 1;
+}
+
+// movie.mp4 holds more than the saved progress knows (an earlier process joined its segments after
+// the checkpoint): it becomes segment 0 and the run continues after its last frame.
+void RunRenderer::adoptFinishedMovie(const std::string& why) {
+  const std::string movie = (std::filesystem::path(outDir_) / "movie.mp4").string();
+  const MovieExtent e = probeMovie(movie);
+  if (e.frames == 0) throw std::runtime_error("movie " + movie + ": no frames");
+  const std::int64_t end = movieEndSlot(e);
+  const int first = movieEnd_ > 0 ? 1 : 0;
+  for (int i = first; i < segments_; ++i) {
+    std::error_code ec;
+    std::filesystem::remove(segmentPath(i), ec);
+  }
+  segments_ = 1;
+  movieEnd_ = end;
+  fileFrames_ = e.frames;
+  nextSlot_ = fileSlot_ = std::max(nextSlot_, end);
+  if (log_)
+    log_("render: " + movie + " " + why + "; it holds " + std::to_string(e.frames) +
+         " frames up to slot " + std::to_string(end) + " and new frames follow it");
+}
+
+void RunRenderer::restore(std::string_view blob) {
+  // Parse "movie-progress <version> <nextSlot> <segments> <frames> <movieEnd>".
+  const std::string text(blob);
+  const std::string expected = std::string("'") + kProgressTag + " " + std::to_string(kProgressVersion) +
+                               " <nextSlot> <segments> <frames> <movieEnd>'";
+  std::istringstream in(text);
+  std::string tag, rest;
+  int version = 0;
+  long long slot = -1, segments = -1, frames = -1, movieEnd = -1;
+  if (!(in >> tag >> version) || tag != kProgressTag)
+    throw std::runtime_error("movie progress: expected " + expected + ", found '" + text + "'");
+  if (version != kProgressVersion)
+    throw std::runtime_error("movie progress: version " + std::to_string(version) + " is not supported (expected " +
+                             std::to_string(kProgressVersion) + "), found '" + text + "'");
+  const bool parsed = static_cast<bool>(in >> slot >> segments >> frames >> movieEnd) && !(in >> rest);
+  if (!parsed || slot < 0 || segments < 0 || segments > 999999999 || frames < 0 || movieEnd < 0 ||
+      movieEnd > slot || (movieEnd > 0 && segments < 1))
+    throw std::runtime_error("movie progress: expected " + expected +
+                             " with counts >= 0, movieEnd <= nextSlot and a segment when movieEnd > 0, found '" +
+                             text + "'");
+  if (movie_ || timing_.frames > 0)
+    throw std::runtime_error("movie progress: restore() after frames were rendered");
+  nextSlot_ = fileSlot_ = slot;
+  segments_ = static_cast<int>(segments);
+  fileFrames_ = frames;
+  movieEnd_ = movieEnd;
+  if (!movieOn()) return;
+
+  try {
+    // What the killed process wrote after the checkpoint goes; the finished segments stay.
+    removeLeftovers(segments_);
+    const std::string movie = (std::filesystem::path(outDir_) / "movie.mp4").string();
+    std::vector<std::string> missing;
+    for (int i = movieEnd_ > 0 ? 1 : 0; i < segments_; ++i)
+      if (!std::filesystem::exists(segmentPath(i))) missing.push_back(segmentPath(i));
+    const bool haveMovie = std::filesystem::exists(movie);
+    // Which movie.mp4 this is. The earlier process may have finished the movie after this progress
+    // was saved; finishing writes movie.mp4 before it removes the segments, and writes over a
+    // segment-0 movie.mp4 only with more frames. So movie.mp4 is newer than the progress when saved
+    // segments are missing, when none was saved, or when it ends after segment 0's end: then it holds
+    // every frame the progress knows, and the run continues after its last frame. A movie.mp4 beside
+    // all the saved segments is rewritten by finish().
+    const bool newer = haveMovie && (movieEnd_ > 0 ? movieEndSlot(probeMovie(movie)) > movieEnd_
+                                                   : segments_ == 0 || !missing.empty());
+    if (newer)
+      adoptFinishedMovie("was finished after this progress was saved");
+    else if (movieEnd_ > 0 && !haveMovie && log_)
+      log_("render: " + movie + " of the earlier run is missing; its frames are not in the movie");
+    else if (!missing.empty() && log_)
+      log_("render: movie segments missing (" + missing.front() + " ...); their frames are not in the movie");
+  } catch (const std::exception& e) {
+    movieFailed_ = true;
+    if (log_) log_(std::string("render: movie disabled: cannot restore its segments: ") + e.what());
+  }
+}
+
+// Publish movie.mp4: the single encoder's file when no checkpoint was taken, else the join of the
+// segments (removed once movie.mp4 holds them). Afterwards movie.mp4 is segment 0 of the progress.
+void RunRenderer::finishMovie() {
+  if (!movieOn()) return;
+  if (segments_ == 0) {
+    if (!movie_) return;
+    try {
+      if (movie_->finish()) {
+        fileFrames_ = movie_->framesWritten();
+        segments_ = 1;
+        movieEnd_ = fileSlot_ = nextSlot_;
+        if (log_)
+          log_("render: wrote " + movie_->path() + " (" + std::to_string(movie_->framesWritten()) + " frames, " +
+               movie_->codecName() + ")");
+      }
+    } catch (const std::exception& e) {
+      if (log_) log_(std::string("render: movie not finalised: ") + e.what());
+    }
+    movie_.reset();
+    return;
+  }
+  checkpoint();
+  std::vector<std::string> parts;
+  for (int i = 0; i < segments_; ++i)
+    if (std::filesystem::exists(segmentPath(i))) parts.push_back(segmentPath(i));
+  const std::string movie = (std::filesystem::path(outDir_) / "movie.mp4").string();
+  if (parts.empty() || (parts.size() == 1 && parts.front() == movie)) return;
+  try {
+    concatMovies(parts, movie);
+  } catch (const std::exception& e) {
+    if (log_)
+      log_(std::string("render: movie segments not joined: ") + e.what() + "; they are left in " + outDir_);
+    return;
+  }
+  for (const std::string& p : parts)
+    if (p != movie) {
+      std::error_code ec;
+      std::filesystem::remove(p, ec);
+    }
+  if (log_)
+    log_("render: wrote " + movie + " (" + std::to_string(fileFrames_) + " frames joined from " +
+         std::to_string(parts.size()) + " segments)");
+  segments_ = 1;
+  movieEnd_ = fileSlot_ = nextSlot_;
 }
 
 }  // namespace saw

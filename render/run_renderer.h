@@ -9,12 +9,28 @@
 // rendering off for the rest of the run; it never throws into the run loop. With output.render off
 // every call does nothing. The movie is finalised by finish(), or by the destructor after an early
 // stop (numerical abort, SIGINT/SIGTERM flag): either way movie.mp4 is a valid file.
+//
+// Checkpoints and restarts. Without checkpoint() one encoder writes movie.mp4 (as movie.mp4.tmp until
+// finish()). checkpoint() closes the frames so far as the finished segment movie.part-NNNN.mp4
+// (NNNN = 0-based segment index), so a process killed afterwards (SIGKILL included) loses no frame
+// before the checkpoint; the next frame opens the next segment. progress() describes the finished
+// files; a new RunRenderer given it through restore() deletes what the killed process left after
+// that checkpoint and continues at the saved slot. finish() joins the segments into movie.mp4 by a
+// stream copy (movie_concat.h) and removes them.
+//
+// Extending a finished run is folded into restore(): a finished run's progress() says that movie.mp4
+// holds the slots before its end, and restore() of it keeps movie.mp4 as segment 0, writes the new
+// frames as segments 1, 2, ... and finish() joins movie.mp4 and them into movie.mp4. A restore() from
+// a checkpoint taken before the earlier process finished the movie (its segments already joined and
+// removed, or movie.mp4 longer than the checkpoint knows) treats that movie.mp4 the same way and
+// continues after its last frame, so a frame is never in the movie twice.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "render/image.h"
 #include "render/render_log.h"
@@ -26,6 +42,7 @@ namespace saw {
 
 class FrameRenderer;
 class MovieEncoder;
+struct MovieExtent;
 class TextOverlay;
 
 class RunRenderer {
@@ -48,8 +65,21 @@ class RunRenderer {
   // Finalise the movie and write q.png, q.svg, dx_cm.png, dx_cm.svg. Idempotent.
   void finish(std::span<const Sample> series);
 
+  // Close the current movie segment (if it has frames) as movie.part-NNNN.mp4; call it before
+  // progress() when a checkpoint is written.
+  void checkpoint();
+  // "movie-progress 1 <nextSlot> <segments> <frames> <movieEnd>": the slot after the last frame in a
+  // finished file, the finished segments, the frames in them, and movieEnd > 0 when segment 0 is
+  // movie.mp4 holding the slots < movieEnd (a finished or extended run), else 0.
+  std::string progress() const;
+  // Continue from progress(): call it before the first frame. Deletes segment files with index >=
+  // the saved count and unfinished movie.mp4.tmp / movie.part-*.tmp. Throws std::runtime_error on a
+  // malformed blob or when frames were already rendered; missing segment files are reported through
+  // the log (their frames are missing from the movie).
+  void restore(std::string_view progress);
+
   struct Timing {
-    std::int64_t frames = 0;   // movie frames encoded
+    std::int64_t frames = 0;   // movie frames encoded by this process
     double renderSeconds = 0;  // GL + readback + captions, movie frames and snapshots
     double encodeSeconds = 0;  // colour conversion + H.264
     double outputSeconds = 0;  // PNG snapshots and plots
@@ -61,12 +91,22 @@ class RunRenderer {
   bool ensureRenderer();
   Image renderAnnotated(const FrameView& view, bool inset);
   void disable(const std::string& what, const std::exception& e);
+  bool movieOn() const { return scene_.output.render && scene_.output.movie; }
+  std::string segmentPath(int index) const;
+  void removeLeftovers(int keep) const;
+  std::int64_t movieEndSlot(const MovieExtent& e) const;
+  void adoptFinishedMovie(const std::string& why);
+  void finishMovie();
 
   const Scene& scene_;
   std::string outDir_, sceneHash_;
   RenderLog log_;
   bool active_ = false, finished_ = false, movieFailed_ = false;
   std::int64_t nextSlot_ = 0;
+  // The finished segment files: how many, the slot after their last frame, their frames, and the
+  // end slot of movie.mp4 when it is segment 0 (0: segment 0 is movie.part-0000.mp4).
+  int segments_ = 0;
+  std::int64_t fileSlot_ = 0, fileFrames_ = 0, movieEnd_ = 0;
   std::unique_ptr<FrameRenderer> renderer_;
   std::unique_ptr<TextOverlay> text_;
   std::unique_ptr<MovieEncoder> movie_;
