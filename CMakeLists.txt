@@ -28,6 +28,17 @@ find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# --- build information: the git commit and dirty flag, refreshed at every build (cmake/build_info.cmake).
+set(SAWTOOTH_BUILD_INFO_DIR ${CMAKE_BINARY_DIR}/generated)
+set(SAWTOOTH_BUILD_INFO_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${SAWTOOTH_BUILD_INFO_DIR}/sawtooth_build_info.h
+    -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${SAWTOOTH_BUILD_INFO_ARGS})
+add_custom_target(sawtooth_build_info
+  COMMAND ${CMAKE_COMMAND} ${SAWTOOTH_BUILD_INFO_ARGS}
+  BYPRODUCTS ${SAWTOOTH_BUILD_INFO_DIR}/sawtooth_build_info.h
+  COMMENT "Recording the git commit of the source tree"
+  VERBATIM)
+
 # --- sim: the DEM solver. Eigen (and OpenMP for optional threads) only. -----------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
 add_library(sawtooth_sim STATIC ${SIM_SOURCES})
@@ -48,6 +59,8 @@ if(RENDER_SOURCES)
     osmesa libpng freetype2 libavcodec libavformat libavutil libswscale plplot-c++)
   add_library(sawtooth_render STATIC ${RENDER_SOURCES})
   target_link_libraries(sawtooth_render PUBLIC sawtooth_sim PRIVATE PkgConfig::RENDER_DEPS)
+  target_include_directories(sawtooth_render PRIVATE ${SAWTOOTH_BUILD_INFO_DIR})
+  add_dependencies(sawtooth_render sawtooth_build_info)
 endif()
 
 # --- app: scene reader (the only yaml-cpp user), commands, main. --------------------------------
@@ -59,6 +72,8 @@ if(TARGET sawtooth_render)
   target_link_libraries(sawtooth_app PUBLIC sawtooth_render)
 endif()
 target_compile_definitions(sawtooth_app PUBLIC SAWTOOTH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(sawtooth_app PRIVATE ${SAWTOOTH_BUILD_INFO_DIR})
+add_dependencies(sawtooth_app sawtooth_build_info)
 
 add_executable(sawtooth app/main.cpp)
 target_link_libraries(sawtooth PRIVATE sawtooth_app)

@@ -3,9 +3,12 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
-#include <cstring>
+#include <stdexcept>
 #include <string>
 
+#include "app/cli_args.h"
+#include "app/command_usage.h"
+#include "render/render_bench.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -15,7 +18,7 @@ Scene benchScene(int nBeads, Integrator integrator, Dimension dimension, int thr
   s.name = "bench";
   s.species[0].count = nBeads / 2;
   s.species[1].count = nBeads - nBeads / 2;
-  // Softened moduli of the peer deck (the real ones are unstable at dt = 1e-5 s, physics.md §2.4).
+  // Softened moduli of the peer deck (the real ones are unstable at dt = 1e-5 s, docs/MODEL.md §2.4).
   s.species[0].youngs = 1e10;
   s.species[1].youngs = 1e9;
   // Peer deck: walls of the steel-like type 3 (E = 1e10, nu = 0.276), friction 0.4 everywhere.
@@ -25,7 +28,7 @@ Scene benchScene(int nBeads, Integrator integrator, Dimension dimension, int thr
   s.container.left.enabled = s.container.right.enabled = false;
   for (Species& sp : s.species) sp.wallStatic = sp.wallDynamic = sp.plateStatic = sp.plateDynamic = 0.4;
   s.friction.pairDynamic = {{0.4, 0.4}, {0.4, 0.4}};
-  s.model.damping = DampingMode::Tsuji;  // LIGGGHTS' Hertz damping (physics.md §1.4)
+  s.model.damping = DampingMode::Tsuji;  // LIGGGHTS' Hertz damping (docs/MODEL.md §1.4)
   s.solver.integrator = integrator;
   s.solver.dt = 1e-5;
   s.solver.threads = threads;
@@ -76,37 +79,33 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
 
 }  // namespace
 
-int runBenchCommand(const std::vector<std::string>& args) {
+int runBenchCommand(const std::vector<std::string>& rawArgs) {
   bool json = false;
   int threads = 1;
   long steps = 10000;
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "sawtooth bench: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return args[++i];
-    };
-    if (a == "--json") json = true;
-    else if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--steps") steps = std::stol(value());
-    else if (a == "--integrator") integ = value() == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
-    else if (a == "--planar") dim = Dimension::Planar;
-    else if (a == "--sizes") {
+  try {
+    const CliArgs args =
+        parseCliArgs(rawArgs, {"--threads", "--steps", "--integrator", "--sizes"}, {"--json", "--planar"});
+    if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
+    json = args.has("--json");
+    dim = args.has("--planar") ? Dimension::Planar : Dimension::Slab;
+    threads = static_cast<int>(integerOption("--threads", args.value("--threads", "1"), 1, 1024));
+    steps = integerOption("--steps", args.value("--steps", "10000"), 1, 1000000000);
+    const std::string integrator = args.value("--integrator", "verlet");
+    if (integrator != "verlet" && integrator != "gear5")
+      throw std::invalid_argument("--integrator expects verlet or gear5, found '" + integrator + "'");
+    integ = integrator == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
+    if (args.options.count("--sizes")) {
       sizes.clear();
-      std::string v = value();
-      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(tok));
-    } else {
-      std::fprintf(stderr,
-                   "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
-                   "[--planar] [--sizes 500,1000]\n");
-      return 2;
+      for (const std::string& item : splitCommaList(args.value("--sizes", "")))
+        sizes.push_back(static_cast<int>(integerOption("--sizes", item, 2, 1000000)));
+      if (sizes.empty()) throw std::invalid_argument("--sizes expects a comma-separated list of bead counts");
     }
+  } catch (const std::invalid_argument& e) {
+    return usageError("bench", e.what());
   }
   std::vector<BenchRow> rows;
   for (int n : sizes) {
@@ -131,7 +130,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     std::printf("]\n");
     return 0;
   }
-  std::printf("sawtooth bench: peer scene (../shared/peers), dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
+  std::printf("sawtooth bench: LIGGGHTS peer scene, dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
               steps, threads, integ == Integrator::Gear5 ? "gear5" : "verlet",
               dim == Dimension::Slab ? "slab" : "planar");
   std::printf("%7s %14s %14s", "N", "M p-steps/s", "(CPU-time)");
@@ -145,6 +144,17 @@ int runBenchCommand(const std::vector<std::string>& args) {
     std::printf(" %11.0f\n", r.builds > 0 ? static_cast<double>(r.steps) / r.builds : 0.0);
   }
   return 0;
+}
+
+int runBenchRenderCommand(const std::vector<std::string>& rawArgs) {
+  CliArgs args;
+  try {
+    args = parseCliArgs(rawArgs, {}, {"--json"});
+    if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
+  } catch (const std::invalid_argument& e) {
+    return usageError("bench-render", e.what());
+  }
+  return runRenderBench(args.has("--json"));
 }
 
 }  // namespace saw

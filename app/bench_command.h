@@ -1,5 +1,5 @@
-// `sawtooth bench [--json] [--threads N] [--steps S]`: particle-steps per second and time per stage on the
-// scene the LIGGGHTS peer deck measures (../shared/peers), for N = 500, 1000, 2000, 4000.
+// `sawtooth bench` (usage in app/command_usage.cpp): particle-steps per second and time per stage on
+// the scene the LIGGGHTS peer deck measures, for N = 500, 1000, 2000, 4000.
 #pragma once
 
 #include <string>
@@ -14,5 +14,7 @@ namespace saw {
 Scene benchScene(int nBeads, Integrator integrator, Dimension dimension, int threads);
 
 int runBenchCommand(const std::vector<std::string>& args);
+// `sawtooth bench-render [--json]`: parses the options and runs render/render_bench.h's benchmark.
+int runBenchRenderCommand(const std::vector<std::string>& args);
 
 }  // namespace saw

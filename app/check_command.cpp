@@ -1,14 +1,22 @@
 // `sawtooth check SCENE.yaml [--set k=v]...`: validate the scene and print what a run would face:
-// contact times and steps per collision per pair, Gamma, bead count and an estimated run time.
+// contact times and steps per collision per pair, Gamma, bead count, warnings and an estimated run time
+// with what the estimate assumed.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <stdexcept>
+#include <thread>
 
 #include "app/cli_args.h"
+#include "app/command_usage.h"
 #include "app/run_command.h"
 #include "app/run_report.h"
 #include "app/scene_error.h"
 #include "app/scene_reader.h"
+#include "app/scene_warnings.h"
 #include "sim/sim_error.h"
+#include "sim/threading.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -17,26 +25,51 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   CliArgs args;
   try {
     args = parseCliArgs(raw, {"--set"}, {});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth check: %s\nusage: sawtooth check SCENE.yaml [--set key=value]...\n", e.what());
-    return 2;
+  } catch (const std::invalid_argument& e) {
+    return usageError("check", e.what());
   }
-  if (args.positional.size() != 1) {
-    std::fprintf(stderr, "usage: sawtooth check SCENE.yaml [--set key=value]...\n");
-    return 2;
-  }
+  if (args.positional.size() != 1)
+    return usageError("check",
+                      "expected one scene file, found " + std::to_string(args.positional.size()) + " arguments");
   try {
     const Scene scene = readScene(args.positional[0], args.all("--set"));
     World world(scene, InitialFill::RandomLattice);
     std::printf("%s", describeDerived(scene, world).c_str());
-    // Estimate the cost from a short timed burst of real steps on this scene.
+    for (const std::string& w : sceneWarnings(scene)) std::printf("warning: %s\n", w.c_str());
+    // Estimate the cost from a short timed burst of real steps on this scene: the first steps of
+    // settling, with the scene's thread count, on this machine as loaded as it is now.
     const int probe = 300;
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
     const auto t0 = std::chrono::steady_clock::now();
     world.advanceSteps(probe);
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / probe;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
+    const double sec = wall / probe;
     const double steps = (scene.solver.settleTime + scene.solver.duration) / scene.solver.dt;
+    // Below kMinBeadsPerThreadedLoop beads the step runs on one thread whatever solver.threads says.
+    const int threads =
+        static_cast<long>(world.particles().size()) < kMinBeadsPerThreadedLoop ? 1 : scene.solver.threads;
+    const unsigned cores = std::thread::hardware_concurrency();
     std::printf("estimated solver time: %.3g s (%.3g steps at %.3g ms per step, rendering extra)\n", steps * sec,
                 steps, 1e3 * sec);
+    // What the estimate assumed, so that a miss can be read: the rate, where it was measured, and how
+    // much of the threads' time the process actually ran during the burst.
+    const std::size_t beads = world.particles().size();
+    const std::string serialNote = " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)";
+    const double share = cpu / std::max(wall * threads, 1e-12);
+    std::printf("  assumed: the wall-clock rate of %d steps timed just now, the first steps of settling (beads "
+                "falling from the lattice): %.3g M particle-steps/s with %zu beads on %d thread(s)%s, %u core(s) "
+                "on this machine\n",
+                probe, beads / std::max(sec, 1e-12) / 1e6, beads, threads,
+                threads < scene.solver.threads ? serialNote.c_str() : "", cores);
+    if (share < 0.8)
+      std::printf("  the machine was busy: the process ran only %.0f %% of that time on its %d thread(s), so an "
+                  "idle machine runs faster than estimated\n",
+                  100 * share, threads);
+    std::printf("  a packed, shaken bed has more contacts per bead than this burst, and other work on this "
+                "machine takes cores from the run: either makes the run slower than estimated\n");
     const StabilityReport& st = world.stability();
     if (st.refuse() && !scene.solver.allowUnresolved) {
       std::printf("verdict: REFUSED: %s\n", st.describeWorst(scene.solver.dt).c_str());

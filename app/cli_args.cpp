@@ -1,6 +1,10 @@
 #include "app/cli_args.h"
 
+#include <cerrno>
+#include <cstdlib>
 #include <stdexcept>
+
+#include "app/nearest_word.h"
 
 namespace saw {
 
@@ -37,13 +41,39 @@ CliArgs parseCliArgs(const std::vector<std::string>& args, const std::set<std::s
       } else if (flags.count(key)) {
         r.flags.insert(key);
       } else {
-        throw std::invalid_argument("unknown option '" + a + "'");
+        std::vector<std::string> known(valued.begin(), valued.end());
+        known.insert(known.end(), flags.begin(), flags.end());
+        const std::string near = nearestWord(a.substr(0, eq), known);
+        throw std::invalid_argument("unknown option '" + a + "'" +
+                                    (near.empty() ? "" : "; did you mean '" + near + "'?"));
       }
     } else {
       r.positional.push_back(a);
     }
   }
   return r;
+}
+
+long integerOption(const std::string& option, const std::string& text, long lo, long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+    throw std::invalid_argument(option + " expects an integer from " + std::to_string(lo) + " to " +
+                                std::to_string(hi) + ", found '" + text + "'");
+  return v;
+}
+
+std::vector<std::string> splitCommaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  while (from <= text.size() && !text.empty()) {
+    const std::size_t comma = text.find(',', from);
+    out.push_back(text.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  return out;
 }
 
 }  // namespace saw

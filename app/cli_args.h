@@ -18,8 +18,16 @@ struct CliArgs {
   std::vector<std::string> all(const std::string& opt) const;
 };
 
-// Throws std::invalid_argument naming the offending argument.
+// Throws std::invalid_argument naming the offending argument ("unknown option '--qiuck'; did you mean
+// '--quick'?", "--jobs needs a value").
 CliArgs parseCliArgs(const std::vector<std::string>& args, const std::set<std::string>& valued,
                      const std::set<std::string>& flags);
+
+// The integer value of an option, within [lo, hi]. Throws std::invalid_argument naming the option, the
+// range and the text found: "--threads expects an integer from 1 to 1024, found 'two'".
+long integerOption(const std::string& option, const std::string& text, long lo, long hi);
+
+// The items of a comma-separated option value ("500,1000" -> {"500", "1000"}; "" -> {}).
+std::vector<std::string> splitCommaList(const std::string& text);
 
 }  // namespace saw

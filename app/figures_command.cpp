@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/cli_args.h"
+#include "app/command_usage.h"
 #include "app/figures_compose.h"
 #include "app/figures_plan.h"
 #include "app/figures_report.h"
@@ -19,13 +20,6 @@ namespace fs = std::filesystem;
 
 namespace saw {
 namespace {
-
-const char* kUsage =
-    "usage: sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
-    "                        [--compose-only]\n"
-    "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ... fig8.png,\n"
-    "  fig2b.mp4, fig2c.mp4, fig8.mp4 and the report (default DIR outputs/paper, quick: outputs/paper-quick;\n"
-    "  report: REPRODUCTION.md for a full run of all figures, else DIR/REPRODUCTION.md).\n";
 
 std::string defaultScenesDir() {
   if (fs::exists("scenes/paper_common.yaml")) return "scenes";
@@ -45,12 +39,9 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
     ctx.quick = args.has("--quick");
     ctx.figures = args.options.count("--only") ? parseFigureList(args.value("--only", "")) : figureNames();
     const std::string j = args.value("--jobs", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
-    ctx.jobs = std::atoi(j.c_str());
-    if (ctx.jobs < 1 || j.find_first_not_of("0123456789") != std::string::npos)
-      throw std::invalid_argument("--jobs expects a positive integer, found '" + j + "'");
+    ctx.jobs = static_cast<int>(integerOption("--jobs", j, 1, 4096));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth figures: %s\n%s", e.what(), kUsage);
-    return 2;
+    return usageError("figures", e.what());
   }
   ctx.outDir = args.value("--out", ctx.quick ? "outputs/paper-quick" : "outputs/paper");
   ctx.scenesDir = args.value("--scenes", defaultScenesDir());

@@ -1,69 +1,72 @@
-// The `sawtooth` command line: a thin dispatcher to the command implementations in app/.
+// The `sawtooth` command line: a thin dispatcher to the command implementations in app/. The usage
+// texts live in app/command_usage.cpp; `--help` (or -h) after any command prints that command's usage.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "app/bench_command.h"
+#include "app/command_usage.h"
 #include "app/figures_command.h"
+#include "app/provenance.h"
 #include "app/render_commands.h"
 #include "app/run_command.h"
 #include "app/sweep_command.h"
 #include "app/tradeoff_command.h"
-#include "render/render_bench.h"
 
 namespace {
 
-const char* kHelp =
-    "sawtooth " SAWTOOTH_VERSION " - DEM of steel/plastic beads in a shaken sawtooth Hele-Shaw cell\n"
-    "\n"
-    "usage:\n"
-    "  sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet]\n"
-    "  sawtooth check SCENE.yaml [--set key.path=value]...\n"
-    "  sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
-    "                 [--aggregate-only] [--set key.path=value]...\n"
-    "  sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out outputs/paper]\n"
-    "  sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]\n"
-    "  sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar] [--sizes 500,1000]\n"
-    "  sawtooth bench-render [--json]\n"
-    "  sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W --height H --frame lab|container]\n"
-    "  sawtooth plot SERIES.csv [MORE.csv...] --y COLUMN --out FILE.png|.svg|.pdf [--labels a,b]\n"
-    "  sawtooth panel A.png B.png ... --cols N --out FILE.png\n"
-    "  sawtooth compare A.png B.png [--tolerance N] [--diff DIFF.png]\n"
-    "  sawtooth --help | --version\n"
-    "\n"
-    "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 130/143 interrupted\n"
-    "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
-    "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n";
+using Handler = int (*)(const std::vector<std::string>&);
+
+struct Command {
+  const char* name;
+  Handler run;
+};
+
+// Every name here has an entry in commandUsages() (the CLI test runs `--help` for each).
+const Command kCommands[] = {
+    {"run", saw::runRunCommand},           {"check", saw::runCheckCommand},
+    {"sweep", saw::runSweepCommand},       {"figures", saw::runFiguresCommand},
+    {"tradeoff", saw::runTradeoffCommand}, {"bench", saw::runBenchCommand},
+    {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
+    {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
+    {"compare", saw::runCompareCommand},
+};
+
+bool isHelp(const std::string& a) { return a == "--help" || a == "-h"; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    std::fprintf(stderr, "%s", kHelp);
+    std::fprintf(stderr, "sawtooth: no command given\n\n%s", saw::topLevelHelp().c_str());
     return 2;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::printf("%s", kHelp);
+  if (isHelp(cmd)) {
+    std::printf("%s", saw::topLevelHelp().c_str());
     return 0;
   }
   if (cmd == "--version") {
-    std::printf("sawtooth %s\n", SAWTOOTH_VERSION);
+    std::printf("%s\n", saw::versionLine().c_str());
     return 0;
   }
-  if (cmd == "run") return saw::runRunCommand(args);
-  if (cmd == "check") return saw::runCheckCommand(args);
-  if (cmd == "sweep") return saw::runSweepCommand(args);
-  if (cmd == "figures") return saw::runFiguresCommand(args);
-  if (cmd == "tradeoff") return saw::runTradeoffCommand(args);
-  if (cmd == "bench") return saw::runBenchCommand(args);
-  if (cmd == "bench-render") return saw::runRenderBench(!args.empty() && args[0] == "--json");
-  if (cmd == "render") return saw::runRenderCommand(args);
-  if (cmd == "plot") return saw::runPlotCommand(args);
-  if (cmd == "panel") return saw::runPanelCommand(args);
-  if (cmd == "compare") return saw::runCompareCommand(args);
-  std::fprintf(stderr, "sawtooth: unknown command '%s'\n\n%s", cmd.c_str(), kHelp);
+  if (cmd == "help") {
+    if (args.empty()) {
+      std::printf("%s", saw::topLevelHelp().c_str());
+      return 0;
+    }
+    if (saw::findCommandUsage(args[0])) return saw::printUsage(args[0]);
+    std::fprintf(stderr, "sawtooth help: %s\n", saw::unknownCommandMessage(args[0]).c_str());
+    return 2;
+  }
+  for (const Command& c : kCommands) {
+    if (cmd != c.name) continue;
+    if (std::any_of(args.begin(), args.end(), isHelp)) return saw::printUsage(cmd);
+    return c.run(args);
+  }
+  std::fprintf(stderr, "sawtooth: %s\n\n%s", saw::unknownCommandMessage(cmd).c_str(), saw::topLevelHelp().c_str());
   return 2;
 }

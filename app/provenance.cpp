@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "sawtooth_build_info.h"
+
 namespace saw {
 
 std::string readFileOrEmpty(const std::string& path) {
@@ -39,6 +41,18 @@ std::string cpuModel() {
   for (std::string line; std::getline(in, line);)
     if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
   return "unknown";
+}
+
+std::string buildCommit() { return build_info::kCommit; }
+
+bool buildDirty() { return build_info::kDirty; }
+
+std::string buildCommitLabel() { return build_info::kCommitLabel; }
+
+std::string versionLine() {
+  std::string s = std::string("sawtooth ") + SAWTOOTH_VERSION + " (commit " + buildCommit();
+  if (buildCommit() == "unknown") return s + ": not built from a git checkout)";
+  return s + (buildDirty() ? ", built with uncommitted changes)" : ", clean tree)");
 }
 
 }  // namespace saw

@@ -1,5 +1,5 @@
 // Small helpers the reports share: reading a whole file, a shell command's output, and where a result
-// was measured (source commit, CPU model).
+// was measured (source commit, CPU model), and which commit this binary was built from.
 #pragma once
 
 #include <string>
@@ -14,5 +14,17 @@ std::string shellOutput(const std::string& cmd);
 std::string sourceCommit();
 // /proc/cpuinfo's model name, or "unknown".
 std::string cpuModel();
+
+// The commit this binary was built from, recorded at build time (CMake: cmake/build_info.cmake writes
+// the generated header sawtooth_build_info.h at every build, rewriting it only when it changes):
+// `git rev-parse --short HEAD`, or "unknown" when the source was not a git checkout.
+std::string buildCommit();
+// Whether `git status --porcelain` listed changes when the binary was built (false when unknown).
+bool buildDirty();
+// buildCommit() with "-dirty" appended for a dirty tree: "5ed27d2-dirty". The PNG provenance chunk
+// sawtooth:commit carries the same text.
+std::string buildCommitLabel();
+// `sawtooth --version`: "sawtooth 0.1.0 (commit 5ed27d2, built with uncommitted changes)".
+std::string versionLine();
 
 }  // namespace saw

@@ -9,6 +9,8 @@
 #include <regex>
 #include <sstream>
 
+#include "app/cli_args.h"
+#include "app/command_usage.h"
 #include "app/scene_reader.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
@@ -24,71 +26,6 @@ namespace saw {
 
 namespace {
 
-// A small option parser: positional arguments, "--key value" options and "--flag" switches.
-struct Parsed {
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> options;
-  std::vector<std::string> flags;
-  std::string error;
-
-  bool has(const std::string& k) const { return options.count(k) > 0; }
-  std::string get(const std::string& k, const std::string& fallback = {}) const {
-    auto it = options.find(k);
-    return it == options.end() ? fallback : it->second.back();
-  }
-  bool flag(const std::string& f) const {
-    for (const std::string& s : flags)
-      if (s == f) return true;
-    return false;
-  }
-};
-
-Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
-             const std::vector<std::string>& switches) {
-  Parsed p;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a.rfind("--", 0) != 0 || a == "-") {
-      p.positional.push_back(a);
-      continue;
-    }
-    const std::string key = a.substr(2);
-    bool known = false;
-    for (const std::string& v : valued)
-      if (v == key) {
-        known = true;
-        if (i + 1 >= args.size()) {
-          p.error = "option " + a + " needs a value";
-          return p;
-        }
-        p.options[key].push_back(args[++i]);
-      }
-    for (const std::string& s : switches)
-      if (s == key) {
-        known = true;
-        p.flags.push_back(key);
-      }
-    if (!known) {
-      p.error = "unknown option " + a;
-      return p;
-    }
-  }
-  return p;
-}
-
-int usage(const char* line, const std::string& why) {
-  if (!why.empty()) std::fprintf(stderr, "error: %s\n", why.c_str());
-  std::fprintf(stderr, "usage: %s\n", line);
-  return 2;
-}
-
-std::optional<long> toInt(const std::string& s) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0') return std::nullopt;
-  return v;
-}
-
 std::optional<double> toReal(const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
@@ -96,54 +33,44 @@ std::optional<double> toReal(const std::string& s) {
   return v;
 }
 
-std::vector<std::string> splitComma(const std::string& s) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, ',')) out.push_back(item);
-  return out;
-}
-
-constexpr const char* kRenderUsage =
-    "sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W] [--height H] "
-    "[--frame lab|container] [--time T] [--supersample N] [--no-caption] [--set key=value ...]";
-constexpr const char* kPlotUsage =
-    "sawtooth plot SERIES.csv [MORE.csv ...] --y COLUMN [--x COLUMN] [--err COLUMN] --out FILE.png|svg|pdf "
-    "[--labels a,b,...] [--title T]";
-constexpr const char* kPanelUsage = "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]";
-constexpr const char* kCompareUsage =
-    "sawtooth compare A.png B.png [--tolerance N] [--threshold T] [--diff DIFF.png]";
-
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
-  const Parsed p = parse(args, {"scene", "out", "width", "height", "frame", "time", "supersample", "set"}, {"no-caption"});
-  if (!p.error.empty()) return usage(kRenderUsage, p.error);
-  if (p.positional.size() != 1) return usage(kRenderUsage, "expected one particle state file");
-  if (!p.has("scene") || !p.has("out")) return usage(kRenderUsage, "--scene and --out are required");
-  const std::string statePath = p.positional[0], outPath = p.get("out");
-  const std::string frame = p.get("frame", "lab");
-  if (frame != "lab" && frame != "container") return usage(kRenderUsage, "--frame must be lab or container");
+  CliArgs p;
+  try {
+    p = parseCliArgs(args, {"--scene", "--out", "--width", "--height", "--frame", "--time", "--supersample", "--set"},
+                     {"--no-caption"});
+  } catch (const std::invalid_argument& e) {
+    return usageError("render", e.what());
+  }
+  if (p.positional.size() != 1) return usageError("render", "expected one particle state file");
+  if (!p.options.count("--scene") || !p.options.count("--out"))
+    return usageError("render", "--scene and --out are required");
+  const std::string statePath = p.positional[0], outPath = p.value("--out", "");
+  const std::string frame = p.value("--frame", "lab");
+  if (frame != "lab" && frame != "container")
+    return usageError("render", "--frame expects lab or container, found '" + frame + "'");
   try {
     // Scene (overrides from --set), then the picture size and frame from the options.
-    std::vector<std::string> overrides;
-    if (auto it = p.options.find("set"); it != p.options.end()) overrides = it->second;
-    Scene scene = readScene(p.get("scene"), overrides);
+    Scene scene = readScene(p.value("--scene", ""), p.all("--set"));
     FrameStyle style = FrameStyle::fromScene(scene);
-    for (const char* key : {"width", "height", "supersample"}) {
-      if (!p.has(key)) continue;
-      const auto v = toInt(p.get(key));
-      if (!v || *v < 1 || *v > 16384) return usage(kRenderUsage, std::string("--") + key + " must be a positive integer");
-      (std::string(key) == "width" ? style.width : std::string(key) == "height" ? style.height : style.supersample) =
-          static_cast<int>(*v);
+    try {
+      for (const char* key : {"--width", "--height", "--supersample"}) {
+        if (!p.options.count(key)) continue;
+        const int v = static_cast<int>(integerOption(key, p.value(key, ""), 1, 16384));
+        const std::string k = key;
+        (k == "--width" ? style.width : k == "--height" ? style.height : style.supersample) = v;
+      }
+    } catch (const std::invalid_argument& e) {
+      return usageError("render", e.what());
     }
     style.labFrame = frame == "lab";
 
     // Time: --time, else the t in particles_<t>.csv, else 0.
     Real t = 0;
-    if (p.has("time")) {
-      const auto v = toReal(p.get("time"));
-      if (!v) return usage(kRenderUsage, "--time must be a number of seconds");
+    if (p.options.count("--time")) {
+      const auto v = toReal(p.value("--time", ""));
+      if (!v) return usageError("render", "--time expects a number of seconds, found '" + p.value("--time", "") + "'");
       t = *v;
     } else {
       std::smatch m;
@@ -157,7 +84,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
     FrameRenderer renderer(style);
     Image img = renderer.render(view);
-    if (!p.flag("no-caption")) {
+    if (!p.has("--no-caption")) {
       TextOverlay text;
       AnnotationOptions a;
       a.qInset = false;
@@ -176,25 +103,30 @@ int runRenderCommand(const std::vector<std::string>& args) {
 }
 
 int runPlotCommand(const std::vector<std::string>& args) {
-  const Parsed p = parse(args, {"x", "y", "err", "out", "labels", "title"}, {});
-  if (!p.error.empty()) return usage(kPlotUsage, p.error);
-  if (p.positional.empty()) return usage(kPlotUsage, "expected at least one series file");
-  if (!p.has("y") || !p.has("out")) return usage(kPlotUsage, "--y and --out are required");
-  SeriesPlotRequest r;
-  r.xColumn = p.get("x", "t");
-  r.yColumn = p.get("y");
-  r.errColumn = p.get("err");
-  r.title = p.get("title");
-  if (p.has("labels")) {
-    r.labels = splitComma(p.get("labels"));
-    if (r.labels.size() != p.positional.size())
-      return usage(kPlotUsage, "--labels has " + std::to_string(r.labels.size()) + " entries for " +
-                                   std::to_string(p.positional.size()) + " files");
+  CliArgs p;
+  try {
+    p = parseCliArgs(args, {"--x", "--y", "--err", "--out", "--labels", "--title"}, {});
+  } catch (const std::invalid_argument& e) {
+    return usageError("plot", e.what());
   }
+  if (p.positional.empty()) return usageError("plot", "expected at least one series file");
+  if (!p.options.count("--y") || !p.options.count("--out")) return usageError("plot", "--y and --out are required");
+  SeriesPlotRequest r;
+  r.xColumn = p.value("--x", "t");
+  r.yColumn = p.value("--y", "");
+  r.errColumn = p.value("--err", "");
+  r.title = p.value("--title", "");
+  if (p.options.count("--labels")) {
+    r.labels = splitCommaList(p.value("--labels", ""));
+    if (r.labels.size() != p.positional.size())
+      return usageError("plot", "--labels has " + std::to_string(r.labels.size()) + " entries for " +
+                                    std::to_string(p.positional.size()) + " files");
+  }
+  const std::string out = p.value("--out", "");
   try {
     for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-    plotSeries(r, p.get("out"));
-    std::printf("wrote %s\n", p.get("out").c_str());
+    plotSeries(r, out);
+    std::printf("wrote %s\n", out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -203,27 +135,25 @@ int runPlotCommand(const std::vector<std::string>& args) {
 }
 
 int runPanelCommand(const std::vector<std::string>& args) {
-  const Parsed p = parse(args, {"out", "cols", "gap"}, {"letters"});
-  if (!p.error.empty()) return usage(kPanelUsage, p.error);
-  if (p.positional.empty() || !p.has("out")) return usage(kPanelUsage, "expected images and --out");
+  CliArgs p;
   PanelOptions o;
-  o.letters = p.flag("letters");
-  if (p.has("cols")) {
-    const auto v = toInt(p.get("cols"));
-    if (!v || *v < 1) return usage(kPanelUsage, "--cols must be a positive integer");
-    o.columns = static_cast<int>(*v);
+  try {
+    p = parseCliArgs(args, {"--out", "--cols", "--gap"}, {"--letters"});
+    if (p.positional.empty() || !p.options.count("--out")) throw std::invalid_argument("expected images and --out");
+    o.letters = p.has("--letters");
+    if (p.options.count("--cols"))
+      o.columns = static_cast<int>(integerOption("--cols", p.value("--cols", ""), 1, 1000));
+    if (p.options.count("--gap")) o.gap = static_cast<int>(integerOption("--gap", p.value("--gap", ""), 0, 1000));
+  } catch (const std::invalid_argument& e) {
+    return usageError("panel", e.what());
   }
-  if (p.has("gap")) {
-    const auto v = toInt(p.get("gap"));
-    if (!v || *v < 0 || *v > 1000) return usage(kPanelUsage, "--gap must be 0..1000 pixels");
-    o.gap = static_cast<int>(*v);
-  }
+  const std::string out = p.value("--out", "");
   try {
     std::vector<Image> images;
     for (const std::string& f : p.positional) images.push_back(readPng(f).image);
     TextOverlay text;
-    writePng(p.get("out"), composePanel(images, o, text), {{"Title", "sawtooth panel"}});
-    std::printf("wrote %s (%zu panels)\n", p.get("out").c_str(), images.size());
+    writePng(out, composePanel(images, o, text), {{"Title", "sawtooth panel"}});
+    std::printf("wrote %s (%zu panels)\n", out.c_str(), images.size());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -232,20 +162,20 @@ int runPanelCommand(const std::vector<std::string>& args) {
 }
 
 int runCompareCommand(const std::vector<std::string>& args) {
-  const Parsed p = parse(args, {"tolerance", "threshold", "diff"}, {});
-  if (!p.error.empty()) return usage(kCompareUsage, p.error);
-  if (p.positional.size() != 2) return usage(kCompareUsage, "expected two images");
+  CliArgs p;
   CompareOptions o;
-  if (p.has("tolerance")) {
-    const auto v = toInt(p.get("tolerance"));
-    if (!v || *v < 0) return usage(kCompareUsage, "--tolerance must be a count of pixels >= 0");
-    o.maxBadPixels = *v;
+  try {
+    p = parseCliArgs(args, {"--tolerance", "--threshold", "--diff"}, {});
+    if (p.positional.size() != 2)
+      throw std::invalid_argument("expected two images, found " + std::to_string(p.positional.size()) + " arguments");
+    if (p.options.count("--tolerance"))
+      o.maxBadPixels = integerOption("--tolerance", p.value("--tolerance", ""), 0, 1000000000);
+    if (p.options.count("--threshold"))
+      o.channelThreshold = static_cast<int>(integerOption("--threshold", p.value("--threshold", ""), 0, 255));
+  } catch (const std::invalid_argument& e) {
+    return usageError("compare", e.what());
   }
-  if (p.has("threshold")) {
-    const auto v = toInt(p.get("threshold"));
-    if (!v || *v < 0 || *v > 255) return usage(kCompareUsage, "--threshold must be 0..255");
-    o.channelThreshold = static_cast<int>(*v);
-  }
+  const bool wantDiff = p.options.count("--diff") > 0;
   PngFile a, b;
   try {
     a = readPng(p.positional[0]);
@@ -255,14 +185,14 @@ int runCompareCommand(const std::vector<std::string>& args) {
     return 2;
   }
   Image diff;
-  const CompareResult r = compareImages(a.image, b.image, o, p.has("diff") ? &diff : nullptr);
+  const CompareResult r = compareImages(a.image, b.image, o, wantDiff ? &diff : nullptr);
   if (!r.sameSize)
     std::printf("differ: sizes %dx%d and %dx%d\n", a.image.width, a.image.height, b.image.width, b.image.height);
   else
     std::printf("%s\n", r.summary(o).c_str());
-  if (p.has("diff")) {
+  if (wantDiff) {
     try {
-      writePng(p.get("diff"), diff, {{"Title", "sawtooth compare diff"}});
+      writePng(p.value("--diff", ""), diff, {{"Title", "sawtooth compare diff"}});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return 2;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/nearest_word.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -55,14 +56,7 @@ std::string describeFound(const YAML::Node& n) {
 }
 
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  // Allow about one typo per three letters, at least two: "teth" -> "teeth", "dtt" -> "dt".
-  int bestDistance = std::max(2, static_cast<int>(word.size()) / 3) + 1;
-  for (const auto& c : candidates) {
-    int d = editDistance(word, c);
-    if (d < bestDistance) bestDistance = d, best = c;
-  }
-  return best;
+  return nearestWord(word, candidates);
 }
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {

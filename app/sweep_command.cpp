@@ -1,40 +1,19 @@
 #include "app/sweep_command.h"
 
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 #include <thread>
 
 #include "app/cli_args.h"
+#include "app/command_usage.h"
 #include "app/output_files.h"
 #include "app/scene_error.h"
 #include "app/sweep_aggregate.h"
 #include "app/sweep_plan.h"
 
 namespace saw {
-namespace {
-
-const char* kUsage =
-    "usage: sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
-    "                      [--aggregate-only] [--quick] [--set key.path=value]...\n"
-    "  The scene's top-level 'sweep:' block says what varies, e.g.\n"
-    "    sweep: {vary: {container.asymmetry: [0, 0.25, 0.5]}, seeds: 3, average_from: 5 s}\n"
-    "  (seeds: a list, or a count N for 1..N; linked keys: NAME: {keys: [k1, k2], values: [...]};\n"
-    "  species[*] stands for every species; quick: {...} overrides for --quick; set: [k=v] for all runs).\n"
-    "  Runs go to DIR/<key=value>_seed<s> (default DIR: outputs/<scene name>-sweep); finished runs are\n"
-    "  reused; DIR/aggregate.csv collects <q>_t over [average_from, end], final q, dx_cm, q_exit, runtime.\n";
-
-int parseJobs(const std::string& text) {
-  int j = 0;
-  try {
-    j = std::stoi(text);
-  } catch (const std::exception&) {
-    j = 0;
-  }
-  if (j < 1) throw std::invalid_argument("--jobs expects a positive integer, found '" + text + "'");
-  return j;
-}
-
-}  // namespace
 
 int runSweepCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
@@ -44,10 +23,9 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                         {"--dry-run", "--aggregate-only", "--quick", "--quiet"});
     if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-    jobs = parseJobs(args.value("--jobs", std::to_string(hw)));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth sweep: %s\n%s", e.what(), kUsage);
-    return 2;
+    jobs = static_cast<int>(integerOption("--jobs", args.value("--jobs", std::to_string(hw)), 1, 4096));
+  } catch (const std::invalid_argument& e) {
+    return usageError("sweep", e.what());
   }
   const std::string scenePath = args.positional[0];
   SweepPlan plan;

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "app/cli_args.h"
+#include "app/command_usage.h"
 #include "app/output_files.h"
 #include "app/scene_error.h"
 #include "app/scene_reader.h"
@@ -26,8 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
-
-const char* kUsage = "usage: sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]\n";
 
 // Study size: modest enough that the full grid fits in ~30-40 minutes of one core.
 struct StudyConfig {
@@ -55,7 +54,7 @@ StudyConfig configFor(bool quick) {
 }
 
 // The spread of q(t) between seeds is estimated with a cheaper setting than the reference: the
-// physics.md §2.6 production setting (only steel-steel softened).
+// docs/MODEL.md §2.6 production setting (only steel-steel softened).
 TradeoffCandidate spreadCandidate() {
   TradeoffCandidate c;
   c.integrator = Integrator::Gear5;
@@ -308,13 +307,11 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   try {
     args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth tradeoff: %s\n%s", e.what(), kUsage);
-    return 2;
+    return usageError("tradeoff", e.what());
   }
-  if (args.positional.size() > 1) {
-    std::fprintf(stderr, "%s", kUsage);
-    return 2;
-  }
+  if (args.positional.size() > 1)
+    return usageError("tradeoff", "expected at most one scene file, found " + std::to_string(args.positional.size()) +
+                                      " arguments");
   const bool quick = args.has("--quick"), resume = args.has("--resume");
   const StudyConfig cfg = configFor(quick);
   Scene base;

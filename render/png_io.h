@@ -23,7 +23,8 @@ struct PngFile {
 PngFile readPng(const std::string& path);
 
 // The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
-// sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
+// sawtooth:commit (the build's commit, "5ed27d2" or "5ed27d2-dirty", as saw::buildCommitLabel() in
+// app/provenance.h), sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
 TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
 
 // FNV-1a 64 of s as 16 lower-case hex digits: a cheap, stable fingerprint of a resolved scene text.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/provenance.h"
 #include "render/png_io.h"
 
 namespace saw {
@@ -38,6 +39,7 @@ TEST(PngIo, RoundTripKeepsPixelsAndTextChunks) {
   EXPECT_EQ(find("Title"), "quickstart");
   EXPECT_EQ(find("sawtooth:scene-hash"), fnv1a64Hex("scene text"));
   EXPECT_EQ(find("sawtooth:version"), SAWTOOTH_VERSION);
+  EXPECT_EQ(find("sawtooth:commit"), buildCommitLabel());  // the build's commit, as `sawtooth --version`
   EXPECT_EQ(find("sawtooth:time"), "12.5");
   std::filesystem::remove(path);
 }

@@ -1,0 +1,169 @@
+// The command line as a user meets it: the sawtooth binary (SAWTOOTH_BINARY) run for every command
+// with --help, with a bad option, misspelt, and with --version; and the scene warnings of `check`.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/command_usage.h"
+#include "app/provenance.h"
+#include "app/scene_warnings.h"
+#include "sim/scene.h"
+
+namespace saw {
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `sawtooth ARGS` with stdout and stderr captured separately.
+Outcome sawtooth(const std::string& args) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string out = (dir / "sawtooth_cli_test.out").string(), err = (dir / "sawtooth_cli_test.err").string();
+  const std::string cmd =
+      std::string("'") + SAWTOOTH_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return o;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Cli, EveryCommandPrintsItsUsageForHelp) {
+  for (const CommandUsage& c : commandUsages()) {
+    SCOPED_TRACE(c.name);
+    for (const char* flag : {"--help", "-h"}) {
+      const Outcome o = sawtooth(std::string(c.name) + " " + flag);
+      EXPECT_EQ(o.code, 0) << o.err;
+      EXPECT_EQ(o.out, usageText(c.name));
+      EXPECT_EQ(o.err, "");
+    }
+    // --help wins wherever it stands, so that it never starts a run or a benchmark.
+    const Outcome late = sawtooth(std::string(c.name) + " A.yaml --out /nonexistent/x --help");
+    EXPECT_EQ(late.code, 0);
+    EXPECT_EQ(late.out, usageText(c.name));
+    const Outcome viaHelp = sawtooth(std::string("help ") + c.name);
+    EXPECT_EQ(viaHelp.code, 0);
+    EXPECT_EQ(viaHelp.out, usageText(c.name));
+  }
+}
+
+TEST(Cli, ABadOptionIsNamedThenTheUsageFollowsWithExit2) {
+  for (const CommandUsage& c : commandUsages()) {
+    SCOPED_TRACE(c.name);
+    const Outcome o = sawtooth(std::string(c.name) + " --no-such-option");
+    EXPECT_EQ(o.code, 2);
+    EXPECT_TRUE(contains(o.err, "'--no-such-option'")) << o.err;
+    EXPECT_TRUE(contains(o.err, std::string("usage: sawtooth ") + c.name)) << o.err;
+    EXPECT_EQ(o.out, "");
+  }
+}
+
+TEST(Cli, AMisspeltOptionGetsASuggestion) {
+  const Outcome o = sawtooth("bench --size 500");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(contains(o.err, "unknown option '--size'; did you mean '--sizes'?")) << o.err;
+  const Outcome q = sawtooth("sweep scene.yaml --qiuck");
+  EXPECT_EQ(q.code, 2);
+  EXPECT_TRUE(contains(q.err, "did you mean '--quick'?")) << q.err;
+}
+
+TEST(Cli, BadOptionValuesSayWhatWasExpected) {
+  const Outcome t = sawtooth("bench --threads two");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_TRUE(contains(t.err, "--threads expects an integer from 1 to 1024, found 'two'")) << t.err;
+  const Outcome i = sawtooth("bench --integrator rk4");
+  EXPECT_EQ(i.code, 2);
+  EXPECT_TRUE(contains(i.err, "--integrator expects verlet or gear5, found 'rk4'")) << i.err;
+  const Outcome j = sawtooth("sweep scene.yaml --jobs 0");
+  EXPECT_EQ(j.code, 2);
+  EXPECT_TRUE(contains(j.err, "--jobs expects an integer from 1")) << j.err;
+  const Outcome m = sawtooth("bench --steps");
+  EXPECT_EQ(m.code, 2);
+  EXPECT_TRUE(contains(m.err, "--steps needs a value")) << m.err;
+}
+
+TEST(Cli, AMisspeltCommandSuggestsTheNearestOne) {
+  const Outcome o = sawtooth("rnu scenes/quickstart.yaml");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(contains(o.err, "unknown command 'rnu'; did you mean 'run'?")) << o.err;
+  EXPECT_TRUE(contains(o.err, "usage:")) << o.err;
+  const Outcome far = sawtooth("xyzzyplugh");
+  EXPECT_EQ(far.code, 2);
+  EXPECT_TRUE(contains(far.err, "the commands are run, check")) << far.err;
+}
+
+TEST(Cli, TopLevelHelpListsEveryCommandAndItsOptions) {
+  const Outcome o = sawtooth("--help");
+  EXPECT_EQ(o.code, 0);
+  for (const CommandUsage& c : commandUsages())
+    EXPECT_TRUE(contains(o.out, std::string("sawtooth ") + c.name)) << c.name;
+  // Options that the parsers accept, each listed in the synopsis.
+  for (const char* opt : {"--time T", "--supersample N", "--no-caption", "[--quick] [--quiet]", "[--compose-only]",
+                          "--report FILE", "--scenes DIR", "--threshold T", "--letters", "--err COLUMN"})
+    EXPECT_TRUE(contains(o.out, opt)) << opt;
+  const Outcome none = sawtooth("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_TRUE(contains(none.err, "usage:"));
+}
+
+// The commit is the one `git rev-parse --short HEAD` gives in the source tree (the build refreshes it),
+// or "unknown" when the source is not a git checkout.
+TEST(Cli, VersionNamesTheBuildCommit) {
+  const Outcome o = sawtooth("--version");
+  EXPECT_EQ(o.code, 0);
+  EXPECT_TRUE(contains(o.out, std::string("sawtooth ") + SAWTOOTH_VERSION)) << o.out;
+  const Outcome git = [] {
+    Outcome g;
+    const std::string cmd = std::string("git -C '") + SAWTOOTH_SOURCE_DIR + "' rev-parse --short HEAD 2>/dev/null";
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+      char buf[128];
+      while (std::fgets(buf, sizeof buf, p)) g.out += buf;
+      g.code = pclose(p);
+    }
+    while (!g.out.empty() && (g.out.back() == '\n' || g.out.back() == ' ')) g.out.pop_back();
+    return g;
+  }();
+  if (git.code == 0 && !git.out.empty()) {
+    EXPECT_TRUE(contains(o.out, "commit " + git.out)) << o.out << " vs " << git.out;
+    EXPECT_EQ(buildCommit(), git.out);
+  } else {
+    EXPECT_TRUE(contains(o.out, "commit unknown")) << o.out;
+  }
+  EXPECT_EQ(buildCommitLabel(), buildCommit() + (buildDirty() ? "-dirty" : ""));
+  EXPECT_TRUE(contains(o.out, buildDirty() ? "uncommitted changes" : buildCommit() == "unknown" ? "unknown" : "clean"));
+}
+
+TEST(SceneWarnings, MoreThreadsThanCoresIsAWarningNamingTheKey) {
+  Scene s = paperDefaultScene();
+  s.solver.threads = 4;
+  const auto w = sceneWarnings(s, 2);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(contains(w[0], "solver.threads = 4 is more than the 2 cores")) << w[0];
+  EXPECT_TRUE(sceneWarnings(s, 4).empty());
+  EXPECT_TRUE(sceneWarnings(s, 0).empty());  // core count unknown: nothing to compare with
+  s.solver.threads = 1;
+  EXPECT_TRUE(sceneWarnings(s, 1).empty());
+}
+
+}  // namespace
+}  // namespace saw
