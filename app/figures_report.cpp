@@ -296,7 +296,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   if (ctx.quick)
     o << "\n**This is the --quick smoke test** (short runs, one or two seeds): the verdicts below are not "
          "evidence about the paper. Run `sawtooth figures --jobs 2` for the full version.\n";
-  o << "\nPaper: `../shared/paper/000_b6fe0d20232ed78b.txt` (steel/plastic beads in a shaken sawtooth Hele-Shaw "
+  o << "\nPaper: *Segregation of a binary granular mixture in a vibrating sawtooth base container* (steel/plastic beads in a shaken sawtooth Hele-Shaw "
        "cell). `outputs/` is not committed: regenerate everything with\n\n"
        "```\ncmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2\n"
        "./build/sawtooth figures --jobs 2            # full (this report), reuses finished runs\n"
@@ -324,7 +324,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
 
   o << "\n## Settings\n\n";
   o << "Shared by all figure scenes: `scenes/paper_common.yaml` (every choice the paper leaves open, with the "
-       "reasoning of physics.md §1.10). Per figure:\n\n| scene | runs | seeds | averaging window | settings |\n"
+       "reasoning of docs/MODEL.md §1.10). Per figure:\n\n| scene | runs | seeds | averaging window | settings |\n"
        "|---|---|---|---|---|\n";
   for (const auto& [stem, s] : ctx.sweeps) {
     const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);
@@ -377,10 +377,10 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   }
   o << "\n## Deviations from the paper and why\n\n"
        "- **Contact stiffness and time step.** The paper's dt = 1e-5 s does not resolve steel contacts at the "
-       "real modulus (physics.md §2.4: ~1.6 steps per steel–steel collision; docs/TRADEOFF.md: such a collision "
+       "real modulus (docs/MODEL.md §2.4: ~1.6 steps per steel–steel collision; docs/TRADEOFF.md: such a collision "
        "creates energy). These runs use "
     << setting
-    << " (physics.md §2.6; scenes/paper_common.yaml, chosen by the accuracy study of docs/TRADEOFF.md). "
+    << " (docs/MODEL.md §2.6; scenes/paper_common.yaml, chosen by the accuracy study of docs/TRADEOFF.md). "
        "Measured over all runs by the runtime monitor: the fewest steps per collision was "
     << (std::isfinite(fewestSteps) ? fmt("%.1f", fewestSteps) : std::string("n/a")) << " and the largest overlap "
     << fmt("%.2g", 100 * worstOverlap)
@@ -401,7 +401,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   o << "\n## Provenance and run time\n\n";
   const std::string commit = shellOutput("git rev-parse HEAD 2>/dev/null");
   const std::string dirty = shellOutput("git status --porcelain 2>/dev/null | head -1");
-  o << "- commit: " << (commit.empty() ? "unknown (no git)" : commit) << (dirty.empty() ? "" : " (working tree has changes)")
+  o << "- report composed at commit: " << (commit.empty() ? "unknown (no git)" : commit) << (dirty.empty() ? "" : " (working tree has changes)")
     << "\n";
   o << "- machine: " << std::thread::hardware_concurrency() << " cores (nproc), " << cpuModel() << "\n";
   o << "- jobs: " << ctx.jobs << " runs at once, one thread each\n";

@@ -161,7 +161,7 @@ void SceneBuilder::applySpeciesFields(MapReader& m, Species& s, bool plateFollow
   };
   const bool wall = friction("wall_friction", s.wallStatic, s.wallDynamic);
   const bool plate = friction("plate_friction", s.plateStatic, s.plateDynamic);
-  // The plates are the same PMMA as the walls unless said otherwise (physics.md §1.10).
+  // The plates are the same PMMA as the walls unless said otherwise (docs/MODEL.md §1.10).
   if (plateFollowsWall && wall && !plate) {
     s.plateStatic = s.wallStatic;
     s.plateDynamic = s.wallDynamic;

@@ -1,5 +1,5 @@
-// `sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]`: the speed/accuracy study of
-// issue 4. Every candidate of tradeoffGrid() is measured against a converged reference (gear5, 100
+// `sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]`: the speed/accuracy study
+// (docs/TRADEOFF.md). Every candidate of tradeoffGrid() is measured against a converged reference (gear5, 100
 // steps per shortest collision, real moduli, slab): head-on restitution per contact type, peak
 // overlap, energy residual, and the q(t) / dx_cm(t) curves of a short cell run from one shared settled
 // initial state, compared with the seed-to-seed spread. Cost is particle-steps per second (median of

@@ -124,7 +124,7 @@ std::vector<TradeoffCandidate> tradeoffGrid(bool quick) {
     add(Integrator::Verlet, 20, 0, 1.2e8, slab, tsuji);
     return out;
   }
-  // Core sweep: integrator x steps per collision x stiffness cap (physics.md §2.6 table), pruned where a
+  // Core sweep: integrator x steps per collision x stiffness cap (docs/MODEL.md §2.6 table), pruned where a
   // point costs much and teaches little: real moduli at N = 50 only with gear5 (half the reference's
   // cost; Verlet's bias there is known, §2.3), and 1.2e9 (same dt as 6.6e9) only up to N = 20.
   const Real caps[] = {0, 6.6e9, 1.2e9, 1.2e8, 2e7};

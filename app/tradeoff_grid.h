@@ -1,7 +1,7 @@
-// The candidate settings of the speed/accuracy study (issue 4) and the Pareto front over them.
+// The candidate settings of the speed/accuracy study (docs/TRADEOFF.md) and the Pareto front over them.
 // A candidate is one point of integrator x steps per collision (or a fixed dt) x stiffness cap x model
 // dimension x damping mode. Its dt follows from the steps per collision through the Hertz contact time
-// of the shortest contact at the expected impact speed, with the cap applied (physics.md §2.4, §2.6):
+// of the shortest contact at the expected impact speed, with the cap applied (docs/MODEL.md §2.4, §2.6):
 // dt = min over contact types of t_c(v_impact) / N.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The measurements of the speed/accuracy study (issue 4): head-on restitution per contact type, the
+// The measurements of the speed/accuracy study (docs/TRADEOFF.md): head-on restitution per contact type, the
 // short cell run from a shared initial state, the distance between two runs' q(t) and dx_cm(t) curves,
 // and the cost (particle-steps per second, median of three timing bursts).
 #pragma once
@@ -11,7 +11,7 @@
 
 namespace saw {
 
-// One head-on collision with gravity and drive off (physics.md §3 T1, T3).
+// One head-on collision with gravity and drive off (docs/MODEL.md §3 T1, T3).
 struct RestitutionResult {
   std::string label;            // "steel-steel", "steel-wall", ...
   Real speed = 0;               // normal approach speed before contact [m/s]
@@ -26,7 +26,7 @@ struct RestitutionResult {
 // speed `speed`, in the centre-of-mass frame, far from every other wall. The scene's integrator, dt,
 // damping, cap and dimension are used; gravity, drive, inlet and gates are switched off. Velocities are
 // read stepsAfter steps after the contact ends: Gear's r3..r5 keep correcting the velocity for a few
-// steps of free flight (physics.md §2.1), so use >= 40 for Gear.
+// steps of free flight (docs/MODEL.md §2.1), so use >= 40 for Gear.
 RestitutionResult measureRestitution(const Scene& scene, int speciesA, int speciesB, Real speed,
                                      int stepsAfter = 50);
 

@@ -263,14 +263,14 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
 
   std::string s = "# Speed against accuracy: the trade-off study\n\n";
   s += "Measured on commit `" + info.commit + "`, " + info.machine + ", started " + info.started + "; the study took " +
-       fmt("%.0f", info.studyWallSeconds) + " s of wall time (this session's part; cached cells excluded).\n\n";
+       fmt("%.0f", info.studyWallSeconds) + " s of wall time (the cells measured by this invocation; cells reused from the cache excluded).\n\n";
   s += "Regenerate: `" + info.command + "`\n\n";
   s += "## Setup\n\n";
   s += "- Base scene: " + info.baseScene + "; " + std::to_string(info.beads) + " beads, cell runs of " +
        fmt("%.3g", info.duration) + " s of shaking.\n";
   s += "- dt of each candidate = (shortest elastic Hertz contact time over all contact types, with the cap, at "
        "the expected impact speed " + fmt("%.3g", info.impactSpeed) +
-       " m/s) / N (physics.md §2.4, §2.6). N < 5 is *unresolved*: `sawtooth run` refuses it unless "
+       " m/s) / N (docs/MODEL.md §2.4, §2.6). N < 5 is *unresolved*: `sawtooth run` refuses it unless "
        "`solver.allow_unresolved`; the study runs it anyway and records what the runtime monitor did.\n";
   s += "- Reference: gear5, N = 100, real moduli, slab model, paper_calibrated damping.\n";
   s += "- Initial state: " + info.initialState + "\n";

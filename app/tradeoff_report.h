@@ -13,7 +13,7 @@ namespace saw {
 
 // Tolerances that make the error score dimensionless: an error at its tolerance scores 1.
 constexpr double kRestitutionTolerance = 0.01;  // |Δe|: 1 %, the §2.3 worst case at ~20 steps
-constexpr double kOverlapTolerance = 0.01;      // max overlap / d: physics.md §2.5 warns above 1 %
+constexpr double kOverlapTolerance = 0.01;      // max overlap / d: docs/MODEL.md §2.5 warns above 1 %
 // |energy residual| at the end of the run, relative to |W| + D; the tolerance is raised to twice the
 // reference's own residual, the floor of the bookkeeping (a rectangle rule on force-time values).
 constexpr double kEnergyTolerance = 0.01;

@@ -1,6 +1,6 @@
 # Fig. 8: continuous separation. Horizontal shaking at 5.7 Hz, 1 cm, kappa = 0 (the experiment's drive),
 # gates closed for the first 30 s ("about 30 seconds"), then open; the inlet at the top centre inserts one
-# randomly mixed bead (p = 1/2 each species) per exiting bead, so N stays constant (physics.md §1.10).
+# randomly mixed bead (p = 1/2 each species) per exiting bead, so N stays constant (docs/MODEL.md §1.10).
 # q of the exit flows (q_exit: all beads that left so far; q_exit_window: those of the last 2 s) with
 # error bars = standard deviation over 5 repetitions (seeds), as the paper's 5 cycles.
 name: fig8_continuous

@@ -26,7 +26,7 @@ struct NormalContact {
 };
 
 // overlap > 0; approachSpeed = d(overlap)/dt (positive while approaching); hertz and damping are
-// ContactParams' K and c. clampFloor is 0 to forbid attraction (physics.md §1.4) or -infinity to allow it.
+// ContactParams' K and c. clampFloor is 0 to forbid attraction (docs/MODEL.md §1.4) or -infinity to allow it.
 template <class Damping>
 inline NormalContact normalContact(Real overlap, Real approachSpeed, Real hertz, Real damping,
                                    Real clampFloor) {
@@ -44,12 +44,12 @@ inline NormalContact normalContact(Real overlap, Real approachSpeed, const Conta
 // F_t = -k v_t (k = 0 when v_t = 0), so callers need no division or branch on the direction.
 inline Real haffWernerFactor(Real slipSpeedSquared, Real normalForce, Real gammaT, Real muDynamic) {
   const Real cap = muDynamic * std::abs(normalForce);
-  // Viscous branch (almost every contact, physics.md §1.6) decided without a square root.
+  // Viscous branch (almost every contact, docs/MODEL.md §1.6) decided without a square root.
   if (gammaT * gammaT * slipSpeedSquared <= cap * cap) return gammaT;
   return cap / std::sqrt(slipSpeedSquared);
 }
 
-// Kondic (1999) wall friction with the general rolling force of physics.md §1.7 (container frame, wall at
+// Kondic (1999) wall friction with the general rolling force of docs/MODEL.md §1.7 (container frame, wall at
 // rest). Inputs are tangential vectors: otherForce (F_o projected), torqueCrossNormal = T_o x n, slip
 // velocity u_s of the contact point. relaxTime: the residual slip decays as exp(-t/relaxTime); dt makes it
 // deadbeat (Verlet), Gear needs >= ~10 dt (World). Returns the friction force on the bead.

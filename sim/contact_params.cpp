@@ -19,7 +19,7 @@ Real mixRestitution(RestitutionMixing m, Real a, Real b) {
   return std::sqrt(a * b);
 }
 
-// Fill K, the damping constant and t_c for one contact type (physics.md §1.3, §1.4).
+// Fill K, the damping constant and t_c for one contact type (docs/MODEL.md §1.3, §1.4).
 void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessCap) {
   p.effModulus = stiffnessCap > 0 ? std::min(p.trueModulus, stiffnessCap) : p.trueModulus;
   // Reading C: k_n = 4/3 E' sqrt(R_eff d), so eq. (1) is Hertz, K = 4/3 E' sqrt(R_eff).

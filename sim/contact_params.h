@@ -1,5 +1,5 @@
 // Per-contact-type constants derived once from the scene: Hertz prefactor, damping constant, friction.
-// One entry per species pair, per species-wall and per species-plate (physics.md §1.3-1.7).
+// One entry per species pair, per species-wall and per species-plate (docs/MODEL.md §1.3-1.7).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The prescribed container motion X(t) = -x0 cos(omega t), V = x0 omega sin(omega t),
-// A = x0 omega^2 cos(omega t), omega = 2 pi f (physics.md §1.8). Analytic: never integrated, so it has no
+// A = x0 omega^2 cos(omega t), omega = 2 pi f (docs/MODEL.md §1.8). Analytic: never integrated, so it has no
 // secular drift. Before t = 0 (settling) the container rests at X = -x0, continuous with t = 0.
 #pragma once
 

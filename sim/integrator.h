@@ -34,7 +34,7 @@ class VelocityVerlet {
   IntegratorConfig cfg_;
 };
 
-// 6-value Gear predictor-corrector ("5th order", physics.md §2.1), scaled derivatives
+// 6-value Gear predictor-corrector ("5th order", docs/MODEL.md §2.1), scaled derivatives
 // r_k = dt^k r^(k) / k!. Positions as a second-order equation (c0 = 3/20 for velocity-dependent forces);
 // angular velocity as a first-order equation.
 class Gear5 {

@@ -1,5 +1,5 @@
 // One dimensionless binary collision, integrated with a tiny step, to relate a damping constant to the
-// coefficient of restitution it produces (physics.md §1.4, test T12). Used at scene load to calibrate
+// coefficient of restitution it produces (docs/MODEL.md §1.4, test T12). Used at scene load to calibrate
 // the damping of every pair, so that the clamp F_n >= 0 is included in the calibration.
 #pragma once
 

@@ -21,7 +21,7 @@ struct Sample {
   Real kineticEnergy = 0;      // lab frame, translation + rotation [J]
   Real maxOverlapOverD = 0;    // largest overlap / d over all contacts in the last interval
   Real minStepsPerCollision = kNaN;  // smallest t_c(v_impact)/dt over contacts begun in the interval
-  Real energyResidual = kNaN;  // [E(t)-E(0)] - W + D, relative to |W| + D (physics.md §2.5)
+  Real energyResidual = kNaN;  // [E(t)-E(0)] - W + D, relative to |W| + D (docs/MODEL.md §2.5)
   Real containerX = 0;         // container displacement in the lab frame [m]
   Real containerY = 0;
 };

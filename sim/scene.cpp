@@ -6,13 +6,13 @@ Scene paperDefaultScene() {
   Scene s;
   Species steel;
   steel.name = "steel";
-  steel.density = 7714;      // Table 1: 0.872 g for d = 6 mm (physics.md §1.2)
+  steel.density = 7714;      // Table 1: 0.872 g for d = 6 mm (docs/MODEL.md §1.2)
   steel.youngs = 2.16e11;
   steel.poisson = 0.276;
   steel.restitution = 0.70;
   steel.colour = {0.13f, 0.70f, 0.20f};  // heavy: green, as in the paper's figures
   steel.count = 250;
-  steel.wallStatic = steel.plateStatic = 0.40;    // physics.md §1.10 (Table 2 is empty)
+  steel.wallStatic = steel.plateStatic = 0.40;    // docs/MODEL.md §1.10 (Table 2 is empty)
   steel.wallDynamic = steel.plateDynamic = 0.30;
   Species plastic;
   plastic.name = "plastic";
@@ -25,7 +25,7 @@ Scene paperDefaultScene() {
   plastic.wallStatic = plastic.plateStatic = 0.50;
   plastic.wallDynamic = plastic.plateDynamic = 0.40;
   s.species = {steel, plastic};
-  // Bead-bead mu_d: ss 0.30, pp 0.40, sp 0.30 (physics.md §1.10).
+  // Bead-bead mu_d: ss 0.30, pp 0.40, sp 0.30 (docs/MODEL.md §1.10).
   s.friction.pairDynamic = {{0.30, 0.30}, {0.30, 0.40}};
   return s;
 }

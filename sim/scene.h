@@ -1,6 +1,6 @@
 // The plain, validated description of one run. Everything is SI. The YAML reader (app/) fills it;
 // the solver only reads it. Defaults are the paper's (Table 1, Fig. 1) or, where the paper is silent,
-// the readings of ../shared/physics.md §1.10 — each default says which.
+// the readings of docs/MODEL.md §1.10 — each default says which.
 #pragma once
 
 #include <array>
@@ -16,14 +16,14 @@ struct Rgb {
   float r = 1, g = 1, b = 1;  // each in [0, 1]
 };
 
-// How the paper's eq. (1) damping is read (physics.md §1.4).
+// How the paper's eq. (1) damping is read (docs/MODEL.md §1.4).
 enum class DampingMode {
   PaperLiteral,     // gamma_n from the ln-e formula, as printed: e_eff ~ 0.93-0.99
   PaperCalibrated,  // eq. (1) form, gamma_n chosen so that e_eff(calibrationSpeed) = e   (default)
   Tsuji,            // F = K d^1.5 + alpha sqrt(mK) d^0.25 d': velocity-independent e
 };
 
-// Reading of the garbled k_n (physics.md §1.3).
+// Reading of the garbled k_n (docs/MODEL.md §1.3).
 enum class KnReading {
   Hertz,        // reading C: k_n = 4/3 E' sqrt(R_eff d): eq. (1) is exactly Hertz (default)
   LiteralOcr,   // reading B: k_n = 4/3 E' R_eff, the literal OCR product (0.5x / 0.707x Hertz)
@@ -57,7 +57,7 @@ struct Species {
 };
 
 struct Gate {
-  Real lower = 0.029;        // lower edge above the lowest point of the base [m] (physics.md §1.1: h1)
+  Real lower = 0.029;        // lower edge above the lowest point of the base [m] (docs/MODEL.md §1.1: h1)
   Real opening = 0.009;      // d1 = d2 = 9 mm
   Real openTime = 30;        // [s]; gates are closed before this time
   bool enabled = true;       // false: a plain wall, never opens
@@ -70,11 +70,11 @@ struct Container {
   Real asymmetry = 0;        // kappa = W/L in [0, 0.5]
   // Paper Sec. 3.1: the left side of each tooth is inclined, the right side vertical (kappa = 0).
   ToothOrientation orientation = ToothOrientation::SteepRight;
-  Real height = 0.20;        // cell height above the lowest base point [m] (physics.md §1.10)
-  Real gap = 6.6e-3;         // G = 1.1 d (physics.md §1.10)
-  Real wallYoungs = 3.2e9;   // PMMA (physics.md §1.5); 0 means rigid (1/E_w = 0)
+  Real height = 0.20;        // cell height above the lowest base point [m] (docs/MODEL.md §1.10)
+  Real gap = 6.6e-3;         // G = 1.1 d (docs/MODEL.md §1.10)
+  Real wallYoungs = 3.2e9;   // PMMA (docs/MODEL.md §1.5); 0 means rigid (1/E_w = 0)
   Real wallPoisson = 0.35;
-  Real wallRestitution = -1; // < 0: use each bead's own e (physics.md §1.5)
+  Real wallRestitution = -1; // < 0: use each bead's own e (docs/MODEL.md §1.5)
   Gate left, right;
   Real length() const { return teeth * period; }
 };
@@ -88,7 +88,7 @@ struct Inlet {
 };
 
 struct Friction {
-  Real tangentialDamping = 2e-3;  // gamma_t = 2 g/s (physics.md §1.6)
+  Real tangentialDamping = 2e-3;  // gamma_t = 2 g/s (docs/MODEL.md §1.6)
   // Bead-bead mu_d, symmetric, indexed [species i][species j].
   std::vector<std::vector<Real>> pairDynamic;
   RestitutionMixing mixing = RestitutionMixing::Geometric;
@@ -105,7 +105,7 @@ struct Model {
   DampingMode damping = DampingMode::PaperCalibrated;
   KnReading knReading = KnReading::Hertz;
   Real calibrationSpeed = 0.5;    // v_ref for PaperCalibrated [m/s]
-  bool clampAttractive = true;    // F_n = max(F_n, 0) (physics.md §1.4)
+  bool clampAttractive = true;    // F_n = max(F_n, 0) (docs/MODEL.md §1.4)
   Real gravity = 9.81;            // [m/s^2], along -y
 };
 
@@ -152,7 +152,7 @@ struct Scene {
   Output output;
 };
 
-// The paper's two species (Table 1) with the friction defaults of physics.md §1.10.
+// The paper's two species (Table 1) with the friction defaults of docs/MODEL.md §1.10.
 Scene paperDefaultScene();
 
 }  // namespace saw

@@ -10,7 +10,7 @@ namespace saw {
 Real expectedImpactSpeed(const Scene& scene) {
   if (scene.solver.impactSpeed > 0) return scene.solver.impactSpeed;
   // Two beads moving against each other at the drive's peak speed, plus a fall over a tooth height
-  // and two diameters (physics.md §2.6: v_max ~ 2 x0 omega + sqrt(2 g h_fall) ~ 1-2 m/s).
+  // and two diameters (docs/MODEL.md §2.6: v_max ~ 2 x0 omega + sqrt(2 g h_fall) ~ 1-2 m/s).
   Real d = 0;
   for (const Species& s : scene.species) d = std::max(d, s.diameter);
   const Real fall = scene.container.toothHeight + 2 * d;
@@ -63,7 +63,7 @@ std::string StabilityReport::describeWorst(Real dt) const {
   std::snprintf(buf, sizeof buf,
                 "%s contacts last t_c = %.3g s at the expected impact speed %.2f m/s, only %.2f steps of "
                 "dt = %.3g s (E' = %.3g Pa). Use solver.dt <= %.3g s for 20 steps per collision, or "
-                "solver.stiffness_cap <= %.3g Pa at this dt (physics.md §2.6)",
+                "solver.stiffness_cap <= %.3g Pa at this dt (docs/MODEL.md §2.6)",
                 w->label.c_str(), w->contactTime, impactSpeed, w->stepsPerCollision, dt, w->effModulus,
                 w->dtFor20, w->capFor20);
   return buf;

@@ -1,5 +1,5 @@
 // A-priori check of the time step: Hertz contact time of every contact type at the largest expected
-// impact speed, in steps (physics.md §2.4, §2.6). Below 5 steps both integrators create energy; below
+// impact speed, in steps (docs/MODEL.md §2.4, §2.6). Below 5 steps both integrators create energy; below
 // 20 the restitution error exceeds ~0.7 %.
 #pragma once
 

@@ -135,7 +135,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
   }
 
   // Kondic wall friction last: the rolling force needs every other force and torque on the bead.
-  // Several wall contacts are treated one after another (physics.md §1.7, item 5).
+  // Several wall contacts are treated one after another (docs/MODEL.md §1.7, item 5).
   if constexpr (kFriction) {
     for (int k = 0; k < nWalls; ++k) {
       const WallContact& wc = walls[k];

@@ -53,7 +53,7 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   forceCtx_.dt = scene_.solver.dt;
   forceCtx_.invDt = 1 / scene_.solver.dt;
   forceCtx_.clampFloor = scene_.model.clampAttractive ? 0 : -std::numeric_limits<Real>::infinity();
-  // Kondic's deadbeat slip removal (physics.md §1.7, item 2) is exact for Verlet, but with Gear's
+  // Kondic's deadbeat slip removal (docs/MODEL.md §1.7, item 2) is exact for Verlet, but with Gear's
   // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
   forceCtx_.slipRelaxation = scene_.solver.dt * (scene_.solver.integrator == Integrator::Gear5 ? 20 : 1);
@@ -281,7 +281,7 @@ void World::stepOnTeam(const Team& team) {
 
   // A jumps from A(0-) = 0 to a0 at t = 0: the step ending there used A(0-); the integrators restart
   // from A(0+), otherwise the integrated pseudo-velocity starts at a0 dt/2 instead of V(0) = 0 and
-  // every bead drifts relative to the container (physics.md §1.8, test T8). Once per run.
+  // every bead drifts relative to the container (docs/MODEL.md §1.8, test T8). Once per run.
   if (driveStarts_ && scene_.drive.amplitude != 0) {
     team.barrier();  // every block corrected before the new forces
     forcesOnTeam(team, true);

@@ -2,7 +2,7 @@
 // determines the future (beads, integrator history, time, RNG, counters). The step is a short recipe.
 //
 // Frame: we integrate in the container frame. The walls are then static and the drive enters as the
-// pseudo-force -m A(t) on every bead (physics.md §1.8). This makes the Kondic "same time level" pitfall
+// pseudo-force -m A(t) on every bead (docs/MODEL.md §1.8). This makes the Kondic "same time level" pitfall
 // (§1.7) impossible — the wall velocity is identically zero — and keeps positions in the frame the output
 // contract uses. Lab-frame quantities (kinetic energy, drawing) add the analytic X(t), V(t).
 #pragma once
@@ -101,7 +101,7 @@ class World {
  private:
   void fillRandomLattice();
   void primeIfNeeded();
-  void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)
+  void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (docs/MODEL.md §1.8)
   void forcesOnTeam(const Team& team, bool driveStart);  // the same, by one thread of a running team
   void setBodyAcceleration(bool driveStart);
   void forcesOnBlock(const Team& team, BeadRange r, BusyClock& busy);  // pair pass, barrier, per-bead pass
@@ -156,7 +156,7 @@ class World {
   BeadCounts counts_;
   RunDiagnostics diag_;
   Real intervalMaxOverlap_ = 0, intervalMinSteps_ = std::numeric_limits<Real>::infinity();
-  // Energy bookkeeping (physics.md §2.5): W = pseudo-force work, D = dissipation, injected = net energy
+  // Energy bookkeeping (docs/MODEL.md §2.5): W = pseudo-force work, D = dissipation, injected = net energy
   // of inserted minus removed beads; residual = E - E0 - W + D - injected.
   bool energyStarted_ = false;
   Real energy0_ = 0, work_ = 0, dissipated_ = 0, injected_ = 0;

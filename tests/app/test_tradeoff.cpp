@@ -1,5 +1,5 @@
 // The trade-off study's building blocks: the candidate grid (dt from steps per collision), the Pareto
-// front, the head-on restitution helper against physics.md §3 T1/T3, the curve distances, the cache
+// front, the head-on restitution helper against docs/MODEL.md §3 T1/T3, the curve distances, the cache
 // round trip, and the --quick study end to end (files written, --resume reproduces them from cache).
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ Scene sceneAtHalfMetrePerSecond() {
 
 TEST(TradeoffGrid, DtFollowsFromStepsPerCollision) {
   const Scene base = sceneAtHalfMetrePerSecond();
-  // Real moduli: the shortest contact is steel-steel, t_c = 2.0477e-5 s at 0.5 m/s (physics.md §3 T3).
+  // Real moduli: the shortest contact is steel-steel, t_c = 2.0477e-5 s at 0.5 m/s (docs/MODEL.md §3 T3).
   TradeoffCandidate c;
   c.stepsPerCollision = 20;
   EXPECT_NEAR(shortestContactTime(candidateScene(base, c)), 2.0477e-5, 2e-3 * 2.0477e-5);
@@ -109,7 +109,7 @@ TEST(TradeoffPareto, HandMadePoints) {
   EXPECT_TRUE(paretoFront({NAN}, {1}).empty());
 }
 
-// physics.md §3 T1(b): steel on the PMMA wall at 0.5 m/s with Tsuji damping gives e = 0.700 ± 3e-3 and
+// docs/MODEL.md §3 T1(b): steel on the PMMA wall at 0.5 m/s with Tsuji damping gives e = 0.700 ± 3e-3 and
 // a contact 1.043 x the elastic t_c = 9.474e-5 s; T3: steel-plastic head-on gives e = sqrt(0.7 * 0.87)
 // (geometric mixing). dt = t_c,min / 50 as in T1.
 TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
@@ -143,7 +143,7 @@ TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
 }
 
 TEST(TradeoffRestitution, UnresolvedCollisionCreatesEnergy) {
-  // The paper's dt with real steel (~2 steps per collision): e is wrong by O(1) (physics.md §2.3);
+  // The paper's dt with real steel (~2 steps per collision): e is wrong by O(1) (docs/MODEL.md §2.3);
   // the helper must report it rather than crash.
   TradeoffCandidate c;
   c.fixedDt = 1e-5;

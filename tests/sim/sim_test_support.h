@@ -59,13 +59,13 @@ inline void removeFriction(Scene& s) {
   for (Species& sp : s.species) sp.wallStatic = sp.wallDynamic = sp.plateStatic = sp.plateDynamic = 0;
 }
 
-// --- Closed-form Hertz contact numbers (physics.md §1.3, §2.4), computed here, not by the solver. ---
+// --- Closed-form Hertz contact numbers (docs/MODEL.md §1.3, §2.4), computed here, not by the solver. ---
 inline Real invModulus(Real E, Real nu) { return E > 0 ? (1 - nu * nu) / E : 0; }
 inline Real massOf(const Species& s) { return s.density * kPi * std::pow(s.diameter, 3) / 6; }
 
 struct Hertz {
   Real mEff = 0, rEff = 0, modulus = 0, K = 0;
-  // t_c = 3.218065 (m/K)^(2/5) v^(-1/5) (physics.md §2.4) and delta_max = (5/4 m v^2 / K)^(2/5).
+  // t_c = 3.218065 (m/K)^(2/5) v^(-1/5) (docs/MODEL.md §2.4) and delta_max = (5/4 m v^2 / K)^(2/5).
   Real contactTime(Real v) const { return 3.2180652 * std::pow(mEff / K, 0.4) * std::pow(v, -0.2); }
   Real maxOverlap(Real v) const { return std::pow(1.25 * mEff * v * v / K, 0.4); }
 };
@@ -92,7 +92,7 @@ inline Hertz hertzPair(const Scene& s, int i, int j) {
   return h;
 }
 
-// A measured value in the test report (--gtest_output=xml/json), for comparing with physics.md.
+// A measured value in the test report (--gtest_output=xml/json), for comparing with docs/MODEL.md.
 inline void record(const std::string& key, double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", value);

@@ -11,7 +11,7 @@ int exitedTotal(const BeadCounts& c) {
   return c.exited[0][0] + c.exited[0][1] + c.exited[1][0] + c.exited[1][1] + c.exitedOther;
 }
 
-// The paper's cell (sawtooth, drive 15 Hz / 5 mm), softened to dt = 1e-5 s (E'_cap = 2e7 Pa, physics.md
+// The paper's cell (sawtooth, drive 15 Hz / 5 mm), softened to dt = 1e-5 s (E'_cap = 2e7 Pa, docs/MODEL.md
 // §2.6), gates 20 mm wide at 20-40 mm and open from t = 0, inlet on. Eight beads are thrown at the gates
 // (1.5 m/s, through the middle of the openings), ten more rest on the teeth. Each exit leaves a pending
 // bead that the inlet inserts at the top once the insertion sphere is free.

@@ -1,5 +1,5 @@
 // Binary collisions through World::step (contact detection, eq. 1 force law, both integrators):
-// physics.md §3 T1 (normal impact on a PMMA wall), T2 (drop test) and T3 (head-on bead collisions).
+// docs/MODEL.md §3 T1 (normal impact on a PMMA wall), T2 (drop test) and T3 (head-on bead collisions).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,9 +23,9 @@ struct Impact {
   Real maxOverlap = 0;    // largest sampled overlap [m]
 };
 
-// A bead at speed v0 normal to the flat floor (gravity off), dt = t_c/50 (physics.md §3 T1).
+// A bead at speed v0 normal to the flat floor (gravity off), dt = t_c/50 (docs/MODEL.md §3 T1).
 // The rebound speed is read 50 steps after separation: Gear's r3..r5 still carry contact-phase
-// values for a few steps (physics.md §2.1 pitfall). The contact duration interpolates the onset and
+// values for a few steps (docs/MODEL.md §2.1 pitfall). The contact duration interpolates the onset and
 // the end of the overlap linearly between steps (error O(dt^2)), not the step count (quantised to dt,
 // 2 % of t_c at N = 50).
 Impact floorImpact(Scene s, int sp, Real v0, Integrator integ) {
@@ -61,13 +61,13 @@ Impact floorImpact(Scene s, int sp, Real v0, Integrator integ) {
   return r;
 }
 
-// T1 (a): gamma = 0 (e = 1: calibrateBeta returns 0). Tolerances from physics.md §3 T1 (a): e = 1 +-
+// T1 (a): gamma = 0 (e = 1: calibrateBeta returns 0). Tolerances from docs/MODEL.md §3 T1 (a): e = 1 +-
 // 1e-4 (elastic error at N = 50 is <= 4e-5, §2.3), duration within 2 dt + 1e-3 t_c, delta_max within
 // 2e-3 relative (peak sampling error (pi/N)^2/8 = 5e-4).
 TEST(T1NormalImpact, ElasticMatchesHertz) {
   struct Case {
     int sp;
-    Real v0, tc, dmax;  // physics.md §3 T1 table
+    Real v0, tc, dmax;  // docs/MODEL.md §3 T1 table
   };
   const Case cases[] = {{kSteel, 0.5, 9.474e-5, 1.6094e-5},
                         {kSteel, 1.0, 8.2476e-5, 2.8022e-5},
@@ -80,7 +80,7 @@ TEST(T1NormalImpact, ElasticMatchesHertz) {
       SCOPED_TRACE(::testing::Message() << test::name(integ) << " " << s.species[c.sp].name << " v0=" << c.v0);
       const test::Hertz hz = test::hertzWall(s, c.sp);
       // The closed forms reproduce the table to 5e-4: the table uses Table 1's masses (0.872 g, 0.093 g),
-      // the solver rho pi d^3/6 (0.8724 g, 0.09297 g; physics.md §1.2), and t_c ~ m^(2/5).
+      // the solver rho pi d^3/6 (0.8724 g, 0.09297 g; docs/MODEL.md §1.2), and t_c ~ m^(2/5).
       EXPECT_NEAR(hz.contactTime(c.v0), c.tc, 5e-4 * c.tc);
       EXPECT_NEAR(hz.maxOverlap(c.v0), c.dmax, 5e-4 * c.dmax);
       const Impact r = floorImpact(s, c.sp, c.v0, integ);
@@ -96,12 +96,12 @@ TEST(T1NormalImpact, ElasticMatchesHertz) {
 }
 
 // T1 (b): tsuji and paper_calibrated at v_ref = v0 give the target e (the calibration includes the
-// clamp F_n >= 0, which is on by default). Tolerance 3e-3 (physics.md §3 T1 (b); the damped error at
-// N = 50 is <= 2.1e-3, §2.3). t_c and delta_max relative to elastic Hertz, +-1 % (§3 T1 (b)): physics.md
+// clamp F_n >= 0, which is on by default). Tolerance 3e-3 (docs/MODEL.md §3 T1 (b); the damped error at
+// N = 50 is <= 2.1e-3, §2.3). t_c and delta_max relative to elastic Hertz, +-1 % (§3 T1 (b)): §1.4
 // quotes 1.043/0.875 (e = 0.7) and 1.015/0.947 (e = 0.87) for the unclamped laws. With the clamp the
 // calibrated damping is stronger and the ratios move (Tsuji steel: delta_max 0.867), so the runs are
 // compared with the clamped unit collision (restitution_calibration, itself checked against
-// physics.md in T12), and that one with physics.md's ratios within 1 %.
+// docs/MODEL.md §3 T12), and that one with the ratios of docs/MODEL.md §1.4 within 1 %.
 TEST(T1NormalImpact, DampedHitsTargetRestitution) {
   for (DampingMode mode : {DampingMode::Tsuji, DampingMode::PaperCalibrated})
     for (Integrator integ : kBoth)
@@ -133,7 +133,7 @@ TEST(T1NormalImpact, DampedHitsTargetRestitution) {
       }
 }
 
-// T1 (c): paper_literal gives the e_eff of the physics.md §3 T1 table; the table is unclamped, and the
+// T1 (c): paper_literal gives the e_eff of the docs/MODEL.md §3 T1 table; the table is unclamped, and the
 // clamp changes it by < 1e-3 (§1.4), inside the 3e-3 tolerance of §3 T1 (c).
 TEST(T1NormalImpact, PaperLiteralRestitution) {
   struct Case {
@@ -153,7 +153,7 @@ TEST(T1NormalImpact, PaperLiteralRestitution) {
 }
 
 // T1 (d): paper_calibrated (v_ref = 0.5 m/s) is velocity dependent, beta ~ v^(1/5):
-// e(0.1) = 0.771 and e(2.0) = 0.626 for steel, +-3e-3 (physics.md §3 T1 (d)). physics.md computed these
+// e(0.1) = 0.771 and e(2.0) = 0.626 for steel, +-3e-3 (docs/MODEL.md §3 T1 (d)). docs/MODEL.md computed these
 // for the unclamped law (restitution_paper.out), so this case runs with clampAttractive = false.
 TEST(T1NormalImpact, PaperCalibratedVelocityScaling) {
   for (Integrator integ : kBoth)
@@ -171,7 +171,7 @@ TEST(T1NormalImpact, PaperCalibratedVelocityScaling) {
 
 // T1 (d) with the clamp on (the default): calibrated with the clamp at 0.5 m/s, e(v) differs from the
 // unclamped table by up to 5e-3 at 2 m/s (0.632 instead of 0.626). The expected value is the clamped unit
-// collision at beta* (v/v_ref)^(1/5) (physics.md §1.4 scaling), tolerance 3e-3 as T1 (d).
+// collision at beta* (v/v_ref)^(1/5) (docs/MODEL.md §1.4 scaling), tolerance 3e-3 as T1 (d).
 TEST(T1NormalImpact, PaperCalibratedVelocityScalingClamped) {
   const Real bStar = calibrateBeta(CollisionLaw::SqrtDelta, 0.7, true);
   for (Integrator integ : kBoth)
@@ -189,7 +189,7 @@ TEST(T1NormalImpact, PaperCalibratedVelocityScalingClamped) {
     }
 }
 
-// T2: drop test with gravity (physics.md §3 T2). Tsuji damping, so e = 0.7 at every impact speed.
+// T2: drop test with gravity (docs/MODEL.md §3 T2). Tsuji damping, so e = 0.7 at every impact speed.
 TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
   const Real H = 0.05, g = 9.81;
   for (Integrator integ : test::heavyIntegrators()) {
@@ -219,7 +219,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
     test::record(key + "_vImpact", -vBefore);
     EXPECT_NEAR(w.time(), tImpact, dt);
     EXPECT_NEAR(-vBefore, vImpact, g * dt);
-    // Rebound apex H1 = e^2 H = 24.50 mm. Tolerance (physics.md §3 T2): 2 de (de = 2.1e-3, damped
+    // Rebound apex H1 = e^2 H = 24.50 mm. Tolerance (docs/MODEL.md §3 T2): 2 de (de = 2.1e-3, damped
     // worst case at N = 50, §2.3) plus the gravity-in-contact correction g t_c / v ~ 1e-3, relative.
     while (p.pos[1][0] < R) w.step();
     Real apex = 0;
@@ -231,7 +231,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
     EXPECT_NEAR(apex, 0.49 * H, 0.49 * H * (2 * 2.1e-3 / 0.7 + 1e-3));
     EXPECT_NEAR(0.49 * H, 0.02450, 1e-6);
     // Settling: the bounces form a geometric series that ends (Zeno) after t0 (1 + 2e/(1 - e)) =
-    // 0.57 s; at rest the overlap is (m g / K)^(2/3) = 1.021e-7 m, +-1 % (physics.md §3 T2).
+    // 0.57 s; at rest the overlap is (m g / K)^(2/3) = 1.021e-7 m, +-1 % (docs/MODEL.md §3 T2).
     w.advanceTo(test::slowBuild() ? 0.65 : 0.8);
     const Real deltaS = std::pow(test::massOf(s.species[kSteel]) * g / hz.K, 2.0 / 3.0);
     EXPECT_NEAR(deltaS, 1.021e-7, 1e-3 * 1.021e-7);
@@ -242,7 +242,7 @@ TEST(T2DropTest, ImpactReboundAndStaticOverlap) {
 }
 
 // T2 static overlap for plastic: placed touching the floor, settled for 20 ms (the contact oscillation
-// at ~1e4 rad/s is damped within ~5 ms), overlap (m g / K)^(2/3) = 4.43e-8 m +-1 % (physics.md §3 T2).
+// at ~1e4 rad/s is damped within ~5 ms), overlap (m g / K)^(2/3) = 4.43e-8 m +-1 % (docs/MODEL.md §3 T2).
 TEST(T2DropTest, PlasticStaticOverlap) {
   for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
@@ -267,7 +267,7 @@ struct HeadOn {
   Real contactTime = 0;
 };
 
-// Two beads on the x axis far from every wall, gravity off (physics.md §3 T3), dt = t_c/50.
+// Two beads on the x axis far from every wall, gravity off (docs/MODEL.md §3 T3), dt = t_c/50.
 HeadOn headOn(Scene s, int a, Real va, int b, Real vb, Integrator integ) {
   s.model.gravity = 0;
   s.solver.integrator = integ;
@@ -312,13 +312,13 @@ Real postVelocity(const Scene& s, Real e, bool steel, Real ms = 0, Real mp = 0) 
   return (steel ? ms - e * mp : (1 + e) * ms) * 0.5 / (ms + mp);
 }
 
-// With Table 1's masses (0.872 g, 0.093 g) the formula gives physics.md §3 T3's numbers; the solver's
+// With Table 1's masses (0.872 g, 0.093 g) the formula gives docs/MODEL.md §3 T3's numbers; the solver's
 // masses (rho pi d^3/6, §1.2) differ by 4e-4, so the runs compare with the formula at those masses.
 TEST(T3HeadOn, TableValues) {
   const Scene s = test::flatFloorScene();
   EXPECT_NEAR(postVelocity(s, 1, true, 0.872e-3, 0.093e-3), 0.403627, 1e-6);
   EXPECT_NEAR(postVelocity(s, 1, false, 0.872e-3, 0.093e-3), 0.903627, 1e-6);
-  // physics.md's 0.7804 is sqrt(0.70 * 0.87) = 0.780385 unrounded.
+  // docs/MODEL.md §1.5's 0.7804 is sqrt(0.70 * 0.87) = 0.780385 unrounded.
   const Real e = std::sqrt(0.70 * 0.87);
   EXPECT_NEAR(postVelocity(s, e, true, 0.872e-3, 0.093e-3), 0.414209, 1e-6);
   EXPECT_NEAR(postVelocity(s, e, false, 0.872e-3, 0.093e-3), 0.804402, 1e-6);
@@ -327,7 +327,7 @@ TEST(T3HeadOn, TableValues) {
 
 // T3: steel at +0.5 m/s hits plastic at rest. Momentum 4.36e-4 kg m/s conserved to 1e-12 relative at
 // every step (antisymmetric pair forces, linear invariants of both schemes). Velocity tolerance de v
-// with de = 4e-5 (elastic) and 3e-3 (damped, as T1 (b)) at N = 50 (physics.md §3 T3, §2.3).
+// with de = 4e-5 (elastic) and 3e-3 (damped, as T1 (b)) at N = 50 (docs/MODEL.md §3 T3, §2.3).
 TEST(T3HeadOn, SteelOnPlastic) {
   for (Integrator integ : kBoth) {
     SCOPED_TRACE(test::name(integ));
@@ -365,7 +365,7 @@ TEST(T3HeadOn, SteelOnPlastic) {
 }
 
 // T3: steel-steel at +-0.25 m/s with e = 1: the velocities swap; t_c = 2.0477e-5 s
-// (physics.md §3 T3). Tolerances as SteelOnPlastic (elastic).
+// (docs/MODEL.md §3 T3). Tolerances as SteelOnPlastic (elastic).
 TEST(T3HeadOn, SteelSteelSwap) {
   for (Integrator integ : kBoth) {
     SCOPED_TRACE(test::name(integ));

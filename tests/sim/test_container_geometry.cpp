@@ -1,5 +1,5 @@
 // The cell's wall features (sim/container_geometry.h): sawtooth heights, face normals, convex vertices,
-// valley and apex contacts through World, and gate openings (physics.md §1.1).
+// valley and apex contacts through World, and gate openings (docs/MODEL.md §1.1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +43,7 @@ TEST(Geometry, BaseHeightAtApexAndValley) {
         }
         EXPECT_NEAR(baseHeight(c, mirrored(c, x0 + L - 1e-12)), 0, 1e-9);
       }
-      // The face inclinations of physics.md §1.1 (kappa = 0.3: 47.34 and 24.94 deg).
+      // The face inclinations of docs/MODEL.md §1.1 (kappa = 0.3: 47.34 and 24.94 deg).
       if (kappa == 0.3) {
         EXPECT_NEAR(std::atan(h / W) * 180 / kPi, 47.34, 0.01);
         EXPECT_NEAR(std::atan(h / (L - W)) * 180 / kPi, 24.94, 0.01);

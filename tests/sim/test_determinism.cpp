@@ -10,7 +10,7 @@ namespace saw {
 namespace {
 
 // ~200 beads from the seeded random lattice, softened to the paper's dt (E'_cap = 2e7 Pa at dt = 1e-5 s,
-// physics.md §2.6) so that 2000 steps include the fall onto the teeth, bead-bead contacts, friction and
+// docs/MODEL.md §2.6) so that 2000 steps include the fall onto the teeth, bead-bead contacts, friction and
 // (after 10 ms of settling) the drive.
 // perSpecies = 320 (640 beads) is above kMinBeadsPerThreadedLoop, so a threaded run really runs the
 // threaded step (blocks, barriers, spatial re-sorting at every build).

@@ -1,4 +1,4 @@
-// Stability at the extremes (issue 4): each case states what it expects and what would happen without
+// Stability at the extremes (docs/MODEL.md §2.5): each case states what it expects and what would happen without
 // the guard it exercises. Scenes are small and short (soft, resolved settings unless the case is about
 // stiffness), so the whole file runs in seconds.
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ namespace saw {
 namespace {
 
 // 60 beads in a 4-tooth cell, the quickstart's resolved soft setting (dt = 1e-5 s, E'_cap = 2e7 Pa:
-// >= 20 steps per collision, physics.md §2.6).
+// >= 20 steps per collision, docs/MODEL.md §2.6).
 Scene smallCell() {
   Scene s = paperDefaultScene();
   s.name = "extreme";
@@ -47,7 +47,7 @@ Sample runFor(World& w, Real duration) {
 }
 
 // Real steel modulus against rigid walls at the paper's dt: a steel-wall contact lasts ~1.8 steps
-// (physics.md §2.4, "steel-rigid wall" row). Expected: refused at load with the pair named. Without the
+// (docs/MODEL.md §2.4, "steel-rigid wall" row). Expected: refused at load with the pair named. Without the
 // check the run would create energy in every steel impact (§2.3) and explode.
 TEST(Extremes, RealSteelRigidWallsRefusedAtLoad) {
   Scene s = smallCell();
@@ -134,7 +134,7 @@ TEST(Extremes, DenselyPackedCell) {
 // Density ratio 1000:1 (7714 vs 7.714 kg/m^3): the light beads' contacts become 1000^(2/5) = 16x
 // shorter at a given stiffness, so the setting that resolves the paper's pair does not resolve this one.
 // Expected: refused at load naming the light pair; at the dt the check suggests, a resolved finite run.
-// Without the check the light beads would gain energy in every contact (physics.md §2.3).
+// Without the check the light beads would gain energy in every contact (docs/MODEL.md §2.3).
 TEST(Extremes, DensityRatioThousand) {
   Scene s = smallCell();
   s.species[1].density = 7.714;

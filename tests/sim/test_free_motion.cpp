@@ -1,4 +1,4 @@
-// Free flight, energy conservation and the drive through World::step: physics.md §3 T6 (free flight is
+// Free flight, energy conservation and the drive through World::step: docs/MODEL.md §3 T6 (free flight is
 // exact), T7 (elastic energy conservation), T8 (the analytic drive) and T9 (lift-off phase).
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ using test::kSteel;
 constexpr Integrator kBoth[] = {Integrator::Gear5, Integrator::Verlet};
 
 // T6: y = y0 + v0 t - g t^2/2, x = x0 + u0 t, spin unchanged, after 1e5 steps. Both schemes are exact
-// for quadratic trajectories (Gear: r2 = -g dt^2/2 at start), so only round-off remains (physics.md §3
+// for quadratic trajectories (Gear: r2 = -g dt^2/2 at start), so only round-off remains (docs/MODEL.md §3
 // T6: "about 1e-12 relative"). The bound used is that of n rounded additions to a coordinate of size
 // |x|: n eps/2 |x| (1.4e-12 m for n = 1e5 and x = 0.13 m: the same increment is rounded the same way
 // every step, so the errors add up linearly rather than as a random walk).
@@ -53,7 +53,7 @@ TEST(T6FreeFlight, ExactUnderGravity) {
 
 // T7 (a): one elastic steel bead bouncing on the PMMA floor from H = 1 mm, 50 bounces, dt = t_c/50
 // (t_c = 1.222e-4 s at the impact speed). |dE/E| <= 1e-3 at 50 steps per collision, E measured from
-// the floor contact height (m g H), as in physics.md §3 T7 (a) / bounce_energy.py.
+// the floor contact height (m g H), as in docs/MODEL.md §3 T7 (a).
 TEST(T7Energy, ElasticBounces) {
   const int bounces = test::slowBuild() ? 10 : 50;
   for (Integrator integ : test::heavyIntegrators()) {
@@ -87,7 +87,7 @@ TEST(T7Energy, ElasticBounces) {
 }
 
 // T7 (b): 60 beads (30 steel + 30 plastic, 6 x 10 lattice) in a closed 8.6 cm x 5 cm box, no gravity, no friction,
-// e = 1. E includes (2/5) K delta^(5/2). Bound (physics.md §3 T7 (b)): |dE/E| <= n_coll * 2 * 4e-5 at
+// e = 1. E includes (2/5) K delta^(5/2). Bound (docs/MODEL.md §3 T7 (b)): |dE/E| <= n_coll * 2 * 4e-5 at
 // N = 50; we count contact onsets (pairs and walls) and also require |dE/E| <= 1e-3 absolutely.
 TEST(T7Energy, ClosedBoxOfBeads) {
   Scene s = test::flatFloorScene();
@@ -96,7 +96,7 @@ TEST(T7Energy, ClosedBoxOfBeads) {
   for (Species& sp : s.species) sp.restitution = 1;
   s.container.teeth = 2;
   s.container.height = 0.05;
-  // Steel-steel contacts capped at E' = 6.6e9 Pa, the suggested production setting (physics.md §2.6),
+  // Steel-steel contacts capped at E' = 6.6e9 Pa, the suggested production setting (docs/MODEL.md §2.6),
   // so that dt for 50 steps per collision stays ~1e-6 s.
   s.solver.stiffnessCap = 6.6e9;
   const Real vmax = 1.0;  // relative speeds stay below 2 x 0.4 m/s
@@ -156,7 +156,7 @@ TEST(T7Energy, ClosedBoxOfBeads) {
   EXPECT_LT(rel, 1e-3);
 }
 
-// T8: the analytic drive (physics.md §1.8, §3 T8): a0 = x0 omega^2, Gamma, V_max; X(0) = -x0, V(0) = 0;
+// T8: the analytic drive (docs/MODEL.md §1.8, §3 T8): a0 = x0 omega^2, Gamma, V_max; X(0) = -x0, V(0) = 0;
 // after n periods X, V and A return to their start values within 1e-12 (relative to x0, V_max, a0),
 // for n up to 1000: no secular drift.
 TEST(T8Drive, AnalyticValuesAndPeriodicity) {
@@ -202,7 +202,7 @@ TEST(T8Drive, AnalyticValuesAndPeriodicity) {
 // T8 through the solver: a free bead (gravity off) that starts at rest with the container must stay at
 // rest in the lab frame, x_c + X(t) = const, for 20 periods at 15 Hz / 5 mm. The pseudo-force -m A(t)
 // integrated from V(0) = 0 has no drift; a start-up error of A(0) (a0 dt/2 in the velocity) or an
-// integrated container would show up as a linear drift (physics.md §3 T8). With dt = 1e-5 s the
+// integrated container would show up as a linear drift (docs/MODEL.md §3 T8). With dt = 1e-5 s the
 // discretisation error of the forced motion is x0 (omega dt)^2/12 = 4e-10 m for Verlet (less for
 // Gear), so 1e-9 m is the bound.
 TEST(T8Drive, FreeBeadStaysAtRestInTheLab) {
@@ -269,7 +269,7 @@ TEST(T8Drive, FreeBeadAfterSettling) {
 // T9: a bead resting on a vertically shaken floor (15 Hz, 5 mm, Gamma = 4.53) loses contact at the
 // first omega t with A = -g: arccos(-1/Gamma) = 1.79351 rad, t = 19.030 ms. Detected as the first step
 // after t = 0 whose floor force (bead force minus gravity and pseudo-force) is zero. Tolerance "a few
-// t_c + dt" (physics.md §3 T9): 3 t_c(0.1 m/s) + dt = 0.4 ms, < 1 % of the 66.7 ms period.
+// t_c + dt" (docs/MODEL.md §3 T9): 3 t_c(0.1 m/s) + dt = 0.4 ms, < 1 % of the 66.7 ms period.
 TEST(T9LiftOff, FirstContactLossPhase) {
   struct Case {
     Real f, x0, t;

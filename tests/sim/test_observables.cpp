@@ -1,4 +1,4 @@
-// T11 (physics.md §3, §1.9): the separation factor q (eq. 4) and Delta x_cm (eq. 5), as pure functions
+// T11 (docs/MODEL.md §3, §1.9): the separation factor q (eq. 4) and Delta x_cm (eq. 5), as pure functions
 // and through World::sample on hand-placed beads, and the container-frame halves while displaced.
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ namespace {
 using test::kPlastic;
 using test::kSteel;
 
-// The hand-checkable values of physics.md §1.9 (exact integer arithmetic: 1e-12).
+// The hand-checkable values of docs/MODEL.md §1.9 (exact integer arithmetic: 1e-12).
 TEST(T11Diagnostics, SeparationFactorExamples) {
   // HalfCounts{leftHeavy, leftLight, rightHeavy, rightLight}
   EXPECT_NEAR(separationFactor({5, 45, 40, 10}), 70, 1e-12);

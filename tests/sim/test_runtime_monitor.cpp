@@ -1,4 +1,4 @@
-// The runtime monitor (physics.md §2.5): unresolved contacts, runaway energy, huge overlaps and NaN stop
+// The runtime monitor (docs/MODEL.md §2.5): unresolved contacts, runaway energy, huge overlaps and NaN stop
 // the run cleanly with a message naming the cause and what to change, and the state stays finite
 // (except in the NaN case, which is the guard of last resort).
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ void expectFrozen(World& w) {
 }
 
 // Real steel moduli at dt = 1e-4 s: a steel-steel contact at 1 m/s lasts 1.8e-5 s, 0.2 steps
-// (physics.md §2.4; the a-priori check would refuse, allowUnresolved overrides it). The first sampled
+// (docs/MODEL.md §2.4; the a-priori check would refuse, allowUnresolved overrides it). The first sampled
 // overlap is ~50 um (v dt) against a Hertz peak of 3.5 um, the force kicks the beads to ~100 m/s in one
 // step (energy created, §2.3). Without the guard they would fly through the walls or keep gaining
 // energy until the state overflows; the monitor must stop the run before any NaN reaches the state.

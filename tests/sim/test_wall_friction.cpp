@@ -1,4 +1,4 @@
-// Kondic (1999) wall friction through World::step: physics.md §3 T4 (sliding becomes rolling), T5
+// Kondic (1999) wall friction through World::step: docs/MODEL.md §3 T4 (sliding becomes rolling), T5
 // (incline, on a real sawtooth face) and T10 (rolling on a horizontally shaken floor, the 2/7 law).
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ Real floorSlip(const World& w) {
 
 // T4: v0 along x, omega0 = 0, resting at its static overlap. Sliding decelerates at mu_d g and spins up
 // at 5 mu_d g/(2R) until v = R omega at t* = 2 v0/(7 mu_d g), s* = 12 v0^2/(49 mu_d g); then v = 5/7 v0
-// and KE/KE0 = 5/7. Tolerances (physics.md §3 T4): t* within dt (we allow the step on either side of the
+// and KE/KE0 = 5/7. Tolerances (docs/MODEL.md §3 T4): t* within dt (we allow the step on either side of the
 // analytic instant, 2 dt, because the switch is detected at the step after the slip crosses zero),
 // v_f within 1e-5 relative; "stays rolling" = slip below 1e-9 m/s for the rest of the run.
 // Gear removes the last residual slip over tau = 20 dt instead of in one step (a deadbeat feedback is
@@ -47,7 +47,7 @@ TEST(T4SlidingToRolling, KondicFiveSevenths) {
       EXPECT_NEAR(12 * c.v0 * c.v0 / (49 * c.muD * kG), c.sStar, 1e-6);
       Scene s = test::flatFloorScene();
       s.solver.integrator = integ;
-      s.solver.dt = 1e-6;  // the prototype's step (physics.md §1.7)
+      s.solver.dt = 1e-6;  // the prototype's step (docs/MODEL.md §1.7)
       s.species[kSteel].wallDynamic = c.muD;
       s.species[kSteel].wallStatic = c.muD + 0.1;
       World w(s, InitialFill::Empty);
@@ -88,7 +88,7 @@ struct InclineRun {
 
 // T5 on a kappa = 0 sawtooth: the gentle face of tooth 3 runs from the apex (3L, h) down to (4L, 0) at
 // theta = atan(h/L). The bead starts at rest 8 mm down the face at its static overlap; acceleration
-// and spin-up are fitted from the velocities at 20 ms and 120 ms (>= 0.1 s, physics.md §3 T5).
+// and spin-up are fitted from the velocities at 20 ms and 120 ms (>= 0.1 s, docs/MODEL.md §3 T5).
 InclineRun incline(Real toothHeight, Real muS, Real muD, Integrator integ) {
   Scene s = test::flatFloorScene();
   s.container.toothHeight = toothHeight;
@@ -117,7 +117,7 @@ InclineRun incline(Real toothHeight, Real muS, Real muD, Integrator integ) {
 }
 
 // T5 rolling (tan theta <= 3.5 mu_s): a = 5/7 g sin theta, omega-dot = a/R; 1e-6 relative
-// (physics.md §3 T5). 18.034 deg is the paper's kappa = 0 tooth face (h = 1.4 cm, L = 4.3 cm).
+// (docs/MODEL.md §3 T5). 18.034 deg is the paper's kappa = 0 tooth face (h = 1.4 cm, L = 4.3 cm).
 TEST(T5Incline, RollingOnToothFace) {
   const Real L = 0.043;
   struct Case {
@@ -139,7 +139,7 @@ TEST(T5Incline, RollingOnToothFace) {
 }
 
 // T5 sliding (tan 30 deg = 0.577 > 3.5 mu_s = 0.35): a = g (sin - mu_d cos) = 4.225 m/s^2 and
-// omega-dot = 5 mu_d g cos/(2R), 1e-6 relative (physics.md §3 T5).
+// omega-dot = 5 mu_d g cos/(2R), 1e-6 relative (docs/MODEL.md §3 T5).
 TEST(T5Incline, SlidingOnSteepFace) {
   const Real L = 0.043, theta = 30 * kPi / 180, muD = 0.08;
   for (Integrator integ : test::heavyIntegrators()) {
@@ -188,7 +188,7 @@ ShakenRun shakenFloor(Real muS, Integrator integ) {
   return r;
 }
 
-// Rolling at mu_s = 0.4: a0 = 12.8265 < 3.5 mu_s g = 13.734; error <= 1e-9 m (physics.md §3 T10).
+// Rolling at mu_s = 0.4: a0 = 12.8265 < 3.5 mu_s g = 13.734; error <= 1e-9 m (docs/MODEL.md §3 T10).
 TEST(T10ShakenFloor, RollsWithTwoSevenths) {
   Drive d;
   d.frequency = 5.7;
@@ -205,7 +205,7 @@ TEST(T10ShakenFloor, RollsWithTwoSevenths) {
 }
 
 // Slipping at mu_s = 0.37 (a0 / (3.5 mu_s g) = 1.01): the bead must leave the 2/7 law
-// (physics.md §3 T10). A clear slip: >= 1e-4 m/s and >= 1 um off the rolling trajectory.
+// (docs/MODEL.md §3 T10). A clear slip: >= 1e-4 m/s and >= 1 um off the rolling trajectory.
 TEST(T10ShakenFloor, SlipsAboveTheLimit) {
   for (Integrator integ : test::heavyIntegrators()) {
     SCOPED_TRACE(test::name(integ));
