@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -30,10 +31,12 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-// Runs `sawtooth ARGS` with stdout and stderr captured separately.
+// Runs `sawtooth ARGS` with stdout and stderr captured separately, in files named after this process
+// (ctest -j runs the tests of this file in parallel processes).
 Outcome sawtooth(const std::string& args) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  const std::string out = (dir / "sawtooth_cli_test.out").string(), err = (dir / "sawtooth_cli_test.err").string();
+  const std::string stem = "sawtooth_cli_test_" + std::to_string(getpid());
+  const std::string out = (dir / (stem + ".out")).string(), err = (dir / (stem + ".err")).string();
   const std::string cmd =
       std::string("'") + SAWTOOTH_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
