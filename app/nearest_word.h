@@ -1,5 +1,5 @@
-// The nearest of a set of words to a misspelt one, for "did you mean" messages (scene keys, enum
-// values, commands and options).
+// The nearest of a set of words to a misspelt one, for every "did you mean" message: scene keys and
+// enum values, unit symbols, commands and options.
 #pragma once
 
 #include <string>

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "app/nearest_word.h"
+
 namespace saw {
 
 namespace {
@@ -82,13 +84,9 @@ struct ParsedUnit {
 
 // Nearest table symbol to a misspelt atom, for "did you mean".
 std::string nearestUnit(const std::string& atom) {
-  std::string best;
-  int bestDistance = 3;
-  for (const UnitAtom& u : kUnits) {
-    int d = editDistance(atom, u.symbol);
-    if (d < bestDistance) bestDistance = d, best = u.symbol;
-  }
-  return best;
+  std::vector<std::string> symbols;
+  for (const UnitAtom& u : kUnits) symbols.emplace_back(u.symbol);
+  return nearestWord(atom, symbols);
 }
 
 // One factor of a unit: an atom with an optional integer power, "cm3" or "s^2". Returns an error
