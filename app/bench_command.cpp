@@ -3,9 +3,12 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 
+#include "app/enum_names.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -74,15 +77,18 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   return r;
 }
 
-}  // namespace
-
-int runBenchCommand(const std::vector<std::string>& args) {
+struct BenchOptions {
   bool json = false;
   int threads = 1;
   long steps = 10000;
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
+};
+
+// The options of `sawtooth bench`, or nothing after printing why (the caller exits with 2).
+std::optional<BenchOptions> parseBenchArgs(const std::vector<std::string>& args) {
+  BenchOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -92,48 +98,50 @@ int runBenchCommand(const std::vector<std::string>& args) {
       }
       return args[++i];
     };
-    if (a == "--json") json = true;
-    else if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--steps") steps = std::stol(value());
-    else if (a == "--integrator") integ = value() == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
-    else if (a == "--planar") dim = Dimension::Planar;
+    if (a == "--json") o.json = true;
+    else if (a == "--threads") o.threads = std::stoi(value());
+    else if (a == "--steps") o.steps = std::stol(value());
+    else if (a == "--integrator") {
+      const std::string w = value();
+      const std::optional<Integrator> integ = parse<Integrator>(w);
+      if (!integ) {
+        std::fprintf(stderr, "sawtooth bench: --integrator expects one of %s, found '%s'\n",
+                     wordList(wordsOf<Integrator>()).c_str(), w.c_str());
+        return std::nullopt;
+      }
+      o.integ = *integ;
+    } else if (a == "--planar") o.dim = Dimension::Planar;
     else if (a == "--sizes") {
-      sizes.clear();
+      o.sizes.clear();
       std::string v = value();
-      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(tok));
+      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) o.sizes.push_back(std::atoi(tok));
     } else {
       std::fprintf(stderr,
                    "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
                    "[--planar] [--sizes 500,1000]\n");
-      return 2;
+      return std::nullopt;
     }
   }
-  std::vector<BenchRow> rows;
-  for (int n : sizes) {
-    rows.push_back(measure(n, integ, dim, threads, steps));
-    if (!rows.back().abortReason.empty()) {
-      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
-                   rows.back().abortReason.c_str());
-      return 3;
-    }
+  return o;
+}
+
+void printBenchJson(const std::vector<BenchRow>& rows, int threads) {
+  std::printf("[\n");
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const BenchRow& r = rows[k];
+    std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
+                "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f, \"neighbour_builds\": %ld",
+                r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall, r.builds);
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+      std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
+    std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
   }
-  if (json) {
-    std::printf("[\n");
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const BenchRow& r = rows[k];
-      std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
-                  "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f, \"neighbour_builds\": %ld",
-                  r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall, r.builds);
-      for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-        std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
-      std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
-    }
-    std::printf("]\n");
-    return 0;
-  }
+  std::printf("]\n");
+}
+
+void printBenchTable(const std::vector<BenchRow>& rows, const BenchOptions& o) {
   std::printf("sawtooth bench: peer scene (../shared/peers), dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
-              steps, threads, integ == Integrator::Gear5 ? "gear5" : "verlet",
-              dim == Dimension::Slab ? "slab" : "planar");
+              o.steps, o.threads, nameOf(o.integ), nameOf(o.dim));
   std::printf("%7s %14s %14s", "N", "M p-steps/s", "(CPU-time)");
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) std::printf(" %11s", kStageNames[s]);
   std::printf(" %11s\n", "steps/build");
@@ -144,6 +152,24 @@ int runBenchCommand(const std::vector<std::string>& args) {
       std::printf(" %10.1f%%", tot > 0 ? 100 * r.profile.seconds[s] / tot : 0);
     std::printf(" %11.0f\n", r.builds > 0 ? static_cast<double>(r.steps) / r.builds : 0.0);
   }
+}
+
+}  // namespace
+
+int runBenchCommand(const std::vector<std::string>& args) {
+  const std::optional<BenchOptions> o = parseBenchArgs(args);
+  if (!o) return 2;
+  std::vector<BenchRow> rows;
+  for (int n : o->sizes) {
+    rows.push_back(measure(n, o->integ, o->dim, o->threads, o->steps));
+    if (!rows.back().abortReason.empty()) {
+      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
+                   rows.back().abortReason.c_str());
+      return 3;
+    }
+  }
+  if (o->json) printBenchJson(rows, o->threads);
+  else printBenchTable(rows, *o);
   return 0;
 }
 

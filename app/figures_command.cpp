@@ -32,12 +32,8 @@ std::string defaultScenesDir() {
   return std::string(SAWTOOTH_SOURCE_DIR) + "/scenes";
 }
 
-}  // namespace
-
-int runFiguresCommand(const std::vector<std::string>& rawArgs) {
-  const auto t0 = std::chrono::steady_clock::now();
-  CliArgs args;
-  FiguresContext ctx;
+// The command line into args and ctx (quick, figures, jobs); false after printing why.
+bool parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
   try {
     args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes"},
                         {"--quick", "--compose-only"});
@@ -50,40 +46,26 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
       throw std::invalid_argument("--jobs expects a positive integer, found '" + j + "'");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sawtooth figures: %s\n%s", e.what(), kUsage);
-    return 2;
+    return false;
   }
-  ctx.outDir = args.value("--out", ctx.quick ? "outputs/paper-quick" : "outputs/paper");
-  ctx.scenesDir = args.value("--scenes", defaultScenesDir());
-  const bool allFigures = ctx.figures.size() == figureNames().size();
-  const std::string reportPath =
-      args.value("--report", (!ctx.quick && allFigures) ? std::string("REPRODUCTION.md") : ctx.outDir + "/REPRODUCTION.md");
+  return true;
+}
 
-  // Plan everything first: a bad scene fails here, before any run starts.
-  try {
-    planFigures(ctx);
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+// Every child run of the planned sweeps, longest first so that the job slots finish together; writes
+// each sweep's frozen scene unless nothing is to run.
+std::vector<ChildRun> childRunsLongestFirst(FiguresContext& ctx, bool composeOnly) {
   std::vector<ChildRun> all;
   for (auto& [stem, s] : ctx.sweeps) {
-    if (!args.has("--compose-only")) writeFrozenScene(s.plan);
+    if (!composeOnly) writeFrozenScene(s.plan);
     all.insert(all.end(), s.plan.children.begin(), s.plan.children.end());
   }
-  // Longest runs first, so that the two job slots finish together.
   std::stable_sort(all.begin(), all.end(), [](const ChildRun& a, const ChildRun& b) { return a.cost > b.cost; });
-  std::string names;
-  for (const std::string& f : ctx.figures) names += (names.empty() ? "" : ",") + f;
-  std::fprintf(stderr, "figures %s%s: %zu runs from %zu scenes into %s, %d at once\n", names.c_str(),
-               ctx.quick ? " (quick)" : "", all.size(), ctx.sweeps.size(), ctx.outDir.c_str(), ctx.jobs);
+  return all;
+}
 
-  // --compose-only: draw from the run folders as they are (e.g. after a run elsewhere), run nothing.
-  RunnerResult r;
-  if (!args.has("--compose-only")) r = runChildren(all, ctx.jobs, "/proc/self/exe", stderr, "figures");
-  ctx.runWallSeconds = r.wallSeconds;
-  ctx.failedRuns = r.failed;
-  // The run phase that simulated something is recorded, so that a later --compose-only or all-reused
-  // invocation still reports what the whole paper cost.
+// The run phase that simulated something is recorded, so that a later --compose-only or all-reused
+// invocation still reports what the whole paper cost; the latest record goes into ctx.lastRunPhase.
+void recordRunPhase(FiguresContext& ctx, const RunnerResult& r) {
   const std::string phasePath = ctx.outDir + "/last_run_phase.json";
   if (r.completed > 0) {
     fs::create_directories(ctx.outDir);
@@ -98,31 +80,78 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
                        jsonField(j, "jobs") + " jobs, " + std::to_string(completed) + " runs simulated, " +
                        std::to_string(reused) + " reused (" + phasePath + ")";
   }
-  std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
-               formatDuration(r.wallSeconds).c_str());
-  if (r.interrupted) return 130;
+}
 
-  // Aggregate each sweep, compose, report.
+// Each sweep's aggregate.csv into ctx (rows, the runs' summed wall time), then the figures; returns how
+// many figures could not be drawn.
+int aggregateAndCompose(FiguresContext& ctx, std::vector<FigureOutput>& figs) {
   for (auto& [stem, s] : ctx.sweeps) {
     s.rows = writeAggregate(s.plan);
     for (const RunSummary& row : s.rows)
       if (std::isfinite(row.runtime)) ctx.totalRunSeconds += row.runtime;
   }
   fs::create_directories(ctx.outDir);
-  const std::vector<FigureOutput> figs = composeFigures(ctx);
+  figs = composeFigures(ctx);
   int problems = 0;
   for (const FigureOutput& f : figs) {
     for (const std::string& file : f.files) std::fprintf(stderr, "  wrote %s/%s\n", ctx.outDir.c_str(), file.c_str());
     for (const std::string& p : f.problems) std::fprintf(stderr, "  %s: %s\n", f.figure.c_str(), p.c_str()), ++problems;
   }
-  const std::vector<Claim> claims = evaluateClaims(ctx);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return problems;
+}
+
+// The relative path from the report's folder to the figures ("" when they are side by side).
+std::string figureLinkPrefix(const std::string& reportPath, const std::string& outDir) {
   std::error_code ec;
   const fs::path reportDir = fs::absolute(reportPath).parent_path();
-  std::string prefix = fs::relative(fs::absolute(ctx.outDir), reportDir, ec).generic_string();
-  if (ec || prefix.empty() || prefix == ".") prefix = "";
-  else prefix += "/";
-  writeFileAtomic(reportPath, reproductionReport(ctx, figs, claims, prefix, wall));
+  std::string prefix = fs::relative(fs::absolute(outDir), reportDir, ec).generic_string();
+  if (ec || prefix.empty() || prefix == ".") return "";
+  return prefix + "/";
+}
+
+}  // namespace
+
+int runFiguresCommand(const std::vector<std::string>& rawArgs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CliArgs args;
+  FiguresContext ctx;
+  if (!parseFiguresArgs(rawArgs, args, ctx)) return 2;
+  ctx.outDir = args.value("--out", ctx.quick ? "outputs/paper-quick" : "outputs/paper");
+  ctx.scenesDir = args.value("--scenes", defaultScenesDir());
+  const bool allFigures = ctx.figures.size() == figureNames().size();
+  const std::string reportPath =
+      args.value("--report", (!ctx.quick && allFigures) ? std::string("REPRODUCTION.md") : ctx.outDir + "/REPRODUCTION.md");
+  const bool composeOnly = args.has("--compose-only");
+
+  // Plan everything first: a bad scene fails here, before any run starts.
+  try {
+    planFigures(ctx);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  const std::vector<ChildRun> all = childRunsLongestFirst(ctx, composeOnly);
+  std::string names;
+  for (const std::string& f : ctx.figures) names += (names.empty() ? "" : ",") + f;
+  std::fprintf(stderr, "figures %s%s: %zu runs from %zu scenes into %s, %d at once\n", names.c_str(),
+               ctx.quick ? " (quick)" : "", all.size(), ctx.sweeps.size(), ctx.outDir.c_str(), ctx.jobs);
+
+  // --compose-only: draw from the run folders as they are (e.g. after a run elsewhere), run nothing.
+  RunnerResult r;
+  if (!composeOnly) r = runChildren(all, ctx.jobs, "/proc/self/exe", stderr, "figures");
+  ctx.runWallSeconds = r.wallSeconds;
+  ctx.failedRuns = r.failed;
+  recordRunPhase(ctx, r);
+  std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
+               formatDuration(r.wallSeconds).c_str());
+  if (r.interrupted) return 130;
+
+  std::vector<FigureOutput> figs;
+  const int problems = aggregateAndCompose(ctx, figs);
+  const std::vector<Claim> claims = evaluateClaims(ctx);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writeFileAtomic(reportPath,
+                  reproductionReport(ctx, figs, claims, figureLinkPrefix(reportPath, ctx.outDir), wall));
   std::fprintf(stderr, "figures: wrote %s (%zu claims) in %s total\n", reportPath.c_str(), claims.size(),
                formatDuration(wall).c_str());
   for (const Claim& c : claims) std::fprintf(stderr, "  %-13s %s\n", c.verdict.c_str(), c.claim.c_str());

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/enum_names.h"
 #include "render/run_renderer.h"
 #include "sim/drive.h"
 
@@ -31,11 +32,6 @@ std::string jstr(const std::string& s) {
 
 }  // namespace
 
-const char* integratorName(Integrator i) { return i == Integrator::Gear5 ? "gear5" : "verlet"; }
-const char* dampingName(DampingMode m) {
-  return m == DampingMode::PaperLiteral ? "paper_literal" : m == DampingMode::Tsuji ? "tsuji" : "paper_calibrated";
-}
-
 double runParticleStepsPerSecond(const RunReportInputs& r) {
   const double solver = r.world->profile().total();
   return solver > 0 ? static_cast<double>(r.world->particles().size()) * r.world->steps() / solver : 0;
@@ -60,9 +56,9 @@ std::string runReportJson(const RunReportInputs& r) {
   kv("exit_code", std::to_string(r.exitCode));
   kv("abort_reason", r.abortReason.empty() ? "null" : jstr(r.abortReason));
   o += "  \"model\": {\"frame\": \"container (pseudo-force -m A(t))\", \"dimension\": " +
-       jstr(s.model.dimension == Dimension::Slab ? "slab" : "planar") + ", \"integrator\": " +
-       jstr(integratorName(s.solver.integrator)) + ", \"damping\": " + jstr(dampingName(s.model.damping)) +
-       ", \"kn_reading\": " + jstr(s.model.knReading == KnReading::Hertz ? "hertz" : "literal_ocr") +
+       jstr(nameOf(s.model.dimension)) + ", \"integrator\": " +
+       jstr(nameOf(s.solver.integrator)) + ", \"damping\": " + jstr(nameOf(s.model.damping)) +
+       ", \"kn_reading\": " + jstr(nameOf(s.model.knReading)) +
        ", \"clamp_attractive\": " + (s.model.clampAttractive ? "true" : "false") +
        ", \"gear_c0\": \"3/20\", \"friction_kernel\": " + (w.kernel().friction ? "true" : "false") + "},\n";
   kv("time_simulated_s", jnum(w.time()));
@@ -112,14 +108,14 @@ std::string describeDerived(const Scene& s, const World& w) {
   for (const Species& sp : s.species) total += sp.count;
   std::snprintf(b, sizeof b,
                 "scene %s: %d beads, %s model, %s, dt = %.3g s, %s damping, k_n reading %s, %.3g s settle + %.3g s\n",
-                s.name.c_str(), total, s.model.dimension == Dimension::Slab ? "slab" : "planar",
-                integratorName(s.solver.integrator), s.solver.dt, dampingName(s.model.damping),
+                s.name.c_str(), total, nameOf(s.model.dimension),
+                nameOf(s.solver.integrator), s.solver.dt, nameOf(s.model.damping),
                 s.model.knReading == KnReading::Hertz ? "C (Hertz)" : "B (literal OCR)", s.solver.settleTime,
                 s.solver.duration);
   o += b;
   std::snprintf(b, sizeof b,
                 "drive %s f = %.4g Hz, x0 = %.4g m: omega = %.4g rad/s, a0 = %.4g m/s^2, Gamma = %.4g, V_max = %.4g m/s\n",
-                s.drive.direction == DriveDirection::Horizontal ? "horizontal" : "vertical", s.drive.frequency,
+                nameOf(s.drive.direction), s.drive.frequency,
                 s.drive.amplitude, 2 * kPi * s.drive.frequency,
                 s.drive.amplitude * std::pow(2 * kPi * s.drive.frequency, 2), driveGamma(s.drive, s.model.gravity),
                 drivePeakSpeed(s.drive));

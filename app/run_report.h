@@ -24,7 +24,5 @@ struct RunReportInputs {
 std::string runReportJson(const RunReportInputs& r);
 double runParticleStepsPerSecond(const RunReportInputs& r);
 std::string describeDerived(const Scene& scene, const World& world);
-const char* integratorName(Integrator i);
-const char* dampingName(DampingMode m);
 
 }  // namespace saw

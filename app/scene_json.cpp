@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/enum_names.h"
 #include "app/scene_reader.h"
 
 namespace saw {
@@ -51,7 +52,10 @@ std::string colour(const Rgb& c) {
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
     return std::string(buf, end);
   };
-  return "[" + f(c.r) + ", " + f(c.g) + ", " + f(c.b) + "]";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "[" + std::string&&.
+  std::string out = "[";
+  out.append(f(c.r)).append(", ").append(f(c.g)).append(", ").append(f(c.b)).append("]");
+  return out;
 }
 
 std::string boolean(bool b) { return b ? "true" : "false"; }
@@ -85,20 +89,6 @@ class Object {
   bool first_ = true;
 };
 
-const char* name(ToothOrientation o) { return o == ToothOrientation::SteepLeft ? "steep_left" : "steep_right"; }
-const char* name(RestitutionMixing m) {
-  return m == RestitutionMixing::Geometric ? "geometric" : m == RestitutionMixing::Arithmetic ? "arithmetic" : "min";
-}
-const char* name(DriveDirection d) { return d == DriveDirection::Horizontal ? "horizontal" : "vertical"; }
-const char* name(Dimension d) { return d == Dimension::Slab ? "slab" : "planar"; }
-const char* name(DampingMode d) {
-  return d == DampingMode::PaperCalibrated ? "paper_calibrated"
-         : d == DampingMode::PaperLiteral  ? "paper_literal"
-                                           : "tsuji";
-}
-const char* name(KnReading k) { return k == KnReading::Hertz ? "hertz" : "literal_ocr"; }
-const char* name(Integrator i) { return i == Integrator::Gear5 ? "gear5" : "verlet"; }
-
 void friction(std::string& out, Object& parent, const char* key, Real mus, Real mud) {
   parent.key(key);
   Object f(out, parent.inner());
@@ -107,59 +97,55 @@ void friction(std::string& out, Object& parent, const char* key, Real mus, Real 
   f.close();
 }
 
-}  // namespace
-
-std::string resolvedSceneJson(const Scene& s) {
-  std::string out;
-  Object root(out, 0);
-  root.key("name") += quoted(s.name);
-
+// One section each, keys in the order of the YAML reader.
+void writeContainer(std::string& out, Object& root, const Scene& s) {
   const Container& c = s.container;
   root.key("container");
-  {
-    Object o(out, 2);
-    o.key("teeth") += std::to_string(c.teeth);
-    o.key("period") += number(c.period);
-    o.key("tooth_height") += number(c.toothHeight);
-    o.key("asymmetry") += number(c.asymmetry);
-    o.key("orientation") += quoted(name(c.orientation));
-    o.key("height") += number(c.height);
-    o.key("gap") += number(c.gap);
-    o.key("wall");
-    Object w(out, 4);
-    w.key("youngs") += orWord(c.wallYoungs == 0, "rigid", c.wallYoungs);
-    w.key("poisson") += number(c.wallPoisson);
-    w.key("restitution") += orWord(c.wallRestitution < 0, "bead", c.wallRestitution);
-    w.close();
-    o.close();
-  }
+  Object o(out, 2);
+  o.key("teeth") += std::to_string(c.teeth);
+  o.key("period") += number(c.period);
+  o.key("tooth_height") += number(c.toothHeight);
+  o.key("asymmetry") += number(c.asymmetry);
+  o.key("orientation") += quoted(nameOf(c.orientation));
+  o.key("height") += number(c.height);
+  o.key("gap") += number(c.gap);
+  o.key("wall");
+  Object w(out, 4);
+  w.key("youngs") += orWord(c.wallYoungs == 0, "rigid", c.wallYoungs);
+  w.key("poisson") += number(c.wallPoisson);
+  w.key("restitution") += orWord(c.wallRestitution < 0, "bead", c.wallRestitution);
+  w.close();
+  o.close();
+}
 
+void writeGates(std::string& out, Object& root, const Scene& s) {
+  const Container& c = s.container;
   root.key("gates");
-  {
-    Object o(out, 2);
-    for (const char* side : {"left", "right"}) {
-      const Gate& g = side[0] == 'l' ? c.left : c.right;
-      o.key(side);
-      Object gj(out, 4);
-      gj.key("lower") += number(g.lower);
-      gj.key("opening") += number(g.opening);
-      gj.key("open_time") += orWord(!g.enabled, "never", g.openTime);
-      gj.close();
-    }
-    o.close();
+  Object o(out, 2);
+  for (const char* side : {"left", "right"}) {
+    const Gate& g = side[0] == 'l' ? c.left : c.right;
+    o.key(side);
+    Object gj(out, 4);
+    gj.key("lower") += number(g.lower);
+    gj.key("opening") += number(g.opening);
+    gj.key("open_time") += orWord(!g.enabled, "never", g.openTime);
+    gj.close();
   }
+  o.close();
+}
 
+void writeInlet(std::string& out, Object& root, const Scene& s) {
   root.key("inlet");
-  {
-    Object o(out, 2);
-    o.key("enabled") += boolean(s.inlet.enabled);
-    o.key("x") += orWord(s.inlet.x < 0, "middle", s.inlet.x);
-    o.key("y") += orWord(s.inlet.y < 0, "auto", s.inlet.y);
-    o.key("jitter") += number(s.inlet.jitter);
-    o.key("speed") += number(s.inlet.speed);
-    o.close();
-  }
+  Object o(out, 2);
+  o.key("enabled") += boolean(s.inlet.enabled);
+  o.key("x") += orWord(s.inlet.x < 0, "middle", s.inlet.x);
+  o.key("y") += orWord(s.inlet.y < 0, "auto", s.inlet.y);
+  o.key("jitter") += number(s.inlet.jitter);
+  o.key("speed") += number(s.inlet.speed);
+  o.close();
+}
 
+void writeSpecies(std::string& out, Object& root, const Scene& s) {
   root.key("species") += "[";
   for (size_t i = 0; i < s.species.size(); ++i) {
     const Species& sp = s.species[i];
@@ -178,85 +164,102 @@ std::string resolvedSceneJson(const Scene& s) {
     o.close();
   }
   out += "\n  ]";
+}
 
+void writeFriction(std::string& out, Object& root, const Scene& s) {
   root.key("friction");
-  {
-    Object o(out, 2);
-    o.key("tangential_damping") += number(s.friction.tangentialDamping);
-    o.key("pair");
-    Object p(out, 4);
-    const auto& mu = s.friction.pairDynamic;
-    for (size_t i = 0; i < s.species.size(); ++i)
-      for (size_t j = i; j < s.species.size(); ++j)
-        p.key(s.species[i].name + "-" + s.species[j].name) +=
-            number(i < mu.size() && j < mu[i].size() ? mu[i][j] : 0.3);
-    p.close();
-    o.key("restitution_mixing") += quoted(name(s.friction.mixing));
-    o.close();
-  }
+  Object o(out, 2);
+  o.key("tangential_damping") += number(s.friction.tangentialDamping);
+  o.key("pair");
+  Object p(out, 4);
+  const auto& mu = s.friction.pairDynamic;
+  for (size_t i = 0; i < s.species.size(); ++i)
+    for (size_t j = i; j < s.species.size(); ++j)
+      p.key(s.species[i].name + "-" + s.species[j].name) +=
+          number(i < mu.size() && j < mu[i].size() ? mu[i][j] : 0.3);
+  p.close();
+  o.key("restitution_mixing") += quoted(nameOf(s.friction.mixing));
+  o.close();
+}
 
+void writeDrive(std::string& out, Object& root, const Scene& s) {
   root.key("drive");
-  {
-    Object o(out, 2);
-    o.key("direction") += quoted(name(s.drive.direction));
-    o.key("frequency") += number(s.drive.frequency);
-    o.key("amplitude") += number(s.drive.amplitude);
-    o.close();
-  }
+  Object o(out, 2);
+  o.key("direction") += quoted(nameOf(s.drive.direction));
+  o.key("frequency") += number(s.drive.frequency);
+  o.key("amplitude") += number(s.drive.amplitude);
+  o.close();
+}
 
+void writeModel(std::string& out, Object& root, const Scene& s) {
   root.key("model");
-  {
-    const Model& m = s.model;
-    Object o(out, 2);
-    o.key("dimension") += quoted(name(m.dimension));
-    o.key("damping") += quoted(name(m.damping));
-    o.key("kn_reading") += quoted(name(m.knReading));
-    o.key("calibration_speed") += number(m.calibrationSpeed);
-    o.key("clamp_attractive") += boolean(m.clampAttractive);
-    o.key("gravity") += number(m.gravity);
-    o.close();
-  }
+  const Model& m = s.model;
+  Object o(out, 2);
+  o.key("dimension") += quoted(nameOf(m.dimension));
+  o.key("damping") += quoted(nameOf(m.damping));
+  o.key("kn_reading") += quoted(nameOf(m.knReading));
+  o.key("calibration_speed") += number(m.calibrationSpeed);
+  o.key("clamp_attractive") += boolean(m.clampAttractive);
+  o.key("gravity") += number(m.gravity);
+  o.close();
+}
 
+void writeSolver(std::string& out, Object& root, const Scene& s) {
   root.key("solver");
-  {
-    const Solver& v = s.solver;
-    Object o(out, 2);
-    o.key("integrator") += quoted(name(v.integrator));
-    o.key("dt") += number(v.dt);
-    o.key("duration") += number(v.duration);
-    o.key("settle_time") += number(v.settleTime);
-    o.key("seed") += std::to_string(v.seed);
-    o.key("threads") += std::to_string(v.threads);
-    o.key("stiffness_cap") += orWord(v.stiffnessCap == 0, "none", v.stiffnessCap);
-    o.key("allow_unresolved") += boolean(v.allowUnresolved);
-    o.key("impact_speed") += orWord(v.impactSpeed == 0, "auto", v.impactSpeed);
-    o.key("max_overlap_abort") += number(v.maxOverlapAbort);
-    o.close();
-  }
+  const Solver& v = s.solver;
+  Object o(out, 2);
+  o.key("integrator") += quoted(nameOf(v.integrator));
+  o.key("dt") += number(v.dt);
+  o.key("duration") += number(v.duration);
+  o.key("settle_time") += number(v.settleTime);
+  o.key("seed") += std::to_string(v.seed);
+  o.key("threads") += std::to_string(v.threads);
+  o.key("stiffness_cap") += orWord(v.stiffnessCap == 0, "none", v.stiffnessCap);
+  o.key("allow_unresolved") += boolean(v.allowUnresolved);
+  o.key("impact_speed") += orWord(v.impactSpeed == 0, "auto", v.impactSpeed);
+  o.key("max_overlap_abort") += number(v.maxOverlapAbort);
+  o.close();
+}
 
+void writeOutput(std::string& out, Object& root, const Scene& s) {
   root.key("output");
-  {
-    const Output& v = s.output;
-    Object o(out, 2);
-    o.key("dir") += quoted(v.dir);
-    o.key("sample_interval") += number(v.sampleInterval);
-    o.key("exit_window") += number(v.exitWindow);
-    std::string snaps = "[";
-    for (size_t i = 0; i < v.snapshots.size(); ++i) snaps += (i ? ", " : "") + number(v.snapshots[i]);
-    o.key("snapshots") += snaps + "]";
-    o.key("render") += boolean(v.render);
-    o.key("movie") += boolean(v.movie);
-    o.key("width") += std::to_string(v.width);
-    o.key("height") += std::to_string(v.height);
-    o.key("fps") += number(v.fps);
-    o.key("slow_motion") += number(v.slowMotion);
-    o.key("quality") += std::to_string(v.quality);
-    o.key("frame") += quoted(v.labFrame ? "lab" : "container");
-    o.key("q_inset") += boolean(v.qInset);
-    o.key("background") += colour(v.background);
-    o.key("wall_colour") += colour(v.wallColour);
-    o.close();
-  }
+  const Output& v = s.output;
+  Object o(out, 2);
+  o.key("dir") += quoted(v.dir);
+  o.key("sample_interval") += number(v.sampleInterval);
+  o.key("exit_window") += number(v.exitWindow);
+  std::string snaps = "[";
+  for (size_t i = 0; i < v.snapshots.size(); ++i) snaps += (i ? ", " : "") + number(v.snapshots[i]);
+  o.key("snapshots") += snaps + "]";
+  o.key("render") += boolean(v.render);
+  o.key("movie") += boolean(v.movie);
+  o.key("width") += std::to_string(v.width);
+  o.key("height") += std::to_string(v.height);
+  o.key("fps") += number(v.fps);
+  o.key("slow_motion") += number(v.slowMotion);
+  o.key("quality") += std::to_string(v.quality);
+  o.key("frame") += quoted(v.labFrame ? "lab" : "container");
+  o.key("q_inset") += boolean(v.qInset);
+  o.key("background") += colour(v.background);
+  o.key("wall_colour") += colour(v.wallColour);
+  o.close();
+}
+
+}  // namespace
+
+std::string resolvedSceneJson(const Scene& s) {
+  std::string out;
+  Object root(out, 0);
+  root.key("name") += quoted(s.name);
+  writeContainer(out, root, s);
+  writeGates(out, root, s);
+  writeInlet(out, root, s);
+  writeSpecies(out, root, s);
+  writeFriction(out, root, s);
+  writeDrive(out, root, s);
+  writeModel(out, root, s);
+  writeSolver(out, root, s);
+  writeOutput(out, root, s);
   root.close();
   return out + "\n";
 }

@@ -4,6 +4,7 @@
 #include <climits>
 #include <regex>
 
+#include "app/enum_names.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -62,9 +63,7 @@ void SceneBuilder::applyContainer(const MapReader& cm) {
   m.quantity("period", Quantity::Length, c.period, Range::positive());
   m.quantity("tooth_height", Quantity::Length, c.toothHeight, Range::positive());
   m.quantity("asymmetry", Quantity::Dimensionless, c.asymmetry, Range::between(0, 0.5, false, false));
-  m.choice<ToothOrientation>("orientation", c.orientation,
-                             {{"steep_left", ToothOrientation::SteepLeft},
-                              {"steep_right", ToothOrientation::SteepRight}});
+  m.choice("orientation", c.orientation, wordTable<ToothOrientation>());
   m.quantity("height", Quantity::Length, c.height, Range::positive());
   m.quantity("gap", Quantity::Length, c.gap, Range::positive());
   if (m.has("wall")) {
@@ -175,10 +174,7 @@ void SceneBuilder::applyFriction(const MapReader& fm) {
   MapReader m = fm;
   m.quantity("tangential_damping", Quantity::MassPerTime, scene.friction.tangentialDamping,
              Range::nonNegative());
-  m.choice<RestitutionMixing>("restitution_mixing", scene.friction.mixing,
-                              {{"geometric", RestitutionMixing::Geometric},
-                               {"arithmetic", RestitutionMixing::Arithmetic},
-                               {"min", RestitutionMixing::Min}});
+  m.choice("restitution_mixing", scene.friction.mixing, wordTable<RestitutionMixing>());
   if (!m.has("pair")) return;
   MapReader p = m.sub("pair", {});
   std::vector<std::string> names;
@@ -208,9 +204,7 @@ void SceneBuilder::applyFriction(const MapReader& fm) {
 
 void SceneBuilder::applyDrive(const MapReader& dm) {
   MapReader m = dm;
-  m.choice<DriveDirection>("direction", scene.drive.direction,
-                           {{"horizontal", DriveDirection::Horizontal},
-                            {"vertical", DriveDirection::Vertical}});
+  m.choice("direction", scene.drive.direction, wordTable<DriveDirection>());
   m.quantity("frequency", Quantity::Frequency, scene.drive.frequency, Range::positive());
   m.quantity("amplitude", Quantity::Length, scene.drive.amplitude, Range::nonNegative());
 }
@@ -218,14 +212,9 @@ void SceneBuilder::applyDrive(const MapReader& dm) {
 void SceneBuilder::applyModel(const MapReader& mm) {
   MapReader m = mm;
   Model& md = scene.model;
-  m.choice<Dimension>("dimension", md.dimension,
-                      {{"slab", Dimension::Slab}, {"planar", Dimension::Planar}});
-  m.choice<DampingMode>("damping", md.damping,
-                        {{"paper_calibrated", DampingMode::PaperCalibrated},
-                         {"paper_literal", DampingMode::PaperLiteral},
-                         {"tsuji", DampingMode::Tsuji}});
-  m.choice<KnReading>("kn_reading", md.knReading,
-                      {{"hertz", KnReading::Hertz}, {"literal_ocr", KnReading::LiteralOcr}});
+  m.choice("dimension", md.dimension, wordTable<Dimension>());
+  m.choice("damping", md.damping, wordTable<DampingMode>());
+  m.choice("kn_reading", md.knReading, wordTable<KnReading>());
   m.quantity("calibration_speed", Quantity::Speed, md.calibrationSpeed, Range::positive());
   m.boolean("clamp_attractive", md.clampAttractive);
   m.quantity("gravity", Quantity::Acceleration, md.gravity, Range::nonNegative());
@@ -234,8 +223,7 @@ void SceneBuilder::applyModel(const MapReader& mm) {
 void SceneBuilder::applySolver(const MapReader& sm) {
   MapReader m = sm;
   Solver& s = scene.solver;
-  m.choice<Integrator>("integrator", s.integrator,
-                       {{"gear5", Integrator::Gear5}, {"verlet", Integrator::Verlet}});
+  m.choice("integrator", s.integrator, wordTable<Integrator>());
   m.quantity("dt", Quantity::Time, s.dt, Range::positive());
   m.quantity("duration", Quantity::Time, s.duration, Range::positive());
   m.quantity("settle_time", Quantity::Time, s.settleTime, Range::nonNegative());

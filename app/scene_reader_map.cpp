@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/enum_names.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -238,9 +239,7 @@ bool MapReader::colour(const std::string& key, Rgb& out) {
 
 int MapReader::choiceIndex(const std::string& key, const std::vector<std::string>& names) {
   if (!has(key)) return -1;
-  std::string expected = "one of ";
-  for (size_t i = 0; i < names.size(); ++i)
-    expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  const std::string expected = "one of " + wordList(names);
   const std::string s = scalarOf(key, expected);
   for (size_t i = 0; i < names.size(); ++i)
     if (s == names[i]) {

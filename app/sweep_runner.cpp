@@ -111,101 +111,140 @@ bool runIsDone(const ChildRun& run) {
   return run.expectedHash.empty() || jsonField(j, "scene_hash") == run.expectedHash;
 }
 
-RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std::string& exe, std::FILE* progress,
-                         const std::string& label) {
-  RunnerResult res;
-  res.total = static_cast<int>(runs.size());
-  std::vector<std::size_t> todo;
-  double todoCost = 0;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (runIsDone(runs[i])) {
-      ++res.reused;
-    } else {
-      todo.push_back(i);
-      todoCost += runs[i].cost;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The state of one runChildren call: the runs still to start, the running children, the counts and the
+// progress line.
+class ChildPool {
+ public:
+  ChildPool(const std::vector<ChildRun>& runs, const std::string& exe, std::FILE* progress, const std::string& label)
+      : runs_(runs), exe_(exe), progress_(progress), label_(label) {
+    res_.total = static_cast<int>(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (runIsDone(runs[i])) {
+        ++res_.reused;
+      } else {
+        todo_.push_back(i);
+        todoCost_ += runs[i].cost;
+      }
+    }
+    tty_ = progress && isatty(fileno(progress));
+    t0_ = Clock::now();
+    lastLine_ = t0_ - std::chrono::hours(1);
+  }
+
+  bool finishedAll() const { return next_ >= todo_.size() && running_.empty(); }
+  bool noneRunning() const { return running_.empty(); }
+  bool owns(pid_t pid) const { return running_.count(pid) > 0; }
+  bool tty() const { return tty_; }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  const RunnerResult& result() const { return res_; }
+
+  // Starts runs up to the job limit, none after a stop signal.
+  void startUpTo(int jobs) {
+    while (!gStop.load() && next_ < todo_.size() && static_cast<int>(running_.size()) < std::max(jobs, 1)) {
+      const ChildRun& r = runs_[todo_[next_]];
+      const pid_t pid = spawnChild(r, exe_);
+      if (pid < 0) {
+        ++res_.failed;
+        doneCost_ += r.cost;
+        if (progress_) std::fprintf(progress_, "\n[%s] cannot start %s\n", label_.c_str(), r.dir.c_str());
+      } else {
+        running_[pid] = todo_[next_];
+      }
+      ++next_;
     }
   }
-  const bool tty = progress && isatty(fileno(progress));
-  const auto t0 = std::chrono::steady_clock::now();
-  auto lastLine = t0 - std::chrono::hours(1);
-  double doneCost = 0;
-  std::map<pid_t, std::size_t> running;
-  std::map<pid_t, std::chrono::steady_clock::time_point> started;
-  std::size_t next = 0;
+
+  void stopAll() {
+    for (auto& [pid, i] : running_) kill(pid, SIGTERM);
+  }
+
+  // A child has exited: completed when it exited 0 and its run.json says so; a failure unless stopped.
+  void finished(pid_t pid, int wstatus) {
+    const ChildRun& r = runs_[running_[pid]];
+    const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && runStatus(r.dir) == "completed";
+    if (ok) ++res_.completed;
+    else if (!gStop.load()) {
+      ++res_.failed;
+      if (progress_)
+        std::fprintf(progress_, "%s[%s] run failed (exit %d): %s (see %s/log.txt)\n", tty_ ? "\n" : "",
+                     label_.c_str(), WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus),
+                     r.dir.c_str(), r.dir.c_str());
+    }
+    doneCost_ += r.cost;
+    running_.erase(pid);
+  }
+
+  // The progress line: at most once a second on a terminal, once a minute in a log, unless forced.
+  void report(bool force) {
+    if (!progress_) return;
+    const auto now = Clock::now();
+    if (!force && std::chrono::duration<double>(now - lastLine_).count() < (tty_ ? 1.0 : 60.0)) return;
+    lastLine_ = now;
+    const double el = std::chrono::duration<double>(now - t0_).count();
+    // ETA from the work finished so far, counting the running runs by the simulated time they reached.
+    double partial = 0;
+    for (const auto& [pid, i] : running_)
+      if (runs_[i].duration > 0)
+        partial += runs_[i].cost * std::clamp(lastSeriesTime(runs_[i].dir) / runs_[i].duration, 0.0, 1.0);
+    const double progressCost = doneCost_ + partial;
+    const double eta = progressCost > 0 ? el * (todoCost_ - progressCost) / progressCost : -1;
+    const int done = res_.reused + res_.completed + res_.failed;
+    std::fprintf(progress_, "%s[%s] %d/%d runs done (%d reused, %d failed), %zu running, elapsed %s, ETA %s%s",
+                 tty_ ? "\r" : "", label_.c_str(), done, res_.total, res_.reused, res_.failed, running_.size(),
+                 formatDuration(el).c_str(), eta >= 0 ? formatDuration(eta).c_str() : "?",
+                 tty_ ? "   " : "\n");
+    std::fflush(progress_);
+  }
+
+ private:
+  const std::vector<ChildRun>& runs_;
+  const std::string& exe_;
+  std::FILE* progress_;
+  const std::string& label_;
+  RunnerResult res_;
+  std::vector<std::size_t> todo_;  // indices into runs_ of the runs that are not done
+  std::size_t next_ = 0;           // todo_[next_] starts next
+  double todoCost_ = 0, doneCost_ = 0;
+  std::map<pid_t, std::size_t> running_;
+  bool tty_ = false;
+  Clock::time_point t0_, lastLine_;
+};
+
+}  // namespace
+
+RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std::string& exe, std::FILE* progress,
+                         const std::string& label) {
+  ChildPool pool(runs, exe, progress, label);
   gStop.store(0);
   auto oldInt = std::signal(SIGINT, onStopSignal);
   auto oldTerm = std::signal(SIGTERM, onStopSignal);
-
-  auto report = [&](bool force) {
-    if (!progress) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (!force && std::chrono::duration<double>(now - lastLine).count() < (tty ? 1.0 : 60.0)) return;
-    lastLine = now;
-    const double el = std::chrono::duration<double>(now - t0).count();
-    // ETA from the work finished so far, counting the running runs by the simulated time they reached.
-    double partial = 0;
-    for (const auto& [pid, i] : running)
-      if (runs[i].duration > 0)
-        partial += runs[i].cost * std::clamp(lastSeriesTime(runs[i].dir) / runs[i].duration, 0.0, 1.0);
-    const double progressCost = doneCost + partial;
-    const double eta = progressCost > 0 ? el * (todoCost - progressCost) / progressCost : -1;
-    const int done = res.reused + res.completed + res.failed;
-    std::fprintf(progress, "%s[%s] %d/%d runs done (%d reused, %d failed), %zu running, elapsed %s, ETA %s%s",
-                 tty ? "\r" : "", label.c_str(), done, res.total, res.reused, res.failed, running.size(),
-                 formatDuration(el).c_str(), eta >= 0 ? formatDuration(eta).c_str() : "?",
-                 tty ? "   " : "\n");
-    std::fflush(progress);
-  };
-
   bool reportNow = true;
-  while ((next < todo.size() || !running.empty())) {
-    // Start runs up to the job limit.
-    while (!gStop.load() && next < todo.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
-      const ChildRun& r = runs[todo[next]];
-      const pid_t pid = spawnChild(r, exe);
-      if (pid < 0) {
-        ++res.failed;
-        doneCost += r.cost;
-        if (progress) std::fprintf(progress, "\n[%s] cannot start %s\n", label.c_str(), r.dir.c_str());
-      } else {
-        running[pid] = todo[next];
-        started[pid] = std::chrono::steady_clock::now();
-      }
-      ++next;
-    }
-    if (reportNow) report(true), reportNow = false;
-    if (gStop.load()) {
-      for (auto& [pid, i] : running) kill(pid, SIGTERM);
-    }
-    if (running.empty()) break;
+  while (!pool.finishedAll()) {
+    pool.startUpTo(jobs);
+    if (reportNow) pool.report(true), reportNow = false;
+    if (gStop.load()) pool.stopAll();
+    if (pool.noneRunning()) break;
     int wstatus = 0;
     const pid_t pid = waitpid(-1, &wstatus, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const ChildRun& r = runs[running[pid]];
-      const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && runStatus(r.dir) == "completed";
-      if (ok) ++res.completed;
-      else if (!gStop.load()) {
-        ++res.failed;
-        if (progress)
-          std::fprintf(progress, "%s[%s] run failed (exit %d): %s (see %s/log.txt)\n", tty ? "\n" : "",
-                       label.c_str(), WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus),
-                       r.dir.c_str(), r.dir.c_str());
-      }
-      doneCost += r.cost;
-      running.erase(pid);
-      started.erase(pid);
+    if (pid > 0 && pool.owns(pid)) {
+      pool.finished(pid, wstatus);
       reportNow = true;  // after the free slot is refilled, so the line counts the new run
       continue;
     }
-    report(false);
+    pool.report(false);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  if (reportNow) report(true);
+  if (reportNow) pool.report(true);
+  RunnerResult res = pool.result();
   res.interrupted = gStop.load() != 0;
   std::signal(SIGINT, oldInt);
   std::signal(SIGTERM, oldTerm);
-  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (progress && tty) std::fprintf(progress, "\n");
+  res.wallSeconds = pool.elapsed();
+  if (progress && pool.tty()) std::fprintf(progress, "\n");
   return res;
 }
 

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/enum_names.h"
 #include "app/cli_args.h"
 #include "app/output_files.h"
 #include "app/scene_error.h"
@@ -141,7 +142,7 @@ class Study {
 
   // The shared initial state of one seed and model dimension, settled once (and cached).
   const std::vector<BeadState>& initial(Dimension dim, int seedOffset) {
-    const std::string key = std::string(dimensionWord(dim)) + "_seed" + std::to_string(base_.solver.seed + seedOffset);
+    const std::string key = std::string(nameOf(dim)) + "_seed" + std::to_string(base_.solver.seed + seedOffset);
     if (auto it = initial_.find(key); it != initial_.end()) return it->second;
     const std::string path = cells_ + "/initial_" + key + "_" + studyKey_ + ".csv";
     if (resume_ && fs::exists(path)) {
@@ -303,22 +304,11 @@ Scene defaultTradeoffScene() {
   return s;
 }
 
-int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
-  CliArgs args;
-  try {
-    args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth tradeoff: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
-  if (args.positional.size() > 1) {
-    std::fprintf(stderr, "%s", kUsage);
-    return 2;
-  }
-  const bool quick = args.has("--quick"), resume = args.has("--resume");
-  const StudyConfig cfg = configFor(quick);
-  Scene base;
-  std::string baseText;
+namespace {
+
+// The study's base scene: the scene file named on the command line, or defaultTradeoffScene(); with
+// the text the report gives for it. False after printing a scene error.
+bool readBaseScene(const CliArgs& args, Scene& base, std::string& baseText) {
   try {
     if (args.positional.empty()) {
       base = defaultTradeoffScene();
@@ -329,30 +319,27 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+    return false;
   }
-  base.inlet.enabled = false;
-  if (cfg.totalBeads > 0) {
-    // Scale every species to the study's bead count, keeping the mixture ratio.
-    int total = 0;
-    for (const Species& sp : base.species) total += sp.count;
-    int left = cfg.totalBeads;
-    for (std::size_t k = 0; k < base.species.size(); ++k) {
-      const int n = k + 1 == base.species.size() ? left
-                                                 : static_cast<int>(std::lround(Real(cfg.totalBeads) * base.species[k].count / std::max(total, 1)));
-      base.species[k].count = n;
-      left -= n;
-    }
-  }
-  if (cfg.settleTime >= 0) base.solver.settleTime = cfg.settleTime;
-  const std::string dir = args.value("--out", quick ? "outputs/tradeoff_quick" : "outputs/tradeoff");
-  std::error_code ec;
-  fs::create_directories(dir + "/cells", ec);
-  if (ec) {
-    std::fprintf(stderr, "error: cannot create %s/cells: %s\n", dir.c_str(), ec.message().c_str());
-    return 2;
-  }
+  return true;
+}
 
+// Every species scaled to totalBeads in all, keeping the mixture ratio (the last takes the rounding).
+void scaleToBeadCount(Scene& base, int totalBeads) {
+  int total = 0;
+  for (const Species& sp : base.species) total += sp.count;
+  int left = totalBeads;
+  for (std::size_t k = 0; k < base.species.size(); ++k) {
+    const int n = k + 1 == base.species.size() ? left
+                                               : static_cast<int>(std::lround(Real(totalBeads) * base.species[k].count / std::max(total, 1)));
+    base.species[k].count = n;
+    left -= n;
+  }
+}
+
+// What the report says about how the study was run, before any cell has run.
+StudyInfo studyInfo(const CliArgs& args, bool quick, const std::string& dir, const StudyConfig& cfg, const Scene& base,
+                    const std::string& baseText) {
   StudyInfo info;
   info.command = "sawtooth tradeoff";
   if (!args.positional.empty()) info.command += " " + args.positional[0];
@@ -371,45 +358,85 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
       "(InitialFill::Empty + addBead). Planar candidates start from the planar state of the same seed "
       "(same lattice sites and species, settled in the planar model) and are compared with the slab "
       "reference, so their distances include the model change.";
+  return info;
+}
 
+// The reference, the seed spread, then every grid candidate, publishing tradeoff.csv / .md (and the
+// plot every few candidates) as it goes. Throws SimError or std::runtime_error.
+void runStudy(const Scene& base, const StudyConfig& cfg, const std::string& dir, bool resume,
+              const std::string& baseText, StudyInfo& info) {
   const auto t0 = Clock::now();
-  try {
-    Study study(base, cfg, dir, resume);
-    info.impactSpeed = study.impactSpeed();
-    std::fprintf(stderr, "sawtooth tradeoff: %s, %s; expected impact speed %.3g m/s; output %s\n",
-                 quick ? "quick" : "full", baseText.c_str(), study.impactSpeed(), dir.c_str());
-    std::vector<TradeoffResult> results;
-    std::fprintf(stderr, "reference:\n");
-    results.push_back(study.run(referenceCandidate()));
-    study.setReference(results.back());
-    info.beads = results.back().beads;
-    std::fprintf(stderr, "seed spread (%d seeds):\n", cfg.seeds);
-    study.measureSpread();
-    info.spread = study.spread();
-    info.seedMeanQ = study.seedMeanQ();
-    // Cheapest first, so that an interrupted study has covered most of the grid; the report is
-    // rewritten after every candidate (the plot every few), so it is always current.
-    std::vector<TradeoffCandidate> grid = tradeoffGrid(quick);
-    std::vector<std::pair<Real, TradeoffCandidate>> byCost;
-    for (const TradeoffCandidate& c : grid) byCost.emplace_back(candidateDt(base, c), c);
-    std::stable_sort(byCost.begin(), byCost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    auto publish = [&](bool plot) {
-      scoreResults(results, info.spread);
-      info.studyWallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      writeFileAtomic(dir + "/tradeoff.csv", resultsCsv(results));
-      writeFileAtomic(dir + "/tradeoff.md", resultsMarkdown(results, info));
-      if (!plot) return;
-      try {
-        paretoPlot(results, dir + "/pareto.png");
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "warning: pareto.png not written: %s\n", e.what());
-      }
-    };
-    std::fprintf(stderr, "candidates (%zu, cheapest first):\n", byCost.size());
-    for (std::size_t k = 0; k < byCost.size(); ++k) {
-      results.push_back(study.run(byCost[k].second));
-      publish(k + 1 == byCost.size() || k % 8 == 7);
+  Study study(base, cfg, dir, resume);
+  info.impactSpeed = study.impactSpeed();
+  std::fprintf(stderr, "sawtooth tradeoff: %s, %s; expected impact speed %.3g m/s; output %s\n",
+               cfg.quick ? "quick" : "full", baseText.c_str(), study.impactSpeed(), dir.c_str());
+  std::vector<TradeoffResult> results;
+  std::fprintf(stderr, "reference:\n");
+  results.push_back(study.run(referenceCandidate()));
+  study.setReference(results.back());
+  info.beads = results.back().beads;
+  std::fprintf(stderr, "seed spread (%d seeds):\n", cfg.seeds);
+  study.measureSpread();
+  info.spread = study.spread();
+  info.seedMeanQ = study.seedMeanQ();
+  // Cheapest first, so that an interrupted study has covered most of the grid; the report is
+  // rewritten after every candidate (the plot every few), so it is always current.
+  std::vector<TradeoffCandidate> grid = tradeoffGrid(cfg.quick);
+  std::vector<std::pair<Real, TradeoffCandidate>> byCost;
+  for (const TradeoffCandidate& c : grid) byCost.emplace_back(candidateDt(base, c), c);
+  std::stable_sort(byCost.begin(), byCost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  auto publish = [&](bool plot) {
+    scoreResults(results, info.spread);
+    info.studyWallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    writeFileAtomic(dir + "/tradeoff.csv", resultsCsv(results));
+    writeFileAtomic(dir + "/tradeoff.md", resultsMarkdown(results, info));
+    if (!plot) return;
+    try {
+      paretoPlot(results, dir + "/pareto.png");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: pareto.png not written: %s\n", e.what());
     }
+  };
+  std::fprintf(stderr, "candidates (%zu, cheapest first):\n", byCost.size());
+  for (std::size_t k = 0; k < byCost.size(); ++k) {
+    results.push_back(study.run(byCost[k].second));
+    publish(k + 1 == byCost.size() || k % 8 == 7);
+  }
+}
+
+}  // namespace
+
+int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
+  CliArgs args;
+  try {
+    args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sawtooth tradeoff: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+  if (args.positional.size() > 1) {
+    std::fprintf(stderr, "%s", kUsage);
+    return 2;
+  }
+  const bool quick = args.has("--quick"), resume = args.has("--resume");
+  const StudyConfig cfg = configFor(quick);
+  Scene base;
+  std::string baseText;
+  if (!readBaseScene(args, base, baseText)) return 2;
+  base.inlet.enabled = false;
+  if (cfg.totalBeads > 0) scaleToBeadCount(base, cfg.totalBeads);
+  if (cfg.settleTime >= 0) base.solver.settleTime = cfg.settleTime;
+  const std::string dir = args.value("--out", quick ? "outputs/tradeoff_quick" : "outputs/tradeoff");
+  std::error_code ec;
+  fs::create_directories(dir + "/cells", ec);
+  if (ec) {
+    std::fprintf(stderr, "error: cannot create %s/cells: %s\n", dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+
+  StudyInfo info = studyInfo(args, quick, dir, cfg, base, baseText);
+  try {
+    runStudy(base, cfg, dir, resume, baseText, info);
   } catch (const SimError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 
+#include "app/enum_names.h"
 #include "sim/contact_params.h"
 #include "sim/stability.h"
 
@@ -39,23 +40,12 @@ const char* dampingShort(DampingMode m) {
 
 }  // namespace
 
-const char* integratorWord(Integrator i) { return i == Integrator::Gear5 ? "gear5" : "verlet"; }
-const char* dimensionWord(Dimension d) { return d == Dimension::Slab ? "slab" : "planar"; }
-const char* dampingWord(DampingMode m) {
-  switch (m) {
-    case DampingMode::PaperLiteral: return "paper_literal";
-    case DampingMode::PaperCalibrated: return "paper_calibrated";
-    case DampingMode::Tsuji: return "tsuji";
-  }
-  return "?";
-}
-
 std::string TradeoffCandidate::name() const {
   std::string n = reference ? "reference_" : "";
-  n += integratorWord(integrator);
+  n += nameOf(integrator);
   n += fixedDt > 0 ? "_dt" + shortNumber(fixedDt) : "_n" + shortNumber(stepsPerCollision);
   n += stiffnessCap > 0 ? "_cap" + shortNumber(stiffnessCap) : "_real";
-  n += std::string("_") + dimensionWord(dimension) + "_" + dampingShort(damping);
+  n += std::string("_") + nameOf(dimension) + "_" + dampingShort(damping);
   return n;
 }
 

@@ -1,4 +1,4 @@
-// The candidate settings of the speed/accuracy study (issue 4) and the Pareto front over them.
+// The candidate settings of the speed/accuracy study and the Pareto front over them.
 // A candidate is one point of integrator x steps per collision (or a fixed dt) x stiffness cap x model
 // dimension x damping mode. Its dt follows from the steps per collision through the Hertz contact time
 // of the shortest contact at the expected impact speed, with the cap applied (physics.md §2.4, §2.6):
@@ -53,9 +53,5 @@ std::vector<TradeoffCandidate> tradeoffGrid(bool quick);
 // point is on the front when no other point has cost <= and error <= with one of them strictly less.
 // Points with a non-finite cost or error are never on the front. Sorted by increasing cost.
 std::vector<std::size_t> paretoFront(const std::vector<double>& cost, const std::vector<double>& error);
-
-const char* integratorWord(Integrator i);   // "gear5", "verlet"
-const char* dimensionWord(Dimension d);     // "slab", "planar"
-const char* dampingWord(DampingMode m);     // "paper_literal", "paper_calibrated", "tsuji"
 
 }  // namespace saw

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "app/enum_names.h"
 #include "render/plot_backend.h"
 
 namespace saw {
@@ -23,21 +24,11 @@ std::string fmt(const char* f, double v) {
 
 std::string capText(Real cap) { return cap > 0 ? fmt("%.2g", cap) : "real"; }
 
-Integrator integratorFrom(const std::string& w) {
-  if (w == "gear5") return Integrator::Gear5;
-  if (w == "verlet") return Integrator::Verlet;
-  throw std::runtime_error("unknown integrator '" + w + "'");
-}
-Dimension dimensionFrom(const std::string& w) {
-  if (w == "slab") return Dimension::Slab;
-  if (w == "planar") return Dimension::Planar;
-  throw std::runtime_error("unknown dimension '" + w + "'");
-}
-DampingMode dampingFrom(const std::string& w) {
-  if (w == "paper_literal") return DampingMode::PaperLiteral;
-  if (w == "paper_calibrated") return DampingMode::PaperCalibrated;
-  if (w == "tsuji") return DampingMode::Tsuji;
-  throw std::runtime_error("unknown damping '" + w + "'");
+// A cached result's enum word; `what` names the field in the message.
+template <class E>
+E enumFrom(const std::string& w, const char* what) {
+  if (const std::optional<E> e = parse<E>(w)) return *e;
+  throw std::runtime_error("unknown " + std::string(what) + " '" + w + "'");
 }
 
 double need(const FlatJson& j, const std::string& key) {
@@ -64,12 +55,12 @@ FlatJson resultToJson(const TradeoffResult& r) {
   const TradeoffCandidate& c = r.candidate;
   j.set("name", r.name);
   j.set("reference", c.reference ? 1.0 : 0.0);
-  j.set("integrator", integratorWord(c.integrator));
+  j.set("integrator", nameOf(c.integrator));
   j.set("steps_per_collision_nominal", c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision);
   j.set("fixed_dt", c.fixedDt);
   j.set("stiffness_cap", c.stiffnessCap);
-  j.set("dimension", dimensionWord(c.dimension));
-  j.set("damping", dampingWord(c.damping));
+  j.set("dimension", nameOf(c.dimension));
+  j.set("damping", nameOf(c.damping));
   j.set("dt", r.dt);
   j.set("steps_apriori", r.stepsApriori);
   j.set("unresolved", r.unresolved ? 1.0 : 0.0);
@@ -108,12 +99,12 @@ TradeoffResult resultFromJson(const FlatJson& j) {
   TradeoffResult r;
   TradeoffCandidate& c = r.candidate;
   c.reference = need(j, "reference") != 0;
-  c.integrator = integratorFrom(j.str("integrator"));
+  c.integrator = enumFrom<Integrator>(j.str("integrator"), "integrator");
   c.fixedDt = j.num("fixed_dt", 0);
   c.stepsPerCollision = j.num("steps_per_collision_nominal", 0);
   c.stiffnessCap = need(j, "stiffness_cap");
-  c.dimension = dimensionFrom(j.str("dimension"));
-  c.damping = dampingFrom(j.str("damping"));
+  c.dimension = enumFrom<Dimension>(j.str("dimension"), "dimension");
+  c.damping = enumFrom<DampingMode>(j.str("damping"), "damping");
   r.name = j.str("name");
   r.dt = need(j, "dt");
   r.stepsApriori = need(j, "steps_apriori");
@@ -222,10 +213,10 @@ std::string resultsCsv(const std::vector<TradeoffResult>& results) {
   };
   for (const TradeoffResult& r : results) {
     const TradeoffCandidate& c = r.candidate;
-    std::vector<std::string> cells = {r.name, c.reference ? "1" : "0", integratorWord(c.integrator),
+    std::vector<std::string> cells = {r.name, c.reference ? "1" : "0", nameOf(c.integrator),
                                       num(c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision), num(r.dt),
-                                      num(r.stepsApriori), num(c.stiffnessCap), dimensionWord(c.dimension),
-                                      dampingWord(c.damping), r.unresolved ? "1" : "0", r.aborted ? "1" : "0",
+                                      num(r.stepsApriori), num(c.stiffnessCap), nameOf(c.dimension),
+                                      nameOf(c.damping), r.unresolved ? "1" : "0", r.aborted ? "1" : "0",
                                       num(r.endTime)};
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const bool has = k < r.restitution.size();
@@ -249,7 +240,10 @@ std::string resultsCsv(const std::vector<TradeoffResult>& results) {
   return s;
 }
 
-std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const StudyInfo& info) {
+namespace {
+
+// The reference first, then the candidates by increasing cost (a non-finite cost last).
+std::vector<std::size_t> reportOrder(const std::vector<TradeoffResult>& results) {
   std::vector<std::size_t> order(results.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -257,14 +251,10 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
     const double ca = results[a].costPerSimSecond, cb = results[b].costPerSimSecond;
     return (std::isfinite(ca) ? ca : kInf) < (std::isfinite(cb) ? cb : kInf);
   });
-  const TradeoffResult* ref = nullptr;
-  for (const TradeoffResult& r : results)
-    if (r.candidate.reference) ref = &r;
+  return order;
+}
 
-  std::string s = "# Speed against accuracy: the trade-off study\n\n";
-  s += "Measured on commit `" + info.commit + "`, " + info.machine + ", started " + info.started + "; the study took " +
-       fmt("%.0f", info.studyWallSeconds) + " s of wall time (this session's part; cached cells excluded).\n\n";
-  s += "Regenerate: `" + info.command + "`\n\n";
+void appendSetup(std::string& s, const std::vector<TradeoffResult>& results, const StudyInfo& info) {
   s += "## Setup\n\n";
   s += "- Base scene: " + info.baseScene + "; " + std::to_string(info.beads) + " beads, cell runs of " +
        fmt("%.3g", info.duration) + " s of shaking.\n";
@@ -295,15 +285,23 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
        "Aborted runs score ∞.\n";
   s += "- Cost = beads / (dt × particle-steps per second): wall seconds per simulated second on one core; the rate "
        "is the median of three timing bursts on the driven bed (the machine is shared and noisy).\n\n";
+}
 
+// The recommended setting, the cheapest acceptable one at the real moduli, the unresolved count and the
+// Pareto front.
+void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& results,
+                          const std::vector<std::size_t>& order) {
+  const TradeoffResult* ref = nullptr;
+  for (const TradeoffResult& r : results)
+    if (r.candidate.reference) ref = &r;
   s += "## Recommendation\n\n";
   const int rec = recommendedIndex(results);
   if (rec >= 0) {
     const TradeoffResult& r = results[rec];
     s += "Cheapest resolved setting with every error below its tolerance or the seed spread: **" + r.name + "** (" +
-         integratorWord(r.candidate.integrator) + ", dt = " + fmt("%.3g", r.dt) + " s, " + nText(r) +
+         nameOf(r.candidate.integrator) + ", dt = " + fmt("%.3g", r.dt) + " s, " + nText(r) +
          " steps per shortest collision, E'_cap = " + capText(r.candidate.stiffnessCap) + ", " +
-         dimensionWord(r.candidate.dimension) + ", " + dampingWord(r.candidate.damping) + "). Score " +
+         nameOf(r.candidate.dimension) + ", " + nameOf(r.candidate.damping) + "). Score " +
          fmt("%.2f", r.score) + " (limited by " + r.limitedBy + "), max overlap " +
          fmt("%.2g", 100 * r.cellMaxOverlapOverD) + " % of d in the cell and " +
          fmt("%.2g", 100 * r.dropMaxOverlapOverD) + " % in the head-on impacts, |Δe| ≤ " + fmt("%.2g", r.restitutionErrorMax) +
@@ -337,7 +335,10 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
       s += " " + results[i].name + " (" + fmt("%.3g", results[i].costPerSimSecond) + " s, " +
            fmt("%.2g", results[i].score) + ");";
   s += "\n\n";
+}
 
+void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& results,
+                        const std::vector<std::size_t>& order) {
   s += "## Results\n\n";
   s += "| candidate | N | dt [s] | E'_cap [Pa] | model | damping | max \\|Δe\\| | max δ/d | energy resid. | "
        "RMS Δq [pp] | Δ⟨q⟩ [pp] | RMS Δx_cm [mm] | M p-steps/s | cost [s/sim s] | score | limited by | front | "
@@ -349,7 +350,7 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
     // An aborted run's cell-run distances cover only its first moments: not shown.
     auto cell = [&](const char* f, double v) { return r.aborted ? std::string("–") : fmt(f, v); };
     s += "| " + r.name + " | " + nText(r) + " | " + fmt("%.3g", r.dt) + " | " + capText(c.stiffnessCap) + " | " +
-         dimensionWord(c.dimension) + " | " + dampingWord(c.damping) + " | " + fmt("%.2g", r.restitutionErrorMax) +
+         nameOf(c.dimension) + " | " + nameOf(c.damping) + " | " + fmt("%.2g", r.restitutionErrorMax) +
          " | " + fmt("%.2g", std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD)) + " | " +
          cell("%.2g", r.energyResidual) + " | " + cell("%.3g", r.rmsQ) + " | " + cell("%+.3g", r.meanQDiff) + " | " +
          cell("%.3g", 1e3 * r.rmsDxCm) + " | " + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " | " +
@@ -361,6 +362,19 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
        "|[E(t) − E(0)] − W + D| / (|W| + D) at the end of the cell run (the CSV also has the maximum over "
        "the run, which the first samples dominate, where |W| + D is still small). Files: tradeoff.csv (every column, per-pair e), "
        "pareto.png, cells/<name>.json (cache).\n";
+}
+
+}  // namespace
+
+std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const StudyInfo& info) {
+  const std::vector<std::size_t> order = reportOrder(results);
+  std::string s = "# Speed against accuracy: the trade-off study\n\n";
+  s += "Measured on commit `" + info.commit + "`, " + info.machine + ", started " + info.started + "; the study took " +
+       fmt("%.0f", info.studyWallSeconds) + " s of wall time (this invocation's part; cached cells excluded).\n\n";
+  s += "Regenerate: `" + info.command + "`\n\n";
+  appendSetup(s, results, info);
+  appendRecommendation(s, results, order);
+  appendResultsTable(s, results, order);
   return s;
 }
 

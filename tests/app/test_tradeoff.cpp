@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app/enum_names.h"
 #include "app/tradeoff_cache.h"
 #include "app/tradeoff_command.h"
 #include "app/tradeoff_grid.h"
@@ -65,10 +66,10 @@ TEST(TradeoffGrid, FullAndQuickGrids) {
     for (const TradeoffCandidate& c : g) {
       EXPECT_TRUE(names.insert(c.name()).second) << "duplicate " << c.name();
       EXPECT_FALSE(c.reference);
-      integrators.insert(integratorWord(c.integrator));
+      integrators.insert(nameOf(c.integrator));
       caps.insert(std::to_string(c.stiffnessCap));
-      dims.insert(dimensionWord(c.dimension));
-      damping.insert(dampingWord(c.damping));
+      dims.insert(nameOf(c.dimension));
+      damping.insert(nameOf(c.damping));
       const Real n = candidateStepsPerCollision(base, c);
       if (c.fixedDt == 0) {
         EXPECT_NEAR(n, c.stepsPerCollision, 1e-9) << c.name();
@@ -121,7 +122,7 @@ TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
     c.damping = DampingMode::Tsuji;
     const Scene s = candidateScene(base, c);
     const RestitutionResult wall = measureRestitution(s, 0, -1, 0.5);
-    SCOPED_TRACE(integratorWord(in));
+    SCOPED_TRACE(nameOf(in));
     ASSERT_FALSE(wall.aborted) << wall.abortReason;
     EXPECT_EQ(wall.label, "steel-wall");
     EXPECT_NEAR(wall.restitution, 0.700, 3e-3);
@@ -219,7 +220,7 @@ TEST(TradeoffCache, JsonAndStateRoundTrip) {
   EXPECT_EQ(again[1].omega, beads[1].omega);
 }
 
-// The whole --quick study (the smoke test the issue asks for; < 2 minutes on a loaded machine), then
+// The whole --quick study (a smoke test of every stage; < 2 minutes on a loaded machine), then
 // --resume, which must take every cell from the cache and write the same table.
 TEST(TradeoffQuick, WritesReportAndResumes) {
   namespace fs = std::filesystem;

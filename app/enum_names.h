@@ -1,0 +1,105 @@
+// The word of every scene enum, one table per enum: the YAML reader parses with it, and the resolved
+// scene, run.json, the trade-off files and `bench` print with it, so a word is spelled in one place.
+// Each table lists its words in the order the reader's "one of ..." message gives them.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace saw {
+
+template <class E>
+struct EnumWord {
+  E value;
+  const char* word;  // a literal: nameOf() hands it to printf and std::string alike
+};
+
+// Specialised below for each enum: `table`, one entry per enumerator.
+template <class E>
+struct EnumNames;
+
+template <>
+struct EnumNames<ToothOrientation> {
+  static constexpr std::array<EnumWord<ToothOrientation>, 2> table{
+      {{ToothOrientation::SteepLeft, "steep_left"}, {ToothOrientation::SteepRight, "steep_right"}}};
+};
+
+template <>
+struct EnumNames<RestitutionMixing> {
+  static constexpr std::array<EnumWord<RestitutionMixing>, 3> table{{{RestitutionMixing::Geometric, "geometric"},
+                                                                     {RestitutionMixing::Arithmetic, "arithmetic"},
+                                                                     {RestitutionMixing::Min, "min"}}};
+};
+
+template <>
+struct EnumNames<DriveDirection> {
+  static constexpr std::array<EnumWord<DriveDirection>, 2> table{
+      {{DriveDirection::Horizontal, "horizontal"}, {DriveDirection::Vertical, "vertical"}}};
+};
+
+template <>
+struct EnumNames<Dimension> {
+  static constexpr std::array<EnumWord<Dimension>, 2> table{{{Dimension::Slab, "slab"}, {Dimension::Planar, "planar"}}};
+};
+
+template <>
+struct EnumNames<DampingMode> {
+  static constexpr std::array<EnumWord<DampingMode>, 3> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
+                                                               {DampingMode::PaperLiteral, "paper_literal"},
+                                                               {DampingMode::Tsuji, "tsuji"}}};
+};
+
+template <>
+struct EnumNames<KnReading> {
+  static constexpr std::array<EnumWord<KnReading>, 2> table{
+      {{KnReading::Hertz, "hertz"}, {KnReading::LiteralOcr, "literal_ocr"}}};
+};
+
+template <>
+struct EnumNames<Integrator> {
+  static constexpr std::array<EnumWord<Integrator>, 2> table{
+      {{Integrator::Gear5, "gear5"}, {Integrator::Verlet, "verlet"}}};
+};
+
+// The word of e. Every enumerator has one (EnumNamesTest checks each table is complete).
+template <class E>
+constexpr const char* nameOf(E e) {
+  for (const EnumWord<E>& w : EnumNames<E>::table)
+    if (w.value == e) return w.word;
+  return "?";
+}
+
+// The enumerator whose word is exactly `word`, or nothing.
+template <class E>
+constexpr std::optional<E> parse(std::string_view word) {
+  for (const EnumWord<E>& w : EnumNames<E>::table)
+    if (word == w.word) return w.value;
+  return std::nullopt;
+}
+
+// The valid words, in table order (for "one of ..." and "did you mean").
+template <class E>
+std::vector<std::string> wordsOf() {
+  std::vector<std::string> words;
+  for (const EnumWord<E>& w : EnumNames<E>::table) words.emplace_back(w.word);
+  return words;
+}
+
+// The table as (word, value) pairs, the form MapReader::choice takes.
+template <class E>
+std::vector<std::pair<std::string, E>> wordTable() {
+  std::vector<std::pair<std::string, E>> pairs;
+  for (const EnumWord<E>& w : EnumNames<E>::table) pairs.emplace_back(w.word, w.value);
+  return pairs;
+}
+
+// "a, b or c": the words joined as the reader's and the command line's messages list them.
+std::string wordList(const std::vector<std::string>& words);
+
+}  // namespace saw

@@ -1,0 +1,72 @@
+// The enum word tables: each complete and one-to-one, parse() the inverse of nameOf(), and every word
+// read by the scene reader, written back by resolvedSceneJson and listed in the reader's error message.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/enum_names.h"
+#include "app/scene_reader.h"
+
+namespace saw {
+namespace {
+
+// every: all enumerators of E, listed by hand, so that an enumerator missing from its table fails here.
+template <class E>
+void expectWords(const std::vector<E>& every, const std::string& section, const std::string& key,
+                 const std::function<E(const Scene&)>& field) {
+  SCOPED_TRACE(section + "." + key);
+  EXPECT_EQ(EnumNames<E>::table.size(), every.size());
+  std::set<std::string> words;
+  for (E e : every) {
+    const std::string w = nameOf(e);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second) << "word '" << w << "' twice";
+    ASSERT_TRUE(parse<E>(w).has_value()) << w;
+    EXPECT_EQ(*parse<E>(w), e) << w;
+    // The reader takes the word, and the resolved scene writes it back.
+    const Scene s = readSceneFromString("name: t\n" + section + ":\n  " + key + ": " + w + "\n", "t.yaml");
+    EXPECT_EQ(field(s), e) << w;
+    EXPECT_NE(resolvedSceneJson(s).find("\"" + key + "\": \"" + w + "\""), std::string::npos) << w;
+  }
+  EXPECT_FALSE(parse<E>("").has_value());
+  EXPECT_FALSE(parse<E>(std::string(nameOf(every[0])) + "x").has_value());
+  // A wrong word: the reader lists the table's words in table order.
+  try {
+    readSceneFromString("name: t\n" + section + ":\n  " + key + ": nonsense\n", "t.yaml");
+    ADD_FAILURE() << "'nonsense' was accepted";
+  } catch (const SceneError& err) {
+    const std::string expected = "one of " + wordList(wordsOf<E>());
+    EXPECT_NE(std::string(err.what()).find(expected), std::string::npos) << err.what();
+  }
+}
+
+TEST(EnumNames, EveryTableIsCompleteAndMatchesTheReader) {
+  expectWords<ToothOrientation>({ToothOrientation::SteepLeft, ToothOrientation::SteepRight}, "container",
+                                "orientation", [](const Scene& s) { return s.container.orientation; });
+  expectWords<RestitutionMixing>({RestitutionMixing::Geometric, RestitutionMixing::Arithmetic, RestitutionMixing::Min},
+                                 "friction", "restitution_mixing", [](const Scene& s) { return s.friction.mixing; });
+  expectWords<DriveDirection>({DriveDirection::Horizontal, DriveDirection::Vertical}, "drive", "direction",
+                              [](const Scene& s) { return s.drive.direction; });
+  expectWords<Dimension>({Dimension::Slab, Dimension::Planar}, "model", "dimension",
+                         [](const Scene& s) { return s.model.dimension; });
+  expectWords<DampingMode>({DampingMode::PaperLiteral, DampingMode::PaperCalibrated, DampingMode::Tsuji}, "model",
+                           "damping", [](const Scene& s) { return s.model.damping; });
+  expectWords<KnReading>({KnReading::Hertz, KnReading::LiteralOcr}, "model", "kn_reading",
+                         [](const Scene& s) { return s.model.knReading; });
+  expectWords<Integrator>({Integrator::Gear5, Integrator::Verlet}, "solver", "integrator",
+                          [](const Scene& s) { return s.solver.integrator; });
+}
+
+TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
+  EXPECT_EQ(wordList({}), "");
+  EXPECT_EQ(wordList({"a"}), "a");
+  EXPECT_EQ(wordList({"a", "b"}), "a or b");
+  EXPECT_EQ(wordList({"a", "b", "c"}), "a, b or c");
+  EXPECT_EQ(wordList(wordsOf<DampingMode>()), "paper_calibrated, paper_literal or tsuji");
+}
+
+}  // namespace
+}  // namespace saw
