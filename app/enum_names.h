@@ -67,7 +67,7 @@ struct EnumNames<Integrator> {
       {{Integrator::Gear5, "gear5"}, {Integrator::Verlet, "verlet"}}};
 };
 
-// The word of e. Every enumerator has one (EnumNamesTest checks each table is complete).
+// The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).
 template <class E>
 constexpr const char* nameOf(E e) {
   for (const EnumWord<E>& w : EnumNames<E>::table)
