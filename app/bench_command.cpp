@@ -3,11 +3,13 @@
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "app/cli_args.h"
 #include "app/command_usage.h"
+#include "app/enum_names.h"
 #include "render/render_bench.h"
 #include "sim/world.h"
 
@@ -77,62 +79,57 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   return r;
 }
 
-}  // namespace
-
-int runBenchCommand(const std::vector<std::string>& rawArgs) {
+struct BenchOptions {
   bool json = false;
   int threads = 1;
   long steps = 10000;
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
-  try {
-    const CliArgs args =
-        parseCliArgs(rawArgs, {"--threads", "--steps", "--integrator", "--sizes"}, {"--json", "--planar"});
-    if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
-    json = args.has("--json");
-    dim = args.has("--planar") ? Dimension::Planar : Dimension::Slab;
-    threads = static_cast<int>(integerOption("--threads", args.value("--threads", "1"), 1, 1024));
-    steps = integerOption("--steps", args.value("--steps", "10000"), 1, 1000000000);
-    const std::string integrator = args.value("--integrator", "verlet");
-    if (integrator != "verlet" && integrator != "gear5")
-      throw std::invalid_argument("--integrator expects verlet or gear5, found '" + integrator + "'");
-    integ = integrator == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
-    if (args.options.count("--sizes")) {
-      sizes.clear();
-      for (const std::string& item : splitCommaList(args.value("--sizes", "")))
-        sizes.push_back(static_cast<int>(integerOption("--sizes", item, 2, 1000000)));
-      if (sizes.empty()) throw std::invalid_argument("--sizes expects a comma-separated list of bead counts");
-    }
-  } catch (const std::invalid_argument& e) {
-    return usageError("bench", e.what());
+};
+
+// The options of `sawtooth bench`. Throws std::invalid_argument naming the bad argument.
+BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
+  BenchOptions o;
+  const CliArgs args =
+      parseCliArgs(rawArgs, {"--threads", "--steps", "--integrator", "--sizes"}, {"--json", "--planar"});
+  if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
+  o.json = args.has("--json");
+  o.dim = args.has("--planar") ? Dimension::Planar : Dimension::Slab;
+  o.threads = static_cast<int>(integerOption("--threads", args.value("--threads", "1"), 1, 1024));
+  o.steps = integerOption("--steps", args.value("--steps", "10000"), 1, 1000000000);
+  const std::string integrator = args.value("--integrator", nameOf(Integrator::Verlet));
+  const std::optional<Integrator> integ = parse<Integrator>(integrator);
+  if (!integ)
+    throw std::invalid_argument("--integrator expects " + wordList(wordsOf<Integrator>()) + ", found '" +
+                                integrator + "'");
+  o.integ = *integ;
+  if (args.options.count("--sizes")) {
+    o.sizes.clear();
+    for (const std::string& item : splitCommaList(args.value("--sizes", "")))
+      o.sizes.push_back(static_cast<int>(integerOption("--sizes", item, 2, 1000000)));
+    if (o.sizes.empty()) throw std::invalid_argument("--sizes expects a comma-separated list of bead counts");
   }
-  std::vector<BenchRow> rows;
-  for (int n : sizes) {
-    rows.push_back(measure(n, integ, dim, threads, steps));
-    if (!rows.back().abortReason.empty()) {
-      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
-                   rows.back().abortReason.c_str());
-      return 3;
-    }
+  return o;
+}
+
+void printBenchJson(const std::vector<BenchRow>& rows, int threads) {
+  std::printf("[\n");
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const BenchRow& r = rows[k];
+    std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
+                "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f, \"neighbour_builds\": %ld",
+                r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall, r.builds);
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+      std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
+    std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
   }
-  if (json) {
-    std::printf("[\n");
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const BenchRow& r = rows[k];
-      std::printf("  {\"n_beads\": %d, \"particle_steps_per_s\": %.0f, \"cpu_particle_steps_per_s\": %.0f, "
-                  "\"steps\": %ld, \"threads\": %d, \"wall_s\": %.4f, \"neighbour_builds\": %ld",
-                  r.n, r.particleStepsPerSecond, r.cpuParticleStepsPerSecond, r.steps, threads, r.wall, r.builds);
-      for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-        std::printf(", \"%s_s\": %.4f", kStageNames[s], r.profile.seconds[s]);
-      std::printf("}%s\n", k + 1 < rows.size() ? "," : "");
-    }
-    std::printf("]\n");
-    return 0;
-  }
+  std::printf("]\n");
+}
+
+void printBenchTable(const std::vector<BenchRow>& rows, const BenchOptions& o) {
   std::printf("sawtooth bench: LIGGGHTS peer scene, dt = 1e-5 s, %ld steps, %d thread(s), %s, %s\n",
-              steps, threads, integ == Integrator::Gear5 ? "gear5" : "verlet",
-              dim == Dimension::Slab ? "slab" : "planar");
+              o.steps, o.threads, nameOf(o.integ), nameOf(o.dim));
   std::printf("%7s %14s %14s", "N", "M p-steps/s", "(CPU-time)");
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) std::printf(" %11s", kStageNames[s]);
   std::printf(" %11s\n", "steps/build");
@@ -143,6 +140,28 @@ int runBenchCommand(const std::vector<std::string>& rawArgs) {
       std::printf(" %10.1f%%", tot > 0 ? 100 * r.profile.seconds[s] / tot : 0);
     std::printf(" %11.0f\n", r.builds > 0 ? static_cast<double>(r.steps) / r.builds : 0.0);
   }
+}
+
+}  // namespace
+
+int runBenchCommand(const std::vector<std::string>& args) {
+  std::optional<BenchOptions> o;
+  try {
+    o = parseBenchArgs(args);
+  } catch (const std::invalid_argument& e) {
+    return usageError("bench", e.what());
+  }
+  std::vector<BenchRow> rows;
+  for (int n : o->sizes) {
+    rows.push_back(measure(n, o->integ, o->dim, o->threads, o->steps));
+    if (!rows.back().abortReason.empty()) {
+      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
+                   rows.back().abortReason.c_str());
+      return 3;
+    }
+  }
+  if (o->json) printBenchJson(rows, o->threads);
+  else printBenchTable(rows, *o);
   return 0;
 }
 

@@ -54,8 +54,4 @@ std::vector<TradeoffCandidate> tradeoffGrid(bool quick);
 // Points with a non-finite cost or error are never on the front. Sorted by increasing cost.
 std::vector<std::size_t> paretoFront(const std::vector<double>& cost, const std::vector<double>& error);
 
-const char* integratorWord(Integrator i);   // "gear5", "verlet"
-const char* dimensionWord(Dimension d);     // "slab", "planar"
-const char* dampingWord(DampingMode m);     // "paper_literal", "paper_calibrated", "tsuji"
-
 }  // namespace saw

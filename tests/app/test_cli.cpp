@@ -96,7 +96,7 @@ TEST(Cli, BadOptionValuesSayWhatWasExpected) {
   EXPECT_TRUE(contains(t.err, "--threads expects an integer from 1 to 1024, found 'two'")) << t.err;
   const Outcome i = sawtooth("bench --integrator rk4");
   EXPECT_EQ(i.code, 2);
-  EXPECT_TRUE(contains(i.err, "--integrator expects verlet or gear5, found 'rk4'")) << i.err;
+  EXPECT_TRUE(contains(i.err, "--integrator expects gear5 or verlet, found 'rk4'")) << i.err;
   const Outcome j = sawtooth("sweep scene.yaml --jobs 0");
   EXPECT_EQ(j.code, 2);
   EXPECT_TRUE(contains(j.err, "--jobs expects an integer from 1")) << j.err;
