@@ -27,6 +27,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: run.json and the other JSON files
 
 # --- sim: the DEM solver. Eigen (and OpenMP for optional threads) only. -----------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
@@ -54,7 +55,7 @@ endif()
 file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
 add_library(sawtooth_app STATIC ${APP_LIB_SOURCES})
-target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp)
+target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET sawtooth_render)
   target_link_libraries(sawtooth_app PUBLIC sawtooth_render)
 endif()

@@ -1,11 +1,13 @@
 #include "app/bench_command.h"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
-#include <cstring>
+#include <ctime>
 #include <string>
 
+#include "app/usage_error.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -83,29 +85,42 @@ int runBenchCommand(const std::vector<std::string>& args) {
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
+  constexpr const char* kUsage =
+      "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar] [--sizes 500,1000]";
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "sawtooth bench: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value", kUsage);
       return args[++i];
     };
+    // A positive whole number, or a usage error naming the option and what was given.
+    auto count = [&](const std::string& v, long most) {
+      long n = 0;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+      if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < 1 || n > most)
+        throw UsageError(a + ": expected a whole number in 1.." + std::to_string(most) + ", found '" + v + "'", kUsage);
+      return n;
+    };
     if (a == "--json") json = true;
-    else if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--steps") steps = std::stol(value());
-    else if (a == "--integrator") integ = value() == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
-    else if (a == "--planar") dim = Dimension::Planar;
+    else if (a == "--threads") threads = static_cast<int>(count(value(), 1024));
+    else if (a == "--steps") steps = count(value(), 1000000000L);
+    else if (a == "--integrator") {
+      const std::string v = value();
+      if (v != "verlet" && v != "gear5")
+        throw UsageError("--integrator: expected verlet or gear5, found '" + v + "'", kUsage);
+      integ = v == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
+    } else if (a == "--planar") dim = Dimension::Planar;
     else if (a == "--sizes") {
       sizes.clear();
-      std::string v = value();
-      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(tok));
+      const std::string v = value();
+      std::size_t from = 0;
+      while (from <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', from), v.size());
+        sizes.push_back(static_cast<int>(count(v.substr(from, comma - from), 10000000)));
+        from = comma + 1;
+      }
     } else {
-      std::fprintf(stderr,
-                   "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
-                   "[--planar] [--sizes 500,1000]\n");
-      return 2;
+      throw UsageError("unknown option '" + a + "'", kUsage);
     }
   }
   std::vector<BenchRow> rows;

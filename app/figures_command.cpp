@@ -10,10 +10,11 @@
 #include "app/figures_compose.h"
 #include "app/figures_plan.h"
 #include "app/figures_report.h"
+#include "app/json_file.h"
 #include "app/output_files.h"
 #include "app/provenance.h"
-#include "app/scene_error.h"
 #include "app/sweep_runner.h"
+#include "app/usage_error.h"
 
 namespace fs = std::filesystem;
 
@@ -48,9 +49,8 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
     ctx.jobs = std::atoi(j.c_str());
     if (ctx.jobs < 1 || j.find_first_not_of("0123456789") != std::string::npos)
       throw std::invalid_argument("--jobs expects a positive integer, found '" + j + "'");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth figures: %s\n%s", e.what(), kUsage);
-    return 2;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what(), kUsage);
   }
   ctx.outDir = args.value("--out", ctx.quick ? "outputs/paper-quick" : "outputs/paper");
   ctx.scenesDir = args.value("--scenes", defaultScenesDir());
@@ -59,12 +59,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
       args.value("--report", (!ctx.quick && allFigures) ? std::string("REPRODUCTION.md") : ctx.outDir + "/REPRODUCTION.md");
 
   // Plan everything first: a bad scene fails here, before any run starts.
-  try {
-    planFigures(ctx);
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  planFigures(ctx);
   std::vector<ChildRun> all;
   for (auto& [stem, s] : ctx.sweeps) {
     if (!args.has("--compose-only")) writeFrozenScene(s.plan);
@@ -87,16 +82,21 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const std::string phasePath = ctx.outDir + "/last_run_phase.json";
   if (r.completed > 0) {
     fs::create_directories(ctx.outDir);
-    char b[256];
-    std::snprintf(b, sizeof b, "{\"wall_s\": %.1f, \"jobs\": %d, \"completed\": %d, \"reused\": %d, \"failed\": %d}\n",
-                  r.wallSeconds, ctx.jobs, r.completed, r.reused, r.failed);
-    writeFileAtomic(phasePath, b);
+    const nlohmann::ordered_json phase = {{"wall_s", std::round(r.wallSeconds * 10) / 10},
+                                          {"jobs", ctx.jobs},
+                                          {"completed", r.completed},
+                                          {"reused", r.reused},
+                                          {"failed", r.failed}};
+    writeFileAtomic(phasePath, jsonFileText(phase));
   }
-  if (const std::string j = readFileOrEmpty(phasePath); !j.empty()) {
-    const int completed = std::atoi(jsonField(j, "completed").c_str()), reused = std::atoi(jsonField(j, "reused").c_str());
-    ctx.lastRunPhase = formatDuration(std::atof(jsonField(j, "wall_s").c_str())) + " wall with " +
-                       jsonField(j, "jobs") + " jobs, " + std::to_string(completed) + " runs simulated, " +
-                       std::to_string(reused) + " reused (" + phasePath + ")";
+  if (const nlohmann::json j = readJsonFileOrNull(phasePath); !j.is_null()) {
+    const auto count = [&](const char* key) {
+      const double v = jsonNumber(j, {key});
+      return std::isfinite(v) ? static_cast<long>(v) : 0L;
+    };
+    ctx.lastRunPhase = formatDuration(jsonNumber(j, {"wall_s"})) + " wall with " + std::to_string(count("jobs")) +
+                       " jobs, " + std::to_string(count("completed")) + " runs simulated, " +
+                       std::to_string(count("reused")) + " reused (" + phasePath + ")";
   }
   std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
                formatDuration(r.wallSeconds).c_str());

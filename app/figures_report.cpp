@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/json_file.h"
 #include "app/scene_reader.h"
 #include "app/sweep_runner.h"
 #include "sim/contact_params.h"
@@ -359,10 +360,11 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   std::string setting = "(no runs)";
   for (const auto& [stem, s] : ctx.sweeps) {
     for (const RunSummary& r : s.rows) {
-      const std::string j = readFileOrEmpty(s.plan.outDir + "/" + r.folder + "/run.json");
-      const std::string ov = jsonField(j, "max_overlap_over_d"), st = jsonField(j, "min_steps_per_collision");
-      if (!ov.empty() && ov != "null") worstOverlap = std::max(worstOverlap, std::atof(ov.c_str()));
-      if (!st.empty() && st != "null") fewestSteps = std::min(fewestSteps, std::atof(st.c_str()));
+      const nlohmann::json j = readJsonFileOrNull(s.plan.outDir + "/" + r.folder + "/run.json");
+      const double ov = jsonNumber(j, {"diagnostics", "max_overlap_over_d"});
+      const double st = jsonNumber(j, {"diagnostics", "min_steps_per_collision"});
+      if (!std::isnan(ov)) worstOverlap = std::max(worstOverlap, ov);
+      if (!std::isnan(st)) fewestSteps = std::min(fewestSteps, st);
     }
     if (setting != "(no runs)") continue;
     const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);

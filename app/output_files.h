@@ -6,15 +6,14 @@
 #include <cstdio>
 #include <string>
 
+#include "render/series_table.h"
 #include "sim/sample.h"
 #include "sim/world.h"
 
 namespace saw {
 
-// Header of series.csv: the contract columns first, then extras.
-extern const char* const kSeriesHeader;
-
-// Streams series.csv to series.csv.tmp; finish() renames it into place (also after an abort).
+// Streams series.csv (columns and row format: render/series_table.h) to series.csv.tmp; finish()
+// renames it into place (also after an abort). Throws IoError when the file cannot be created.
 class SeriesWriter {
  public:
   explicit SeriesWriter(const std::string& path);
@@ -27,17 +26,21 @@ class SeriesWriter {
   std::FILE* f_ = nullptr;
 };
 
-std::string formatSampleRow(const Sample& s);
+// One series.csv row (formatSeriesRow at series.csv's precision).
+inline std::string formatSampleRow(const Sample& s) { return formatSeriesRow(s); }
 
-// Write text to path atomically (path.tmp, then rename). Throws std::runtime_error on I/O failure.
+// Write text to path atomically (path.tmp, then rename). Throws IoError (render/io_error.h) on failure.
 void writeFileAtomic(const std::string& path, const std::string& text);
 
-// id,species,x,y,z,vx,vy,vz,wx,wy,wz in the container frame, species by name.
+// The particle state file of the world (app/particle_csv.h: id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,
+// species_id in the container frame, %.17g), rows in id order.
 std::string particlesCsv(const World& w);
 
 // Name of a snapshot file for time t: particles_<t>.csv with t as %.3f.
 std::string snapshotName(const char* prefix, Real t, const char* ext);
 
+// The scene hash of run.json and of every PNG's sawtooth:scene-hash chunk: FNV-1a 64 (sim/hash.h) of
+// the resolved scene JSON, 16 hex digits.
 std::string sceneHashHex(const std::string& resolvedJson);
 
 }  // namespace saw

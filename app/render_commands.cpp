@@ -9,7 +9,10 @@
 #include <regex>
 #include <sstream>
 
+#include "app/output_files.h"
+#include "app/particle_state_io.h"
 #include "app/scene_reader.h"
+#include "app/usage_error.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
@@ -76,11 +79,7 @@ Parsed parse(const std::vector<std::string>& args, const std::vector<std::string
   return p;
 }
 
-int usage(const char* line, const std::string& why) {
-  if (!why.empty()) std::fprintf(stderr, "error: %s\n", why.c_str());
-  std::fprintf(stderr, "usage: %s\n", line);
-  return 2;
-}
+[[noreturn]] void usage(const char* line, const std::string& why) { throw UsageError(why, line); }
 
 std::optional<long> toInt(const std::string& s) {
   char* end = nullptr;
@@ -118,68 +117,60 @@ constexpr const char* kCompareUsage =
 
 int runRenderCommand(const std::vector<std::string>& args) {
   const Parsed p = parse(args, {"scene", "out", "width", "height", "frame", "time", "supersample", "set"}, {"no-caption"});
-  if (!p.error.empty()) return usage(kRenderUsage, p.error);
-  if (p.positional.size() != 1) return usage(kRenderUsage, "expected one particle state file");
-  if (!p.has("scene") || !p.has("out")) return usage(kRenderUsage, "--scene and --out are required");
+  if (!p.error.empty()) usage(kRenderUsage, p.error);
+  if (p.positional.size() != 1) usage(kRenderUsage, "expected one particle state file");
+  if (!p.has("scene") || !p.has("out")) usage(kRenderUsage, "--scene and --out are required");
   const std::string statePath = p.positional[0], outPath = p.get("out");
   const std::string frame = p.get("frame", "lab");
-  if (frame != "lab" && frame != "container") return usage(kRenderUsage, "--frame must be lab or container");
-  try {
-    // Scene (overrides from --set), then the picture size and frame from the options.
-    std::vector<std::string> overrides;
-    if (auto it = p.options.find("set"); it != p.options.end()) overrides = it->second;
-    Scene scene = readScene(p.get("scene"), overrides);
-    FrameStyle style = FrameStyle::fromScene(scene);
-    for (const char* key : {"width", "height", "supersample"}) {
-      if (!p.has(key)) continue;
-      const auto v = toInt(p.get(key));
-      if (!v || *v < 1 || *v > 16384) return usage(kRenderUsage, std::string("--") + key + " must be a positive integer");
-      (std::string(key) == "width" ? style.width : std::string(key) == "height" ? style.height : style.supersample) =
-          static_cast<int>(*v);
-    }
-    style.labFrame = frame == "lab";
-
-    // Time: --time, else the t in particles_<t>.csv, else 0.
-    Real t = 0;
-    if (p.has("time")) {
-      const auto v = toReal(p.get("time"));
-      if (!v) return usage(kRenderUsage, "--time must be a number of seconds");
-      t = *v;
-    } else {
-      std::smatch m;
-      const std::string name = std::filesystem::path(statePath).filename().string();
-      if (std::regex_match(name, m, std::regex(R"(particles_([-+0-9.eE]+)\.csv)"))) t = std::strtod(m[1].str().c_str(), nullptr);
-    }
-
-    // Draw the state and write it with its provenance.
-    const ParticleState state = readParticleCsv(statePath, scene);
-    const ContainerOutline outline = buildOutline(scene, t);
-    const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
-    FrameRenderer renderer(style);
-    Image img = renderer.render(view);
-    if (!p.flag("no-caption")) {
-      TextOverlay text;
-      AnnotationOptions a;
-      a.qInset = false;
-      annotateFrame(img, view, text, a);
-    }
-    writePng(outPath, img, provenanceChunks(scene.name, fnv1a64Hex(resolvedSceneJson(scene)), t));
-    std::printf("wrote %s (%zu beads, t = %.3f s, %s frame)\n", outPath.c_str(), state.size(), t, frame.c_str());
-    return 0;
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+  if (frame != "lab" && frame != "container") usage(kRenderUsage, "--frame must be lab or container");
+  // Scene (overrides from --set), then the picture size and frame from the options.
+  std::vector<std::string> overrides;
+  if (auto it = p.options.find("set"); it != p.options.end()) overrides = it->second;
+  Scene scene = readScene(p.get("scene"), overrides);
+  FrameStyle style = FrameStyle::fromScene(scene);
+  for (const char* key : {"width", "height", "supersample"}) {
+    if (!p.has(key)) continue;
+    const auto v = toInt(p.get(key));
+    if (!v || *v < 1 || *v > 16384) usage(kRenderUsage, std::string("--") + key + " must be a positive integer");
+    (std::string(key) == "width" ? style.width : std::string(key) == "height" ? style.height : style.supersample) =
+        static_cast<int>(*v);
   }
+  style.labFrame = frame == "lab";
+
+  // Time: --time, else the t in particles_<t>.csv, else 0.
+  Real t = 0;
+  if (p.has("time")) {
+    const auto v = toReal(p.get("time"));
+    if (!v) usage(kRenderUsage, "--time must be a number of seconds");
+    t = *v;
+  } else {
+    std::smatch m;
+    const std::string name = std::filesystem::path(statePath).filename().string();
+    if (std::regex_match(name, m, std::regex(R"(particles_([-+0-9.eE]+)\.csv)"))) t = std::strtod(m[1].str().c_str(), nullptr);
+  }
+
+  // Draw the state and write it with its provenance.
+  const ParticleState state = readParticleState(statePath, scene);
+  const ContainerOutline outline = buildOutline(scene, t);
+  const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
+  FrameRenderer renderer(style);
+  Image img = renderer.render(view);
+  if (!p.flag("no-caption")) {
+    TextOverlay text;
+    AnnotationOptions a;
+    a.qInset = false;
+    annotateFrame(img, view, text, a);
+  }
+  writePng(outPath, img, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
+  std::printf("wrote %s (%zu beads, t = %.3f s, %s frame)\n", outPath.c_str(), state.size(), t, frame.c_str());
+  return 0;
 }
 
 int runPlotCommand(const std::vector<std::string>& args) {
   const Parsed p = parse(args, {"x", "y", "err", "out", "labels", "title"}, {});
-  if (!p.error.empty()) return usage(kPlotUsage, p.error);
-  if (p.positional.empty()) return usage(kPlotUsage, "expected at least one series file");
-  if (!p.has("y") || !p.has("out")) return usage(kPlotUsage, "--y and --out are required");
+  if (!p.error.empty()) usage(kPlotUsage, p.error);
+  if (p.positional.empty()) usage(kPlotUsage, "expected at least one series file");
+  if (!p.has("y") || !p.has("out")) usage(kPlotUsage, "--y and --out are required");
   SeriesPlotRequest r;
   r.xColumn = p.get("x", "t");
   r.yColumn = p.get("y");
@@ -188,86 +179,62 @@ int runPlotCommand(const std::vector<std::string>& args) {
   if (p.has("labels")) {
     r.labels = splitComma(p.get("labels"));
     if (r.labels.size() != p.positional.size())
-      return usage(kPlotUsage, "--labels has " + std::to_string(r.labels.size()) + " entries for " +
-                                   std::to_string(p.positional.size()) + " files");
+      usage(kPlotUsage, "--labels has " + std::to_string(r.labels.size()) + " entries for " +
+                            std::to_string(p.positional.size()) + " files");
   }
-  try {
-    for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-    plotSeries(r, p.get("out"));
-    std::printf("wrote %s\n", p.get("out").c_str());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
+  plotSeries(r, p.get("out"));
+  std::printf("wrote %s\n", p.get("out").c_str());
+  return 0;
 }
 
 int runPanelCommand(const std::vector<std::string>& args) {
   const Parsed p = parse(args, {"out", "cols", "gap"}, {"letters"});
-  if (!p.error.empty()) return usage(kPanelUsage, p.error);
-  if (p.positional.empty() || !p.has("out")) return usage(kPanelUsage, "expected images and --out");
+  if (!p.error.empty()) usage(kPanelUsage, p.error);
+  if (p.positional.empty() || !p.has("out")) usage(kPanelUsage, "expected images and --out");
   PanelOptions o;
   o.letters = p.flag("letters");
   if (p.has("cols")) {
     const auto v = toInt(p.get("cols"));
-    if (!v || *v < 1) return usage(kPanelUsage, "--cols must be a positive integer");
+    if (!v || *v < 1) usage(kPanelUsage, "--cols must be a positive integer");
     o.columns = static_cast<int>(*v);
   }
   if (p.has("gap")) {
     const auto v = toInt(p.get("gap"));
-    if (!v || *v < 0 || *v > 1000) return usage(kPanelUsage, "--gap must be 0..1000 pixels");
+    if (!v || *v < 0 || *v > 1000) usage(kPanelUsage, "--gap must be 0..1000 pixels");
     o.gap = static_cast<int>(*v);
   }
-  try {
-    std::vector<Image> images;
-    for (const std::string& f : p.positional) images.push_back(readPng(f).image);
-    TextOverlay text;
-    writePng(p.get("out"), composePanel(images, o, text), {{"Title", "sawtooth panel"}});
-    std::printf("wrote %s (%zu panels)\n", p.get("out").c_str(), images.size());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  std::vector<Image> images;
+  for (const std::string& f : p.positional) images.push_back(readPng(f).image);
+  TextOverlay text;
+  writePng(p.get("out"), composePanel(images, o, text), {{"Title", "sawtooth panel"}});
+  std::printf("wrote %s (%zu panels)\n", p.get("out").c_str(), images.size());
+  return 0;
 }
 
 int runCompareCommand(const std::vector<std::string>& args) {
   const Parsed p = parse(args, {"tolerance", "threshold", "diff"}, {});
-  if (!p.error.empty()) return usage(kCompareUsage, p.error);
-  if (p.positional.size() != 2) return usage(kCompareUsage, "expected two images");
+  if (!p.error.empty()) usage(kCompareUsage, p.error);
+  if (p.positional.size() != 2) usage(kCompareUsage, "expected two images");
   CompareOptions o;
   if (p.has("tolerance")) {
     const auto v = toInt(p.get("tolerance"));
-    if (!v || *v < 0) return usage(kCompareUsage, "--tolerance must be a count of pixels >= 0");
+    if (!v || *v < 0) usage(kCompareUsage, "--tolerance must be a count of pixels >= 0");
     o.maxBadPixels = *v;
   }
   if (p.has("threshold")) {
     const auto v = toInt(p.get("threshold"));
-    if (!v || *v < 0 || *v > 255) return usage(kCompareUsage, "--threshold must be 0..255");
+    if (!v || *v < 0 || *v > 255) usage(kCompareUsage, "--threshold must be 0..255");
     o.channelThreshold = static_cast<int>(*v);
   }
-  PngFile a, b;
-  try {
-    a = readPng(p.positional[0]);
-    b = readPng(p.positional[1]);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  const PngFile a = readPng(p.positional[0]), b = readPng(p.positional[1]);
   Image diff;
   const CompareResult r = compareImages(a.image, b.image, o, p.has("diff") ? &diff : nullptr);
   if (!r.sameSize)
     std::printf("differ: sizes %dx%d and %dx%d\n", a.image.width, a.image.height, b.image.width, b.image.height);
   else
     std::printf("%s\n", r.summary(o).c_str());
-  if (p.has("diff")) {
-    try {
-      writePng(p.get("diff"), diff, {{"Title", "sawtooth compare diff"}});
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return 2;
-    }
-  }
+  if (p.has("diff")) writePng(p.get("diff"), diff, {{"Title", "sawtooth compare diff"}});
   return r.match ? 0 : 1;
 }
 

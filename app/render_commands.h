@@ -1,7 +1,8 @@
 // The command-line front ends of the renderer: render, plot, panel, compare. Each takes the arguments
-// after the command name, prints a usage line on bad arguments, names the file and the reason when an
-// input is missing or unreadable, and returns the exit code: 0 success, 1 (compare only) images
-// differ beyond the tolerance, 2 bad input or usage.
+// after the command name and returns 0 on success, 1 (compare only) when the images differ beyond the
+// tolerance. Errors are thrown for main() to report and map to exit codes (app/main.cpp): UsageError
+// on bad arguments, SceneError / ParticleCsvError / std::runtime_error naming the file and the reason
+// when an input is missing or unreadable, IoError when an output cannot be written.
 #pragma once
 
 #include <string>

@@ -2,31 +2,27 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
+#include "app/json_file.h"
 #include "render/run_renderer.h"
 #include "sim/drive.h"
 
 namespace saw {
 namespace {
 
-std::string jnum(double v) {
-  if (!std::isfinite(v)) return "null";
+using Json = nlohmann::ordered_json;
+
+// run.json's numbers carry 10 significant digits (the precision of series.csv), and a value that %.10g
+// writes without a point or exponent stays a JSON integer (1200000000, not 1200000000.0); NaN and inf
+// are null.
+Json jnum(double v) {
+  if (!std::isfinite(v)) return nullptr;
   char b[40];
   std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
-
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-    } else o += c;
-  }
-  return o + "\"";
+  if (std::strpbrk(b, ".e") == nullptr) return std::strtoll(b, nullptr, 10);
+  return std::strtod(b, nullptr);
 }
 
 }  // namespace
@@ -46,63 +42,65 @@ std::string runReportJson(const RunReportInputs& r) {
   const World& w = *r.world;
   const RunDiagnostics& d = w.diagnostics();
   const BeadCounts& c = w.counts();
-  std::string o = "{\n";
-  auto kv = [&](const char* k, const std::string& v, bool last = false) {
-    o += "  \"" + std::string(k) + "\": " + v + (last ? "\n" : ",\n");
-  };
-  kv("program", jstr("sawtooth"));
-  kv("version", jstr(SAWTOOTH_VERSION));
-  kv("scene_name", jstr(s.name));
-  kv("scene_file", jstr(s.sourcePath));
-  kv("scene_hash", jstr(r.sceneHash));
-  kv("seed", std::to_string(s.solver.seed));
-  kv("status", jstr(r.status));
-  kv("exit_code", std::to_string(r.exitCode));
-  kv("abort_reason", r.abortReason.empty() ? "null" : jstr(r.abortReason));
-  o += "  \"model\": {\"frame\": \"container (pseudo-force -m A(t))\", \"dimension\": " +
-       jstr(s.model.dimension == Dimension::Slab ? "slab" : "planar") + ", \"integrator\": " +
-       jstr(integratorName(s.solver.integrator)) + ", \"damping\": " + jstr(dampingName(s.model.damping)) +
-       ", \"kn_reading\": " + jstr(s.model.knReading == KnReading::Hertz ? "hertz" : "literal_ocr") +
-       ", \"clamp_attractive\": " + (s.model.clampAttractive ? "true" : "false") +
-       ", \"gear_c0\": \"3/20\", \"friction_kernel\": " + (w.kernel().friction ? "true" : "false") + "},\n";
-  kv("time_simulated_s", jnum(w.time()));
-  kv("steps", std::to_string(w.steps()));
-  kv("settle_steps", std::to_string(r.settleSteps));
-  kv("wall_time_s", jnum(r.wallSeconds));
-  kv("settle_wall_time_s", jnum(r.settleWallSeconds));
-  kv("solver_time_s", jnum(w.profile().total()));
-  kv("particle_steps_per_s", jnum(runParticleStepsPerSecond(r)));
-  o += "  \"stage_seconds\": {";
-  for (int k = 0; k < static_cast<int>(Stage::Count); ++k)
-    o += std::string(k ? ", " : "") + "\"" + kStageNames[k] + "\": " + jnum(w.profile().seconds[k]);
-  o += "},\n";
+  Json o;
+  o["program"] = "sawtooth";
+  o["version"] = SAWTOOTH_VERSION;
+  o["scene_name"] = s.name;
+  o["scene_file"] = s.sourcePath;
+  o["scene_hash"] = r.sceneHash;
+  o["seed"] = s.solver.seed;
+  o["status"] = r.status;
+  o["exit_code"] = r.exitCode;
+  o["abort_reason"] = r.abortReason.empty() ? Json(nullptr) : Json(r.abortReason);
+  o["model"] = {{"frame", "container (pseudo-force -m A(t))"},
+                {"dimension", s.model.dimension == Dimension::Slab ? "slab" : "planar"},
+                {"integrator", integratorName(s.solver.integrator)},
+                {"damping", dampingName(s.model.damping)},
+                {"kn_reading", s.model.knReading == KnReading::Hertz ? "hertz" : "literal_ocr"},
+                {"clamp_attractive", s.model.clampAttractive},
+                {"gear_c0", "3/20"},
+                {"friction_kernel", w.kernel().friction}};
+  o["time_simulated_s"] = jnum(w.time());
+  o["steps"] = w.steps();
+  o["settle_steps"] = r.settleSteps;
+  o["wall_time_s"] = jnum(r.wallSeconds);
+  o["settle_wall_time_s"] = jnum(r.settleWallSeconds);
+  o["solver_time_s"] = jnum(w.profile().total());
+  o["particle_steps_per_s"] = jnum(runParticleStepsPerSecond(r));
+  Json& stages = o["stage_seconds"] = Json::object();
+  for (int k = 0; k < static_cast<int>(Stage::Count); ++k) stages[kStageNames[k]] = jnum(w.profile().seconds[k]);
   if (r.renderer) {
     const auto& t = r.renderer->timing();
-    o += "  \"render\": {\"frames\": " + std::to_string(t.frames) + ", \"render_s\": " + jnum(t.renderSeconds) +
-         ", \"encode_s\": " + jnum(t.encodeSeconds) + ", \"output_s\": " + jnum(t.outputSeconds) + "},\n";
+    o["render"] = {{"frames", t.frames}, {"render_s", jnum(t.renderSeconds)}, {"encode_s", jnum(t.encodeSeconds)},
+                   {"output_s", jnum(t.outputSeconds)}};
   }
-  o += "  \"diagnostics\": {\"max_overlap_over_d\": " + jnum(d.maxOverlapOverD) +
-       ", \"min_steps_per_collision\": " + jnum(d.minStepsPerCollision) + ", \"max_speed\": " + jnum(d.maxSpeed) +
-       ", \"max_abs_energy_residual\": " + jnum(d.maxAbsEnergyResidual) +
-       ", \"neighbour_builds\": " + std::to_string(d.neighbourBuilds) +
-       ", \"inlet_insert_failures\": " + std::to_string(d.insertFailures) + "},\n";
-  o += "  \"counts\": {\"initial\": " + std::to_string(c.initial) + ", \"inside\": " +
-       std::to_string(w.particles().size()) + ", \"inserted\": " + std::to_string(c.inserted) +
-       ", \"pending\": " + std::to_string(c.pending) + ", \"exited_left_heavy\": " + std::to_string(c.exited[0][0]) +
-       ", \"exited_left_light\": " + std::to_string(c.exited[0][1]) + ", \"exited_right_heavy\": " +
-       std::to_string(c.exited[1][0]) + ", \"exited_right_light\": " + std::to_string(c.exited[1][1]) + "},\n";
+  o["diagnostics"] = {{"max_overlap_over_d", jnum(d.maxOverlapOverD)},
+                      {"min_steps_per_collision", jnum(d.minStepsPerCollision)},
+                      {"max_speed", jnum(d.maxSpeed)},
+                      {"max_abs_energy_residual", jnum(d.maxAbsEnergyResidual)},
+                      {"neighbour_builds", d.neighbourBuilds},
+                      {"inlet_insert_failures", d.insertFailures}};
+  o["counts"] = {{"initial", c.initial},
+                 {"inside", w.particles().size()},
+                 {"inserted", c.inserted},
+                 {"pending", c.pending},
+                 {"exited_left_heavy", c.exited[0][0]},
+                 {"exited_left_light", c.exited[0][1]},
+                 {"exited_right_heavy", c.exited[1][0]},
+                 {"exited_right_light", c.exited[1][1]}};
   const StabilityReport& st = w.stability();
-  o += "  \"stability\": {\"impact_speed\": " + jnum(st.impactSpeed) + ", \"contacts\": [";
-  for (std::size_t k = 0; k < st.pairs.size(); ++k) {
-    const PairStability& p = st.pairs[k];
-    o += std::string(k ? ", " : "") + "{\"pair\": " + jstr(p.label) + ", \"contact_time_s\": " + jnum(p.contactTime) +
-         ", \"steps_per_collision\": " + jnum(p.stepsPerCollision) + ", \"E_eff\": " + jnum(p.effModulus) +
-         ", \"E_eff_true\": " + jnum(p.trueModulus) + "}";
-  }
-  o += "]},\n";
-  kv("scene", r.resolvedJson, true);
-  o += "}\n";
-  return o;
+  Json contacts = Json::array();
+  for (const PairStability& p : st.pairs)
+    contacts.push_back({{"pair", p.label},
+                        {"contact_time_s", jnum(p.contactTime)},
+                        {"steps_per_collision", jnum(p.stepsPerCollision)},
+                        {"E_eff", jnum(p.effModulus)},
+                        {"E_eff_true", jnum(p.trueModulus)}});
+  o["stability"] = {{"impact_speed", jnum(st.impactSpeed)}, {"contacts", std::move(contacts)}};
+  // The resolved scene as resolvedSceneJson wrote it (the text scene_hash is taken of).
+  Json scene = Json::parse(r.resolvedJson, nullptr, /*allow_exceptions=*/false);
+  o["scene"] = scene.is_discarded() ? Json(r.resolvedJson) : std::move(scene);
+  return jsonFileText(o);
 }
 
 std::string describeDerived(const Scene& s, const World& w) {

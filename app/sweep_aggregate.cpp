@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "app/json_file.h"
 #include "app/sweep_runner.h"
 #include "render/series_table.h"
 
@@ -46,12 +47,9 @@ double windowMean(const std::vector<double>& t, const std::vector<double>& y, do
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
   s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = kNaN;
-  const std::string json = readFileOrEmpty(dir + "/run.json");
-  s.status = json.empty() ? "incomplete" : jsonField(json, "status");
-  if (!json.empty()) {
-    const std::string w = jsonField(json, "wall_time_s");
-    if (!w.empty() && w != "null") s.runtime = std::atof(w.c_str());
-  }
+  const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
+  s.status = json.is_null() ? "incomplete" : jsonString(json, {"status"});
+  s.runtime = jsonNumber(json, {"wall_time_s"});
   if (!std::filesystem::exists(dir + "/series.csv")) {
     s.status = "missing";
     return s;

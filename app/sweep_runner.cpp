@@ -1,4 +1,3 @@
-#include "app/provenance.h"
 #include "app/sweep_runner.h"
 
 #include <fcntl.h>
@@ -10,11 +9,14 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
+
+#include "app/json_file.h"
 
 extern char** environ;
 
@@ -84,31 +86,12 @@ std::string selfExecutable() {
   return ec ? std::string("/proc/self/exe") : p.string();
 }
 
-std::string jsonField(const std::string& text, const std::string& key) {
-  const std::string pat = "\"" + key + "\":";
-  std::size_t p = text.find(pat);
-  if (p == std::string::npos) return {};
-  p += pat.size();
-  while (p < text.size() && text[p] == ' ') ++p;
-  if (p >= text.size()) return {};
-  if (text[p] == '"') {
-    std::string out;
-    for (++p; p < text.size() && text[p] != '"'; ++p) {
-      if (text[p] == '\\' && p + 1 < text.size()) ++p;
-      out += text[p];
-    }
-    return out;
-  }
-  const std::size_t e = text.find_first_of(",}\n", p);
-  return text.substr(p, e == std::string::npos ? std::string::npos : e - p);
-}
-
-std::string runStatus(const std::string& dir) { return jsonField(readFileOrEmpty(dir + "/run.json"), "status"); }
+std::string runStatus(const std::string& dir) { return jsonString(readJsonFileOrNull(dir + "/run.json"), {"status"}); }
 
 bool runIsDone(const ChildRun& run) {
-  const std::string j = readFileOrEmpty(run.dir + "/run.json");
-  if (jsonField(j, "status") != "completed") return false;
-  return run.expectedHash.empty() || jsonField(j, "scene_hash") == run.expectedHash;
+  const nlohmann::json j = readJsonFileOrNull(run.dir + "/run.json");
+  if (jsonString(j, {"status"}) != "completed") return false;
+  return run.expectedHash.empty() || jsonString(j, {"scene_hash"}) == run.expectedHash;
 }
 
 RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std::string& exe, std::FILE* progress,

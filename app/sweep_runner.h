@@ -24,8 +24,6 @@ std::string selfExecutable();
 
 // status field of DIR/run.json ("completed", "aborted", ...); "" when there is none.
 std::string runStatus(const std::string& dir);
-// A string or number field of a flat JSON object, by a simple scan (run.json is written by us).
-std::string jsonField(const std::string& jsonText, const std::string& key);
 
 // True when DIR/run.json says completed and (if expectedHash is set) carries that scene hash.
 bool runIsDone(const ChildRun& run);

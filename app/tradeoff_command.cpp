@@ -15,10 +15,10 @@
 
 #include "app/cli_args.h"
 #include "app/output_files.h"
-#include "app/scene_error.h"
 #include "app/scene_reader.h"
 #include "app/tradeoff_report.h"
-#include "sim/sim_error.h"
+#include "app/usage_error.h"
+#include "render/io_error.h"
 #include "sim/stability.h"
 
 namespace saw {
@@ -91,39 +91,6 @@ std::string shortSeconds(Real t) {
   return buf;
 }
 
-std::string seriesCsv(const std::vector<Sample>& s) {
-  std::string out = "t,q,dx_cm,energy_residual,max_overlap_over_d\n";
-  char buf[200];
-  for (const Sample& x : s) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x.t, x.q, x.dxCm, x.energyResidual,
-                  x.maxOverlapOverD);
-    out += buf;
-  }
-  return out;
-}
-
-std::vector<Sample> parseSeriesCsv(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  std::vector<Sample> out;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    Sample s;
-    std::string cell[5];
-    std::istringstream ls(line);
-    for (std::string& c : cell)
-      if (!std::getline(ls, c, ',')) throw std::runtime_error("short series line");
-    s.t = std::stod(cell[0]);
-    s.q = std::stod(cell[1]);
-    s.dxCm = std::stod(cell[2]);
-    s.energyResidual = std::stod(cell[3]);
-    s.maxOverlapOverD = std::stod(cell[4]);
-    out.push_back(s);
-  }
-  return out;
-}
-
 class Study {
  public:
   Study(Scene base, StudyConfig cfg, std::string dir, bool resume)
@@ -146,7 +113,7 @@ class Study {
     const std::string path = cells_ + "/initial_" + key + "_" + studyKey_ + ".csv";
     if (resume_ && fs::exists(path)) {
       try {
-        return initial_[key] = parseBeadStatesCsv(readTextFile(path));
+        return initial_[key] = parseBeadStatesCsv(readTextFile(path), base_, path);
       } catch (const std::exception& e) {
         log("  cache %s unreadable (%s): settling again", path.c_str(), e.what());
       }
@@ -156,7 +123,7 @@ class Study {
     const auto t0 = Clock::now();
     std::vector<BeadState> st = settleInitialState(s);
     log("  settled %s (%zu beads, dt = %.3g s) in %.1f s", key.c_str(), st.size(), s.solver.dt, since(t0));
-    writeFileAtomic(path, beadStatesCsv(st));
+    writeFileAtomic(path, beadStatesCsv(st, s));
     return initial_[key] = std::move(st);
   }
 
@@ -177,7 +144,7 @@ class Study {
         const FlatJson j = FlatJson::parse(readTextFile(json));
         if (j.str("study_key") == studyKey_) {
           TradeoffResult r = resultFromJson(j);
-          series_[name] = parseSeriesCsv(readTextFile(series));
+          series_[name] = samplesFromTable(readSeriesCsv(series));
           log("  %-40s cached", name.c_str());
           return r;
         }
@@ -191,7 +158,7 @@ class Study {
     FlatJson j = resultToJson(r);
     j.set("study_key", studyKey_);
     j.set("measured", nowText());
-    writeFileAtomic(series, seriesCsv(series_[name]));
+    writeFileAtomic(series, seriesCsvText(series_[name], kExactDigits));
     writeFileAtomic(json, j.dump());
     log("  %-40s dt %.3g s, N %.3g%s: |de| %.2g, overlap %.2g, resid %.2g, rms dq %.3g, %.3g Mps/s, %.0f s",
         name.c_str(), r.dt, r.stepsApriori, r.aborted ? " ABORTED" : "", r.restitutionErrorMax,
@@ -307,29 +274,20 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   try {
     args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth tradeoff: %s\n%s", e.what(), kUsage);
-    return 2;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what(), kUsage);
   }
-  if (args.positional.size() > 1) {
-    std::fprintf(stderr, "%s", kUsage);
-    return 2;
-  }
+  if (args.positional.size() > 1) throw UsageError("expected at most one scene file", kUsage);
   const bool quick = args.has("--quick"), resume = args.has("--resume");
   const StudyConfig cfg = configFor(quick);
   Scene base;
   std::string baseText;
-  try {
-    if (args.positional.empty()) {
-      base = defaultTradeoffScene();
-      baseText = "the paper's materials (paperDefaultScene) in a 6-tooth, 12 cm cell with plain end walls";
-    } else {
-      base = readScene(args.positional[0]);
-      baseText = "`" + args.positional[0] + "`";
-    }
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+  if (args.positional.empty()) {
+    base = defaultTradeoffScene();
+    baseText = "the paper's materials (paperDefaultScene) in a 6-tooth, 12 cm cell with plain end walls";
+  } else {
+    base = readScene(args.positional[0]);
+    baseText = "`" + args.positional[0] + "`";
   }
   base.inlet.enabled = false;
   if (cfg.totalBeads > 0) {
@@ -348,10 +306,7 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   const std::string dir = args.value("--out", quick ? "outputs/tradeoff_quick" : "outputs/tradeoff");
   std::error_code ec;
   fs::create_directories(dir + "/cells", ec);
-  if (ec) {
-    std::fprintf(stderr, "error: cannot create %s/cells: %s\n", dir.c_str(), ec.message().c_str());
-    return 2;
-  }
+  if (ec) throw IoError("cannot create " + dir + "/cells: " + ec.message());
 
   StudyInfo info;
   info.command = "sawtooth tradeoff";
@@ -373,49 +328,41 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
       "reference, so their distances include the model change.";
 
   const auto t0 = Clock::now();
-  try {
-    Study study(base, cfg, dir, resume);
-    info.impactSpeed = study.impactSpeed();
-    std::fprintf(stderr, "sawtooth tradeoff: %s, %s; expected impact speed %.3g m/s; output %s\n",
-                 quick ? "quick" : "full", baseText.c_str(), study.impactSpeed(), dir.c_str());
-    std::vector<TradeoffResult> results;
-    std::fprintf(stderr, "reference:\n");
-    results.push_back(study.run(referenceCandidate()));
-    study.setReference(results.back());
-    info.beads = results.back().beads;
-    std::fprintf(stderr, "seed spread (%d seeds):\n", cfg.seeds);
-    study.measureSpread();
-    info.spread = study.spread();
-    info.seedMeanQ = study.seedMeanQ();
-    // Cheapest first, so that an interrupted study has covered most of the grid; the report is
-    // rewritten after every candidate (the plot every few), so it is always current.
-    std::vector<TradeoffCandidate> grid = tradeoffGrid(quick);
-    std::vector<std::pair<Real, TradeoffCandidate>> byCost;
-    for (const TradeoffCandidate& c : grid) byCost.emplace_back(candidateDt(base, c), c);
-    std::stable_sort(byCost.begin(), byCost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    auto publish = [&](bool plot) {
-      scoreResults(results, info.spread);
-      info.studyWallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      writeFileAtomic(dir + "/tradeoff.csv", resultsCsv(results));
-      writeFileAtomic(dir + "/tradeoff.md", resultsMarkdown(results, info));
-      if (!plot) return;
-      try {
-        paretoPlot(results, dir + "/pareto.png");
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "warning: pareto.png not written: %s\n", e.what());
-      }
-    };
-    std::fprintf(stderr, "candidates (%zu, cheapest first):\n", byCost.size());
-    for (std::size_t k = 0; k < byCost.size(); ++k) {
-      results.push_back(study.run(byCost[k].second));
-      publish(k + 1 == byCost.size() || k % 8 == 7);
+  Study study(base, cfg, dir, resume);
+  info.impactSpeed = study.impactSpeed();
+  std::fprintf(stderr, "sawtooth tradeoff: %s, %s; expected impact speed %.3g m/s; output %s\n",
+               quick ? "quick" : "full", baseText.c_str(), study.impactSpeed(), dir.c_str());
+  std::vector<TradeoffResult> results;
+  std::fprintf(stderr, "reference:\n");
+  results.push_back(study.run(referenceCandidate()));
+  study.setReference(results.back());
+  info.beads = results.back().beads;
+  std::fprintf(stderr, "seed spread (%d seeds):\n", cfg.seeds);
+  study.measureSpread();
+  info.spread = study.spread();
+  info.seedMeanQ = study.seedMeanQ();
+  // Cheapest first, so that an interrupted study has covered most of the grid; the report is
+  // rewritten after every candidate (the plot every few), so it is always current.
+  std::vector<TradeoffCandidate> grid = tradeoffGrid(quick);
+  std::vector<std::pair<Real, TradeoffCandidate>> byCost;
+  for (const TradeoffCandidate& c : grid) byCost.emplace_back(candidateDt(base, c), c);
+  std::stable_sort(byCost.begin(), byCost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  auto publish = [&](bool plot) {
+    scoreResults(results, info.spread);
+    info.studyWallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    writeFileAtomic(dir + "/tradeoff.csv", resultsCsv(results));
+    writeFileAtomic(dir + "/tradeoff.md", resultsMarkdown(results, info));
+    if (!plot) return;
+    try {
+      paretoPlot(results, dir + "/pareto.png");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: pareto.png not written: %s\n", e.what());
     }
-  } catch (const SimError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+  };
+  std::fprintf(stderr, "candidates (%zu, cheapest first):\n", byCost.size());
+  for (std::size_t k = 0; k < byCost.size(); ++k) {
+    results.push_back(study.run(byCost[k].second));
+    publish(k + 1 == byCost.size() || k % 8 == 7);
   }
   std::fprintf(stderr, "sawtooth tradeoff: done in %.0f s; %s/tradeoff.md, tradeoff.csv, pareto.png\n",
                info.studyWallSeconds, dir.c_str());

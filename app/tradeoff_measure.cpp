@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/particle_csv.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -121,34 +122,36 @@ std::vector<BeadState> settleInitialState(const Scene& scene) {
   return out;
 }
 
-std::string beadStatesCsv(const std::vector<BeadState>& beads) {
-  std::string s = "species,x,y,z,vx,vy,vz,wx,wy,wz\n";
-  char buf[512];
-  for (const BeadState& b : beads) {
-    std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", b.species,
-                  b.position.x(), b.position.y(), b.position.z(), b.velocity.x(), b.velocity.y(), b.velocity.z(),
-                  b.omega.x(), b.omega.y(), b.omega.z());
-    s += buf;
+std::string beadStatesCsv(const std::vector<BeadState>& beads, const Scene& scene) {
+  std::vector<ParticleRow> rows(beads.size());
+  for (std::size_t i = 0; i < beads.size(); ++i) {
+    const BeadState& b = beads[i];
+    const Species& sp = scene.species[static_cast<std::size_t>(b.species)];
+    ParticleRow& r = rows[i];
+    r.id = static_cast<int>(i);
+    r.species = sp.name;
+    r.speciesId = b.species;
+    for (int c = 0; c < 3; ++c) {
+      r.pos[c] = b.position[c];
+      r.vel[c] = b.velocity[c];
+      r.omega[c] = b.omega[c];
+    }
+    r.radius = 0.5 * sp.diameter;
   }
-  return s;
+  return particleCsvText(rows);
 }
 
-std::vector<BeadState> parseBeadStatesCsv(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  std::vector<BeadState> out;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    if (++lineNo == 1 || line.empty()) continue;  // header
-    BeadState b;
-    double v[9];
-    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &b.species, &v[0], &v[1], &v[2], &v[3],
-                    &v[4], &v[5], &v[6], &v[7], &v[8]) != 10)
-      throw std::runtime_error("bead state line " + std::to_string(lineNo) + ": expected 10 numbers");
-    b.position = Vec3(v[0], v[1], v[2]);
-    b.velocity = Vec3(v[3], v[4], v[5]);
-    b.omega = Vec3(v[6], v[7], v[8]);
-    out.push_back(b);
+std::vector<BeadState> parseBeadStatesCsv(const std::string& text, const Scene& scene, const std::string& source) {
+  std::vector<std::string> names;
+  for (const Species& sp : scene.species) names.push_back(sp.name);
+  const ParticleCsv csv = parseParticleCsv(text, source, names);
+  std::vector<BeadState> out(csv.rows.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const ParticleRow& r = csv.rows[i];
+    out[i].species = r.speciesId;
+    out[i].position = Vec3(r.pos[0], r.pos[1], r.pos[2]);
+    out[i].velocity = Vec3(r.vel[0], r.vel[1], r.vel[2]);
+    out[i].omega = Vec3(r.omega[0], r.omega[1], r.omega[2]);
   }
   return out;
 }

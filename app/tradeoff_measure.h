@@ -41,9 +41,10 @@ struct BeadState {
 
 // Fill the scene's cell from its seed (InitialFill::RandomLattice) and settle it to t = 0.
 std::vector<BeadState> settleInitialState(const Scene& scene);
-// Text round trip, exact (%.17g): species,x,y,z,vx,vy,vz,wx,wy,wz per line after a header.
-std::string beadStatesCsv(const std::vector<BeadState>& beads);
-std::vector<BeadState> parseBeadStatesCsv(const std::string& text);  // throws std::runtime_error
+// Text round trip, exact: the particle state file (app/particle_csv.h), ids in vector order, species
+// by the scene's names. parse throws ParticleCsvError naming source.
+std::string beadStatesCsv(const std::vector<BeadState>& beads, const Scene& scene);
+std::vector<BeadState> parseBeadStatesCsv(const std::string& text, const Scene& scene, const std::string& source);
 
 struct CellRunResult {
   std::vector<Sample> series;   // one sample per sampleInterval from t = 0

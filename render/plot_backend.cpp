@@ -10,6 +10,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "render/io_error.h"
+
 namespace saw {
 
 namespace {
@@ -174,7 +176,7 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0)
     throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (ec) throw IoError("cannot rename " + tmp + " to " + path + ": " + ec.message());
 }
 
 }  // namespace saw

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/io_error.h"
+
 #ifndef SAWTOOTH_VERSION
 #define SAWTOOTH_VERSION "unknown"
 #endif
@@ -93,7 +95,7 @@ void writePng(const std::string& path, const Image& img, const TextChunks& text)
   if (img.empty()) throw std::runtime_error("cannot write " + path + ": empty image");
   const std::string tmp = path + ".tmp";
   std::FILE* fp = std::fopen(tmp.c_str(), "wb");
-  if (!fp) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  if (!fp) throw IoError("cannot write " + tmp + ": " + std::strerror(errno));
   std::vector<png_text> chunks(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {
     chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
@@ -106,13 +108,13 @@ void writePng(const std::string& path, const Image& img, const TextChunks& text)
   const bool closed = std::fclose(fp) == 0;
   if (!ok || !closed) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + (ok ? std::string("close failed") : err.message));
+    throw IoError("cannot write " + path + ": " + (ok ? std::string("close failed") : err.message));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+    throw IoError("cannot rename " + tmp + " to " + path + ": " + ec.message());
   }
 }
 
@@ -144,17 +146,6 @@ TextChunks provenanceChunks(const std::string& title, const std::string& sceneHa
     t.emplace_back("sawtooth:time", buf);
   }
   return t;
-}
-
-std::string fnv1a64Hex(const std::string& s) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 }  // namespace saw

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "sim/hash.h"  // fnv1a64Hex, the scene hash of provenanceChunks
 
 namespace saw {
 
@@ -25,8 +26,5 @@ PngFile readPng(const std::string& path);
 // The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
 // sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
 TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
-
-// FNV-1a 64 of s as 16 lower-case hex digits: a cheap, stable fingerprint of a resolved scene text.
-std::string fnv1a64Hex(const std::string& s);
 
 }  // namespace saw

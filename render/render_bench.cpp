@@ -94,39 +94,41 @@ int runRenderBench(bool json) {
   std::vector<BenchResult> results;
   std::vector<std::pair<int, double>> supersampling;
   std::string rendererName, codec;
-  try {
-    TextOverlay text;
-    FrameStyle style = FrameStyle::fromScene(scene);
-    FrameRenderer renderer(style);
-    rendererName = renderer.rendererName();
-    // Render alone and render + encode, per bead count.
-    for (int n : {500, 2000, 8000}) {
-      const ParticleState bed = benchBed(scene, n, 42);
-      FrameView view = frameViewOf(bed, scene, outline, 0);
-      view.series = series;
-      BenchResult r;
-      r.beads = n;
-      r.renderFps = measure(renderer, &text, view, 40, nullptr);
-      MovieSettings m;
-      MovieEncoder movie(moviePath, m);
-      codec = movie.codecName();
-      r.encodeFps = measure(renderer, &text, view, 40, &movie);
-      results.push_back(r);
+  // The scratch movie goes also when a measurement throws (main reports the error).
+  struct RemoveOnExit {
+    const std::string& path;
+    ~RemoveOnExit() {
+      std::error_code ec;
+      std::filesystem::remove(path, ec);
     }
-    // Anti-aliasing cost: supersampling factors at 2000 beads, render alone.
-    const ParticleState bed = benchBed(scene, 2000, 42);
-    for (int ss : {1, 2, 3}) {
-      FrameStyle st = style;
-      st.supersample = ss;
-      FrameRenderer r(st);
-      supersampling.emplace_back(ss, measure(r, nullptr, frameViewOf(bed, scene, outline, 0), 20, nullptr));
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench-render: %s\n", e.what());
-    return 1;
+  } removeMovie{moviePath};
+  TextOverlay text;
+  FrameStyle style = FrameStyle::fromScene(scene);
+  FrameRenderer renderer(style);
+  rendererName = renderer.rendererName();
+  // Render alone and render + encode, per bead count.
+  for (int n : {500, 2000, 8000}) {
+    const ParticleState bed = benchBed(scene, n, 42);
+    FrameView view = frameViewOf(bed, scene, outline, 0);
+    view.series = series;
+    BenchResult r;
+    r.beads = n;
+    r.renderFps = measure(renderer, &text, view, 40, nullptr);
+    MovieSettings m;
+    MovieEncoder movie(moviePath, m);
+    codec = movie.codecName();
+    r.encodeFps = measure(renderer, &text, view, 40, &movie);
+    results.push_back(r);
   }
-  std::error_code ec;
-  std::filesystem::remove(moviePath, ec);
+  // Anti-aliasing cost: supersampling factors at 2000 beads, render alone.
+  const ParticleState bed = benchBed(scene, 2000, 42);
+  for (int ss : {1, 2, 3}) {
+    FrameStyle st = style;
+    st.supersample = ss;
+    FrameRenderer r(st);
+    supersampling.emplace_back(ss, measure(r, nullptr, frameViewOf(bed, scene, outline, 0), 20, nullptr));
+  }
+
 
   if (json) {
     std::printf("{\"renderer\": \"%s\", \"codec\": \"%s\", \"width\": 1280, \"height\": 720, \"supersample\": 2, "

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -35,9 +36,72 @@ int SeriesTable::column(const std::string& name) const {
   return -1;
 }
 
+const std::vector<SeriesColumn>& seriesColumns() {
+  static const std::vector<SeriesColumn> columns = {
+      {"t", &Sample::t, nullptr},
+      {"q", &Sample::q, nullptr},
+      {"q_exit", &Sample::qExit, nullptr},
+      {"dx_cm", &Sample::dxCm, nullptr},
+      {"n_left_heavy", nullptr, &Sample::nLeftHeavy},
+      {"n_left_light", nullptr, &Sample::nLeftLight},
+      {"n_right_heavy", nullptr, &Sample::nRightHeavy},
+      {"n_right_light", nullptr, &Sample::nRightLight},
+      {"exited_left_heavy", nullptr, &Sample::exitedLeftHeavy},
+      {"exited_left_light", nullptr, &Sample::exitedLeftLight},
+      {"exited_right_heavy", nullptr, &Sample::exitedRightHeavy},
+      {"exited_right_light", nullptr, &Sample::exitedRightLight},
+      {"n_beads", nullptr, &Sample::nBeads},
+      {"kinetic_energy", &Sample::kineticEnergy, nullptr},
+      {"max_overlap_over_d", &Sample::maxOverlapOverD, nullptr},
+      {"container_x", &Sample::containerX, nullptr},
+      {"container_y", &Sample::containerY, nullptr},
+      {"q_exit_window", &Sample::qExitWindow, nullptr},
+      {"inserted", nullptr, &Sample::inserted},
+      {"min_steps_per_collision", &Sample::minStepsPerCollision, nullptr},
+      {"energy_residual", &Sample::energyResidual, nullptr},
+  };
+  return columns;
+}
+
+std::string seriesCsvHeader() {
+  std::string h;
+  for (const SeriesColumn& c : seriesColumns()) h += std::string(h.empty() ? "" : ",") + c.name;
+  return h;
+}
+
+std::string formatSeriesRow(const Sample& s, int significantDigits) {
+  std::string r;
+  char buf[48];
+  for (const SeriesColumn& c : seriesColumns()) {
+    if (!r.empty()) r += ',';
+    if (c.integer) {
+      r += std::to_string(s.*c.integer);
+    } else if (std::isnan(s.*c.real)) {
+      r += "NaN";
+    } else {
+      std::snprintf(buf, sizeof buf, "%.*g", significantDigits, s.*c.real);
+      r += buf;
+    }
+  }
+  return r;
+}
+
+std::string seriesCsvText(std::span<const Sample> series, int significantDigits) {
+  std::string out = seriesCsvHeader() + "\n";
+  for (const Sample& s : series) out += formatSeriesRow(s, significantDigits) + "\n";
+  return out;
+}
+
 SeriesTable readSeriesCsv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseSeriesCsv(text.str(), path);
+}
+
+SeriesTable parseSeriesCsv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   SeriesTable t;
   t.source = path;
   std::string line;
@@ -77,13 +141,27 @@ SeriesTable readSeriesCsv(const std::string& path) {
 SeriesTable tableFromSamples(std::span<const Sample> series) {
   SeriesTable t;
   t.source = "run";
-  t.columns = {"t", "q", "q_exit", "q_exit_window", "dx_cm", "kinetic_energy", "container_x", "container_y"};
-  t.values.assign(t.columns.size(), {});
-  for (const Sample& s : series) {
-    const double row[] = {s.t, s.q, s.qExit, s.qExitWindow, s.dxCm, s.kineticEnergy, s.containerX, s.containerY};
-    for (std::size_t c = 0; c < t.columns.size(); ++c) t.values[c].push_back(row[c]);
+  for (const SeriesColumn& c : seriesColumns()) {
+    t.columns.push_back(c.name);
+    std::vector<double>& v = t.values.emplace_back();
+    v.reserve(series.size());
+    for (const Sample& s : series) v.push_back(c.integer ? s.*c.integer : s.*c.real);
   }
   return t;
+}
+
+std::vector<Sample> samplesFromTable(const SeriesTable& table) {
+  std::vector<Sample> out(table.rows());
+  for (const SeriesColumn& c : seriesColumns()) {
+    const int k = table.column(c.name);
+    if (k < 0) continue;
+    const std::vector<double>& v = table.values[static_cast<std::size_t>(k)];
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (c.integer) out[i].*c.integer = std::isfinite(v[i]) ? static_cast<int>(v[i]) : 0;
+      else out[i].*c.real = v[i];
+    }
+  }
+  return out;
 }
 
 AxisUnit axisUnitFor(const std::string& column) {

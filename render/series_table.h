@@ -1,5 +1,7 @@
-// A table of named numeric columns: series.csv read from disk (header row, comma-separated, "nan" and
-// empty cells allowed), or the in-memory series of a run. The plots take their data from it.
+// series.csv, the one implementation: its columns (the Sample field each holds), the row formatter
+// every writer uses, and a table of named numeric columns read from disk (header row, comma-separated,
+// "nan" and empty cells allowed) or built from the in-memory series of a run. The plots take their
+// data from the table.
 #pragma once
 
 #include <span>
@@ -19,12 +21,37 @@ struct SeriesTable {
   std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
 };
 
+// One column of series.csv: its name and the Sample field it holds (exactly one of the two is set).
+struct SeriesColumn {
+  const char* name;
+  Real Sample::*real;    // a real value, written as %.<digits>g, or NaN
+  int Sample::*integer;  // a count, written as an integer
+};
+
+// The columns in file order: the contract columns t .. container_y, then the extras.
+const std::vector<SeriesColumn>& seriesColumns();
+// series.csv's header line, without the newline.
+std::string seriesCsvHeader();
+
+// Significant digits of series.csv's reals; 17 (kExactDigits) makes every double read back bit for bit.
+constexpr int kSeriesCsvDigits = 10;
+constexpr int kExactDigits = 17;
+
+// One row, without the newline.
+std::string formatSeriesRow(const Sample& s, int significantDigits = kSeriesCsvDigits);
+// A whole file: the header and one row per sample.
+std::string seriesCsvText(std::span<const Sample> series, int significantDigits = kSeriesCsvDigits);
+
 // Throws std::runtime_error "FILE:LINE: reason" on an unreadable file or malformed row.
 SeriesTable readSeriesCsv(const std::string& path);
+// The same from a file's text; source names it in messages.
+SeriesTable parseSeriesCsv(const std::string& text, const std::string& source);
 
-// The plotted columns of a run's series under their series.csv names: t, q, q_exit, q_exit_window,
-// dx_cm [m], kinetic_energy, container_x, container_y.
+// Every column of a run's series under its series.csv name.
 SeriesTable tableFromSamples(std::span<const Sample> series);
+// The inverse: each series.csv column of the table sets its Sample field; absent columns keep the
+// Sample's defaults, columns that are not series.csv's are ignored.
+std::vector<Sample> samplesFromTable(const SeriesTable& table);
 
 // How a column is drawn on an axis: its label with units (PLplot text escapes) and the factor from the
 // stored SI value to the plotted unit (dx_cm is stored in m and plotted in mm).

@@ -12,6 +12,7 @@
 #include "app/tradeoff_grid.h"
 #include "app/tradeoff_measure.h"
 #include "app/tradeoff_report.h"
+#include "app/usage_error.h"
 #include "sim/contact_params.h"
 
 namespace saw {
@@ -212,7 +213,8 @@ TEST(TradeoffCache, JsonAndStateRoundTrip) {
   beads[1].species = 1;
   beads[1].position = Vec3(0.1, 1.0 / 3.0, 3.3e-3);
   beads[1].omega = Vec3(0, 0, -7.25);
-  const std::vector<BeadState> again = parseBeadStatesCsv(beadStatesCsv(beads));
+  const Scene scene = paperDefaultScene();
+  const std::vector<BeadState> again = parseBeadStatesCsv(beadStatesCsv(beads, scene), scene, "beads.csv");
   ASSERT_EQ(again.size(), 2u);
   EXPECT_EQ(again[1].species, 1);
   EXPECT_EQ(again[1].position, beads[1].position);
@@ -236,7 +238,7 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   EXPECT_TRUE(fs::exists(dir / "cells" / "verlet_dt1e-5_real_slab_cal.json"));
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume"}), 0);
   EXPECT_EQ(readTextFile((dir / "tradeoff.csv").string()), csv);
-  EXPECT_EQ(runTradeoffCommand({"--bogus"}), 2);
+  EXPECT_THROW(runTradeoffCommand({"--bogus"}), UsageError);  // main exits with 2
   fs::remove_all(dir);
 }
 

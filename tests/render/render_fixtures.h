@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/particle_state_io.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
 #include "render/particle_state.h"
@@ -113,8 +114,8 @@ inline ParticleState latticeBed(Real kappa, int n, bool segregated) {
 // The fixture file name, written from the generator when updating references, else read.
 inline ParticleState fixtureState(const std::string& file, Real kappa, int n, bool segregated) {
   const Scene scene = fixtureScene(kappa);
-  if (updatingReferences()) writeParticleCsv(dataPath(file), latticeBed(kappa, n, segregated), scene);
-  return readParticleCsv(dataPath(file), scene);
+  if (updatingReferences()) writeParticleState(dataPath(file), latticeBed(kappa, n, segregated), scene);
+  return readParticleState(dataPath(file), scene);
 }
 
 // Compare img with the reference PNG `name`; on failure write the actual image and the diff next to

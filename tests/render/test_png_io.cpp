@@ -42,11 +42,6 @@ TEST(PngIo, RoundTripKeepsPixelsAndTextChunks) {
   std::filesystem::remove(path);
 }
 
-TEST(PngIo, Fnv1a64MatchesPublishedVectors) {
-  EXPECT_EQ(fnv1a64Hex(""), "cbf29ce484222325");
-  EXPECT_EQ(fnv1a64Hex("a"), "af63dc4c8601ec8c");
-}
-
 TEST(PngIo, ErrorsNameTheFile) {
   const std::string missing = tempPath("does_not_exist.png");
   try {

@@ -1,11 +1,15 @@
-// The command front ends: compare's exit codes (0 match, 1 differ, 2 bad input) and diff image, render
-// of a saved state, plot and panel, and the messages on bad arguments or missing files.
+// The command front ends: compare's results (0 match, 1 differ) and diff image, render of a saved
+// state, plot and panel, and the typed errors they throw on bad arguments or missing files (main maps
+// them to exit codes; tests/app/test_exit_codes.cpp checks those through the binary).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "app/particle_csv.h"
 #include "app/render_commands.h"
+#include "app/scene_error.h"
+#include "app/usage_error.h"
 #include "render_fixtures.h"
 
 namespace saw {
@@ -32,16 +36,17 @@ TEST(CompareCommand, ExitCodes) {
   EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "100"}), 0);
   EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "99"}), 1);
   EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/small.png"}), 1);
-  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/missing.png"}), 2);
-  EXPECT_EQ(runCompareCommand({dir + "/a.png"}), 2);
-  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "x"}), 2);
-  EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/b.png", "--bogus"}), 2);
+  // Errors are thrown for main to map (app/main.cpp): usage and unreadable input both exit with 2.
+  EXPECT_THROW(runCompareCommand({dir + "/a.png", dir + "/missing.png"}), std::runtime_error);
+  EXPECT_THROW(runCompareCommand({dir + "/a.png"}), UsageError);
+  EXPECT_THROW(runCompareCommand({dir + "/a.png", dir + "/b.png", "--tolerance", "x"}), UsageError);
+  EXPECT_THROW(runCompareCommand({dir + "/a.png", dir + "/b.png", "--bogus"}), UsageError);
 }
 
 TEST(RenderCommand, DrawsASavedState) {
   const std::string dir = tempDir("render");
   const Scene scene = test::fixtureScene(0);
-  writeParticleCsv(dir + "/particles_31.000.csv", test::latticeBed(0, 200, true), scene);
+  writeParticleState(dir + "/particles_31.000.csv", test::latticeBed(0, 200, true), scene);
   std::ofstream(dir + "/scene.yaml") << "name: cmdtest\n";
   const std::string out = dir + "/state.png";
   ASSERT_EQ(runRenderCommand({dir + "/particles_31.000.csv", "--scene", dir + "/scene.yaml", "--out", out,
@@ -59,17 +64,19 @@ TEST(RenderCommand, DrawsASavedState) {
   EXPECT_TRUE(haveHash);
 }
 
-TEST(RenderCommand, BadInputExitsTwo) {
+TEST(RenderCommand, BadInputThrowsTheTypedErrors) {
   const std::string dir = tempDir("render_bad");
   std::ofstream(dir + "/scene.yaml") << "name: cmdtest\n";
   std::ofstream(dir + "/bad_scene.yaml") << "container: {teeth: many}\n";
   std::ofstream(dir + "/bad_state.csv") << "id,species,x,y,z,vx,vy,vz,wx,wy,wz\n0,glass,0.1,0.05,0,0,0,0,0,0,0\n";
   const std::string out = dir + "/x.png";
-  EXPECT_EQ(runRenderCommand({dir + "/missing.csv", "--scene", dir + "/scene.yaml", "--out", out}), 2);
-  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/scene.yaml", "--out", out}), 2);
-  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/bad_scene.yaml", "--out", out}), 2);
-  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--out", out}), 2);
-  EXPECT_EQ(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/scene.yaml", "--out", out, "--frame", "x"}), 2);
+  const std::string scene = dir + "/scene.yaml", badScene = dir + "/bad_scene.yaml";
+  EXPECT_THROW(runRenderCommand({dir + "/missing.csv", "--scene", scene, "--out", out}), ParticleCsvError);
+  EXPECT_THROW(runRenderCommand({dir + "/bad_state.csv", "--scene", scene, "--out", out}), ParticleCsvError);
+  EXPECT_THROW(runRenderCommand({dir + "/bad_state.csv", "--scene", badScene, "--out", out}), SceneError);
+  EXPECT_THROW(runRenderCommand({dir + "/bad_state.csv", "--out", out}), UsageError);
+  EXPECT_THROW(runRenderCommand({dir + "/bad_state.csv", "--scene", dir + "/scene.yaml", "--out", out, "--frame", "x"}),
+               UsageError);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
@@ -78,10 +85,11 @@ TEST(PlotCommand, WritesAndRejects) {
   std::ofstream(dir + "/series.csv") << "t,q\n0,nan\n0.5,10\n1,20\n1.5,25\n";
   EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.svg", "--title", "test"}), 0);
   EXPECT_GT(std::filesystem::file_size(dir + "/q.svg"), 1000u);
-  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "nope", "--out", dir + "/q.png"}), 2);
-  EXPECT_EQ(runPlotCommand({dir + "/missing.csv", "--y", "q", "--out", dir + "/q.png"}), 2);
-  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--out", dir + "/q.png"}), 2);
-  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.png", "--labels", "a,b"}), 2);
+  EXPECT_THROW(runPlotCommand({dir + "/series.csv", "--y", "nope", "--out", dir + "/q.png"}), std::runtime_error);
+  EXPECT_THROW(runPlotCommand({dir + "/missing.csv", "--y", "q", "--out", dir + "/q.png"}), std::runtime_error);
+  EXPECT_THROW(runPlotCommand({dir + "/series.csv", "--out", dir + "/q.png"}), UsageError);
+  EXPECT_THROW(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.png", "--labels", "a,b"}),
+               UsageError);
 }
 
 TEST(PanelCommand, WritesAGrid) {
@@ -91,8 +99,8 @@ TEST(PanelCommand, WritesAGrid) {
                              dir + "/panel.png"}),
             0);
   EXPECT_EQ(readPng(dir + "/panel.png").image.width, 3 * 80 + 4 * 8);
-  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/missing.png", "--out", dir + "/p.png"}), 2);
-  EXPECT_EQ(runPanelCommand({dir + "/a.png", "--cols", "0", "--out", dir + "/p.png"}), 2);
+  EXPECT_THROW(runPanelCommand({dir + "/a.png", dir + "/missing.png", "--out", dir + "/p.png"}), std::runtime_error);
+  EXPECT_THROW(runPanelCommand({dir + "/a.png", "--cols", "0", "--out", dir + "/p.png"}), UsageError);
 }
 
 }  // namespace

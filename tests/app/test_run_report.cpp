@@ -1,0 +1,73 @@
+// run.json (app/run_report.cpp, written through nlohmann-json): the contract keys at every level, in
+// their order, with the values of the world they describe; numbers at 10 significant digits, NaN as null.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/output_files.h"
+#include "app/run_report.h"
+#include "app/scene_reader.h"
+#include "sim/world.h"
+
+namespace saw {
+namespace {
+
+std::vector<std::string> keysOf(const nlohmann::ordered_json& j) {
+  std::vector<std::string> k;
+  for (const auto& [key, value] : j.items()) k.push_back(key);
+  return k;
+}
+
+TEST(RunReport, KeysAndValuesOfTheContract) {
+  Scene s = paperDefaultScene();
+  s.name = "report";
+  s.container.teeth = 2;
+  s.container.height = 0.08;
+  s.species[0].count = 4;
+  s.species[1].count = 4;
+  s.solver.settleTime = 0.001;
+  World w(s, InitialFill::RandomLattice);
+  w.advanceSteps(10);
+  RunReportInputs in;
+  in.scene = &s;
+  in.world = &w;
+  in.resolvedJson = resolvedSceneJson(s);
+  in.sceneHash = sceneHashHex(in.resolvedJson);
+  in.status = "completed";
+  in.wallSeconds = 1.0 / 3.0;
+  const std::string text = runReportJson(in);
+  ASSERT_EQ(text.back(), '\n');
+  const auto j = nlohmann::ordered_json::parse(text);
+  EXPECT_EQ(keysOf(j), (std::vector<std::string>{
+                           "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "status",
+                           "exit_code", "abort_reason", "model", "time_simulated_s", "steps", "settle_steps",
+                           "wall_time_s", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
+                           "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
+  EXPECT_EQ(keysOf(j["model"]), (std::vector<std::string>{"frame", "dimension", "integrator", "damping", "kn_reading",
+                                                          "clamp_attractive", "gear_c0", "friction_kernel"}));
+  EXPECT_EQ(keysOf(j["diagnostics"]),
+            (std::vector<std::string>{"max_overlap_over_d", "min_steps_per_collision", "max_speed",
+                                      "max_abs_energy_residual", "neighbour_builds", "inlet_insert_failures"}));
+  EXPECT_EQ(keysOf(j["counts"]), (std::vector<std::string>{"initial", "inside", "inserted", "pending",
+                                                           "exited_left_heavy", "exited_left_light",
+                                                           "exited_right_heavy", "exited_right_light"}));
+  EXPECT_EQ(keysOf(j["stability"]), (std::vector<std::string>{"impact_speed", "contacts"}));
+  ASSERT_FALSE(j["stability"]["contacts"].empty());
+  EXPECT_EQ(keysOf(j["stability"]["contacts"][0]),
+            (std::vector<std::string>{"pair", "contact_time_s", "steps_per_collision", "E_eff", "E_eff_true"}));
+  EXPECT_EQ(keysOf(j["stage_seconds"]).size(), static_cast<std::size_t>(Stage::Count));
+  EXPECT_EQ(j["scene_name"], "report");
+  EXPECT_EQ(j["scene_hash"], in.sceneHash);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["exit_code"], 0);
+  EXPECT_TRUE(j["abort_reason"].is_null());
+  EXPECT_EQ(j["steps"], w.steps());
+  EXPECT_EQ(j["counts"]["initial"], 8);
+  EXPECT_EQ(j["model"]["clamp_attractive"], s.model.clampAttractive);
+  EXPECT_EQ(j["wall_time_s"].get<double>(), 0.3333333333);  // 10 significant digits
+  // The scene member is the resolved scene itself, so its text hashes to scene_hash.
+  EXPECT_EQ(j["scene"], nlohmann::ordered_json::parse(in.resolvedJson));
+}
+
+}  // namespace
+}  // namespace saw
