@@ -10,6 +10,7 @@
 
 #include "app/particle_csv.h"
 #include "render/io_error.h"
+#include "render/series_table.h"
 #include "sim/hash.h"
 
 namespace saw {

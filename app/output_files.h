@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <string>
 
-#include "render/series_table.h"
 #include "sim/sample.h"
 #include "sim/world.h"
 
@@ -25,9 +24,6 @@ class SeriesWriter {
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
 };
-
-// One series.csv row (formatSeriesRow at series.csv's precision).
-inline std::string formatSampleRow(const Sample& s) { return formatSeriesRow(s); }
 
 // Write text to path atomically (path.tmp, then rename). Throws IoError (render/io_error.h) on failure.
 void writeFileAtomic(const std::string& path, const std::string& text);

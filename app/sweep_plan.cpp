@@ -62,7 +62,10 @@ std::string shellQuote(const std::string& s) {
 
 std::string commandLine(const std::string& exe, const ChildRun& run) {
   std::string o = shellQuote(exe);
-  for (const std::string& a : run.args) o += " " + shellQuote(a);
+  for (const std::string& a : run.args) {
+    o += ' ';  // appended in two steps: `" " + std::string&&` trips GCC 12's false -Wrestrict (bug 105329)
+    o += shellQuote(a);
+  }
   return o;
 }
 

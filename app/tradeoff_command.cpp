@@ -19,6 +19,7 @@
 #include "app/tradeoff_report.h"
 #include "app/usage_error.h"
 #include "render/io_error.h"
+#include "render/series_table.h"
 #include "sim/stability.h"
 
 namespace saw {
