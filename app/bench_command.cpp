@@ -1,15 +1,15 @@
 #include "app/bench_command.h"
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "app/cli_args.h"
-#include "app/command_usage.h"
 #include "app/enum_names.h"
+#include "app/usage_error.h"
 #include "render/render_bench.h"
 #include "sim/world.h"
 
@@ -149,7 +149,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
   try {
     o = parseBenchArgs(args);
   } catch (const std::invalid_argument& e) {
-    return usageError("bench", e.what());
+    throw UsageError(e.what());
   }
   std::vector<BenchRow> rows;
   for (int n : o->sizes) {
@@ -171,7 +171,7 @@ int runBenchRenderCommand(const std::vector<std::string>& rawArgs) {
     args = parseCliArgs(rawArgs, {}, {"--json"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
   } catch (const std::invalid_argument& e) {
-    return usageError("bench-render", e.what());
+    throw UsageError(e.what());
   }
   return runRenderBench(args.has("--json"));
 }

@@ -155,7 +155,8 @@ std::string topLevelHelp() {
   s += "  sawtooth COMMAND --help | sawtooth help COMMAND   the full usage of one command\n"
        "  sawtooth --help | --version\n"
        "\n"
-       "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 130/143 interrupted\n"
+       "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 4 an output cannot be\n"
+       "written, 70 internal error, 130/143 interrupted (docs/EXIT_CODES.md)\n"
        "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
        "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n"
        "model reference: docs/MODEL.md\n";

@@ -24,6 +24,7 @@ std::string usageText(const std::string& command);
 // `sawtooth CMD --help`: the full usage on stdout; returns 0.
 int printUsage(const std::string& command);
 // A bad command line: "sawtooth CMD: WHY", a blank line and the full usage on stderr; returns 2.
+// main() calls it for the UsageError a command throws (app/usage_error.h).
 int usageError(const std::string& command, const std::string& why);
 
 // `sawtooth --help`: one line about the program, every synopsis, exit codes and run's outputs.

@@ -7,14 +7,14 @@
 #include <thread>
 
 #include "app/cli_args.h"
-#include "app/command_usage.h"
 #include "app/figures_compose.h"
 #include "app/figures_plan.h"
 #include "app/figures_report.h"
+#include "app/json_file.h"
 #include "app/output_files.h"
 #include "app/provenance.h"
-#include "app/scene_error.h"
 #include "app/sweep_runner.h"
+#include "app/usage_error.h"
 
 namespace fs = std::filesystem;
 
@@ -26,8 +26,8 @@ std::string defaultScenesDir() {
   return std::string(SAWTOOTH_SOURCE_DIR) + "/scenes";
 }
 
-// The command line into args and ctx (quick, figures, jobs); false after printing why.
-bool parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
+// The command line into args and ctx (quick, figures, jobs). Throws UsageError.
+void parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
   try {
     args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes"},
                         {"--quick", "--compose-only"});
@@ -36,11 +36,9 @@ bool parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, Fi
     ctx.figures = args.options.count("--only") ? parseFigureList(args.value("--only", "")) : figureNames();
     const std::string j = args.value("--jobs", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
     ctx.jobs = static_cast<int>(integerOption("--jobs", j, 1, 4096));
-  } catch (const std::exception& e) {
-    usageError("figures", e.what());
-    return false;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  return true;
 }
 
 // Every child run of the planned sweeps, longest first so that the job slots finish together; writes
@@ -61,16 +59,21 @@ void recordRunPhase(FiguresContext& ctx, const RunnerResult& r) {
   const std::string phasePath = ctx.outDir + "/last_run_phase.json";
   if (r.completed > 0) {
     fs::create_directories(ctx.outDir);
-    char b[256];
-    std::snprintf(b, sizeof b, "{\"wall_s\": %.1f, \"jobs\": %d, \"completed\": %d, \"reused\": %d, \"failed\": %d}\n",
-                  r.wallSeconds, ctx.jobs, r.completed, r.reused, r.failed);
-    writeFileAtomic(phasePath, b);
+    const nlohmann::ordered_json phase = {{"wall_s", std::round(r.wallSeconds * 10) / 10},
+                                          {"jobs", ctx.jobs},
+                                          {"completed", r.completed},
+                                          {"reused", r.reused},
+                                          {"failed", r.failed}};
+    writeFileAtomic(phasePath, jsonFileText(phase));
   }
-  if (const std::string j = readFileOrEmpty(phasePath); !j.empty()) {
-    const int completed = std::atoi(jsonField(j, "completed").c_str()), reused = std::atoi(jsonField(j, "reused").c_str());
-    ctx.lastRunPhase = formatDuration(std::atof(jsonField(j, "wall_s").c_str())) + " wall with " +
-                       jsonField(j, "jobs") + " jobs, " + std::to_string(completed) + " runs simulated, " +
-                       std::to_string(reused) + " reused (" + phasePath + ")";
+  if (const nlohmann::json j = readJsonFileOrNull(phasePath); !j.is_null()) {
+    const auto count = [&](const char* key) {
+      const double v = jsonNumber(j, {key});
+      return std::isfinite(v) ? static_cast<long>(v) : 0L;
+    };
+    ctx.lastRunPhase = formatDuration(jsonNumber(j, {"wall_s"})) + " wall with " + std::to_string(count("jobs")) +
+                       " jobs, " + std::to_string(count("completed")) + " runs simulated, " +
+                       std::to_string(count("reused")) + " reused (" + phasePath + ")";
   }
 }
 
@@ -107,7 +110,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const auto t0 = std::chrono::steady_clock::now();
   CliArgs args;
   FiguresContext ctx;
-  if (!parseFiguresArgs(rawArgs, args, ctx)) return 2;
+  parseFiguresArgs(rawArgs, args, ctx);
   ctx.outDir = args.value("--out", ctx.quick ? "outputs/paper-quick" : "outputs/paper");
   ctx.scenesDir = args.value("--scenes", defaultScenesDir());
   const bool allFigures = ctx.figures.size() == figureNames().size();
@@ -116,12 +119,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const bool composeOnly = args.has("--compose-only");
 
   // Plan everything first: a bad scene fails here, before any run starts.
-  try {
-    planFigures(ctx);
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  planFigures(ctx);
   const std::vector<ChildRun> all = childRunsLongestFirst(ctx, composeOnly);
   std::string names;
   for (const std::string& f : ctx.figures) names += (names.empty() ? "" : ",") + f;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/enum_names.h"
+#include "app/json_file.h"
 #include "app/scene_reader.h"
 #include "app/sweep_runner.h"
 #include "sim/contact_params.h"
@@ -423,10 +424,11 @@ NumericsAsRun numericsAsRun(const FiguresContext& ctx) {
   NumericsAsRun n;
   for (const auto& [stem, s] : ctx.sweeps) {
     for (const RunSummary& r : s.rows) {
-      const std::string j = readFileOrEmpty(s.plan.outDir + "/" + r.folder + "/run.json");
-      const std::string ov = jsonField(j, "max_overlap_over_d"), st = jsonField(j, "min_steps_per_collision");
-      if (!ov.empty() && ov != "null") n.worstOverlap = std::max(n.worstOverlap, std::atof(ov.c_str()));
-      if (!st.empty() && st != "null") n.fewestSteps = std::min(n.fewestSteps, std::atof(st.c_str()));
+      const nlohmann::json j = readJsonFileOrNull(s.plan.outDir + "/" + r.folder + "/run.json");
+      const double ov = jsonNumber(j, {"diagnostics", "max_overlap_over_d"});
+      const double st = jsonNumber(j, {"diagnostics", "min_steps_per_collision"});
+      if (!std::isnan(ov)) n.worstOverlap = std::max(n.worstOverlap, ov);
+      if (!std::isnan(st)) n.fewestSteps = std::min(n.fewestSteps, st);
     }
     if (n.setting != "(no runs)") continue;
     const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);

@@ -1,18 +1,27 @@
 // The `sawtooth` command line: a thin dispatcher to the command implementations in app/. The usage
 // texts live in app/command_usage.cpp; `--help` (or -h) after any command prints that command's usage.
+// Commands throw their errors; the mapping from error to exit code is here and nowhere else.
 #include <algorithm>
 #include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/bench_command.h"
 #include "app/command_usage.h"
 #include "app/figures_command.h"
+#include "app/particle_csv.h"
 #include "app/provenance.h"
 #include "app/render_commands.h"
 #include "app/run_command.h"
+#include "app/scene_error.h"
 #include "app/sweep_command.h"
 #include "app/tradeoff_command.h"
+#include "app/usage_error.h"
+#include "render/io_error.h"
+#include "sim/sim_error.h"
 
 namespace {
 
@@ -33,7 +42,70 @@ const Command kCommands[] = {
     {"compare", saw::runCompareCommand},
 };
 
+// Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
+// (compare: images differ), 2 (check: REFUSED), 3 (numerical abort) or 130/143 themselves and throw
+// every error; the mapping from error to code is in runCommand() below.
+//
+//   code  meaning                                   raised as
+//   0     success
+//   1     compare: the images differ                 returned by compare
+//   2     bad input                                   UsageError (bad command line: the reason, then the
+//                                                     command's usage), SceneError (scene file or --set),
+//                                                     ParticleCsvError (a particle state file), SimError (a
+//                                                     scene the solver cannot set up), std::invalid_argument /
+//                                                     std::out_of_range, and any other std::runtime_error
+//                                                     (an input file that cannot be read or used: the
+//                                                     message names it); check's REFUSED verdict
+//   3     numerical abort (run), failed runs (sweep)  returned by the command
+//   4     an output cannot be written                 IoError, std::filesystem::filesystem_error
+//   70    internal error (a bug: please report it)    any other std::exception (std::bad_alloc,
+//                                                     std::logic_error), or an exception of no known type
+//   130   stopped by SIGINT, outputs valid            returned by run / sweep
+//   143   stopped by SIGTERM, outputs valid           returned by run
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitBadInput = 2,
+  kExitOutput = 4,
+  kExitInternal = 70,
+};
+
 bool isHelp(const std::string& a) { return a == "--help" || a == "-h"; }
+
+int report(const std::string& cmd, const char* what, int code) {
+  std::fprintf(stderr, "sawtooth %s: error: %s\n", cmd.c_str(), what);
+  return code;
+}
+
+// Runs one command and maps what it throws to an exit code. Most specific first: UsageError is an
+// invalid_argument; IoError and filesystem_error are runtime_errors.
+int runCommand(const Command& c, const std::vector<std::string>& args) {
+  const std::string cmd = c.name;
+  try {
+    return c.run(args);
+  } catch (const saw::UsageError& e) {
+    return saw::usageError(cmd, e.what());
+  } catch (const saw::SceneError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::ParticleCsvError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::SimError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::IoError& e) {
+    return report(cmd, e.what(), kExitOutput);
+  } catch (const std::filesystem::filesystem_error& e) {
+    return report(cmd, e.what(), kExitOutput);
+  } catch (const std::invalid_argument& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::out_of_range& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::runtime_error& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::exception& e) {
+    return report(cmd, (std::string("internal error: ") + e.what()).c_str(), kExitInternal);
+  } catch (...) {
+    return report(cmd, "internal error: an exception of unknown type", kExitInternal);
+  }
+}
 
 }  // namespace
 
@@ -41,32 +113,32 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::fprintf(stderr, "sawtooth: no command given\n\n%s", saw::topLevelHelp().c_str());
-    return 2;
+    return kExitBadInput;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
   if (isHelp(cmd)) {
     std::printf("%s", saw::topLevelHelp().c_str());
-    return 0;
+    return kExitOk;
   }
   if (cmd == "--version") {
     std::printf("%s\n", saw::versionLine().c_str());
-    return 0;
+    return kExitOk;
   }
   if (cmd == "help") {
     if (args.empty()) {
       std::printf("%s", saw::topLevelHelp().c_str());
-      return 0;
+      return kExitOk;
     }
     if (saw::findCommandUsage(args[0])) return saw::printUsage(args[0]);
     std::fprintf(stderr, "sawtooth help: %s\n", saw::unknownCommandMessage(args[0]).c_str());
-    return 2;
+    return kExitBadInput;
   }
   for (const Command& c : kCommands) {
     if (cmd != c.name) continue;
     if (std::any_of(args.begin(), args.end(), isHelp)) return saw::printUsage(cmd);
-    return c.run(args);
+    return runCommand(c, args);
   }
   std::fprintf(stderr, "sawtooth: %s\n\n%s", saw::unknownCommandMessage(cmd).c_str(), saw::topLevelHelp().c_str());
-  return 2;
+  return kExitBadInput;
 }

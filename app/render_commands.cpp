@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "app/cli_args.h"
-#include "app/command_usage.h"
+#include "app/output_files.h"
+#include "app/particle_state_io.h"
 #include "app/scene_reader.h"
+#include "app/usage_error.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
@@ -41,65 +43,57 @@ int runRenderCommand(const std::vector<std::string>& args) {
     p = parseCliArgs(args, {"--scene", "--out", "--width", "--height", "--frame", "--time", "--supersample", "--set"},
                      {"--no-caption"});
   } catch (const std::invalid_argument& e) {
-    return usageError("render", e.what());
+    throw UsageError(e.what());
   }
-  if (p.positional.size() != 1) return usageError("render", "expected one particle state file");
+  if (p.positional.size() != 1) throw UsageError("expected one particle state file");
   if (!p.options.count("--scene") || !p.options.count("--out"))
-    return usageError("render", "--scene and --out are required");
+    throw UsageError("--scene and --out are required");
   const std::string statePath = p.positional[0], outPath = p.value("--out", "");
   const std::string frame = p.value("--frame", "lab");
   if (frame != "lab" && frame != "container")
-    return usageError("render", "--frame expects lab or container, found '" + frame + "'");
+    throw UsageError("--frame expects lab or container, found '" + frame + "'");
+  // Scene (overrides from --set), then the picture size and frame from the options.
+  Scene scene = readScene(p.value("--scene", ""), p.all("--set"));
+  FrameStyle style = FrameStyle::fromScene(scene);
   try {
-    // Scene (overrides from --set), then the picture size and frame from the options.
-    Scene scene = readScene(p.value("--scene", ""), p.all("--set"));
-    FrameStyle style = FrameStyle::fromScene(scene);
-    try {
-      for (const char* key : {"--width", "--height", "--supersample"}) {
-        if (!p.options.count(key)) continue;
-        const int v = static_cast<int>(integerOption(key, p.value(key, ""), 1, 16384));
-        const std::string k = key;
-        (k == "--width" ? style.width : k == "--height" ? style.height : style.supersample) = v;
-      }
-    } catch (const std::invalid_argument& e) {
-      return usageError("render", e.what());
+    for (const char* key : {"--width", "--height", "--supersample"}) {
+      if (!p.options.count(key)) continue;
+      const int v = static_cast<int>(integerOption(key, p.value(key, ""), 1, 16384));
+      const std::string k = key;
+      (k == "--width" ? style.width : k == "--height" ? style.height : style.supersample) = v;
     }
-    style.labFrame = frame == "lab";
-
-    // Time: --time, else the t in particles_<t>.csv, else 0.
-    Real t = 0;
-    if (p.options.count("--time")) {
-      const auto v = toReal(p.value("--time", ""));
-      if (!v) return usageError("render", "--time expects a number of seconds, found '" + p.value("--time", "") + "'");
-      t = *v;
-    } else {
-      std::smatch m;
-      const std::string name = std::filesystem::path(statePath).filename().string();
-      if (std::regex_match(name, m, std::regex(R"(particles_([-+0-9.eE]+)\.csv)"))) t = std::strtod(m[1].str().c_str(), nullptr);
-    }
-
-    // Draw the state and write it with its provenance.
-    const ParticleState state = readParticleCsv(statePath, scene);
-    const ContainerOutline outline = buildOutline(scene, t);
-    const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
-    FrameRenderer renderer(style);
-    Image img = renderer.render(view);
-    if (!p.has("--no-caption")) {
-      TextOverlay text;
-      AnnotationOptions a;
-      a.qInset = false;
-      annotateFrame(img, view, text, a);
-    }
-    writePng(outPath, img, provenanceChunks(scene.name, fnv1a64Hex(resolvedSceneJson(scene)), t));
-    std::printf("wrote %s (%zu beads, t = %.3f s, %s frame)\n", outPath.c_str(), state.size(), t, frame.c_str());
-    return 0;
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
+  style.labFrame = frame == "lab";
+
+  // Time: --time, else the t in particles_<t>.csv, else 0.
+  Real t = 0;
+  if (p.options.count("--time")) {
+    const auto v = toReal(p.value("--time", ""));
+    if (!v) throw UsageError("--time expects a number of seconds, found '" + p.value("--time", "") + "'");
+    t = *v;
+  } else {
+    std::smatch m;
+    const std::string name = std::filesystem::path(statePath).filename().string();
+    if (std::regex_match(name, m, std::regex(R"(particles_([-+0-9.eE]+)\.csv)"))) t = std::strtod(m[1].str().c_str(), nullptr);
+  }
+
+  // Draw the state and write it with its provenance.
+  const ParticleState state = readParticleState(statePath, scene);
+  const ContainerOutline outline = buildOutline(scene, t);
+  const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
+  FrameRenderer renderer(style);
+  Image img = renderer.render(view);
+  if (!p.has("--no-caption")) {
+    TextOverlay text;
+    AnnotationOptions a;
+    a.qInset = false;
+    annotateFrame(img, view, text, a);
+  }
+  writePng(outPath, img, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
+  std::printf("wrote %s (%zu beads, t = %.3f s, %s frame)\n", outPath.c_str(), state.size(), t, frame.c_str());
+  return 0;
 }
 
 int runPlotCommand(const std::vector<std::string>& args) {
@@ -107,10 +101,10 @@ int runPlotCommand(const std::vector<std::string>& args) {
   try {
     p = parseCliArgs(args, {"--x", "--y", "--err", "--out", "--labels", "--title"}, {});
   } catch (const std::invalid_argument& e) {
-    return usageError("plot", e.what());
+    throw UsageError(e.what());
   }
-  if (p.positional.empty()) return usageError("plot", "expected at least one series file");
-  if (!p.options.count("--y") || !p.options.count("--out")) return usageError("plot", "--y and --out are required");
+  if (p.positional.empty()) throw UsageError("expected at least one series file");
+  if (!p.options.count("--y") || !p.options.count("--out")) throw UsageError("--y and --out are required");
   SeriesPlotRequest r;
   r.xColumn = p.value("--x", "t");
   r.yColumn = p.value("--y", "");
@@ -119,19 +113,14 @@ int runPlotCommand(const std::vector<std::string>& args) {
   if (p.options.count("--labels")) {
     r.labels = splitCommaList(p.value("--labels", ""));
     if (r.labels.size() != p.positional.size())
-      return usageError("plot", "--labels has " + std::to_string(r.labels.size()) + " entries for " +
+      throw UsageError("--labels has " + std::to_string(r.labels.size()) + " entries for " +
                                     std::to_string(p.positional.size()) + " files");
   }
   const std::string out = p.value("--out", "");
-  try {
-    for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-    plotSeries(r, out);
-    std::printf("wrote %s\n", out.c_str());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
+  plotSeries(r, out);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
 }
 
 int runPanelCommand(const std::vector<std::string>& args) {
@@ -145,20 +134,15 @@ int runPanelCommand(const std::vector<std::string>& args) {
       o.columns = static_cast<int>(integerOption("--cols", p.value("--cols", ""), 1, 1000));
     if (p.options.count("--gap")) o.gap = static_cast<int>(integerOption("--gap", p.value("--gap", ""), 0, 1000));
   } catch (const std::invalid_argument& e) {
-    return usageError("panel", e.what());
+    throw UsageError(e.what());
   }
   const std::string out = p.value("--out", "");
-  try {
-    std::vector<Image> images;
-    for (const std::string& f : p.positional) images.push_back(readPng(f).image);
-    TextOverlay text;
-    writePng(out, composePanel(images, o, text), {{"Title", "sawtooth panel"}});
-    std::printf("wrote %s (%zu panels)\n", out.c_str(), images.size());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  std::vector<Image> images;
+  for (const std::string& f : p.positional) images.push_back(readPng(f).image);
+  TextOverlay text;
+  writePng(out, composePanel(images, o, text), {{"Title", "sawtooth panel"}});
+  std::printf("wrote %s (%zu panels)\n", out.c_str(), images.size());
+  return 0;
 }
 
 int runCompareCommand(const std::vector<std::string>& args) {
@@ -173,31 +157,17 @@ int runCompareCommand(const std::vector<std::string>& args) {
     if (p.options.count("--threshold"))
       o.channelThreshold = static_cast<int>(integerOption("--threshold", p.value("--threshold", ""), 0, 255));
   } catch (const std::invalid_argument& e) {
-    return usageError("compare", e.what());
+    throw UsageError(e.what());
   }
   const bool wantDiff = p.options.count("--diff") > 0;
-  PngFile a, b;
-  try {
-    a = readPng(p.positional[0]);
-    b = readPng(p.positional[1]);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  const PngFile a = readPng(p.positional[0]), b = readPng(p.positional[1]);
   Image diff;
   const CompareResult r = compareImages(a.image, b.image, o, wantDiff ? &diff : nullptr);
   if (!r.sameSize)
     std::printf("differ: sizes %dx%d and %dx%d\n", a.image.width, a.image.height, b.image.width, b.image.height);
   else
     std::printf("%s\n", r.summary(o).c_str());
-  if (wantDiff) {
-    try {
-      writePng(p.value("--diff", ""), diff, {{"Title", "sawtooth compare diff"}});
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return 2;
-    }
-  }
+  if (wantDiff) writePng(p.value("--diff", ""), diff, {{"Title", "sawtooth compare diff"}});
   return r.match ? 0 : 1;
 }
 

@@ -14,13 +14,13 @@
 #include <thread>
 
 #include "app/cli_args.h"
-#include "app/command_usage.h"
 #include "app/enum_names.h"
 #include "app/output_files.h"
-#include "app/scene_error.h"
 #include "app/scene_reader.h"
 #include "app/tradeoff_report.h"
-#include "sim/sim_error.h"
+#include "app/usage_error.h"
+#include "render/io_error.h"
+#include "render/series_table.h"
 #include "sim/stability.h"
 
 namespace saw {
@@ -91,39 +91,6 @@ std::string shortSeconds(Real t) {
   return buf;
 }
 
-std::string seriesCsv(const std::vector<Sample>& s) {
-  std::string out = "t,q,dx_cm,energy_residual,max_overlap_over_d\n";
-  char buf[200];
-  for (const Sample& x : s) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x.t, x.q, x.dxCm, x.energyResidual,
-                  x.maxOverlapOverD);
-    out += buf;
-  }
-  return out;
-}
-
-std::vector<Sample> parseSeriesCsv(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  std::vector<Sample> out;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    Sample s;
-    std::string cell[5];
-    std::istringstream ls(line);
-    for (std::string& c : cell)
-      if (!std::getline(ls, c, ',')) throw std::runtime_error("short series line");
-    s.t = std::stod(cell[0]);
-    s.q = std::stod(cell[1]);
-    s.dxCm = std::stod(cell[2]);
-    s.energyResidual = std::stod(cell[3]);
-    s.maxOverlapOverD = std::stod(cell[4]);
-    out.push_back(s);
-  }
-  return out;
-}
-
 class Study {
  public:
   Study(Scene base, StudyConfig cfg, std::string dir, bool resume)
@@ -146,7 +113,7 @@ class Study {
     const std::string path = cells_ + "/initial_" + key + "_" + studyKey_ + ".csv";
     if (resume_ && fs::exists(path)) {
       try {
-        return initial_[key] = parseBeadStatesCsv(readTextFile(path));
+        return initial_[key] = parseBeadStatesCsv(readTextFile(path), base_, path);
       } catch (const std::exception& e) {
         log("  cache %s unreadable (%s): settling again", path.c_str(), e.what());
       }
@@ -156,7 +123,7 @@ class Study {
     const auto t0 = Clock::now();
     std::vector<BeadState> st = settleInitialState(s);
     log("  settled %s (%zu beads, dt = %.3g s) in %.1f s", key.c_str(), st.size(), s.solver.dt, since(t0));
-    writeFileAtomic(path, beadStatesCsv(st));
+    writeFileAtomic(path, beadStatesCsv(st, s));
     return initial_[key] = std::move(st);
   }
 
@@ -177,7 +144,7 @@ class Study {
         const FlatJson j = FlatJson::parse(readTextFile(json));
         if (j.str("study_key") == studyKey_) {
           TradeoffResult r = resultFromJson(j);
-          series_[name] = parseSeriesCsv(readTextFile(series));
+          series_[name] = samplesFromTable(readSeriesCsv(series));
           log("  %-40s cached", name.c_str());
           return r;
         }
@@ -191,7 +158,7 @@ class Study {
     FlatJson j = resultToJson(r);
     j.set("study_key", studyKey_);
     j.set("measured", nowText());
-    writeFileAtomic(series, seriesCsv(series_[name]));
+    writeFileAtomic(series, seriesCsvText(series_[name], kExactDigits));
     writeFileAtomic(json, j.dump());
     log("  %-40s dt %.3g s, N %.3g%s: |de| %.2g, overlap %.2g, resid %.2g, rms dq %.3g, %.3g Mps/s, %.0f s",
         name.c_str(), r.dt, r.stepsApriori, r.aborted ? " ABORTED" : "", r.restitutionErrorMax,
@@ -306,21 +273,15 @@ Scene defaultTradeoffScene() {
 namespace {
 
 // The study's base scene: the scene file named on the command line, or defaultTradeoffScene(); with
-// the text the report gives for it. False after printing a scene error.
-bool readBaseScene(const CliArgs& args, Scene& base, std::string& baseText) {
-  try {
-    if (args.positional.empty()) {
-      base = defaultTradeoffScene();
-      baseText = "the paper's materials (paperDefaultScene) in a 6-tooth, 12 cm cell with plain end walls";
-    } else {
-      base = readScene(args.positional[0]);
-      baseText = "`" + args.positional[0] + "`";
-    }
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return false;
+// the text the report gives for it. Throws SceneError.
+void readBaseScene(const CliArgs& args, Scene& base, std::string& baseText) {
+  if (args.positional.empty()) {
+    base = defaultTradeoffScene();
+    baseText = "the paper's materials (paperDefaultScene) in a 6-tooth, 12 cm cell with plain end walls";
+  } else {
+    base = readScene(args.positional[0]);
+    baseText = "`" + args.positional[0] + "`";
   }
-  return true;
 }
 
 // Every species scaled to totalBeads in all, keeping the mixture ratio (the last takes the rounding).
@@ -409,38 +370,27 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   try {
     args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
-  } catch (const std::exception& e) {
-    return usageError("tradeoff", e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
   if (args.positional.size() > 1)
-    return usageError("tradeoff", "expected at most one scene file, found " + std::to_string(args.positional.size()) +
-                                      " arguments");
+    throw UsageError("expected at most one scene file, found " + std::to_string(args.positional.size()) +
+                     " arguments");
   const bool quick = args.has("--quick"), resume = args.has("--resume");
   const StudyConfig cfg = configFor(quick);
   Scene base;
   std::string baseText;
-  if (!readBaseScene(args, base, baseText)) return 2;
+  readBaseScene(args, base, baseText);
   base.inlet.enabled = false;
   if (cfg.totalBeads > 0) scaleToBeadCount(base, cfg.totalBeads);
   if (cfg.settleTime >= 0) base.solver.settleTime = cfg.settleTime;
   const std::string dir = args.value("--out", quick ? "outputs/tradeoff_quick" : "outputs/tradeoff");
   std::error_code ec;
   fs::create_directories(dir + "/cells", ec);
-  if (ec) {
-    std::fprintf(stderr, "error: cannot create %s/cells: %s\n", dir.c_str(), ec.message().c_str());
-    return 2;
-  }
+  if (ec) throw IoError("cannot create " + dir + "/cells: " + ec.message());
 
   StudyInfo info = studyInfo(args, quick, dir, cfg, base, baseText);
-  try {
-    runStudy(base, cfg, dir, resume, baseText, info);
-  } catch (const SimError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
+  runStudy(base, cfg, dir, resume, baseText, info);
   std::fprintf(stderr, "sawtooth tradeoff: done in %.0f s; %s/tradeoff.md, tradeoff.csv, pareto.png\n",
                info.studyWallSeconds, dir.c_str());
   return 0;

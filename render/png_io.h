@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "sim/hash.h"  // fnv1a64Hex, the scene hash of provenanceChunks
 
 namespace saw {
 
@@ -26,8 +27,5 @@ PngFile readPng(const std::string& path);
 // sawtooth:commit (the build's commit, "5ed27d2" or "5ed27d2-dirty", as saw::buildCommitLabel() in
 // app/provenance.h), sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
 TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
-
-// FNV-1a 64 of s as 16 lower-case hex digits: a cheap, stable fingerprint of a resolved scene text.
-std::string fnv1a64Hex(const std::string& s);
 
 }  // namespace saw
