@@ -14,6 +14,8 @@ option(SAWTOOTH_TESTS "Build the test suite" ON)
 # `sawtooth bench` here). Floating-point contraction stays off (ISO C++ mode), so results are the same
 # IEEE operations as a generic build. Turn off to build a binary for other machines.
 option(SAWTOOTH_NATIVE "Compile the solver with -march=native" ON)
+# libFuzzer harnesses of the input readers (docs/FUZZING.md), and nothing else: needs clang++.
+option(SAWTOOTH_FUZZ "Build only the libFuzzer harnesses in tests/fuzz (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SAWTOOTH_SANITIZE)
@@ -27,6 +29,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
+
+if(SAWTOOTH_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # --- sim: the DEM solver. Eigen (and OpenMP for optional threads) only. -----------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)

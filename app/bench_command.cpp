@@ -1,11 +1,14 @@
 #include "app/bench_command.h"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
-#include <cstring>
+#include <optional>
 #include <string>
 
+#include "sim/sim_error.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -83,34 +86,70 @@ int runBenchCommand(const std::vector<std::string>& args) {
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
+  constexpr const char* kUsage =
+      "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
+      "[--planar] [--sizes 500,1000]\n";
+  auto bad = [&](const std::string& option, const std::string& expected, const std::string& found) {
+    std::fprintf(stderr, "sawtooth bench: %s: expected %s, found '%s'\n%s", option.c_str(), expected.c_str(),
+                 found.c_str(), kUsage);
+    return 2;
+  };
+  // A whole decimal integer in [lo, hi], or nothing.
+  auto integer = [](const std::string& text, long lo, long hi) -> std::optional<long> {
+    long v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+      return std::nullopt;
+    return v;
+  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
+    if (a == "--json") {
+      json = true;
+    } else if (a == "--planar") {
+      dim = Dimension::Planar;
+    } else if (a == "--threads" || a == "--steps" || a == "--integrator" || a == "--sizes") {
       if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "sawtooth bench: %s needs a value\n", a.c_str());
-        std::exit(2);
+        std::fprintf(stderr, "sawtooth bench: %s needs a value\n%s", a.c_str(), kUsage);
+        return 2;
       }
-      return args[++i];
-    };
-    if (a == "--json") json = true;
-    else if (a == "--threads") threads = std::stoi(value());
-    else if (a == "--steps") steps = std::stol(value());
-    else if (a == "--integrator") integ = value() == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
-    else if (a == "--planar") dim = Dimension::Planar;
-    else if (a == "--sizes") {
-      sizes.clear();
-      std::string v = value();
-      for (char* tok = std::strtok(v.data(), ","); tok; tok = std::strtok(nullptr, ",")) sizes.push_back(std::atoi(tok));
+      const std::string v = args[++i];
+      if (a == "--threads") {
+        const auto n = integer(v, 1, 1024);
+        if (!n) return bad(a, "an integer in [1, 1024]", v);
+        threads = static_cast<int>(*n);
+      } else if (a == "--steps") {
+        const auto n = integer(v, 1, 1000000000);
+        if (!n) return bad(a, "an integer in [1, 1e9]", v);
+        steps = *n;
+      } else if (a == "--integrator") {
+        if (v != "verlet" && v != "gear5") return bad(a, "verlet or gear5", v);
+        integ = v == "gear5" ? Integrator::Gear5 : Integrator::Verlet;
+      } else {
+        sizes.clear();
+        std::size_t from = 0;
+        while (from <= v.size()) {
+          const std::size_t comma = std::min(v.find(',', from), v.size());
+          const auto n = integer(v.substr(from, comma - from), 2, 10000000);
+          if (!n) return bad(a, "comma-separated bead counts, each in [2, 1e7]", v);
+          sizes.push_back(static_cast<int>(*n));
+          from = comma + 1;
+        }
+      }
     } else {
-      std::fprintf(stderr,
-                   "usage: sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] "
-                   "[--planar] [--sizes 500,1000]\n");
+      std::fprintf(stderr, "sawtooth bench: unknown option '%s'\n%s", a.c_str(), kUsage);
       return 2;
     }
   }
   std::vector<BenchRow> rows;
   for (int n : sizes) {
-    rows.push_back(measure(n, integ, dim, threads, steps));
+    try {
+      rows.push_back(measure(n, integ, dim, threads, steps));
+    } catch (const SimError& e) {
+      // The bench scene's cell (0.20 m, or 0.40 m above 2000 beads) holds a bounded number of beads.
+      std::fprintf(stderr, "sawtooth bench: --sizes %d: %s\n", n, e.what());
+      return 2;
+    }
     if (!rows.back().abortReason.empty()) {
       std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
                    rows.back().abortReason.c_str());

@@ -7,6 +7,7 @@
 #include "app/run_command.h"
 #include "app/run_report.h"
 #include "app/scene_error.h"
+#include "app/scene_limits.h"
 #include "app/scene_reader.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
@@ -45,6 +46,10 @@ int runCheckCommand(const std::vector<std::string>& raw) {
     std::printf("verdict: %s\n", st.warn() ? ("runs, with a warning: " + st.describeWorst(scene.solver.dt)).c_str()
                                            : "ok (>= 20 steps per collision for every contact type)");
     return 0;
+  } catch (const SceneLimitError& e) {
+    // Every value is valid on its own; the run they add up to is refused.
+    std::printf("verdict: REFUSED: %s\n", e.what());
+    return 2;
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -1,5 +1,7 @@
 // The `sawtooth` command line: a thin dispatcher to the command implementations in app/.
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -53,17 +55,27 @@ int main(int argc, char** argv) {
     std::printf("sawtooth %s\n", SAWTOOTH_VERSION);
     return 0;
   }
-  if (cmd == "run") return saw::runRunCommand(args);
-  if (cmd == "check") return saw::runCheckCommand(args);
-  if (cmd == "sweep") return saw::runSweepCommand(args);
-  if (cmd == "figures") return saw::runFiguresCommand(args);
-  if (cmd == "tradeoff") return saw::runTradeoffCommand(args);
-  if (cmd == "bench") return saw::runBenchCommand(args);
-  if (cmd == "bench-render") return saw::runRenderBench(!args.empty() && args[0] == "--json");
-  if (cmd == "render") return saw::runRenderCommand(args);
-  if (cmd == "plot") return saw::runPlotCommand(args);
-  if (cmd == "panel") return saw::runPanelCommand(args);
-  if (cmd == "compare") return saw::runCompareCommand(args);
+  // The commands report bad input themselves (exit 2); this is the net for anything they let through,
+  // so that no input ends in std::terminate.
+  try {
+    if (cmd == "run") return saw::runRunCommand(args);
+    if (cmd == "check") return saw::runCheckCommand(args);
+    if (cmd == "sweep") return saw::runSweepCommand(args);
+    if (cmd == "figures") return saw::runFiguresCommand(args);
+    if (cmd == "tradeoff") return saw::runTradeoffCommand(args);
+    if (cmd == "bench") return saw::runBenchCommand(args);
+    if (cmd == "bench-render") return saw::runRenderBench(!args.empty() && args[0] == "--json");
+    if (cmd == "render") return saw::runRenderCommand(args);
+    if (cmd == "plot") return saw::runPlotCommand(args);
+    if (cmd == "panel") return saw::runPanelCommand(args);
+    if (cmd == "compare") return saw::runCompareCommand(args);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "sawtooth %s: error: out of memory\n", cmd.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sawtooth %s: error: %s\n", cmd.c_str(), e.what());
+    return 2;
+  }
   std::fprintf(stderr, "sawtooth: unknown command '%s'\n\n%s", cmd.c_str(), kHelp);
   return 2;
 }

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "app/scene_limits.h"
 #include "app/scene_reader.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
@@ -132,11 +133,18 @@ int runRenderCommand(const std::vector<std::string>& args) {
     FrameStyle style = FrameStyle::fromScene(scene);
     for (const char* key : {"width", "height", "supersample"}) {
       if (!p.has(key)) continue;
+      const bool ss = std::string(key) == "supersample";
+      const long hi = ss ? 4 : kMaxFrameSide;
       const auto v = toInt(p.get(key));
-      if (!v || *v < 1 || *v > 16384) return usage(kRenderUsage, std::string("--") + key + " must be a positive integer");
+      if (!v || *v < 1 || *v > hi)
+        return usage(kRenderUsage, std::string("--") + key + " must be an integer in [1, " + std::to_string(hi) +
+                                       "], found '" + clipForMessage(p.get(key)) + "'");
       (std::string(key) == "width" ? style.width : std::string(key) == "height" ? style.height : style.supersample) =
           static_cast<int>(*v);
     }
+    if (const std::string why = frameSizeProblem(style.width, style.height, style.supersample); !why.empty())
+      return usage(kRenderUsage, "expected " + why + " (docs/LIMITS.md), found " + std::to_string(style.width) +
+                                     " x " + std::to_string(style.height));
     style.labFrame = frame == "lab";
 
     // Time: --time, else the t in particles_<t>.csv, else 0.
@@ -193,7 +201,7 @@ int runPlotCommand(const std::vector<std::string>& args) {
   }
   try {
     for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-    plotSeries(r, p.get("out"));
+    for (const std::string& note : plotSeries(r, p.get("out"))) std::fprintf(stderr, "warning: %s\n", note.c_str());
     std::printf("wrote %s\n", p.get("out").c_str());
     return 0;
   } catch (const std::exception& e) {
@@ -246,8 +254,18 @@ int runCompareCommand(const std::vector<std::string>& args) {
     if (!v || *v < 0 || *v > 255) return usage(kCompareUsage, "--threshold must be 0..255");
     o.channelThreshold = static_cast<int>(*v);
   }
+  // Sizes from the headers first: images of different sizes never match and need not be decoded.
   PngFile a, b;
   try {
+    const PngSize sa = readPngSize(p.positional[0]), sb = readPngSize(p.positional[1]);
+    if (sa.width != sb.width || sa.height != sb.height) {
+      std::printf("differ: sizes %dx%d and %dx%d\n", sa.width, sa.height, sb.width, sb.height);
+      if (p.has("diff"))
+        std::fprintf(stderr, "compare: no diff image written to %s: the sizes differ, so no pixel of %s "
+                             "corresponds to one of %s\n",
+                     p.get("diff").c_str(), p.positional[0].c_str(), p.positional[1].c_str());
+      return 1;
+    }
     a = readPng(p.positional[0]);
     b = readPng(p.positional[1]);
   } catch (const std::exception& e) {
@@ -256,11 +274,8 @@ int runCompareCommand(const std::vector<std::string>& args) {
   }
   Image diff;
   const CompareResult r = compareImages(a.image, b.image, o, p.has("diff") ? &diff : nullptr);
-  if (!r.sameSize)
-    std::printf("differ: sizes %dx%d and %dx%d\n", a.image.width, a.image.height, b.image.width, b.image.height);
-  else
-    std::printf("%s\n", r.summary(o).c_str());
-  if (p.has("diff")) {
+  std::printf("%s\n", r.summary(o).c_str());
+  if (p.has("diff") && !diff.empty()) {
     try {
       writePng(p.get("diff"), diff, {{"Title", "sawtooth compare diff"}});
     } catch (const std::exception& e) {

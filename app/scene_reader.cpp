@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "app/scene_input.h"
+#include "app/scene_limits.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw {
@@ -232,6 +231,7 @@ class Loader {
     b_.layer = {display, false};
     YAML::Node root;
     try {
+      checkYamlSize(text, display);
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
       throw SceneError(display, e.mark.line + 1, e.mark.column + 1, "", "valid YAML",
@@ -256,24 +256,17 @@ class Loader {
         b_.fail(at, "include", "an include that does not lead back to an including file",
                 "'" + inc + "'", "cycle: " + chain + key);
       }
+      if (stack_.size() > static_cast<size_t>(kMaxIncludeDepth))
+        b_.fail(at, "include", "at most " + std::to_string(kMaxIncludeDepth) + " nested includes",
+                "'" + inc + "' at depth " + std::to_string(stack_.size()), "see docs/LIMITS.md");
       std::string content;
-      if (!readFile(path.string(), content))
-        b_.fail(at, "include", "a readable scene file", "'" + inc + "'",
-                "cannot open " + path.string() + ": " + std::strerror(errno));
+      if (const std::string why = readSceneFile(path.string(), content); !why.empty())
+        b_.fail(at, "include", "a readable scene file", "'" + inc + "'", path.string() + " " + why);
       loadText(content, path.string(), false);
       b_.layer = {display, false};
     }
     b_.applySections(m);
     stack_.pop_back();
-  }
-
-  static bool readFile(const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return true;
   }
 
  private:
@@ -294,7 +287,7 @@ struct PathPart {
 };
 
 void applyOverride(SceneBuilder& b, const std::string& text) {
-  b.layer = {"--set '" + text + "'", true};
+  b.layer = {"--set '" + clipForMessage(text) + "'", true};
   const Loc at{b.layer.name, 0, 0, {}, 0};
   const size_t eq = text.find('=');
   if (eq == std::string::npos || trim(text.substr(0, eq)).empty())
@@ -308,7 +301,8 @@ void applyOverride(SceneBuilder& b, const std::string& text) {
     PathPart p{item};
     if (size_t br = item.find('['); br != std::string::npos) {
       const std::string idx = item.substr(br + 1, item.size() - br - 2);
-      if (item.back() != ']' || idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos ||
+      if (item.back() != ']' || idx.empty() || idx.size() > 9 ||
+          idx.find_first_not_of("0123456789") != std::string::npos ||
           item.compare(0, br, "species") != 0 || !parts.empty())
         b.fail(at, keyText, "a key path like 'solver.dt' or 'species[0].count'", "'" + item + "'");
       p = {"species", true, std::stoul(idx)};
@@ -319,6 +313,7 @@ void applyOverride(SceneBuilder& b, const std::string& text) {
 
   YAML::Node value;
   try {
+    checkYamlSize(valueText, b.layer.name);
     value = YAML::Load(valueText);
   } catch (const YAML::ParserException& e) {
     b.fail(at, keyText, "a YAML value", "'" + valueText + "'", e.msg);
@@ -368,6 +363,7 @@ Scene build(const std::string& text, const std::string& display,
   Loader(b).loadText(text, display, true);
   for (const std::string& o : overrides) applyOverride(b, o);
   b.finalize();
+  checkSceneLimits(b);
   b.scene.sourcePath = display;
   return b.scene;
 }
@@ -378,9 +374,8 @@ Scene build(const std::string& text, const std::string& display,
 
 Scene readScene(const std::string& path, const std::vector<std::string>& overrides) {
   std::string text;
-  if (!detail::Loader::readFile(path, text))
-    throw SceneError(path, 0, 0, "", "a readable scene file", "'" + path + "'",
-                     std::string("cannot open it: ") + std::strerror(errno));
+  if (const std::string why = readSceneFile(path, text); !why.empty())
+    throw SceneError(path, 0, 0, "", "a readable scene file", "'" + path + "'", "it " + why);
   return detail::build(text, path, overrides);
 }
 

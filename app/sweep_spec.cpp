@@ -2,9 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <sstream>
 
+#include "app/scene_input.h"
 #include "app/scene_reader.h"
 #include "app/units.h"
 
@@ -14,11 +14,10 @@ namespace {
 const char* kSweepKeys = "one of vary, seeds, average_from, render, set, quick";
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, 0, "", "a readable scene file", "no such file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  if (const std::string why = readSceneFile(path, text); !why.empty())
+    throw SceneError(path, 0, 0, "", "a readable scene file", "'" + path + "'", "it " + why);
+  return text;
 }
 
 // The text with the top-level `sweep:` block replaced by empty lines, so that line numbers stay.
@@ -178,6 +177,7 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
   spec.sceneText = blankSweepBlock(text);
   YAML::Node root;
   try {
+    checkYamlSize(text, displayName);
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", "a syntax error", e.msg);

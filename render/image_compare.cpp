@@ -59,7 +59,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   r.height = a.height;
   r.sameSize = a.width == b.width && a.height == b.height && !a.empty();
   if (!r.sameSize) {
-    if (diff) *diff = a;
+    if (diff) *diff = Image();  // no pixel correspondence, so no diff image
     return r;
   }
   if (diff) {

@@ -43,7 +43,8 @@ struct CompareResult {
 };
 
 // Compare a (the reference) with b; when diff is given it receives the diff image: a dimmed grey copy
-// of a with bad pixels in magenta and forgiven raw differences in orange.
+// of a with bad pixels in magenta and forgiven raw differences in orange; an empty image when the sizes
+// differ.
 CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options = {},
                             Image* diff = nullptr);
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 namespace saw {
 
@@ -74,6 +75,10 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   if (!xr.valid() || !yr.valid()) throw std::runtime_error("cannot plot to " + path + ": no finite data points");
   if (xr.hi == xr.lo) xr.pad();
   yr.pad();
+  for (const auto& [axis, r] : {std::pair{"x", xr}, std::pair{"y", yr}})
+    if (!std::isfinite(r.hi - r.lo))
+      throw std::runtime_error("cannot plot to " + path + ": the " + axis +
+                               " values span more than a double can hold; no axis can show them");
 
   const std::string tmp = path + ".tmp";
   const bool raster = device == "pngcairo";

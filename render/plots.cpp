@@ -1,7 +1,10 @@
 #include "render/plots.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "render/plot_backend.h"
 
@@ -25,9 +28,41 @@ const std::vector<double>& columnOf(const SeriesTable& t, const std::string& nam
   return t.values[static_cast<std::size_t>(c)];
 }
 
+std::string general(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Rows the plot cannot show: a note for those with a non-finite x or y (left out), an error for a
+// finite value beyond kMaxPlotMagnitude (PLplot's axis arithmetic overflows near 1e308).
+std::string screenRows(const SeriesTable& t, const SeriesPlotRequest& r) {
+  const std::vector<double>& x = columnOf(t, r.xColumn);
+  const std::vector<double>& y = columnOf(t, r.yColumn);
+  std::size_t dropped = 0, first = 0;
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+    for (const auto& [name, v] : {std::pair{r.xColumn, x[i]}, std::pair{r.yColumn, y[i]}})
+      if (std::isfinite(v) && std::abs(v) > kMaxPlotMagnitude)
+        throw std::runtime_error(t.source + ": data row " + std::to_string(i + 1) + ": " + name + " = " +
+                                 general(v) + " is beyond +-" + general(kMaxPlotMagnitude) +
+                                 ", which a plot axis cannot span");
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+      if (dropped++ == 0) first = i;
+    }
+  }
+  if (dropped == 0) return {};
+  return t.source + ": " + std::to_string(dropped) + " of " + std::to_string(t.rows()) + " rows left out of the plot: " +
+         r.xColumn + " or " + r.yColumn + " is not a finite number (inf, nan or empty; first at data row " +
+         std::to_string(first + 1) + ": " + r.xColumn + " = " + general(x[first]) + ", " + r.yColumn + " = " +
+         general(y[first]) + ")";
+}
+
 }  // namespace
 
-void plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
+std::vector<std::string> plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
+  std::vector<std::string> notes;
+  for (const SeriesTable& t : r.tables)
+    if (std::string n = screenRows(t, r); !n.empty()) notes.push_back(std::move(n));
   const AxisUnit xu = axisUnitFor(r.xColumn), yu = axisUnitFor(r.yColumn);
   PlotSpec spec;
   spec.title = r.title;
@@ -53,6 +88,7 @@ void plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
     spec.curves.push_back(std::move(c));
   }
   PlotBackend::draw(spec, outPath);
+  return notes;
 }
 
 void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,

@@ -21,8 +21,14 @@ struct SeriesPlotRequest {
   std::string title;
 };
 
-// Throws std::runtime_error naming the table and column when a column is missing.
-void plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
+// Values beyond +-kMaxPlotMagnitude (as stored in the table) are refused: a linear axis
+// spanning them overflows in PLplot's tick arithmetic and draws nothing.
+inline constexpr double kMaxPlotMagnitude = 1e100;
+
+// Throws std::runtime_error naming the table and column when a column is missing, and naming the table,
+// row and value when a value is beyond kMaxPlotMagnitude. Rows with a non-finite x or y are left out;
+// the returned notes say, per table, how many and the first of them (empty: every row was drawn).
+std::vector<std::string> plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
 
 // One point per parameter value: mean and standard deviation over repeats.
 struct SweepPoint {

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csetjmp>
@@ -53,7 +54,7 @@ bool writeRaw(std::FILE* fp, const Image& img, png_text* chunks, int nChunks, Pn
   return true;
 }
 
-bool readRaw(std::FILE* fp, PngFile& out, PngError& err) {
+bool readRaw(std::FILE* fp, PngFile& out, PngError& err, bool headerOnly) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, onError, onWarning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -63,6 +64,20 @@ bool readRaw(std::FILE* fp, PngFile& out, PngError& err) {
   }
   png_init_io(png, fp);
   png_read_info(png, info);
+  // The size from the header, refused before any pixel memory is taken.
+  out.image.width = static_cast<int>(std::min<png_uint_32>(png_get_image_width(png, info), 1u << 30));
+  out.image.height = static_cast<int>(std::min<png_uint_32>(png_get_image_height(png, info), 1u << 30));
+  if (static_cast<std::int64_t>(out.image.width) * out.image.height > kMaxPngPixels) {
+    std::snprintf(err.message, sizeof err.message,
+                  "declares %d x %d pixels, above the limit of %lld megapixels (docs/LIMITS.md)", out.image.width,
+                  out.image.height, static_cast<long long>(kMaxPngPixels / 1000000));
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  if (headerOnly) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return true;
+  }
   // Normalise any PNG to 8-bit RGB: expand palettes and grey, strip 16 bits, composite alpha on white.
   const png_byte type = png_get_color_type(png, info);
   if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -74,11 +89,19 @@ bool readRaw(std::FILE* fp, PngFile& out, PngError& err) {
     png_color_16 white{0, 255, 255, 255, 255};
     png_set_background(png, &white, PNG_BACKGROUND_GAMMA_SCREEN, 0, 1.0);
   }
+  // Adam7 files: libpng then delivers whole rows after its passes.
+  const int passes = png_set_interlace_handling(png);
   png_read_update_info(png, info);
   out.image.width = static_cast<int>(png_get_image_width(png, info));
   out.image.height = static_cast<int>(png_get_image_height(png, info));
   out.image.rgb.resize(static_cast<std::size_t>(out.image.width) * out.image.height * 3);
-  for (int y = 0; y < out.image.height; ++y) png_read_row(png, out.image.pixel(0, y), nullptr);
+  if (png_get_rowbytes(png, info) != static_cast<std::size_t>(out.image.width) * 3) {
+    std::snprintf(err.message, sizeof err.message, "unsupported pixel layout after conversion to RGB");
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  for (int pass = 0; pass < passes; ++pass)
+    for (int y = 0; y < out.image.height; ++y) png_read_row(png, out.image.pixel(0, y), nullptr);
   png_read_end(png, info);
   png_textp chunks = nullptr;
   const int n = png_get_text(png, info, &chunks, nullptr);
@@ -116,22 +139,47 @@ void writePng(const std::string& path, const Image& img, const TextChunks& text)
   }
 }
 
-PngFile readPng(const std::string& path) {
-  std::FILE* fp = std::fopen(path.c_str(), "rb");
-  if (!fp) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+namespace {
+
+// Reads from fp (closed here); name is used in messages.
+PngFile readPngStream(std::FILE* fp, const std::string& name, bool headerOnly) {
   unsigned char sig[8] = {};
   const bool isPng = std::fread(sig, 1, 8, fp) == 8 && png_sig_cmp(sig, 0, 8) == 0;
   if (!isPng) {
     std::fclose(fp);
-    throw std::runtime_error("cannot read " + path + ": not a PNG file");
+    throw std::runtime_error("cannot read " + name + ": not a PNG file");
   }
   std::rewind(fp);
   PngFile out;
   PngError err;
-  const bool ok = readRaw(fp, out, err);
+  const bool ok = readRaw(fp, out, err, headerOnly);
   std::fclose(fp);
-  if (!ok) throw std::runtime_error("cannot read " + path + ": " + err.message);
+  if (!ok) throw std::runtime_error("cannot read " + name + ": " + err.message);
   return out;
+}
+
+std::FILE* openForReading(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error("cannot read " + path + ": is a directory");
+  std::FILE* fp = std::fopen(path.c_str(), "rb");
+  if (!fp) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  return fp;
+}
+
+}  // namespace
+
+PngFile readPng(const std::string& path) { return readPngStream(openForReading(path), path, false); }
+
+PngSize readPngSize(const std::string& path) {
+  const PngFile f = readPngStream(openForReading(path), path, true);
+  return {f.image.width, f.image.height};
+}
+
+PngFile readPngFromMemory(const void* data, std::size_t size, const std::string& name) {
+  if (size == 0) throw std::runtime_error("cannot read " + name + ": not a PNG file");
+  std::FILE* fp = fmemopen(const_cast<void*>(data), size, "rb");
+  if (!fp) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
+  return readPngStream(fp, name, false);
 }
 
 TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time) {

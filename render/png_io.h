@@ -3,6 +3,7 @@
 // png_io.cpp. Both throw std::runtime_error naming the file and the reason.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -21,6 +22,20 @@ struct PngFile {
   TextChunks text;
 };
 PngFile readPng(const std::string& path);
+
+// Files declaring more pixels than this are refused from their header, before any pixel memory is
+// taken (a forged 30000 x 30000 header would otherwise take GBs). 100 MP is 300 MB of RGB, far above
+// any figure or frame sawtooth writes (docs/LIMITS.md).
+inline constexpr std::int64_t kMaxPngPixels = 100'000'000;
+
+// The size from the header alone (same checks and limit as readPng).
+struct PngSize {
+  int width = 0, height = 0;
+};
+PngSize readPngSize(const std::string& path);
+
+// readPng on bytes in memory; name is used in messages.
+PngFile readPngFromMemory(const void* data, std::size_t size, const std::string& name);
 
 // The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
 // sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).

@@ -2,6 +2,8 @@
 // empty cells allowed), or the in-memory series of a run. The plots take their data from it.
 #pragma once
 
+#include <cstddef>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,8 +21,13 @@ struct SeriesTable {
   std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
 };
 
-// Throws std::runtime_error "FILE:LINE: reason" on an unreadable file or malformed row.
+// Throws std::runtime_error "FILE:LINE: reason" on an unreadable file, a directory or device, a
+// malformed row or a line longer than kMaxSeriesLineBytes.
 SeriesTable readSeriesCsv(const std::string& path);
+// The same from a stream; name is used in messages and as the table's source.
+SeriesTable readSeriesCsv(std::istream& in, const std::string& name);
+
+inline constexpr std::size_t kMaxSeriesLineBytes = 1u << 20;  // a series.csv row is ~100 bytes
 
 // The plotted columns of a run's series under their series.csv names: t, q, q_exit, q_exit_window,
 // dx_cm [m], kinetic_energy, container_x, container_y.
