@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <sstream>
 
 #include "app/scene_input.h"
@@ -57,9 +58,12 @@ std::vector<std::uint64_t> parseSeeds(const Ctx& c, const YAML::Node& n, const s
   std::vector<std::uint64_t> seeds;
   auto asSeed = [&](const YAML::Node& s) -> std::uint64_t {
     const std::string t = s.IsScalar() ? s.Scalar() : nodeText(s);
-    if (!s.IsScalar() || t.empty() || t.find_first_not_of("0123456789") != std::string::npos)
-      c.fail(s, key, "a non-negative integer seed", "'" + t + "'");
-    return std::stoull(t);
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (!s.IsScalar() || t.empty() || t.find_first_not_of("0123456789") != std::string::npos ||
+        ec != std::errc() || end != t.data() + t.size())
+      c.fail(s, key, "a non-negative integer seed (at most 2^64 - 1)", "'" + t + "'");
+    return v;
   };
   if (n.IsSequence()) {
     if (n.size() == 0) c.fail(n, key, "a non-empty list of seeds or a count N (seeds 1..N)", "an empty list");

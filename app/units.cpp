@@ -99,7 +99,8 @@ std::optional<ParsedUnit> parseTerm(const std::string& term, std::string& error)
   size_t digits = atom.size();
   while (digits > 0 && std::isdigit(static_cast<unsigned char>(atom[digits - 1]))) --digits;
   if (digits < atom.size() && digits > 0) {
-    power = std::atoi(atom.c_str() + digits);
+    // At most two digits: a longer exponent is unsupported anyway, and atoi would overflow.
+    power = atom.size() - digits > 2 ? 0 : std::atoi(atom.c_str() + digits);
     atom.resize(digits);
     if (!atom.empty() && atom.back() == '^') atom.pop_back();
     if (power < 1 || power > 4) {

@@ -17,6 +17,7 @@
 #include "app/scene_input.h"
 #include "app/scene_limits.h"
 #include "app/scene_reader.h"
+#include "app/sweep_spec.h"
 
 namespace saw {
 namespace {
@@ -162,6 +163,15 @@ TEST(HostileYaml, ClippingKeepsWholeUtf8Characters) {
   const std::string s = "'" + std::string(79, 'a') + "\u00e9\u00e9'";  // 'é' is two bytes
   const std::string c = clipForMessage(s);
   EXPECT_EQ(c, "'" + std::string(79, 'a') + "\u2026' (83 bytes)");
+}
+
+TEST(HostileYaml, SweepSeedsOutOfRangeAreSceneErrors) {
+  try {
+    readSweepSpecFromString("name: t\nsweep:\n  seeds: [1, 99999999999999999999999]\n", "t.yaml", {}, false);
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_TRUE(contains(e.what(), "t.yaml:3:14: sweep.seeds: expected a non-negative integer seed")) << e.what();
+  }
 }
 
 // ---- limits on the run ------------------------------------------------------------------------
