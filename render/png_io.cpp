@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -63,6 +64,8 @@ bool readRaw(std::FILE* fp, PngFile& out, PngError& err, bool headerOnly) {
     return false;
   }
   png_init_io(png, fp);
+  png_set_chunk_malloc_max(png, kMaxPngChunkBytes);
+  png_set_chunk_cache_max(png, 1000);
   png_read_info(png, info);
   // The size from the header, refused before any pixel memory is taken.
   out.image.width = static_cast<int>(std::min<png_uint_32>(png_get_image_width(png, info), 1u << 30));
@@ -94,14 +97,25 @@ bool readRaw(std::FILE* fp, PngFile& out, PngError& err, bool headerOnly) {
   png_read_update_info(png, info);
   out.image.width = static_cast<int>(png_get_image_width(png, info));
   out.image.height = static_cast<int>(png_get_image_height(png, info));
-  out.image.rgb.resize(static_cast<std::size_t>(out.image.width) * out.image.height * 3);
-  if (png_get_rowbytes(png, info) != static_cast<std::size_t>(out.image.width) * 3) {
+  const std::size_t rowBytes = static_cast<std::size_t>(out.image.width) * 3;
+  if (png_get_rowbytes(png, info) != rowBytes) {
     std::snprintf(err.message, sizeof err.message, "unsupported pixel layout after conversion to RGB");
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  for (int pass = 0; pass < passes; ++pass)
-    for (int y = 0; y < out.image.height; ++y) png_read_row(png, out.image.pixel(0, y), nullptr);
+  if (passes == 1) {
+    // Grown row by row, so that a file whose header promises more than its data holds fails before
+    // the whole image is allocated.
+    for (int y = 0; y < out.image.height; ++y) {
+      out.image.rgb.resize(rowBytes * static_cast<std::size_t>(y + 1));
+      png_read_row(png, out.image.pixel(0, y), nullptr);
+    }
+  } else {
+    // Interlaced: every pass writes into the whole image.
+    out.image.rgb.resize(rowBytes * static_cast<std::size_t>(out.image.height));
+    for (int pass = 0; pass < passes; ++pass)
+      for (int y = 0; y < out.image.height; ++y) png_read_row(png, out.image.pixel(0, y), nullptr);
+  }
   png_read_end(png, info);
   png_textp chunks = nullptr;
   const int n = png_get_text(png, info, &chunks, nullptr);
@@ -141,6 +155,41 @@ void writePng(const std::string& path, const Image& img, const TextChunks& text)
 
 namespace {
 
+// Walks the chunk headers after the signature (fp just past it) up to IEND. Returns why the file is
+// refused, or empty. libpng allocates an ancillary chunk (text, colour profile) whole from its
+// declared length, up to 2 GB, before finding that the file is shorter; this refuses such a length
+// first: above kMaxPngChunkBytes, or beyond the end of the file for any chunk.
+std::string checkChunks(std::FILE* fp) {
+  const long start = std::ftell(fp);
+  if (start < 0 || std::fseek(fp, 0, SEEK_END) != 0) return {};
+  const long end = std::ftell(fp);
+  std::fseek(fp, start, SEEK_SET);
+  long at = start;
+  for (int count = 0; at + 8 <= end; ++count) {
+    unsigned char h[8];
+    if (std::fread(h, 1, 8, fp) != 8) break;
+    const unsigned long length = (static_cast<unsigned long>(h[0]) << 24) | (h[1] << 16) | (h[2] << 8) | h[3];
+    std::string type(reinterpret_cast<const char*>(h + 4), 4);
+    for (char& c : type)
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    char buf[160];
+    if (length > static_cast<unsigned long>(end - at - 12)) {
+      std::snprintf(buf, sizeof buf, "chunk %d ('%s') declares %lu bytes, more than the file holds", count,
+                    type.c_str(), length);
+      return buf;
+    }
+    if (type != "IDAT" && length > kMaxPngChunkBytes) {
+      std::snprintf(buf, sizeof buf, "chunk '%s' of %lu bytes, above the limit of %zu (docs/LIMITS.md)",
+                    type.c_str(), length, kMaxPngChunkBytes);
+      return buf;
+    }
+    if (type == "IEND") break;
+    at += 12 + static_cast<long>(length);
+    if (std::fseek(fp, at, SEEK_SET) != 0) break;
+  }
+  return {};
+}
+
 // Reads from fp (closed here); name is used in messages.
 PngFile readPngStream(std::FILE* fp, const std::string& name, bool headerOnly) {
   unsigned char sig[8] = {};
@@ -148,6 +197,10 @@ PngFile readPngStream(std::FILE* fp, const std::string& name, bool headerOnly) {
   if (!isPng) {
     std::fclose(fp);
     throw std::runtime_error("cannot read " + name + ": not a PNG file");
+  }
+  if (const std::string why = checkChunks(fp); !why.empty()) {
+    std::fclose(fp);
+    throw std::runtime_error("cannot read " + name + ": " + why);
   }
   std::rewind(fp);
   PngFile out;

@@ -27,6 +27,8 @@ PngFile readPng(const std::string& path);
 // taken (a forged 30000 x 30000 header would otherwise take GBs). 100 MP is 300 MB of RGB, far above
 // any figure or frame sawtooth writes (docs/LIMITS.md).
 inline constexpr std::int64_t kMaxPngPixels = 100'000'000;
+// Largest ancillary chunk read (text, colour profile); a sawtooth PNG's text chunks are < 1 kB.
+inline constexpr std::size_t kMaxPngChunkBytes = 8u << 20;
 
 // The size from the header alone (same checks and limit as readPng).
 struct PngSize {

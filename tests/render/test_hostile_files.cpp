@@ -90,6 +90,27 @@ TEST(HostilePng, HugeDeclaredSizesAreRefusedFromTheHeader) {
   EXPECT_EQ(runCompareCommand({dir + "/a.png", dir + "/huge.png"}), 2);
 }
 
+TEST(HostilePng, ChunkLengthsBeyondTheFileAreRefused) {
+  // Found by fuzz_png_reader: a tEXt chunk declaring 1.8 GB made libpng allocate it before reading.
+  std::string png = greyPng(2, 2, false, std::string("\0\0\0\0\0\0", 6));
+  const std::string end = png.substr(png.size() - 12);  // IEND
+  png.resize(png.size() - 12);
+  png += std::string("\x6c\x00\x00\x3b", 4) + "tEXtTitle" + end;
+  try {
+    readPngFromMemory(png.data(), png.size(), "text.png");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(contains(e.what(), "text.png: chunk 2 ('tEXt') declares 1811939387 bytes, more than the file holds"))
+        << e.what();
+  }
+  // A text chunk above the limit, even when the file holds it.
+  std::string big = greyPng(2, 2, false, std::string("\0\0\0\0\0\0", 6));
+  big.resize(big.size() - 12);
+  chunk(big, "tEXt", "Title" + std::string(1, '\0') + std::string(kMaxPngChunkBytes, 'x'));
+  big += end;
+  EXPECT_THROW(readPngFromMemory(big.data(), big.size(), "big.png"), std::runtime_error);
+}
+
 TEST(HostilePng, InterlacedFilesDecode) {
   // Adam7 passes of a 5 x 5 grey image with value 10 * row + column, each reduced row filtered "none".
   const int passes[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
