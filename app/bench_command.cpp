@@ -11,6 +11,7 @@
 #include "app/enum_names.h"
 #include "app/usage_error.h"
 #include "render/render_bench.h"
+#include "sim/sim_error.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -107,7 +108,7 @@ BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
   if (args.options.count("--sizes")) {
     o.sizes.clear();
     for (const std::string& item : splitCommaList(args.value("--sizes", "")))
-      o.sizes.push_back(static_cast<int>(integerOption("--sizes", item, 2, 1000000)));
+      o.sizes.push_back(static_cast<int>(integerOption("--sizes", item, 2, 10000000)));
     if (o.sizes.empty()) throw std::invalid_argument("--sizes expects a comma-separated list of bead counts");
   }
   return o;
@@ -153,7 +154,12 @@ int runBenchCommand(const std::vector<std::string>& args) {
   }
   std::vector<BenchRow> rows;
   for (int n : o->sizes) {
-    rows.push_back(measure(n, o->integ, o->dim, o->threads, o->steps));
+    try {
+      rows.push_back(measure(n, o->integ, o->dim, o->threads, o->steps));
+    } catch (const SimError& e) {
+      // The bench scene's cell (0.20 m, or 0.40 m above 2000 beads) holds a bounded number of beads.
+      throw SimError("--sizes " + std::to_string(n) + ": " + e.what());
+    }
     if (!rows.back().abortReason.empty()) {
       std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
                    rows.back().abortReason.c_str());

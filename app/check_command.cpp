@@ -12,6 +12,7 @@
 #include "app/cli_args.h"
 #include "app/run_command.h"
 #include "app/run_report.h"
+#include "app/scene_limits.h"
 #include "app/scene_reader.h"
 #include "app/scene_warnings.h"
 #include "app/usage_error.h"
@@ -70,7 +71,14 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   }
   if (args.positional.size() != 1)
     throw UsageError("expected one scene file, found " + std::to_string(args.positional.size()) + " arguments");
-  const Scene scene = readScene(args.positional[0], args.all("--set"));
+  Scene scene;
+  try {
+    scene = readScene(args.positional[0], args.all("--set"));
+  } catch (const SceneLimitError& e) {
+    // Every value is valid on its own; the run they add up to is refused.
+    std::printf("verdict: REFUSED: %s\n", e.what());
+    return 2;
+  }
   std::optional<World> built;
   try {
     built.emplace(scene, InitialFill::RandomLattice);

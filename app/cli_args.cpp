@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/nearest_word.h"
+#include "app/scene_error.h"
 
 namespace saw {
 
@@ -44,7 +45,7 @@ CliArgs parseCliArgs(const std::vector<std::string>& args, const std::set<std::s
         std::vector<std::string> known(valued.begin(), valued.end());
         known.insert(known.end(), flags.begin(), flags.end());
         const std::string near = nearestWord(a.substr(0, eq), known);
-        throw std::invalid_argument("unknown option '" + a + "'" +
+        throw std::invalid_argument("unknown option '" + clipForMessage(a) + "'" +
                                     (near.empty() ? "" : "; did you mean '" + near + "'?"));
       }
     } else {
@@ -60,7 +61,7 @@ long integerOption(const std::string& option, const std::string& text, long lo, 
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
     throw std::invalid_argument(option + " expects an integer from " + std::to_string(lo) + " to " +
-                                std::to_string(hi) + ", found '" + text + "'");
+                                std::to_string(hi) + ", found '" + clipForMessage(text) + "'");
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -100,6 +101,8 @@ int runCommand(const Command& c, const std::vector<std::string>& args) {
     return report(cmd, e.what(), kExitBadInput);
   } catch (const std::runtime_error& e) {
     return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::bad_alloc&) {
+    return report(cmd, "internal error: out of memory", kExitInternal);
   } catch (const std::exception& e) {
     return report(cmd, (std::string("internal error: ") + e.what()).c_str(), kExitInternal);
   } catch (...) {

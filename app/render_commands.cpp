@@ -12,6 +12,7 @@
 #include "app/cli_args.h"
 #include "app/output_files.h"
 #include "app/particle_state_io.h"
+#include "app/scene_limits.h"
 #include "app/scene_reader.h"
 #include "app/usage_error.h"
 #include "render/frame_annotations.h"
@@ -58,13 +59,17 @@ int runRenderCommand(const std::vector<std::string>& args) {
   try {
     for (const char* key : {"--width", "--height", "--supersample"}) {
       if (!p.options.count(key)) continue;
-      const int v = static_cast<int>(integerOption(key, p.value(key, ""), 1, 16384));
       const std::string k = key;
+      const long hi = k == "--supersample" ? 4 : kMaxFrameSide;
+      const int v = static_cast<int>(integerOption(key, p.value(key, ""), 1, hi));
       (k == "--width" ? style.width : k == "--height" ? style.height : style.supersample) = v;
     }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  if (const std::string why = frameSizeProblem(style.width, style.height, style.supersample); !why.empty())
+    throw UsageError("expected " + why + " (docs/LIMITS.md), found " + std::to_string(style.width) + " x " +
+                     std::to_string(style.height));
   style.labFrame = frame == "lab";
 
   // Time: --time, else the t in particles_<t>.csv, else 0.
@@ -118,7 +123,7 @@ int runPlotCommand(const std::vector<std::string>& args) {
   }
   const std::string out = p.value("--out", "");
   for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-  plotSeries(r, out);
+  for (const std::string& note : plotSeries(r, out)) std::fprintf(stderr, "warning: %s\n", note.c_str());
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }
@@ -160,14 +165,21 @@ int runCompareCommand(const std::vector<std::string>& args) {
     throw UsageError(e.what());
   }
   const bool wantDiff = p.options.count("--diff") > 0;
+  // Sizes from the headers first: images of different sizes never match and need not be decoded.
+  const PngSize sa = readPngSize(p.positional[0]), sb = readPngSize(p.positional[1]);
+  if (sa.width != sb.width || sa.height != sb.height) {
+    std::printf("differ: sizes %dx%d and %dx%d\n", sa.width, sa.height, sb.width, sb.height);
+    if (wantDiff)
+      std::fprintf(stderr, "compare: no diff image written to %s: the sizes differ, so no pixel of %s "
+                           "corresponds to one of %s\n",
+                   p.value("--diff", "").c_str(), p.positional[0].c_str(), p.positional[1].c_str());
+    return 1;
+  }
   const PngFile a = readPng(p.positional[0]), b = readPng(p.positional[1]);
   Image diff;
   const CompareResult r = compareImages(a.image, b.image, o, wantDiff ? &diff : nullptr);
-  if (!r.sameSize)
-    std::printf("differ: sizes %dx%d and %dx%d\n", a.image.width, a.image.height, b.image.width, b.image.height);
-  else
-    std::printf("%s\n", r.summary(o).c_str());
-  if (wantDiff) writePng(p.value("--diff", ""), diff, {{"Title", "sawtooth compare diff"}});
+  std::printf("%s\n", r.summary(o).c_str());
+  if (wantDiff && !diff.empty()) writePng(p.value("--diff", ""), diff, {{"Title", "sawtooth compare diff"}});
   return r.match ? 0 : 1;
 }
 

@@ -2,9 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <charconv>
 #include <sstream>
 
+#include "app/scene_input.h"
 #include "app/scene_reader.h"
 #include "app/units.h"
 
@@ -14,11 +15,10 @@ namespace {
 const char* kSweepKeys = "one of vary, seeds, average_from, render, set, quick";
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, 0, "", "a readable scene file", "no such file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  if (const std::string why = readSceneFile(path, text); !why.empty())
+    throw SceneError(path, 0, 0, "", "a readable scene file", "'" + path + "'", "it " + why);
+  return text;
 }
 
 // The text with the top-level `sweep:` block replaced by empty lines, so that line numbers stay.
@@ -58,9 +58,12 @@ std::vector<std::uint64_t> parseSeeds(const Ctx& c, const YAML::Node& n, const s
   std::vector<std::uint64_t> seeds;
   auto asSeed = [&](const YAML::Node& s) -> std::uint64_t {
     const std::string t = s.IsScalar() ? s.Scalar() : nodeText(s);
-    if (!s.IsScalar() || t.empty() || t.find_first_not_of("0123456789") != std::string::npos)
-      c.fail(s, key, "a non-negative integer seed", "'" + t + "'");
-    return std::stoull(t);
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (!s.IsScalar() || t.empty() || t.find_first_not_of("0123456789") != std::string::npos ||
+        ec != std::errc() || end != t.data() + t.size())
+      c.fail(s, key, "a non-negative integer seed (at most 2^64 - 1)", "'" + t + "'");
+    return v;
   };
   if (n.IsSequence()) {
     if (n.size() == 0) c.fail(n, key, "a non-empty list of seeds or a count N (seeds 1..N)", "an empty list");
@@ -178,6 +181,7 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
   spec.sceneText = blankSweepBlock(text);
   YAML::Node root;
   try {
+    checkYamlSize(text, displayName);
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", "a syntax error", e.msg);

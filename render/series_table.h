@@ -4,6 +4,8 @@
 // data from the table.
 #pragma once
 
+#include <cstddef>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -42,10 +44,15 @@ std::string formatSeriesRow(const Sample& s, int significantDigits = kSeriesCsvD
 // A whole file: the header and one row per sample.
 std::string seriesCsvText(std::span<const Sample> series, int significantDigits = kSeriesCsvDigits);
 
-// Throws std::runtime_error "FILE:LINE: reason" on an unreadable file or malformed row.
+// Throws std::runtime_error "FILE:LINE: reason" on an unreadable file, a directory or device, a
+// malformed row or a line longer than kMaxSeriesLineBytes.
 SeriesTable readSeriesCsv(const std::string& path);
+// The same from a stream; name is used in messages and as the table's source.
+SeriesTable readSeriesCsv(std::istream& in, const std::string& name);
 // The same from a file's text; source names it in messages.
 SeriesTable parseSeriesCsv(const std::string& text, const std::string& source);
+
+inline constexpr std::size_t kMaxSeriesLineBytes = 1u << 20;  // a series.csv row is ~100 bytes
 
 // Every column of a run's series under its series.csv name.
 SeriesTable tableFromSamples(std::span<const Sample> series);
