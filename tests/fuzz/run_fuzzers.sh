@@ -8,7 +8,8 @@
 set -euo pipefail
 seconds=${1:?usage: tests/fuzz/run_fuzzers.sh SECONDS [BUILD_DIR]}
 root=$(cd "$(dirname "$0")/../.." && pwd)
-build=${2:-$root/build-fuzz}
+# Absolute: each harness runs from inside its findings folder.
+build=$(realpath -m "${2:-$root/build-fuzz}")
 jobs=${FUZZ_BUILD_JOBS:-2}
 
 cmake -S "$root" -B "$build" -DSAWTOOTH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
