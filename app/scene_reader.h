@@ -2,6 +2,9 @@
 // (sim/scene.h holds the defaults), overlays the included files, then the scene file, then the --set
 // overrides, validates everything and returns a plain SI Scene. Bad input throws SceneError
 // (app/scene_error.h) naming file:line:column, the key path, what was expected and what was found.
+// Only regular files up to 4 MiB are read, documents and lists are bounded (app/scene_input.h), and a
+// scene asking for an absurd run (steps, movie frames, frame size, no beads) throws SceneLimitError
+// (app/scene_limits.h); docs/LIMITS.md lists the limits.
 #pragma once
 
 #include <string>
