@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -48,8 +49,28 @@ const FigureSweep* sweepOf(const FiguresContext& ctx, const std::string& stem, F
   return &it->second;
 }
 
+// What distinguishes run i of a sweep: "κ = 0.2" for the asymmetry, else "key = value" of every axis.
+std::string sweptLabel(const FigureSweep& s, std::size_t i) {
+  std::string label;
+  const auto& axes = s.plan.spec.axes;
+  for (std::size_t k = 0; k < axes.size() && k < s.plan.runs[i].axisValues.size(); ++k) {
+    const std::string name = axes[k].name == "container.asymmetry" ? "κ" : axes[k].name;
+    label += (label.empty() ? "" : ", ") + name + " = " + s.plan.runs[i].axisValues[k];
+  }
+  return label;
+}
+
+// "%g" of a time or parameter, for panel labels.
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// labels: what tells each panel apart (empty: letters only).
 void writePanel(const FiguresContext& ctx, FigureOutput& out, const std::vector<std::string>& pngs, int cols,
-                const std::string& name, const std::string& title, const std::vector<std::string>& stems) {
+                const std::string& name, const std::string& title, const std::vector<std::string>& stems,
+                const std::vector<std::string>& labels = {}) {
   std::vector<Image> imgs;
   for (const std::string& p : pngs) {
     if (!fs::exists(p)) {
@@ -65,6 +86,7 @@ void writePanel(const FiguresContext& ctx, FigureOutput& out, const std::vector<
   TextOverlay text;
   PanelOptions opt;
   opt.columns = cols;
+  opt.labels = labels;
   const Image panel = composePanel(imgs, opt, text);
   writePng(ctx.outDir + "/" + name, panel, provenanceChunks(title, hashOf(ctx, stems), kNaN));
   out.files.push_back(name);
@@ -118,7 +140,10 @@ void sweepFigure(const FiguresContext& ctx, FigureOutput& out, const std::string
       if (s->rows[i].status == "completed") q.push_back(s->rows[i].qMean);
     const Spread sp = spreadOf(q);
     if (sp.n == 0) continue;
-    pts.push_back({std::atof(s->plan.runs[group[0]].axisValues[0].c_str()), sp.mean, sp.stdDev});
+    double x = 0;
+    std::string unit;
+    if (!sweptValueSi(s->plan.runs[group[0]].axisValues[0], x, unit)) continue;
+    pts.push_back({x, sp.mean, sp.stdDev});
   }
   if (pts.empty()) {
     out.problems.push_back(file + ": no completed runs");
@@ -140,7 +165,10 @@ FigureOutput fig2(const FiguresContext& ctx) {
   } else {
     writePanel(ctx, out, {hs.front().second, hs.back().second, vs.back().second}, 3, "fig2.png",
                "Fig. 2: (a) initial mixture, (b) horizontal, (c) vertical shaking; f = 15 Hz, x0 = 0.5 cm, kappa = 0",
-               {"fig2_horizontal", "fig2_vertical"});
+               {"fig2_horizontal", "fig2_vertical"},
+               {"initial mixture, t = " + shortNumber(hs.front().first) + " s",
+                "horizontal shaking, t = " + shortNumber(hs.back().first) + " s",
+                "vertical shaking, t = " + shortNumber(vs.back().first) + " s"});
   }
   copyMovie(ctx, out, hd, "fig2b.mp4");
   copyMovie(ctx, out, vd, "fig2c.mp4");
@@ -151,7 +179,7 @@ FigureOutput fig5(const FiguresContext& ctx) {
   FigureOutput out{"fig5", {}, {}};
   const FigureSweep* s = sweepOf(ctx, "fig5_kappa", out);
   if (!s) return out;
-  std::vector<std::string> pngs;
+  std::vector<std::string> pngs, labels;
   for (std::size_t i : firstSeedRuns(*s)) {
     const auto snaps = snapshots(runFolder(*s, i));
     if (snaps.empty()) {
@@ -159,26 +187,27 @@ FigureOutput fig5(const FiguresContext& ctx) {
       return out;
     }
     pngs.push_back(snaps.back().second);
+    labels.push_back(sweptLabel(*s, i) + ", t = " + shortNumber(snaps.back().first) + " s");
   }
   writePanel(ctx, out, pngs, 3, "fig5.png",
-             "Fig. 5: final state for kappa = 0 ... 0.5 (a-f); horizontal, 10 Hz, 1 cm", {"fig5_kappa"});
+             "Fig. 5: final state for kappa = 0 ... 0.5 (a-f); horizontal, 10 Hz, 1 cm", {"fig5_kappa"}, labels);
   return out;
 }
 
 FigureOutput fig6(const FiguresContext& ctx) {
   FigureOutput out{"fig6", {}, {}};
   sweepFigure(ctx, out, "fig5_kappa", "kappa", "fig6a.png",
-              "Fig. 6(a): <q>_t against kappa (mean +- std over seeds)");
+              "Fig. 6(a): ⟨q⟩#dt#u against κ (mean ± std over seeds)");
   const FigureSweep* s = sweepOf(ctx, "fig5_kappa", out);
   if (s) {
     SeriesPlotRequest req;
     req.yColumn = "q";
-    req.title = "Fig. 6(b): q(t) for each kappa (seed " + std::to_string(s->plan.spec.seeds.front()) + ")";
+    req.title = "Fig. 6(b): q(t) for each κ (seed " + std::to_string(s->plan.spec.seeds.front()) + ")";
     for (std::size_t i : firstSeedRuns(*s)) {
       SeriesTable t = loadSeries(*s, i);
       if (t.rows() == 0) continue;
       req.tables.push_back(std::move(t));
-      req.labels.push_back("kappa = " + s->plan.runs[i].axisValues[0]);
+      req.labels.push_back(sweptLabel(*s, i));
     }
     if (!req.tables.empty()) {
       plotSeries(req, ctx.outDir + "/fig6b.png");
@@ -229,8 +258,8 @@ FigureOutput fig8(const FiguresContext& ctx) {
     win.columns = cum.columns;  // same column names, so one request plots both
     SeriesPlotRequest req;
     req.tables = {cum, win};
-    req.labels = {"exit flows, all so far (mean +- std, " + std::to_string(tabs.size()) + " runs)",
-                  "exit flows, last 2 s (mean +- std)"};
+    req.labels = {"exit flows, all so far (mean ± std, " + std::to_string(tabs.size()) + " runs)",
+                  "exit flows, last 2 s (mean ± std)"};
     req.yColumn = "q_exit";
     req.errColumn = "q_exit_err";
     req.title = "Fig. 8: q of the exit flows; 5.7 Hz, 1 cm, gates open at " +
@@ -308,15 +337,15 @@ std::vector<FigureOutput> composeFigures(const FiguresContext& ctx) {
       if (f == "fig2") o = fig2(ctx);
       else if (f == "fig3")
         seriesFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "dx_cm", "fig3.png",
-                     "Fig. 3: dx_cm(t), horizontal vs vertical; f = 15 Hz, x0 = 0.5 cm, kappa = 0");
+                     "Fig. 3: Δx#dcm#u(t), horizontal vs vertical; f = 15 Hz, x#d0#u = 0.5 cm, κ = 0");
       else if (f == "fig4")
         seriesFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "q", "fig4.png",
-                     "Fig. 4: q(t), horizontal vs vertical; f = 15 Hz, x0 = 0.5 cm, kappa = 0");
+                     "Fig. 4: q(t), horizontal vs vertical; f = 15 Hz, x#d0#u = 0.5 cm, κ = 0");
       else if (f == "fig5") o = fig5(ctx);
       else if (f == "fig6") o = fig6(ctx);
       else if (f == "fig7")
         sweepFigure(ctx, o, "fig7_plate_friction", "plate friction coefficient", "fig7.png",
-                    "Fig. 7: <q>_t against the bead-plate friction coefficient (mean +- std over seeds)");
+                    "Fig. 7: ⟨q⟩#dt#u against the bead-plate friction coefficient (mean ± std over seeds)");
       else if (f == "fig8") o = fig8(ctx);
     } catch (const std::exception& e) {
       o.problems.push_back(e.what());

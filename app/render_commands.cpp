@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/scene_reader.h"
+#include "app/sweep_aggregate.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
@@ -109,8 +110,12 @@ constexpr const char* kRenderUsage =
     "[--frame lab|container] [--time T] [--supersample N] [--no-caption] [--set key=value ...]";
 constexpr const char* kPlotUsage =
     "sawtooth plot SERIES.csv [MORE.csv ...] --y COLUMN [--x COLUMN] [--err COLUMN] --out FILE.png|svg|pdf "
-    "[--labels a,b,...] [--title T]";
-constexpr const char* kPanelUsage = "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]";
+    "[--labels a,b,...] [--title T]\n"
+    "       (a sweep's aggregate.csv: --y any of its columns against --x, default the swept parameter,\n"
+    "        mean +- standard deviation over the seeds of the completed runs)";
+constexpr const char* kPanelUsage =
+    "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS] "
+    "[--labels \"a;b;...\" | --label A --label B ...]";
 constexpr const char* kCompareUsage =
     "sawtooth compare A.png B.png [--tolerance N] [--threshold T] [--diff DIFF.png]";
 
@@ -138,6 +143,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
           static_cast<int>(*v);
     }
     style.labFrame = frame == "lab";
+    style.reserveInset = false;  // a still has no q(t) inset, so the cell may use its corner
 
     // Time: --time, else the t in particles_<t>.csv, else 0.
     Real t = 0;
@@ -161,6 +167,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
       TextOverlay text;
       AnnotationOptions a;
       a.qInset = false;
+      a.style = &style;
       annotateFrame(img, view, text, a);
     }
     writePng(outPath, img, provenanceChunks(scene.name, fnv1a64Hex(resolvedSceneJson(scene)), t));
@@ -192,8 +199,41 @@ int runPlotCommand(const std::vector<std::string>& args) {
                                    std::to_string(p.positional.size()) + " files");
   }
   try {
-    for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-    plotSeries(r, p.get("out"));
+    // Series files overlay as curves against t; aggregate files become mean +- std over seeds.
+    std::vector<SweepCurve> sweepCurves;
+    std::string sweepX = p.get("x");
+    std::size_t aggregates = 0;
+    for (std::size_t i = 0; i < p.positional.size(); ++i) {
+      const std::string& f = p.positional[i];
+      const SeriesTable t = readCsvTable(f);
+      if (!isAggregateTable(t)) {
+        r.tables.push_back(readSeriesCsv(f));
+        continue;
+      }
+      ++aggregates;
+      const AggregatePlotData d = aggregateForPlot(t, p.get("x"), r.yColumn);
+      if (!sweepX.empty() && sweepX != d.xColumn)
+        throw std::runtime_error(f + ": swept parameter " + d.xColumn + " differs from " + sweepX + "; name one with --x");
+      sweepX = d.xColumn;
+      const std::string fileLabel = i < r.labels.size() ? r.labels[i]
+                                    : p.positional.size() > 1
+                                        ? std::filesystem::path(f).parent_path().filename().string()
+                                        : std::string();
+      for (const AggregateCurve& c : d.curves) {
+        SweepCurve sc;
+        sc.label = fileLabel.empty() ? c.label : c.label.empty() ? fileLabel : fileLabel + ", " + c.label;
+        for (std::size_t k = 0; k < c.x.size(); ++k) sc.points.push_back({c.x[k], c.mean[k], c.stdDev[k]});
+        sweepCurves.push_back(std::move(sc));
+      }
+    }
+    if (aggregates > 0 && aggregates < p.positional.size())
+      return usage(kPlotUsage, "cannot overlay a sweep's aggregate.csv and series files in one plot");
+    if (aggregates > 0 && !r.errColumn.empty())
+      return usage(kPlotUsage, "--err is for series files; an aggregate's error bars are the spread over seeds");
+    if (aggregates > 0)
+      plotSweepCurves(sweepCurves, sweepX, r.yColumn, r.title, p.get("out"));
+    else
+      plotSeries(r, p.get("out"));
     std::printf("wrote %s\n", p.get("out").c_str());
     return 0;
   } catch (const std::exception& e) {
@@ -203,7 +243,7 @@ int runPlotCommand(const std::vector<std::string>& args) {
 }
 
 int runPanelCommand(const std::vector<std::string>& args) {
-  const Parsed p = parse(args, {"out", "cols", "gap"}, {"letters"});
+  const Parsed p = parse(args, {"out", "cols", "gap", "labels", "label"}, {"letters"});
   if (!p.error.empty()) return usage(kPanelUsage, p.error);
   if (p.positional.empty() || !p.has("out")) return usage(kPanelUsage, "expected images and --out");
   PanelOptions o;
@@ -218,6 +258,19 @@ int runPanelCommand(const std::vector<std::string>& args) {
     if (!v || *v < 0 || *v > 1000) return usage(kPanelUsage, "--gap must be 0..1000 pixels");
     o.gap = static_cast<int>(*v);
   }
+  // One label per image: "--labels a;b;c" or --label repeated (not both).
+  if (p.has("labels") && p.has("label")) return usage(kPanelUsage, "give --labels or --label, not both");
+  if (p.has("labels")) {
+    std::string item;
+    std::istringstream in(p.get("labels"));
+    while (std::getline(in, item, ';')) o.labels.push_back(item);
+    if (!p.get("labels").empty() && p.get("labels").back() == ';') o.labels.emplace_back();
+  } else if (auto it = p.options.find("label"); it != p.options.end()) {
+    o.labels = it->second;
+  }
+  if (!o.labels.empty() && o.labels.size() != p.positional.size())
+    return usage(kPanelUsage, "got " + std::to_string(o.labels.size()) + " labels for " +
+                                  std::to_string(p.positional.size()) + " images");
   try {
     std::vector<Image> images;
     for (const std::string& f : p.positional) images.push_back(readPng(f).image);

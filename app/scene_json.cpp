@@ -253,6 +253,11 @@ std::string resolvedSceneJson(const Scene& s) {
     o.key("quality") += std::to_string(v.quality);
     o.key("frame") += quoted(v.labFrame ? "lab" : "container");
     o.key("q_inset") += boolean(v.qInset);
+    static const char* const kCorners[] = {"top_left", "top_right", "bottom_left", "bottom_right"};
+    o.key("inset") += std::string("{\"corner\": ") + quoted(kCorners[static_cast<int>(v.insetCorner)]) +
+                      ", \"size\": " + number(v.insetSize) + "}";
+    o.key("legend") += boolean(v.legend);
+    o.key("scale_bar") += boolean(v.scaleBar);
     o.key("background") += colour(v.background);
     o.key("wall_colour") += colour(v.wallColour);
     o.close();

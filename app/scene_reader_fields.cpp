@@ -52,7 +52,8 @@ void SceneBuilder::applySections(const MapReader& root) {
   if (root.has("output"))
     applyOutput(root.sub("output", {"dir", "sample_interval", "exit_window", "snapshots", "render",
                                     "movie", "width", "height", "fps", "slow_motion", "quality",
-                                    "frame", "q_inset", "background", "wall_colour"}));
+                                    "frame", "q_inset", "inset", "legend", "scale_bar", "background",
+                                    "wall_colour"}));
 }
 
 void SceneBuilder::applyContainer(const MapReader& cm) {
@@ -295,6 +296,17 @@ void SceneBuilder::applyOutput(const MapReader& om) {
   bool lab = o.labFrame;
   if (m.choice<bool>("frame", lab, {{"lab", true}, {"container", false}})) o.labFrame = lab;
   m.boolean("q_inset", o.qInset);
+  if (m.has("inset")) {
+    MapReader inset = m.sub("inset", {"corner", "size"});
+    inset.choice<Output::Corner>("corner", o.insetCorner,
+                                 {{"top_left", Output::Corner::TopLeft},
+                                  {"top_right", Output::Corner::TopRight},
+                                  {"bottom_left", Output::Corner::BottomLeft},
+                                  {"bottom_right", Output::Corner::BottomRight}});
+    inset.quantity("size", Quantity::Dimensionless, o.insetSize, Range::between(0.1, 0.5, false, false));
+  }
+  m.boolean("legend", o.legend);
+  m.boolean("scale_bar", o.scaleBar);
   m.colour("background", o.background);
   m.colour("wall_colour", o.wallColour);
 }

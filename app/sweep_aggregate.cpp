@@ -1,6 +1,6 @@
-#include "app/provenance.h"
 #include "app/sweep_aggregate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +8,9 @@
 #include <limits>
 #include <sstream>
 
+#include "app/provenance.h"
 #include "app/sweep_runner.h"
+#include "app/units.h"
 #include "render/series_table.h"
 
 namespace saw {
@@ -92,18 +94,63 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
   return out;
 }
 
+bool sweptValueSi(const std::string& written, double& si, std::string& unit) {
+  char* end = nullptr;
+  const double plain = std::strtod(written.c_str(), &end);
+  if (!written.empty() && end != written.c_str() && *end == '\0' && std::isfinite(plain)) {
+    si = plain;
+    unit.clear();
+    return true;
+  }
+  // A number with a unit parses as exactly one quantity, since every unit has one dimension.
+  for (Quantity q : {Quantity::Length, Quantity::Time, Quantity::Frequency, Quantity::Mass, Quantity::Density,
+                     Quantity::Pressure, Quantity::Speed, Quantity::Acceleration, Quantity::MassPerTime,
+                     Quantity::Dimensionless}) {
+    try {
+      si = parseQuantity(written, q);
+      unit = q == Quantity::Dimensionless ? "1" : siUnitSymbol(q);
+      return true;
+    } catch (const QuantityError&) {
+    }
+  }
+  return false;
+}
+
+std::string sweptSiColumn(const SweepAxis& axis) {
+  std::string unit;
+  for (const std::string& v : axis.values) {
+    double si = 0;
+    std::string u;
+    if (!sweptValueSi(v, si, u)) return {};
+    if (u.empty()) continue;
+    if (!unit.empty() && u != unit) return {};
+    unit = u;
+  }
+  return unit.empty() ? std::string() : axis.name + "_" + (unit == "1" ? std::string("SI") : unit);
+}
+
 std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& rows) {
+  auto cell = [](const std::string& v) {
+    if (v.find_first_of(",\"") == std::string::npos) return v;
+    std::string e = "\"";
+    for (char c : v) e += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return e + "\"";
+  };
+  std::vector<bool> siColumn;
   std::string o;
-  for (const SweepAxis& a : spec.axes) o += a.name + ",";
+  for (const SweepAxis& a : spec.axes) {
+    const std::string si = sweptSiColumn(a);
+    o += cell(a.name) + "," + (si.empty() ? "" : cell(si) + ",");
+    siColumn.push_back(!si.empty());
+  }
   o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status\n";
   for (const RunSummary& r : rows) {
-    for (const std::string& v : r.axisValues) {
-      const bool quote = v.find_first_of(",\"") != std::string::npos;
-      if (!quote) o += v + ",";
-      else {
-        std::string e = "\"";
-        for (char c : v) e += c == '"' ? std::string("\"\"") : std::string(1, c);
-        o += e + "\",";
+    for (std::size_t k = 0; k < r.axisValues.size(); ++k) {
+      o += cell(r.axisValues[k]) + ",";
+      if (k < siColumn.size() && siColumn[k]) {
+        double si = 0;
+        std::string unit;
+        o += (sweptValueSi(r.axisValues[k], si, unit) ? num(si) : std::string("nan")) + ",";
       }
     }
     o += std::to_string(r.seed) + "," + num(r.qMean) + "," + num(r.qFinal) + "," + num(r.dxFinal) + "," +
@@ -128,6 +175,87 @@ Spread spreadOf(const std::vector<double>& v) {
   s.stdDev = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0;
   s.stdErr = s.n > 1 ? s.stdDev / std::sqrt(static_cast<double>(s.n)) : 0;
   return s;
+}
+
+bool isAggregateTable(const SeriesTable& t) { return t.column("seed") >= 0 && t.column("status") >= 0; }
+
+AggregatePlotData aggregateForPlot(const SeriesTable& t, const std::string& xColumn, const std::string& yColumn) {
+  if (!isAggregateTable(t)) throw std::runtime_error(t.source + ": not a sweep aggregate (no seed and status columns)");
+  auto need = [&](const std::string& name) {
+    const int c = t.column(name);
+    if (c < 0) {
+      std::string have;
+      for (const std::string& s : t.columns) have += (have.empty() ? "" : ", ") + s;
+      throw std::runtime_error(t.source + ": no column '" + name + "' (columns: " + have + ")");
+    }
+    return static_cast<std::size_t>(c);
+  };
+  auto numeric = [&](std::size_t c) {
+    bool any = false;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      if (std::isfinite(t.values[c][r])) any = true;
+      else if (!t.text.empty() && !t.text[c][r].empty() && t.text[c][r] != "nan") return false;
+    }
+    return any;
+  };
+  // The swept columns are those before seed.
+  const std::size_t seedCol = need("seed"), statusCol = need("status"), y = need(yColumn);
+  AggregatePlotData out;
+  out.xColumn = xColumn;
+  if (out.xColumn.empty())
+    for (std::size_t c = 0; c < seedCol && out.xColumn.empty(); ++c)
+      if (numeric(c)) out.xColumn = t.columns[c];
+  if (out.xColumn.empty()) throw std::runtime_error(t.source + ": no swept column holds numbers; name one with --x");
+  const std::size_t x = need(out.xColumn);
+  if (!numeric(x)) {
+    std::string hint;
+    for (std::size_t c = 0; c < seedCol; ++c)
+      if (t.columns[c].rfind(out.xColumn + "_", 0) == 0) hint = " (its numbers in SI are column " + t.columns[c] + ")";
+    throw std::runtime_error(t.source + ": column " + out.xColumn + " does not hold numbers" + hint);
+  }
+  // The other swept columns tell curves apart; an axis and its SI twin are one parameter.
+  std::vector<std::size_t> others;
+  for (std::size_t c = 0; c < seedCol; ++c) {
+    const std::string& n = t.columns[c];
+    if (c == x || out.xColumn.rfind(n + "_", 0) == 0 || n.rfind(out.xColumn + "_", 0) == 0) continue;
+    if (c + 1 < seedCol && t.columns[c + 1].rfind(n + "_", 0) == 0) continue;  // the written twin of an SI column
+    others.push_back(c);
+  }
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::pair<double, double>>> points;  // per curve: (x, y) of each completed run
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (t.text.empty() || t.text[statusCol][r] != "completed" || !std::isfinite(t.values[x][r])) continue;
+    std::string key;
+    for (std::size_t c : others) key += (key.empty() ? "" : ", ") + t.columns[c] + " = " + t.text[c][r];
+    auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) {
+      keys.push_back(key);
+      points.emplace_back();
+      it = keys.end() - 1;
+    }
+    points[static_cast<std::size_t>(it - keys.begin())].emplace_back(t.values[x][r], t.values[y][r]);
+  }
+  if (keys.empty()) throw std::runtime_error(t.source + ": no completed run to plot");
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    AggregateCurve curve;
+    curve.label = keys[k];
+    std::vector<double> xs;
+    for (const auto& p : points[k]) xs.push_back(p.first);
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    for (double xv : xs) {
+      std::vector<double> ys;
+      for (const auto& p : points[k])
+        if (p.first == xv) ys.push_back(p.second);
+      const Spread sp = spreadOf(ys);
+      curve.x.push_back(xv);
+      curve.mean.push_back(sp.mean);
+      curve.stdDev.push_back(sp.n > 0 ? sp.stdDev : kNaN);
+      curve.n.push_back(sp.n);
+    }
+    out.curves.push_back(std::move(curve));
+  }
+  return out;
 }
 
 }  // namespace saw

@@ -1,9 +1,12 @@
-// Captions and the live q(t) inset drawn over a rendered frame: the scene name at the top left, the
-// simulated time and the current q at the top right (in the band fitView keeps free), and a small plot
-// of q against t from the series so far. Drawn on the CPU into the image (FreeType for the labels),
-// which is robust and costs well under a millisecond per frame.
+// Captions, the live q(t) inset, the species legend and the scale bar drawn over a rendered frame.
+// Nothing covers the cell: the inset sits in the corner that fitView keeps clear of the cell and its
+// travel (FrameStyle::reserveInset, output.inset), and the caption rows (scene name; t and q; the
+// species colours; a length bar) fill the free space above the cell beside the inset, shrinking their
+// font until they fit. Drawn on the CPU into the image (FreeType for the labels), which is robust and
+// costs well under a millisecond per frame.
 #pragma once
 
+#include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/text_overlay.h"
 #include "sim/frame_view.h"
@@ -11,15 +14,27 @@
 namespace saw {
 
 struct AnnotationOptions {
-  bool caption = true;
+  bool caption = true;     // scene name, t and q, and (as the scene's output.legend / scale_bar say) the
+                           // species legend and the scale bar
   bool qInset = true;
   Real insetTimeSpan = 0;  // x range of the inset [s]; 0: grow with the series
+  // The style the frame was rendered with (for the cell's position); null: FrameStyle::fromScene of
+  // view.scene at the image's size.
+  const FrameStyle* style = nullptr;
 };
 
-// Draw the captions and, if asked, the inset for view.time (the series' last row gives q).
-void annotateFrame(Image& img, const FrameView& view, TextOverlay& text, const AnnotationOptions& options);
+// Where annotateFrame drew (empty rectangles for what it did not draw).
+struct AnnotationLayout {
+  PixelRect cell;      // the cell's swept area, which nothing else covers
+  PixelRect inset, name, status, legend, scaleBar;
+  Real scaleBarMetres = 0;
+};
 
-// The inset alone in the rectangle [x, x + w) x [y, y + h) of img.
+// Draw the annotations for view.time (the series' last row gives q).
+AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& text, const AnnotationOptions& options);
+
+// The inset alone in the rectangle [x, x + w) x [y, y + h) of img: q [%] from 0 against t, every label
+// inside the rectangle.
 void drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> series, Real timeSpan,
                 TextOverlay& text);
 

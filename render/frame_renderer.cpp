@@ -95,26 +95,75 @@ FrameStyle FrameStyle::fromScene(const Scene& scene) {
   s.wallColour = scene.output.wallColour;
   s.driveAmplitude = scene.drive.amplitude;
   s.driveHorizontal = scene.drive.direction == DriveDirection::Horizontal;
+  s.reserveInset = scene.output.qInset && scene.output.movie;
+  s.insetCorner = scene.output.insetCorner;
+  s.insetSize = scene.output.insetSize;
   return s;
 }
 
-ViewBox fitView(const ContainerOutline& o, const FrameStyle& style) {
+PixelRect insetRect(const FrameStyle& style) {
+  if (!style.reserveInset) return {};
+  const int margin = std::max(4, style.width / 80);
+  const int w = static_cast<int>(std::lround(style.insetSize * style.width)), h = w * 2 / 5;
+  const bool left = style.insetCorner == Output::Corner::TopLeft || style.insetCorner == Output::Corner::BottomLeft;
+  const bool top = style.insetCorner == Output::Corner::TopLeft || style.insetCorner == Output::Corner::TopRight;
+  const int x0 = left ? margin : style.width - margin - w, y0 = top ? margin / 2 : style.height - margin / 2 - h;
+  return {x0, y0, x0 + w, y0 + h};
+}
+
+namespace {
+
+// The world extent that fitView shows: walls, floor, the gate arrows outside the walls, margins and,
+// in the lab frame, the drive's travel.
+struct Extent {
+  Real x0, x1, y0, y1;
+};
+Extent worldExtent(const ContainerOutline& o, const FrameStyle& style) {
   const Cosmetics c = cosmeticsFor(o);
   const Real padX = style.labFrame && style.driveHorizontal ? style.driveAmplitude : 0;
   const Real padY = style.labFrame && !style.driveHorizontal ? style.driveAmplitude : 0;
-  // The world extent: walls, floor, the gate arrows outside the walls, margins and drive padding.
-  const Real wx0 = -c.wall - c.margin - padX, wx1 = o.length + c.wall + c.margin + padX;
-  const Real wy0 = -c.floor - c.margin - padY, wy1 = o.height + c.wall + c.margin + padY;
-  const Real availW = style.width, availH = style.height * (1.0 - style.topBand);
+  return {-c.wall - c.margin - padX, o.length + c.wall + c.margin + padX, -c.floor - c.margin - padY,
+          o.height + c.wall + c.margin + padY};
+}
+
+}  // namespace
+
+ViewBox fitView(const ContainerOutline& o, const FrameStyle& style) {
+  const Extent e = worldExtent(o, style);
+  // The pixel area the extent must fit: below the caption band, or clear of the reserved inset
+  // (below/above it or beside it, whichever shows the cell larger).
+  const Real W = style.width, H = style.height, band = H * style.topBand;
+  Real ax0 = 0, ax1 = W, ay0 = band, ay1 = H;
+  const PixelRect inset = insetRect(style);
+  if (!inset.empty()) {
+    const Real gap = std::max(4, style.width / 160);
+    const bool top = inset.y0 < H / 2, left = inset.x0 < W / 2;
+    const Real vy0 = top ? std::max<Real>(band, inset.y1 + gap) : band, vy1 = top ? H : inset.y0 - gap;
+    const Real hx0 = left ? inset.x1 + gap : 0, hx1 = left ? W : inset.x0 - gap;
+    const Real ew = e.x1 - e.x0, eh = e.y1 - e.y0;
+    const Real verticalFit = std::min(W / ew, (vy1 - vy0) / eh), besideFit = std::min((hx1 - hx0) / ew, (H - band) / eh);
+    if (verticalFit >= besideFit) ay0 = vy0, ay1 = vy1;
+    else ax0 = hx0, ax1 = hx1;
+  }
   ViewBox v;
-  v.pixelsPerMetre = std::min(availW / (wx1 - wx0), availH / (wy1 - wy0));
-  // Centre the extent horizontally and within the area below the caption band.
-  const Real spanX = style.width / v.pixelsPerMetre, spanY = availH / v.pixelsPerMetre;
-  v.x0 = 0.5 * (wx0 + wx1) - 0.5 * spanX;
-  v.x1 = v.x0 + spanX;
-  v.y0 = 0.5 * (wy0 + wy1) - 0.5 * spanY;
-  v.y1 = v.y0 + style.height / v.pixelsPerMetre;
+  v.pixelsPerMetre = std::min((ax1 - ax0) / (e.x1 - e.x0), (ay1 - ay0) / (e.y1 - e.y0));
+  // Centre the extent in that area.
+  v.x0 = 0.5 * (e.x0 + e.x1) - 0.5 * (ax0 + ax1) / v.pixelsPerMetre;
+  v.x1 = v.x0 + W / v.pixelsPerMetre;
+  v.y0 = 0.5 * (e.y0 + e.y1) - (H - 0.5 * (ay0 + ay1)) / v.pixelsPerMetre;
+  v.y1 = v.y0 + H / v.pixelsPerMetre;
   return v;
+}
+
+PixelRect cellSweptRect(const ContainerOutline& o, const FrameStyle& style, const ViewBox& v) {
+  const Cosmetics c = cosmeticsFor(o);
+  const Real padX = style.labFrame && style.driveHorizontal ? style.driveAmplitude : 0;
+  const Real padY = style.labFrame && !style.driveHorizontal ? style.driveAmplitude : 0;
+  // The open-gate arrows reach up to a margin beyond the walls.
+  const Real x0 = -c.wall - padX - c.margin, x1 = o.length + c.wall + padX + c.margin;
+  const Real y0 = -c.floor - padY, y1 = o.height + c.wall + padY;
+  return {static_cast<int>(std::floor(v.px(x0))), static_cast<int>(std::floor(v.py(y1, style.height))),
+          static_cast<int>(std::ceil(v.px(x1))), static_cast<int>(std::ceil(v.py(y0, style.height)))};
 }
 
 FrameRenderer::FrameRenderer(const FrameStyle& style) : style_(style) {

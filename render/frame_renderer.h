@@ -26,9 +26,17 @@ struct FrameStyle {
   Real driveAmplitude = 0;            // [m]; the lab-frame view is padded by it along the drive
   bool driveHorizontal = true;
   float topBand = 0.09f;              // fraction of the height kept free above the cell for the captions
+  // The q(t) inset's corner rectangle, which fitView keeps clear of the cell (and of its travel).
+  bool reserveInset = false;
+  Output::Corner insetCorner = Output::Corner::TopLeft;
+  Real insetSize = 0.25;              // inset width over the output width; its height is 0.4 of its width
 
+  // The scene's size, frame, colours and drive; the inset is reserved when the scene draws one in a
+  // movie (snapshots share the movie's framing, so that both show the cell alike).
   static FrameStyle fromScene(const Scene& scene);
 };
+
+
 
 // The lab-frame window the camera shows [m], and its placement in the output image.
 struct ViewBox {
@@ -40,8 +48,24 @@ struct ViewBox {
 };
 
 // Fit the cell, its walls and margins (and, in the lab frame, the drive amplitude) into the image below
-// the caption band, aspect preserved and centred.
+// the caption band, aspect preserved and centred; with a reserved inset, into the larger of the areas
+// below (or above) and beside the inset.
 ViewBox fitView(const ContainerOutline& outline, const FrameStyle& style);
+
+// An output pixel rectangle [x0, x1) x [y0, y1), top-left origin.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  bool overlaps(const PixelRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+// Where the q(t) inset goes in a frame of this style: its corner, inset by a small margin; empty
+// unless style.reserveInset.
+PixelRect insetRect(const FrameStyle& style);
+
+// The pixels that the cell (walls, floor, lid, gate arrows) can cover over the whole run: in the lab
+// frame its travel along the drive is included.
+PixelRect cellSweptRect(const ContainerOutline& outline, const FrameStyle& style, const ViewBox& view);
 
 class FrameRenderer {
  public:

@@ -29,6 +29,14 @@ constexpr std::array<std::array<int, 3>, 8> kPalette = {{{0, 114, 178},
                                                          {0, 0, 0},
                                                          {240, 228, 66}}};
 
+// Character scales: labels, ticks and legend read at paper size; a long title may shrink to the minimum.
+constexpr double kTextScale = 1.35;
+constexpr double kMinTitleScale = 0.7;
+// Layout in normalized subpage coordinates (0..1 across the page).
+constexpr double kPageMargin = 0.02;    // kept free at every page edge
+constexpr double kLegendInset = 0.015;  // between a corner of the data area and the legend
+constexpr double kLegendClear = 0.012;  // data closer than this to the legend box counts as covered
+
 struct Range {
   double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   void add(double v) {
@@ -46,7 +54,158 @@ struct Range {
   }
 };
 
+// Subpage rectangle, y up.
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Device, page and colours: white background, black ink, the palette from index 2.
+void openStream(plstream& pls, const std::string& device, const std::string& file, int pageW, int pageH) {
+  pls.sdev(device.c_str());
+  pls.sfnam(file.c_str());
+  pls.spage(0, 0, pageW, pageH, 0, 0);
+  pls.scolbg(255, 255, 255);
+  pls.scol0(1, 0, 0, 0);
+  pls.scol0(15, 200, 200, 200);
+  for (std::size_t i = 0; i < kPalette.size(); ++i)
+    pls.scol0(static_cast<PLINT>(2 + i), kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  pls.setopt("drvopt", "text_anti_aliasing=2,graphics_anti_aliasing=2");
+  pls.init();
+  pls.schr(0, kTextScale);
+  pls.adv(0);
+  pls.vpor(0, 1, 0, 1);  // pllegend saves and restores the viewport, which must be valid
+  pls.wind(0, 1, 0, 1);
+}
+
+// The legend entries in the arrays pllegend takes.
+struct LegendEntries {
+  std::vector<PLINT> opt, colours, textColours, styles, symbolNumbers;
+  std::vector<PLFLT> widths, symbolScales;
+  std::vector<const char*> labels, symbols;
+  PLINT size() const { return static_cast<PLINT>(labels.size()); }
+};
+
+// One call for measuring and drawing alike, so that the measured box is the drawn one. The legend's
+// upper left corner is at (x, 1 - y) of the subpage; returns its width and height there.
+std::pair<double, double> legendAt(plstream& pls, const LegendEntries& e, double x, double y, bool framed) {
+  PLFLT w = 0, h = 0;
+  pls.col0(1);
+  pls.width(1);
+  pls.schr(0, kTextScale);
+  pls.legend(&w, &h, framed ? PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX : 0,
+             PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP, x, y, 0.08, 0, 1, 1, 0,
+             0, e.size(), e.opt.data(), 1.0, 0.85, 2.0, 0.0, e.textColours.data(), e.labels.data(), nullptr, nullptr,
+             nullptr, nullptr, e.colours.data(), e.styles.data(), e.widths.data(), e.colours.data(),
+             e.symbolScales.data(), e.symbolNumbers.data(), e.symbols.data());
+  return {w, h};
+}
+
+// Text widths as the cairo driver renders them, in subpage x units. PLplot's string-length routine
+// is not exported, but pllegend sizes its box from it: the box of a one-entry legend with no symbol
+// area is the text width plus a fixed border, which the empty string measures.
+class TextMeasure {
+ public:
+  explicit TextMeasure(plstream& pls) : pls_(pls) { border_ = raw("", 1.0); }
+  double width(const std::string& s, double scale) { return std::max(0.0, raw(s, scale / kTextScale) - border_); }
+
+ private:
+  double raw(const std::string& s, double relScale) {
+    PLINT opt = PL_LEGEND_NONE, colour = 1;
+    const char* text = s.c_str();
+    PLFLT w = 0, h = 0;
+    pls_.schr(0, kTextScale);
+    pls_.legend(&w, &h, 0, PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP, 0, 0, 0,
+                0, 1, 1, 1, 1, 1, &opt, 0.0, kTextScale * relScale, 1.0, 0.0, &colour, &text, nullptr, nullptr,
+                nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr);
+    return w;
+  }
+  plstream& pls_;
+  double border_ = 0;
+};
+
+// The title as one line if it fits, else two lines split at "; ", ", " or " " (the most balanced split
+// of the first kind that fits), else the most balanced split shrunk until it fits.
+std::pair<std::vector<std::string>, double> fitTitle(const std::string& title, double avail, TextMeasure& m) {
+  if (title.empty()) return {{}, kTextScale};
+  const double full = m.width(title, kTextScale);
+  if (full <= avail) return {{title}, kTextScale};
+  std::vector<std::string> best;
+  double bestWidth = full;
+  for (const std::string sep : {"; ", ", ", " "}) {
+    std::vector<std::string> kindBest;
+    double kindWidth = std::numeric_limits<double>::infinity();
+    for (std::size_t pos = title.find(sep); pos != std::string::npos; pos = title.find(sep, pos + 1)) {
+      const std::string a = title.substr(0, pos + sep.size() - 1), b = title.substr(pos + sep.size());
+      const double w = std::max(m.width(a, kTextScale), m.width(b, kTextScale));
+      if (w < kindWidth) kindWidth = w, kindBest = {a, b};
+    }
+    if (kindWidth <= avail) return {kindBest, kTextScale};
+    if (kindWidth < bestWidth) bestWidth = kindWidth, best = kindBest;
+  }
+  if (best.empty()) best = {title};
+  return {best, std::max(kMinTitleScale, kTextScale * avail / bestWidth * 0.98)};
+}
+
+// Whether the segment (ax, ay)-(bx, by) meets the rectangle (Liang-Barsky clipping).
+bool segmentMeets(double ax, double ay, double bx, double by, const Rect& r) {
+  double t0 = 0, t1 = 1;
+  const double dx = bx - ax, dy = by - ay;
+  const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax - r.x0, r.x1 - ax, ay - r.y0, r.y1 - ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Whether any line, marker or error bar of the curves comes within the box (subpage coordinates).
+bool coversData(const std::vector<PlotCurve>& curves, const Rect& box, const Rect& vp, const Range& xr,
+                const Range& yr, double xf, double yf, double markerRadius) {
+  auto sx = [&](double x) { return vp.x0 + (x * xf - xr.lo) / (xr.hi - xr.lo) * (vp.x1 - vp.x0); };
+  auto sy = [&](double y) { return vp.y0 + (y * yf - yr.lo) / (yr.hi - yr.lo) * (vp.y1 - vp.y0); };
+  for (const PlotCurve& c : curves) {
+    const double grow = kLegendClear + (c.markers ? markerRadius : 0);
+    const Rect r{box.x0 - grow, box.y0 - grow, box.x1 + grow, box.y1 + grow};
+    const std::size_t n = std::min(c.x.size(), c.y.size());
+    bool havePrev = false;
+    double px = 0, py = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) {
+        havePrev = false;
+        continue;
+      }
+      const double x = sx(c.x[i]), y = sy(c.y[i]);
+      if (segmentMeets(havePrev ? px : x, havePrev ? py : y, x, y, r)) return true;
+      if (i < c.yErr.size() && std::isfinite(c.yErr[i]) &&
+          segmentMeets(x, sy(c.y[i] - c.yErr[i]), x, sy(c.y[i] + c.yErr[i]), r))
+        return true;
+      px = x, py = y, havePrev = true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+std::string labelWithPower(const std::string& label, int p) {
+  if (p == 0) return label;
+  const std::string power = "10#u" + std::string(p < 0 ? "−" : "") + std::to_string(std::abs(p)) + "#d";
+  const std::size_t open = label.rfind(" [");
+  if (open != std::string::npos && label.back() == ']') return label.substr(0, open + 2) + power + " " + label.substr(open + 2);
+  return label + " [" + power + "]";
+}
+
+int axisPower(double lo, double hi) {
+  const double m = std::max(std::abs(lo), std::abs(hi));
+  if (!(m > 0) || !std::isfinite(m) || (m >= 0.1 && m < 1e4)) return 0;
+  return static_cast<int>(std::floor(std::log10(m)));
+}
 
 std::string PlotBackend::deviceFor(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -57,11 +216,11 @@ std::string PlotBackend::deviceFor(const std::string& path) {
   return {};
 }
 
-void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
+PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   const std::string device = deviceFor(path);
   if (device.empty()) throw std::runtime_error("cannot plot to " + path + ": use a .png, .svg or .pdf name");
 
-  // Data ranges over every curve (error bars included).
+  // Data ranges over every curve (error bars included), then the powers of ten moved into the labels.
   Range xr, yr;
   for (const PlotCurve& c : spec.curves)
     for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
@@ -72,41 +231,123 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
       yr.add(c.y[i] + e);
     }
   if (!xr.valid() || !yr.valid()) throw std::runtime_error("cannot plot to " + path + ": no finite data points");
-  if (xr.hi == xr.lo) xr.pad();
+  // Markers and error bars at the ends of the x range would sit on the frame: pad x for them too.
+  bool markers = false;
+  for (const PlotCurve& c : spec.curves) markers |= c.markers || !c.yErr.empty();
+  if (xr.hi == xr.lo || markers) xr.pad();
   yr.pad();
+  PlotLayout L;
+  const int xp = axisPower(xr.lo, xr.hi), yp = axisPower(yr.lo, yr.hi);
+  L.xFactor = std::pow(10.0, -xp);
+  L.yFactor = std::pow(10.0, -yp);
+  xr.lo *= L.xFactor, xr.hi *= L.xFactor, yr.lo *= L.yFactor, yr.hi *= L.yFactor;
+  L.xLabel = labelWithPower(spec.xLabel, xp);
+  L.yLabel = labelWithPower(spec.yLabel, yp);
+
+  const bool raster = device == "pngcairo";
+  const int pageW = raster ? spec.widthPx : 720, pageH = raster ? spec.heightPx : 480;
+  L.pageWidth = pageW;
+  L.pageHeight = pageH;
+
+  // Legend entries.
+  LegendEntries legend;
+  for (std::size_t k = 0; k < spec.curves.size(); ++k) {
+    const PlotCurve& c = spec.curves[k];
+    if (c.label.empty()) continue;
+    const PLINT col = static_cast<PLINT>(2 + k % kPalette.size());
+    legend.opt.push_back(PL_LEGEND_LINE | (c.markers ? PL_LEGEND_SYMBOL : 0));
+    legend.colours.push_back(col);
+    legend.textColours.push_back(1);
+    legend.styles.push_back(1);
+    legend.widths.push_back(2.5);
+    legend.symbolNumbers.push_back(1);
+    legend.symbolScales.push_back(1.0);
+    legend.labels.push_back(c.label.c_str());
+    legend.symbols.push_back("#(728)");
+  }
+
+  std::lock_guard<std::mutex> lock(plplotMutex());
+
+  // Layout, measured on a throwaway stream of the same device and page size.
+  Rect vp{0.155, 0.14, 0.95, 0.90};
+  Rect legendBox;
+  double chY = 0, titleLine = 0;
+  {
+    plstream m;
+    openStream(m, device, "/dev/null", pageW, pageH);
+    PLFLT def = 0, ht = 0, sx0 = 0, sx1 = 1, sy0 = 0, sy1 = 1;
+    m.gchr(def, ht);
+    m.gspa(sx0, sx1, sy0, sy1);
+    chY = ht / (sy1 - sy0);
+    TextMeasure measure(m);
+    std::tie(L.titleLines, L.titleScale) = fitTitle(spec.title, 1 - 2 * kPageMargin, measure);
+    // Title lines from the top margin down (spaced for sub- and superscripts), then the data area below
+    // them with room for the top tick label.
+    titleLine = 2.1 * chY * L.titleScale / kTextScale;
+    vp.y1 = std::min(0.93, 1 - kPageMargin - titleLine * static_cast<double>(L.titleLines.size()) - 0.9 * chY);
+    if (legend.size() > 0) {
+      const auto [w, h] = legendAt(m, legend, 0, 0, true);
+      const double markerRadius = 0.6 * chY;
+      const double left = vp.x0 + kLegendInset, right = vp.x1 - kLegendInset - w;
+      const double top = vp.y1 - kLegendInset - h, bottom = vp.y0 + kLegendInset;
+      const Rect corners[4] = {{right, top, right + w, top + h},
+                               {left, top, left + w, top + h},
+                               {right, bottom, right + w, bottom + h},
+                               {left, bottom, left + w, bottom + h}};
+      bool placed = false;
+      for (const Rect& r : corners)
+        if (r.x0 > vp.x0 && r.y0 > vp.y0 && !coversData(spec.curves, r, vp, xr, yr, L.xFactor, L.yFactor, markerRadius)) {
+          legendBox = r;
+          placed = true;
+          break;
+        }
+      if (!placed) {
+        // Outside: right of the data area when that leaves it at least half the page, else below the
+        // x-axis label across the page.
+        L.legendOutside = true;
+        const double rightX1 = 1 - kPageMargin - w - 0.03;
+        if (rightX1 - vp.x0 >= 0.5) {
+          vp.x1 = rightX1;
+          legendBox = {1 - kPageMargin - w, vp.y1 - h, 1 - kPageMargin, vp.y1};
+        } else {
+          legendBox = {vp.x0, kPageMargin, vp.x0 + w, kPageMargin + h};
+          vp.y0 = kPageMargin + h + 4.2 * chY;
+        }
+      }
+    }
+  }
+  L.data = {vp.x0 * pageW, (1 - vp.y1) * pageH, vp.x1 * pageW, (1 - vp.y0) * pageH};
+  L.xLo = xr.lo, L.xHi = xr.hi, L.yLo = yr.lo, L.yHi = yr.hi;
+  if (legend.size() > 0) {
+    L.hasLegend = true;
+    L.legend = {legendBox.x0 * pageW, (1 - legendBox.y1) * pageH, legendBox.x1 * pageW, (1 - legendBox.y0) * pageH};
+  }
 
   const std::string tmp = path + ".tmp";
-  const bool raster = device == "pngcairo";
   {
-    std::lock_guard<std::mutex> lock(plplotMutex());
     plstream pls;  // a new PLplot stream, ended (and its file closed) when it goes out of scope
+    openStream(pls, device, tmp, pageW, pageH);
 
-    // Device, page and colours: white background, black ink, the palette from index 2.
-    pls.sdev(device.c_str());
-    pls.sfnam(tmp.c_str());
-    if (raster)
-      pls.spage(0, 0, spec.widthPx, spec.heightPx, 0, 0);
-    else
-      pls.spage(0, 0, 720, 480, 0, 0);
-    pls.scolbg(255, 255, 255);
-    pls.scol0(1, 0, 0, 0);
-    pls.scol0(15, 200, 200, 200);
-    for (std::size_t i = 0; i < kPalette.size(); ++i)
-      pls.scol0(static_cast<PLINT>(2 + i), kPalette[i][0], kPalette[i][1], kPalette[i][2]);
-    pls.setopt("drvopt", "text_anti_aliasing=2,graphics_anti_aliasing=2");
-    pls.init();
-
-    // Axes, labels and title; characters scaled up so that the figure reads at paper size.
-    pls.schr(0, 1.35);
-    pls.adv(0);
-    pls.vpor(0.14, 0.95, 0.14, 0.90);
-    pls.wind(xr.lo, xr.hi, yr.lo, yr.hi);
+    // Title lines, centred, in subpage coordinates.
+    pls.vpor(0, 1, 0, 1);
+    pls.wind(0, 1, 0, 1);
     pls.col0(1);
+    pls.schr(0, L.titleScale);
+    for (std::size_t i = 0; i < L.titleLines.size(); ++i) {
+      const double baseline = 1 - kPageMargin - titleLine * static_cast<double>(i) - 0.8 * chY * L.titleScale / kTextScale;
+      pls.ptex(0.5, baseline, 1, 0, 0.5, L.titleLines[i].c_str());
+    }
+
+    // Axes and labels; PLplot's own exponent is never needed (the powers are in the labels).
+    pls.schr(0, kTextScale);
+    pls.vpor(vp.x0, vp.x1, vp.y0, vp.y1);
+    pls.wind(xr.lo, xr.hi, yr.lo, yr.hi);
+    pls.sxax(6, 0);
+    pls.syax(6, 0);
     pls.width(1.5);
     pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
-    pls.mtex("b", 3.2, 0.5, 0.5, spec.xLabel.c_str());
-    pls.mtex("l", 3.6, 0.5, 0.5, spec.yLabel.c_str());
-    pls.mtex("t", 1.4, 0.5, 0.5, spec.title.c_str());
+    pls.mtex("b", 3.2, 0.5, 0.5, L.xLabel.c_str());
+    pls.mtex("l", 4.4, 0.5, 0.5, L.yLabel.c_str());
     if (spec.zeroLine && yr.lo < 0 && yr.hi > 0) {
       pls.col0(15);
       const PLFLT zx[2] = {xr.lo, xr.hi}, zy[2] = {0, 0};
@@ -114,13 +355,9 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     }
 
     // Curves: finite runs as lines, optional markers and error bars.
-    std::vector<PLINT> optArray, colours, textColours, styles, symbolNumbers;
-    std::vector<PLFLT> widths, symbolScales;
-    std::vector<const char*> labels, symbols;
     for (std::size_t k = 0; k < spec.curves.size(); ++k) {
       const PlotCurve& c = spec.curves[k];
-      const PLINT col = static_cast<PLINT>(2 + k % kPalette.size());
-      pls.col0(col);
+      pls.col0(static_cast<PLINT>(2 + k % kPalette.size()));
       pls.width(2.5);
       std::vector<PLFLT> xs, ys;
       auto flush = [&] {
@@ -134,39 +371,18 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
           flush();
           continue;
         }
-        xs.push_back(c.x[i]);
-        ys.push_back(c.y[i]);
+        xs.push_back(c.x[i] * L.xFactor);
+        ys.push_back(c.y[i] * L.yFactor);
         if (c.markers) pls.poin(1, &xs.back(), &ys.back(), 17);
         if (i < c.yErr.size() && std::isfinite(c.yErr[i])) {
-          PLFLT ex = c.x[i], lo = c.y[i] - c.yErr[i], hi = c.y[i] + c.yErr[i];
+          PLFLT ex = xs.back(), lo = (c.y[i] - c.yErr[i]) * L.yFactor, hi = (c.y[i] + c.yErr[i]) * L.yFactor;
           pls.erry(1, &ex, &lo, &hi);
         }
       }
       flush();
-      if (c.label.empty()) continue;
-      optArray.push_back(PL_LEGEND_LINE | (c.markers ? PL_LEGEND_SYMBOL : 0));
-      colours.push_back(col);
-      textColours.push_back(1);
-      styles.push_back(1);
-      widths.push_back(2.5);
-      symbolNumbers.push_back(1);
-      symbolScales.push_back(1.0);
-      labels.push_back(c.label.c_str());
-      symbols.push_back("#(728)");
     }
 
-    // Legend in the lower right corner inside the frame (q and dx_cm curves rise towards the upper right).
-    if (!labels.empty()) {
-      PLFLT lw = 0, lh = 0;
-      const PLINT n = static_cast<PLINT>(labels.size());
-      pls.col0(1);
-      pls.width(1);
-      pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                 PL_POSITION_INSIDE | PL_POSITION_BOTTOM | PL_POSITION_RIGHT, 0.02, 0.03, 0.08, 0, 1, 1, 0, 0, n,
-                 optArray.data(), 1.0, 0.85, 2.0, 0.0, textColours.data(), labels.data(), nullptr, nullptr, nullptr,
-                 nullptr, colours.data(), styles.data(), widths.data(), colours.data(), symbolScales.data(),
-                 symbolNumbers.data(), symbols.data());
-    }
+    if (legend.size() > 0) legendAt(pls, legend, legendBox.x0, 1 - legendBox.y1, true);
   }
 
   // Publish the finished file.
@@ -175,6 +391,7 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  return L;
 }
 
 }  // namespace saw

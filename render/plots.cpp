@@ -27,7 +27,7 @@ const std::vector<double>& columnOf(const SeriesTable& t, const std::string& nam
 
 }  // namespace
 
-void plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
+PlotLayout plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
   const AxisUnit xu = axisUnitFor(r.xColumn), yu = axisUnitFor(r.yColumn);
   PlotSpec spec;
   spec.title = r.title;
@@ -52,25 +52,34 @@ void plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
                     : std::filesystem::path(t.source).parent_path().filename().string();
     spec.curves.push_back(std::move(c));
   }
-  PlotBackend::draw(spec, outPath);
+  return PlotBackend::draw(spec, outPath);
 }
 
-void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-               const std::string& title, const std::string& outPath) {
+PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
+                     const std::string& title, const std::string& outPath) {
+  const SweepCurve c{"", std::vector<SweepPoint>(points.begin(), points.end())};
+  return plotSweepCurves(std::span<const SweepCurve>(&c, 1), xColumn, yColumn, title, outPath);
+}
+
+PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
+                           const std::string& title, const std::string& outPath) {
   const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
   PlotSpec spec;
   spec.title = title;
   spec.xLabel = xu.label;
   spec.yLabel = yu.label;
-  PlotCurve c;
-  c.markers = true;
-  for (const SweepPoint& p : points) {
-    c.x.push_back(p.parameter * xu.scale);
-    c.y.push_back(p.mean * yu.scale);
-    c.yErr.push_back(p.stdDev * yu.scale);
+  for (const SweepCurve& sc : curves) {
+    PlotCurve c;
+    c.markers = true;
+    c.label = sc.label;
+    for (const SweepPoint& p : sc.points) {
+      c.x.push_back(p.parameter * xu.scale);
+      c.y.push_back(p.mean * yu.scale);
+      c.yErr.push_back(p.stdDev * yu.scale);
+    }
+    spec.curves.push_back(std::move(c));
   }
-  spec.curves.push_back(std::move(c));
-  PlotBackend::draw(spec, outPath);
+  return PlotBackend::draw(spec, outPath);
 }
 
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/plot_backend.h"
 #include "render/series_table.h"
 #include "sim/sample.h"
 
@@ -22,14 +23,21 @@ struct SeriesPlotRequest {
 };
 
 // Throws std::runtime_error naming the table and column when a column is missing.
-void plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
+PlotLayout plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
 
 // One point per parameter value: mean and standard deviation over repeats.
 struct SweepPoint {
   double parameter = 0, mean = 0, stdDev = 0;
 };
-void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-               const std::string& title, const std::string& outPath);
+PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
+                     const std::string& title, const std::string& outPath);
+// Several such curves, each with a legend entry (empty label: none).
+struct SweepCurve {
+  std::string label;
+  std::vector<SweepPoint> points;
+};
+PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
+                           const std::string& title, const std::string& outPath);
 
 // q.png, q.svg, dx_cm.png, dx_cm.svg of a run into outDir; returns the paths written.
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,

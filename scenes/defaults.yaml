@@ -103,5 +103,8 @@ output:
   quality: 23                # H.264 CRF
   frame: lab                 # 'lab': the container visibly shakes; 'container': it stands still
   q_inset: true              # the q(t) plot in a corner of the movie
+  inset: {corner: top_left, size: 0.25}  # its corner and width (fraction of the frame width), kept clear of the cell
+  legend: true               # species colour key in the captions
+  scale_bar: true            # a length bar in the captions
   background: [1, 1, 1]
   wall_colour: [0.55, 0.55, 0.6]

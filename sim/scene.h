@@ -135,6 +135,11 @@ struct Output {
   int quality = 23;               // H.264 CRF
   bool labFrame = true;           // the container visibly shakes
   bool qInset = true;
+  enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
+  Corner insetCorner = Corner::TopLeft;  // where the q(t) inset sits, kept clear of the cell
+  Real insetSize = 0.25;          // inset width as a fraction of the frame width (height: 0.4 of it)
+  bool legend = true;             // species colour key in the frame captions
+  bool scaleBar = true;           // a length bar in the frame captions
   Rgb background{1, 1, 1};
   Rgb wallColour{0.55f, 0.55f, 0.6f};
 };

@@ -185,6 +185,29 @@ TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
   EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing\n"), std::string::npos) << csv;
 }
 
+// A swept value with a unit keeps its column as written and gains its SI number in <axis>_<unit>.
+TEST(SweepAggregate, ValuesWithUnitsGetAnSiColumn) {
+  const fs::path d = tempDir("aggregate_si");
+  const SweepSpec spec = readSweepSpecFromString(
+      scene("sweep:\n  vary: {drive.frequency: [10 Hz, 15 Hz], container.asymmetry: [0.2]}\n  seeds: 1\n"), kScenePath);
+  const auto runs = expandSweep(spec);
+  writeText(d / runs[1].folder / "series.csv", "t,q\n0,10\n1,20\n");
+  writeText(d / runs[1].folder / "run.json", "{\"status\": \"completed\", \"wall_time_s\": 2}\n");
+  const std::string csv = aggregateCsv(spec, aggregateSweep(spec, runs, d.string()));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "drive.frequency,drive.frequency_Hz,container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,"
+            "runtime_s,status");
+  EXPECT_NE(csv.find("\n15 Hz,15,0.2,1,15,20,nan,nan,2,completed\n"), std::string::npos) << csv;
+  double si = 0;
+  std::string unit;
+  ASSERT_TRUE(sweptValueSi("6 mm", si, unit));
+  EXPECT_DOUBLE_EQ(si, 0.006);
+  EXPECT_EQ(unit, "m");
+  EXPECT_FALSE(sweptValueSi("verlet", si, unit));
+  EXPECT_EQ(sweptSiColumn({"solver.integrator", {"solver.integrator"}, {"verlet", "gear5"}, 1}), "");
+  EXPECT_EQ(sweptSiColumn({"container.asymmetry", {"container.asymmetry"}, {"0", "0.5"}, 1}), "");
+}
+
 TEST(SweepAggregate, SpreadOfSeeds) {
   const Spread s = spreadOf({1, 2, 3, NAN});
   EXPECT_EQ(s.n, 3);

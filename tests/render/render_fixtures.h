@@ -117,6 +117,20 @@ inline ParticleState fixtureState(const std::string& file, Real kappa, int n, bo
   return readParticleCsv(dataPath(file), scene);
 }
 
+// How many pixels of the outermost `band` rows and columns differ from the background colour by more
+// than `threshold` in some channel: text or lines that leave the image touch them.
+inline int inkOnBorder(const Image& img, Rgb8 background = {255, 255, 255}, int band = 2, int threshold = 40) {
+  int ink = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      if (x >= band && x < img.width - band && y >= band && y < img.height - band) continue;
+      const std::uint8_t* p = img.pixel(x, y);
+      ink += std::abs(p[0] - background.r) > threshold || std::abs(p[1] - background.g) > threshold ||
+             std::abs(p[2] - background.b) > threshold;
+    }
+  return ink;
+}
+
 // Compare img with the reference PNG `name`; on failure write the actual image and the diff next to
 // the test binary. With SAWTOOTH_UPDATE_REFERENCES=1 the reference is rewritten instead.
 inline void expectMatchesReference(const Image& img, const std::string& name, const CompareOptions& options = {}) {

@@ -64,8 +64,61 @@ TEST(FrameRegression, DenseBedWithCaptionAndInset) {
   TextOverlay text;
   AnnotationOptions a;
   a.insetTimeSpan = 5;
-  annotateFrame(img, view, text, a);
+  const AnnotationLayout L = annotateFrame(img, view, text, a);
   expectMatchesReference(img, "dense_bed_caption_inset.png");
+  // Nothing covers the cell's swept area, and nothing leaves the image.
+  for (const PixelRect* r : {&L.inset, &L.name, &L.status, &L.legend, &L.scaleBar}) {
+    EXPECT_FALSE(r->empty());
+    EXPECT_FALSE(r->overlaps(L.cell)) << r->x0 << "," << r->y0 << " - " << r->x1 << "," << r->y1;
+    EXPECT_GE(r->x0, 0);
+    EXPECT_GE(r->y0, 0);
+    EXPECT_LE(r->x1, img.width);
+    EXPECT_LE(r->y1, img.height);
+  }
+  EXPECT_FALSE(L.inset.overlaps(L.name));
+  EXPECT_FALSE(L.legend.overlaps(L.scaleBar));
+  EXPECT_EQ(test::inkOnBorder(img), 0);
+  EXPECT_GT(L.scaleBarMetres, 0);
+}
+
+// The swept area holds the whole container at both ends of its travel in the lab frame, and the inset
+// corner stays outside it; switching the legend and the scale bar off leaves them out.
+TEST(FrameAnnotations, InsetClearOfTheCellAtBothEndsOfTheDrive) {
+  Scene scene = fixtureScene(0);
+  scene.output.labFrame = true;
+  scene.drive.amplitude = 1e-2;
+  const ContainerOutline outline = fixtureOutline(0, true);
+  const FrameStyle style = FrameStyle::fromScene(scene);
+  ASSERT_TRUE(style.reserveInset);
+  const ViewBox v = fitView(outline, style);
+  const PixelRect swept = cellSweptRect(outline, style, v), inset = insetRect(style);
+  EXPECT_FALSE(inset.overlaps(swept));
+  FrameRenderer renderer(style);
+  const ParticleState none;
+  for (const Real x : {-1e-2, 1e-2}) {
+    const Image img = renderer.render(frameViewOf(none, scene, outline, 0.0, {x, 0}));
+    int outside = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int px = 0; px < img.width; ++px) {
+        if (px >= swept.x0 && px < swept.x1 && y >= swept.y0 && y < swept.y1) continue;
+        const std::uint8_t* p = img.pixel(px, y);
+        outside += p[0] < 235 || p[1] < 235 || p[2] < 235;
+      }
+    EXPECT_EQ(outside, 0) << "container pixels outside the swept area at offset " << x;
+  }
+  for (const Output::Corner corner : {Output::Corner::TopRight, Output::Corner::BottomLeft, Output::Corner::BottomRight}) {
+    FrameStyle s = style;
+    s.insetCorner = corner;
+    EXPECT_FALSE(insetRect(s).overlaps(cellSweptRect(outline, s, fitView(outline, s))));
+  }
+  scene.output.legend = false;
+  scene.output.scaleBar = false;
+  Image img = renderer.render(frameViewOf(none, scene, outline, 0.0, {0, 0}));
+  TextOverlay text;
+  const AnnotationLayout L = annotateFrame(img, frameViewOf(none, scene, outline, 0.0, {0, 0}), text, {});
+  EXPECT_TRUE(L.legend.empty());
+  EXPECT_TRUE(L.scaleBar.empty());
+  EXPECT_FALSE(L.name.empty());
 }
 
 // Planted changes against the kappa = 0 reference: each must fail.

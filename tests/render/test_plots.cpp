@@ -121,22 +121,28 @@ TEST(PlotRegression, QOfTMatchesReference) {
   test::expectMatchesReference(readPng(dir + "/q.png").image, "plot_q.png");
 }
 
-TEST(Panel, GridWithLetters) {
+TEST(Panel, GridWithLettersInABandAboveEachImage) {
   std::vector<Image> images;
   for (int i = 0; i < 5; ++i) images.emplace_back(100, 60, Rgb8{static_cast<std::uint8_t>(40 * i), 120, 200});
   TextOverlay text;
   PanelOptions o;
   o.columns = 3;
   o.gap = 4;
-  const Image p = composePanel(images, o, text);
+  PanelLayout layout;
+  const Image p = composePanel(images, o, text, &layout);
+  const int band = text.lineHeight(10) + 10 / 4;  // the letter size is at least 10 px
   EXPECT_EQ(p.width, 3 * 100 + 4 * 4);
-  EXPECT_EQ(p.height, 2 * 60 + 3 * 4);
-  // The sixth cell stays white; the letter tab of the first is white with dark glyph pixels.
+  EXPECT_EQ(p.height, 2 * (60 + band) + 3 * 4);
+  // The sixth cell stays white; the first image starts below its band, whose letter has dark pixels.
   EXPECT_EQ(p.pixel(p.width - 20, p.height - 20)[0], 255);
+  EXPECT_EQ(layout.images[0].y0, 4 + band);
   int dark = 0;
-  for (int y = 4; y < 20; ++y)
-    for (int x = 4; x < 30; ++x) dark += p.pixel(x, y)[0] < 100;
+  for (int y = 4; y < 4 + band; ++y)
+    for (int x = 4; x < 40; ++x) dark += p.pixel(x, y)[0] < 100;
   EXPECT_GT(dark, 10);
+  // Without letters or labels there is no band.
+  o.letters = false;
+  EXPECT_EQ(composePanel(images, o, text).height, 2 * 60 + 3 * 4);
   EXPECT_THROW(composePanel({}, o, text), std::invalid_argument);
 }
 

@@ -84,6 +84,23 @@ TEST(PlotCommand, WritesAndRejects) {
   EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.png", "--labels", "a,b"}), 2);
 }
 
+// A sweep's aggregate.csv: any column against the swept parameter, mean +- std over the completed seeds.
+TEST(PlotCommand, AggregateColumnAgainstTheSweptParameter) {
+  const std::string dir = tempDir("plot_aggregate");
+  std::ofstream(dir + "/aggregate.csv")
+      << "drive.frequency,drive.frequency_Hz,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status\n"
+         "10 Hz,10,1,40,41,0.01,nan,3,completed\n10 Hz,10,2,44,45,0.012,nan,3,completed\n"
+         "15 Hz,15,1,50,52,0.02,nan,3,completed\n15 Hz,15,2,90,90,0.5,nan,3,failed\n";
+  const std::string out = dir + "/q.png";
+  EXPECT_EQ(runPlotCommand({dir + "/aggregate.csv", "--y", "q_mean", "--out", out}), 0);
+  EXPECT_GT(std::filesystem::file_size(out), 2000u);
+  EXPECT_EQ(runPlotCommand({dir + "/aggregate.csv", "--y", "dx_cm_final", "--x", "drive.frequency_Hz", "--out", out}), 0);
+  // The column as written holds words: the message names the SI column.
+  EXPECT_EQ(runPlotCommand({dir + "/aggregate.csv", "--y", "q_mean", "--x", "drive.frequency", "--out", out}), 2);
+  EXPECT_EQ(runPlotCommand({dir + "/aggregate.csv", "--y", "nope", "--out", out}), 2);
+  EXPECT_EQ(runPlotCommand({dir + "/aggregate.csv", "--y", "q_mean", "--err", "q_final", "--out", out}), 2);
+}
+
 TEST(PanelCommand, WritesAGrid) {
   const std::string dir = tempDir("panel");
   for (const char* n : {"a", "b", "c"}) writePng(dir + "/" + n + ".png", Image(80, 45, {200, 220, 240}));
@@ -91,6 +108,12 @@ TEST(PanelCommand, WritesAGrid) {
                              dir + "/panel.png"}),
             0);
   EXPECT_EQ(readPng(dir + "/panel.png").image.width, 3 * 80 + 4 * 8);
+  // One label per image, either form; a wrong count or both forms are errors.
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", "--labels", "κ = 0;κ = 0.2", "--out", dir + "/l.png"}), 0);
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", "--label", "x", "--label", "y", "--out", dir + "/m.png"}), 0);
+  EXPECT_GT(readPng(dir + "/l.png").image.height, 45 + 2 * 8);  // the label band above the images
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", "--labels", "only one", "--out", dir + "/p.png"}), 2);
+  EXPECT_EQ(runPanelCommand({dir + "/a.png", "--labels", "a", "--label", "b", "--out", dir + "/p.png"}), 2);
   EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/missing.png", "--out", dir + "/p.png"}), 2);
   EXPECT_EQ(runPanelCommand({dir + "/a.png", "--cols", "0", "--out", dir + "/p.png"}), 2);
 }
