@@ -91,19 +91,25 @@ const std::vector<CommandUsage> kCommands = {
     {"plot",
      "sawtooth plot SERIES.csv [MORE.csv]... --y COLUMN --out FILE.png|.svg|.pdf [--x COLUMN] [--err COLUMN]\n"
      "    [--labels a,b,...] [--title T]",
-     "  Any series.csv column against another, several runs overlaid.\n"
+     "  Any series.csv column against another, several runs overlaid; or a sweep's aggregate.csv: --y any of\n"
+     "  its columns against --x (default: the swept parameter), mean +- standard deviation over the seeds of\n"
+     "  the completed runs, one curve per file (aggregate and series files cannot be mixed).\n"
      "  --y COLUMN             the column to plot (required)\n"
      "  --out FILE             the plot; PNG, SVG or PDF by extension (required)\n"
      "  --x COLUMN             the abscissa (default t)\n"
      "  --err COLUMN           +- error bar sizes from this column (sweep tables)\n"
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
-    {"panel", "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]",
+    {"panel",
+     "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]\n"
+     "    [--labels \"a;b;...\" | --label A --label B ...]",
      "  A grid of images (snapshots of Fig. 2, Fig. 5).\n"
      "  --out FILE.png         the panel (required)\n"
      "  --cols N               images per row (default 3)\n"
      "  --letters              panel letters (a), (b), ...\n"
-     "  --gap PIXELS           space between and around the images, 0..1000 (default 8)\n"},
+     "  --gap PIXELS           space between and around the images, 0..1000 (default 8)\n"
+     "  --labels \"a;b;...\"     one label per image, in a band above it (separated by ';')\n"
+     "  --label TEXT           the next image's label; repeatable (instead of --labels)\n"},
     {"compare", "sawtooth compare A.png B.png [--tolerance N] [--threshold T] [--diff DIFF.png]",
      "  Visual regression of two images. Exit 0 when they match, 1 when they differ beyond the tolerance.\n"
      "  --tolerance N          pixels allowed to differ (default 8)\n"

@@ -67,6 +67,14 @@ struct EnumNames<Integrator> {
       {{Integrator::Gear5, "gear5"}, {Integrator::Verlet, "verlet"}}};
 };
 
+template <>
+struct EnumNames<Output::Corner> {
+  static constexpr std::array<EnumWord<Output::Corner>, 4> table{{{Output::Corner::TopLeft, "top_left"},
+                                                                  {Output::Corner::TopRight, "top_right"},
+                                                                  {Output::Corner::BottomLeft, "bottom_left"},
+                                                                  {Output::Corner::BottomRight, "bottom_right"}}};
+};
+
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).
 template <class E>
 constexpr const char* nameOf(E e) {

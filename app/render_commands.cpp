@@ -14,6 +14,7 @@
 #include "app/particle_state_io.h"
 #include "app/scene_limits.h"
 #include "app/scene_reader.h"
+#include "app/sweep_aggregate.h"
 #include "app/usage_error.h"
 #include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
@@ -34,6 +35,33 @@ std::optional<double> toReal(const std::string& s) {
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || *end != '\0') return std::nullopt;
   return v;
+}
+
+// The curves of a plot of aggregate.csv files: mean +- standard deviation over the seeds of each file's
+// completed runs, against xColumn (empty: the swept parameter, which every file must share). Sets
+// xColumn to the abscissa used. Labels: --labels, else the file's folder when there are several.
+std::vector<SweepCurve> aggregateCurves(const std::vector<std::string>& files, const std::vector<SeriesTable>& tables,
+                                        const std::vector<std::string>& labels, const std::string& yColumn,
+                                        std::string& xColumn) {
+  std::vector<SweepCurve> curves;
+  const std::string requestedX = xColumn;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string& f = files[i];
+    const AggregatePlotData d = aggregateForPlot(tables[i], requestedX, yColumn);
+    if (!xColumn.empty() && xColumn != d.xColumn)
+      throw std::runtime_error(f + ": swept parameter " + d.xColumn + " differs from " + xColumn + "; name one with --x");
+    xColumn = d.xColumn;
+    const std::string fileLabel = i < labels.size() ? labels[i]
+                                  : files.size() > 1 ? std::filesystem::path(f).parent_path().filename().string()
+                                                     : std::string();
+    for (const AggregateCurve& c : d.curves) {
+      SweepCurve sc;
+      sc.label = fileLabel.empty() ? c.label : c.label.empty() ? fileLabel : fileLabel + ", " + c.label;
+      for (std::size_t k = 0; k < c.x.size(); ++k) sc.points.push_back({c.x[k], c.mean[k], c.stdDev[k]});
+      curves.push_back(std::move(sc));
+    }
+  }
+  return curves;
 }
 
 }  // namespace
@@ -71,6 +99,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     throw UsageError("expected " + why + " (docs/LIMITS.md), found " + std::to_string(style.width) + " x " +
                      std::to_string(style.height));
   style.labFrame = frame == "lab";
+  style.reserveInset = false;  // a still has no q(t) inset, so the cell may use its corner
 
   // Time: --time, else the t in particles_<t>.csv, else 0.
   Real t = 0;
@@ -94,6 +123,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     TextOverlay text;
     AnnotationOptions a;
     a.qInset = false;
+    a.style = &style;
     annotateFrame(img, view, text, a);
   }
   writePng(outPath, img, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
@@ -122,8 +152,29 @@ int runPlotCommand(const std::vector<std::string>& args) {
                                     std::to_string(p.positional.size()) + " files");
   }
   const std::string out = p.value("--out", "");
-  for (const std::string& f : p.positional) r.tables.push_back(readSeriesCsv(f));
-  for (const std::string& note : plotSeries(r, out)) std::fprintf(stderr, "warning: %s\n", note.c_str());
+  // Series files overlay as curves against t; aggregate files become mean +- std over seeds.
+  std::vector<std::string> aggregateFiles;
+  std::vector<SeriesTable> aggregates;
+  for (const std::string& f : p.positional) {
+    SeriesTable t = readCsvTable(f);
+    if (!isAggregateTable(t)) {
+      r.tables.push_back(readSeriesCsv(f));
+      continue;
+    }
+    aggregateFiles.push_back(f);
+    aggregates.push_back(std::move(t));
+  }
+  if (aggregates.empty()) {
+    for (const std::string& note : plotSeries(r, out).notes) std::fprintf(stderr, "warning: %s\n", note.c_str());
+  } else {
+    if (aggregates.size() < p.positional.size())
+      throw UsageError("cannot overlay a sweep's aggregate.csv and series files in one plot");
+    if (!r.errColumn.empty())
+      throw UsageError("--err is for series files; an aggregate's error bars are the spread over seeds");
+    std::string sweepX = p.value("--x", "");
+    const std::vector<SweepCurve> curves = aggregateCurves(aggregateFiles, aggregates, r.labels, r.yColumn, sweepX);
+    plotSweepCurves(curves, sweepX, r.yColumn, r.title, out);
+  }
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }
@@ -132,7 +183,7 @@ int runPanelCommand(const std::vector<std::string>& args) {
   CliArgs p;
   PanelOptions o;
   try {
-    p = parseCliArgs(args, {"--out", "--cols", "--gap"}, {"--letters"});
+    p = parseCliArgs(args, {"--out", "--cols", "--gap", "--labels", "--label"}, {"--letters"});
     if (p.positional.empty() || !p.options.count("--out")) throw std::invalid_argument("expected images and --out");
     o.letters = p.has("--letters");
     if (p.options.count("--cols"))
@@ -141,6 +192,20 @@ int runPanelCommand(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  // One label per image: "--labels a;b;c" or --label repeated (not both).
+  if (p.options.count("--labels") && p.options.count("--label")) throw UsageError("give --labels or --label, not both");
+  if (p.options.count("--labels")) {
+    const std::string list = p.value("--labels", "");
+    std::string item;
+    std::istringstream in(list);
+    while (std::getline(in, item, ';')) o.labels.push_back(item);
+    if (!list.empty() && list.back() == ';') o.labels.emplace_back();
+  } else {
+    o.labels = p.all("--label");
+  }
+  if (!o.labels.empty() && o.labels.size() != p.positional.size())
+    throw UsageError("got " + std::to_string(o.labels.size()) + " labels for " + std::to_string(p.positional.size()) +
+                     " images");
   const std::string out = p.value("--out", "");
   std::vector<Image> images;
   for (const std::string& f : p.positional) images.push_back(readPng(f).image);

@@ -240,6 +240,10 @@ void writeOutput(std::string& out, Object& root, const Scene& s) {
   o.key("quality") += std::to_string(v.quality);
   o.key("frame") += quoted(v.labFrame ? "lab" : "container");
   o.key("q_inset") += boolean(v.qInset);
+  o.key("inset") += std::string("{\"corner\": ") + quoted(nameOf(v.insetCorner)) + ", \"size\": " +
+                    number(v.insetSize) + "}";
+  o.key("legend") += boolean(v.legend);
+  o.key("scale_bar") += boolean(v.scaleBar);
   o.key("background") += colour(v.background);
   o.key("wall_colour") += colour(v.wallColour);
   o.close();

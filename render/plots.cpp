@@ -59,10 +59,10 @@ std::string screenRows(const SeriesTable& t, const SeriesPlotRequest& r) {
 
 }  // namespace
 
-std::vector<std::string> plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
-  std::vector<std::string> notes;
+SeriesPlot plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
+  SeriesPlot out;
   for (const SeriesTable& t : r.tables)
-    if (std::string n = screenRows(t, r); !n.empty()) notes.push_back(std::move(n));
+    if (std::string n = screenRows(t, r); !n.empty()) out.notes.push_back(std::move(n));
   const AxisUnit xu = axisUnitFor(r.xColumn), yu = axisUnitFor(r.yColumn);
   PlotSpec spec;
   spec.title = r.title;
@@ -87,26 +87,35 @@ std::vector<std::string> plotSeries(const SeriesPlotRequest& r, const std::strin
                     : std::filesystem::path(t.source).parent_path().filename().string();
     spec.curves.push_back(std::move(c));
   }
-  PlotBackend::draw(spec, outPath);
-  return notes;
+  out.layout = PlotBackend::draw(spec, outPath);
+  return out;
 }
 
-void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-               const std::string& title, const std::string& outPath) {
+PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
+                     const std::string& title, const std::string& outPath) {
+  const SweepCurve c{"", std::vector<SweepPoint>(points.begin(), points.end())};
+  return plotSweepCurves(std::span<const SweepCurve>(&c, 1), xColumn, yColumn, title, outPath);
+}
+
+PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
+                           const std::string& title, const std::string& outPath) {
   const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
   PlotSpec spec;
   spec.title = title;
   spec.xLabel = xu.label;
   spec.yLabel = yu.label;
-  PlotCurve c;
-  c.markers = true;
-  for (const SweepPoint& p : points) {
-    c.x.push_back(p.parameter * xu.scale);
-    c.y.push_back(p.mean * yu.scale);
-    c.yErr.push_back(p.stdDev * yu.scale);
+  for (const SweepCurve& sc : curves) {
+    PlotCurve c;
+    c.markers = true;
+    c.label = sc.label;
+    for (const SweepPoint& p : sc.points) {
+      c.x.push_back(p.parameter * xu.scale);
+      c.y.push_back(p.mean * yu.scale);
+      c.yErr.push_back(p.stdDev * yu.scale);
+    }
+    spec.curves.push_back(std::move(c));
   }
-  spec.curves.push_back(std::move(c));
-  PlotBackend::draw(spec, outPath);
+  return PlotBackend::draw(spec, outPath);
 }
 
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,

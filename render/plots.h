@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/plot_backend.h"
 #include "render/series_table.h"
 #include "sim/sample.h"
 
@@ -25,17 +26,31 @@ struct SeriesPlotRequest {
 // spanning them overflows in PLplot's tick arithmetic and draws nothing.
 inline constexpr double kMaxPlotMagnitude = 1e100;
 
+// What plotSeries drew: the layout, and per table a note on the rows it left out (no notes: every
+// row was drawn).
+struct SeriesPlot {
+  PlotLayout layout;
+  std::vector<std::string> notes;
+};
+
 // Throws std::runtime_error naming the table and column when a column is missing, and naming the table,
-// row and value when a value is beyond kMaxPlotMagnitude. Rows with a non-finite x or y are left out;
-// the returned notes say, per table, how many and the first of them (empty: every row was drawn).
-std::vector<std::string> plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
+// row and value when a value is beyond kMaxPlotMagnitude. Rows with a non-finite x or y are left out
+// and said so in the notes (how many and the first of them).
+SeriesPlot plotSeries(const SeriesPlotRequest& request, const std::string& outPath);
 
 // One point per parameter value: mean and standard deviation over repeats.
 struct SweepPoint {
   double parameter = 0, mean = 0, stdDev = 0;
 };
-void plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-               const std::string& title, const std::string& outPath);
+PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
+                     const std::string& title, const std::string& outPath);
+// Several such curves, each with a legend entry (empty label: none).
+struct SweepCurve {
+  std::string label;
+  std::vector<SweepPoint> points;
+};
+PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
+                           const std::string& title, const std::string& outPath);
 
 // q.png, q.svg, dx_cm.png, dx_cm.svg of a run into outDir; returns the paths written.
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,

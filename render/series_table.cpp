@@ -17,22 +17,103 @@ namespace saw {
 
 namespace {
 
+// Cells split at commas outside double quotes; quotes removed ("" inside quotes is one quote).
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
+  bool quoted = false;
+  auto push = [&] {
     while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
     while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
     cells.push_back(cell);
+    cell.clear();
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"') {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') cell += c, ++i;
+      else quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      push();
+    } else {
+      cell += c;
+    }
   }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  if (!line.empty()) push();
   return cells;
 }
 
 // Cell text in a message: at most 80 bytes.
 std::string clipped(const std::string& s) {
   return s.size() <= 80 ? s : s.substr(0, 80) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
+// One line without its '\n'; false at the end of the input. Throws when a line exceeds
+// kMaxSeriesLineBytes (a binary file read by mistake has no line breaks).
+bool readLine(std::istream& in, std::string& line, const std::string& name, int lineNo) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  for (int c = buf->sbumpc(); c != std::char_traits<char>::eof(); c = buf->sbumpc()) {
+    if (c == '\n') return true;
+    if (line.size() >= kMaxSeriesLineBytes)
+      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": line longer than " +
+                               std::to_string(kMaxSeriesLineBytes) + " bytes: not a series table");
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty();
+}
+
+// The file at path, opened for reading; a directory or device is refused before it is read.
+std::ifstream openTable(const std::string& path) {
+  std::error_code ec;
+  const auto type = std::filesystem::status(path, ec).type();
+  if (type == std::filesystem::file_type::directory) throw std::runtime_error("cannot read " + path + ": is a directory");
+  if (type != std::filesystem::file_type::regular && type != std::filesystem::file_type::not_found)
+    throw std::runtime_error("cannot read " + path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  return in;
+}
+
+// allowText: a cell that is not a number is NaN in values, and every cell is kept in text.
+SeriesTable readTable(std::istream& in, const std::string& name, bool allowText) {
+  SeriesTable t;
+  t.source = name;
+  std::string line;
+  int lineNo = 0;
+  // Header: the first line that is not a comment.
+  while (readLine(in, line, name, lineNo + 1)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    t.columns = splitCsv(line);
+    break;
+  }
+  if (t.columns.empty()) throw std::runtime_error(name + ": no header row");
+  t.values.assign(t.columns.size(), {});
+  if (allowText) t.text.assign(t.columns.size(), {});
+  // Rows: numbers, "nan"/empty as NaN.
+  while (readLine(in, line, name, lineNo + 1)) {
+    ++lineNo;
+    if (line.empty() || line == "\r" || line[0] == '#') continue;
+    const auto cells = splitCsv(line);
+    if (cells.size() != t.columns.size())
+      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": expected " +
+                               std::to_string(t.columns.size()) + " cells, found " + std::to_string(cells.size()));
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      double v = std::numeric_limits<double>::quiet_NaN();
+      if (!cells[c].empty()) {
+        char* end = nullptr;
+        const double parsed = std::strtod(cells[c].c_str(), &end);
+        if (end != cells[c].c_str() && *end == '\0') v = parsed;
+        else if (!allowText)
+          throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": column " + t.columns[c] +
+                                   ": not a number: '" + clipped(cells[c]) + "'");
+      }
+      t.values[c].push_back(v);
+      if (allowText) t.text[c].push_back(cells[c]);
+    }
+  }
+  return t;
 }
 
 }  // namespace
@@ -99,76 +180,21 @@ std::string seriesCsvText(std::span<const Sample> series, int significantDigits)
   return out;
 }
 
-namespace {
-
-// One line without its '\n'; false at the end of the input. Throws when a line exceeds
-// kMaxSeriesLineBytes (a binary file read by mistake has no line breaks).
-bool readLine(std::istream& in, std::string& line, const std::string& name, int lineNo) {
-  line.clear();
-  std::streambuf* buf = in.rdbuf();
-  for (int c = buf->sbumpc(); c != std::char_traits<char>::eof(); c = buf->sbumpc()) {
-    if (c == '\n') return true;
-    if (line.size() >= kMaxSeriesLineBytes)
-      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": line longer than " +
-                               std::to_string(kMaxSeriesLineBytes) + " bytes: not a series table");
-    line.push_back(static_cast<char>(c));
-  }
-  return !line.empty();
-}
-
-}  // namespace
-
 SeriesTable readSeriesCsv(const std::string& path) {
-  std::error_code ec;
-  const auto type = std::filesystem::status(path, ec).type();
-  if (type == std::filesystem::file_type::directory) throw std::runtime_error("cannot read " + path + ": is a directory");
-  if (type != std::filesystem::file_type::regular && type != std::filesystem::file_type::not_found)
-    throw std::runtime_error("cannot read " + path + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-  return readSeriesCsv(in, path);
+  std::ifstream in = openTable(path);
+  return readTable(in, path, false);
 }
+
+SeriesTable readSeriesCsv(std::istream& in, const std::string& name) { return readTable(in, name, false); }
 
 SeriesTable parseSeriesCsv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
-  return readSeriesCsv(in, source);
+  return readTable(in, source, false);
 }
 
-SeriesTable readSeriesCsv(std::istream& in, const std::string& name) {
-  SeriesTable t;
-  t.source = name;
-  std::string line;
-  int lineNo = 0;
-  // Header: the first line that is not a comment.
-  while (readLine(in, line, name, lineNo + 1)) {
-    ++lineNo;
-    if (line.empty() || line[0] == '#') continue;
-    t.columns = splitCsv(line);
-    break;
-  }
-  if (t.columns.empty()) throw std::runtime_error(name + ": no header row");
-  t.values.assign(t.columns.size(), {});
-  // Rows: numbers, "nan"/empty as NaN.
-  while (readLine(in, line, name, lineNo + 1)) {
-    ++lineNo;
-    if (line.empty() || line == "\r" || line[0] == '#') continue;
-    const auto cells = splitCsv(line);
-    if (cells.size() != t.columns.size())
-      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": expected " +
-                               std::to_string(t.columns.size()) + " cells, found " + std::to_string(cells.size()));
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      double v = std::numeric_limits<double>::quiet_NaN();
-      if (!cells[c].empty()) {
-        char* end = nullptr;
-        v = std::strtod(cells[c].c_str(), &end);
-        if (end == cells[c].c_str() || *end != '\0')
-          throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": column " + t.columns[c] +
-                                   ": not a number: '" + clipped(cells[c]) + "'");
-      }
-      t.values[c].push_back(v);
-    }
-  }
-  return t;
+SeriesTable readCsvTable(const std::string& path) {
+  std::ifstream in = openTable(path);
+  return readTable(in, path, true);
 }
 
 SeriesTable tableFromSamples(std::span<const Sample> series) {
@@ -210,8 +236,17 @@ AxisUnit axisUnitFor(const std::string& column) {
       {"kappa", {"κ", 1}},
       {"friction", {"μ#dwall#u", 1}},
       {"q_mean", {"⟨q⟩#dt#u [%]", 1}},
+      {"q_final", {"q#dfinal#u [%]", 1}},
+      {"q_exit_final", {"q#dexit, final#u [%]", 1}},
+      {"dx_cm_final", {"Δx#dcm, final#u [mm]", 1000}},
+      {"runtime_s", {"run time [s]", 1}},
   };
   if (auto it = known.find(column); it != known.end()) return it->second;
+  for (const char* unit : {"Hz", "m", "s", "kg", "Pa", "kg/m^3", "m/s", "m/s^2", "kg/s"}) {
+    const std::string suffix = std::string("_") + unit;
+    if (column.size() > suffix.size() && column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return {column.substr(0, column.size() - suffix.size()) + " [" + unit + "]", 1};
+  }
   return {column, 1};
 }
 

@@ -1,7 +1,8 @@
 // series.csv, the one implementation: its columns (the Sample field each holds), the row formatter
 // every writer uses, and a table of named numeric columns read from disk (header row, comma-separated,
-// "nan" and empty cells allowed) or built from the in-memory series of a run. The plots take their
-// data from the table.
+// "nan" and empty cells allowed; a cell in double quotes may hold commas) or built from the in-memory
+// series of a run. The plots take their data from the table. A sweep's aggregate.csv also holds words
+// (the status, swept values as written: "15 Hz"); readCsvTable keeps those as text beside NaN.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +19,7 @@ struct SeriesTable {
   std::string source;                       // file name or "run", for messages and legends
   std::vector<std::string> columns;         // header names
   std::vector<std::vector<double>> values;  // values[column][row]; NaN where a cell is empty or nan
+  std::vector<std::vector<std::string>> text;  // text[column][row], the cells as written (readCsvTable only)
 
   int column(const std::string& name) const;  // index, -1 when absent
   std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
@@ -51,6 +53,9 @@ SeriesTable readSeriesCsv(const std::string& path);
 SeriesTable readSeriesCsv(std::istream& in, const std::string& name);
 // The same from a file's text; source names it in messages.
 SeriesTable parseSeriesCsv(const std::string& text, const std::string& source);
+// As readSeriesCsv(path), but a cell that is not a number is NaN in values (not an error); every cell
+// is kept in text.
+SeriesTable readCsvTable(const std::string& path);
 
 inline constexpr std::size_t kMaxSeriesLineBytes = 1u << 20;  // a series.csv row is ~100 bytes
 
@@ -61,7 +66,8 @@ SeriesTable tableFromSamples(std::span<const Sample> series);
 std::vector<Sample> samplesFromTable(const SeriesTable& table);
 
 // How a column is drawn on an axis: its label with units (PLplot text escapes) and the factor from the
-// stored SI value to the plotted unit (dx_cm is stored in m and plotted in mm).
+// stored SI value to the plotted unit (dx_cm is stored in m and plotted in mm). A column named
+// <name>_<SI unit> (aggregate.csv's "drive.frequency_Hz") is labelled "<name> [<unit>]".
 struct AxisUnit {
   std::string label;
   double scale = 1;

@@ -60,6 +60,31 @@ TEST(EnumNames, EveryTableIsCompleteAndMatchesTheReader) {
                           [](const Scene& s) { return s.solver.integrator; });
 }
 
+// output.inset.corner sits one map deeper than expectWords reaches, so its table is checked here.
+TEST(EnumNames, InsetCornerTableIsCompleteAndMatchesTheReader) {
+  const std::vector<Output::Corner> every = {Output::Corner::TopLeft, Output::Corner::TopRight,
+                                             Output::Corner::BottomLeft, Output::Corner::BottomRight};
+  EXPECT_EQ(EnumNames<Output::Corner>::table.size(), every.size());
+  std::set<std::string> words;
+  for (Output::Corner c : every) {
+    const std::string w = nameOf(c);
+    SCOPED_TRACE(w);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second);
+    EXPECT_EQ(parse<Output::Corner>(w), c);
+    const Scene s = readSceneFromString("name: t\noutput:\n  inset: {corner: " + w + "}\n", "t.yaml");
+    EXPECT_EQ(s.output.insetCorner, c);
+    EXPECT_NE(resolvedSceneJson(s).find("\"corner\": \"" + w + "\""), std::string::npos);
+  }
+  try {
+    readSceneFromString("name: t\noutput:\n  inset: {corner: middle}\n", "t.yaml");
+    ADD_FAILURE() << "'middle' was accepted";
+  } catch (const SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find("one of " + wordList(wordsOf<Output::Corner>())), std::string::npos)
+        << err.what();
+  }
+}
+
 TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
   EXPECT_EQ(wordList({}), "");
   EXPECT_EQ(wordList({"a"}), "a");

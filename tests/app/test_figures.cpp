@@ -37,8 +37,8 @@ TEST(Figures, LinearFitRecoversSlopeAndItsError) {
 }
 
 TEST(Figures, MeanOverRunsGivesMeanAndStdPerSampledRow) {
-  SeriesTable a{"a", {"t", "q_exit"}, {{0, 1, 2}, {10, 20, 30}}};
-  SeriesTable b{"b", {"t", "q_exit"}, {{0, 1, 2}, {12, 24, NAN}}};
+  SeriesTable a{"a", {"t", "q_exit"}, {{0, 1, 2}, {10, 20, 30}}, {}};
+  SeriesTable b{"b", {"t", "q_exit"}, {{0, 1, 2}, {12, 24, NAN}}, {}};
   const SeriesTable m = meanOverRuns({a, b}, "q_exit", 2, "mean");
   EXPECT_EQ(m.columns, (std::vector<std::string>{"t", "q_exit", "q_exit_err"}));
   ASSERT_EQ(m.rows(), 2u);  // rows 0 and 2

@@ -234,7 +234,7 @@ TEST(PlotCommand, RefusesValuesNoAxisCanSpan) {
   std::ofstream(dir + "/ok.csv") << "t,q\n0,-1e90\n1,1e90\n";
   SeriesPlotRequest r;
   r.tables.push_back(readSeriesCsv(dir + "/ok.csv"));
-  EXPECT_TRUE(plotSeries(r, dir + "/ok.svg").empty());
+  EXPECT_TRUE(plotSeries(r, dir + "/ok.svg").notes.empty());
 }
 
 }  // namespace
