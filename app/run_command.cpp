@@ -1,29 +1,49 @@
 #include "app/run_command.h"
 
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "app/checkpoint_file.h"
 #include "app/cli_args.h"
+#include "app/movie_observer.h"
 #include "app/output_files.h"
+#include "app/run_folder.h"
+#include "app/run_loop.h"
 #include "app/run_report.h"
 #include "app/scene_error.h"
 #include "app/scene_reader.h"
+#include "app/series_observer.h"
+#include "app/snapshot_observer.h"
+#include "app/units.h"
 #include "render/run_renderer.h"
-#include "sim/drive.h"
 #include "sim/sim_error.h"
+#include "sim/sim_state.h"
 #include "sim/world.h"
 
 namespace saw {
 namespace {
 
-std::atomic<int> gSignal{0};
-extern "C" void onSignal(int sig) { gSignal.store(sig); }
+const char* const kUsage =
+    "usage: sawtooth run SCENE.yaml [--out DIR] [--set key=value]... [--no-render] [--quiet] [--force]\n"
+    "       sawtooth run SCENE.yaml --resume DIR [--set key=value]...      continue an interrupted run\n"
+    "       sawtooth run SCENE.yaml --extend DURATION DIR [--set ...]      run a finished run for longer\n"
+    "       sawtooth run SCENE.yaml --out DIR --continue [--set ...]      resume DIR if it holds an unfinished run\n"
+    "                                                                     of this scene, else start it afresh there\n";
+
+// What the user asked for: a fresh run, or one that continues from the folder's checkpoint.
+enum class Mode { Fresh, Resume, Extend };
+
+struct RunRequest {
+  Mode mode = Mode::Fresh;
+  std::string scenePath, outDir;
+  std::vector<std::string> sets;
+  Real extendBy = 0;
+  bool noRender = false, quiet = false, force = false;
+  bool continueIfPossible = false;  // --continue: what a job script needs, so that resubmitting is safe
+};
 
 LogSink stderrSink(bool quiet) {
   return [quiet](LogLevel level, std::string_view msg) {
@@ -33,133 +53,220 @@ LogSink stderrSink(bool quiet) {
   };
 }
 
+// --extend takes two values (DURATION DIR), which the generic splitter does not express: take them out
+// first.
+RunRequest parseRequest(std::vector<std::string> raw) {
+  RunRequest r;
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    if (raw[k] != "--extend") continue;
+    if (k + 2 >= raw.size()) throw std::invalid_argument("--extend needs a duration and a run folder (--extend 30s DIR)");
+    try {
+      r.extendBy = parseQuantity(raw[k + 1], Quantity::Time);
+    } catch (const QuantityError& e) {
+      throw std::invalid_argument(std::string("--extend: ") + e.what());
+    }
+    if (!(r.extendBy > 0)) throw std::invalid_argument("--extend: the duration must be > 0, found '" + raw[k + 1] + "'");
+    r.outDir = raw[k + 2];
+    r.mode = Mode::Extend;
+    raw.erase(raw.begin() + static_cast<long>(k), raw.begin() + static_cast<long>(k) + 3);
+    break;
+  }
+  const CliArgs args = parseCliArgs(raw, {"--out", "--set", "--resume"}, {"--no-render", "--quiet", "--force", "--continue"});
+  if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
+  r.scenePath = args.positional[0];
+  r.sets = args.all("--set");
+  r.noRender = args.has("--no-render");
+  r.quiet = args.has("--quiet");
+  r.force = args.has("--force");
+  r.continueIfPossible = args.has("--continue");
+  const bool resume = !args.all("--resume").empty();
+  if (resume && r.mode == Mode::Extend) throw std::invalid_argument("--resume and --extend exclude each other");
+  if (resume) {
+    r.mode = Mode::Resume;
+    r.outDir = args.value("--resume", "");
+  }
+  if (r.mode != Mode::Fresh && (!args.all("--out").empty() || r.force || r.continueIfPossible))
+    throw std::invalid_argument("--resume and --extend take the run folder; --out and --force do not apply");
+  if (r.mode == Mode::Fresh) r.outDir = args.value("--out", "");
+  if (r.continueIfPossible && r.outDir.empty()) throw std::invalid_argument("--continue needs --out DIR");
+  return r;
+}
+
+// The hash a checkpoint is matched by: the resolved scene without the keys that may change between a
+// run and its continuation (its duration, for --extend; the checkpoint interval).
+std::string checkpointSceneHash(const Scene& scene) {
+  Scene s = scene;
+  s.solver.duration = 0;
+  s.output.checkpointInterval = 0;
+  return sceneHashHex(resolvedSceneJson(s));
+}
+
+// The checkpoint that --resume / --extend continue from, checked against the scene and the request.
+Checkpoint continuation(const RunRequest& req, Scene& scene) {
+  const std::string path = req.outDir + "/checkpoint.bin";
+  if (!std::filesystem::exists(path))
+    throw CheckpointError(req.outDir + " holds no checkpoint.bin to continue from; start the run with --out " +
+                          req.outDir + " (and --force if the folder holds an older run)");
+  Checkpoint c = readCheckpoint(path);
+  if (c.sceneHash != checkpointSceneHash(scene))
+    throw CheckpointError(path + " is the checkpoint of another scene or other settings (scene hash " + c.sceneHash +
+                          ", this scene and its --set options give " + checkpointSceneHash(scene) +
+                          "): continue it with the scene file and --set options it was started with");
+  if (c.status == "aborted")
+    throw CheckpointError(path + " holds the state at a numerical abort (kept for a post-mortem), which would only "
+                          "abort again: change the settings the abort message names and start again with --force");
+  if (req.mode == Mode::Resume && c.status == "completed")
+    throw CheckpointError(req.outDir + " holds a completed run: continue it for longer with --extend DURATION " +
+                          req.outDir);
+  if (req.mode == Mode::Extend && c.status != "completed")
+    throw CheckpointError(req.outDir + " holds an unfinished run (" + c.status + "): finish it first with --resume " +
+                          req.outDir);
+  scene.solver.duration = req.mode == Mode::Extend ? c.duration + req.extendBy : c.duration;
+  return c;
+}
+
+// --continue: resume the folder's checkpoint when it is an unfinished run of this very scene; otherwise
+// (none, another scene, a finished or aborted run) start afresh, replacing the folder's run files.
+void chooseContinuation(RunRequest& req, const Scene& scene, const LogSink& log) {
+  if (std::filesystem::exists(req.outDir + "/checkpoint.bin")) {
+    RunRequest resume = req;
+    resume.mode = Mode::Resume;
+    try {
+      Scene probe = scene;
+      continuation(resume, probe);
+      req.mode = Mode::Resume;
+      log(LogLevel::Info, "continuing the run in " + req.outDir + " from its checkpoint");
+      return;
+    } catch (const CheckpointError& e) {
+      log(LogLevel::Info, std::string("starting afresh: ") + e.what());
+    }
+  }
+  req.force = true;
+}
+
+// A fresh run into a folder that holds another run's outputs would leave a mix of both.
+void claimFolder(const RunRequest& req, const std::string& outDir) {
+  const std::vector<std::string> files = runFilesIn(outDir);
+  if (files.empty()) return;
+  if (req.force) {
+    clearRunFiles(outDir);
+    return;
+  }
+  std::string list;
+  for (std::size_t k = 0; k < files.size() && k < 4; ++k) list += (k ? ", " : "") + files[k];
+  if (files.size() > 4) list += ", ...";
+  throw RunFolderError(outDir + " holds the outputs of another run (" + list + "): continue it with --resume " + outDir +
+                       " (or --extend DURATION " + outDir + "), replace it with --force, or choose another --out");
+}
+
+int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world) {
+  std::fprintf(stderr,
+               "error: %s: refusing to run: %s. Below %.0f steps per collision both integrators create "
+               "energy (docs/MODEL.md §2.3); set solver.allow_unresolved: true to run anyway.\n",
+               scenePath.c_str(), world.stability().describeWorst(scene.solver.dt).c_str(), kRefuseStepsPerCollision);
+  return 2;
+}
+
+int exitCodeOf(const RunOutcome& o, bool aborted) {
+  if (aborted) return 3;
+  return o.signal ? 128 + o.signal : 0;
+}
+
 }  // namespace
 
 int runRunCommand(const std::vector<std::string>& rawArgs) {
-  CliArgs args;
+  RunRequest req;
   try {
-    args = parseCliArgs(rawArgs, {"--out", "--set"}, {"--no-render", "--quiet"});
+    req = parseRequest(rawArgs);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth run: %s\nusage: sawtooth run SCENE.yaml [--out DIR] [--set key=value]... "
-                         "[--no-render] [--quiet]\n", e.what());
+    std::fprintf(stderr, "sawtooth run: %s\n%s", e.what(), kUsage);
     return 2;
   }
-  if (args.positional.size() != 1) {
-    std::fprintf(stderr, "usage: sawtooth run SCENE.yaml [--out DIR] [--set key=value]... [--no-render] [--quiet]\n");
-    return 2;
-  }
-  const bool quiet = args.has("--quiet");
-  const LogSink log = stderrSink(quiet);
+  const LogSink log = stderrSink(req.quiet);
   // Validate everything before anything is written: bad input leaves no output folder behind.
   Scene scene;
   std::unique_ptr<World> world;
+  std::optional<Checkpoint> resumed;
   try {
-    scene = readScene(args.positional[0], args.all("--set"));
-    if (args.has("--no-render")) scene.output.render = false;
-    world = std::make_unique<World>(scene, InitialFill::RandomLattice, log);
+    scene = readScene(req.scenePath, req.sets);
+    if (req.noRender) scene.output.render = false;
+    if (req.continueIfPossible) chooseContinuation(req, scene, log);
+    if (req.mode != Mode::Fresh) {
+      resumed = continuation(req, scene);
+      if (resumed->build != programBuild())
+        log(LogLevel::Warning, "the checkpoint was written by " + resumed->build + ", this is " + programBuild() +
+                                   ": the continuation is valid but not bit-identical to an uninterrupted run");
+      world = std::make_unique<World>(scene, deserializeState(resumed->state), log);
+    } else {
+      world = std::make_unique<World>(scene, InitialFill::RandomLattice, log);
+    }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   } catch (const SimError& e) {
-    std::fprintf(stderr, "error: %s: %s\n", args.positional[0].c_str(), e.what());
+    std::fprintf(stderr, "error: %s: %s\n", req.scenePath.c_str(), e.what());
     return 2;
   }
-  const StabilityReport& st = world->stability();
-  if (st.refuse() && !scene.solver.allowUnresolved) {
-    std::fprintf(stderr,
-                 "error: %s: refusing to run: %s. Below %.0f steps per collision both integrators create "
-                 "energy (physics.md §2.3); set solver.allow_unresolved: true to run anyway.\n",
-                 args.positional[0].c_str(), st.describeWorst(scene.solver.dt).c_str(), kRefuseStepsPerCollision);
-    return 2;
-  }
-  if (st.warn()) log(LogLevel::Warning, st.describeWorst(scene.solver.dt));
+  if (world->stability().refuse() && !scene.solver.allowUnresolved) return refuseUnresolved(req.scenePath, scene, *world);
+  if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
 
-  const std::string outDir = args.value("--out", scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir);
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) {
-    std::fprintf(stderr, "error: cannot create output folder %s: %s\n", outDir.c_str(), ec.message().c_str());
+  const std::string outDir =
+      !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
+  std::unique_ptr<RunFolderLock> lock;
+  try {
+    lock = std::make_unique<RunFolderLock>(outDir);
+    if (req.mode == Mode::Fresh) claimFolder(req, outDir);
+  } catch (const RunFolderError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
   const std::string resolved = resolvedSceneJson(scene);
   const std::string hash = sceneHashHex(resolved);
-  if (!quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
+  if (!req.quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
 
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  installRunSignalHandlers();
   RunRenderer renderer(scene, outDir, hash, [&](const std::string& m) { log(LogLevel::Info, m); });
-  SeriesWriter series(outDir + "/series.csv");
-  std::vector<Sample> samples;
-  std::vector<Real> snaps = scene.output.snapshots;
-  std::sort(snaps.begin(), snaps.end());
-  std::size_t nextSnap = 0;
-  long nextSample = 0;
-  const Real dt = scene.solver.dt, duration = scene.solver.duration;
+  SeriesObserver series(outDir);
+  SnapshotObserver snapshots(outDir, scene.output.snapshots, scene.solver.dt, &renderer);
+  MovieObserver movie(renderer);
+  std::vector<RunObserver*> observers{&series, &snapshots, &movie};
+  RunProgress progress;
+  if (resumed) {
+    progress = resumed->progress;
+    try {
+      for (RunObserver* o : observers) {
+        const auto it = progress.outputs.find(std::string(o->name()));
+        if (it != progress.outputs.end()) o->restore(it->second);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s/checkpoint.bin: the outputs' progress does not fit this scene: %s\n",
+                   outDir.c_str(), e.what());
+      return 2;
+    }
+  }
+  RunLoopSettings settings;
+  settings.duration = scene.solver.duration;
+  settings.sampleInterval = scene.output.sampleInterval;
+  settings.checkpointInterval = scene.output.checkpointInterval;
+  settings.checkpointPath = outDir + "/checkpoint.bin";
+  settings.sceneHash = checkpointSceneHash(scene);
+  settings.progressLines = !req.quiet;
+  RunLoop loop(*world, observers, std::move(progress), settings, log);
+  const RunOutcome out = loop.run();
 
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto lastProgress = wall0;
-  // Settling (t < 0): drive off, gates closed; not sampled and not in the movie.
-  // In slices of kSliceSteps: one team of threads per slice (World::advanceTo), and a signal is noticed
-  // within a slice.
-  constexpr Real kSliceSteps = 2000;
-  while (world->time() < -0.5 * dt && !world->aborted() && !gSignal.load())
-    world->advanceTo(std::min<Real>(0, world->time() + kSliceSteps * dt));
-  const long settleSteps = world->steps();
-  const auto wallSettled = std::chrono::steady_clock::now();
-  while (!world->aborted() && !gSignal.load()) {
-    const Real t = world->time();
-    if (t >= nextSample * scene.output.sampleInterval - 0.5 * dt) {
-      samples.push_back(world->sample());
-      series.write(samples.back());
-      ++nextSample;
-    }
-    while (nextSnap < snaps.size() && t >= snaps[nextSnap] - 0.5 * dt) {
-      writeFileAtomic(outDir + "/" + snapshotName("particles", snaps[nextSnap], ".csv"), particlesCsv(*world));
-      renderer.snapshot(world->frame(samples), snaps[nextSnap]);
-      ++nextSnap;
-    }
-    if (renderer.wantsFrame(t)) renderer.frame(world->frame(samples));
-    if (t >= duration - 0.5 * dt) break;
-    // Run up to the next time anything is due: a sample, a snapshot, a movie frame, the end. advanceTo
-    // stops at the first step with t >= target - dt/2, the step at which the checks above fire; a target
-    // within half a step (a frame slot between two steps) gets one step, as before.
-    Real target = std::min({duration, nextSample * scene.output.sampleInterval, renderer.nextFrameTime(),
-                            t + kSliceSteps * dt});
-    if (nextSnap < snaps.size()) target = std::min(target, snaps[nextSnap]);
-    const long stepsBefore = world->steps();
-    world->advanceTo(target);
-    if (world->steps() == stepsBefore) world->step();
-    const auto now = std::chrono::steady_clock::now();
-    if (!quiet && std::chrono::duration<double>(now - lastProgress).count() > 5) {
-      lastProgress = now;
-      const double el = std::chrono::duration<double>(now - wallSettled).count();
-      const double eta = t > 0 ? el * (duration - t) / t : 0;
-      std::fprintf(stderr, "  t = %.3f / %.3f s   q = %.1f %%   %.2f M particle-steps/s   ETA %.0f s\n", t, duration,
-                   samples.empty() ? 0.0 : samples.back().q,
-                   world->particles().size() * (world->steps() - settleSteps) / std::max(el, 1e-9) / 1e6, eta);
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  // Outputs stay valid whatever stopped the run: the last state and the series so far.
-  if (!samples.empty() && samples.back().t < world->time() - 0.5 * dt && !world->aborted()) {
-    samples.push_back(world->sample());
-    series.write(samples.back());
-  }
-  series.finish();
-  writeFileAtomic(outDir + "/particles_final.csv", particlesCsv(*world));
-  renderer.finish(samples);
-  const int sig = gSignal.load();
-  const std::string status = world->aborted() ? "aborted" : sig ? "interrupted" : "completed";
-  const int code = world->aborted() ? 3 : sig == SIGINT ? 130 : sig == SIGTERM ? 143 : 0;
-  RunReportInputs rep{&scene, world.get(), resolved, hash, status, world->abortReason(), code, wall,
-                      std::chrono::duration<double>(wallSettled - wall0).count(), settleSteps, &renderer};
+  const int code = exitCodeOf(out, world->aborted());
+  RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code, out.wallSeconds,
+                      out.settleWallSeconds, out.settleSteps, &renderer};
   writeFileAtomic(outDir + "/run.json", runReportJson(rep));
   if (world->aborted()) {
     std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
-                 args.positional[0].c_str(), world->time(), world->abortReason().c_str(), outDir.c_str());
-  } else if (!quiet) {
+                 req.scenePath.c_str(), world->time(), world->abortReason().c_str(), outDir.c_str());
+  } else if (!req.quiet) {
     std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", scene.name.c_str(),
-                 status.c_str(), wall, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+                 out.status.c_str(), out.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
   }
   return code;
 }

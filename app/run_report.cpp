@@ -1,5 +1,7 @@
 #include "app/run_report.h"
 
+#include "sim/hash.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -56,6 +58,7 @@ std::string runReportJson(const RunReportInputs& r) {
   kv("scene_file", jstr(s.sourcePath));
   kv("scene_hash", jstr(r.sceneHash));
   kv("seed", std::to_string(s.solver.seed));
+  kv("state_hash", jstr(hashHex(w.stateHash())));
   kv("status", jstr(r.status));
   kv("exit_code", std::to_string(r.exitCode));
   kv("abort_reason", r.abortReason.empty() ? "null" : jstr(r.abortReason));

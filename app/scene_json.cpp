@@ -6,11 +6,24 @@
 #include <cmath>
 #include <cstdio>
 
+#include <fstream>
+#include <sstream>
+
 #include "app/scene_reader.h"
+#include "sim/hash.h"
 
 namespace saw {
 
 namespace {
+
+// Hash of a file's bytes ("missing" if it cannot be read: the run itself then says why).
+std::string fileHashHex(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "missing";
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return fnv1a64Hex(bytes.str());
+}
 
 std::string number(double v) {
   assert(std::isfinite(v) && "a validated scene holds finite numbers only");
@@ -160,6 +173,24 @@ std::string resolvedSceneJson(const Scene& s) {
     o.close();
   }
 
+  root.key("initial_state");
+  {
+    const InitialState& v = s.initialState;
+    Object o(out, 2);
+    o.key("file") += quoted(v.file);
+    // The file's bytes decide the run as much as its name: the hash changes when the file does.
+    o.key("file_hash") += quoted(v.file.empty() ? "" : fileHashHex(v.file));
+    o.key("format") += quoted(v.format == InitialFormat::Auto          ? "auto"
+                              : v.format == InitialFormat::ParticleCsv ? "csv"
+                                                                       : "lammps_data");
+    o.key("skip_settling") += boolean(v.skipSettling);
+    std::string types = "[";
+    for (std::size_t i = 0; i < v.types.size(); ++i) types += (i ? ", " : "") + quoted(v.types[i]);
+    o.key("types") += types + "]";
+    o.key("max_overlap") += number(v.maxOverlap);
+    o.close();
+  }
+
   root.key("species") += "[";
   for (size_t i = 0; i < s.species.size(); ++i) {
     const Species& sp = s.species[i];
@@ -241,6 +272,7 @@ std::string resolvedSceneJson(const Scene& s) {
     o.key("dir") += quoted(v.dir);
     o.key("sample_interval") += number(v.sampleInterval);
     o.key("exit_window") += number(v.exitWindow);
+    o.key("checkpoint_interval") += number(v.checkpointInterval);
     std::string snaps = "[";
     for (size_t i = 0; i < v.snapshots.size(); ++i) snaps += (i ? ", " : "") + number(v.snapshots[i]);
     o.key("snapshots") += snaps + "]";

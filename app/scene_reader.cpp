@@ -23,7 +23,7 @@ namespace {
 // accepts and ignores it, so one file serves both.
 const std::vector<std::string> kRootKeys = {"name",     "include", "container", "gates",
                                             "inlet",    "species", "friction",  "drive",
-                                            "model",    "solver",  "output",    "sweep"};
+                                            "model",    "solver",  "output",    "sweep",  "initial_state"};
 
 std::pair<std::string, std::string> orderedPair(const std::string& a, const std::string& b) {
   return a < b ? std::make_pair(a, b) : std::make_pair(b, a);

@@ -2,6 +2,7 @@
 // that involve one value live here; checks across values wait for SceneBuilder::finalize().
 #include <algorithm>
 #include <climits>
+#include <filesystem>
 #include <regex>
 
 #include "app/scene_reader_internal.h"
@@ -37,6 +38,8 @@ void SceneBuilder::applySections(const MapReader& root) {
     applyContainer(root.sub("container", {"teeth", "period", "tooth_height", "asymmetry",
                                           "orientation", "height", "gap", "wall"}));
   if (root.has("gates")) applyGates(root.sub("gates", {"left", "right"}));
+  if (root.has("initial_state"))
+    applyInitialState(root.sub("initial_state", {"file", "format", "skip_settling", "types", "max_overlap"}));
   if (root.has("inlet")) applyInlet(root.sub("inlet", {"enabled", "x", "y", "jitter", "speed"}));
   if (root.has("species")) applySpeciesList(root);
   if (root.has("friction"))
@@ -50,7 +53,7 @@ void SceneBuilder::applySections(const MapReader& root) {
                                     "threads", "stiffness_cap", "allow_unresolved", "impact_speed",
                                     "max_overlap_abort"}));
   if (root.has("output"))
-    applyOutput(root.sub("output", {"dir", "sample_interval", "exit_window", "snapshots", "render",
+    applyOutput(root.sub("output", {"dir", "sample_interval", "exit_window", "checkpoint_interval", "snapshots", "render",
                                     "movie", "width", "height", "fps", "slow_motion", "quality",
                                     "frame", "q_inset", "background", "wall_colour"}));
 }
@@ -98,6 +101,30 @@ void SceneBuilder::applyInlet(const MapReader& im) {
   m.quantityOr("y", Quantity::Length, in.y, Range::positive(), "auto", -1);
   m.quantity("jitter", Quantity::Length, in.jitter, Range::nonNegative());
   m.quantity("speed", Quantity::Speed, in.speed, Range::nonNegative());
+}
+
+void SceneBuilder::applyInitialState(const MapReader& im) {
+  MapReader m = im;
+  InitialState& st = scene.initialState;
+  if (m.text("file", st.file) && !st.file.empty() && std::filesystem::path(st.file).is_relative()) {
+    // A path in a scene file is relative to that file; one given with --set, to the working folder.
+    const Loc at = m.locOf("file");
+    if (at.file.rfind("--set", 0) != 0) st.file = (std::filesystem::path(at.file).parent_path() / st.file).string();
+  }
+  m.choice("format", st.format,
+           {{"auto", InitialFormat::Auto}, {"csv", InitialFormat::ParticleCsv}, {"lammps_data", InitialFormat::LammpsData}});
+  m.boolean("skip_settling", st.skipSettling);
+  m.quantity("max_overlap", Quantity::Dimensionless, st.maxOverlap, Range::between(0, 1, false, true));
+  if (m.has("types")) {
+    const YAML::Node list = m.value("types");
+    const std::string expected = "a list of species names, one per LAMMPS atom type (types: [steel, plastic])";
+    if (!list.IsSequence()) m.fail("types", expected);
+    st.types.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsScalar()) m.fail("types", expected);
+      st.types.push_back(list[i].as<std::string>());
+    }
+  }
 }
 
 static const std::vector<std::string> kSpeciesKeys = {
@@ -254,6 +281,7 @@ void SceneBuilder::applyOutput(const MapReader& om) {
   m.text("dir", o.dir);
   m.quantity("sample_interval", Quantity::Time, o.sampleInterval, Range::positive());
   m.quantity("exit_window", Quantity::Time, o.exitWindow, Range::positive());
+  m.quantity("checkpoint_interval", Quantity::Time, o.checkpointInterval, Range::nonNegative());
   if (m.has("snapshots")) {
     const YAML::Node list = m.value("snapshots");
     const std::string expected = "a list of times in [0, duration] or 'end'";

@@ -134,6 +134,7 @@ class SceneBuilder {
   void applyContainer(const MapReader& m);
   void applyGates(const MapReader& m);
   void applyInlet(const MapReader& m);
+  void applyInitialState(const MapReader& m);
   void applySpeciesList(const MapReader& root);
   void applySpeciesFields(MapReader& m, Species& s, bool plateFollowsWall);
   void applyFriction(const MapReader& m);

@@ -23,7 +23,8 @@ SweepPlan planSweep(const std::string& scenePath, const std::string& outDir, con
     // The frozen scene already holds the sweep-wide overrides; the child gets the axis values and seed.
     const std::vector<std::string> own(r.overrides.begin() + static_cast<long>(p.spec.overrides.size()),
                                        r.overrides.end());
-    c.args = {"run", p.frozenPath, "--out", c.dir};
+    // --continue: a rerun (sweep again, a resubmitted job) resumes an interrupted run from its checkpoint.
+    c.args = {"run", p.frozenPath, "--out", c.dir, "--continue"};
     for (const std::string& o : own) c.args.insert(c.args.end(), {"--set", o});
     if (!p.spec.render) c.args.push_back("--no-render");
     c.args.push_back("--quiet");

@@ -34,6 +34,13 @@ inlet:                       # "flow rate equal to exiting rate": one new bead p
   jitter: 6 mm               # uniform +-d on x (physics.md §1.10)
   speed: 0 m/s               # released at rest
 
+initial_state:                # where the beads start: empty file = the seeded random lattice of species[].count
+  file: ""                   # particles_*.csv of a run, or a LAMMPS/LIGGGHTS data file (atom_style sphere/granular)
+  format: auto               # auto (by extension) | csv | lammps_data
+  skip_settling: false       # true: start shaking at t = 0 without settling
+  types: []                  # LAMMPS atom type k -> species name types[k-1]
+  max_overlap: 0.05          # largest bead-bead or bead-wall overlap accepted in the file [d]
+
 species:                     # Table 1; 500 beads in all, the monolayer estimate of physics.md §1.10
   - name: steel              # heavy species
     diameter: 6 mm           # Table 1 masses give R = 3 mm (physics.md §1.2)
@@ -93,6 +100,7 @@ output:
   dir: ""                    # empty: outputs/<name>
   sample_interval: 0.01 s    # one series.csv row per 10 ms
   exit_window: 2 s           # sliding window for q from exit counts (physics.md §1.9)
+  checkpoint_interval: 60 s  # wall-clock time between checkpoints (checkpoint.bin); 0: only at a stop and the end
   snapshots: [0, end]        # particle dumps and PNGs at these times; 'end' = solver.duration
   render: true
   movie: true

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/particles.h"
+#include "sim/sim_state.h"
 #include "sim/real.h"
 #include "sim/threading.h"
 
@@ -47,6 +48,12 @@ class Gear5 {
   void onAdd(std::size_t i);                    // a new bead at rest: zero history
   void onRemove(std::size_t i, std::size_t last);
   void permute(const std::vector<int>& order);  // follows Particles::permute
+  // The higher derivatives, for the simulation state (sim/sim_state.h).
+  IntegratorHistory history() const { return {pos_, rot_}; }
+  void setHistory(const IntegratorHistory& h) {
+    pos_ = h.pos;
+    rot_ = h.rot;
+  }
 
  private:
   IntegratorConfig cfg_;

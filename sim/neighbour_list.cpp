@@ -105,4 +105,23 @@ void NeighbourList::build(const Particles& p) {
   ++builds_;
 }
 
+NeighbourState NeighbourList::state() const {
+  NeighbourState s;
+  s.valid = valid_;
+  s.builds = builds_;
+  if (valid_) s.positionsAtBuild = {x0_, y0_, z0_};
+  return s;
+}
+
+void NeighbourList::restore(const Particles& p, const NeighbourState& s) {
+  valid_ = false;
+  if (s.valid) {
+    Particles atBuild = p;
+    for (int c = 0; c < 3; ++c)
+      atBuild.pos[c].assign(s.positionsAtBuild[c].begin(), s.positionsAtBuild[c].end());
+    build(atBuild);
+  }
+  builds_ = s.builds;
+}
+
 }  // namespace saw

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/particles.h"
+#include "sim/sim_state.h"
 #include "sim/real.h"
 #include "sim/threading.h"
 
@@ -23,6 +24,10 @@ class NeighbourList {
   bool movedTooFar(const Particles& p, BeadRange r) const;
   void invalidate() { valid_ = false; }
   void build(const Particles& p);
+  // The rebuild decision's state, and the list rebuilt from it: a build from the saved positions in the
+  // same bead order gives the same slots as the build they were saved after.
+  NeighbourState state() const;
+  void restore(const Particles& p, const NeighbourState& s);
   // The beads in cell order, columns left to right and each column bottom to top: order[k] is the bead
   // that should sit at index k. Applied before a build (World), beads that touch sit close in memory and
   // each thread's block of beads is a vertical strip of the cell, which it shares with the next thread

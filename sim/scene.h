@@ -126,6 +126,8 @@ struct Output {
   std::string dir;                // empty: outputs/<scene name>
   Real sampleInterval = 0.01;     // series.csv row interval [s]
   Real exitWindow = 2;            // sliding window for q_exit_window [s]
+  // Wall-clock seconds between checkpoints (checkpoint.bin); 0: only when the run stops or ends.
+  Real checkpointInterval = 60;
   std::vector<Real> snapshots;    // times for particles_<t>.csv and snapshot PNGs [s]
   bool render = true;
   bool movie = true;
@@ -139,6 +141,18 @@ struct Output {
   Rgb wallColour{0.55f, 0.55f, 0.6f};
 };
 
+// A run that starts from given beads instead of the seeded random lattice (app/initial_state.h reads
+// the file). The solver sees only the beads; the file's format and its type table stay in the app.
+enum class InitialFormat { Auto, ParticleCsv, LammpsData };
+
+struct InitialState {
+  std::string file;                    // empty: the seeded random lattice of species[].count beads
+  InitialFormat format = InitialFormat::Auto;  // Auto: by the extension (.csv, else LAMMPS data)
+  bool skipSettling = false;           // true: the drive starts at once (t = 0), no settling phase
+  std::vector<std::string> types;      // LAMMPS atom type k (1-based) is the species named types[k-1]
+  Real maxOverlap = 0.05;              // largest overlap accepted between beads / with walls [d]
+};
+
 struct Scene {
   std::string name = "scene";
   std::string sourcePath;         // the YAML file it came from (for messages)
@@ -150,6 +164,7 @@ struct Scene {
   Model model;
   Solver solver;
   Output output;
+  InitialState initialState;
 };
 
 // The paper's two species (Table 1) with the friction defaults of physics.md §1.10.

@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <exception>
 
+#include <sstream>
+
 #include "sim/drive.h"
+#include "sim/hash.h"
 #include "sim/observables.h"
 #include "sim/sim_error.h"
 
@@ -22,6 +25,27 @@ std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double 
 
 World::World(const Scene& scene, InitialFill fill, LogSink log)
     : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})), rng_(scene.solver.seed) {
+  setUpModel();
+  int total = 0;
+  for (const Species& s : scene_.species) total += s.count;
+  p_.reserve(static_cast<std::size_t>(total) + 16);
+  if (fill == InitialFill::RandomLattice) {
+    fillRandomLattice();
+    time_ = startTime_ = -scene_.solver.settleTime;
+  }
+  counts_.initial = static_cast<int>(p_.size());
+  // A gate whose time has already come is open from the first force evaluation.
+  updateGates();
+}
+
+World::World(const Scene& scene, const SimState& state, LogSink log)
+    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})), rng_(scene.solver.seed) {
+  setUpModel();
+  restore(state);
+  updateGates();
+}
+
+void World::setUpModel() {
   if (scene_.species.empty()) throw SimError("the scene has no species");
   table_ = buildContactTable(scene_);
   stability_ = assessStability(scene_, table_);
@@ -73,19 +97,13 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
   int total = 0;
   for (const Species& s : scene_.species) total += s.count;
   for (const Species& s : scene_.species) speciesFraction_.push_back(total > 0 ? Real(s.count) / total : 1.0 / n);
-  p_.reserve(static_cast<std::size_t>(total) + 16);
-  if (fill == InitialFill::RandomLattice) {
-    fillRandomLattice();
-    time_ = startTime_ = -scene_.solver.settleTime;
-  }
-  counts_.initial = static_cast<int>(p_.size());
-  // A gate whose time has already come is open from the first force evaluation.
-  updateGates();
 }
 
-int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega) {
+int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega, int id) {
   const Species& s = scene_.species.at(species);
-  const std::size_t i = p_.add(species, nextId_++, s.diameter / 2, speciesMass(s), position);
+  if (id < 0) id = nextId_;
+  nextId_ = std::max(nextId_, id + 1);
+  const std::size_t i = p_.add(species, id, s.diameter / 2, speciesMass(s), position);
   for (int c = 0; c < 3; ++c) {
     p_.vel[c][i] = velocity[c];
     p_.omega[c][i] = omega[c];
@@ -101,6 +119,70 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
   // Beads added after the start are counted by the inlet (counts_.inserted), not as initial ones.
   if (!primed_) counts_.initial = static_cast<int>(p_.size());
   return static_cast<int>(i);
+}
+
+void World::setStartTime(Real t) {
+  if (primed_) throw SimError("the start time can only be set before the first step");
+  time_ = startTime_ = t;
+  updateGates();
+}
+
+SimState World::state() const {
+  SimState s;
+  s.beads = p_;
+  if (const auto* g = std::get_if<Gear5>(&integrator_)) s.integrator = g->history();
+  s.neighbours = neighbours_.state();
+  s.time = time_;
+  s.startTime = startTime_;
+  s.steps = steps_;
+  s.primed = primed_;
+  std::ostringstream rng;
+  rng << rng_;
+  s.rng = rng.str();
+  s.nextId = nextId_;
+  s.speedLimit = speedLimit_;
+  s.counts = counts_;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) s.exitTimes[a][b] = exitTimes_[a][b];
+  s.diagnostics = diag_;
+  s.intervalMaxOverlap = intervalMaxOverlap_;
+  s.intervalMinSteps = intervalMinSteps_;
+  s.energyStarted = energyStarted_;
+  s.energy0 = energy0_;
+  s.work = work_;
+  s.dissipated = dissipated_;
+  s.injected = injected_;
+  return s;
+}
+
+void World::restore(const SimState& s) {
+  for (const int sp : s.beads.species)
+    if (sp < 0 || sp >= static_cast<int>(scene_.species.size()))
+      throw SimError("the state holds a bead of species " + std::to_string(sp) + ", which the scene does not have");
+  p_ = s.beads;
+  if (auto* g = std::get_if<Gear5>(&integrator_)) g->setHistory(s.integrator);
+  neighbours_.restore(p_, s.neighbours);
+  if (s.neighbours.valid) pairScratch_.fit(neighbours_.slots(), p_.size());
+  time_ = s.time;
+  startTime_ = s.startTime;
+  steps_ = s.steps;
+  primed_ = s.primed;
+  std::istringstream rng(s.rng);
+  rng >> rng_;
+  if (rng.fail()) throw SimError("the state's random-number generator state is damaged");
+  nextId_ = s.nextId;
+  speedLimit_ = s.speedLimit;
+  counts_ = s.counts;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) exitTimes_[a][b] = s.exitTimes[a][b];
+  diag_ = s.diagnostics;
+  intervalMaxOverlap_ = s.intervalMaxOverlap;
+  intervalMinSteps_ = s.intervalMinSteps;
+  energyStarted_ = s.energyStarted;
+  energy0_ = s.energy0;
+  work_ = s.work;
+  dissipated_ = s.dissipated;
+  injected_ = s.injected;
 }
 
 void World::fillRandomLattice() {
@@ -574,22 +656,8 @@ FrameView World::frame(std::span<const Sample> series) const {
 }
 
 std::uint64_t World::stateHash() const {
-  // FNV-1a over the bytes of everything that determines the trajectory's observable state.
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t bytes) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  };
-  for (int c = 0; c < 3; ++c) {
-    mix(p_.pos[c].data(), p_.pos[c].size() * sizeof(Real));
-    mix(p_.vel[c].data(), p_.vel[c].size() * sizeof(Real));
-    mix(p_.omega[c].data(), p_.omega[c].size() * sizeof(Real));
-  }
-  mix(p_.id.data(), p_.id.size() * sizeof(int));
-  mix(p_.species.data(), p_.species.size() * sizeof(int));
-  mix(&time_, sizeof time_);
-  mix(&steps_, sizeof steps_);
-  return h;
+  // The hash of the serialized state: it covers everything that determines the future.
+  return fnv1a64(serializeState(state()));
 }
 
 }  // namespace saw

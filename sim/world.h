@@ -25,6 +25,7 @@
 #include "sim/particles.h"
 #include "sim/sample.h"
 #include "sim/scene.h"
+#include "sim/sim_state.h"
 #include "sim/stability.h"
 #include "sim/stage_profile.h"
 
@@ -38,26 +39,14 @@ enum class InitialFill {
   Empty,          // no beads; tests place them with addBead; time starts at 0
 };
 
-struct RunDiagnostics {
-  Real maxOverlapOverD = 0;
-  Real minStepsPerCollision = std::numeric_limits<Real>::infinity();
-  Real maxSpeed = 0;                 // container frame [m/s]
-  Real maxAbsEnergyResidual = 0;
-  long neighbourBuilds = 0;
-  long insertFailures = 0;           // inlet attempts without room
-};
-
-struct BeadCounts {
-  int exited[2][2] = {{0, 0}, {0, 0}};  // [left=0/right=1][heavy=0/light=1]
-  int exitedOther = 0;                  // exits of species that are neither heavy nor light
-  int inserted = 0;
-  int initial = 0;
-  int pending = 0;                      // removed but not yet re-inserted
-};
-
 class World {
  public:
   World(const Scene& scene, InitialFill fill = InitialFill::RandomLattice, LogSink log = {});
+  // Continues from a state that World::state() returned for the same scene (a checkpoint), bit for bit.
+  World(const Scene& scene, const SimState& state, LogSink log = {});
+
+  // Everything that determines the future (sim/sim_state.h).
+  SimState state() const;
 
   // One time step: predict -> neighbours -> forces -> walls -> correct -> boundaries -> observers.
   void step();
@@ -77,9 +66,11 @@ class World {
   FrameView frame(std::span<const Sample> series) const;
   std::uint64_t stateHash() const;
 
-  // Tests place beads by hand (container frame).
+  // Tests and initial-state files place beads by hand (container frame). id < 0: the next free id.
   int addBead(int species, const Vec3& position, const Vec3& velocity = Vec3::Zero(),
-              const Vec3& omega = Vec3::Zero());
+              const Vec3& omega = Vec3::Zero(), int id = -1);
+  // Before the first step: start at time t (t < 0: a settling phase of -t seconds before the drive).
+  void setStartTime(Real t);
 
   const Scene& scene() const { return scene_; }
   const Particles& particles() const { return p_; }
@@ -99,6 +90,8 @@ class World {
   Real dissipated() const { return dissipated_; }
 
  private:
+  void setUpModel();   // everything that follows from the scene alone
+  void restore(const SimState& s);
   void fillRandomLattice();
   void primeIfNeeded();
   void evaluateForces(bool driveStart = false);  // driveStart: use A(0+) (physics.md §1.8)

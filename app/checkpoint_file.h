@@ -1,0 +1,60 @@
+// The checkpoint file: everything a run needs to continue exactly — the simulation state
+// (sim/sim_state.h) and the run's own progress (samples so far, each output's progress) — under a
+// header that says what wrote it. Layout (host byte order):
+//
+//   "SAWTOOTH-CHECKPOINT\n"  magic, 20 bytes
+//   u32 format version       kCheckpointFormat; another version is refused
+//   string program build     version and compiler; another build resumes with a warning (not exact)
+//   string scene hash        of the resolved scene without solver.duration (so --extend matches)
+//   f64 duration             solver.duration of the run that wrote it [s]
+//   string status            running | interrupted | aborted | completed
+//   string state             serializeState bytes
+//   progress                 samples, loop counters, wall times, one text blob per output
+//   u64 checksum             FNV-1a of every byte before it
+//
+// Written as PATH.tmp and renamed, so a checkpoint on disk is always whole.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/real.h"
+#include "sim/sample.h"
+
+namespace saw {
+
+inline constexpr std::uint32_t kCheckpointFormat = 1;
+
+struct RunProgress {
+  std::vector<Sample> samples;                 // every sample so far (series.csv rows, plots, inset)
+  long nextSample = 0;                         // index of the next sample time k * sample_interval
+  long settleSteps = -1;                       // steps at the drive start; -1 while settling
+  double wallSeconds = 0, settleWallSeconds = 0;  // wall time spent by earlier processes
+  std::map<std::string, std::string> outputs;  // RunObserver::name() -> progress()
+};
+
+struct Checkpoint {
+  std::string build;       // programBuild() of the writer
+  std::string sceneHash;   // checkpointSceneHash() of the scene it ran
+  Real duration = 0;
+  std::string status;
+  std::string state;       // serializeState bytes
+  RunProgress progress;
+};
+
+// The program build a checkpoint records: version and compiler.
+std::string programBuild();
+
+void writeCheckpoint(const std::string& path, const Checkpoint& c);
+// Throws CheckpointError saying whether the file is missing, truncated, damaged or of another format,
+// and what to do.
+Checkpoint readCheckpoint(const std::string& path);
+
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace saw

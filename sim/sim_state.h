@@ -1,0 +1,79 @@
+// Everything that determines the future of a run, in one plain struct: World::state() gathers it and
+// World(scene, state) continues from it, bit for bit. A checkpoint is this struct serialized; the state
+// hash is the hash of those bytes, so whatever the state holds the hash covers.
+//
+// What is not here, and why that is safe: the contact table, geometry and stability report follow from
+// the scene; force scratch, pair records and chunk monitors are rewritten before they are read in every
+// step; the thread blocks (BlockBalancer) change which thread computes a bead, never the result.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/particles.h"
+#include "sim/real.h"
+
+namespace saw {
+
+struct RunDiagnostics {
+  Real maxOverlapOverD = 0;
+  Real minStepsPerCollision = std::numeric_limits<Real>::infinity();
+  Real maxSpeed = 0;                 // container frame [m/s]
+  Real maxAbsEnergyResidual = 0;
+  long neighbourBuilds = 0;
+  long insertFailures = 0;           // inlet attempts without room
+};
+
+struct BeadCounts {
+  int exited[2][2] = {{0, 0}, {0, 0}};  // [left=0/right=1][heavy=0/light=1]
+  int exitedOther = 0;                  // exits of species that are neither heavy nor light
+  int inserted = 0;
+  int initial = 0;
+  int pending = 0;                      // removed but not yet re-inserted
+};
+
+// Gear's scaled higher derivatives (sim/integrator.h); empty for Velocity Verlet.
+struct IntegratorHistory {
+  std::array<std::array<AlignedVector<Real>, 3>, 4> pos;  // r2..r5 of x, y, z
+  std::array<std::array<AlignedVector<Real>, 3>, 5> rot;  // w1..w5 of omega x, y, z
+};
+
+// The neighbour list's rebuild decision depends on the positions at its last build; rebuilding from
+// them (in the saved bead order) gives the same list, slot for slot.
+struct NeighbourState {
+  bool valid = false;
+  int builds = 0;
+  std::array<std::vector<Real>, 3> positionsAtBuild;
+};
+
+struct SimState {
+  // Beads, including the forces of the last evaluation: Verlet's next half kick and Gear's corrector
+  // read them, and the energy ledger reads the elastic energy stored in the contacts.
+  Particles beads;
+  IntegratorHistory integrator;
+  NeighbourState neighbours;
+  Real time = 0, startTime = 0;        // [s]; startTime < 0 while a settling phase precedes the drive
+  long steps = 0;
+  bool primed = false;                 // forces evaluated at the start state and integrators started
+  std::string rng;                     // std::mt19937_64 state in its standard text form
+  int nextId = 0;
+  Real speedLimit = 0;                 // runaway guard [m/s]; grows with the speeds beads are given
+  BeadCounts counts;
+  std::vector<Real> exitTimes[2][2];   // [side][heavy/light], for the sliding-window q_exit
+  RunDiagnostics diagnostics;
+  Real intervalMaxOverlap = 0, intervalMinSteps = std::numeric_limits<Real>::infinity();
+  // Energy ledger: E - E0 - W + D - injected is the residual (docs/MODEL.md §2.5).
+  bool energyStarted = false;
+  Real energy0 = 0, work = 0, dissipated = 0, injected = 0;
+};
+
+// The bytes of a state (host byte order; a checkpoint records the build that wrote it) and back.
+// deserializeState throws SimError on bytes that do not hold a whole, consistent state.
+std::string serializeState(const SimState& s);
+SimState deserializeState(std::string_view bytes);
+
+}  // namespace saw
