@@ -178,7 +178,8 @@ std::string resolvedSceneJson(const Scene& s) {
     const InitialState& v = s.initialState;
     Object o(out, 2);
     o.key("file") += quoted(v.file);
-    // The file's bytes decide the run as much as its name: the hash changes when the file does.
+    // The file's bytes decide the run as much as its name: the hash changes when the file does, and a
+    // frozen scene read back checks that the file is still the one it was frozen with.
     o.key("file_hash") += quoted(v.file.empty() ? "" : fileHashHex(v.file));
     o.key("format") += quoted(v.format == InitialFormat::Auto          ? "auto"
                               : v.format == InitialFormat::ParticleCsv ? "csv"

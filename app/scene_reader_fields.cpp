@@ -39,7 +39,7 @@ void SceneBuilder::applySections(const MapReader& root) {
                                           "orientation", "height", "gap", "wall"}));
   if (root.has("gates")) applyGates(root.sub("gates", {"left", "right"}));
   if (root.has("initial_state"))
-    applyInitialState(root.sub("initial_state", {"file", "format", "skip_settling", "types", "max_overlap"}));
+    applyInitialState(root.sub("initial_state", {"file", "file_hash", "format", "skip_settling", "types", "max_overlap"}));
   if (root.has("inlet")) applyInlet(root.sub("inlet", {"enabled", "x", "y", "jitter", "speed"}));
   if (root.has("species")) applySpeciesList(root);
   if (root.has("friction"))
@@ -113,6 +113,7 @@ void SceneBuilder::applyInitialState(const MapReader& im) {
   }
   m.choice("format", st.format,
            {{"auto", InitialFormat::Auto}, {"csv", InitialFormat::ParticleCsv}, {"lammps_data", InitialFormat::LammpsData}});
+  m.text("file_hash", st.fileHash);
   m.boolean("skip_settling", st.skipSettling);
   m.quantity("max_overlap", Quantity::Dimensionless, st.maxOverlap, Range::between(0, 1, false, true));
   if (m.has("types")) {

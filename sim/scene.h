@@ -151,6 +151,7 @@ struct InitialState {
   bool skipSettling = false;           // true: the drive starts at once (t = 0), no settling phase
   std::vector<std::string> types;      // LAMMPS atom type k (1-based) is the species named types[k-1]
   Real maxOverlap = 0.05;              // largest overlap accepted between beads / with walls [d]
+  std::string fileHash;                // the file's FNV-1a hash in a frozen scene: the file must still match
 };
 
 struct Scene {
