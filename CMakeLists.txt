@@ -14,6 +14,8 @@ option(SAWTOOTH_TESTS "Build the test suite" ON)
 # `sawtooth bench` here). Floating-point contraction stays off (ISO C++ mode), so results are the same
 # IEEE operations as a generic build. Turn off to build a binary for other machines.
 option(SAWTOOTH_NATIVE "Compile the solver with -march=native" ON)
+# libFuzzer harnesses of the input readers (docs/FUZZING.md), and nothing else: needs clang++.
+option(SAWTOOTH_FUZZ "Build only the libFuzzer harnesses in tests/fuzz (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SAWTOOTH_SANITIZE)
@@ -27,6 +29,23 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # Debian nlohmann-json3-dev: run.json and the other JSON files
+
+# --- build information: the git commit and dirty flag, refreshed at every build (cmake/build_info.cmake).
+set(SAWTOOTH_BUILD_INFO_DIR ${CMAKE_BINARY_DIR}/generated)
+set(SAWTOOTH_BUILD_INFO_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${SAWTOOTH_BUILD_INFO_DIR}/sawtooth_build_info.h
+    -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${SAWTOOTH_BUILD_INFO_ARGS})
+add_custom_target(sawtooth_build_info
+  COMMAND ${CMAKE_COMMAND} ${SAWTOOTH_BUILD_INFO_ARGS}
+  BYPRODUCTS ${SAWTOOTH_BUILD_INFO_DIR}/sawtooth_build_info.h
+  COMMENT "Recording the git commit of the source tree"
+  VERBATIM)
+
+if(SAWTOOTH_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # --- sim: the DEM solver. Eigen (and OpenMP for optional threads) only. -----------------------
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.cpp)
@@ -48,17 +67,21 @@ if(RENDER_SOURCES)
     osmesa libpng freetype2 libavcodec libavformat libavutil libswscale plplot-c++)
   add_library(sawtooth_render STATIC ${RENDER_SOURCES})
   target_link_libraries(sawtooth_render PUBLIC sawtooth_sim PRIVATE PkgConfig::RENDER_DEPS)
+  target_include_directories(sawtooth_render PRIVATE ${SAWTOOTH_BUILD_INFO_DIR})
+  add_dependencies(sawtooth_render sawtooth_build_info)
 endif()
 
 # --- app: scene reader (the only yaml-cpp user), commands, main. --------------------------------
 file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
 add_library(sawtooth_app STATIC ${APP_LIB_SOURCES})
-target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp)
+target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET sawtooth_render)
   target_link_libraries(sawtooth_app PUBLIC sawtooth_render)
 endif()
 target_compile_definitions(sawtooth_app PUBLIC SAWTOOTH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(sawtooth_app PRIVATE ${SAWTOOTH_BUILD_INFO_DIR})
+add_dependencies(sawtooth_app sawtooth_build_info)
 
 add_executable(sawtooth app/main.cpp)
 target_link_libraries(sawtooth PRIVATE sawtooth_app)

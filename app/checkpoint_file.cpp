@@ -22,6 +22,7 @@ void putProgress(ByteWriter& w, const RunProgress& p) {
   w.put(p.settleSteps);
   w.put(p.wallSeconds);
   w.put(p.settleWallSeconds);
+  w.put(p.resumes);
   w.put(static_cast<std::uint64_t>(p.outputs.size()));
   for (const auto& [name, blob] : p.outputs) {
     w.putString(name);
@@ -36,6 +37,7 @@ RunProgress getProgress(ByteReader& r) {
   p.settleSteps = r.get<long>();
   p.wallSeconds = r.get<double>();
   p.settleWallSeconds = r.get<double>();
+  p.resumes = r.get<int>();
   const auto n = r.get<std::uint64_t>();
   if (n > r.remaining()) r.fail("more outputs than bytes");
   for (std::uint64_t k = 0; k < n; ++k) {

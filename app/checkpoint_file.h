@@ -33,6 +33,7 @@ struct RunProgress {
   long nextSample = 0;                         // index of the next sample time k * sample_interval
   long settleSteps = -1;                       // steps at the drive start; -1 while settling
   double wallSeconds = 0, settleWallSeconds = 0;  // wall time spent by earlier processes
+  int resumes = 0;                             // how many earlier processes continued the run
   std::map<std::string, std::string> outputs;  // RunObserver::name() -> progress()
 };
 

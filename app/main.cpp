@@ -1,69 +1,147 @@
-// The `sawtooth` command line: a thin dispatcher to the command implementations in app/.
+// The `sawtooth` command line: a thin dispatcher to the command implementations in app/. The usage
+// texts live in app/command_usage.cpp; `--help` (or -h) after any command prints that command's usage.
+// Commands throw their errors; the mapping from error to exit code is here and nowhere else.
+#include <algorithm>
 #include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/bench_command.h"
+#include "app/command_usage.h"
 #include "app/figures_command.h"
+#include "app/particle_csv.h"
+#include "app/provenance.h"
 #include "app/render_commands.h"
 #include "app/run_command.h"
+#include "app/scene_error.h"
 #include "app/sweep_command.h"
 #include "app/tradeoff_command.h"
-#include "render/render_bench.h"
+#include "app/usage_error.h"
+#include "render/io_error.h"
+#include "sim/sim_error.h"
 
 namespace {
 
-const char* kHelp =
-    "sawtooth " SAWTOOTH_VERSION " - DEM of steel/plastic beads in a shaken sawtooth Hele-Shaw cell\n"
-    "\n"
-    "usage:\n"
-    "  sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet]\n"
-    "  sawtooth check SCENE.yaml [--set key.path=value]...\n"
-    "  sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
-    "                 [--aggregate-only] [--set key.path=value]...\n"
-    "  sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out outputs/paper]\n"
-    "  sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]\n"
-    "  sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar] [--sizes 500,1000]\n"
-    "  sawtooth bench-render [--json]\n"
-    "  sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W --height H --frame lab|container]\n"
-    "  sawtooth plot SERIES.csv [MORE.csv...] --y COLUMN --out FILE.png|.svg|.pdf [--labels a,b]\n"
-    "  sawtooth panel A.png B.png ... --cols N --out FILE.png\n"
-    "  sawtooth compare A.png B.png [--tolerance N] [--diff DIFF.png]\n"
-    "  sawtooth --help | --version\n"
-    "\n"
-    "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 130/143 interrupted\n"
-    "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
-    "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n";
+using Handler = int (*)(const std::vector<std::string>&);
+
+struct Command {
+  const char* name;
+  Handler run;
+};
+
+// Every name here has an entry in commandUsages() (the CLI test runs `--help` for each).
+const Command kCommands[] = {
+    {"run", saw::runRunCommand},           {"check", saw::runCheckCommand},
+    {"sweep", saw::runSweepCommand},       {"figures", saw::runFiguresCommand},
+    {"tradeoff", saw::runTradeoffCommand}, {"bench", saw::runBenchCommand},
+    {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
+    {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
+    {"compare", saw::runCompareCommand},
+};
+
+// Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
+// (compare: images differ), 2 (check: REFUSED), 3 (numerical abort) or 130/143 themselves and throw
+// every error; the mapping from error to code is in runCommand() below.
+//
+//   code  meaning                                   raised as
+//   0     success
+//   1     compare: the images differ                 returned by compare
+//   2     bad input                                   UsageError (bad command line: the reason, then the
+//                                                     command's usage), SceneError (scene file or --set),
+//                                                     ParticleCsvError (a particle state file), SimError (a
+//                                                     scene the solver cannot set up), std::invalid_argument /
+//                                                     std::out_of_range, and any other std::runtime_error
+//                                                     (an input file that cannot be read or used: the
+//                                                     message names it); check's REFUSED verdict
+//   3     numerical abort (run), failed runs (sweep)  returned by the command
+//   4     an output cannot be written                 IoError, std::filesystem::filesystem_error
+//   70    internal error (a bug: please report it)    any other std::exception (std::bad_alloc,
+//                                                     std::logic_error), or an exception of no known type
+//   130   stopped by SIGINT, outputs valid            returned by run / sweep
+//   143   stopped by SIGTERM, outputs valid           returned by run
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitBadInput = 2,
+  kExitOutput = 4,
+  kExitInternal = 70,
+};
+
+bool isHelp(const std::string& a) { return a == "--help" || a == "-h"; }
+
+int report(const std::string& cmd, const char* what, int code) {
+  std::fprintf(stderr, "sawtooth %s: error: %s\n", cmd.c_str(), what);
+  return code;
+}
+
+// Runs one command and maps what it throws to an exit code. Most specific first: UsageError is an
+// invalid_argument; IoError and filesystem_error are runtime_errors.
+int runCommand(const Command& c, const std::vector<std::string>& args) {
+  const std::string cmd = c.name;
+  try {
+    return c.run(args);
+  } catch (const saw::UsageError& e) {
+    return saw::usageError(cmd, e.what());
+  } catch (const saw::SceneError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::ParticleCsvError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::SimError& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const saw::IoError& e) {
+    return report(cmd, e.what(), kExitOutput);
+  } catch (const std::filesystem::filesystem_error& e) {
+    return report(cmd, e.what(), kExitOutput);
+  } catch (const std::invalid_argument& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::out_of_range& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::runtime_error& e) {
+    return report(cmd, e.what(), kExitBadInput);
+  } catch (const std::bad_alloc&) {
+    return report(cmd, "internal error: out of memory", kExitInternal);
+  } catch (const std::exception& e) {
+    return report(cmd, (std::string("internal error: ") + e.what()).c_str(), kExitInternal);
+  } catch (...) {
+    return report(cmd, "internal error: an exception of unknown type", kExitInternal);
+  }
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    std::fprintf(stderr, "%s", kHelp);
-    return 2;
+    std::fprintf(stderr, "sawtooth: no command given\n\n%s", saw::topLevelHelp().c_str());
+    return kExitBadInput;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::printf("%s", kHelp);
-    return 0;
+  if (isHelp(cmd)) {
+    std::printf("%s", saw::topLevelHelp().c_str());
+    return kExitOk;
   }
   if (cmd == "--version") {
-    std::printf("sawtooth %s\n", SAWTOOTH_VERSION);
-    return 0;
+    std::printf("%s\n", saw::versionLine().c_str());
+    return kExitOk;
   }
-  if (cmd == "run") return saw::runRunCommand(args);
-  if (cmd == "check") return saw::runCheckCommand(args);
-  if (cmd == "sweep") return saw::runSweepCommand(args);
-  if (cmd == "figures") return saw::runFiguresCommand(args);
-  if (cmd == "tradeoff") return saw::runTradeoffCommand(args);
-  if (cmd == "bench") return saw::runBenchCommand(args);
-  if (cmd == "bench-render") return saw::runRenderBench(!args.empty() && args[0] == "--json");
-  if (cmd == "render") return saw::runRenderCommand(args);
-  if (cmd == "plot") return saw::runPlotCommand(args);
-  if (cmd == "panel") return saw::runPanelCommand(args);
-  if (cmd == "compare") return saw::runCompareCommand(args);
-  std::fprintf(stderr, "sawtooth: unknown command '%s'\n\n%s", cmd.c_str(), kHelp);
-  return 2;
+  if (cmd == "help") {
+    if (args.empty()) {
+      std::printf("%s", saw::topLevelHelp().c_str());
+      return kExitOk;
+    }
+    if (saw::findCommandUsage(args[0])) return saw::printUsage(args[0]);
+    std::fprintf(stderr, "sawtooth help: %s\n", saw::unknownCommandMessage(args[0]).c_str());
+    return kExitBadInput;
+  }
+  for (const Command& c : kCommands) {
+    if (cmd != c.name) continue;
+    if (std::any_of(args.begin(), args.end(), isHelp)) return saw::printUsage(cmd);
+    return runCommand(c, args);
+  }
+  std::fprintf(stderr, "sawtooth: %s\n\n%s", saw::unknownCommandMessage(cmd).c_str(), saw::topLevelHelp().c_str());
+  return kExitBadInput;
 }

@@ -8,6 +8,8 @@
 
 #include "app/checkpoint_file.h"
 #include "app/cli_args.h"
+#include "app/command_usage.h"
+#include "app/initial_state.h"
 #include "app/movie_observer.h"
 #include "app/output_files.h"
 #include "app/run_folder.h"
@@ -15,6 +17,7 @@
 #include "app/run_report.h"
 #include "app/scene_error.h"
 #include "app/scene_reader.h"
+#include "app/scene_warnings.h"
 #include "app/series_observer.h"
 #include "app/snapshot_observer.h"
 #include "app/units.h"
@@ -26,12 +29,6 @@
 namespace saw {
 namespace {
 
-const char* const kUsage =
-    "usage: sawtooth run SCENE.yaml [--out DIR] [--set key=value]... [--no-render] [--quiet] [--force]\n"
-    "       sawtooth run SCENE.yaml --resume DIR [--set key=value]...      continue an interrupted run\n"
-    "       sawtooth run SCENE.yaml --extend DURATION DIR [--set ...]      run a finished run for longer\n"
-    "       sawtooth run SCENE.yaml --out DIR --continue [--set ...]      resume DIR if it holds an unfinished run\n"
-    "                                                                     of this scene, else start it afresh there\n";
 
 // What the user asked for: a fresh run, or one that continues from the folder's checkpoint.
 enum class Mode { Fresh, Resume, Extend };
@@ -179,8 +176,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   try {
     req = parseRequest(rawArgs);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sawtooth run: %s\n%s", e.what(), kUsage);
-    return 2;
+    return usageError("run", e.what());
   }
   const LogSink log = stderrSink(req.quiet);
   // Validate everything before anything is written: bad input leaves no output folder behind.
@@ -198,7 +194,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
                                    ": the continuation is valid but not bit-identical to an uninterrupted run");
       world = std::make_unique<World>(scene, deserializeState(resumed->state), log);
     } else {
-      world = std::make_unique<World>(scene, InitialFill::RandomLattice, log);
+      world = makeInitialWorld(scene, log);
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -212,6 +208,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   }
   if (world->stability().refuse() && !scene.solver.allowUnresolved) return refuseUnresolved(req.scenePath, scene, *world);
   if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
+  for (const std::string& w : sceneWarnings(scene)) log(LogLevel::Warning, w);
 
   const std::string outDir =
       !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
@@ -236,6 +233,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   RunProgress progress;
   if (resumed) {
     progress = resumed->progress;
+    ++progress.resumes;
     try {
       for (RunObserver* o : observers) {
         const auto it = progress.outputs.find(std::string(o->name()));
@@ -259,7 +257,8 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
 
   const int code = exitCodeOf(out, world->aborted());
   RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code, out.wallSeconds,
-                      out.settleWallSeconds, out.settleSteps, &renderer};
+                      out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints, out.checkpointSeconds,
+                      loop.progress().resumes};
   writeFileAtomic(outDir + "/run.json", runReportJson(rep));
   if (world->aborted()) {
     std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",

@@ -19,12 +19,13 @@ struct RunReportInputs {
   double wallSeconds = 0, settleWallSeconds = 0;
   long settleSteps = 0;
   const RunRenderer* renderer = nullptr;
+  int checkpoints = 0;             // written by this process
+  double checkpointSeconds = 0;    // wall time they took
+  int resumes = 0;                 // earlier processes this run continues (--resume, --extend)
 };
 
 std::string runReportJson(const RunReportInputs& r);
 double runParticleStepsPerSecond(const RunReportInputs& r);
 std::string describeDerived(const Scene& scene, const World& world);
-const char* integratorName(Integrator i);
-const char* dampingName(DampingMode m);
 
 }  // namespace saw

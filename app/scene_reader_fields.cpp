@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "app/enum_names.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -65,9 +66,7 @@ void SceneBuilder::applyContainer(const MapReader& cm) {
   m.quantity("period", Quantity::Length, c.period, Range::positive());
   m.quantity("tooth_height", Quantity::Length, c.toothHeight, Range::positive());
   m.quantity("asymmetry", Quantity::Dimensionless, c.asymmetry, Range::between(0, 0.5, false, false));
-  m.choice<ToothOrientation>("orientation", c.orientation,
-                             {{"steep_left", ToothOrientation::SteepLeft},
-                              {"steep_right", ToothOrientation::SteepRight}});
+  m.choice("orientation", c.orientation, wordTable<ToothOrientation>());
   m.quantity("height", Quantity::Length, c.height, Range::positive());
   m.quantity("gap", Quantity::Length, c.gap, Range::positive());
   if (m.has("wall")) {
@@ -189,7 +188,7 @@ void SceneBuilder::applySpeciesFields(MapReader& m, Species& s, bool plateFollow
   };
   const bool wall = friction("wall_friction", s.wallStatic, s.wallDynamic);
   const bool plate = friction("plate_friction", s.plateStatic, s.plateDynamic);
-  // The plates are the same PMMA as the walls unless said otherwise (physics.md §1.10).
+  // The plates are the same PMMA as the walls unless said otherwise (docs/MODEL.md §1.10).
   if (plateFollowsWall && wall && !plate) {
     s.plateStatic = s.wallStatic;
     s.plateDynamic = s.wallDynamic;
@@ -203,10 +202,7 @@ void SceneBuilder::applyFriction(const MapReader& fm) {
   MapReader m = fm;
   m.quantity("tangential_damping", Quantity::MassPerTime, scene.friction.tangentialDamping,
              Range::nonNegative());
-  m.choice<RestitutionMixing>("restitution_mixing", scene.friction.mixing,
-                              {{"geometric", RestitutionMixing::Geometric},
-                               {"arithmetic", RestitutionMixing::Arithmetic},
-                               {"min", RestitutionMixing::Min}});
+  m.choice("restitution_mixing", scene.friction.mixing, wordTable<RestitutionMixing>());
   if (!m.has("pair")) return;
   MapReader p = m.sub("pair", {});
   std::vector<std::string> names;
@@ -236,9 +232,7 @@ void SceneBuilder::applyFriction(const MapReader& fm) {
 
 void SceneBuilder::applyDrive(const MapReader& dm) {
   MapReader m = dm;
-  m.choice<DriveDirection>("direction", scene.drive.direction,
-                           {{"horizontal", DriveDirection::Horizontal},
-                            {"vertical", DriveDirection::Vertical}});
+  m.choice("direction", scene.drive.direction, wordTable<DriveDirection>());
   m.quantity("frequency", Quantity::Frequency, scene.drive.frequency, Range::positive());
   m.quantity("amplitude", Quantity::Length, scene.drive.amplitude, Range::nonNegative());
 }
@@ -246,14 +240,9 @@ void SceneBuilder::applyDrive(const MapReader& dm) {
 void SceneBuilder::applyModel(const MapReader& mm) {
   MapReader m = mm;
   Model& md = scene.model;
-  m.choice<Dimension>("dimension", md.dimension,
-                      {{"slab", Dimension::Slab}, {"planar", Dimension::Planar}});
-  m.choice<DampingMode>("damping", md.damping,
-                        {{"paper_calibrated", DampingMode::PaperCalibrated},
-                         {"paper_literal", DampingMode::PaperLiteral},
-                         {"tsuji", DampingMode::Tsuji}});
-  m.choice<KnReading>("kn_reading", md.knReading,
-                      {{"hertz", KnReading::Hertz}, {"literal_ocr", KnReading::LiteralOcr}});
+  m.choice("dimension", md.dimension, wordTable<Dimension>());
+  m.choice("damping", md.damping, wordTable<DampingMode>());
+  m.choice("kn_reading", md.knReading, wordTable<KnReading>());
   m.quantity("calibration_speed", Quantity::Speed, md.calibrationSpeed, Range::positive());
   m.boolean("clamp_attractive", md.clampAttractive);
   m.quantity("gravity", Quantity::Acceleration, md.gravity, Range::nonNegative());
@@ -262,8 +251,7 @@ void SceneBuilder::applyModel(const MapReader& mm) {
 void SceneBuilder::applySolver(const MapReader& sm) {
   MapReader m = sm;
   Solver& s = scene.solver;
-  m.choice<Integrator>("integrator", s.integrator,
-                       {{"gear5", Integrator::Gear5}, {"verlet", Integrator::Verlet}});
+  m.choice("integrator", s.integrator, wordTable<Integrator>());
   m.quantity("dt", Quantity::Time, s.dt, Range::positive());
   m.quantity("duration", Quantity::Time, s.duration, Range::positive());
   m.quantity("settle_time", Quantity::Time, s.settleTime, Range::nonNegative());

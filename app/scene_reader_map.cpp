@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/enum_names.h"
+#include "app/nearest_word.h"
 #include "app/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -55,14 +57,7 @@ std::string describeFound(const YAML::Node& n) {
 }
 
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  // Allow about one typo per three letters, at least two: "teth" -> "teeth", "dtt" -> "dt".
-  int bestDistance = std::max(2, static_cast<int>(word.size()) / 3) + 1;
-  for (const auto& c : candidates) {
-    int d = editDistance(word, c);
-    if (d < bestDistance) bestDistance = d, best = c;
-  }
-  return best;
+  return nearestWord(word, candidates);
 }
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
@@ -238,9 +233,7 @@ bool MapReader::colour(const std::string& key, Rgb& out) {
 
 int MapReader::choiceIndex(const std::string& key, const std::vector<std::string>& names) {
   if (!has(key)) return -1;
-  std::string expected = "one of ";
-  for (size_t i = 0; i < names.size(); ++i)
-    expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  const std::string expected = "one of " + wordList(names);
   const std::string s = scalarOf(key, expected);
   for (size_t i = 0; i < names.size(); ++i)
     if (s == names[i]) {

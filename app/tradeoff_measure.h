@@ -1,4 +1,4 @@
-// The measurements of the speed/accuracy study (issue 4): head-on restitution per contact type, the
+// The measurements of the speed/accuracy study (docs/TRADEOFF.md): head-on restitution per contact type, the
 // short cell run from a shared initial state, the distance between two runs' q(t) and dx_cm(t) curves,
 // and the cost (particle-steps per second, median of three timing bursts).
 #pragma once
@@ -11,7 +11,7 @@
 
 namespace saw {
 
-// One head-on collision with gravity and drive off (physics.md §3 T1, T3).
+// One head-on collision with gravity and drive off (docs/MODEL.md §3 T1, T3).
 struct RestitutionResult {
   std::string label;            // "steel-steel", "steel-wall", ...
   Real speed = 0;               // normal approach speed before contact [m/s]
@@ -26,7 +26,7 @@ struct RestitutionResult {
 // speed `speed`, in the centre-of-mass frame, far from every other wall. The scene's integrator, dt,
 // damping, cap and dimension are used; gravity, drive, inlet and gates are switched off. Velocities are
 // read stepsAfter steps after the contact ends: Gear's r3..r5 keep correcting the velocity for a few
-// steps of free flight (physics.md §2.1), so use >= 40 for Gear.
+// steps of free flight (docs/MODEL.md §2.1), so use >= 40 for Gear.
 RestitutionResult measureRestitution(const Scene& scene, int speciesA, int speciesB, Real speed,
                                      int stepsAfter = 50);
 
@@ -41,9 +41,10 @@ struct BeadState {
 
 // Fill the scene's cell from its seed (InitialFill::RandomLattice) and settle it to t = 0.
 std::vector<BeadState> settleInitialState(const Scene& scene);
-// Text round trip, exact (%.17g): species,x,y,z,vx,vy,vz,wx,wy,wz per line after a header.
-std::string beadStatesCsv(const std::vector<BeadState>& beads);
-std::vector<BeadState> parseBeadStatesCsv(const std::string& text);  // throws std::runtime_error
+// Text round trip, exact: the particle state file (app/particle_csv.h), ids in vector order, species
+// by the scene's names. parse throws ParticleCsvError naming source.
+std::string beadStatesCsv(const std::vector<BeadState>& beads, const Scene& scene);
+std::vector<BeadState> parseBeadStatesCsv(const std::string& text, const Scene& scene, const std::string& source);
 
 struct CellRunResult {
   std::vector<Sample> series;   // one sample per sampleInterval from t = 0

@@ -9,6 +9,9 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
+
+#include "render/io_error.h"
 
 namespace saw {
 
@@ -74,6 +77,10 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   if (!xr.valid() || !yr.valid()) throw std::runtime_error("cannot plot to " + path + ": no finite data points");
   if (xr.hi == xr.lo) xr.pad();
   yr.pad();
+  for (const auto& [axis, r] : {std::pair{"x", xr}, std::pair{"y", yr}})
+    if (!std::isfinite(r.hi - r.lo))
+      throw std::runtime_error("cannot plot to " + path + ": the " + axis +
+                               " values span more than a double can hold; no axis can show them");
 
   const std::string tmp = path + ".tmp";
   const bool raster = device == "pngcairo";
@@ -174,7 +181,7 @@ void PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0)
     throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (ec) throw IoError("cannot rename " + tmp + " to " + path + ": " + ec.message());
 }
 
 }  // namespace saw

@@ -3,12 +3,14 @@
 // png_io.cpp. Both throw std::runtime_error naming the file and the reason.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "render/image.h"
+#include "sim/hash.h"  // fnv1a64Hex, the scene hash of provenanceChunks
 
 namespace saw {
 
@@ -22,11 +24,25 @@ struct PngFile {
 };
 PngFile readPng(const std::string& path);
 
-// The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
-// sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
-TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
+// Files declaring more pixels than this are refused from their header, before any pixel memory is
+// taken (a forged 30000 x 30000 header would otherwise take GBs). 100 MP is 300 MB of RGB, far above
+// any figure or frame sawtooth writes (docs/LIMITS.md).
+inline constexpr std::int64_t kMaxPngPixels = 100'000'000;
+// Largest ancillary chunk read (text, colour profile); a sawtooth PNG's text chunks are < 1 kB.
+inline constexpr std::size_t kMaxPngChunkBytes = 8u << 20;
 
-// FNV-1a 64 of s as 16 lower-case hex digits: a cheap, stable fingerprint of a resolved scene text.
-std::string fnv1a64Hex(const std::string& s);
+// The size from the header alone (same checks and limit as readPng).
+struct PngSize {
+  int width = 0, height = 0;
+};
+PngSize readPngSize(const std::string& path);
+
+// readPng on bytes in memory; name is used in messages.
+PngFile readPngFromMemory(const void* data, std::size_t size, const std::string& name);
+
+// The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
+// sawtooth:commit (the build's commit, "5ed27d2" or "5ed27d2-dirty", as saw::buildCommitLabel() in
+// app/provenance.h), sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
+TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
 
 }  // namespace saw

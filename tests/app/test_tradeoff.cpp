@@ -1,5 +1,5 @@
 // The trade-off study's building blocks: the candidate grid (dt from steps per collision), the Pareto
-// front, the head-on restitution helper against physics.md §3 T1/T3, the curve distances, the cache
+// front, the head-on restitution helper against docs/MODEL.md §3 T1/T3, the curve distances, the cache
 // round trip, and the --quick study end to end (files written, --resume reproduces them from cache).
 #include <gtest/gtest.h>
 
@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <set>
 
+#include "app/enum_names.h"
 #include "app/tradeoff_cache.h"
 #include "app/tradeoff_command.h"
 #include "app/tradeoff_grid.h"
 #include "app/tradeoff_measure.h"
 #include "app/tradeoff_report.h"
+#include "app/usage_error.h"
 #include "sim/contact_params.h"
 
 namespace saw {
@@ -26,7 +28,7 @@ Scene sceneAtHalfMetrePerSecond() {
 
 TEST(TradeoffGrid, DtFollowsFromStepsPerCollision) {
   const Scene base = sceneAtHalfMetrePerSecond();
-  // Real moduli: the shortest contact is steel-steel, t_c = 2.0477e-5 s at 0.5 m/s (physics.md §3 T3).
+  // Real moduli: the shortest contact is steel-steel, t_c = 2.0477e-5 s at 0.5 m/s (docs/MODEL.md §3 T3).
   TradeoffCandidate c;
   c.stepsPerCollision = 20;
   EXPECT_NEAR(shortestContactTime(candidateScene(base, c)), 2.0477e-5, 2e-3 * 2.0477e-5);
@@ -65,10 +67,10 @@ TEST(TradeoffGrid, FullAndQuickGrids) {
     for (const TradeoffCandidate& c : g) {
       EXPECT_TRUE(names.insert(c.name()).second) << "duplicate " << c.name();
       EXPECT_FALSE(c.reference);
-      integrators.insert(integratorWord(c.integrator));
+      integrators.insert(nameOf(c.integrator));
       caps.insert(std::to_string(c.stiffnessCap));
-      dims.insert(dimensionWord(c.dimension));
-      damping.insert(dampingWord(c.damping));
+      dims.insert(nameOf(c.dimension));
+      damping.insert(nameOf(c.damping));
       const Real n = candidateStepsPerCollision(base, c);
       if (c.fixedDt == 0) {
         EXPECT_NEAR(n, c.stepsPerCollision, 1e-9) << c.name();
@@ -109,7 +111,7 @@ TEST(TradeoffPareto, HandMadePoints) {
   EXPECT_TRUE(paretoFront({NAN}, {1}).empty());
 }
 
-// physics.md §3 T1(b): steel on the PMMA wall at 0.5 m/s with Tsuji damping gives e = 0.700 ± 3e-3 and
+// docs/MODEL.md §3 T1(b): steel on the PMMA wall at 0.5 m/s with Tsuji damping gives e = 0.700 ± 3e-3 and
 // a contact 1.043 x the elastic t_c = 9.474e-5 s; T3: steel-plastic head-on gives e = sqrt(0.7 * 0.87)
 // (geometric mixing). dt = t_c,min / 50 as in T1.
 TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
@@ -121,7 +123,7 @@ TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
     c.damping = DampingMode::Tsuji;
     const Scene s = candidateScene(base, c);
     const RestitutionResult wall = measureRestitution(s, 0, -1, 0.5);
-    SCOPED_TRACE(integratorWord(in));
+    SCOPED_TRACE(nameOf(in));
     ASSERT_FALSE(wall.aborted) << wall.abortReason;
     EXPECT_EQ(wall.label, "steel-wall");
     EXPECT_NEAR(wall.restitution, 0.700, 3e-3);
@@ -143,7 +145,7 @@ TEST(TradeoffRestitution, ResolvedCollisionsMatchPhysicsT1) {
 }
 
 TEST(TradeoffRestitution, UnresolvedCollisionCreatesEnergy) {
-  // The paper's dt with real steel (~2 steps per collision): e is wrong by O(1) (physics.md §2.3);
+  // The paper's dt with real steel (~2 steps per collision): e is wrong by O(1) (docs/MODEL.md §2.3);
   // the helper must report it rather than crash.
   TradeoffCandidate c;
   c.fixedDt = 1e-5;
@@ -212,14 +214,15 @@ TEST(TradeoffCache, JsonAndStateRoundTrip) {
   beads[1].species = 1;
   beads[1].position = Vec3(0.1, 1.0 / 3.0, 3.3e-3);
   beads[1].omega = Vec3(0, 0, -7.25);
-  const std::vector<BeadState> again = parseBeadStatesCsv(beadStatesCsv(beads));
+  const Scene scene = paperDefaultScene();
+  const std::vector<BeadState> again = parseBeadStatesCsv(beadStatesCsv(beads, scene), scene, "beads.csv");
   ASSERT_EQ(again.size(), 2u);
   EXPECT_EQ(again[1].species, 1);
   EXPECT_EQ(again[1].position, beads[1].position);
   EXPECT_EQ(again[1].omega, beads[1].omega);
 }
 
-// The whole --quick study (the smoke test the issue asks for; < 2 minutes on a loaded machine), then
+// The whole --quick study (a smoke test of every stage; < 2 minutes on a loaded machine), then
 // --resume, which must take every cell from the cache and write the same table.
 TEST(TradeoffQuick, WritesReportAndResumes) {
   namespace fs = std::filesystem;
@@ -236,7 +239,7 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   EXPECT_TRUE(fs::exists(dir / "cells" / "verlet_dt1e-5_real_slab_cal.json"));
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume"}), 0);
   EXPECT_EQ(readTextFile((dir / "tradeoff.csv").string()), csv);
-  EXPECT_EQ(runTradeoffCommand({"--bogus"}), 2);
+  EXPECT_THROW(runTradeoffCommand({"--bogus"}), UsageError);  // main exits with 2
   fs::remove_all(dir);
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/provenance.h"
 #include "render/png_io.h"
 
 namespace saw {
@@ -38,13 +39,9 @@ TEST(PngIo, RoundTripKeepsPixelsAndTextChunks) {
   EXPECT_EQ(find("Title"), "quickstart");
   EXPECT_EQ(find("sawtooth:scene-hash"), fnv1a64Hex("scene text"));
   EXPECT_EQ(find("sawtooth:version"), SAWTOOTH_VERSION);
+  EXPECT_EQ(find("sawtooth:commit"), buildCommitLabel());  // the build's commit, as `sawtooth --version`
   EXPECT_EQ(find("sawtooth:time"), "12.5");
   std::filesystem::remove(path);
-}
-
-TEST(PngIo, Fnv1a64MatchesPublishedVectors) {
-  EXPECT_EQ(fnv1a64Hex(""), "cbf29ce484222325");
-  EXPECT_EQ(fnv1a64Hex("a"), "af63dc4c8601ec8c");
 }
 
 TEST(PngIo, ErrorsNameTheFile) {
