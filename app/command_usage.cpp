@@ -9,10 +9,16 @@ namespace saw {
 namespace {
 
 const std::vector<CommandUsage> kCommands = {
-    {"run", "sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet]",
-     "  Simulates one scene and writes series.csv, run.json, particle states and, unless --no-render,\n"
-     "  movie.mp4, snapshots and plots.\n"
+    {"run", "sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet] [--force]\n"
+            "       sawtooth run SCENE.yaml --resume DIR | --extend DURATION DIR | --out DIR --continue",
+     "  Simulates one scene and writes series.csv, run.json, particle states, checkpoint.bin and, unless\n"
+     "  --no-render, movie.mp4, snapshots and plots.\n"
      "  --out DIR              output folder (default: the scene's output.dir, else outputs/<scene name>/)\n"
+     "  --force                replace the run files a folder holds (otherwise such a folder is refused)\n"
+     "  --resume DIR           continue the interrupted run in DIR from its checkpoint, to its end\n"
+     "  --extend DURATION DIR  continue the finished run in DIR for DURATION more (e.g. 30s), appending\n"
+     "  --continue             with --out DIR: resume DIR if it holds an unfinished run of this scene,\n"
+     "                         else start afresh there (for job scripts: resubmitting is safe)\n"
      "  --set key.path=value   override one scene key, validated like the file; repeatable, e.g.\n"
      "                         --set solver.dt=2e-6 --set \"drive.frequency=10 Hz\" --set species[1].restitution=0.9\n"
      "  --no-render            no movie, snapshots or plots (output.render: false)\n"

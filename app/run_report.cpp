@@ -7,6 +7,8 @@
 
 #include "app/enum_names.h"
 #include "app/json_file.h"
+#include "app/provenance.h"
+#include "sim/hash.h"
 #include "render/run_renderer.h"
 #include "sim/drive.h"
 
@@ -45,6 +47,8 @@ std::string runReportJson(const RunReportInputs& r) {
   o["scene_file"] = s.sourcePath;
   o["scene_hash"] = r.sceneHash;
   o["seed"] = s.solver.seed;
+  o["state_hash"] = hashHex(w.stateHash());  // of everything that decides the future (sim/sim_state.h)
+  o["commit"] = buildCommitLabel();
   o["status"] = r.status;
   o["exit_code"] = r.exitCode;
   o["abort_reason"] = r.abortReason.empty() ? Json(nullptr) : Json(r.abortReason);
@@ -60,6 +64,7 @@ std::string runReportJson(const RunReportInputs& r) {
   o["steps"] = w.steps();
   o["settle_steps"] = r.settleSteps;
   o["wall_time_s"] = jnum(r.wallSeconds);
+  o["checkpoints"] = {{"written", r.checkpoints}, {"seconds", jnum(r.checkpointSeconds)}, {"continues", r.resumes}};
   o["settle_wall_time_s"] = jnum(r.settleWallSeconds);
   o["solver_time_s"] = jnum(w.profile().total());
   o["particle_steps_per_s"] = jnum(runParticleStepsPerSecond(r));

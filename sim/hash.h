@@ -37,7 +37,15 @@ class Fnv1a64 {
   std::uint64_t h_ = kOffsetBasis;
 };
 
-// FNV-1a 64 of text as 16 lower-case hex digits.
+// FNV-1a 64 of bytes, and as 16 lower-case hex digits.
+inline std::uint64_t fnv1a64(std::string_view bytes) { return Fnv1a64().add(bytes).value(); }
 inline std::string fnv1a64Hex(std::string_view text) { return Fnv1a64().add(text).hex(); }
+
+// A hash value as 16 lower-case hex digits (the form fnv1a64Hex and run.json use).
+inline std::string hashHex(std::uint64_t h) {
+  std::string out(16, '0');
+  for (int k = 0; k < 16; ++k) out[15 - k] = "0123456789abcdef"[(h >> (4 * k)) & 0xf];
+  return out;
+}
 
 }  // namespace saw
