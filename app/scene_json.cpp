@@ -98,6 +98,7 @@ const char* name(DampingMode d) {
 }
 const char* name(KnReading k) { return k == KnReading::Hertz ? "hertz" : "literal_ocr"; }
 const char* name(Integrator i) { return i == Integrator::Gear5 ? "gear5" : "verlet"; }
+const char* name(TrajectoryFormat f) { return f == TrajectoryFormat::Vtk ? "vtk" : "lammps_dump"; }
 
 void friction(std::string& out, Object& parent, const char* key, Real mus, Real mud) {
   parent.key(key);
@@ -255,6 +256,18 @@ std::string resolvedSceneJson(const Scene& s) {
     o.key("q_inset") += boolean(v.qInset);
     o.key("background") += colour(v.background);
     o.key("wall_colour") += colour(v.wallColour);
+    o.key("trajectory");
+    {
+      const Trajectory& t = v.trajectory;
+      Object tj(out, 4);
+      tj.key("every") += number(t.every);
+      std::string formats = "[";
+      for (size_t i = 0; i < t.formats.size(); ++i)
+        formats += (i ? ", " : "") + quoted(name(t.formats[i]));
+      tj.key("formats") += formats + "]";
+      tj.key("compress") += boolean(t.compress);
+      tj.close();
+    }
     o.close();
   }
   root.close();

@@ -98,6 +98,7 @@ void SceneBuilder::finalize() {
       if (auto it = pairs.find(orderedPair(scene.species[i].name, scene.species[j].name));
           it != pairs.end())
         mu[i][j] = it->second;
+  expandSnapshotInterval();
   scene.output.snapshots.clear();
   for (const Snapshot& s : snapshots)
     scene.output.snapshots.push_back(s.end ? scene.solver.duration : s.t);
@@ -219,6 +220,7 @@ void SceneBuilder::checkFinal() {
            showSi(t, "s"));
     }
   }
+  checkTrajectory();
 }
 
 namespace {

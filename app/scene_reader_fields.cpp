@@ -52,7 +52,7 @@ void SceneBuilder::applySections(const MapReader& root) {
   if (root.has("output"))
     applyOutput(root.sub("output", {"dir", "sample_interval", "exit_window", "snapshots", "render",
                                     "movie", "width", "height", "fps", "slow_motion", "quality",
-                                    "frame", "q_inset", "background", "wall_colour"}));
+                                    "frame", "q_inset", "background", "wall_colour", "trajectory"}));
 }
 
 void SceneBuilder::applyContainer(const MapReader& cm) {
@@ -254,13 +254,16 @@ void SceneBuilder::applyOutput(const MapReader& om) {
   m.text("dir", o.dir);
   m.quantity("sample_interval", Quantity::Time, o.sampleInterval, Range::positive());
   m.quantity("exit_window", Quantity::Time, o.exitWindow, Range::positive());
-  if (m.has("snapshots")) {
+  if (m.has("snapshots") && m.value("snapshots").IsScalar()) {
+    applySnapshotInterval(m);
+  } else if (m.has("snapshots")) {
     const YAML::Node list = m.value("snapshots");
-    const std::string expected = "a list of times in [0, duration] or 'end'";
+    const std::string expected = "a list of times in [0, duration] or 'end', or 'every <time>'";
     if (!list.IsSequence()) m.fail("snapshots", expected);
     forget("output.snapshots");
     record("output.snapshots", m.locOf("snapshots"));
     snapshots.clear();
+    snapshotEvery = 0;
     for (size_t i = 0; i < list.size(); ++i) {
       Snapshot snap;
       if (list[i].IsScalar() && list[i].Scalar() == "end") {
@@ -297,6 +300,7 @@ void SceneBuilder::applyOutput(const MapReader& om) {
   m.boolean("q_inset", o.qInset);
   m.colour("background", o.background);
   m.colour("wall_colour", o.wallColour);
+  if (m.has("trajectory")) applyTrajectory(m.sub("trajectory", {"every", "formats", "compress"}));
 }
 
 }  // namespace saw::detail

@@ -109,6 +109,8 @@ class SceneBuilder {
     bool end = false;  // "end": the solver duration, known only once every layer is applied
   };
   std::vector<Snapshot> snapshots;
+  // output.snapshots: "every T": the times 0, T, 2T, ... up to the final solver duration (> 0: set).
+  Real snapshotEvery = 0;
   std::map<std::string, Loc> where;
   Layer layer;
 
@@ -141,6 +143,10 @@ class SceneBuilder {
   void applyModel(const MapReader& m);
   void applySolver(const MapReader& m);
   void applyOutput(const MapReader& m);
+  void applySnapshotInterval(const MapReader& m);
+  void applyTrajectory(const MapReader& m);
+  void expandSnapshotInterval();
+  void checkTrajectory();
   void checkFinal();
 
   long counter_ = 0;

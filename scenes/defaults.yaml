@@ -93,7 +93,7 @@ output:
   dir: ""                    # empty: outputs/<name>
   sample_interval: 0.01 s    # one series.csv row per 10 ms
   exit_window: 2 s           # sliding window for q from exit counts (physics.md §1.9)
-  snapshots: [0, end]        # particle dumps and PNGs at these times; 'end' = solver.duration
+  snapshots: [0, end]        # particle dumps and PNGs at these times ('end' = solver.duration), or "every 0.5 s"
   render: true
   movie: true
   width: 1280
@@ -105,3 +105,7 @@ output:
   q_inset: true              # the q(t) plot in a corner of the movie
   background: [1, 1, 1]
   wall_colour: [0.55, 0.55, 0.6]
+  trajectory:                # per-bead frames for ParaView (vtk) and OVITO/LAMMPS (lammps_dump)
+    every: 0.01 s            # frame interval from t = 0 (none while settling)
+    formats: []              # none by default; e.g. [vtk, lammps_dump]
+    compress: true           # zlib-compressed VTK binary data (docs/TRAJECTORIES.md)

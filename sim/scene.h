@@ -122,6 +122,18 @@ struct Solver {
   Real maxOverlapAbort = 0.1;     // abort when any overlap exceeds this fraction of d
 };
 
+enum class TrajectoryFormat {
+  Vtk,         // VTK XML PolyData per frame + .pvd collections, for ParaView (app/trajectory_vtk.h)
+  LammpsDump,  // LAMMPS text dump per frame, for OVITO and LAMMPS read_dump (app/trajectory_dump.h)
+};
+
+// Per-bead trajectory frames at t_k = k every (k = 0, 1, ... while t_k <= duration; none while settling).
+struct Trajectory {
+  Real every = 0.01;                      // frame interval [s]
+  std::vector<TrajectoryFormat> formats;  // empty: no trajectory (the default)
+  bool compress = true;                   // zlib-compress the VTK binary data (the dump is plain text)
+};
+
 struct Output {
   std::string dir;                // empty: outputs/<scene name>
   Real sampleInterval = 0.01;     // series.csv row interval [s]
@@ -137,6 +149,7 @@ struct Output {
   bool qInset = true;
   Rgb background{1, 1, 1};
   Rgb wallColour{0.55f, 0.55f, 0.6f};
+  Trajectory trajectory;
 };
 
 struct Scene {

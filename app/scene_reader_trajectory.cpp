@@ -1,0 +1,106 @@
+// The output keys that schedule frames by an interval: output.snapshots as "every T" and the
+// output.trajectory section (formats for ParaView and OVITO).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/scene_reader_internal.h"
+#include "app/trajectory_schedule.h"
+
+namespace saw::detail {
+
+namespace {
+
+// At most this many snapshot times from "every T": each one writes a CSV and, with render on, a PNG.
+constexpr double kMaxSnapshots = 1e5;
+// At most this many trajectory frames (duration / every): one file per frame and format.
+constexpr double kMaxTrajectoryFrames = 1e6;
+
+const std::vector<std::pair<std::string, TrajectoryFormat>> kFormatWords = {
+    {"vtk", TrajectoryFormat::Vtk}, {"lammps_dump", TrajectoryFormat::LammpsDump}};
+
+}  // namespace
+
+void SceneBuilder::applySnapshotInterval(const MapReader& m) {
+  const std::string expected = "'every <time>' (e.g. 'every 0.01 s') or a list of times";
+  const Loc at = m.locOf("snapshots");
+  const std::string text = m.value("snapshots").Scalar();
+  const std::string word = "every";
+  if (text.compare(0, word.size(), word) != 0 || text.size() == word.size() ||
+      (text[word.size()] != ' ' && text[word.size()] != '\t')) {
+    const std::string first = text.substr(0, text.find(' '));
+    fail(at, "output.snapshots", expected, "'" + text + "'",
+         editDistance(first, word) <= 2 ? "did you mean 'every'?" : "");
+  }
+  Real every = 0;
+  try {
+    every = parseQuantity(text.substr(word.size() + 1), Quantity::Time);
+  } catch (const QuantityError& e) {
+    fail(at, "output.snapshots", "'every' followed by " + e.expected(), "'" + text + "'", e.detail());
+  }
+  if (!(every > 0)) fail(at, "output.snapshots", "'every' followed by a time > 0", "'" + text + "'");
+  forget("output.snapshots");
+  record("output.snapshots", at);
+  snapshots.clear();
+  snapshotEvery = every;
+}
+
+void SceneBuilder::expandSnapshotInterval() {
+  if (snapshotEvery <= 0) return;
+  const Real duration = scene.solver.duration;
+  const double count = static_cast<double>(intervalTimesCount(duration, snapshotEvery));
+  if (count > kMaxSnapshots) {
+    auto [path, at] = blame({"output.snapshots", "solver.duration"});
+    fail(at, path, "at most 1e5 snapshot times (duration / interval + 1)", showSi(count, "times"));
+  }
+  snapshots.clear();
+  for (long k = 0; k < static_cast<long>(count); ++k)
+    snapshots.push_back({std::min(static_cast<Real>(k) * snapshotEvery, duration), false});
+}
+
+void SceneBuilder::applyTrajectory(const MapReader& tm) {
+  MapReader m = tm;
+  Trajectory& t = scene.output.trajectory;
+  m.quantity("every", Quantity::Time, t.every, Range::positive());
+  m.boolean("compress", t.compress);
+  if (!m.has("formats")) return;
+  const YAML::Node list = m.value("formats");
+  std::vector<std::string> names;
+  for (const auto& w : kFormatWords) names.push_back(w.first);
+  const std::string expected = "a list of formats, each vtk or lammps_dump ([] for none)";
+  if (!list.IsSequence()) m.fail("formats", expected);
+  forget("output.trajectory.formats");
+  record("output.trajectory.formats", m.locOf("formats"));
+  t.formats.clear();
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = "output.trajectory.formats[" + std::to_string(i) + "]";
+    const Loc at = locOf(list[i], list);
+    if (!list[i].IsScalar()) fail(at, path, "vtk or lammps_dump", describeFound(list[i]));
+    const std::string& s = list[i].Scalar();
+    size_t k = 0;
+    while (k < kFormatWords.size() && kFormatWords[k].first != s) ++k;
+    if (k == kFormatWords.size()) fail(at, path, "vtk or lammps_dump", "'" + s + "'", suggestion(s, names));
+    for (TrajectoryFormat f : t.formats)
+      if (f == kFormatWords[k].second) fail(at, path, "each format once", "'" + s + "' again");
+    t.formats.push_back(kFormatWords[k].second);
+    record(path, at);
+  }
+}
+
+void SceneBuilder::checkTrajectory() {
+  const Trajectory& t = scene.output.trajectory;
+  if (t.formats.empty()) return;
+  const Solver& s = scene.solver;
+  if (t.every < s.dt) {
+    auto [path, at] = blame({"output.trajectory.every", "solver.dt"});
+    fail(at, path, "a trajectory interval >= solver.dt = " + showSi(s.dt, "s") + " (one frame per step at most)",
+         "every = " + showSi(t.every, "s"));
+  }
+  const double frames = static_cast<double>(intervalTimesCount(s.duration, t.every));
+  if (frames > kMaxTrajectoryFrames) {
+    auto [path, at] = blame({"output.trajectory.every", "solver.duration"});
+    fail(at, path, "at most 1e6 trajectory frames (duration / every + 1)", showSi(frames, "frames"));
+  }
+}
+
+}  // namespace saw::detail
