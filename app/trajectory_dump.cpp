@@ -1,6 +1,7 @@
 // LammpsDumpWriter: one LAMMPS text dump per trajectory frame.
 #include "app/trajectory_dump.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 
@@ -32,14 +33,24 @@ std::string lammpsDumpFrame(const World& world) {
                 world.time(), world.steps(), p.size(), X.x(), s.container.length() + X.x(), X.y(),
                 s.container.height + X.y(), X.z(), s.container.gap + X.z());
   out += buf;
+  // std::to_chars with precision 10 is printf's %.10g, several times faster (15 numbers per bead).
   out.reserve(out.size() + p.size() * 200);
+  auto number = [&](Real v) {
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+    out.append(buf, end);
+    out += ' ';
+  };
   for (std::size_t i : beadsById(world)) {
-    const int n = std::snprintf(
-        buf, sizeof buf, "%d %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g\n",
-        p.id[i] + 1, p.species[i] + 1, p.pos[0][i] + X.x(), p.pos[1][i] + X.y(), p.pos[2][i] + X.z(),
-        p.vel[0][i] + V.x(), p.vel[1][i] + V.y(), p.vel[2][i] + V.z(), p.radius[i], p.omega[0][i], p.omega[1][i],
-        p.omega[2][i], p.force[0][i], p.force[1][i], p.force[2][i]);
-    out.append(buf, static_cast<std::size_t>(n));
+    out += std::to_string(p.id[i] + 1);
+    out += ' ';
+    out += std::to_string(p.species[i] + 1);
+    out += ' ';
+    for (int c = 0; c < 3; ++c) number(p.pos[c][i] + X[c]);
+    for (int c = 0; c < 3; ++c) number(p.vel[c][i] + V[c]);
+    number(p.radius[i]);
+    for (int c = 0; c < 3; ++c) number(p.omega[c][i]);
+    for (int c = 0; c < 3; ++c) number(p.force[c][i]);
+    out.back() = '\n';
   }
   return out;
 }

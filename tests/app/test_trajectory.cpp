@@ -125,7 +125,10 @@ class TempDir {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
-  ~TempDir() { if (!std::getenv("KEEPTMP")) fs::remove_all(path_); }
+  // SAWTOOTH_KEEP_TEST_FILES=1 keeps the folder, to open the files in ParaView or OVITO by hand.
+  ~TempDir() {
+    if (!std::getenv("SAWTOOTH_KEEP_TEST_FILES")) fs::remove_all(path_);
+  }
   std::string str() const { return path_.string(); }
 
  private:
