@@ -75,6 +75,12 @@ struct EnumNames<Output::Corner> {
                                                                   {Output::Corner::BottomRight, "bottom_right"}}};
 };
 
+template <>
+struct EnumNames<TrajectoryFormat> {
+  static constexpr std::array<EnumWord<TrajectoryFormat>, 2> table{
+      {{TrajectoryFormat::Vtk, "vtk"}, {TrajectoryFormat::LammpsDump, "lammps_dump"}}};
+};
+
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).
 template <class E>
 constexpr const char* nameOf(E e) {

@@ -20,6 +20,7 @@
 #include "app/scene_warnings.h"
 #include "app/series_observer.h"
 #include "app/snapshot_observer.h"
+#include "app/trajectory_observers.h"
 #include "app/units.h"
 #include "render/run_renderer.h"
 #include "sim/sim_error.h"
@@ -229,7 +230,9 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   SeriesObserver series(outDir);
   SnapshotObserver snapshots(outDir, scene.output.snapshots, scene.solver.dt, &renderer);
   MovieObserver movie(renderer);
+  const std::vector<std::unique_ptr<RunObserver>> trajectory = makeTrajectoryObservers(scene, outDir);
   std::vector<RunObserver*> observers{&series, &snapshots, &movie};
+  for (const auto& o : trajectory) observers.push_back(o.get());
   RunProgress progress;
   if (resumed) {
     progress = resumed->progress;

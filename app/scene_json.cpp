@@ -279,6 +279,17 @@ void writeOutput(std::string& out, Object& root, const Scene& s) {
   o.key("scale_bar") += boolean(v.scaleBar);
   o.key("background") += colour(v.background);
   o.key("wall_colour") += colour(v.wallColour);
+  o.key("trajectory");
+  {
+    const Trajectory& t = v.trajectory;
+    Object tj(out, 4);
+    tj.key("every") += number(t.every);
+    std::string formats = "[";
+    for (size_t i = 0; i < t.formats.size(); ++i) formats += (i ? ", " : "") + quoted(nameOf(t.formats[i]));
+    tj.key("formats") += formats + "]";
+    tj.key("compress") += boolean(t.compress);
+    tj.close();
+  }
   o.close();
 }
 

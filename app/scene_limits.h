@@ -14,6 +14,8 @@ namespace saw {
 
 inline constexpr double kMaxSolverSteps = 1e11;     // (settle_time + duration) / dt
 inline constexpr double kMaxMovieFrames = 1e6;      // duration x fps, when a movie is rendered
+inline constexpr double kMaxSnapshots = 1e5;       // output.snapshots "every T": a CSV (and a PNG) each
+inline constexpr double kMaxTrajectoryFrames = 1e6;  // duration / output.trajectory.every: a file per format each
 inline constexpr int kMaxFrameSide = 8192;          // output.width, output.height, render --width/--height
 inline constexpr long long kMaxFramePixels = 40'000'000;  // width x height (120 MB per RGB frame)
 // The off-screen GL buffer, width x height x supersample^2: 640 MB of RGBA. A 40-megapixel frame at

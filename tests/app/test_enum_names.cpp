@@ -85,6 +85,30 @@ TEST(EnumNames, InsetCornerTableIsCompleteAndMatchesTheReader) {
   }
 }
 
+// output.trajectory.formats is a list of words, so its table is checked here.
+TEST(EnumNames, TrajectoryFormatTableIsCompleteAndMatchesTheReader) {
+  const std::vector<TrajectoryFormat> every = {TrajectoryFormat::Vtk, TrajectoryFormat::LammpsDump};
+  EXPECT_EQ(EnumNames<TrajectoryFormat>::table.size(), every.size());
+  std::set<std::string> words;
+  for (TrajectoryFormat f : every) {
+    const std::string w = nameOf(f);
+    SCOPED_TRACE(w);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second);
+    EXPECT_EQ(parse<TrajectoryFormat>(w), f);
+    const Scene s = readSceneFromString("name: t\noutput:\n  trajectory: {formats: [" + w + "]}\n", "t.yaml");
+    ASSERT_EQ(s.output.trajectory.formats.size(), 1u);
+    EXPECT_EQ(s.output.trajectory.formats[0], f);
+    EXPECT_NE(resolvedSceneJson(s).find("\"formats\": [\"" + w + "\"]"), std::string::npos);
+  }
+  try {
+    readSceneFromString("name: t\noutput:\n  trajectory: {formats: [xyz]}\n", "t.yaml");
+    ADD_FAILURE() << "'xyz' was accepted";
+  } catch (const SceneError& err) {
+    EXPECT_NE(std::string(err.what()).find(wordList(wordsOf<TrajectoryFormat>())), std::string::npos) << err.what();
+  }
+}
+
 TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
   EXPECT_EQ(wordList({}), "");
   EXPECT_EQ(wordList({"a"}), "a");

@@ -93,9 +93,11 @@ TEST(InitialState, LammpsDataFileWithTypeTable) {
 // Each bad state is refused with a message naming the file and the offending line and bead.
 TEST(InitialState, BadStatesNameFileLineAndBead) {
   const Scene s = quickScene();
-  World w(s, InitialFill::RandomLattice);
-  const std::string good = particlesCsv(w);
-  const std::string header = good.substr(0, good.find('\n') + 1);
+  // The rows below are written by hand with the 11 base columns (no radius, species_id), which the
+  // reader accepts under a header of those columns.
+  std::string header;
+  for (std::size_t k = 0; k < kParticleCsvBaseColumns; ++k) header += std::string(k ? "," : "") + kParticleCsvColumns[k];
+  header += "\n";
   const Real d = s.species[0].diameter;
   auto row = [&](int id, const char* sp, Real x, Real y) {
     char b[256];

@@ -39,10 +39,11 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   ASSERT_EQ(text.back(), '\n');
   const auto j = nlohmann::ordered_json::parse(text);
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{
-                           "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "status",
-                           "exit_code", "abort_reason", "model", "time_simulated_s", "steps", "settle_steps",
-                           "wall_time_s", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
-                           "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
+                           "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "state_hash",
+                           "commit", "status", "exit_code", "abort_reason", "model", "time_simulated_s", "steps",
+                           "settle_steps", "wall_time_s", "checkpoints", "settle_wall_time_s", "solver_time_s",
+                           "particle_steps_per_s", "stage_seconds", "diagnostics", "counts", "stability",
+                           "scene"}));
   EXPECT_EQ(keysOf(j["model"]), (std::vector<std::string>{"frame", "dimension", "integrator", "damping", "kn_reading",
                                                           "clamp_attractive", "gear_c0", "friction_kernel"}));
   EXPECT_EQ(keysOf(j["diagnostics"]),
