@@ -90,11 +90,13 @@ RunRequest parseRequest(std::vector<std::string> raw) {
 }
 
 // The hash a checkpoint is matched by: the resolved scene without the keys that may change between a
-// run and its continuation (its duration, for --extend; the checkpoint interval).
+// run and its continuation (its duration, for --extend, and the snapshot times that follow from it;
+// the checkpoint interval).
 std::string checkpointSceneHash(const Scene& scene) {
   Scene s = scene;
   s.solver.duration = 0;
   s.output.checkpointInterval = 0;
+  s.output.snapshots.clear();  // follows the duration (`end`, `every`); SnapshotObserver resumes by time
   return sceneHashHex(resolvedSceneJson(s));
 }
 

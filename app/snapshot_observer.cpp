@@ -1,6 +1,8 @@
 #include "app/snapshot_observer.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "app/output_files.h"
@@ -28,12 +30,21 @@ void SnapshotObserver::finish(const RunView& view) {
   writeFileAtomic(outDir_ + "/particles_final.csv", particlesCsv(view.world));
 }
 
-std::string SnapshotObserver::progress() const { return std::to_string(next_); }
+// The time served last, not an index: an extended run's list may differ from the first run's (a list
+// with `end`, or `every` up to a longer duration), and what matters is which times are still to come.
+std::string SnapshotObserver::progress() const {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%a", next_ > 0 ? times_[next_ - 1] : -kNeverDue);
+  return buf;
+}
 
 void SnapshotObserver::restore(std::string_view blob) {
-  const std::size_t n = std::stoul(std::string(blob));
-  if (n > times_.size()) throw std::runtime_error("snapshot progress beyond the scene's snapshot list");
-  next_ = n;
+  const std::string text(blob);
+  char* end = nullptr;
+  const Real last = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') throw std::runtime_error("snapshot progress '" + text + "' is not a time");
+  next_ = 0;
+  while (next_ < times_.size() && times_[next_] <= last + 0.5 * dt_) ++next_;
 }
 
 }  // namespace saw

@@ -93,9 +93,8 @@ TEST(InitialState, LammpsDataFileWithTypeTable) {
 // Each bad state is refused with a message naming the file and the offending line and bead.
 TEST(InitialState, BadStatesNameFileLineAndBead) {
   const Scene s = quickScene();
-  World w(s, InitialFill::RandomLattice);
-  const std::string good = particlesCsv(w);
-  const std::string header = good.substr(0, good.find('\n') + 1);
+  // The first 11 contract columns (files without radius and species_id are read too).
+  const std::string header = "id,species,x,y,z,vx,vy,vz,wx,wy,wz\n";
   const Real d = s.species[0].diameter;
   auto row = [&](int id, const char* sp, Real x, Real y) {
     char b[256];

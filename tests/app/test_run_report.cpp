@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/hash.h"
 #include "app/output_files.h"
 #include "app/run_report.h"
 #include "app/scene_reader.h"
@@ -39,9 +40,9 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   ASSERT_EQ(text.back(), '\n');
   const auto j = nlohmann::ordered_json::parse(text);
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{
-                           "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "status",
-                           "exit_code", "abort_reason", "model", "time_simulated_s", "steps", "settle_steps",
-                           "wall_time_s", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
+                           "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "state_hash",
+                           "commit", "status", "exit_code", "abort_reason", "model", "time_simulated_s", "steps",
+                           "settle_steps", "wall_time_s", "checkpoints", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
                            "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
   EXPECT_EQ(keysOf(j["model"]), (std::vector<std::string>{"frame", "dimension", "integrator", "damping", "kn_reading",
                                                           "clamp_attractive", "gear_c0", "friction_kernel"}));
@@ -58,6 +59,7 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   EXPECT_EQ(keysOf(j["stage_seconds"]).size(), static_cast<std::size_t>(Stage::Count));
   EXPECT_EQ(j["scene_name"], "report");
   EXPECT_EQ(j["scene_hash"], in.sceneHash);
+  EXPECT_EQ(j["state_hash"], hashHex(w.stateHash()));  // the hash of the state the report describes
   EXPECT_EQ(j["status"], "completed");
   EXPECT_EQ(j["exit_code"], 0);
   EXPECT_TRUE(j["abort_reason"].is_null());
