@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/hash.h"
 #include "app/output_files.h"
 #include "app/run_report.h"
 #include "app/scene_reader.h"
+#include "sim/hash.h"
 #include "sim/world.h"
 
 namespace saw {
