@@ -93,11 +93,8 @@ TEST(InitialState, LammpsDataFileWithTypeTable) {
 // Each bad state is refused with a message naming the file and the offending line and bead.
 TEST(InitialState, BadStatesNameFileLineAndBead) {
   const Scene s = quickScene();
-  // The rows below are written by hand with the 11 base columns (no radius, species_id), which the
-  // reader accepts under a header of those columns.
-  std::string header;
-  for (std::size_t k = 0; k < kParticleCsvBaseColumns; ++k) header += std::string(k ? "," : "") + kParticleCsvColumns[k];
-  header += "\n";
+  // The first 11 contract columns (files without radius and species_id are read too).
+  const std::string header = "id,species,x,y,z,vx,vy,vz,wx,wy,wz\n";
   const Real d = s.species[0].diameter;
   auto row = [&](int id, const char* sp, Real x, Real y) {
     char b[256];
