@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -105,7 +106,9 @@ TEST(Resume, SigkillAtRandomMomentsThenResumeGivesTheSameBytes) {
   std::mt19937 rng(2024);  // fixed seed: the same kill moments every time
   std::uniform_real_distribution<double> moment(0.1, 0.9);
   int resumedFromCheckpoint = 0;
-  for (int k = 0; k < 4; ++k) {
+  // Under the sanitizers every run is several times slower: two kills there, four otherwise.
+  const int kills = std::getenv("SAWTOOTH_SANITIZER_BUILD") ? 2 : 4;
+  for (int k = 0; k < kills; ++k) {
     const std::string dir = tempDir("kill" + std::to_string(k));
     const pid_t pid = spawn(with({"run", kScene, "--out", dir}, shortRun()));
     ASSERT_GT(pid, 0);
@@ -124,7 +127,7 @@ TEST(Resume, SigkillAtRandomMomentsThenResumeGivesTheSameBytes) {
     expectSameOutputs(ref, dir, "killed at attempt " + std::to_string(k));
     EXPECT_FALSE(fs::exists(dir + "/run.lock")) << "the lock of the killed run is taken over and released";
   }
-  EXPECT_GE(resumedFromCheckpoint, 2) << "most kills must fall after a checkpoint";
+  EXPECT_GE(resumedFromCheckpoint, kills / 2) << "most kills must fall after a checkpoint";
 }
 
 TEST(Resume, SigintThenResumeGivesTheSameBytes) {
