@@ -6,9 +6,9 @@
 #include <string>
 
 #include "app/enum_names.h"
+#include "app/interval_times.h"
 #include "app/scene_limits.h"
 #include "app/scene_reader_internal.h"
-#include "app/trajectory_schedule.h"
 
 namespace saw::detail {
 

@@ -7,16 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include "app/interval_times.h"
 #include "sim/real.h"
 #include "sim/scene.h"
 
 namespace saw {
 
 class World;
-
-// The number of times 0, every, 2 every, ... <= duration, counting k every <= duration within 1e-9
-// every (so "every 0.01 s" over 5 s ends at 5 s although 5 / 0.01 < 500 in doubles); at most 1e15 + 1.
-long intervalTimesCount(Real duration, Real every);
 
 class TrajectorySchedule {
  public:
