@@ -80,6 +80,13 @@ std::vector<double> numbersOf(const std::string& line, const std::string& file, 
   return v;
 }
 
+// An id or type field: a whole number that fits an int (a cast of anything else is undefined).
+int wholeNumber(double v, const std::string& file, int lineNo, const char* section) {
+  if (!(v == std::floor(v) && v >= 0 && v <= 2147483647.0))
+    throw SceneError(file, lineNo, 1, section, "a whole number from 0 to 2147483647 as id and type", num(v));
+  return static_cast<int>(v);
+}
+
 std::vector<InitialBead> fromLammpsData(const Scene& scene, const std::string& file) {
   std::ifstream in(file);
   if (!in) throw SceneError(file, 0, 0, "initial_state.file", "a readable LAMMPS data file", "a file that cannot be read");
@@ -98,7 +105,12 @@ std::vector<InitialBead> fromLammpsData(const Scene& scene, const std::string& f
     const bool section = std::isalpha(static_cast<unsigned char>(first[0])) != 0;
     if (!section) {
       // Header: "N atoms", "M atom types", box bounds, ...; only the atom count matters here.
-      if (line.find("atoms") != std::string::npos && line.find("types") == std::string::npos) atoms = std::stol(first);
+      if (line.find("atoms") != std::string::npos && line.find("types") == std::string::npos) {
+        char* end = nullptr;
+        atoms = std::strtol(first.c_str(), &end, 10);
+        if (*end != '\0' || atoms < 0)
+          throw SceneError(file, lineNo, 1, "header", "'N atoms' with a whole number N", "'" + line.substr(0, 60) + "'");
+      }
       haveLine = nextContentLine(in, line, lineNo);
       continue;
     }
@@ -114,8 +126,8 @@ std::vector<InitialBead> fromLammpsData(const Scene& scene, const std::string& f
                            "optionally 3 image flags", std::to_string(f.size()) + " fields");
         InitialBead b;
         b.line = lineNo;
-        b.id = static_cast<int>(f[0]);
-        const int type = static_cast<int>(f[1]);
+        b.id = wholeNumber(f[0], file, lineNo, "Atoms");
+        const int type = wholeNumber(f[1], file, lineNo, "Atoms");
         if (type < 1 || type > static_cast<int>(types.size()))
           fail(file, lineNo, b.id, "an atom type named in initial_state.types (" + std::to_string(types.size()) + " given)",
                "type " + std::to_string(type));
@@ -134,8 +146,9 @@ std::vector<InitialBead> fromLammpsData(const Scene& scene, const std::string& f
       } else if (name == "Velocities") {
         const std::vector<double> f = numbersOf(line, file, lineNo, "Velocities");
         if (f.size() != 7) throw SceneError(file, lineNo, 1, "Velocities", "7 fields 'id vx vy vz wx wy wz'", std::to_string(f.size()) + " fields");
-        const auto it = byId.find(static_cast<int>(f[0]));
-        if (it == byId.end()) fail(file, lineNo, static_cast<int>(f[0]), "an id of the Atoms section (before Velocities)", "an unknown id");
+        const int id = wholeNumber(f[0], file, lineNo, "Velocities");
+        const auto it = byId.find(id);
+        if (it == byId.end()) fail(file, lineNo, id, "an id of the Atoms section (before Velocities)", "an unknown id");
         beads[it->second].vel = Vec3(f[1], f[2], f[3]);
         beads[it->second].omega = Vec3(f[4], f[5], f[6]);
       }
