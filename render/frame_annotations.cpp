@@ -119,7 +119,7 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   const int margin = std::max(4, img.width / 80);
   FrameStyle style;
   if (options.style) style = *options.style;
-  else if (view.scene) style = FrameStyle::fromScene(*view.scene);
+  else style = FrameStyle::fromLook(view.look);
   style.width = img.width;
   style.height = img.height;
 
@@ -153,14 +153,14 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   const std::string name(view.sceneName);
   const std::string status = "t = " + format("%.3f", view.time) + " s    q = " +
                              (std::isfinite(q) ? format("%.1f", q) + " %" : std::string("–"));
-  const bool legend = view.scene && view.scene->output.legend && !view.scene->species.empty();
-  const bool scaleBar = view.scene && view.scene->output.scaleBar && view.outline;
+  const bool legend = view.look.legend && !view.look.species.empty();
+  const bool scaleBar = view.look.scaleBar && view.outline;
   const int rows = 1 + (legend || scaleBar ? 1 : 0);
 
   // The font: as large as the default, shrunk until the rows fit the free area's height and width.
   auto legendWidth = [&](int f) {
     int w = 0;
-    for (const Species& s : view.scene->species) w += f + text.measure(s.name, f) + f;
+    for (const SpeciesLook& s : view.look.species) w += f + text.measure(std::string(s.name), f) + f;
     return w;
   };
   int font = std::max(9, img.height / 26);
@@ -185,10 +185,10 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   int legendRight = fx0;
   if (legend) {
     int x = fx0;
-    for (const Species& s : view.scene->species) {
+    for (const SpeciesLook& s : view.look.species) {
       disc(img, x + 0.4f * font, ry + 0.5f * lh, 0.36f * font, toRgb8(s.colour));
       x += font;
-      x += text.draw(img, x, ry, s.name, font, kInk) + font;
+      x += text.draw(img, x, ry, std::string(s.name), font, kInk) + font;
     }
     L.legend = {fx0, ry, x - font, ry + lh};
     legendRight = x;

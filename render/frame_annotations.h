@@ -18,8 +18,8 @@ struct AnnotationOptions {
                            // species legend and the scale bar
   bool qInset = true;
   Real insetTimeSpan = 0;  // x range of the inset [s]; 0: grow with the series
-  // The style the frame was rendered with (for the cell's position); null: FrameStyle::fromScene of
-  // view.scene at the image's size.
+  // The style the frame was rendered with (for the cell's position); null: FrameStyle::fromLook of
+  // view.look at the image's size.
   const FrameStyle* style = nullptr;
 };
 

@@ -86,18 +86,20 @@ std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, bool le
 
 }  // namespace
 
-FrameStyle FrameStyle::fromScene(const Scene& scene) {
+FrameStyle FrameStyle::fromScene(const Scene& scene) { return fromLook(lookOf(scene)); }
+
+FrameStyle FrameStyle::fromLook(const FrameLook& look) {
   FrameStyle s;
-  s.width = scene.output.width;
-  s.height = scene.output.height;
-  s.labFrame = scene.output.labFrame;
-  s.background = scene.output.background;
-  s.wallColour = scene.output.wallColour;
-  s.driveAmplitude = scene.drive.amplitude;
-  s.driveHorizontal = scene.drive.direction == DriveDirection::Horizontal;
-  s.reserveInset = scene.output.qInset && scene.output.movie;
-  s.insetCorner = scene.output.insetCorner;
-  s.insetSize = scene.output.insetSize;
+  s.width = look.width;
+  s.height = look.height;
+  s.labFrame = look.labFrame;
+  s.background = look.background;
+  s.wallColour = look.wallColour;
+  s.driveAmplitude = look.driveAmplitude;
+  s.driveHorizontal = look.driveHorizontal;
+  s.reserveInset = look.qInset && look.movie;
+  s.insetCorner = look.insetCorner;
+  s.insetSize = look.insetSize;
   return s;
 }
 
@@ -282,7 +284,7 @@ void FrameRenderer::drawContainer(const ContainerOutline& o) {
 void FrameRenderer::drawBeads(const FrameView& view) {
   const std::size_t n = view.x.size();
   if (n == 0) return;
-  const Scene& scene = *view.scene;
+  const FrameLook& look = view.look;
   glEnable(GL_TEXTURE_2D);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -297,7 +299,7 @@ void FrameRenderer::drawBeads(const FrameView& view) {
   if (view.id.size() == n)
     std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::size_t a, std::size_t b) { return view.id[a] < view.id[b]; });
   // One batch of quads per species, each with that species' sprite.
-  for (int s = 0; s < static_cast<int>(scene.species.size()); ++s) {
+  for (int s = 0; s < static_cast<int>(look.species.size()); ++s) {
     vertices_.clear();
     texcoords_.clear();
     for (const std::size_t i : drawOrder_) {
@@ -310,7 +312,7 @@ void FrameRenderer::drawBeads(const FrameView& view) {
       texcoords_.insert(texcoords_.end(), uv, uv + 8);
     }
     if (vertices_.empty()) continue;
-    glBindTexture(GL_TEXTURE_2D, textureFor(scene.species[s].colour));
+    glBindTexture(GL_TEXTURE_2D, textureFor(look.species[static_cast<std::size_t>(s)].colour));
     glVertexPointer(2, GL_FLOAT, 0, vertices_.data());
     glTexCoordPointer(2, GL_FLOAT, 0, texcoords_.data());
     glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(vertices_.size() / 2));
@@ -322,7 +324,7 @@ void FrameRenderer::drawBeads(const FrameView& view) {
 }
 
 Image FrameRenderer::render(const FrameView& view) {
-  if (!view.outline || !view.scene) throw std::invalid_argument("FrameRenderer: view without outline or scene");
+  if (!view.outline) throw std::invalid_argument("FrameRenderer: view without outline");
   const int ss = style_.supersample;
   gl_->makeCurrent(style_.width * ss, style_.height * ss);
   const ViewBox box = fitView(*view.outline, style_);

@@ -34,6 +34,7 @@ struct FrameStyle {
   // The scene's size, frame, colours and drive; the inset is reserved when the scene draws one in a
   // movie (snapshots share the movie's framing, so that both show the cell alike).
   static FrameStyle fromScene(const Scene& scene);
+  static FrameStyle fromLook(const FrameLook& look);
 };
 
 
@@ -74,7 +75,7 @@ class FrameRenderer {
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-  // Render the view (view.outline and view.scene must be set) at the style's output size.
+  // Render the view (view.outline must be set) at the style's output size.
   Image render(const FrameView& view);
 
   const FrameStyle& style() const { return style_; }

@@ -9,7 +9,7 @@ FrameView frameViewOf(const ParticleState& s, const Scene& scene, const Containe
   FrameView v;
   v.time = t;
   v.sceneName = scene.name;
-  v.scene = &scene;
+  v.look = lookOf(scene);
   v.outline = &outline;
   v.containerOffset = containerOffset;
   v.x = s.x;

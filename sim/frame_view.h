@@ -33,15 +33,54 @@ struct ContainerOutline {
   Vec2 inlet{0, 0};        // insertion point [m]
 };
 
+// What a picture needs of the scene, and nothing more: each species' name and colour, and the output
+// settings that decide the frame's look. The renderer never sees the scene itself.
+struct SpeciesLook {
+  std::string_view name;
+  Rgb colour;
+};
+
+struct FrameLook {
+  std::vector<SpeciesLook> species;        // by species index: legend name and bead colour
+  int width = 1280, height = 720;          // output.width / height [px]
+  bool labFrame = true;                    // draw in the lab frame (the cell shakes)
+  Rgb background, wallColour{0.55f, 0.55f, 0.6f};
+  bool qInset = true, movie = true, legend = true, scaleBar = true;
+  Output::Corner insetCorner = Output::Corner::TopLeft;
+  Real insetSize = 0.25;                   // inset width / frame width
+  Real driveAmplitude = 0;                 // [m], for the lab frame's travel
+  bool driveHorizontal = true;
+};
+
+inline FrameLook lookOf(const Scene& s) {
+  FrameLook l;
+  for (const Species& sp : s.species) l.species.push_back({sp.name, sp.colour});
+  const Output& o = s.output;
+  l.width = o.width;
+  l.height = o.height;
+  l.labFrame = o.labFrame;
+  l.background = o.background;
+  l.wallColour = o.wallColour;
+  l.qInset = o.qInset;
+  l.movie = o.movie;
+  l.legend = o.legend;
+  l.scaleBar = o.scaleBar;
+  l.insetCorner = o.insetCorner;
+  l.insetSize = o.insetSize;
+  l.driveAmplitude = s.drive.amplitude;
+  l.driveHorizontal = s.drive.direction == DriveDirection::Horizontal;
+  return l;
+}
+
 struct FrameView {
   Real time = 0;                    // simulated time since the drive started [s] (negative while settling)
   std::string_view sceneName;
-  const Scene* scene = nullptr;     // colours, output settings
+  FrameLook look;                   // colours and output settings (the species' names point into the scene)
   const ContainerOutline* outline = nullptr;
   Vec2 containerOffset{0, 0};       // lab = container-frame position + containerOffset [m]
   std::span<const Real> x, y, z;    // bead centres, container frame [m]
   std::span<const Real> radius;     // [m]
-  std::span<const int> species;     // index into scene->species
+  std::span<const int> species;     // index into look.species
   std::span<const int> id;          // stable bead identity
   std::span<const Sample> series;   // observables so far (for the live q(t) inset)
   int heavySpecies = 0;             // the denser species, drawn green by default

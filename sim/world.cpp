@@ -639,7 +639,7 @@ FrameView World::frame(std::span<const Sample> series) const {
   FrameView f;
   f.time = time_;
   f.sceneName = scene_.name;
-  f.scene = &scene_;
+  f.look = lookOf(scene_);
   f.outline = &outline_;
   const DriveState ds = driveAt(scene_.drive, time_);
   f.containerOffset = Vec2(ds.displacement.x(), ds.displacement.y());
