@@ -24,7 +24,8 @@ class ByteWriter {
   template <class Vector>
   void putVector(const Vector& v) {
     put(static_cast<std::uint64_t>(v.size()));
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(typename Vector::value_type));
+    // An empty vector's data() may be null, which memcpy must never see.
+    if (!v.empty()) out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(typename Vector::value_type));
   }
   void putString(std::string_view s) {
     put(static_cast<std::uint64_t>(s.size()));
@@ -55,7 +56,7 @@ class ByteReader {
     const auto n = get<std::uint64_t>();
     if (n > (in_.size() - at_) / sizeof(E)) fail("a list longer than the bytes left");
     v.resize(static_cast<std::size_t>(n));
-    std::memcpy(v.data(), in_.data() + at_, static_cast<std::size_t>(n) * sizeof(E));
+    if (n > 0) std::memcpy(v.data(), in_.data() + at_, static_cast<std::size_t>(n) * sizeof(E));
     at_ += static_cast<std::size_t>(n) * sizeof(E);
   }
   std::string getString() {
