@@ -172,6 +172,58 @@ int exitCodeOf(const RunOutcome& o, bool aborted) {
   return o.signal ? 128 + o.signal : 0;
 }
 
+
+// Stage 1: the scene and the world it starts from (fresh, or the folder's checkpoint). Everything is
+// validated before anything is written: bad input leaves no output folder behind. Throws on bad input.
+std::optional<Checkpoint> prepareWorld(RunRequest& req, const LogSink& log, Scene& scene,
+                                       std::unique_ptr<World>& world) {
+  scene = readScene(req.scenePath, req.sets);
+  if (req.noRender) scene.output.render = false;
+  if (req.continueIfPossible) chooseContinuation(req, scene, log);
+  if (req.mode == Mode::Fresh) {
+    world = makeInitialWorld(scene, log);
+    return std::nullopt;
+  }
+  Checkpoint resumed = continuation(req, scene);
+  if (resumed.build != programBuild())
+    log(LogLevel::Warning, "the checkpoint was written by " + resumed.build + ", this is " + programBuild() +
+                               ": the continuation is valid but not bit-identical to an uninterrupted run");
+  world = std::make_unique<World>(scene, deserializeState(resumed.state), log);
+  return resumed;
+}
+
+// Each output continues from the progress the checkpoint saved for it.
+void restoreOutputs(const std::vector<RunObserver*>& observers, const RunProgress& progress) {
+  for (RunObserver* o : observers) {
+    const auto it = progress.outputs.find(std::string(o->name()));
+    if (it != progress.outputs.end()) o->restore(it->second);
+  }
+}
+
+RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, bool quiet) {
+  RunLoopSettings settings;
+  settings.duration = scene.solver.duration;
+  settings.sampleInterval = scene.output.sampleInterval;
+  settings.checkpointInterval = scene.output.checkpointInterval;
+  settings.checkpointPath = outDir + "/checkpoint.bin";
+  settings.sceneHash = checkpointSceneHash(scene);
+  settings.progressLines = !quiet;
+  return settings;
+}
+
+// The last stage: run.json and the one-line verdict on stderr.
+void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir) {
+  writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+  const World& world = *rep.world;
+  if (world.aborted()) {
+    std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
+                 req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
+  } else if (!req.quiet) {
+    std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", rep.scene->name.c_str(),
+                 rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+  }
+}
+
 }  // namespace
 
 int runRunCommand(const std::vector<std::string>& rawArgs) {
@@ -182,23 +234,11 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     return usageError("run", e.what());
   }
   const LogSink log = stderrSink(req.quiet);
-  // Validate everything before anything is written: bad input leaves no output folder behind.
   Scene scene;
   std::unique_ptr<World> world;
   std::optional<Checkpoint> resumed;
   try {
-    scene = readScene(req.scenePath, req.sets);
-    if (req.noRender) scene.output.render = false;
-    if (req.continueIfPossible) chooseContinuation(req, scene, log);
-    if (req.mode != Mode::Fresh) {
-      resumed = continuation(req, scene);
-      if (resumed->build != programBuild())
-        log(LogLevel::Warning, "the checkpoint was written by " + resumed->build + ", this is " + programBuild() +
-                                   ": the continuation is valid but not bit-identical to an uninterrupted run");
-      world = std::make_unique<World>(scene, deserializeState(resumed->state), log);
-    } else {
-      world = makeInitialWorld(scene, log);
-    }
+    resumed = prepareWorld(req, log, scene, world);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
@@ -213,6 +253,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
   for (const std::string& w : sceneWarnings(scene)) log(LogLevel::Warning, w);
 
+  // Stage 2: the folder, owned for the run's lifetime.
   const std::string outDir =
       !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
   std::unique_ptr<RunFolderLock> lock;
@@ -227,6 +268,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const std::string hash = sceneHashHex(resolved);
   if (!req.quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
 
+  // Stage 3: the outputs, as observers of the run loop's schedule.
   installRunSignalHandlers();
   RunRenderer renderer(scene, outDir, hash, [&](const std::string& m) { log(LogLevel::Info, m); });
   SeriesObserver series(outDir);
@@ -240,38 +282,22 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     progress = resumed->progress;
     ++progress.resumes;
     try {
-      for (RunObserver* o : observers) {
-        const auto it = progress.outputs.find(std::string(o->name()));
-        if (it != progress.outputs.end()) o->restore(it->second);
-      }
+      restoreOutputs(observers, progress);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s/checkpoint.bin: the outputs' progress does not fit this scene: %s\n",
                    outDir.c_str(), e.what());
       return 2;
     }
   }
-  RunLoopSettings settings;
-  settings.duration = scene.solver.duration;
-  settings.sampleInterval = scene.output.sampleInterval;
-  settings.checkpointInterval = scene.output.checkpointInterval;
-  settings.checkpointPath = outDir + "/checkpoint.bin";
-  settings.sceneHash = checkpointSceneHash(scene);
-  settings.progressLines = !req.quiet;
-  RunLoop loop(*world, observers, std::move(progress), settings, log);
-  const RunOutcome out = loop.run();
 
+  // Stage 4: the run, then its report.
+  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, req.quiet), log);
+  const RunOutcome out = loop.run();
   const int code = exitCodeOf(out, world->aborted());
-  RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code, out.wallSeconds,
-                      out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints, out.checkpointSeconds,
-                      loop.progress().resumes};
-  writeFileAtomic(outDir + "/run.json", runReportJson(rep));
-  if (world->aborted()) {
-    std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
-                 req.scenePath.c_str(), world->time(), world->abortReason().c_str(), outDir.c_str());
-  } else if (!req.quiet) {
-    std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", scene.name.c_str(),
-                 out.status.c_str(), out.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
-  }
+  const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
+                            out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
+                            out.checkpointSeconds, loop.progress().resumes};
+  reportRun(rep, req, outDir);
   return code;
 }
 
