@@ -32,11 +32,16 @@ const std::string kScene = std::string(SAWTOOTH_TEST_DATA) + "/../scenes/quickst
 
 // A short quickstart: 300 beads, 0.25 s of settling and 0.4 s of shaking, a checkpoint every 20 ms of
 // wall time, snapshots inside the run (at 0 in the shorter runs), no movie (the movie is tested in test_render).
+// Under the sanitizers every step is several times slower: there the beads are softened to dt = 1e-5 s
+// (five times fewer steps); the reference and the resumed runs use the same settings either way.
 std::vector<std::string> shortRun(double duration = 0.4) {
-  return {"--set", "solver.duration=" + std::to_string(duration) + " s", "--set", "solver.settle_time=0.25 s",
-          "--set", duration >= 0.25 ? "output.snapshots=[0.1, 0.25]" : "output.snapshots=[0]",
-          "--set", "output.checkpoint_interval=0.02 s",
-          "--no-render", "--quiet"};
+  std::vector<std::string> a = {
+      "--set", "solver.duration=" + std::to_string(duration) + " s", "--set", "solver.settle_time=0.25 s",
+      "--set", duration >= 0.25 ? "output.snapshots=[0.1, 0.25]" : "output.snapshots=[0]",
+      "--set", "output.checkpoint_interval=0.02 s", "--no-render", "--quiet"};
+  if (std::getenv("SAWTOOTH_SANITIZER_BUILD"))
+    a.insert(a.end(), {"--set", "solver.dt=1e-5 s", "--set", "solver.stiffness_cap=2e7 Pa"});
+  return a;
 }
 
 std::string tempDir(const std::string& name) {
@@ -106,7 +111,7 @@ TEST(Resume, SigkillAtRandomMomentsThenResumeGivesTheSameBytes) {
   std::mt19937 rng(2024);  // fixed seed: the same kill moments every time
   std::uniform_real_distribution<double> moment(0.1, 0.9);
   int resumedFromCheckpoint = 0;
-  // Under the sanitizers every run is several times slower: two kills there, four otherwise.
+  // Under the sanitizers: two kills, four otherwise.
   const int kills = std::getenv("SAWTOOTH_SANITIZER_BUILD") ? 2 : 4;
   for (int k = 0; k < kills; ++k) {
     const std::string dir = tempDir("kill" + std::to_string(k));
