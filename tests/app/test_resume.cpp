@@ -45,7 +45,8 @@ std::vector<std::string> shortRun(double duration = 0.4) {
 }
 
 std::string tempDir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("sawtooth_test_resume_" + name);
+  // The pid in the name: two suites run at once (a sanitizer build beside a plain one) must not share.
+  const auto dir = fs::temp_directory_path() / ("sawtooth_test_resume_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir.string();
 }
