@@ -73,8 +73,10 @@ if(RENDER_SOURCES)
 endif()
 
 # --- app: scene reader (the only yaml-cpp user), commands, main. --------------------------------
-file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
-list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
+# app/ by what it does: scene/ (reader, units, resolved JSON), run/ (the run command, its loop, outputs and
+# checkpoints), trajectory/ (VTK and LAMMPS writers), studies/ (sweep, figures, tradeoff), tools/ (render,
+# plot, panel, compare, bench, check), cli/ (arguments and usage); main.cpp at the top.
+file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*/*.cpp)
 add_library(sawtooth_app STATIC ${APP_LIB_SOURCES})
 target_link_libraries(sawtooth_app PUBLIC sawtooth_sim yaml-cpp nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
 if(TARGET sawtooth_render)

@@ -1,5 +1,5 @@
 // The `sawtooth` command line: a thin dispatcher to the command implementations in app/. The usage
-// texts live in app/command_usage.cpp; `--help` (or -h) after any command prints that command's usage.
+// texts live in app/cli/command_usage.cpp; `--help` (or -h) after any command prints that command's usage.
 // Commands throw their errors; the mapping from error to exit code is here and nowhere else.
 #include <algorithm>
 #include <cstdio>
@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_command.h"
-#include "app/command_usage.h"
-#include "app/figures_command.h"
-#include "app/particle_csv.h"
-#include "app/provenance.h"
-#include "app/render_commands.h"
-#include "app/run_command.h"
-#include "app/scene_error.h"
-#include "app/sweep_command.h"
-#include "app/tradeoff_command.h"
-#include "app/usage_error.h"
+#include "app/tools/bench_command.h"
+#include "app/cli/command_usage.h"
+#include "app/studies/figures_command.h"
+#include "app/run/particle_csv.h"
+#include "app/run/provenance.h"
+#include "app/tools/render_commands.h"
+#include "app/run/run_command.h"
+#include "app/scene/scene_error.h"
+#include "app/studies/sweep_command.h"
+#include "app/studies/tradeoff_command.h"
+#include "app/cli/usage_error.h"
 #include "render/io_error.h"
 #include "sim/sim_error.h"
 

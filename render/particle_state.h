@@ -1,6 +1,6 @@
 // A saved particle state as the renderer needs it (positions in the container frame, radii, species
 // indices, ids), and the frame view over it. Read from and written to particles_<t>.csv by
-// app/particle_state_io.h; used by `sawtooth render`, the regression fixtures and the benchmark.
+// app/run/particle_state_io.h; used by `sawtooth render`, the regression fixtures and the benchmark.
 #pragma once
 
 #include <string>

@@ -42,7 +42,7 @@ PngFile readPngFromMemory(const void* data, std::size_t size, const std::string&
 
 // The provenance chunks every figure carries: Title, sawtooth:scene-hash, sawtooth:version,
 // sawtooth:commit (the build's commit, "5ed27d2" or "5ed27d2-dirty", as saw::buildCommitLabel() in
-// app/provenance.h), sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
+// app/run/provenance.h), sawtooth:time (simulated time [s], "%.6g"; omitted when time is NaN).
 TextChunks provenanceChunks(const std::string& title, const std::string& sceneHash, double time);
 
 }  // namespace saw

@@ -123,8 +123,8 @@ struct Solver {
 };
 
 enum class TrajectoryFormat {
-  Vtk,         // VTK XML PolyData per frame + .pvd collections, for ParaView (app/trajectory_vtk.h)
-  LammpsDump,  // LAMMPS text dump per frame, for OVITO and LAMMPS read_dump (app/trajectory_dump.h)
+  Vtk,         // VTK XML PolyData per frame + .pvd collections, for ParaView (app/trajectory/trajectory_vtk.h)
+  LammpsDump,  // LAMMPS text dump per frame, for OVITO and LAMMPS read_dump (app/trajectory/trajectory_dump.h)
 };
 
 // Per-bead trajectory frames at t_k = k every (k = 0, 1, ... while t_k <= duration; none while settling).
@@ -159,7 +159,7 @@ struct Output {
   Trajectory trajectory;
 };
 
-// A run that starts from given beads instead of the seeded random lattice (app/initial_state.h reads
+// A run that starts from given beads instead of the seeded random lattice (app/run/initial_state.h reads
 // the file). The solver sees only the beads; the file's format and its type table stay in the app.
 enum class InitialFormat { Auto, ParticleCsv, LammpsData };
 

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string>
 
-#include "app/command_usage.h"
-#include "app/provenance.h"
-#include "app/scene_warnings.h"
+#include "app/cli/command_usage.h"
+#include "app/run/provenance.h"
+#include "app/scene/scene_warnings.h"
 #include "sim/scene.h"
 
 namespace saw {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/enum_names.h"
-#include "app/scene_reader.h"
+#include "app/scene/enum_names.h"
+#include "app/scene/scene_reader.h"
 
 namespace saw {
 namespace {

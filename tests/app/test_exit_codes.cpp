@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/json_file.h"
+#include "app/run/json_file.h"
 #include "render/png_io.h"
 
 namespace fs = std::filesystem;

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "app/figures_compose.h"
-#include "app/figures_plan.h"
-#include "app/figures_report.h"
+#include "app/studies/figures_compose.h"
+#include "app/studies/figures_plan.h"
+#include "app/studies/figures_report.h"
 
 namespace saw {
 namespace {

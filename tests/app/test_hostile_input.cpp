@@ -12,13 +12,13 @@
 
 #include <sys/wait.h>
 
-#include "app/bench_command.h"
-#include "app/run_command.h"
-#include "app/scene_input.h"
-#include "app/scene_limits.h"
-#include "app/scene_reader.h"
-#include "app/sweep_spec.h"
-#include "app/usage_error.h"
+#include "app/tools/bench_command.h"
+#include "app/run/run_command.h"
+#include "app/scene/scene_input.h"
+#include "app/scene/scene_limits.h"
+#include "app/scene/scene_reader.h"
+#include "app/studies/sweep_spec.h"
+#include "app/cli/usage_error.h"
 #include "sim/sim_error.h"
 
 namespace saw {

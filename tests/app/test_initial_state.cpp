@@ -8,11 +8,11 @@
 #include <fstream>
 #include <map>
 
-#include "app/initial_state.h"
-#include "app/output_files.h"
-#include "app/particle_csv.h"
-#include "app/scene_error.h"
-#include "app/scene_reader.h"
+#include "app/run/initial_state.h"
+#include "app/run/output_files.h"
+#include "app/run/particle_csv.h"
+#include "app/scene/scene_error.h"
+#include "app/scene/scene_reader.h"
 #include "sim/world.h"
 
 namespace saw {

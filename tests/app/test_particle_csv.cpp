@@ -1,4 +1,4 @@
-// The particle state file (app/particle_csv.h): an exact round trip of random doubles, files without
+// The particle state file (app/run/particle_csv.h): an exact round trip of random doubles, files without
 // the appended columns, every rejection with its file, line, column, expected and found, and
 // particlesCsv of a real World read back.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <random>
 
-#include "app/output_files.h"
-#include "app/particle_csv.h"
+#include "app/run/output_files.h"
+#include "app/run/particle_csv.h"
 #include "sim/world.h"
 
 namespace saw {

@@ -1,12 +1,12 @@
-// run.json (app/run_report.cpp, written through nlohmann-json): the contract keys at every level, in
+// run.json (app/run/run_report.cpp, written through nlohmann-json): the contract keys at every level, in
 // their order, with the values of the world they describe; numbers at 10 significant digits, NaN as null.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "app/output_files.h"
-#include "app/run_report.h"
-#include "app/scene_reader.h"
+#include "app/run/output_files.h"
+#include "app/run/run_report.h"
+#include "app/scene/scene_reader.h"
 #include "sim/hash.h"
 #include "sim/world.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scene_reader.h"
+#include "app/scene/scene_reader.h"
 
 namespace saw {
 namespace {

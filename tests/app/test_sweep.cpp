@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/scene_error.h"
-#include "app/sweep_aggregate.h"
-#include "app/sweep_plan.h"
-#include "app/sweep_runner.h"
-#include "app/sweep_spec.h"
+#include "app/scene/scene_error.h"
+#include "app/studies/sweep_aggregate.h"
+#include "app/studies/sweep_plan.h"
+#include "app/studies/sweep_runner.h"
+#include "app/studies/sweep_spec.h"
 
 namespace fs = std::filesystem;
 

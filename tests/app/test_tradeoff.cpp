@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <set>
 
-#include "app/enum_names.h"
-#include "app/tradeoff_cache.h"
-#include "app/tradeoff_command.h"
-#include "app/tradeoff_grid.h"
-#include "app/tradeoff_measure.h"
-#include "app/tradeoff_report.h"
-#include "app/usage_error.h"
+#include "app/scene/enum_names.h"
+#include "app/studies/tradeoff_cache.h"
+#include "app/studies/tradeoff_command.h"
+#include "app/studies/tradeoff_grid.h"
+#include "app/studies/tradeoff_measure.h"
+#include "app/studies/tradeoff_report.h"
+#include "app/cli/usage_error.h"
 #include "sim/contact_params.h"
 
 namespace saw {

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "app/run_observer.h"
-#include "app/trajectory_dump.h"
-#include "app/trajectory_observers.h"
+#include "app/run/run_observer.h"
+#include "app/trajectory/trajectory_dump.h"
+#include "app/trajectory/trajectory_observers.h"
 #include "sim/drive.h"
 #include "sim/world.h"
 

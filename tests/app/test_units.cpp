@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/units.h"
+#include "app/scene/units.h"
 
 namespace saw {
 namespace {

@@ -8,11 +8,8 @@ endif()
 
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-file(GLOB FUZZ_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/scene_*.cpp)
-add_library(fuzz_scene_reader STATIC ${FUZZ_SCENE_SOURCES} ${CMAKE_SOURCE_DIR}/app/units.cpp
-            ${CMAKE_SOURCE_DIR}/app/enum_names.cpp ${CMAKE_SOURCE_DIR}/app/nearest_word.cpp
-            ${CMAKE_SOURCE_DIR}/app/interval_times.cpp
-            ${CMAKE_SOURCE_DIR}/sim/scene.cpp)
+file(GLOB FUZZ_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/scene/*.cpp)
+add_library(fuzz_scene_reader STATIC ${FUZZ_SCENE_SOURCES} ${CMAKE_SOURCE_DIR}/sim/scene.cpp)
 target_include_directories(fuzz_scene_reader PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(fuzz_scene_reader PUBLIC yaml-cpp Eigen3::Eigen)
 target_compile_definitions(fuzz_scene_reader PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSION}")

@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "app/scene_reader.h"
+#include "app/scene/scene_reader.h"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/particle_state_io.h"
+#include "app/run/particle_state_io.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
 #include "render/particle_state.h"

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/figures_compose.h"
+#include "app/studies/figures_compose.h"
 #include "render/frame_annotations.h"
 #include "render/panel.h"
 #include "render/plot_backend.h"

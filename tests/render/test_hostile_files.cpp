@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "app/particle_state_io.h"
-#include "app/render_commands.h"
-#include "app/usage_error.h"
+#include "app/run/particle_state_io.h"
+#include "app/tools/render_commands.h"
+#include "app/cli/usage_error.h"
 #include "render/plots.h"
 #include "render/png_io.h"
 #include "render/series_table.h"

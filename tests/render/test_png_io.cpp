@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/provenance.h"
+#include "app/run/provenance.h"
 #include "render/png_io.h"
 
 namespace saw {

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/particle_csv.h"
-#include "app/render_commands.h"
-#include "app/scene_error.h"
-#include "app/usage_error.h"
+#include "app/run/particle_csv.h"
+#include "app/tools/render_commands.h"
+#include "app/scene/scene_error.h"
+#include "app/cli/usage_error.h"
 #include "render_fixtures.h"
 
 namespace saw {

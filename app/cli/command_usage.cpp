@@ -1,0 +1,188 @@
+#include "app/cli/command_usage.h"
+
+#include <cstdio>
+
+#include "app/scene/nearest_word.h"
+
+namespace saw {
+
+namespace {
+
+const std::vector<CommandUsage> kCommands = {
+    {"run", "sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet] [--force]\n"
+            "       sawtooth run SCENE.yaml --resume DIR | --extend DURATION DIR | --out DIR --continue",
+     "  Simulates one scene and writes series.csv, run.json, particle states, checkpoint.bin and, unless\n"
+     "  --no-render, movie.mp4, snapshots and plots.\n"
+     "  --out DIR              output folder (default: the scene's output.dir, else outputs/<scene name>/)\n"
+     "  --force                replace the run files a folder holds (otherwise such a folder is refused)\n"
+     "  --resume DIR           continue the interrupted run in DIR from its checkpoint, to its end\n"
+     "  --extend DURATION DIR  continue the finished run in DIR for DURATION more (e.g. 30s), appending\n"
+     "  --continue             with --out DIR: resume DIR if it holds an unfinished run of this scene,\n"
+     "                         else start afresh there (for job scripts: resubmitting is safe)\n"
+     "  --set key.path=value   override one scene key, validated like the file; repeatable, e.g.\n"
+     "                         --set solver.dt=2e-6 --set \"drive.frequency=10 Hz\" --set species[1].restitution=0.9\n"
+     "  --no-render            no movie, snapshots or plots (output.render: false)\n"
+     "  --quiet                only warnings and errors on stderr\n"},
+    {"check", "sawtooth check SCENE.yaml [--set key.path=value]...",
+     "  Validates the scene and prints what a run would face: the contact time and steps per collision\n"
+     "  of every contact type, Gamma, the bead count, warnings, and a run time estimated from a short\n"
+     "  timed burst of the scene's own steps. Exit 2 when the scene is invalid or a run would be refused.\n"
+     "  --set key.path=value   override one scene key, as for run; repeatable\n"},
+    {"sweep",
+     "sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
+     "    [--aggregate-only] [--quick] [--quiet] [--set key.path=value]...",
+     "  Runs the scene's top-level 'sweep:' block as parallel, resumable runs, e.g.\n"
+     "    sweep: {vary: {container.asymmetry: [0, 0.25, 0.5]}, seeds: 3, average_from: 5 s}\n"
+     "  (seeds: a list, or a count N for 1..N; linked keys: NAME: {keys: [k1, k2], values: [...]};\n"
+     "  species[*] stands for every species; quick: {...} overrides for --quick; set: [k=v] for all runs).\n"
+     "  Runs go to DIR/<key=value>_seed<s>; finished runs are reused; DIR/aggregate.csv collects <q>_t over\n"
+     "  [average_from, end], final q, dx_cm, q_exit and run time.\n"
+     "  --jobs N               runs at once (default: the number of cores)\n"
+     "  --out DIR              sweep folder (default outputs/<scene file name>-sweep)\n"
+     "  --slurm FILE           write a Slurm array job for the runs instead of running them\n"
+     "  --parallel FILE        write a GNU parallel job list for the runs instead of running them\n"
+     "  --dry-run              print each run's command line (finished ones marked) and run nothing\n"
+     "  --aggregate-only       run nothing; write aggregate.csv from the run folders as they are\n"
+     "  --quick                apply the sweep block's quick: overrides (a smoke version)\n"
+     "  --quiet                no per-run progress lines\n"
+     "  --set key.path=value   override one scene key in every run; repeatable\n"},
+    {"figures",
+     "sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
+     "    [--compose-only]",
+     "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ...\n"
+     "  fig8.png, fig2b.mp4, fig2c.mp4, fig8.mp4 and the reproduction report.\n"
+     "  --quick                a < 10 minute smoke version at the fast setting; its verdicts are not evidence\n"
+     "  --only LIST            only these figures, comma-separated (fig2 ... fig8)\n"
+     "  --jobs N               runs at once (default: the number of cores)\n"
+     "  --out DIR              output folder (default outputs/paper, with --quick outputs/paper-quick)\n"
+     "  --report FILE          the report (default REPRODUCTION.md for a full run of every figure,\n"
+     "                         else DIR/REPRODUCTION.md)\n"
+     "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"
+     "  --compose-only         run nothing; redraw the figures and the report from the run folders\n"},
+    {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]",
+     "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"
+     "  stiffness cap) against a converged reference; writes DIR/tradeoff.csv, tradeoff.md, pareto.png and\n"
+     "  the cell cache DIR/cells/. Without SCENE.yaml the base is the paper's materials in a 6-tooth cell.\n"
+     "  --quick                a < 2 minute smoke version (40 beads, 0.03 s, five candidates)\n"
+     "  --out DIR              output folder (default outputs/tradeoff, with --quick outputs/tradeoff_quick)\n"
+     "  --resume               reuse the cells already measured in DIR/cells/\n"},
+    {"bench",
+     "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar]\n"
+     "    [--sizes 500,1000,2000,4000]",
+     "  Particle-steps per second (per wall second and per CPU second) and the share of each stage on\n"
+     "  the LIGGGHTS peer scene (10 teeth, 43 cm, 6.6 mm gap, half steel / half plastic, dt = 1e-5 s).\n"
+     "  --json                 one JSON object per size instead of the table\n"
+     "  --threads N            solver threads (default 1)\n"
+     "  --steps S              measured steps per size (default 10000)\n"
+     "  --integrator NAME      verlet (default) or gear5\n"
+     "  --planar               the planar model (no plate contacts, no z integration)\n"
+     "  --sizes LIST           bead counts, comma-separated (default 500,1000,2000,4000)\n"},
+    {"bench-render", "sawtooth bench-render [--json]",
+     "  Frames per second of rendering alone and of rendering + H.264 encoding at 1280 x 720 for 500,\n"
+     "  2000 and 8000 beads, and the cost of each supersampling factor.\n"
+     "  --json                 JSON instead of the table\n"},
+    {"render",
+     "sawtooth render STATE.csv --scene SCENE.yaml --out FILE.png [--width W] [--height H]\n"
+     "    [--frame lab|container] [--time T] [--supersample N] [--no-caption] [--set key.path=value]...",
+     "  Draws a saved particles_*.csv without simulating.\n"
+     "  --scene SCENE.yaml     the scene the state belongs to (required)\n"
+     "  --out FILE.png         the picture (required)\n"
+     "  --width W, --height H  picture size in pixels (default: the scene's output settings)\n"
+     "  --frame lab|container  lab (default: the container displaced by X(t)) or the container frame\n"
+     "  --time T               simulated time [s] for the gates and X(t) (default: the t in\n"
+     "                         particles_<t>.csv, else 0)\n"
+     "  --supersample N        draw at N x the size and filter down, for anti-aliasing (default 2)\n"
+     "  --no-caption           no captions (time, scene) on the picture\n"
+     "  --set key.path=value   override one scene key; repeatable\n"},
+    {"plot",
+     "sawtooth plot SERIES.csv [MORE.csv]... --y COLUMN --out FILE.png|.svg|.pdf [--x COLUMN] [--err COLUMN]\n"
+     "    [--labels a,b,...] [--title T]",
+     "  Any series.csv column against another, several runs overlaid; or a sweep's aggregate.csv: --y any of\n"
+     "  its columns against --x (default: the swept parameter), mean +- standard deviation over the seeds of\n"
+     "  the completed runs, one curve per file (aggregate and series files cannot be mixed).\n"
+     "  --y COLUMN             the column to plot (required)\n"
+     "  --out FILE             the plot; PNG, SVG or PDF by extension (required)\n"
+     "  --x COLUMN             the abscissa (default t)\n"
+     "  --err COLUMN           +- error bar sizes from this column (sweep tables)\n"
+     "  --labels a,b,...       one legend label per file\n"
+     "  --title T              plot title\n"},
+    {"panel",
+     "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]\n"
+     "    [--labels \"a;b;...\" | --label A --label B ...]",
+     "  A grid of images (snapshots of Fig. 2, Fig. 5).\n"
+     "  --out FILE.png         the panel (required)\n"
+     "  --cols N               images per row (default 3)\n"
+     "  --letters              panel letters (a), (b), ...\n"
+     "  --gap PIXELS           space between and around the images, 0..1000 (default 8)\n"
+     "  --labels \"a;b;...\"     one label per image, in a band above it (separated by ';')\n"
+     "  --label TEXT           the next image's label; repeatable (instead of --labels)\n"},
+    {"compare", "sawtooth compare A.png B.png [--tolerance N] [--threshold T] [--diff DIFF.png]",
+     "  Visual regression of two images. Exit 0 when they match, 1 when they differ beyond the tolerance.\n"
+     "  --tolerance N          pixels allowed to differ (default 8)\n"
+     "  --threshold T          per-channel difference, 0..255, that makes a pixel differ (default 48)\n"
+     "  --diff DIFF.png        write an image of the differing pixels\n"},
+};
+
+std::vector<std::string> commandNames() {
+  std::vector<std::string> names;
+  for (const CommandUsage& c : kCommands) names.emplace_back(c.name);
+  return names;
+}
+
+}  // namespace
+
+const std::vector<CommandUsage>& commandUsages() { return kCommands; }
+
+const CommandUsage* findCommandUsage(const std::string& name) {
+  for (const CommandUsage& c : kCommands)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+std::string usageText(const std::string& command) {
+  const CommandUsage* c = findCommandUsage(command);
+  if (!c) return {};
+  return std::string("usage: ") + c->synopsis + "\n" + c->details;
+}
+
+int printUsage(const std::string& command) {
+  std::printf("%s", usageText(command).c_str());
+  return 0;
+}
+
+int usageError(const std::string& command, const std::string& why) {
+  std::fprintf(stderr, "sawtooth %s: %s\n\n%s", command.c_str(), why.c_str(), usageText(command).c_str());
+  return 2;
+}
+
+std::string topLevelHelp() {
+  std::string s = "sawtooth " SAWTOOTH_VERSION
+                  " - DEM of steel/plastic beads in a shaken sawtooth Hele-Shaw cell\n\nusage:\n";
+  for (const CommandUsage& c : kCommands) {
+    s += "  ";
+    // Continuation lines of a synopsis are indented under the command.
+    for (const char* p = c.synopsis; *p; ++p) s += *p == '\n' ? std::string("\n  ") : std::string(1, *p);
+    s += "\n";
+  }
+  s += "  sawtooth COMMAND --help | sawtooth help COMMAND   the full usage of one command\n"
+       "  sawtooth --help | --version\n"
+       "\n"
+       "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 4 an output cannot be\n"
+       "written, 70 internal error, 130/143 interrupted (docs/EXIT_CODES.md)\n"
+       "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
+       "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n"
+       "model reference: docs/MODEL.md\n";
+  return s;
+}
+
+std::string unknownCommandMessage(const std::string& word) {
+  const std::vector<std::string> names = commandNames();
+  const std::string near = nearestWord(word, names);
+  std::string s = "unknown command '" + word + "'";
+  if (!near.empty()) return s + "; did you mean '" + near + "'?";
+  s += "; the commands are";
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : " ") + names[i];
+  return s;
+}
+
+}  // namespace saw

@@ -1,0 +1,304 @@
+#include "app/run/run_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "app/run/checkpoint_file.h"
+#include "app/cli/cli_args.h"
+#include "app/cli/command_usage.h"
+#include "app/run/initial_state.h"
+#include "app/run/movie_observer.h"
+#include "app/run/output_files.h"
+#include "app/run/run_folder.h"
+#include "app/run/run_loop.h"
+#include "app/run/run_report.h"
+#include "app/scene/scene_error.h"
+#include "app/scene/scene_reader.h"
+#include "app/scene/scene_warnings.h"
+#include "app/run/series_observer.h"
+#include "app/run/snapshot_observer.h"
+#include "app/trajectory/trajectory_observers.h"
+#include "app/scene/units.h"
+#include "render/run_renderer.h"
+#include "sim/sim_error.h"
+#include "sim/sim_state.h"
+#include "sim/world.h"
+
+namespace saw {
+namespace {
+
+
+// What the user asked for: a fresh run, or one that continues from the folder's checkpoint.
+enum class Mode { Fresh, Resume, Extend };
+
+struct RunRequest {
+  Mode mode = Mode::Fresh;
+  std::string scenePath, outDir;
+  std::vector<std::string> sets;
+  Real extendBy = 0;
+  bool noRender = false, quiet = false, force = false;
+  bool continueIfPossible = false;  // --continue: what a job script needs, so that resubmitting is safe
+};
+
+LogSink stderrSink(bool quiet) {
+  return [quiet](LogLevel level, std::string_view msg) {
+    if (quiet && level == LogLevel::Info) return;
+    const char* tag = level == LogLevel::Error ? "error: " : level == LogLevel::Warning ? "warning: " : "";
+    std::fprintf(stderr, "%s%.*s\n", tag, static_cast<int>(msg.size()), msg.data());
+  };
+}
+
+// --extend takes two values (DURATION DIR), which the generic splitter does not express: take them out
+// first.
+RunRequest parseRequest(std::vector<std::string> raw) {
+  RunRequest r;
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    if (raw[k] != "--extend") continue;
+    if (k + 2 >= raw.size()) throw std::invalid_argument("--extend needs a duration and a run folder (--extend 30s DIR)");
+    try {
+      r.extendBy = parseQuantity(raw[k + 1], Quantity::Time);
+    } catch (const QuantityError& e) {
+      throw std::invalid_argument(std::string("--extend: ") + e.what());
+    }
+    if (!(r.extendBy > 0)) throw std::invalid_argument("--extend: the duration must be > 0, found '" + raw[k + 1] + "'");
+    r.outDir = raw[k + 2];
+    r.mode = Mode::Extend;
+    raw.erase(raw.begin() + static_cast<long>(k), raw.begin() + static_cast<long>(k) + 3);
+    break;
+  }
+  const CliArgs args = parseCliArgs(raw, {"--out", "--set", "--resume"}, {"--no-render", "--quiet", "--force", "--continue"});
+  if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
+  r.scenePath = args.positional[0];
+  r.sets = args.all("--set");
+  r.noRender = args.has("--no-render");
+  r.quiet = args.has("--quiet");
+  r.force = args.has("--force");
+  r.continueIfPossible = args.has("--continue");
+  const bool resume = !args.all("--resume").empty();
+  if (resume && r.mode == Mode::Extend) throw std::invalid_argument("--resume and --extend exclude each other");
+  if (resume) {
+    r.mode = Mode::Resume;
+    r.outDir = args.value("--resume", "");
+  }
+  if (r.mode != Mode::Fresh && (!args.all("--out").empty() || r.force || r.continueIfPossible))
+    throw std::invalid_argument("--resume and --extend take the run folder; --out and --force do not apply");
+  if (r.mode == Mode::Fresh) r.outDir = args.value("--out", "");
+  if (r.continueIfPossible && r.outDir.empty()) throw std::invalid_argument("--continue needs --out DIR");
+  return r;
+}
+
+// The hash a checkpoint is matched by: the resolved scene without the keys that may change between a
+// run and its continuation (its duration, for --extend, and the snapshot times that follow from it;
+// the checkpoint interval).
+std::string checkpointSceneHash(const Scene& scene) {
+  Scene s = scene;
+  s.solver.duration = 0;
+  s.output.checkpointInterval = 0;
+  s.output.snapshots.clear();  // follows the duration (`end`, `every`); SnapshotObserver resumes by time
+  return sceneHashHex(resolvedSceneJson(s));
+}
+
+// The checkpoint that --resume / --extend continue from, checked against the scene and the request.
+Checkpoint continuation(const RunRequest& req, Scene& scene) {
+  const std::string path = req.outDir + "/checkpoint.bin";
+  if (!std::filesystem::exists(path))
+    throw CheckpointError(req.outDir + " holds no checkpoint.bin to continue from; start the run with --out " +
+                          req.outDir + " (and --force if the folder holds an older run)");
+  Checkpoint c = readCheckpoint(path);
+  if (c.sceneHash != checkpointSceneHash(scene))
+    throw CheckpointError(path + " is the checkpoint of another scene or other settings (scene hash " + c.sceneHash +
+                          ", this scene and its --set options give " + checkpointSceneHash(scene) +
+                          "): continue it with the scene file and --set options it was started with");
+  if (c.status == "aborted")
+    throw CheckpointError(path + " holds the state at a numerical abort (kept for a post-mortem), which would only "
+                          "abort again: change the settings the abort message names and start again with --force");
+  if (req.mode == Mode::Resume && c.status == "completed")
+    throw CheckpointError(req.outDir + " holds a completed run: continue it for longer with --extend DURATION " +
+                          req.outDir);
+  if (req.mode == Mode::Extend && c.status != "completed")
+    throw CheckpointError(req.outDir + " holds an unfinished run (" + c.status + "): finish it first with --resume " +
+                          req.outDir);
+  scene.solver.duration = req.mode == Mode::Extend ? c.duration + req.extendBy : c.duration;
+  return c;
+}
+
+// --continue: resume the folder's checkpoint when it is an unfinished run of this very scene; otherwise
+// (none, another scene, a finished or aborted run) start afresh, replacing the folder's run files.
+void chooseContinuation(RunRequest& req, const Scene& scene, const LogSink& log) {
+  if (std::filesystem::exists(req.outDir + "/checkpoint.bin")) {
+    RunRequest resume = req;
+    resume.mode = Mode::Resume;
+    try {
+      Scene probe = scene;
+      continuation(resume, probe);
+      req.mode = Mode::Resume;
+      log(LogLevel::Info, "continuing the run in " + req.outDir + " from its checkpoint");
+      return;
+    } catch (const CheckpointError& e) {
+      log(LogLevel::Info, std::string("starting afresh: ") + e.what());
+    }
+  }
+  req.force = true;
+}
+
+// A fresh run into a folder that holds another run's outputs would leave a mix of both.
+void claimFolder(const RunRequest& req, const std::string& outDir) {
+  const std::vector<std::string> files = runFilesIn(outDir);
+  if (files.empty()) return;
+  if (req.force) {
+    clearRunFiles(outDir);
+    return;
+  }
+  std::string list;
+  for (std::size_t k = 0; k < files.size() && k < 4; ++k) list += (k ? ", " : "") + files[k];
+  if (files.size() > 4) list += ", ...";
+  throw RunFolderError(outDir + " holds the outputs of another run (" + list + "): continue it with --resume " + outDir +
+                       " (or --extend DURATION " + outDir + "), replace it with --force, or choose another --out");
+}
+
+int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world) {
+  std::fprintf(stderr,
+               "error: %s: refusing to run: %s. Below %.0f steps per collision both integrators create "
+               "energy (docs/MODEL.md §2.3); set solver.allow_unresolved: true to run anyway.\n",
+               scenePath.c_str(), world.stability().describeWorst(scene.solver.dt).c_str(), kRefuseStepsPerCollision);
+  return 2;
+}
+
+int exitCodeOf(const RunOutcome& o, bool aborted) {
+  if (aborted) return 3;
+  return o.signal ? 128 + o.signal : 0;
+}
+
+
+// Stage 1: the scene and the world it starts from (fresh, or the folder's checkpoint). Everything is
+// validated before anything is written: bad input leaves no output folder behind. Throws on bad input.
+std::optional<Checkpoint> prepareWorld(RunRequest& req, const LogSink& log, Scene& scene,
+                                       std::unique_ptr<World>& world) {
+  scene = readScene(req.scenePath, req.sets);
+  if (req.noRender) scene.output.render = false;
+  if (req.continueIfPossible) chooseContinuation(req, scene, log);
+  if (req.mode == Mode::Fresh) {
+    world = makeInitialWorld(scene, log);
+    return std::nullopt;
+  }
+  Checkpoint resumed = continuation(req, scene);
+  if (resumed.build != programBuild())
+    log(LogLevel::Warning, "the checkpoint was written by " + resumed.build + ", this is " + programBuild() +
+                               ": the continuation is valid but not bit-identical to an uninterrupted run");
+  world = std::make_unique<World>(scene, deserializeState(resumed.state), log);
+  return resumed;
+}
+
+// Each output continues from the progress the checkpoint saved for it.
+void restoreOutputs(const std::vector<RunObserver*>& observers, const RunProgress& progress) {
+  for (RunObserver* o : observers) {
+    const auto it = progress.outputs.find(std::string(o->name()));
+    if (it != progress.outputs.end()) o->restore(it->second);
+  }
+}
+
+RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, bool quiet) {
+  RunLoopSettings settings;
+  settings.duration = scene.solver.duration;
+  settings.sampleInterval = scene.output.sampleInterval;
+  settings.checkpointInterval = scene.output.checkpointInterval;
+  settings.checkpointPath = outDir + "/checkpoint.bin";
+  settings.sceneHash = checkpointSceneHash(scene);
+  settings.progressLines = !quiet;
+  return settings;
+}
+
+// The last stage: run.json and the one-line verdict on stderr.
+void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir) {
+  writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+  const World& world = *rep.world;
+  if (world.aborted()) {
+    std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
+                 req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
+  } else if (!req.quiet) {
+    std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", rep.scene->name.c_str(),
+                 rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+  }
+}
+
+}  // namespace
+
+int runRunCommand(const std::vector<std::string>& rawArgs) {
+  RunRequest req;
+  try {
+    req = parseRequest(rawArgs);
+  } catch (const std::exception& e) {
+    return usageError("run", e.what());
+  }
+  const LogSink log = stderrSink(req.quiet);
+  Scene scene;
+  std::unique_ptr<World> world;
+  std::optional<Checkpoint> resumed;
+  try {
+    resumed = prepareWorld(req, log, scene, world);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const SimError& e) {
+    std::fprintf(stderr, "error: %s: %s\n", req.scenePath.c_str(), e.what());
+    return 2;
+  }
+  if (world->stability().refuse() && !scene.solver.allowUnresolved) return refuseUnresolved(req.scenePath, scene, *world);
+  if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
+  for (const std::string& w : sceneWarnings(scene)) log(LogLevel::Warning, w);
+
+  // Stage 2: the folder, owned for the run's lifetime.
+  const std::string outDir =
+      !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
+  std::unique_ptr<RunFolderLock> lock;
+  try {
+    lock = std::make_unique<RunFolderLock>(outDir);
+    if (req.mode == Mode::Fresh) claimFolder(req, outDir);
+  } catch (const RunFolderError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  const std::string resolved = resolvedSceneJson(scene);
+  const std::string hash = sceneHashHex(resolved);
+  if (!req.quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
+
+  // Stage 3: the outputs, as observers of the run loop's schedule.
+  installRunSignalHandlers();
+  RunRenderer renderer(scene, outDir, hash, [&](const std::string& m) { log(LogLevel::Info, m); });
+  SeriesObserver series(outDir);
+  SnapshotObserver snapshots(outDir, scene.output.snapshots, scene.solver.dt, &renderer);
+  MovieObserver movie(renderer);
+  const std::vector<std::unique_ptr<RunObserver>> trajectory = makeTrajectoryObservers(scene, outDir);
+  std::vector<RunObserver*> observers{&series, &snapshots, &movie};
+  for (const auto& o : trajectory) observers.push_back(o.get());
+  RunProgress progress;
+  if (resumed) {
+    progress = resumed->progress;
+    ++progress.resumes;
+    try {
+      restoreOutputs(observers, progress);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s/checkpoint.bin: the outputs' progress does not fit this scene: %s\n",
+                   outDir.c_str(), e.what());
+      return 2;
+    }
+  }
+
+  // Stage 4: the run, then its report.
+  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, req.quiet), log);
+  const RunOutcome out = loop.run();
+  const int code = exitCodeOf(out, world->aborted());
+  const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
+                            out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
+                            out.checkpointSeconds, loop.progress().resumes};
+  reportRun(rep, req, outDir);
+  return code;
+}
+
+}  // namespace saw

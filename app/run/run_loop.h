@@ -1,0 +1,72 @@
+// The schedule of a run. The loop advances the world to the earliest time anything is due — a sample,
+// an observer's next time, the end — lets every observer look at the state, and writes a checkpoint
+// every checkpoint interval of wall time, at SIGINT / SIGTERM / SIGHUP, at a numerical abort (for a
+// post-mortem) and at the end (for --extend). It never writes an output file itself.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/run/checkpoint_file.h"
+#include "app/run/run_observer.h"
+#include "sim/log_sink.h"
+
+namespace saw {
+
+class World;
+
+struct RunLoopSettings {
+  Real duration = 0;                 // run until this simulated time [s]
+  Real sampleInterval = 0.01;        // series rows [s]
+  double checkpointInterval = 60;    // wall seconds between periodic checkpoints; 0: none
+  std::string checkpointPath;        // empty: no checkpoints
+  std::string sceneHash;             // recorded in every checkpoint
+  bool progressLines = true;         // a progress line to stderr every few seconds
+};
+
+struct RunOutcome {
+  std::string status;                // completed | interrupted | aborted
+  int signal = 0;                    // the signal that stopped the run, 0 if none
+  double wallSeconds = 0, settleWallSeconds = 0;  // including earlier processes of a resumed run
+  long settleSteps = 0;
+  int checkpoints = 0;               // written by this process
+  double checkpointSeconds = 0;      // wall time they took
+};
+
+class RunLoop {
+ public:
+  // progress: fresh, or from a checkpoint (then every observer has been restored from it).
+  RunLoop(World& world, std::vector<RunObserver*> observers, RunProgress progress, RunLoopSettings settings,
+          LogSink log);
+  RunOutcome run();
+  const RunProgress& progress() const { return progress_; }
+
+ private:
+  void settle();
+  void drive();
+  Real nextTarget() const;
+  void serveObservers();
+  void checkpoint(const char* status);
+  void maybeCheckpoint();
+  void printProgress();
+  double wallSoFar() const;
+  bool stopRequested() const;
+
+  World& world_;
+  std::vector<RunObserver*> observers_;
+  RunProgress progress_;
+  RunLoopSettings settings_;
+  LogSink log_;
+  RunOutcome outcome_;
+  double startWall_ = 0, lastCheckpointWall_ = 0, lastProgressWall_ = 0, settledWall_ = 0;
+  long settledSteps_ = 0;
+  Real settledTime_ = 0;   // simulated time at which this process began driving
+};
+
+// Installs the handlers that turn SIGINT, SIGTERM and SIGHUP into a clean stop of a running loop, and
+// ignores SIGPIPE (a closed stderr must not kill a run before its outputs are finished).
+void installRunSignalHandlers();
+// The signal received since installRunSignalHandlers, 0 if none.
+int receivedRunSignal();
+
+}  // namespace saw

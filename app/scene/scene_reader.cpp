@@ -1,0 +1,389 @@
+// The scene reader's driver: files and includes, --set overrides, provenance, and the checks that
+// involve more than one value. The per-section conversions are in scene_reader_fields.cpp.
+#include "app/scene/scene_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "app/scene/scene_input.h"
+#include "app/scene/scene_limits.h"
+#include "app/scene/scene_reader_internal.h"
+
+namespace saw {
+
+namespace detail {
+
+namespace {
+
+// "sweep" belongs to `sawtooth sweep` (app/studies/sweep_spec.cpp parses and validates it); a single run
+// accepts and ignores it, so one file serves both.
+const std::vector<std::string> kRootKeys = {"name",     "include", "container", "gates",
+                                            "inlet",    "species", "friction",  "drive",
+                                            "model",    "solver",  "output",    "sweep",  "initial_state"};
+
+std::pair<std::string, std::string> orderedPair(const std::string& a, const std::string& b) {
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+std::string trim(const std::string& s) {
+  size_t b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+}  // namespace
+
+SceneBuilder::SceneBuilder(std::string top) : scene(paperDefaultScene()), topName(std::move(top)) {
+  const auto& sp = scene.species;
+  for (size_t i = 0; i < sp.size(); ++i)
+    for (size_t j = i; j < sp.size(); ++j)
+      pairs[orderedPair(sp[i].name, sp[j].name)] = scene.friction.pairDynamic[i][j];
+  for (Real t : scene.output.snapshots) snapshots.push_back({t, false});
+  layer = {topName, false};
+}
+
+Loc SceneBuilder::locOf(const YAML::Node& node, const YAML::Node& fallback) const {
+  Loc l;
+  l.file = layer.name;
+  // An empty value has no useful mark of its own (yaml-cpp puts it after the comment): use its key.
+  const bool own = node.IsDefined() && !node.IsNull() && !node.Mark().is_null();
+  const YAML::Mark mark = own ? node.Mark() : fallback.Mark();
+  if (!layer.isOverride && !mark.is_null()) {
+    l.line = mark.line + 1;
+    l.column = mark.column + 1;
+  }
+  if (node.IsDefined() && node.IsScalar()) l.text = node.Scalar();
+  return l;
+}
+
+void SceneBuilder::record(const std::string& path, const Loc& loc) {
+  Loc l = loc;
+  l.order = ++counter_;
+  where[path] = l;
+}
+
+void SceneBuilder::forget(const std::string& prefix) {
+  for (auto it = where.begin(); it != where.end();) {
+    const std::string& k = it->first;
+    const bool under = k == prefix || (k.size() > prefix.size() && k.compare(0, prefix.size(), prefix) == 0 &&
+                                       (k[prefix.size()] == '[' || k[prefix.size()] == '.'));
+    it = under ? where.erase(it) : std::next(it);
+  }
+}
+
+std::pair<std::string, Loc> SceneBuilder::blame(const std::vector<std::string>& candidates) const {
+  std::pair<std::string, Loc> best{candidates.front(), Loc{topName, 0, 0, {}, 0}};
+  for (const auto& c : candidates)
+    if (auto it = where.find(c); it != where.end() && it->second.order > best.second.order)
+      best = {c, it->second};
+  return best;
+}
+
+void SceneBuilder::fail(const Loc& at, const std::string& path, const std::string& expected,
+                        const std::string& found, const std::string& note) const {
+  throw SceneError(at.file, at.line, at.column, path, expected, found, note);
+}
+
+void SceneBuilder::finalize() {
+  // The mu_d matrix, symmetric and sized to the final species list; unnamed pairs get 0.3.
+  const size_t n = scene.species.size();
+  auto& mu = scene.friction.pairDynamic;
+  mu.assign(n, std::vector<Real>(n, 0.3));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      if (auto it = pairs.find(orderedPair(scene.species[i].name, scene.species[j].name));
+          it != pairs.end())
+        mu[i][j] = it->second;
+  expandSnapshotInterval();
+  scene.output.snapshots.clear();
+  for (const Snapshot& s : snapshots)
+    scene.output.snapshots.push_back(s.end ? scene.solver.duration : s.t);
+  checkFinal();
+}
+
+void SceneBuilder::checkFinal() {
+  const Scene& s = scene;
+  const Container& c = s.container;
+  const auto& sp = s.species;
+  std::vector<std::string> diameters{"species"};
+  for (size_t i = 0; i < sp.size(); ++i) diameters.push_back("species[" + std::to_string(i) + "].diameter");
+  auto with = [](std::vector<std::string> a, std::initializer_list<std::string> b) {
+    a.insert(a.end(), b);
+    return a;
+  };
+  Real dmax = 0, dmin = 1e300;
+  for (const Species& x : sp) dmax = std::max(dmax, x.diameter), dmin = std::min(dmin, x.diameter);
+
+  // Species: names unique (a --set may rename), static >= dynamic friction.
+  for (size_t i = 0; i < sp.size(); ++i) {
+    const std::string p = "species[" + std::to_string(i) + "]";
+    for (size_t j = 0; j < i; ++j)
+      if (sp[j].name == sp[i].name) {
+        auto [path, at] = blame({p + ".name", "species"});
+        fail(at, path, "a name not used by another species", "'" + sp[i].name + "'");
+      }
+    auto coulomb = [&](const char* key, Real mus, Real mud) {
+      if (mus >= mud) return;
+      auto [path, at] = blame({p + "." + key + ".static", p + "." + key + ".dynamic", p});
+      fail(at, path, "static friction >= dynamic friction",
+           "static " + showSi(mus, "") + " < dynamic " + showSi(mud, ""));
+    };
+    coulomb("wall_friction", sp[i].wallStatic, sp[i].wallDynamic);
+    coulomb("plate_friction", sp[i].plateStatic, sp[i].plateDynamic);
+  }
+
+  // Monolayer: the gap must take the largest bead but not two of the smallest side by side.
+  if (c.gap < dmax || c.gap >= 2 * dmin) {
+    auto [path, at] = blame(with(diameters, {"container.gap"}));
+    fail(at, path,
+         "a gap G with largest diameter (" + showMm(dmax) + ") <= G < 2 x smallest diameter (" +
+             showMm(2 * dmin) + "), so that the beads form a monolayer",
+         "G = " + showMm(c.gap));
+  }
+  if (c.height <= c.toothHeight + dmax) {
+    auto [path, at] = blame(with(diameters, {"container.height", "container.tooth_height"}));
+    fail(at, path, "a cell height above the teeth plus one bead (> " + showMm(c.toothHeight + dmax) + ")",
+         "height " + showMm(c.height));
+  }
+
+  // Gates: inside the end wall, above the base, and wide enough for one bead.
+  for (const char* side : {"left", "right"}) {
+    const Gate& g = side[0] == 'l' ? c.left : c.right;
+    if (!g.enabled) continue;
+    const std::string p = std::string("gates.") + side;
+    const Real top = c.height - dmax;
+    if (g.lower < c.toothHeight || g.lower + g.opening > top) {
+      auto [path, at] = blame(with(diameters, {p + ".lower", p + ".opening", "container.tooth_height",
+                                                "container.height"}));
+      fail(at, path,
+           "a gate inside the wall: lower edge >= tooth_height (" + showMm(c.toothHeight) +
+               ") and upper edge <= height - largest diameter (" + showMm(top) + ")",
+           "lower edge " + showMm(g.lower) + ", upper edge " + showMm(g.lower + g.opening));
+    }
+    if (g.opening < dmax) {
+      auto [path, at] = blame(with(diameters, {p + ".opening"}));
+      fail(at, path,
+           "an opening >= the largest bead diameter (" + showMm(dmax) + ") so that beads can pass",
+           "opening " + showMm(g.opening));
+    }
+  }
+
+  // Inlet inside the cell.
+  if (s.inlet.x >= 0 && s.inlet.x > c.length()) {
+    auto [path, at] = blame({"inlet.x", "container.teeth", "container.period"});
+    fail(at, path, "an inlet x within the cell (<= " + showMm(c.length()) + ") or 'middle'",
+         "x = " + showMm(s.inlet.x));
+  }
+  if (s.inlet.y >= 0 && s.inlet.y > c.height) {
+    auto [path, at] = blame({"inlet.y", "container.height"});
+    fail(at, path, "an inlet y within the cell (<= " + showMm(c.height) + ") or 'auto'",
+         "y = " + showMm(s.inlet.y));
+  }
+
+  // Room for the beads: monolayer packing at most 0.80 of the area above the mean base height.
+  Real beadArea = 0;
+  long long beads = 0;
+  for (const Species& x : sp) {
+    beadArea += x.count * std::numbers::pi * x.diameter * x.diameter / 4;
+    beads += x.count;
+  }
+  const Real usable = c.length() * (c.height - c.toothHeight / 2);
+  if (beadArea > 0.80 * usable) {
+    std::vector<std::string> cands{"species", "container.height", "container.teeth",
+                                   "container.period", "container.tooth_height"};
+    for (size_t i = 0; i < sp.size(); ++i) cands.push_back("species[" + std::to_string(i) + "].count");
+    auto [path, at] = blame(with(cands, {}));
+    fail(at, path,
+         "beads covering at most 0.80 of the usable area " + showSi(c.length(), "m") + " x (" +
+             showSi(c.height, "m") + " - tooth_height/2) = " + showSi(usable, "m^2") +
+             ", i.e. " + showSi(0.80 * usable, "m^2") + " (monolayer packing bound)",
+         std::to_string(beads) + " beads covering " + showSi(beadArea, "m^2") +
+             " (sum of count x pi d^2/4)");
+  }
+
+  // Output size and snapshot times.
+  if (s.solver.duration / s.output.sampleInterval > 1e7) {
+    auto [path, at] = blame({"output.sample_interval", "solver.duration"});
+    fail(at, path, "at most 1e7 series rows (duration / sample_interval)",
+         showSi(s.solver.duration / s.output.sampleInterval, "rows"));
+  }
+  for (size_t i = 0; i < s.output.snapshots.size(); ++i) {
+    const Real t = s.output.snapshots[i];
+    if (t < 0 || t > s.solver.duration) {
+      auto [path, at] = blame({"output.snapshots[" + std::to_string(i) + "]", "output.snapshots",
+                               "solver.duration"});
+      fail(at, path, "a snapshot time in [0, duration = " + showSi(s.solver.duration, "s") + "]",
+           showSi(t, "s"));
+    }
+  }
+  checkTrajectory();
+}
+
+namespace {
+
+// Reads one scene document (and, first, what it includes) into the builder.
+class Loader {
+ public:
+  explicit Loader(SceneBuilder& b) : b_(b) {}
+
+  void loadText(const std::string& text, const std::string& display, bool top) {
+    b_.layer = {display, false};
+    YAML::Node root;
+    try {
+      checkYamlSize(text, display);
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw SceneError(display, e.mark.line + 1, e.mark.column + 1, "", "valid YAML",
+                       "a syntax error", e.msg);
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file overlays nothing
+    MapReader m(b_, root, "", kRootKeys);
+    if (top && !m.has("name"))
+      b_.fail(Loc{display, 1, 1, {}, 0}, "name", "a scene name", "nothing",
+              "every scene file needs 'name:' (it names the output folder)");
+    stack_.push_back(canonical(display));
+    if (m.has("include")) {
+      std::string inc;
+      m.text("include", inc);
+      const Loc at = m.locOf("include");
+      namespace fs = std::filesystem;
+      const fs::path path = (fs::path(display).parent_path() / inc).lexically_normal();
+      const std::string key = canonical(path.string());
+      if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
+        std::string chain;
+        for (const auto& s : stack_) chain += s + " -> ";
+        b_.fail(at, "include", "an include that does not lead back to an including file",
+                "'" + inc + "'", "cycle: " + chain + key);
+      }
+      if (stack_.size() > static_cast<size_t>(kMaxIncludeDepth))
+        b_.fail(at, "include", "at most " + std::to_string(kMaxIncludeDepth) + " nested includes",
+                "'" + inc + "' at depth " + std::to_string(stack_.size()), "see docs/LIMITS.md");
+      std::string content;
+      if (const std::string why = readSceneFile(path.string(), content); !why.empty())
+        b_.fail(at, "include", "a readable scene file", "'" + inc + "'", path.string() + " " + why);
+      loadText(content, path.string(), false);
+      b_.layer = {display, false};
+    }
+    b_.applySections(m);
+    stack_.pop_back();
+  }
+
+ private:
+  static std::string canonical(const std::string& p) {
+    std::error_code ec;
+    auto c = std::filesystem::weakly_canonical(p, ec);
+    return ec ? p : c.string();
+  }
+
+  SceneBuilder& b_;
+  std::vector<std::string> stack_;
+};
+
+struct PathPart {
+  std::string name;
+  bool hasIndex = false;
+  size_t index = 0;
+};
+
+void applyOverride(SceneBuilder& b, const std::string& text) {
+  b.layer = {"--set '" + clipForMessage(text) + "'", true};
+  const Loc at{b.layer.name, 0, 0, {}, 0};
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || trim(text.substr(0, eq)).empty())
+    b.fail(at, "", "key.path=value", "'" + text + "'");
+  const std::string keyText = trim(text.substr(0, eq)), valueText = trim(text.substr(eq + 1));
+
+  // Split "species[0].wall_friction.static" into parts; only species takes an [index].
+  std::vector<PathPart> parts;
+  std::stringstream ss(keyText);
+  for (std::string item; std::getline(ss, item, '.');) {
+    PathPart p{item};
+    if (size_t br = item.find('['); br != std::string::npos) {
+      const std::string idx = item.substr(br + 1, item.size() - br - 2);
+      if (item.back() != ']' || idx.empty() || idx.size() > 9 ||
+          idx.find_first_not_of("0123456789") != std::string::npos ||
+          item.compare(0, br, "species") != 0 || !parts.empty())
+        b.fail(at, keyText, "a key path like 'solver.dt' or 'species[0].count'", "'" + item + "'");
+      p = {"species", true, std::stoul(idx)};
+    }
+    if (p.name.empty()) b.fail(at, keyText, "a key path like 'solver.dt'", "'" + keyText + "'");
+    parts.push_back(p);
+  }
+
+  YAML::Node value;
+  try {
+    checkYamlSize(valueText, b.layer.name);
+    value = YAML::Load(valueText);
+  } catch (const YAML::ParserException& e) {
+    b.fail(at, keyText, "a YAML value", "'" + valueText + "'", e.msg);
+  }
+  // "#22b233" parses as a comment: take such text literally.
+  if (value.IsNull() && !valueText.empty() && valueText != "~" && valueText != "null")
+    value = YAML::Node(valueText);
+
+  auto wrap = [&](size_t from) {
+    YAML::Node cur = value;
+    for (size_t k = parts.size(); k-- > from;) {
+      YAML::Node m(YAML::NodeType::Map);
+      m[parts[k].name] = cur;
+      cur = m;
+    }
+    return cur;
+  };
+
+  // species[i].x or species.<name>.x changes one existing species; anything else is a tree overlay.
+  if (parts[0].name == "species" && (parts[0].hasIndex || parts.size() >= 2)) {
+    const auto& sp = b.scene.species;
+    size_t index = parts[0].index, rest = 1;
+    if (!parts[0].hasIndex) {
+      std::vector<std::string> names;
+      for (const Species& s : sp) names.push_back(s.name);
+      auto it = std::find(names.begin(), names.end(), parts[1].name);
+      if (it == names.end())
+        b.fail(at, "species." + parts[1].name, "the name of one of this scene's species",
+               "'" + parts[1].name + "'", suggestion(parts[1].name, names));
+      index = static_cast<size_t>(it - names.begin());
+      rest = 2;
+    }
+    if (index >= sp.size())
+      b.fail(at, "species[" + std::to_string(index) + "]",
+             "a species index in [0, " + std::to_string(sp.size() - 1) + "]",
+             "'" + std::to_string(index) + "'");
+    b.applySpeciesOverride(wrap(rest), index);
+    return;
+  }
+  if (parts[0].name == "include") b.fail(at, "include", "a scene key (--set cannot include files)", "'include'");
+  b.applySections(MapReader(b, wrap(0), "", kRootKeys));
+}
+
+Scene build(const std::string& text, const std::string& display,
+            const std::vector<std::string>& overrides) {
+  SceneBuilder b(display);
+  Loader(b).loadText(text, display, true);
+  for (const std::string& o : overrides) applyOverride(b, o);
+  b.finalize();
+  checkSceneLimits(b);
+  b.scene.sourcePath = display;
+  return b.scene;
+}
+
+}  // namespace
+
+}  // namespace detail
+
+Scene readScene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::string text;
+  if (const std::string why = readSceneFile(path, text); !why.empty())
+    throw SceneError(path, 0, 0, "", "a readable scene file", "'" + path + "'", "it " + why);
+  return detail::build(text, path, overrides);
+}
+
+Scene readSceneFromString(const std::string& yamlText, const std::string& displayName,
+                          const std::vector<std::string>& overrides) {
+  return detail::build(yamlText, displayName, overrides);
+}
+
+}  // namespace saw

@@ -1,0 +1,437 @@
+#include "app/studies/tradeoff_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "app/scene/enum_names.h"
+#include "render/plot_backend.h"
+
+namespace saw {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string fmt(const char* f, double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "–" : (v > 0 ? "inf" : "-inf");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string capText(Real cap) { return cap > 0 ? fmt("%.2g", cap) : "real"; }
+
+// A cached result's enum word; `what` names the field in the message.
+template <class E>
+E enumFrom(const std::string& w, const char* what) {
+  if (const std::optional<E> e = parse<E>(w)) return *e;
+  throw std::runtime_error("unknown " + std::string(what) + " '" + w + "'");
+}
+
+double need(const FlatJson& j, const std::string& key) {
+  if (!j.has(key)) throw std::runtime_error("missing key \"" + key + "\"");
+  return j.num(key, Sample::kNaN);
+}
+
+std::string status(const TradeoffResult& r) {
+  std::vector<std::string> parts;
+  if (r.unresolved) parts.push_back("unresolved");
+  if (r.aborted) parts.push_back("aborted at t = " + fmt("%.3g", r.endTime) + " s");
+  else if (r.dropAborted) parts.push_back("collision test aborted");
+  std::string s;
+  for (const std::string& p : parts) s.append(s.empty() ? "" : ", ").append(p);
+  return s.empty() ? "ok" : s;
+}
+
+std::string nText(const TradeoffResult& r) { return fmt("%.3g", r.stepsApriori); }
+
+}  // namespace
+
+FlatJson resultToJson(const TradeoffResult& r) {
+  FlatJson j;
+  const TradeoffCandidate& c = r.candidate;
+  j.set("name", r.name);
+  j.set("reference", c.reference ? 1.0 : 0.0);
+  j.set("integrator", nameOf(c.integrator));
+  j.set("steps_per_collision_nominal", c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision);
+  j.set("fixed_dt", c.fixedDt);
+  j.set("stiffness_cap", c.stiffnessCap);
+  j.set("dimension", nameOf(c.dimension));
+  j.set("damping", nameOf(c.damping));
+  j.set("dt", r.dt);
+  j.set("steps_apriori", r.stepsApriori);
+  j.set("unresolved", r.unresolved ? 1.0 : 0.0);
+  j.set("n_pairs", static_cast<double>(r.pairLabels.size()));
+  for (std::size_t k = 0; k < r.pairLabels.size(); ++k) {
+    const std::string n = std::to_string(k);
+    j.set("pair_" + n + "_label", r.pairLabels[k]);
+    j.set("pair_" + n + "_e", r.restitution[k]);
+    j.set("pair_" + n + "_e_ref", r.restitutionRef[k]);
+  }
+  j.set("e_err_max", r.restitutionErrorMax);
+  j.set("drop_max_overlap_over_d", r.dropMaxOverlapOverD);
+  j.set("drop_aborted", r.dropAborted ? 1.0 : 0.0);
+  j.set("aborted", r.aborted ? 1.0 : 0.0);
+  j.set("abort_reason", r.abortReason);
+  j.set("end_time", r.endTime);
+  j.set("cell_max_overlap_over_d", r.cellMaxOverlapOverD);
+  j.set("min_steps_measured", r.minStepsMeasured);
+  j.set("energy_residual", r.energyResidual);
+  j.set("energy_residual_max", r.energyResidualMax);
+  j.set("mean_q", r.meanQ);
+  j.set("rms_q", r.rmsQ);
+  j.set("rms_dx_cm", r.rmsDxCm);
+  j.set("mean_q_diff", r.meanQDiff);
+  j.set("beads", r.beads);
+  j.set("steps", static_cast<double>(r.steps));
+  j.set("wall_s", r.wallSeconds);
+  j.set("n_bursts", static_cast<double>(r.burstRates.size()));
+  for (std::size_t k = 0; k < r.burstRates.size(); ++k) j.set("burst_" + std::to_string(k), r.burstRates[k]);
+  j.set("particle_steps_per_s", r.particleStepsPerSecond);
+  j.set("cost_s_per_sim_s", r.costPerSimSecond);
+  return j;
+}
+
+TradeoffResult resultFromJson(const FlatJson& j) {
+  TradeoffResult r;
+  TradeoffCandidate& c = r.candidate;
+  c.reference = need(j, "reference") != 0;
+  c.integrator = enumFrom<Integrator>(j.str("integrator"), "integrator");
+  c.fixedDt = j.num("fixed_dt", 0);
+  c.stepsPerCollision = j.num("steps_per_collision_nominal", 0);
+  c.stiffnessCap = need(j, "stiffness_cap");
+  c.dimension = enumFrom<Dimension>(j.str("dimension"), "dimension");
+  c.damping = enumFrom<DampingMode>(j.str("damping"), "damping");
+  r.name = j.str("name");
+  r.dt = need(j, "dt");
+  r.stepsApriori = need(j, "steps_apriori");
+  r.unresolved = need(j, "unresolved") != 0;
+  const int pairs = static_cast<int>(need(j, "n_pairs"));
+  for (int k = 0; k < pairs; ++k) {
+    const std::string n = std::to_string(k);
+    r.pairLabels.push_back(j.str("pair_" + n + "_label"));
+    r.restitution.push_back(j.num("pair_" + n + "_e", Sample::kNaN));
+    r.restitutionRef.push_back(j.num("pair_" + n + "_e_ref", Sample::kNaN));
+  }
+  r.restitutionErrorMax = j.num("e_err_max", Sample::kNaN);
+  r.dropMaxOverlapOverD = j.num("drop_max_overlap_over_d", Sample::kNaN);
+  r.dropAborted = need(j, "drop_aborted") != 0;
+  r.aborted = need(j, "aborted") != 0;
+  r.abortReason = j.str("abort_reason");
+  r.endTime = j.num("end_time", 0);
+  r.cellMaxOverlapOverD = j.num("cell_max_overlap_over_d", Sample::kNaN);
+  r.minStepsMeasured = j.num("min_steps_measured", Sample::kNaN);
+  r.energyResidual = j.num("energy_residual", Sample::kNaN);
+  r.energyResidualMax = j.num("energy_residual_max", Sample::kNaN);
+  r.meanQ = j.num("mean_q", Sample::kNaN);
+  r.rmsQ = j.num("rms_q", Sample::kNaN);
+  r.rmsDxCm = j.num("rms_dx_cm", Sample::kNaN);
+  r.meanQDiff = j.num("mean_q_diff", Sample::kNaN);
+  r.beads = static_cast<int>(need(j, "beads"));
+  r.steps = static_cast<long>(need(j, "steps"));
+  r.wallSeconds = need(j, "wall_s");
+  const int bursts = static_cast<int>(j.num("n_bursts", 0));
+  for (int k = 0; k < bursts; ++k) r.burstRates.push_back(j.num("burst_" + std::to_string(k), Sample::kNaN));
+  r.particleStepsPerSecond = j.num("particle_steps_per_s", Sample::kNaN);
+  r.costPerSimSecond = j.num("cost_s_per_sim_s", Sample::kNaN);
+  return r;
+}
+
+double energyTolerance(const std::vector<TradeoffResult>& results) {
+  double tol = kEnergyTolerance;
+  for (const TradeoffResult& r : results)
+    if (r.candidate.reference && std::isfinite(r.energyResidual)) tol = std::max(tol, 2 * r.energyResidual);
+  return tol;
+}
+
+void scoreResults(std::vector<TradeoffResult>& results, const SeedSpread& spread) {
+  std::vector<double> cost, score;
+  const double energyTol = energyTolerance(results);
+  for (TradeoffResult& r : results) {
+    struct Term {
+      const char* what;
+      double value;
+    };
+    // The reference defines zero for the distances; its own score measures only absolute errors.
+    const Term terms[] = {
+        {"restitution", r.restitutionErrorMax / kRestitutionTolerance},
+        {"overlap", std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD) / kOverlapTolerance},
+        {"energy", r.energyResidual / energyTol},
+        {"q(t)", r.candidate.reference ? 0 : r.rmsQ / spread.rmsQ},
+        {"dx_cm(t)", r.candidate.reference ? 0 : r.rmsDxCm / spread.rmsDxCm},
+        {"<q>", r.candidate.reference ? 0 : std::abs(r.meanQDiff) / spread.meanQ},
+    };
+    r.score = 0;
+    r.limitedBy.clear();
+    for (const Term& t : terms) {
+      const double v = std::isnan(t.value) ? kInf : t.value;
+      if (r.limitedBy.empty() || v > r.score) {
+        r.score = v;
+        r.limitedBy = t.what;
+      }
+    }
+    if (r.aborted || r.dropAborted) {
+      r.score = kInf;
+      r.limitedBy = r.aborted ? "aborted" : "collision aborted";
+    }
+    cost.push_back(r.costPerSimSecond);
+    score.push_back(r.score);
+  }
+  for (TradeoffResult& r : results) r.onFront = false;
+  for (std::size_t i : paretoFront(cost, score)) results[i].onFront = true;
+}
+
+int recommendedIndex(const std::vector<TradeoffResult>& results) {
+  int best = -1;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const TradeoffResult& r = results[i];
+    if (r.candidate.reference || r.unresolved || r.aborted || !(r.score <= 1)) continue;
+    if (best < 0 || r.costPerSimSecond < results[best].costPerSimSecond) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+std::string resultsCsv(const std::vector<TradeoffResult>& results) {
+  std::vector<std::string> pairs;
+  for (const TradeoffResult& r : results)
+    if (r.pairLabels.size() > pairs.size()) pairs = r.pairLabels;
+  std::string s =
+      "name,reference,integrator,steps_per_collision_nominal,dt,steps_apriori,stiffness_cap,dimension,damping,"
+      "unresolved,aborted,end_time";
+  for (const std::string& p : pairs) s += ",e_" + p + ",e_ref_" + p;
+  s += ",e_err_max,drop_max_overlap_over_d,cell_max_overlap_over_d,min_steps_measured,energy_residual,energy_residual_max,mean_q,"
+       "rms_q,rms_dx_cm,mean_q_diff,beads,steps,wall_s,particle_steps_per_s,cost_s_per_sim_s,score,limited_by,"
+       "on_front,abort_reason\n";
+  auto num = [](double v) {
+    if (!std::isfinite(v)) return std::string(std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+  };
+  for (const TradeoffResult& r : results) {
+    const TradeoffCandidate& c = r.candidate;
+    std::vector<std::string> cells = {r.name, c.reference ? "1" : "0", nameOf(c.integrator),
+                                      num(c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision), num(r.dt),
+                                      num(r.stepsApriori), num(c.stiffnessCap), nameOf(c.dimension),
+                                      nameOf(c.damping), r.unresolved ? "1" : "0", r.aborted ? "1" : "0",
+                                      num(r.endTime)};
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const bool has = k < r.restitution.size();
+      cells.push_back(num(has ? r.restitution[k] : Sample::kNaN));
+      cells.push_back(num(has ? r.restitutionRef[k] : Sample::kNaN));
+    }
+    std::string reason = r.abortReason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    for (double v : {r.restitutionErrorMax, r.dropMaxOverlapOverD, r.cellMaxOverlapOverD, r.minStepsMeasured,
+                     r.energyResidual, r.energyResidualMax, r.meanQ, r.rmsQ, r.rmsDxCm, r.meanQDiff})
+      cells.push_back(num(v));
+    cells.push_back(std::to_string(r.beads));
+    cells.push_back(std::to_string(r.steps));
+    for (double v : {r.wallSeconds, r.particleStepsPerSecond, r.costPerSimSecond, r.score}) cells.push_back(num(v));
+    cells.push_back(r.limitedBy);
+    cells.push_back(r.onFront ? "1" : "0");
+    cells.push_back("\"" + reason + "\"");
+    for (std::size_t k = 0; k < cells.size(); ++k) s.append(k ? "," : "").append(cells[k]);
+    s += '\n';
+  }
+  return s;
+}
+
+namespace {
+
+// The reference first, then the candidates by increasing cost (a non-finite cost last).
+std::vector<std::size_t> reportOrder(const std::vector<TradeoffResult>& results) {
+  std::vector<std::size_t> order(results.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (results[a].candidate.reference != results[b].candidate.reference) return results[a].candidate.reference;
+    const double ca = results[a].costPerSimSecond, cb = results[b].costPerSimSecond;
+    return (std::isfinite(ca) ? ca : kInf) < (std::isfinite(cb) ? cb : kInf);
+  });
+  return order;
+}
+
+void appendSetup(std::string& s, const std::vector<TradeoffResult>& results, const StudyInfo& info) {
+  s += "## Setup\n\n";
+  s += "- Base scene: " + info.baseScene + "; " + std::to_string(info.beads) + " beads, cell runs of " +
+       fmt("%.3g", info.duration) + " s of shaking.\n";
+  s += "- dt of each candidate = (shortest elastic Hertz contact time over all contact types, with the cap, at "
+       "the expected impact speed " + fmt("%.3g", info.impactSpeed) +
+       " m/s) / N (docs/MODEL.md §2.4, §2.6). N < 5 is *unresolved*: `sawtooth run` refuses it unless "
+       "`solver.allow_unresolved`; the study runs it anyway and records what the runtime monitor did.\n";
+  s += "- Reference: gear5, N = 100, real moduli, slab model, paper_calibrated damping.\n";
+  s += "- Initial state: " + info.initialState + "\n";
+  s += "- Restitution: head-on collisions (every bead pair, and each species on the flat end wall) at the "
+       "expected impact speed, gravity and drive off, velocities read 50 steps after the contact ends; "
+       "|Δe| is against the reference numerics with the *same* damping mode (numerical error only; the "
+       "damping modes agree at v_ref = 0.5 m/s and differ at other speeds by design).\n";
+  s += "- Seed spread (" + info.spreadSetting + ", " + std::to_string(info.spread.seeds) +
+       " seeds, mean over pairs): RMS Δq = " + fmt("%.3g", info.spread.rmsQ) + " pp, RMS Δx_cm = " +
+       fmt("%.3g", 1e3 * info.spread.rmsDxCm) + " mm, RMS Δ⟨q⟩ = " + fmt("%.3g", info.spread.meanQ) + " pp";
+  if (!info.seedMeanQ.empty()) {
+    s += " (⟨q⟩ per seed:";
+    for (Real q : info.seedMeanQ) s += " " + fmt("%.3g", q);
+    s += " %)";
+  }
+  s += ".\n";
+  s += "- Error score = the worst of |Δe|/" + fmt("%.2g", kRestitutionTolerance) + ", (max overlap/d)/" +
+       fmt("%.2g", kOverlapTolerance) + ", |energy residual at the end|/" +
+       fmt("%.2g", energyTolerance(results)) + " (" + fmt("%.2g", kEnergyTolerance) +
+       " or twice the reference's own residual, whichever is larger)" +
+       ", and the three cell-run distances over their seed spread. Score ≤ 1: no error a user can see. "
+       "Aborted runs score ∞.\n";
+  s += "- Cost = beads / (dt × particle-steps per second): wall seconds per simulated second on one core; the rate "
+       "is the median of three timing bursts on the driven bed (the machine is shared and noisy).\n\n";
+}
+
+// The recommended setting, the cheapest acceptable one at the real moduli, the unresolved count and the
+// Pareto front.
+void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& results,
+                          const std::vector<std::size_t>& order) {
+  const TradeoffResult* ref = nullptr;
+  for (const TradeoffResult& r : results)
+    if (r.candidate.reference) ref = &r;
+  s += "## Recommendation\n\n";
+  const int rec = recommendedIndex(results);
+  if (rec >= 0) {
+    const TradeoffResult& r = results[rec];
+    s += "Cheapest resolved setting with every error below its tolerance or the seed spread: **" + r.name + "** (" +
+         nameOf(r.candidate.integrator) + ", dt = " + fmt("%.3g", r.dt) + " s, " + nText(r) +
+         " steps per shortest collision, E'_cap = " + capText(r.candidate.stiffnessCap) + ", " +
+         nameOf(r.candidate.dimension) + ", " + nameOf(r.candidate.damping) + "). Score " +
+         fmt("%.2f", r.score) + " (limited by " + r.limitedBy + "), max overlap " +
+         fmt("%.2g", 100 * r.cellMaxOverlapOverD) + " % of d in the cell and " +
+         fmt("%.2g", 100 * r.dropMaxOverlapOverD) + " % in the head-on impacts, |Δe| ≤ " + fmt("%.2g", r.restitutionErrorMax) +
+         "; cost " + fmt("%.3g", r.costPerSimSecond) + " s per simulated second for " + std::to_string(r.beads) +
+         " beads (" + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " M particle-steps/s)";
+    if (ref && std::isfinite(ref->costPerSimSecond))
+      s += ", " + fmt("%.3g", ref->costPerSimSecond / r.costPerSimSecond) + "× cheaper than the reference";
+    s += ".\n\n";
+  } else {
+    s += "No resolved candidate kept every error below its tolerance.\n\n";
+  }
+  int realBest = -1;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const TradeoffResult& r = results[i];
+    if (r.candidate.reference || r.unresolved || r.aborted || r.candidate.stiffnessCap > 0 || !(r.score <= 1)) continue;
+    if (realBest < 0 || r.costPerSimSecond < results[realBest].costPerSimSecond) realBest = static_cast<int>(i);
+  }
+  if (realBest >= 0 && realBest != rec)
+    s += "With the real moduli the cheapest acceptable setting is **" + results[realBest].name + "** (dt = " +
+         fmt("%.3g", results[realBest].dt) + " s, cost " + fmt("%.3g", results[realBest].costPerSimSecond) +
+         " s per simulated second).\n\n";
+  int aborted = 0, unresolved = 0;
+  for (const TradeoffResult& r : results) {
+    unresolved += r.unresolved;
+    aborted += r.unresolved && r.aborted;
+  }
+  s += "Unresolved candidates (N < 5): " + std::to_string(unresolved) + ", of which the runtime monitor stopped " +
+       std::to_string(aborted) + " before the end.\n\nPareto front (cost, score):";
+  for (std::size_t i : order)
+    if (results[i].onFront)
+      s += " " + results[i].name + " (" + fmt("%.3g", results[i].costPerSimSecond) + " s, " +
+           fmt("%.2g", results[i].score) + ");";
+  s += "\n\n";
+}
+
+void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& results,
+                        const std::vector<std::size_t>& order) {
+  s += "## Results\n\n";
+  s += "| candidate | N | dt [s] | E'_cap [Pa] | model | damping | max \\|Δe\\| | max δ/d | energy resid. | "
+       "RMS Δq [pp] | Δ⟨q⟩ [pp] | RMS Δx_cm [mm] | M p-steps/s | cost [s/sim s] | score | limited by | front | "
+       "status |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i : order) {
+    const TradeoffResult& r = results[i];
+    const TradeoffCandidate& c = r.candidate;
+    // An aborted run's cell-run distances cover only its first moments: not shown.
+    auto cell = [&](const char* f, double v) { return r.aborted ? std::string("–") : fmt(f, v); };
+    s += "| " + r.name + " | " + nText(r) + " | " + fmt("%.3g", r.dt) + " | " + capText(c.stiffnessCap) + " | " +
+         nameOf(c.dimension) + " | " + nameOf(c.damping) + " | " + fmt("%.2g", r.restitutionErrorMax) +
+         " | " + fmt("%.2g", std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD)) + " | " +
+         cell("%.2g", r.energyResidual) + " | " + cell("%.3g", r.rmsQ) + " | " + cell("%+.3g", r.meanQDiff) + " | " +
+         cell("%.3g", 1e3 * r.rmsDxCm) + " | " + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " | " +
+         fmt("%.3g", r.costPerSimSecond) + " | " + fmt("%.2g", r.score) + " | " + r.limitedBy + " | " +
+         (r.onFront ? "**yes**" : "") + " | " + status(r) + " |\n";
+  }
+  s += "\nN: a-priori steps per shortest collision at the expected impact speed. max δ/d: the larger of the "
+       "cell run's and the collision tests' peak overlap over the diameter. Energy residual: "
+       "|[E(t) − E(0)] − W + D| / (|W| + D) at the end of the cell run (the CSV also has the maximum over "
+       "the run, which the first samples dominate, where |W| + D is still small). Files: tradeoff.csv (every column, per-pair e), "
+       "pareto.png, cells/<name>.json (cache).\n";
+}
+
+}  // namespace
+
+std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const StudyInfo& info) {
+  const std::vector<std::size_t> order = reportOrder(results);
+  std::string s = "# Speed against accuracy: the trade-off study\n\n";
+  s += "Measured on commit `" + info.commit + "`, " + info.machine + ", started " + info.started + "; the study took " +
+       fmt("%.0f", info.studyWallSeconds) + " s of wall time (the cells measured by this invocation; cells reused from the cache excluded).\n\n";
+  s += "Regenerate: `" + info.command + "`\n\n";
+  appendSetup(s, results, info);
+  appendRecommendation(s, results, order);
+  appendResultsTable(s, results, order);
+  return s;
+}
+
+void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& path) {
+  // PlotBackend draws lines and markers on linear axes only, so the plot is of log10 values; a NaN
+  // between points keeps a markers-only curve from being joined.
+  constexpr double kFloor = 1e-3;  // scores below this sit on the floor of the plot
+  auto lx = [](const TradeoffResult& r) { return std::log10(r.costPerSimSecond); };
+  auto ly = [&](const TradeoffResult& r) { return std::log10(std::max(r.score, kFloor)); };
+  PlotCurve gear, verlet, front, refc, tol;
+  gear.label = "gear5";
+  verlet.label = "verlet";
+  front.label = "Pareto front";
+  refc.label = "reference";
+  tol.label = "score 1 (tolerance or seed spread)";
+  gear.markers = verlet.markers = front.markers = refc.markers = true;
+  double xlo = kInf, xhi = -kInf;
+  std::vector<const TradeoffResult*> fr;
+  for (const TradeoffResult& r : results) {
+    if (!std::isfinite(r.costPerSimSecond) || r.costPerSimSecond <= 0 || !std::isfinite(r.score)) continue;
+    PlotCurve& c = r.candidate.reference ? refc : r.candidate.integrator == Integrator::Gear5 ? gear : verlet;
+    c.x.push_back(lx(r));
+    c.y.push_back(ly(r));
+    c.x.push_back(lx(r));
+    c.y.push_back(Sample::kNaN);
+    xlo = std::min(xlo, lx(r));
+    xhi = std::max(xhi, lx(r));
+    if (r.onFront) fr.push_back(&r);
+  }
+  std::sort(fr.begin(), fr.end(), [](auto* a, auto* b) { return a->costPerSimSecond < b->costPerSimSecond; });
+  for (const TradeoffResult* r : fr) {
+    front.x.push_back(lx(*r));
+    front.y.push_back(ly(*r));
+  }
+  if (!(xlo <= xhi)) throw std::runtime_error("cannot plot " + path + ": no completed candidate");
+  // The tolerance line also pads the x range (PlotBackend pads only y).
+  const double pad = 0.05 * std::max(xhi - xlo, 0.5);
+  tol.x = {xlo - pad, xhi + pad};
+  tol.y = {0, 0};
+  // An isolated point (NaN on both sides, no marker) is not drawn but widens the y range, so that the
+  // legend (drawn in the lower right) sits below the data.
+  double ylo = 0, yhi = 0;
+  for (const PlotCurve* c : {&gear, &verlet, &refc})
+    for (double y : c->y)
+      if (std::isfinite(y)) {
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+  tol.x.insert(tol.x.end(), {xhi, xhi, xhi});
+  tol.y.insert(tol.y.end(), {Sample::kNaN, ylo - 1.2 * (yhi - ylo), Sample::kNaN});
+  PlotSpec spec;
+  spec.title = "Speed against accuracy (aborted runs not shown)";
+  spec.xLabel = "log#d10#u cost [wall s per simulated s]";
+  spec.yLabel = "log#d10#u error score";
+  for (PlotCurve* c : {&gear, &verlet, &refc, &front, &tol})
+    if (!c->x.empty()) spec.curves.push_back(*c);
+  PlotBackend::draw(spec, path);
+}
+
+}  // namespace saw

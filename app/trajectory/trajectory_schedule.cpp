@@ -1,0 +1,70 @@
+// TrajectorySchedule and the frame-file helpers of the trajectory writers.
+#include "app/trajectory/trajectory_schedule.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+
+#include "app/run/run_observer.h"
+#include "sim/world.h"
+
+namespace saw {
+
+TrajectorySchedule::TrajectorySchedule(const Scene& scene)
+    : every_(scene.output.trajectory.every),
+      dt_(scene.solver.dt),
+      count_(intervalTimesCount(scene.solver.duration, scene.output.trajectory.every)) {}
+
+Real TrajectorySchedule::nextDueTime() const { return next_ < count_ ? timeOf(next_) : kNeverDue; }
+
+std::string TrajectorySchedule::progress() const { return "frame " + std::to_string(next_); }
+
+void TrajectorySchedule::restore(std::string_view blob) {
+  const std::string_view word = "frame ";
+  long k = -1;
+  const bool prefixed = blob.substr(0, word.size()) == word;
+  const char* first = blob.data() + (prefixed ? word.size() : 0);
+  auto [end, ec] = std::from_chars(first, blob.data() + blob.size(), k);
+  if (!prefixed || ec != std::errc() || end != blob.data() + blob.size() || k < 0 || k > count_)
+    throw std::runtime_error("trajectory progress: expected 'frame K' with K in [0, " + std::to_string(count_) +
+                             "], found '" + std::string(blob) + "'");
+  next_ = k;
+}
+
+std::string frameFileName(const std::string& prefix, long k, const std::string& suffix) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06ld", k);
+  return prefix + digits + suffix;
+}
+
+void removeFramesFrom(const std::string& dir, const std::string& prefix, const std::string& suffix, long from) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const char* first = name.data() + prefix.size();
+    const char* last = name.data() + name.size() - suffix.size();
+    long k = -1;
+    auto [end, err] = std::from_chars(first, last, k);
+    if (err == std::errc() && end == last && k >= from) stale.push_back(entry.path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+std::vector<std::size_t> beadsById(const World& world) {
+  const Particles& p = world.particles();
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  return order;
+}
+
+}  // namespace saw

@@ -1,0 +1,47 @@
+// What the trajectory writers share: the frame times t_k = k every (k = 0, 1, ... while t_k <= duration;
+// none while settling, t < 0), the progress blob that a checkpoint saves, the frame-file bookkeeping
+// in outDir/trajectory/, and the beads in id order.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/scene/interval_times.h"
+#include "sim/real.h"
+#include "sim/scene.h"
+
+namespace saw {
+
+class World;
+
+class TrajectorySchedule {
+ public:
+  explicit TrajectorySchedule(const Scene& scene);
+  long next() const { return next_; }             // the index of the next frame to write
+  Real timeOf(long k) const { return static_cast<Real>(k) * every_; }
+  Real nextDueTime() const;                       // kNeverDue after the last frame
+  // Frame next() is due at simulated time t: t >= t_k - dt/2, the step nearest t_k.
+  bool due(Real t) const { return next_ < count_ && t >= timeOf(next_) - 0.5 * dt_; }
+  void advance() { ++next_; }
+  // "frame K": the next frame to write. restore() throws std::runtime_error on any other text.
+  std::string progress() const;
+  void restore(std::string_view blob);
+
+ private:
+  Real every_, dt_;
+  long count_, next_ = 0;
+};
+
+// Removes dir/<prefix>NNNNNN<suffix> for every frame index >= from (frames of an earlier or longer run
+// that this run has not written: a reader of the series would otherwise mix two runs).
+void removeFramesFrom(const std::string& dir, const std::string& prefix, const std::string& suffix, long from);
+
+// The file name of frame k: prefix, k as 6 digits (more when needed), suffix.
+std::string frameFileName(const std::string& prefix, long k, const std::string& suffix);
+
+// Bead indices sorted by id: each frame lists the beads in the same order, whatever the solver's
+// spatial sort did.
+std::vector<std::size_t> beadsById(const World& world);
+
+}  // namespace saw

@@ -1,0 +1,50 @@
+// The trajectory for ParaView: per frame, the beads as VTK XML PolyData (beads_NNNNNN.vtp) and the
+// cell as a second series (container_NNNNNN.vtp), both in the lab frame, each series listed with its
+// simulated times in a .pvd collection (beads.pvd, container.pvd) in outDir/trajectory/.
+//
+// Beads: points at the lab-frame centres (container frame + the drive displacement X(t)), one vertex
+// cell each, in id order; point arrays id, species (index into the FieldData species_names), radius,
+// velocity (lab frame: + V(t)), angular_velocity, force (the total force of the last evaluation:
+// contacts, gravity and the drive's pseudo-force, container frame) and container_position.
+// FieldData: TimeValue (the step's simulated time), species_names, container_displacement.
+// Container: the sawtooth base extruded across the gap, the end walls (with the gate openings that are
+// open at that time), the lid (polygons), and the front and back plates as outlines (lines); cell
+// array part = WallKind (0 base, 1 end wall, 2 lid, 3 plate outline).
+//
+// Every file is written under a temporary name and renamed; the .pvd files are rewritten after each
+// frame, so they are valid at any moment. The .pvd lists frame k at its scheduled time k every (the
+// state is that of the step within dt/2 of it; the step's exact time is the file's TimeValue).
+#pragma once
+
+#include <string>
+
+#include "app/run/run_observer.h"
+#include "app/trajectory/trajectory_schedule.h"
+#include "sim/scene.h"
+
+namespace saw {
+
+class VtkTrajectoryWriter : public RunObserver {
+ public:
+  VtkTrajectoryWriter(const Scene& scene, const std::string& outDir);
+  std::string_view name() const override { return "vtk"; }
+  Real nextDueTime() const override { return schedule_.nextDueTime(); }
+  void onTime(const RunView& view) override;
+  void finish(const RunView& view) override;
+  std::string progress() const override { return schedule_.progress(); }
+  void restore(std::string_view blob) override { schedule_.restore(blob); }
+
+ private:
+  void start();
+  void writeFrame(const World& world, long k);
+  void writeCollections();
+
+  Scene scene_;
+  std::string dir_;
+  TrajectorySchedule schedule_;
+  bool started_ = false;
+  long listed_ = 0;  // frames in the entries below
+  std::string beadEntries_, containerEntries_;
+};
+
+}  // namespace saw
