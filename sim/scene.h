@@ -29,6 +29,24 @@ enum class KnReading {
   LiteralOcr,   // reading B: k_n = 4/3 E' R_eff, the literal OCR product (0.5x / 0.707x Hertz)
 };
 
+// Tangential force between beads (docs/MODEL.md): the paper's eq. (2), or Hertz-Mindlin with a tangential
+// spring kept per contact, as LIGGGHTS' `tangential history`.
+enum class TangentialLaw {
+  HaffWerner,  // model.tangential: haff_werner (default, the paper)
+  Mindlin,     // model.tangential: mindlin
+};
+// Tangential force at the base, end walls, lid and plates.
+enum class WallTangentialLaw {
+  Kondic,   // model.wall_tangential: kondic (default, the paper's Kondic rolling/sliding law)
+  Mindlin,  // model.wall_tangential: mindlin
+};
+// Rolling resistance torque (beads and walls), as LIGGGHTS' `rolling_friction`.
+enum class RollingLaw {
+  None,            // model.rolling: none (default, the paper)
+  ConstantTorque,  // model.rolling: cdt, constant directional torque mu_r R* |F_n|
+  Epsd2,           // model.rolling: epsd2, elastic-plastic spring-dashpot limited by mu_r R* |F_n|
+};
+
 enum class Dimension {
   Slab,    // 3D translation and rotation, front/back plate contacts
   Planar,  // centres in the mid-plane z = G/2, rotation about z only, no plate contacts
@@ -107,6 +125,10 @@ struct Model {
   Real calibrationSpeed = 0.5;    // v_ref for PaperCalibrated [m/s]
   bool clampAttractive = true;    // F_n = max(F_n, 0) (docs/MODEL.md §1.4)
   Real gravity = 9.81;            // [m/s^2], along -y
+  TangentialLaw tangential = TangentialLaw::HaffWerner;
+  WallTangentialLaw wallTangential = WallTangentialLaw::Kondic;
+  RollingLaw rolling = RollingLaw::None;
+  Real rollingFriction = 0;       // mu_r (dimensionless), used when rolling != None
 };
 
 struct Solver {
