@@ -66,4 +66,23 @@ void drawLine(Image& img, float x0, float y0, float x1, float y1, float width, R
     }
 }
 
+Image shrunkToWidth(const Image& src, int maxWidth) {
+  if (src.empty() || maxWidth <= 0 || src.width <= maxWidth) return src;
+  const int k = (src.width + maxWidth - 1) / maxWidth;
+  Image out((src.width + k - 1) / k, (src.height + k - 1) / k);
+  for (int oy = 0; oy < out.height; ++oy) {
+    const int y0 = oy * k, y1 = std::min(src.height, y0 + k);
+    for (int ox = 0; ox < out.width; ++ox) {
+      const int x0 = ox * k, x1 = std::min(src.width, x0 + k);
+      unsigned sum[3] = {0, 0, 0};
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          for (int c = 0; c < 3; ++c) sum[c] += src.pixel(x, y)[c];
+      const unsigned n = static_cast<unsigned>((y1 - y0) * (x1 - x0));
+      for (int c = 0; c < 3; ++c) out.pixel(ox, oy)[c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
+}
+
 }  // namespace saw

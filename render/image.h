@@ -34,6 +34,12 @@ struct Image {
   void paste(const Image& src, int x, int y);
 };
 
+// src made at most maxWidth pixels wide by averaging k x k blocks, k = ceil(width / maxWidth) (blocks cut by
+// the right or bottom edge average the pixels they hold); src itself when it is narrow enough. Used for the
+// compact figure copies a report commits: a box filter keeps thin plot lines visible, which a point sample
+// would drop.
+Image shrunkToWidth(const Image& src, int maxWidth);
+
 // An anti-aliased line of the given width in pixels: coverage falls off linearly over one pixel at
 // the edge of the capsule around the segment. Coordinates are pixel centres (0.5, 0.5 = first pixel).
 void drawLine(Image& img, float x0, float y0, float x1, float y1, float width, Rgb8 c);

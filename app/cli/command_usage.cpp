@@ -48,7 +48,7 @@ const std::vector<CommandUsage> kCommands = {
      "  --set key.path=value   override one scene key in every run; repeatable\n"},
     {"figures",
      "sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
-     "    [--compose-only]",
+     "    [--compose-only] [--docs-figures DIR]",
      "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ...\n"
      "  fig8.png, fig2b.mp4, fig2c.mp4, fig8.mp4 and the reproduction report.\n"
      "  --quick                a < 10 minute smoke version at the fast setting; its verdicts are not evidence\n"
@@ -58,7 +58,9 @@ const std::vector<CommandUsage> kCommands = {
      "  --report FILE          the report (default REPRODUCTION.md for a full run of every figure,\n"
      "                         else DIR/REPRODUCTION.md)\n"
      "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"
-     "  --compose-only         run nothing; redraw the figures and the report from the run folders\n"},
+     "  --compose-only         run nothing; redraw the figures and the report from the run folders\n"
+     "  --docs-figures DIR     also write compact copies (<= 1600 px wide) of the images there and link\n"
+     "                         them from the report (default docs/figures for the full REPRODUCTION.md)\n"},
     {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]",
      "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"
      "  stiffness cap) against a converged reference; writes DIR/tradeoff.csv, tradeoff.md, pareto.png and\n"

@@ -15,6 +15,7 @@
 #include "app/run/provenance.h"
 #include "app/studies/sweep_runner.h"
 #include "app/cli/usage_error.h"
+#include "render/png_io.h"
 
 namespace fs = std::filesystem;
 
@@ -29,7 +30,7 @@ std::string defaultScenesDir() {
 // The command line into args and ctx (quick, figures, jobs). Throws UsageError.
 void parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
   try {
-    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes"},
+    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes", "--docs-figures"},
                         {"--quick", "--compose-only"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
     ctx.quick = args.has("--quick");
@@ -95,13 +96,35 @@ int aggregateAndCompose(FiguresContext& ctx, std::vector<FigureOutput>& figs) {
   return problems;
 }
 
-// The relative path from the report's folder to the figures ("" when they are side by side).
-std::string figureLinkPrefix(const std::string& reportPath, const std::string& outDir) {
+// The relative path from the report's folder to dir ("" when they are side by side).
+std::string linkPrefix(const std::string& reportPath, const std::string& dir) {
   std::error_code ec;
   const fs::path reportDir = fs::absolute(reportPath).parent_path();
-  std::string prefix = fs::relative(fs::absolute(outDir), reportDir, ec).generic_string();
+  std::string prefix = fs::relative(fs::absolute(dir), reportDir, ec).generic_string();
   if (ec || prefix.empty() || prefix == ".") return "";
   return prefix + "/";
+}
+
+// Compact copies of the composed PNG figures in ctx.docsFiguresDir (provenance chunks kept), for a report
+// that is committed while outputs/ is not. A figure that cannot be copied is a problem, as a missing one.
+int writeDocsFigures(const FiguresContext& ctx, std::vector<FigureOutput>& figs) {
+  if (ctx.docsFiguresDir.empty()) return 0;
+  fs::create_directories(ctx.docsFiguresDir);
+  int problems = 0;
+  for (FigureOutput& f : figs)
+    for (const std::string& file : f.files) {
+      if (file.size() < 4 || file.substr(file.size() - 4) != ".png") continue;
+      try {
+        const PngFile full = readPng(ctx.outDir + "/" + file);
+        writePng(ctx.docsFiguresDir + "/" + file, shrunkToWidth(full.image, kDocsFigureWidth), full.text);
+      } catch (const std::exception& e) {
+        f.problems.push_back(std::string("compact copy not written: ") + e.what());
+        std::fprintf(stderr, "  %s: compact copy not written: %s\n", f.figure.c_str(), e.what());
+        ++problems;
+      }
+    }
+  std::fprintf(stderr, "figures: compact copies of the images in %s\n", ctx.docsFiguresDir.c_str());
+  return problems;
 }
 
 }  // namespace
@@ -117,6 +140,10 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const std::string reportPath =
       args.value("--report", (!ctx.quick && allFigures) ? std::string("REPRODUCTION.md") : ctx.outDir + "/REPRODUCTION.md");
   const bool composeOnly = args.has("--compose-only");
+  // The committed report links committed images: by default the full report at the top of the repository
+  // gets compact copies under docs/figures (next to it); any other report links outputs/ directly.
+  const bool topReport = !args.options.count("--report") && !ctx.quick && allFigures;
+  ctx.docsFiguresDir = args.value("--docs-figures", topReport ? "docs/figures" : "");
 
   // Plan everything first: a bad scene fails here, before any run starts.
   planFigures(ctx);
@@ -137,11 +164,13 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   if (r.interrupted) return 130;
 
   std::vector<FigureOutput> figs;
-  const int problems = aggregateAndCompose(ctx, figs);
+  int problems = aggregateAndCompose(ctx, figs);
+  problems += writeDocsFigures(ctx, figs);
   const std::vector<Claim> claims = evaluateClaims(ctx);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writeFileAtomic(reportPath,
-                  reproductionReport(ctx, figs, claims, figureLinkPrefix(reportPath, ctx.outDir), wall));
+  const FigureLinks links{linkPrefix(reportPath, ctx.docsFiguresDir.empty() ? ctx.outDir : ctx.docsFiguresDir),
+                          linkPrefix(reportPath, ctx.outDir)};
+  writeFileAtomic(reportPath, reproductionReport(ctx, figs, claims, links, wall));
   std::fprintf(stderr, "figures: wrote %s (%zu claims) in %s total\n", reportPath.c_str(), claims.size(),
                formatDuration(wall).c_str());
   for (const Claim& c : claims) std::fprintf(stderr, "  %-13s %s\n", c.verdict.c_str(), c.claim.c_str());

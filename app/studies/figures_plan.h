@@ -36,7 +36,11 @@ struct FiguresContext {
   double totalRunSeconds = 0;      // sum of the runs' own wall times (reused ones included)
   int failedRuns = 0;
   std::string lastRunPhase;        // the last invocation that simulated runs (last_run_phase.json), or empty
+  std::string docsFiguresDir;      // compact copies of the PNG figures for the committed report; empty: none
 };
+
+// Width limit of the compact copies in FiguresContext::docsFiguresDir [pixels].
+inline constexpr int kDocsFigureWidth = 1600;
 
 // Plan every sweep the figures need (SceneError on bad scenes, before anything runs).
 void planFigures(FiguresContext& ctx);

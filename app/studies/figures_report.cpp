@@ -363,13 +363,18 @@ void writeClaims(std::ostringstream& o, const std::vector<Claim>& claims) {
        "5 s) were fixed before looking at the results; no parameter was tuned towards the paper.\n";
 }
 
-void writeFigures(std::ostringstream& o, const std::vector<FigureOutput>& figures, const std::string& prefix) {
+void writeFigures(std::ostringstream& o, const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
+                  const FigureLinks& links) {
   o << "\n## Figures\n\n";
+  if (!ctx.docsFiguresDir.empty())
+    o << "The images below are compact copies (at most " << kDocsFigureWidth << " pixels wide) that the same command "
+      << "writes to `" << ctx.docsFiguresDir << "`, so that they can be committed; the full-size figures and the "
+      << "movies are in `" << ctx.outDir << "`, which is not.\n\n";
   for (const FigureOutput& f : figures) {
     for (const std::string& file : f.files) {
       if (file.size() > 4 && file.substr(file.size() - 4) == ".png")
-        o << "![" << f.figure << "](" << prefix << file << ")\n\n";
-      else o << "Movie: [" << file << "](" << prefix << file << ")\n\n";
+        o << "![" << f.figure << "](" << links.images << file << ")\n\n";
+      else o << "Movie: [" << file << "](" << links.movies << file << ")\n\n";
     }
     for (const std::string& p : f.problems) o << "- " << f.figure << ": not drawn: " << p << "\n";
   }
@@ -488,11 +493,11 @@ void writeProvenance(std::ostringstream& o, const FiguresContext& ctx, double to
 }  // namespace
 
 std::string reproductionReport(const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
-                               const std::vector<Claim>& claims, const std::string& prefix, double totalWall) {
+                               const std::vector<Claim>& claims, const FigureLinks& links, double totalWall) {
   std::ostringstream o;
   writeIntroduction(o, ctx);
   writeClaims(o, claims);
-  writeFigures(o, figures, prefix);
+  writeFigures(o, ctx, figures, links);
   writeSettings(o, ctx);
   writeDeviations(o, ctx);
   writeProvenance(o, ctx, totalWall);

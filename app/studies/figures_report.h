@@ -21,10 +21,16 @@ struct Claim {
 // Evaluate the claims for which the figures' runs are present.
 std::vector<Claim> evaluateClaims(const FiguresContext& ctx);
 
-// The whole report; figureLinkPrefix is the relative path from the report to ctx.outDir.
+// Where the report links its figures, each relative to the report's folder ("" or ending in '/'): the
+// images (ctx.outDir, or the committed compact copies of ctx.docsFiguresDir) and the movies (ctx.outDir).
+struct FigureLinks {
+  std::string images;
+  std::string movies;
+};
+
+// The whole report.
 std::string reproductionReport(const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
-                               const std::vector<Claim>& claims, const std::string& figureLinkPrefix,
-                               double totalWallSeconds);
+                               const std::vector<Claim>& claims, const FigureLinks& links, double totalWallSeconds);
 
 // Three-way decision on a difference d with standard error se: "agrees" when d > 2 se in the claimed
 // direction, "disagrees" when d < -2 se, "inconclusive" otherwise (and whenever fewer than 2 seeds).

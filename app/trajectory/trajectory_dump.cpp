@@ -55,24 +55,10 @@ std::string lammpsDumpFrame(const World& world) {
   return out;
 }
 
-LammpsDumpWriter::LammpsDumpWriter(const Scene& scene, const std::string& outDir)
-    : scene_(scene), dir_(outDir + "/trajectory"), schedule_(scene) {}
+void LammpsDumpWriter::prepare() { removeFramesFrom(dir(), kPrefix, kSuffix, schedule().next()); }
 
-void LammpsDumpWriter::start() {
-  if (started_) return;
-  started_ = true;
-  std::filesystem::create_directories(dir_);
-  removeFramesFrom(dir_, kPrefix, kSuffix, schedule_.next());
+void LammpsDumpWriter::writeFrame(const World& world, long k) {
+  writeFileAtomic(dir() + "/" + frameFileName(kPrefix, k, kSuffix), lammpsDumpFrame(world));
 }
-
-void LammpsDumpWriter::onTime(const RunView& view) {
-  start();
-  while (schedule_.due(view.world.time())) {
-    writeFileAtomic(dir_ + "/" + frameFileName(kPrefix, schedule_.next(), kSuffix), lammpsDumpFrame(view.world));
-    schedule_.advance();
-  }
-}
-
-void LammpsDumpWriter::finish(const RunView&) { start(); }
 
 }  // namespace saw

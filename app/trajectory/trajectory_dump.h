@@ -18,29 +18,19 @@
 
 #include <string>
 
-#include "app/run/run_observer.h"
 #include "app/trajectory/trajectory_schedule.h"
 #include "sim/scene.h"
 
 namespace saw {
 
-class LammpsDumpWriter : public RunObserver {
+class LammpsDumpWriter : public TrajectoryWriter {
  public:
-  LammpsDumpWriter(const Scene& scene, const std::string& outDir);
+  using TrajectoryWriter::TrajectoryWriter;
   std::string_view name() const override { return "lammps_dump"; }
-  Real nextDueTime() const override { return schedule_.nextDueTime(); }
-  void onTime(const RunView& view) override;
-  void finish(const RunView& view) override;
-  std::string progress() const override { return schedule_.progress(); }
-  void restore(std::string_view blob) override { schedule_.restore(blob); }
 
  private:
-  void start();
-
-  Scene scene_;
-  std::string dir_;
-  TrajectorySchedule schedule_;
-  bool started_ = false;
+  void prepare() override;
+  void writeFrame(const World& world, long k) override;
 };
 
 // The text of one dump frame of the world's current state.

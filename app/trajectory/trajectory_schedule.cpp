@@ -21,6 +21,24 @@ TrajectorySchedule::TrajectorySchedule(const Scene& scene)
 
 Real TrajectorySchedule::nextDueTime() const { return next_ < count_ ? timeOf(next_) : kNeverDue; }
 
+TrajectoryWriter::TrajectoryWriter(const Scene& scene, const std::string& outDir)
+    : scene_(scene), dir_(outDir + "/trajectory"), schedule_(scene) {}
+
+void TrajectoryWriter::start() {
+  if (started_) return;
+  started_ = true;
+  std::filesystem::create_directories(dir_);
+  prepare();
+}
+
+void TrajectoryWriter::onTime(const RunView& view) {
+  start();
+  while (schedule_.due(view.world.time())) {
+    writeFrame(view.world, schedule_.next());
+    schedule_.advance();
+  }
+}
+
 std::string TrajectorySchedule::progress() const { return "frame " + std::to_string(next_); }
 
 void TrajectorySchedule::restore(std::string_view blob) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/run/run_observer.h"
 #include "app/scene/interval_times.h"
 #include "sim/real.h"
 #include "sim/scene.h"
@@ -31,6 +32,37 @@ class TrajectorySchedule {
  private:
   Real every_, dt_;
   long count_, next_ = 0;
+};
+
+// The frame loop every trajectory format shares: its folder outDir/trajectory prepared once before the
+// first frame (after restore(), so that a resumed run removes only the frames it will write again),
+// each due frame written once, and the schedule's progress saved by checkpoints. A format is its
+// prepare() and writeFrame().
+class TrajectoryWriter : public RunObserver {
+ public:
+  TrajectoryWriter(const Scene& scene, const std::string& outDir);
+  Real nextDueTime() const final { return schedule_.nextDueTime(); }
+  void onTime(const RunView& view) final;
+  void finish(const RunView&) final { start(); }
+  std::string progress() const final { return schedule_.progress(); }
+  void restore(std::string_view blob) final { schedule_.restore(blob); }
+
+ protected:
+  // Once, with the folder created: remove the frames >= schedule().next() of an earlier run.
+  virtual void prepare() = 0;
+  // Frame k of the world's current state; frames 0 .. k-1 are written.
+  virtual void writeFrame(const World& world, long k) = 0;
+  const Scene& scene() const { return scene_; }
+  const std::string& dir() const { return dir_; }
+  const TrajectorySchedule& schedule() const { return schedule_; }
+
+ private:
+  void start();
+
+  Scene scene_;
+  std::string dir_;
+  TrajectorySchedule schedule_;
+  bool started_ = false;
 };
 
 // Removes dir/<prefix>NNNNNN<suffix> for every frame index >= from (frames of an earlier or longer run

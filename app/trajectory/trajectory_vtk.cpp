@@ -120,49 +120,32 @@ VtpDocument beadDocument(const World& world, const Vec3& offset, const Vec3& dri
 
 }  // namespace
 
-VtkTrajectoryWriter::VtkTrajectoryWriter(const Scene& scene, const std::string& outDir)
-    : scene_(scene), dir_(outDir + "/trajectory"), schedule_(scene) {}
-
-void VtkTrajectoryWriter::start() {
-  if (started_) return;
-  started_ = true;
-  std::filesystem::create_directories(dir_);
-  removeFramesFrom(dir_, kBeads, kSuffix, schedule_.next());
-  removeFramesFrom(dir_, kContainer, kSuffix, schedule_.next());
-  writeCollections();
+void VtkTrajectoryWriter::prepare() {
+  removeFramesFrom(dir(), kBeads, kSuffix, schedule().next());
+  removeFramesFrom(dir(), kContainer, kSuffix, schedule().next());
+  writeCollections(schedule().next());
 }
-
-void VtkTrajectoryWriter::onTime(const RunView& view) {
-  start();
-  const World& w = view.world;
-  while (schedule_.due(w.time())) {
-    writeFrame(w, schedule_.next());
-    schedule_.advance();
-    writeCollections();
-  }
-}
-
-void VtkTrajectoryWriter::finish(const RunView&) { start(); }
 
 void VtkTrajectoryWriter::writeFrame(const World& world, long k) {
-  const bool z = scene_.output.trajectory.compress;
-  const DriveState d = driveAt(scene_.drive, world.time());
+  const bool z = scene().output.trajectory.compress;
+  const DriveState d = driveAt(scene().drive, world.time());
   const FrameView f = world.frame({});
-  writeFileAtomic(dir_ + "/" + frameFileName(kBeads, k, kSuffix),
+  writeFileAtomic(dir() + "/" + frameFileName(kBeads, k, kSuffix),
                   beadDocument(world, d.displacement, d.velocity).encode(z));
-  writeFileAtomic(dir_ + "/" + frameFileName(kContainer, k, kSuffix),
+  writeFileAtomic(dir() + "/" + frameFileName(kContainer, k, kSuffix),
                   containerDocument(*f.outline, d.displacement, world.time()).encode(z));
+  writeCollections(k + 1);
 }
 
-void VtkTrajectoryWriter::writeCollections() {
+void VtkTrajectoryWriter::writeCollections(long frames) {
   // The entries so far are kept, so that a frame costs one line each, not a rebuild of the list.
-  for (long k = listed_; k < schedule_.next(); ++k) {
-    beadEntries_ += pvdEntry(schedule_.timeOf(k), frameFileName(kBeads, k, kSuffix));
-    containerEntries_ += pvdEntry(schedule_.timeOf(k), frameFileName(kContainer, k, kSuffix));
+  for (long k = listed_; k < frames; ++k) {
+    beadEntries_ += pvdEntry(schedule().timeOf(k), frameFileName(kBeads, k, kSuffix));
+    containerEntries_ += pvdEntry(schedule().timeOf(k), frameFileName(kContainer, k, kSuffix));
   }
-  listed_ = schedule_.next();
-  writeFileAtomic(dir_ + "/beads.pvd", pvdCollection(beadEntries_));
-  writeFileAtomic(dir_ + "/container.pvd", pvdCollection(containerEntries_));
+  listed_ = frames;
+  writeFileAtomic(dir() + "/beads.pvd", pvdCollection(beadEntries_));
+  writeFileAtomic(dir() + "/container.pvd", pvdCollection(containerEntries_));
 }
 
 }  // namespace saw

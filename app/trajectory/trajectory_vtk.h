@@ -18,31 +18,21 @@
 
 #include <string>
 
-#include "app/run/run_observer.h"
 #include "app/trajectory/trajectory_schedule.h"
 #include "sim/scene.h"
 
 namespace saw {
 
-class VtkTrajectoryWriter : public RunObserver {
+class VtkTrajectoryWriter : public TrajectoryWriter {
  public:
-  VtkTrajectoryWriter(const Scene& scene, const std::string& outDir);
+  using TrajectoryWriter::TrajectoryWriter;
   std::string_view name() const override { return "vtk"; }
-  Real nextDueTime() const override { return schedule_.nextDueTime(); }
-  void onTime(const RunView& view) override;
-  void finish(const RunView& view) override;
-  std::string progress() const override { return schedule_.progress(); }
-  void restore(std::string_view blob) override { schedule_.restore(blob); }
 
  private:
-  void start();
-  void writeFrame(const World& world, long k);
-  void writeCollections();
+  void prepare() override;
+  void writeFrame(const World& world, long k) override;
+  void writeCollections(long frames);  // the .pvd files listing frames 0 .. frames-1
 
-  Scene scene_;
-  std::string dir_;
-  TrajectorySchedule schedule_;
-  bool started_ = false;
   long listed_ = 0;  // frames in the entries below
   std::string beadEntries_, containerEntries_;
 };
