@@ -1,4 +1,5 @@
 #include "render/movie_concat.h"
+#include "render/av_error.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -16,12 +17,6 @@ extern "C" {
 namespace saw {
 
 namespace {
-
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
 
 // One MP4 opened for reading, with its video stream.
 struct Input {

@@ -1,4 +1,5 @@
 #include "render/movie_encoder.h"
+#include "render/av_error.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -13,16 +14,6 @@ extern "C" {
 #include <stdexcept>
 
 namespace saw {
-
-namespace {
-
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
-}  // namespace
 
 struct MovieEncoder::Impl {
   std::string path, tmpPath, codecName;
