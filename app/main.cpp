@@ -15,6 +15,7 @@
 #include "app/studies/figures_command.h"
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
+#include "app/tools/keys_command.h"
 #include "app/tools/render_commands.h"
 #include "app/run/run_command.h"
 #include "app/scene/scene_error.h"
@@ -40,7 +41,7 @@ const Command kCommands[] = {
     {"tradeoff", saw::runTradeoffCommand}, {"bench", saw::runBenchCommand},
     {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
     {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
-    {"compare", saw::runCompareCommand},
+    {"compare", saw::runCompareCommand},   {"keys", saw::runKeysCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1

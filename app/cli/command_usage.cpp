@@ -121,6 +121,10 @@ const std::vector<CommandUsage> kCommands = {
      "  --tolerance N          pixels allowed to differ (default 8)\n"
      "  --threshold T          per-channel difference, 0..255, that makes a pixel differ (default 48)\n"
      "  --diff DIFF.png        write an image of the differing pixels\n"},
+    {"keys", "sawtooth keys [--markdown]",
+     "  Lists every scene key with its Scene member, type, unit, allowed values and default, one per line\n"
+     "  (tab-separated), from the table the scene reader uses.\n"
+     "  --markdown             the key reference as Markdown (the text of docs/SCENES.md)\n"},
 };
 
 std::vector<std::string> commandNames() {

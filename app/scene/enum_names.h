@@ -81,6 +81,13 @@ struct EnumNames<TrajectoryFormat> {
       {{TrajectoryFormat::Vtk, "vtk"}, {TrajectoryFormat::LammpsDump, "lammps_dump"}}};
 };
 
+template <>
+struct EnumNames<InitialFormat> {
+  static constexpr std::array<EnumWord<InitialFormat>, 3> table{{{InitialFormat::Auto, "auto"},
+                                                                 {InitialFormat::ParticleCsv, "csv"},
+                                                                 {InitialFormat::LammpsData, "lammps_data"}}};
+};
+
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).
 template <class E>
 constexpr const char* nameOf(E e) {

@@ -1,5 +1,5 @@
-// The scene reader's driver: files and includes, --set overrides, provenance, and the checks that
-// involve more than one value. The per-section conversions are in scene_reader_fields.cpp.
+// The scene reader's driver: files and includes, --set overrides and provenance. The keys are read by
+// their rows in the key table (scene_keys.cpp); the checks across values are in scene_reader_checks.cpp.
 #include "app/scene/scene_reader.h"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/scene/scene_input.h"
+#include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader_internal.h"
 
@@ -18,11 +19,9 @@ namespace detail {
 
 namespace {
 
-// "sweep" belongs to `sawtooth sweep` (app/studies/sweep_spec.cpp parses and validates it); a single run
-// accepts and ignores it, so one file serves both.
-const std::vector<std::string> kRootKeys = {"name",     "include", "container", "gates",
-                                            "inlet",    "species", "friction",  "drive",
-                                            "model",    "solver",  "output",    "sweep",  "initial_state"};
+// The top-level keys of a scene file, from the key table ("sweep" belongs to `sawtooth sweep`, which
+// app/studies/sweep_spec.cpp parses and validates; a single run accepts and ignores it).
+std::vector<std::string> rootKeys() { return keyNames(sceneKeys()); }
 
 std::pair<std::string, std::string> orderedPair(const std::string& a, const std::string& b) {
   return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
@@ -104,124 +103,6 @@ void SceneBuilder::finalize() {
   checkFinal();
 }
 
-void SceneBuilder::checkFinal() {
-  const Scene& s = scene;
-  const Container& c = s.container;
-  const auto& sp = s.species;
-  std::vector<std::string> diameters{"species"};
-  for (size_t i = 0; i < sp.size(); ++i) diameters.push_back("species[" + std::to_string(i) + "].diameter");
-  auto with = [](std::vector<std::string> a, std::initializer_list<std::string> b) {
-    a.insert(a.end(), b);
-    return a;
-  };
-  Real dmax = 0, dmin = 1e300;
-  for (const Species& x : sp) dmax = std::max(dmax, x.diameter), dmin = std::min(dmin, x.diameter);
-
-  // Species: names unique (a --set may rename), static >= dynamic friction.
-  for (size_t i = 0; i < sp.size(); ++i) {
-    const std::string p = "species[" + std::to_string(i) + "]";
-    for (size_t j = 0; j < i; ++j)
-      if (sp[j].name == sp[i].name) {
-        auto [path, at] = blame({p + ".name", "species"});
-        fail(at, path, "a name not used by another species", "'" + sp[i].name + "'");
-      }
-    auto coulomb = [&](const char* key, Real mus, Real mud) {
-      if (mus >= mud) return;
-      auto [path, at] = blame({p + "." + key + ".static", p + "." + key + ".dynamic", p});
-      fail(at, path, "static friction >= dynamic friction",
-           "static " + showSi(mus, "") + " < dynamic " + showSi(mud, ""));
-    };
-    coulomb("wall_friction", sp[i].wallStatic, sp[i].wallDynamic);
-    coulomb("plate_friction", sp[i].plateStatic, sp[i].plateDynamic);
-  }
-
-  // Monolayer: the gap must take the largest bead but not two of the smallest side by side.
-  if (c.gap < dmax || c.gap >= 2 * dmin) {
-    auto [path, at] = blame(with(diameters, {"container.gap"}));
-    fail(at, path,
-         "a gap G with largest diameter (" + showMm(dmax) + ") <= G < 2 x smallest diameter (" +
-             showMm(2 * dmin) + "), so that the beads form a monolayer",
-         "G = " + showMm(c.gap));
-  }
-  if (c.height <= c.toothHeight + dmax) {
-    auto [path, at] = blame(with(diameters, {"container.height", "container.tooth_height"}));
-    fail(at, path, "a cell height above the teeth plus one bead (> " + showMm(c.toothHeight + dmax) + ")",
-         "height " + showMm(c.height));
-  }
-
-  // Gates: inside the end wall, above the base, and wide enough for one bead.
-  for (const char* side : {"left", "right"}) {
-    const Gate& g = side[0] == 'l' ? c.left : c.right;
-    if (!g.enabled) continue;
-    const std::string p = std::string("gates.") + side;
-    const Real top = c.height - dmax;
-    if (g.lower < c.toothHeight || g.lower + g.opening > top) {
-      auto [path, at] = blame(with(diameters, {p + ".lower", p + ".opening", "container.tooth_height",
-                                                "container.height"}));
-      fail(at, path,
-           "a gate inside the wall: lower edge >= tooth_height (" + showMm(c.toothHeight) +
-               ") and upper edge <= height - largest diameter (" + showMm(top) + ")",
-           "lower edge " + showMm(g.lower) + ", upper edge " + showMm(g.lower + g.opening));
-    }
-    if (g.opening < dmax) {
-      auto [path, at] = blame(with(diameters, {p + ".opening"}));
-      fail(at, path,
-           "an opening >= the largest bead diameter (" + showMm(dmax) + ") so that beads can pass",
-           "opening " + showMm(g.opening));
-    }
-  }
-
-  // Inlet inside the cell.
-  if (s.inlet.x >= 0 && s.inlet.x > c.length()) {
-    auto [path, at] = blame({"inlet.x", "container.teeth", "container.period"});
-    fail(at, path, "an inlet x within the cell (<= " + showMm(c.length()) + ") or 'middle'",
-         "x = " + showMm(s.inlet.x));
-  }
-  if (s.inlet.y >= 0 && s.inlet.y > c.height) {
-    auto [path, at] = blame({"inlet.y", "container.height"});
-    fail(at, path, "an inlet y within the cell (<= " + showMm(c.height) + ") or 'auto'",
-         "y = " + showMm(s.inlet.y));
-  }
-
-  // Room for the beads: monolayer packing at most 0.80 of the area above the mean base height.
-  Real beadArea = 0;
-  long long beads = 0;
-  for (const Species& x : sp) {
-    beadArea += x.count * std::numbers::pi * x.diameter * x.diameter / 4;
-    beads += x.count;
-  }
-  const Real usable = c.length() * (c.height - c.toothHeight / 2);
-  if (beadArea > 0.80 * usable) {
-    std::vector<std::string> cands{"species", "container.height", "container.teeth",
-                                   "container.period", "container.tooth_height"};
-    for (size_t i = 0; i < sp.size(); ++i) cands.push_back("species[" + std::to_string(i) + "].count");
-    auto [path, at] = blame(with(cands, {}));
-    fail(at, path,
-         "beads covering at most 0.80 of the usable area " + showSi(c.length(), "m") + " x (" +
-             showSi(c.height, "m") + " - tooth_height/2) = " + showSi(usable, "m^2") +
-             ", i.e. " + showSi(0.80 * usable, "m^2") + " (monolayer packing bound)",
-         std::to_string(beads) + " beads covering " + showSi(beadArea, "m^2") +
-             " (sum of count x pi d^2/4)");
-  }
-
-  // Output size and snapshot times.
-  if (s.solver.duration / s.output.sampleInterval > 1e7) {
-    auto [path, at] = blame({"output.sample_interval", "solver.duration"});
-    fail(at, path, "at most 1e7 series rows (duration / sample_interval)",
-         showSi(s.solver.duration / s.output.sampleInterval, "rows"));
-  }
-  for (size_t i = 0; i < s.output.snapshots.size(); ++i) {
-    const Real t = s.output.snapshots[i];
-    if (t < 0 || t > s.solver.duration) {
-      auto [path, at] = blame({"output.snapshots[" + std::to_string(i) + "]", "output.snapshots",
-                               "solver.duration"});
-      fail(at, path, "a snapshot time in [0, duration = " + showSi(s.solver.duration, "s") + "]",
-           showSi(t, "s"));
-    }
-  }
-  checkTrajectory();
-}
-
 namespace {
 
 // Reads one scene document (and, first, what it includes) into the builder.
@@ -240,7 +121,7 @@ class Loader {
                        "a syntax error", e.msg);
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file overlays nothing
-    MapReader m(b_, root, "", kRootKeys);
+    MapReader m(b_, root, "", rootKeys());
     if (top && !m.has("name"))
       b_.fail(Loc{display, 1, 1, {}, 0}, "name", "a scene name", "nothing",
               "every scene file needs 'name:' (it names the output folder)");
@@ -356,7 +237,7 @@ void applyOverride(SceneBuilder& b, const std::string& text) {
     return;
   }
   if (parts[0].name == "include") b.fail(at, "include", "a scene key (--set cannot include files)", "'include'");
-  b.applySections(MapReader(b, wrap(0), "", kRootKeys));
+  b.applySections(MapReader(b, wrap(0), "", rootKeys()));
 }
 
 Scene build(const std::string& text, const std::string& display,

@@ -1,5 +1,6 @@
 // Internals of the scene reader shared by scene_reader.cpp (files, includes, --set, cross-checks),
-// scene_reader_fields.cpp (one function per YAML section) and their tests. Not a public interface.
+// scene_keys.cpp (the key table), scene_reader_fields.cpp (the keys a table row cannot read alone) and
+// their tests. Not a public interface.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -81,6 +82,11 @@ class MapReader {
   }
   // A nested map section.
   MapReader sub(const std::string& key, std::vector<std::string> keys) const;
+  // Marks a key as read by a reader that takes its value() itself (a list, a key read elsewhere).
+  void markRead(const std::string& key) const;
+  // The keys this map holds that no conversion has read (Mitsuba's Properties::unqueried()): none once
+  // every row of the map's table has run, since the rows and the accepted keys are the same list.
+  std::vector<std::string> unqueried() const;
   [[noreturn]] void fail(const std::string& key, const std::string& expected,
                          const std::string& note = {}) const;
 
@@ -93,6 +99,7 @@ class MapReader {
   YAML::Node node_;
   std::string path_;
   std::vector<std::pair<YAML::Node, YAML::Node>> entries_;  // (key, value), document order
+  mutable std::vector<std::string> read_;  // the keys read so far, for unqueried()
 };
 
 // The scene being assembled, layer by layer, with the provenance of every value.
@@ -114,12 +121,26 @@ class SceneBuilder {
   std::map<std::string, Loc> where;
   Layer layer;
 
-  // Overlay one parsed document (a file root or an override tree): every section but include.
+  // Overlay one parsed document (a file root or an override tree): every key of the key table but
+  // include (app/scene/scene_keys.cpp).
   void applySections(const MapReader& root);
   // Overlay a map onto one existing species (the --set species[i].x / species.name.x form).
   void applySpeciesOverride(const YAML::Node& node, size_t index);
   // Cross-field checks and the derived values (pair matrix, snapshot times).
   void finalize();
+
+  // The keys whose reading is more than one row's conversion (scene_reader_fields.cpp); the key
+  // table's rows call them. Each overlays its key if the map holds it.
+  void applySceneName(MapReader& m, Scene& s);
+  void applyGateOpenTime(MapReader& m, Gate& g);
+  void applyInitialFile(MapReader& m, InitialState& st);
+  void applyInitialTypes(MapReader& m, InitialState& st);
+  void applySpeciesList(MapReader& root);
+  void applySpeciesName(MapReader& m, Species& s);
+  void applyPairs(MapReader& friction);
+  void applySnapshots(MapReader& output);
+  void applyFrameSide(MapReader& m, const std::string& key, int& side);
+  void applyTrajectoryFormats(MapReader& m, Trajectory& t);
 
   // Provenance.
   Loc locOf(const YAML::Node& node, const YAML::Node& fallback) const;
@@ -133,21 +154,9 @@ class SceneBuilder {
   std::string topName;
 
  private:
-  void applyContainer(const MapReader& m);
-  void applyGates(const MapReader& m);
-  void applyInlet(const MapReader& m);
-  void applyInitialState(const MapReader& m);
-  void applySpeciesList(const MapReader& root);
   void applySpeciesFields(MapReader& m, Species& s, bool plateFollowsWall);
-  void applyFriction(const MapReader& m);
-  void applyDrive(const MapReader& m);
-  void applyModel(const MapReader& m);
-  void applySolver(const MapReader& m);
-  void applyOutput(const MapReader& m);
   void applySnapshotInterval(const MapReader& m);
-  void applyTrajectory(const MapReader& m);
   void expandSnapshotInterval();
-  void checkTrajectory();
   void checkFinal();
 
   long counter_ = 0;

@@ -1,12 +1,15 @@
-// MapReader: reading one YAML map section with checked keys, typed conversion and provenance.
+// MapReader: reading one YAML map section with checked keys, typed conversion and provenance; and the
+// walk that reads a map's keys with the rows of the key table.
 #include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "app/scene/enum_names.h"
 #include "app/scene/nearest_word.h"
+#include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_reader_internal.h"
 
 namespace saw::detail {
@@ -122,7 +125,19 @@ void MapReader::fail(const std::string& key, const std::string& expected,
   b_.fail(locOf(key), pathOf(key), expected, describeFound(value(key)), note);
 }
 
-void MapReader::record(const std::string& key) const { b_.record(pathOf(key), locOf(key)); }
+void MapReader::record(const std::string& key) const {
+  b_.record(pathOf(key), locOf(key));
+  markRead(key);
+}
+
+void MapReader::markRead(const std::string& key) const { read_.push_back(key); }
+
+std::vector<std::string> MapReader::unqueried() const {
+  std::vector<std::string> left;
+  for (const auto& e : entries_)
+    if (std::find(read_.begin(), read_.end(), e.first.Scalar()) == read_.end()) left.push_back(e.first.Scalar());
+  return left;
+}
 
 std::string MapReader::scalarOf(const std::string& key, const std::string& expected) const {
   YAML::Node v = value(key);
@@ -249,6 +264,25 @@ MapReader MapReader::sub(const std::string& key, std::vector<std::string> keys) 
   if (!v.IsMap()) fail(key, keys.empty() ? "a map" : "a map with keys " + joinKeys(keys));
   record(key);
   return MapReader(b_, v, pathOf(key), std::move(keys));
+}
+
+const SceneKey* findKey(const SceneKey& map, const std::string& name) {
+  for (const SceneKey& k : map.keys)
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> keyNames(const SceneKey& map) {
+  std::vector<std::string> names;
+  for (const SceneKey& k : map.keys) names.push_back(k.name);
+  return names;
+}
+
+void readKeys(const SceneKey& map, MapReader& m, void* owner, SceneBuilder& b) {
+  for (const SceneKey& k : map.keys) k.read(k, m, owner, b);
+  // The map accepts exactly its rows' names, so a key left unread is a row that forgot its key.
+  if (const std::vector<std::string> left = m.unqueried(); !left.empty())
+    throw std::logic_error("scene key table: no row read '" + m.pathOf(left.front()) + "'");
 }
 
 }  // namespace saw::detail

@@ -1,5 +1,5 @@
 // The output keys that schedule frames by an interval: output.snapshots as "every T" and the
-// output.trajectory section (formats for ParaView and OVITO).
+// output.trajectory.formats list (formats for ParaView and OVITO).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -49,12 +49,9 @@ void SceneBuilder::expandSnapshotInterval() {
     snapshots.push_back({std::min(static_cast<Real>(k) * snapshotEvery, duration), false});
 }
 
-void SceneBuilder::applyTrajectory(const MapReader& tm) {
-  MapReader m = tm;
-  Trajectory& t = scene.output.trajectory;
-  m.quantity("every", Quantity::Time, t.every, Range::positive());
-  m.boolean("compress", t.compress);
+void SceneBuilder::applyTrajectoryFormats(MapReader& m, Trajectory& t) {
   if (!m.has("formats")) return;
+  m.markRead("formats");
   const YAML::Node list = m.value("formats");
   const std::vector<std::string> names = wordsOf<TrajectoryFormat>();
   const std::string each = wordList(names);
@@ -74,22 +71,6 @@ void SceneBuilder::applyTrajectory(const MapReader& tm) {
       if (f == *format) fail(at, path, "each format once", "'" + s + "' again");
     t.formats.push_back(*format);
     record(path, at);
-  }
-}
-
-void SceneBuilder::checkTrajectory() {
-  const Trajectory& t = scene.output.trajectory;
-  if (t.formats.empty()) return;
-  const Solver& s = scene.solver;
-  if (t.every < s.dt) {
-    auto [path, at] = blame({"output.trajectory.every", "solver.dt"});
-    fail(at, path, "a trajectory interval >= solver.dt = " + showSi(s.dt, "s") + " (one frame per step at most)",
-         "every = " + showSi(t.every, "s"));
-  }
-  const double frames = static_cast<double>(intervalTimesCount(s.duration, t.every));
-  if (frames > kMaxTrajectoryFrames) {
-    auto [path, at] = blame({"output.trajectory.every", "solver.duration"});
-    fail(at, path, "at most 1e6 trajectory frames (duration / every + 1)", showSi(frames, "frames"));
   }
 }
 

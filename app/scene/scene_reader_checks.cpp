@@ -1,0 +1,193 @@
+// The checks across values, run once every layer (files, includes, --set) is applied: one function per
+// check, in the order SceneBuilder::checkFinal lists them. Each blames the key among those it involves
+// that was set last, so the message points at the value most likely to be the mistake.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "app/scene/interval_times.h"
+#include "app/scene/scene_limits.h"
+#include "app/scene/scene_reader_internal.h"
+
+namespace saw::detail {
+
+namespace {
+
+using Paths = std::vector<std::string>;
+
+Paths with(Paths a, std::initializer_list<std::string> b) {
+  a.insert(a.end(), b);
+  return a;
+}
+
+std::string speciesPath(size_t i) { return "species[" + std::to_string(i) + "]"; }
+
+// The keys that decide the bead sizes: the list and each diameter.
+Paths diameterPaths(const Scene& s) {
+  Paths p{"species"};
+  for (size_t i = 0; i < s.species.size(); ++i) p.push_back(speciesPath(i) + ".diameter");
+  return p;
+}
+
+Real largestDiameter(const Scene& s) {
+  Real d = 0;
+  for (const Species& x : s.species) d = std::max(d, x.diameter);
+  return d;
+}
+
+Real smallestDiameter(const Scene& s) {
+  Real d = 1e300;
+  for (const Species& x : s.species) d = std::min(d, x.diameter);
+  return d;
+}
+
+// Names unique (a --set may rename one into another's), and static >= dynamic friction (Coulomb).
+void checkSpecies(const SceneBuilder& b, size_t i) {
+  const auto& sp = b.scene.species;
+  const std::string p = speciesPath(i);
+  for (size_t j = 0; j < i; ++j)
+    if (sp[j].name == sp[i].name) {
+      auto [path, at] = b.blame({p + ".name", "species"});
+      b.fail(at, path, "a name not used by another species", "'" + sp[i].name + "'");
+    }
+  auto coulomb = [&](const char* key, Real mus, Real mud) {
+    if (mus >= mud) return;
+    auto [path, at] = b.blame({p + "." + key + ".static", p + "." + key + ".dynamic", p});
+    b.fail(at, path, "static friction >= dynamic friction",
+           "static " + showSi(mus, "") + " < dynamic " + showSi(mud, ""));
+  };
+  coulomb("wall_friction", sp[i].wallStatic, sp[i].wallDynamic);
+  coulomb("plate_friction", sp[i].plateStatic, sp[i].plateDynamic);
+}
+
+// Monolayer: the gap must take the largest bead but not two of the smallest side by side.
+void checkGap(const SceneBuilder& b) {
+  const Container& c = b.scene.container;
+  const Real dmax = largestDiameter(b.scene), dmin = smallestDiameter(b.scene);
+  if (c.gap >= dmax && c.gap < 2 * dmin) return;
+  auto [path, at] = b.blame(with(diameterPaths(b.scene), {"container.gap"}));
+  b.fail(at, path,
+         "a gap G with largest diameter (" + showMm(dmax) + ") <= G < 2 x smallest diameter (" +
+             showMm(2 * dmin) + "), so that the beads form a monolayer",
+         "G = " + showMm(c.gap));
+}
+
+void checkCellHeight(const SceneBuilder& b) {
+  const Container& c = b.scene.container;
+  const Real dmax = largestDiameter(b.scene);
+  if (c.height > c.toothHeight + dmax) return;
+  auto [path, at] = b.blame(with(diameterPaths(b.scene), {"container.height", "container.tooth_height"}));
+  b.fail(at, path, "a cell height above the teeth plus one bead (> " + showMm(c.toothHeight + dmax) + ")",
+         "height " + showMm(c.height));
+}
+
+// A gate: inside the end wall, above the base, and wide enough for one bead.
+void checkGate(const SceneBuilder& b, const std::string& side, const Gate& g) {
+  if (!g.enabled) return;
+  const Container& c = b.scene.container;
+  const Real dmax = largestDiameter(b.scene);
+  const std::string p = "gates." + side;
+  const Real top = c.height - dmax;
+  if (g.lower < c.toothHeight || g.lower + g.opening > top) {
+    auto [path, at] = b.blame(
+        with(diameterPaths(b.scene), {p + ".lower", p + ".opening", "container.tooth_height", "container.height"}));
+    b.fail(at, path,
+           "a gate inside the wall: lower edge >= tooth_height (" + showMm(c.toothHeight) +
+               ") and upper edge <= height - largest diameter (" + showMm(top) + ")",
+           "lower edge " + showMm(g.lower) + ", upper edge " + showMm(g.lower + g.opening));
+  }
+  if (g.opening < dmax) {
+    auto [path, at] = b.blame(with(diameterPaths(b.scene), {p + ".opening"}));
+    b.fail(at, path, "an opening >= the largest bead diameter (" + showMm(dmax) + ") so that beads can pass",
+           "opening " + showMm(g.opening));
+  }
+}
+
+// The inlet inside the cell.
+void checkInlet(const SceneBuilder& b) {
+  const Scene& s = b.scene;
+  const Container& c = s.container;
+  if (s.inlet.x >= 0 && s.inlet.x > c.length()) {
+    auto [path, at] = b.blame({"inlet.x", "container.teeth", "container.period"});
+    b.fail(at, path, "an inlet x within the cell (<= " + showMm(c.length()) + ") or 'middle'",
+           "x = " + showMm(s.inlet.x));
+  }
+  if (s.inlet.y >= 0 && s.inlet.y > c.height) {
+    auto [path, at] = b.blame({"inlet.y", "container.height"});
+    b.fail(at, path, "an inlet y within the cell (<= " + showMm(c.height) + ") or 'auto'",
+           "y = " + showMm(s.inlet.y));
+  }
+}
+
+// Room for the beads: monolayer packing at most 0.80 of the area above the mean base height.
+void checkBeadArea(const SceneBuilder& b) {
+  const Scene& s = b.scene;
+  const Container& c = s.container;
+  Real beadArea = 0;
+  long long beads = 0;
+  for (const Species& x : s.species) {
+    beadArea += x.count * std::numbers::pi * x.diameter * x.diameter / 4;
+    beads += x.count;
+  }
+  const Real usable = c.length() * (c.height - c.toothHeight / 2);
+  if (beadArea <= 0.80 * usable) return;
+  Paths cands{"species", "container.height", "container.teeth", "container.period", "container.tooth_height"};
+  for (size_t i = 0; i < s.species.size(); ++i) cands.push_back(speciesPath(i) + ".count");
+  auto [path, at] = b.blame(cands);
+  b.fail(at, path,
+         "beads covering at most 0.80 of the usable area " + showSi(c.length(), "m") + " x (" +
+             showSi(c.height, "m") + " - tooth_height/2) = " + showSi(usable, "m^2") + ", i.e. " +
+             showSi(0.80 * usable, "m^2") + " (monolayer packing bound)",
+         std::to_string(beads) + " beads covering " + showSi(beadArea, "m^2") + " (sum of count x pi d^2/4)");
+}
+
+void checkSeriesRows(const SceneBuilder& b) {
+  const Scene& s = b.scene;
+  if (s.solver.duration / s.output.sampleInterval <= 1e7) return;
+  auto [path, at] = b.blame({"output.sample_interval", "solver.duration"});
+  b.fail(at, path, "at most 1e7 series rows (duration / sample_interval)",
+         showSi(s.solver.duration / s.output.sampleInterval, "rows"));
+}
+
+void checkSnapshotTimes(const SceneBuilder& b) {
+  const Scene& s = b.scene;
+  for (size_t i = 0; i < s.output.snapshots.size(); ++i) {
+    const Real t = s.output.snapshots[i];
+    if (t >= 0 && t <= s.solver.duration) continue;
+    auto [path, at] = b.blame({"output.snapshots[" + std::to_string(i) + "]", "output.snapshots", "solver.duration"});
+    b.fail(at, path, "a snapshot time in [0, duration = " + showSi(s.solver.duration, "s") + "]", showSi(t, "s"));
+  }
+}
+
+void checkTrajectory(const SceneBuilder& b) {
+  const Trajectory& t = b.scene.output.trajectory;
+  if (t.formats.empty()) return;
+  const Solver& s = b.scene.solver;
+  if (t.every < s.dt) {
+    auto [path, at] = b.blame({"output.trajectory.every", "solver.dt"});
+    b.fail(at, path, "a trajectory interval >= solver.dt = " + showSi(s.dt, "s") + " (one frame per step at most)",
+           "every = " + showSi(t.every, "s"));
+  }
+  const double frames = static_cast<double>(intervalTimesCount(s.duration, t.every));
+  if (frames > kMaxTrajectoryFrames) {
+    auto [path, at] = b.blame({"output.trajectory.every", "solver.duration"});
+    b.fail(at, path, "at most 1e6 trajectory frames (duration / every + 1)", showSi(frames, "frames"));
+  }
+}
+
+}  // namespace
+
+void SceneBuilder::checkFinal() {
+  for (size_t i = 0; i < scene.species.size(); ++i) checkSpecies(*this, i);
+  checkGap(*this);
+  checkCellHeight(*this);
+  checkGate(*this, "left", scene.container.left);
+  checkGate(*this, "right", scene.container.right);
+  checkInlet(*this);
+  checkBeadArea(*this);
+  checkSeriesRows(*this);
+  checkSnapshotTimes(*this);
+  checkTrajectory(*this);
+}
+
+}  // namespace saw::detail

@@ -1,0 +1,121 @@
+// The key table: well formed, the keys the resolved scene writes are exactly its rows, scenes/defaults.yaml
+// writes every row, every key a map holds is read by a row (unqueried), and docs/SCENES.md is what
+// `sawtooth keys --markdown` prints.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/scene/scene_key_rows.h"
+#include "app/scene/scene_keys.h"
+#include "app/scene/scene_keys_reference.h"
+#include "app/scene/scene_reader.h"
+
+namespace saw {
+namespace {
+
+const std::string kRepo = SAWTOOTH_TEST_DATA "/..";
+
+void expectWellFormed(const SceneKey& map, const std::string& path) {
+  std::set<std::string> names;
+  for (const SceneKey& k : map.keys) {
+    const std::string p = path.empty() ? k.name : path + "." + k.name;
+    SCOPED_TRACE(p);
+    EXPECT_TRUE(names.insert(k.name).second) << "declared twice";
+    EXPECT_FALSE(k.meaning.empty());
+    EXPECT_FALSE(k.type.empty());
+    EXPECT_TRUE(static_cast<bool>(k.read));
+    EXPECT_EQ(k.owner, map.childOwner) << "a row of this map sets a member of another struct";
+    if (k.inResolvedScene) EXPECT_TRUE(static_cast<bool>(k.write));
+    if (k.keys.empty() && k.inResolvedScene) EXPECT_FALSE(k.member.empty());
+    if (!k.keys.empty()) expectWellFormed(k, p + (k.child ? "" : "[]"));
+  }
+}
+
+TEST(SceneKeys, TableIsWellFormed) {
+  EXPECT_EQ(sceneKeys().childOwner, std::type_index(typeid(Scene)));
+  expectWellFormed(sceneKeys(), "");
+}
+
+// The member paths of a JSON document, lists of objects as "[]", as the table's paths.
+void jsonPaths(const nlohmann::ordered_json& j, const std::string& path, std::vector<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = path.empty() ? it.key() : path + "." + it.key();
+    out.push_back(p);
+    if (it.key() == "pair") continue;  // keyed by species pair, one row
+    if (it->is_object()) jsonPaths(*it, p, out);
+    if (it->is_array() && !it->empty() && it->front().is_object()) jsonPaths(it->front(), p + "[]", out);
+  }
+}
+
+TEST(SceneKeys, TheResolvedSceneWritesExactlyTheRows) {
+  std::vector<std::string> written, rows;
+  jsonPaths(nlohmann::ordered_json::parse(resolvedSceneJson(paperDefaultScene())), "", written);
+  for (const SceneKeyPath& k : sceneKeyPaths())
+    if (k.key->inResolvedScene) rows.push_back(k.path);
+  EXPECT_EQ(written, rows);
+}
+
+// Every row's key is in defaults.yaml (every species entry holds every species key), so that file shows
+// every key a scene can set; DefaultsYamlIsThePaperDefault checks its values.
+void expectInFile(const SceneKey& map, const YAML::Node& node, const std::string& path) {
+  for (const SceneKey& k : map.keys) {
+    if (!k.inResolvedScene) continue;
+    const std::string p = path.empty() ? k.name : path + "." + k.name;
+    const YAML::Node v = node[k.name];
+    EXPECT_TRUE(v.IsDefined()) << p << " is not in scenes/defaults.yaml";
+    if (!v.IsDefined() || k.keys.empty()) continue;
+    if (k.child) {
+      expectInFile(k, v, p);
+    } else {
+      for (std::size_t i = 0; i < v.size(); ++i) expectInFile(k, v[i], p + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
+TEST(SceneKeys, DefaultsYamlWritesEveryKey) {
+  expectInFile(sceneKeys(), YAML::LoadFile(kRepo + "/scenes/defaults.yaml"), "");
+}
+
+TEST(SceneKeys, AKeyNoRowReadsIsCaught) {
+  detail::SceneBuilder b("t.yaml");
+  detail::MapReader m(b, YAML::Load("{dt: 1e-6, duration: 2}"), "solver", {"dt", "duration"});
+  EXPECT_EQ(m.unqueried(), (std::vector<std::string>{"dt", "duration"}));
+  Real dt = 0;
+  m.quantity("dt", Quantity::Time, dt);
+  EXPECT_EQ(m.unqueried(), std::vector<std::string>{"duration"});
+  m.markRead("duration");
+  EXPECT_TRUE(m.unqueried().empty());
+  // A map read by its rows leaves nothing unread.
+  detail::MapReader solver(b, YAML::Load("{dt: 1e-6, seed: 3, stiffness_cap: none}"), "solver",
+                           detail::keyNames(*detail::findKey(sceneKeys(), "solver")));
+  EXPECT_NO_THROW(detail::readKeys(*detail::findKey(sceneKeys(), "solver"), solver, &b.scene.solver, b));
+  EXPECT_EQ(b.scene.solver.seed, 3u);
+}
+
+TEST(SceneKeys, ReferenceShowsDefaultsAndSentinels) {
+  const std::string text = sceneKeysText();
+  for (const char* line : {"container.period\tContainer::period\tlength\tm\t> 0\t0.043 m\n",
+                           "container.wall.youngs\tContainer::wallYoungs\tpressure\tPa\t> 0; or 'rigid'\t3.2e+09 Pa\n",
+                           "gates.left.open_time\tGate::openTime, Gate::enabled\ttime\ts\t>= 0; or 'never'\t30 s\n",
+                           "solver.integrator\tSolver::integrator\tword\t\tgear5 or verlet\tgear5\n",
+                           "species[].count\tSpecies::count\tinteger\t\tin [0, 10000000]\t250\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "not in\n" << text;
+}
+
+TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {
+  std::ifstream in(kRepo + "/docs/SCENES.md", std::ios::binary);
+  ASSERT_TRUE(in) << "docs/SCENES.md is missing; write it with: sawtooth keys --markdown > docs/SCENES.md";
+  std::ostringstream committed;
+  committed << in.rdbuf();
+  EXPECT_EQ(committed.str(), sceneKeysMarkdown())
+      << "docs/SCENES.md differs from the key table; regenerate it with: sawtooth keys --markdown > docs/SCENES.md";
+}
+
+}  // namespace
+}  // namespace saw
