@@ -36,6 +36,7 @@ inlet:                       # "flow rate equal to exiting rate": one new bead p
 
 initial_state:                # where the beads start: empty file = the seeded random lattice of species[].count
   file: ""                   # particles_*.csv of a run, or a LAMMPS/LIGGGHTS data file (atom_style sphere/granular)
+  file_hash: ""              # empty: any file; the resolved scene writes the file's hash, which the file must then match
   format: auto               # auto (by extension) | csv | lammps_data
   skip_settling: false       # true: start shaking at t = 0 without settling
   types: []                  # LAMMPS atom type k -> species name types[k-1]
@@ -83,6 +84,10 @@ model:
   calibration_speed: 0.5 m/s # v_ref for paper_calibrated, a typical impact speed (docs/MODEL.md §1.4)
   clamp_attractive: true     # F_n >= 0 (docs/MODEL.md §1.4)
   gravity: 9.81 m/s2
+  tangential: haff_werner    # the paper's eq. (2); 'mindlin': Hertz-Mindlin with a tangential spring per contact
+  wall_tangential: kondic    # the paper's Kondic rolling/sliding law at the walls; or 'mindlin'
+  rolling: none              # no rolling resistance (the paper); 'cdt' or 'epsd2' as LIGGGHTS' rolling_friction
+  rolling_friction: 0        # mu_r, used when rolling is not none
 
 solver:
   integrator: gear5          # the paper's Gear predictor-corrector (docs/MODEL.md §2.1)

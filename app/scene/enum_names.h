@@ -62,6 +62,25 @@ struct EnumNames<KnReading> {
 };
 
 template <>
+struct EnumNames<TangentialLaw> {
+  static constexpr std::array<EnumWord<TangentialLaw>, 2> table{
+      {{TangentialLaw::HaffWerner, "haff_werner"}, {TangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<WallTangentialLaw> {
+  static constexpr std::array<EnumWord<WallTangentialLaw>, 2> table{
+      {{WallTangentialLaw::Kondic, "kondic"}, {WallTangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<RollingLaw> {
+  static constexpr std::array<EnumWord<RollingLaw>, 3> table{{{RollingLaw::None, "none"},
+                                                              {RollingLaw::ConstantTorque, "cdt"},
+                                                              {RollingLaw::Epsd2, "epsd2"}}};
+};
+
+template <>
 struct EnumNames<Integrator> {
   static constexpr std::array<EnumWord<Integrator>, 2> table{
       {{Integrator::Gear5, "gear5"}, {Integrator::Verlet, "verlet"}}};

@@ -16,7 +16,7 @@ namespace {
 
 using namespace detail;
 
-// The keys one number in the member's struct reads, e.g. MEMBER(Container, period).
+// A member and its name for the reference: MEMBER(Container, period) is &Container::period, "Container::period".
 #define MEMBER(T, m) &T::m, #T "::" #m
 
 const Range kPositive = Range::positive();
@@ -46,6 +46,11 @@ SceneKey readElsewhere(const char* name, const char* type, const char* meaning) 
   SceneKey k = keyRow<Scene>(name, "", type, meaning);
   k.inResolvedScene = false;
   k.read = [](const SceneKey& self, MapReader& m, void*, SceneBuilder&) { m.markRead(self.name); };
+  return k;
+}
+
+SceneKey required(SceneKey k) {
+  k.required = true;
   return k;
 }
 
@@ -171,10 +176,10 @@ SceneKey speciesKeys() {
       });
   k.childOwner = typeid(Species);
   k.keys = {
-      customKey<Species>(
-          "name", "Species::name", "text", "letters, digits and '_', starting with a letter; required",
+      required(customKey<Species>(
+          "name", "Species::name", "text", "letters, digits and '_', starting with a letter",
           [](MapReader& m, Species& s, SceneBuilder& b) { b.applySpeciesName(m, s); },
-          [](std::string& out, int, const Species& s, const Scene&) { out += json::quoted(s.name); }),
+          [](std::string& out, int, const Species& s, const Scene&) { out += json::quoted(s.name); })),
       quantityKey<Species>("diameter", MEMBER(Species, diameter), Quantity::Length, kPositive, "bead diameter d"),
       quantityKey<Species>("density", MEMBER(Species, density), Quantity::Density, kPositive, "bead density"),
       quantityKey<Species>("youngs", MEMBER(Species, youngs), Quantity::Pressure, kPositive, "Young's modulus E"),
@@ -183,7 +188,7 @@ SceneKey speciesKeys() {
       quantityKey<Species>("restitution", MEMBER(Species, restitution), Quantity::Dimensionless, kUnitInterval,
                            "restitution e against a bead of the same species and against the walls"),
       colourKey<Species>("colour", MEMBER(Species, colour), "colour in images and movies"),
-      integerKey<Species>("count", MEMBER(Species, count), 0, 10000000, "number of beads; required"),
+      required(integerKey<Species>("count", MEMBER(Species, count), 0, 10000000, "number of beads")),
       frictionPairKeys("wall_friction", MEMBER(Species, wallStatic), MEMBER(Species, wallDynamic),
                        "Kondic friction against the base and the end walls"),
       frictionPairKeys("plate_friction", MEMBER(Species, plateStatic), MEMBER(Species, plateDynamic),
@@ -235,7 +240,15 @@ SceneKey modelKeys() {
                           "impact speed at which paper_calibrated damping gives e"),
        booleanKey<Model>("clamp_attractive", MEMBER(Model, clampAttractive), "F_n = max(F_n, 0)"),
        quantityKey<Model>("gravity", MEMBER(Model, gravity), Quantity::Acceleration, kNonNegative,
-                          "gravitational acceleration, along -y")});
+                          "gravitational acceleration, along -y"),
+       enumKey<Model>("tangential", MEMBER(Model, tangential),
+                      "bead-bead tangential force: the paper's eq. (2), or Hertz-Mindlin with a spring per contact"),
+       enumKey<Model>("wall_tangential", MEMBER(Model, wallTangential),
+                      "tangential force at the base, walls, lid and plates: Kondic's law, or Hertz-Mindlin"),
+       enumKey<Model>("rolling", MEMBER(Model, rolling),
+                      "rolling resistance torque: none, constant directional torque, or elastic-plastic spring"),
+       quantityKey<Model>("rolling_friction", MEMBER(Model, rollingFriction), Quantity::Dimensionless, kFriction,
+                          "rolling friction coefficient mu_r, used when rolling is not none")});
 }
 
 SceneKey solverKeys() {
@@ -335,10 +348,11 @@ SceneKey outputKeys() {
 SceneKey buildTable() {
   SceneKey root = mapKey<Scene, Scene>("", [](Scene& s) -> Scene& { return s; }, "a scene file", {});
   root.keys = {
-      customKey<Scene>(
-          "name", "Scene::name", "text", "letters, digits, '_', '.' or '-'; names the output folder; required",
+      required(customKey<Scene>(
+          "name", "Scene::name", "text",
+          "the scene's name, of letters, digits, '_', '.' or '-'; names the output folder",
           [](MapReader& m, Scene& s, SceneBuilder& b) { b.applySceneName(m, s); },
-          [](std::string& out, int, const Scene& s, const Scene&) { out += json::quoted(s.name); }),
+          [](std::string& out, int, const Scene& s, const Scene&) { out += json::quoted(s.name); })),
       readElsewhere("include", "text", "a scene file read first, relative to this one; this file's keys overlay it"),
       containerKeys(),
       gatesKeys(),

@@ -31,11 +31,7 @@ void walk(const SceneKey& map, const std::string& prefix, int depth, void* owner
 }
 
 const Scene& defaultScene() {
-  static const Scene s = [] {
-    Scene d = paperDefaultScene();
-    d.name = "";
-    return d;
-  }();
+  static const Scene s = paperDefaultScene();
   return s;
 }
 
@@ -48,6 +44,7 @@ std::vector<Walked> walked() {
 // The default as a reader would write it: words and numbers bare, a number with its SI unit.
 std::string defaultText(const Walked& w) {
   const SceneKey& k = *w.key;
+  if (k.required) return "required";
   if (!k.inResolvedScene || k.type == "map" || k.type == "list of maps") return "";
   std::string v = compactJsonValue(k, w.owner, defaultScene());
   if (v.size() >= 2 && v.front() == '"' && v.back() == '"') return v == "\"\"" ? "\"\"" : v.substr(1, v.size() - 2);
@@ -59,6 +56,7 @@ std::string defaultText(const Walked& w) {
 std::string allowedText(const SceneKey& k) {
   std::string s = k.range;
   if (k.type == "one of") return wordList(k.words);
+  if (k.type == "list of words") return "each " + wordList(k.words);
   for (const std::string& w : k.words) s += (s.empty() ? "" : "; ") + std::string("or '") + w + "'";
   return s;
 }
@@ -68,6 +66,12 @@ std::string typeText(const SceneKey& k) {
   for (const char* article : {"a ", "an "})
     if (t.rfind(article, 0) == 0) t = t.substr(std::string(article).size());
   return t == "one of" ? "word" : t;
+}
+
+// "the cell" -> "The cell."
+std::string sentence(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s + ".";
 }
 
 std::string cell(std::string s) {
@@ -114,7 +118,7 @@ std::string sceneKeysMarkdown() {
   for (const Walked& w : walked()) {
     const SceneKey& k = *w.key;
     if (w.depth == 0) {
-      md += "\n## `" + w.path + "`\n\n" + k.meaning + ".\n";
+      md += "\n## `" + w.path + "`\n\n" + sentence(k.meaning) + "\n";
       if (k.keys.empty() || !k.inResolvedScene) {
         md += "\n| type | default |\n|---|---|\n| " + cell(typeText(k)) + " | " +
               cell(defaultText(w)) + " |\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/scene/enum_names.h"
 #include "app/scene/interval_times.h"
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader_internal.h"
@@ -175,6 +176,19 @@ void checkTrajectory(const SceneBuilder& b) {
   }
 }
 
+// The solver's force loop (sim/pair_forces.cpp, sim/wall_forces.cpp) integrates the paper's laws only:
+// a scene asking for another is refused, never run with the paper's law in its place.
+void checkLawsAreIntegrated(const SceneBuilder& b) {
+  const Model& m = b.scene.model;
+  auto refuse = [&](const std::string& key, const std::string& expected, const char* found) {
+    auto [path, at] = b.blame({"model." + key});
+    b.fail(at, path, expected, std::string("'") + found + "'", "this build integrates only the paper's contact laws");
+  };
+  if (m.tangential != TangentialLaw::HaffWerner) refuse("tangential", "haff_werner", nameOf(m.tangential));
+  if (m.wallTangential != WallTangentialLaw::Kondic) refuse("wall_tangential", "kondic", nameOf(m.wallTangential));
+  if (m.rolling != RollingLaw::None) refuse("rolling", "none", nameOf(m.rolling));
+}
+
 }  // namespace
 
 void SceneBuilder::checkFinal() {
@@ -188,6 +202,7 @@ void SceneBuilder::checkFinal() {
   checkSeriesRows(*this);
   checkSnapshotTimes(*this);
   checkTrajectory(*this);
+  checkLawsAreIntegrated(*this);
 }
 
 }  // namespace saw::detail

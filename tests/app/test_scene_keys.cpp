@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -104,8 +106,51 @@ TEST(SceneKeys, ReferenceShowsDefaultsAndSentinels) {
                            "container.wall.youngs\tContainer::wallYoungs\tpressure\tPa\t> 0; or 'rigid'\t3.2e+09 Pa\n",
                            "gates.left.open_time\tGate::openTime, Gate::enabled\ttime\ts\t>= 0; or 'never'\t30 s\n",
                            "solver.integrator\tSolver::integrator\tword\t\tgear5 or verlet\tgear5\n",
-                           "species[].count\tSpecies::count\tinteger\t\tin [0, 10000000]\t250\n"})
+                           "species[].count\tSpecies::count\tinteger\t\tin [0, 10000000]\trequired\n",
+                           "species[].density\tSpecies::density\tdensity\tkg/m^3\t> 0\t7714 kg/m^3\n",
+                           "output.trajectory.formats\tTrajectory::formats\tlist of words\t\teach vtk or lammps_dump\t[]\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "not in\n" << text;
+}
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    readSceneFromString(yaml, "t.yaml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SceneKeys, ContactLawKeysReadTheirMembers) {
+  const Scene s = readSceneFromString(
+      "name: t\nmodel: {tangential: haff_werner, wall_tangential: kondic, rolling: none, rolling_friction: 0.05}\n",
+      "t.yaml");
+  EXPECT_EQ(s.model.tangential, TangentialLaw::HaffWerner);
+  EXPECT_EQ(s.model.wallTangential, WallTangentialLaw::Kondic);
+  EXPECT_EQ(s.model.rolling, RollingLaw::None);
+  EXPECT_DOUBLE_EQ(s.model.rollingFriction, 0.05);
+  const std::string json = resolvedSceneJson(s);
+  for (const char* part : {"\"tangential\": \"haff_werner\"", "\"wall_tangential\": \"kondic\"",
+                           "\"rolling\": \"none\"", "\"rolling_friction\": 0.05"})
+    EXPECT_NE(json.find(part), std::string::npos) << part;
+  EXPECT_NE(errorOf("name: t\nmodel: {rolling: cdtt}\n").find("one of none, cdt or epsd2, found 'cdtt'; did you mean 'cdt'?"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: t\nmodel: {rolling_friction: -1}\n").find("model.rolling_friction: expected a number in [0, 10]"),
+            std::string::npos);
+}
+
+// The words of the other laws are known to the reader, but the force loop integrates only the paper's.
+TEST(SceneKeys, ALawTheSolverDoesNotIntegrateIsRefused) {
+  for (const auto& [key, word, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{{"tangential", "mindlin", "haff_werner"},
+                                                                      {"wall_tangential", "mindlin", "kondic"},
+                                                                      {"rolling", "cdt", "none"},
+                                                                      {"rolling", "epsd2", "none"}}) {
+    const std::string what = errorOf("name: t\nmodel:\n  " + key + ": " + word + "\n");
+    EXPECT_NE(what.find("t.yaml:3:"), std::string::npos) << what;
+    EXPECT_NE(what.find("model." + key + ": expected " + expected + ", found '" + word + "'"), std::string::npos)
+        << what;
+  }
 }
 
 TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {
