@@ -33,8 +33,12 @@ void expectWellFormed(const SceneKey& map, const std::string& path) {
     EXPECT_FALSE(k.type.empty());
     EXPECT_TRUE(static_cast<bool>(k.read));
     EXPECT_EQ(k.owner, map.childOwner) << "a row of this map sets a member of another struct";
-    if (k.inResolvedScene) EXPECT_TRUE(static_cast<bool>(k.write));
-    if (k.keys.empty() && k.inResolvedScene) EXPECT_FALSE(k.member.empty());
+    if (k.inResolvedScene) {
+      EXPECT_TRUE(static_cast<bool>(k.write));
+    }
+    if (k.keys.empty() && k.inResolvedScene) {
+      EXPECT_FALSE(k.member.empty());
+    }
     if (!k.keys.empty()) expectWellFormed(k, p + (k.child ? "" : "[]"));
   }
 }
