@@ -62,6 +62,25 @@ struct EnumNames<KnReading> {
 };
 
 template <>
+struct EnumNames<TangentialLaw> {
+  static constexpr std::array<EnumWord<TangentialLaw>, 2> table{
+      {{TangentialLaw::HaffWerner, "haff_werner"}, {TangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<WallTangentialLaw> {
+  static constexpr std::array<EnumWord<WallTangentialLaw>, 2> table{
+      {{WallTangentialLaw::Kondic, "kondic"}, {WallTangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<RollingLaw> {
+  static constexpr std::array<EnumWord<RollingLaw>, 3> table{{{RollingLaw::None, "none"},
+                                                              {RollingLaw::ConstantTorque, "cdt"},
+                                                              {RollingLaw::Epsd2, "epsd2"}}};
+};
+
+template <>
 struct EnumNames<Integrator> {
   static constexpr std::array<EnumWord<Integrator>, 2> table{
       {{Integrator::Gear5, "gear5"}, {Integrator::Verlet, "verlet"}}};
@@ -79,6 +98,13 @@ template <>
 struct EnumNames<TrajectoryFormat> {
   static constexpr std::array<EnumWord<TrajectoryFormat>, 2> table{
       {{TrajectoryFormat::Vtk, "vtk"}, {TrajectoryFormat::LammpsDump, "lammps_dump"}}};
+};
+
+template <>
+struct EnumNames<InitialFormat> {
+  static constexpr std::array<EnumWord<InitialFormat>, 3> table{{{InitialFormat::Auto, "auto"},
+                                                                 {InitialFormat::ParticleCsv, "csv"},
+                                                                 {InitialFormat::LammpsData, "lammps_data"}}};
 };
 
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).
