@@ -13,6 +13,8 @@
 #include "app/tools/bench_command.h"
 #include "app/cli/command_usage.h"
 #include "app/studies/figures_command.h"
+#include "app/interchange/liggghts_export_command.h"
+#include "app/interchange/liggghts_import.h"
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
 #include "app/tools/render_commands.h"
@@ -41,6 +43,7 @@ const Command kCommands[] = {
     {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
     {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
     {"compare", saw::runCompareCommand},
+    {"export", saw::runExportCommand},     {"import", saw::runImportCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1

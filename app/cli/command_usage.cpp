@@ -121,6 +121,23 @@ const std::vector<CommandUsage> kCommands = {
      "  --tolerance N          pixels allowed to differ (default 8)\n"
      "  --threshold T          per-channel difference, 0..255, that makes a pixel differ (default 48)\n"
      "  --diff DIFF.png        write an image of the differing pixels\n"},
+    {"export", "sawtooth export liggghts SCENE.yaml --out DIR [--set key.path=value]...",
+     "  Writes the scene as LIGGGHTS 3.8 input into DIR: in.sawtooth (the deck), initial_state.data (the\n"
+     "  beads the drive starts from, settled by Sawtooth for solver.settle_time; as read with\n"
+     "  initial_state.skip_settling), STL meshes of the base, end walls, gate panels, plates and lid, and\n"
+     "  sawtooth_export.json. Run it with: cd DIR && liggghts -in in.sawtooth (or mpirun -np 2 liggghts\n"
+     "  -in in.sawtooth; -var nsteps N for a shorter run); it writes DIR/dump.<step>.liggghts. Settings\n"
+     "  LIGGGHTS cannot express are mapped to the nearest law and listed in the output and the deck\n"
+     "  (docs/LIGGGHTS.md).\n"
+     "  --out DIR              the folder for the deck and its files (required)\n"
+     "  --set key.path=value   override one scene key, as for run; repeatable\n"},
+    {"import", "sawtooth import liggghts DUMP_PATTERN_OR_DIR --scene SCENE.yaml --out DIR [--set key.path=value]...",
+     "  Turns LIGGGHTS dumps (a folder's dump.* files, a pattern such as 'out/dump.*.liggghts', or one\n"
+     "  file) into DIR/series.csv and DIR/run.json: q, dx_cm and the counts in the container frame, one row\n"
+     "  per dump, so that plot, figures and compare read it like a Sawtooth run.\n"
+     "  --scene SCENE.yaml     the scene the deck was exported from (required; the same --set options)\n"
+     "  --out DIR              the folder for series.csv and run.json (required)\n"
+     "  --set key.path=value   override one scene key, as for export; repeatable\n"},
 };
 
 std::vector<std::string> commandNames() {

@@ -1,0 +1,108 @@
+#include "app/interchange/liggghts_export_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/cli_args.h"
+#include "app/interchange/liggghts_deck.h"
+#include "app/run/initial_state.h"
+#include "app/run/json_file.h"
+#include "app/run/output_files.h"
+#include "app/run/provenance.h"
+#include "app/scene/scene_reader.h"
+#include "sim/sim_error.h"
+#include "sim/world.h"
+
+namespace saw {
+namespace {
+
+std::string initialSource(const Scene& scene) {
+  const InitialState& st = scene.initialState;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "settled by Sawtooth for %g s (solver.settle_time)", scene.solver.settleTime);
+  if (st.file.empty()) return std::string("the seeded random lattice (seed ") + std::to_string(scene.solver.seed) + "), " + buf;
+  return "initial_state.file " + std::filesystem::path(st.file).filename().string() + ", " +
+         (st.skipSettling ? std::string("as read (skip_settling)") : std::string(buf));
+}
+
+}  // namespace
+
+int runExportCommand(const std::vector<std::string>& raw) {
+  const CliArgs args = parseCliArgs(raw, {"--out", "--set"}, {});
+  if (args.positional.empty() || args.positional[0] != "liggghts")
+    throw std::invalid_argument("expected the format 'liggghts' (sawtooth export liggghts SCENE.yaml --out DIR)");
+  if (args.positional.size() != 2) throw std::invalid_argument("expected one scene file after 'liggghts'");
+  const std::string outDir = args.value("--out", "");
+  if (outDir.empty()) throw std::invalid_argument("--out DIR is required");
+  const std::vector<std::string> sets = args.all("--set");
+  const Scene scene = readScene(args.positional[1], sets);
+
+  // The state the drive starts from: Sawtooth's settling (drive off, gates closed).
+  std::unique_ptr<World> world = makeInitialWorld(scene, [](LogLevel level, std::string_view msg) {
+    if (level != LogLevel::Info) std::fprintf(stderr, "%.*s\n", static_cast<int>(msg.size()), msg.data());
+  });
+  if (world->time() < 0) {
+    std::fprintf(stderr, "settling %zu beads for %g s with Sawtooth ...\n", world->particles().size(), -world->time());
+    world->advanceTo(0);
+  }
+  if (world->aborted()) {
+    std::fprintf(stderr, "sawtooth export: the settling aborted: %s\n", world->abortReason().c_str());
+    return 3;
+  }
+  const Particles& p = world->particles();
+  std::vector<LiggghtsBead> beads(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    LiggghtsBead& b = beads[i];
+    b.id = p.id[i] + 1;
+    b.species = p.species[i];
+    for (int c = 0; c < 3; ++c) {
+      b.pos[c] = p.pos[c][i];
+      b.vel[c] = p.vel[c][i];
+      b.omega[c] = p.omega[c][i];
+    }
+  }
+  std::sort(beads.begin(), beads.end(), [](const LiggghtsBead& a, const LiggghtsBead& b) { return a.id < b.id; });
+  const std::string source = initialSource(scene);
+  const LiggghtsFiles files = liggghtsFiles(scene, beads, source);
+
+  // Every file under a temporary name, then renamed.
+  std::filesystem::create_directories(outDir);
+  const std::string dir = outDir + "/";
+  writeFileAtomic(dir + kLiggghtsDeck, files.deck);
+  writeFileAtomic(dir + kLiggghtsData, files.data);
+  for (const auto& [name, text] : files.meshes) writeFileAtomic(dir + name, text);
+  nlohmann::ordered_json j;
+  j["format"] = "liggghts";
+  j["version"] = SAWTOOTH_VERSION;
+  j["commit"] = buildCommitLabel();
+  j["scene_file"] = args.positional[1];
+  j["set"] = sets;
+  j["dt"] = scene.solver.dt;
+  j["steps"] = files.steps;
+  j["dump_every"] = files.dumpEvery;
+  j["initial_state"] = source;
+  j["beads"] = beads.size();
+  j["notes"] = files.notes;
+  j["scene"] = nlohmann::ordered_json::parse(resolvedSceneJson(scene));
+  writeFileAtomic(dir + kLiggghtsExportJson, jsonFileText(j));
+
+  std::printf("wrote %s%s, %s, %zu meshes and %s for %zu beads, %ld steps of %g s, a dump every %ld steps\n",
+              dir.c_str(), kLiggghtsDeck, kLiggghtsData, files.meshes.size(), kLiggghtsExportJson, beads.size(),
+              files.steps, scene.solver.dt, files.dumpEvery);
+  std::printf("initial state: %s\n", source.c_str());
+  if (files.notes.empty()) std::printf("every setting maps exactly\n");
+  else {
+    std::printf("mapped to the nearest LIGGGHTS law:\n");
+    for (const std::string& n : files.notes) std::printf("  %s\n", n.c_str());
+  }
+  std::printf("run: cd %s && liggghts -in %s   (or mpirun -np 2 liggghts -in %s)\n", outDir.c_str(), kLiggghtsDeck,
+              kLiggghtsDeck);
+  std::printf("then: sawtooth import liggghts %s --scene %s --out DIR\n", outDir.c_str(), args.positional[1].c_str());
+  return 0;
+}
+
+}  // namespace saw

@@ -1,0 +1,192 @@
+#include "app/interchange/liggghts_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/cli_args.h"
+#include "app/interchange/liggghts_deck.h"
+#include "app/interchange/liggghts_export_command.h"
+#include "app/run/json_file.h"
+#include "app/run/output_files.h"
+#include "app/run/provenance.h"
+#include "app/scene/scene_reader.h"
+#include "sim/contact_params.h"
+#include "sim/drive.h"
+#include "sim/observables.h"
+#include "sim/world.h"
+
+namespace saw {
+namespace {
+
+struct Track {
+  Real lastX = 0;     // container frame
+  int species = 0;
+  bool exited = false;
+};
+
+int kindOf(int species, int heavy, int light) { return species == heavy ? 0 : species == light ? 1 : -1; }
+
+}  // namespace
+
+LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int light,
+                                    const std::vector<DumpFrame>& frames) {
+  LiggghtsImport out;
+  const Real length = scene.container.length();
+  const int nSpecies = static_cast<int>(scene.species.size());
+  std::map<int, Track> tracks;
+  int exited[2][2] = {{0, 0}, {0, 0}}, inserted = 0;
+  std::vector<Real> exitTimes[2][2];
+  std::vector<Real> x;
+  std::vector<int> sp;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const DumpFrame& fr = frames[f];
+    const Real t = static_cast<Real>(fr.step) * dt;
+    const Vec3 offset = liggghtsContainerOffset(scene.drive, t);
+    const DriveState drive = driveAt(scene.drive, t);
+    auto leave = [&](Track& tr, bool left) {
+      tr.exited = true;
+      ++out.exited;
+      const int kind = kindOf(tr.species, heavy, light);
+      if (kind < 0) return;
+      ++exited[left ? 0 : 1][kind];
+      exitTimes[left ? 0 : 1][kind].push_back(t);
+    };
+    // Beads gone since the last frame without being seen outside.
+    for (auto& [id, tr] : tracks) {
+      if (tr.exited) continue;
+      const bool present = std::binary_search(fr.atoms.begin(), fr.atoms.end(), DumpAtom{id},
+                                              [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
+      if (!present) {
+        ++out.vanished;
+        leave(tr, tr.lastX < length / 2);
+      }
+    }
+    x.clear();
+    sp.clear();
+    Sample s;
+    for (const DumpAtom& a : fr.atoms) {
+      if (a.type < 1 || a.type > nSpecies)
+        throw std::runtime_error(fr.file + ": atom " + std::to_string(a.id) + " has type " + std::to_string(a.type) +
+                                 ", expected a species type from 1 to " + std::to_string(nSpecies));
+      auto [it, isNew] = tracks.try_emplace(a.id);
+      Track& tr = it->second;
+      if (isNew) {
+        tr.species = a.type - 1;
+        if (f > 0) ++inserted;
+      }
+      if (tr.exited) continue;
+      const Real xc = a.pos.x() - offset.x();
+      tr.lastX = xc;
+      if (xc < 0 || xc > length) {
+        leave(tr, xc < 0);
+        continue;
+      }
+      x.push_back(xc);
+      sp.push_back(tr.species);
+      // Lab-frame kinetic energy, translation and rotation (solid spheres).
+      const Species& spc = scene.species[static_cast<std::size_t>(tr.species)];
+      const Real m = speciesMass(spc), r = spc.diameter / 2;
+      s.kineticEnergy += 0.5 * m * a.vel.squaredNorm() + 0.2 * m * r * r * a.omega.squaredNorm();
+    }
+    if (f == 0) out.initialBeads = static_cast<int>(fr.atoms.size());
+    s.t = t;
+    const HalfCounts hc = countHalves(x, sp, heavy, light, length / 2);
+    s.nLeftHeavy = hc.leftHeavy;
+    s.nLeftLight = hc.leftLight;
+    s.nRightHeavy = hc.rightHeavy;
+    s.nRightLight = hc.rightLight;
+    if (light >= 0) {
+      s.q = separationFactor(hc);
+      s.dxCm = centreOfMassDifference(x, sp, heavy, light);
+      s.qExit = separationFactor({exited[0][0], exited[0][1], exited[1][0], exited[1][1]});
+      int win[2][2];
+      for (int side = 0; side < 2; ++side)
+        for (int kind = 0; kind < 2; ++kind) {
+          const std::vector<Real>& v = exitTimes[side][kind];
+          win[side][kind] = static_cast<int>(v.end() - std::lower_bound(v.begin(), v.end(), t - scene.output.exitWindow));
+        }
+      s.qExitWindow = separationFactor({win[0][0], win[0][1], win[1][0], win[1][1]});
+    }
+    s.exitedLeftHeavy = exited[0][0];
+    s.exitedLeftLight = exited[0][1];
+    s.exitedRightHeavy = exited[1][0];
+    s.exitedRightLight = exited[1][1];
+    s.inserted = inserted;
+    s.nBeads = static_cast<int>(x.size());
+    // The dumps do not hold overlaps or the energy ledger.
+    s.maxOverlapOverD = Sample::kNaN;
+    s.containerX = drive.displacement.x();
+    s.containerY = drive.displacement.y();
+    out.series.push_back(s);
+  }
+  return out;
+}
+
+int runImportCommand(const std::vector<std::string>& raw) {
+  const CliArgs args = parseCliArgs(raw, {"--scene", "--out", "--set"}, {});
+  if (args.positional.empty() || args.positional[0] != "liggghts")
+    throw std::invalid_argument("expected the format 'liggghts' (sawtooth import liggghts DUMPS --scene SCENE.yaml --out DIR)");
+  if (args.positional.size() != 2) throw std::invalid_argument("expected one dump file, pattern or folder after 'liggghts'");
+  const std::string source = args.positional[1], scenePath = args.value("--scene", ""), outDir = args.value("--out", "");
+  if (scenePath.empty()) throw std::invalid_argument("--scene SCENE.yaml is required");
+  if (outDir.empty()) throw std::invalid_argument("--out DIR is required");
+  const Scene scene = readScene(scenePath, args.all("--set"));
+
+  // The export's record, when the dumps sit beside it: its dt must be the scene's, or the times are wrong.
+  namespace fs = std::filesystem;
+  const fs::path exportDir = fs::is_directory(source) ? fs::path(source) : fs::path(source).parent_path();
+  const std::string exportJson = (exportDir.empty() ? fs::path(".") : exportDir).string() + "/" + kLiggghtsExportJson;
+  const nlohmann::json record = readJsonFileOrNull(exportJson);
+  const double exportDt = jsonNumber(record, {"dt"});
+  if (std::isfinite(exportDt) && exportDt != scene.solver.dt)
+    throw std::runtime_error(exportJson + ": the deck was exported with dt = " + std::to_string(exportDt) +
+                             " s, the scene (with its --set options) gives solver.dt = " +
+                             std::to_string(scene.solver.dt) + " s: import with the scene and --set options of the export");
+
+  const std::vector<std::string> files = dumpFiles(source);
+  const std::vector<DumpFrame> frames = readDumpFrames(files);
+  if (frames.empty()) throw std::runtime_error(source + ": the dump files hold no frames");
+  const World model(scene, InitialFill::Empty);
+  const LiggghtsImport im = importLiggghtsFrames(scene, scene.solver.dt, model.heavySpecies(), model.lightSpecies(), frames);
+
+  fs::create_directories(outDir);
+  SeriesWriter series(outDir + "/series.csv");
+  for (const Sample& s : im.series) series.write(s);
+  series.finish();
+  const std::string resolved = resolvedSceneJson(scene);
+  nlohmann::ordered_json j;
+  j["version"] = SAWTOOTH_VERSION;
+  j["commit"] = buildCommitLabel();
+  j["status"] = "completed";
+  j["source"] = {{"code", "LIGGGHTS"},
+                 {"dumps", source},
+                 {"files", files.size()},
+                 {"frames", frames.size()},
+                 {"first_step", frames.front().step},
+                 {"last_step", frames.back().step},
+                 {"export_notes", record.is_object() ? record.value("notes", nlohmann::json::array()) : nlohmann::json()}};
+  j["scene_hash"] = sceneHashHex(resolved);
+  j["seed"] = scene.solver.seed;
+  j["dt"] = scene.solver.dt;
+  j["simulated_time_s"] = im.series.back().t;
+  j["beads"] = {{"initial", im.initialBeads},
+                {"final", im.series.back().nBeads},
+                {"exited", im.exited},
+                {"exited_between_dumps", im.vanished},
+                {"inserted", im.series.back().inserted}};
+  j["scene"] = nlohmann::ordered_json::parse(resolved);
+  writeFileAtomic(outDir + "/run.json", jsonFileText(j));
+  std::printf("wrote %s/series.csv (%zu rows, t = %g .. %g s) and run.json from %zu dump files; beads %d at the "
+              "start, %d at the end, %d left through the gates\n",
+              outDir.c_str(), im.series.size(), im.series.front().t, im.series.back().t, files.size(), im.initialBeads,
+              im.series.back().nBeads, im.exited);
+  return 0;
+}
+
+}  // namespace saw

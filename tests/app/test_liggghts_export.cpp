@@ -1,0 +1,130 @@
+// `sawtooth export liggghts` as a user runs it (the binary, SAWTOOTH_BINARY), the materials it maps to
+// LIGGGHTS' per-type tables, and the deck's gate events. Running the deck in LIGGGHTS is
+// test_liggghts_run.cpp.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/interchange/liggghts_deck.h"
+#include "app/interchange/liggghts_materials.h"
+#include "sim/contact_params.h"
+
+namespace saw {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int countOf(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (std::size_t p = text.find(part); p != std::string::npos; p = text.find(part, p + 1)) ++n;
+  return n;
+}
+
+TEST(LiggghtsExport, QuickstartWritesTheDeckTheSettledBeadsAndTheMeshes) {
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_export_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  // A short settling keeps the test cheap (the export runs the scene's settling with our solver).
+  const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + SAWTOOTH_TEST_DATA +
+                          "/../scenes/quickstart.yaml' --out '" + dir.string() + "' --set 'solver.settle_time=2 ms' >'" +
+                          (dir.string() + ".out") + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string out = slurp(dir.string() + ".out");
+  fs::remove(dir.string() + ".out");
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  for (const char* f : {"in.sawtooth", "initial_state.data", "base.stl", "end_walls.stl", "lid.stl", "plates.stl",
+                        "gate_left.stl", "gate_right.stl", "sawtooth_export.json"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp");
+
+  // The quickstart's 300 beads, types 1 (steel) and 2 (plastic), with velocities.
+  const std::string data = slurp(dir / "initial_state.data");
+  EXPECT_NE(data.find("\n300 atoms\n4 atom types\n"), std::string::npos);
+  EXPECT_NE(data.find("\nAtoms\n\n1 "), std::string::npos);
+  EXPECT_NE(data.find("\nVelocities\n\n1 "), std::string::npos);
+  // The gates never open in the quickstart: both panels stay, no unfix.
+  const std::string deck = slurp(dir / "in.sawtooth");
+  EXPECT_NE(deck.find("read_data initial_state.data"), std::string::npos);
+  EXPECT_NE(deck.find("meshes base end_walls lid plates gate_left gate_right limitForce on"), std::string::npos);
+  EXPECT_EQ(deck.find("unfix"), std::string::npos);
+  EXPECT_NE(deck.find("variable nsteps index 2000000"), std::string::npos);  // 4 s at dt = 2 us
+  // The paper's laws have no LIGGGHTS form: the nearest laws are named in the deck and the output.
+  for (const char* law : {"model.tangential: haff_werner", "model.wall_tangential: kondic", "solver.stiffness_cap"}) {
+    EXPECT_NE(deck.find(std::string("#   ") + law), std::string::npos) << law;
+    EXPECT_NE(out.find(law), std::string::npos) << law;
+  }
+  EXPECT_NE(out.find("cd " + dir.string() + " && liggghts -in in.sawtooth"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(LiggghtsExport, RefusesAMissingFormatOrFolder) {
+  const std::string bin = std::string("'") + SAWTOOTH_BINARY + "' ";
+  for (const char* args : {"export lammps scene.yaml --out x", "export liggghts scene.yaml", "import liggghts d --out x"}) {
+    const int status = std::system((bin + args + " >/dev/null 2>&1").c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << args;
+  }
+}
+
+TEST(LiggghtsMaterials, ModuliReproduceEveryContactWithoutACap) {
+  Scene s = paperDefaultScene();
+  s.solver.stiffnessCap = 0;
+  const LiggghtsMaterials m = liggghtsMaterials(s);
+  const ContactTable t = buildContactTable(s);
+  ASSERT_EQ(m.types, 4);
+  EXPECT_TRUE(m.mismatches.empty());
+  // LIGGGHTS' E* from the two types' E and nu, against ours; a least-squares solve in doubles: 1e-9.
+  auto eStar = [&](int a, int b) {
+    return 1 / ((1 - m.poisson[a] * m.poisson[a]) / m.youngs[a] + (1 - m.poisson[b] * m.poisson[b]) / m.youngs[b]);
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(eStar(i, j) / t.of(i, j).effModulus, 1, 1e-9);
+    EXPECT_NEAR(eStar(i, 2) / t.wall[i].effModulus, 1, 1e-9);
+    EXPECT_NEAR(eStar(i, 3) / t.plate[i].effModulus, 1, 1e-9);
+    EXPECT_EQ(m.at(m.restitution, i + 1, m.wallType), t.wall[i].restitution);
+    EXPECT_EQ(m.at(m.friction, i + 1, m.plateType), t.plate[i].muDynamic);
+  }
+  EXPECT_EQ(m.at(m.friction, 1, 2), t.of(0, 1).muDynamic);
+}
+
+TEST(LiggghtsMaterials, ACapThatSoftensEveryContactIsExact) {
+  Scene s = paperDefaultScene();
+  s.solver.stiffnessCap = 1e8;  // below every contact's E*
+  const LiggghtsMaterials m = liggghtsMaterials(s);
+  EXPECT_TRUE(m.mismatches.empty());
+  const Real e = 1 / ((1 - m.poisson[0] * m.poisson[0]) / m.youngs[0] + (1 - m.poisson[2] * m.poisson[2]) / m.youngs[2]);
+  EXPECT_NEAR(e, 1e8, 1e-1);
+}
+
+TEST(LiggghtsExport, GatesLeaveTheRunAtTheirOpeningTime) {
+  Scene s = paperDefaultScene();
+  s.solver.dt = 1e-5;
+  s.solver.duration = 1;
+  s.container.left.openTime = 0.25;
+  s.container.right.openTime = 0;  // open from the start: no panel at all
+  const LiggghtsFiles f = liggghtsFiles(s, {}, "test");
+  EXPECT_EQ(countOf(f.deck, "fix gate_left all mesh/surface"), 1);
+  EXPECT_EQ(countOf(f.deck, "gate_right"), 0);
+  EXPECT_NE(f.deck.find("variable until1 equal min(25000,${nsteps})"), std::string::npos);
+  EXPECT_NE(f.deck.find("if \"${nsteps} > 25000\" then \"unfix walls\" \"unfix move_gate_left\" \"unfix gate_left\" "
+                        "\"fix walls all wall/gran model hertz tangential history mesh n_meshes 4 meshes base end_walls "
+                        "lid plates limitForce on\""),
+            std::string::npos)
+      << f.deck;
+}
+
+}  // namespace
+}  // namespace saw

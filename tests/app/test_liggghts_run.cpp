@@ -1,0 +1,126 @@
+// The exported quickstart deck run by LIGGGHTS itself (Debian `liggghts`) for a few hundred steps, and
+// its dumps imported: LIGGGHTS parses every file, no bead is created or lost (the quickstart's gates stay
+// closed), q is a percentage, and the base mesh LIGGGHTS moved sits where X(t) - X(0) puts it (the phase
+// of the drive). Skipped, saying so, where liggghts is not installed; the 2-rank run also needs mpirun.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/interchange/liggghts_deck.h"
+#include "app/scene/scene_reader.h"
+#include "render/series_table.h"
+
+namespace saw {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool onPath(const char* program) {
+  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string quickstart() { return std::string(SAWTOOTH_TEST_DATA) + "/../scenes/quickstart.yaml"; }
+
+// The quickstart exported with a short settling and a dump every 100 steps (dt = 2 us).
+fs::path exportQuickstart(const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_" + tag + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + quickstart() + "' --out '" +
+                          dir.string() + "' --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms' >/dev/null";
+  EXPECT_EQ(shell(cmd), 0);
+  return dir;
+}
+
+// The first vertex of the first facet of an ASCII STL file.
+Vec3 firstVertex(const fs::path& stl) {
+  std::istringstream in(slurp(stl));
+  for (std::string w; in >> w;)
+    if (w == "vertex") {
+      Vec3 v;
+      in >> v.x() >> v.y() >> v.z();
+      return v;
+    }
+  ADD_FAILURE() << "no vertex in " << stl;
+  return Vec3::Zero();
+}
+
+TEST(LiggghtsRun, ExportedQuickstartRunsAndImports) {
+  if (!onPath("liggghts")) GTEST_SKIP() << "liggghts is not on PATH (Debian: apt-get install liggghts)";
+  const fs::path dir = exportQuickstart("run");
+  // 400 steps = 0.8 ms; dumps at steps 0, 100, ..., 400; the base mesh at step 400 too.
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = shell("cd '" + dir.string() +
+                       "' && liggghts -in in.sawtooth -var nsteps 400 -var meshdump 400 -log log.liggghts >screen.txt 2>&1");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(rc, 0) << slurp(dir / "screen.txt");
+  std::printf("liggghts: 400 steps of 300 beads in %.2f s wall\n", wall);
+  EXPECT_EQ(slurp(dir / "screen.txt").find("WARNING: Lost"), std::string::npos);
+
+  // The phase: the mesh LIGGGHTS moved is at x0 (1 - cos wt). LIGGGHTS integrates the mesh velocity with
+  // explicit steps, which lags the exact position by at most x0 w dt per period-fraction travelled:
+  // 5 mm * 94 /s * 2 us ~ 1e-6 m.
+  const Scene scene = readScene(quickstart());
+  const Real t = 400 * scene.solver.dt;
+  const Vec3 base0 = firstVertex(dir / "base.stl"), moved = firstVertex(dir / "mesh_base_400.stl");
+  const Real w = 2 * kPi * scene.drive.frequency, x0 = scene.drive.amplitude;
+  EXPECT_NEAR(moved.x() - base0.x(), liggghtsContainerOffset(scene.drive, t).x(), 2 * x0 * w * scene.solver.dt);
+  EXPECT_GT(moved.x() - base0.x(), 0.5 * liggghtsContainerOffset(scene.drive, t).x());  // not the sin phase (~x0 w t)
+
+  const fs::path out = dir / "imported";
+  ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' import liggghts '" + dir.string() + "' --scene '" +
+                  quickstart() + "' --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms' --out '" +
+                  out.string() + "' >/dev/null"),
+            0);
+  const SeriesTable s = readCsvTable((out / "series.csv").string());
+  ASSERT_EQ(s.rows(), 5u);
+  const int n = s.column("n_beads"), q = s.column("q"), tc = s.column("t");
+  for (std::size_t r = 0; r < s.rows(); ++r) {
+    EXPECT_EQ(s.values[n][r], 300) << "row " << r;  // closed gates: every bead stays
+    EXPECT_GE(s.values[q][r], 0);
+    EXPECT_LE(s.values[q][r], 100);
+    EXPECT_NEAR(s.values[tc][r], 100 * r * scene.solver.dt, 1e-12);
+  }
+  EXPECT_NE(slurp(out / "run.json").find("\"code\": \"LIGGGHTS\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(LiggghtsRun, TheSameDeckRunsOnTwoMpiRanks) {
+  if (!onPath("liggghts") || !onPath("mpirun"))
+    GTEST_SKIP() << "liggghts or mpirun is not on PATH (Debian: apt-get install liggghts openmpi-bin)";
+  const fs::path dir = exportQuickstart("mpi");
+  const int rc = shell("cd '" + dir.string() +
+                       "' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.sawtooth -var nsteps 200 "
+                       ">screen.txt 2>&1");
+  ASSERT_EQ(rc, 0) << slurp(dir / "screen.txt");
+  const std::string screen = slurp(dir / "screen.txt");
+  EXPECT_NE(screen.find("2 by 1 by 1 MPI processor grid"), std::string::npos) << screen;
+  // Every bead in the last dump: the ranks hand beads over without losing any.
+  const std::string last = slurp(dir / "dump.200.liggghts");
+  EXPECT_NE(last.find("ITEM: NUMBER OF ATOMS\n300\n"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace saw
