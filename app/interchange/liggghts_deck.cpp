@@ -25,14 +25,20 @@ std::string pairTable(const LiggghtsMaterials& m, const std::vector<Real>& v) {
   std::string s = std::to_string(m.types);
   for (int a = 1; a <= m.types; ++a) {
     s += " &\n   ";
-    for (int b = 1; b <= m.types; ++b) s += " " + num(m.at(v, a, b));
+    for (int b = 1; b <= m.types; ++b) {
+      s += ' ';
+      s += num(m.at(v, a, b));
+    }
   }
   return s;
 }
 
 std::string perType(const std::vector<Real>& v) {
   std::string s;
-  for (Real x : v) s += " " + num(x);
+  for (Real x : v) {
+    s += ' ';
+    s += num(x);
+  }
   return s;
 }
 
@@ -92,6 +98,12 @@ std::string dataFile(const Scene& scene, const LiggghtsMaterials& mat, const std
     s += buf;
   }
   return s;
+}
+
+// min(step, nsteps) as a LIGGGHTS formula: its min() is the reduction of a compute, not of two numbers.
+std::string stepsUpTo(long step) {
+  const std::string g = std::to_string(step);
+  return "(" + g + "+${nsteps}-abs(" + g + "-${nsteps}))/2";
 }
 
 struct Mesh {
@@ -200,6 +212,7 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   for (const Mesh& m : fixed) d += "fix " + m.id + " all mesh/surface file " + m.file + " type " + std::to_string(m.type) + "\n";
   d += wallFix(fixed) + "\n";
   // X(t) - X(0) = x0 (1 - cos wt) = x0 [cos(wt + pi) - cos(pi)].
+  d += "# LIGGGHTS 3.8 warns that viblin wants 10 + 2 order arguments; it reads 10 + 3 order, the period too.\n";
   for (const Mesh& m : fixed)
     d += "fix move_" + m.id + " all move/mesh mesh " + m.id + " viblin axis " + axisVec + " order 1 amplitude " +
          num(scene.drive.amplitude) + " phase " + num(kPi) + " period " + num(period) + "\n";
@@ -212,26 +225,31 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "if \"${meshdump} > 0\" then \"dump walls all mesh/stl ${meshdump} mesh_base_*.stl base\"\n";
   d += "dump_modify beads format \"%d %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g\"\n\n";
 
-  // The run: up to each gate opening, then without its panel.
-  long done = 0;
+  // The run: up to each gate opening, then without its panel. until<k> = min(step_k, nsteps), so a
+  // shorter run (-var nsteps) stops in time; LIGGGHTS refuses `run 0`, hence the guards.
   std::vector<Mesh> remaining = fixed;
+  std::string previous = "0";
   int k = 0;
   for (const auto& event : openings) {
     const long step = event.first;
     const std::vector<std::string>& ids = event.second;
-    ++k;
-    d += "variable until" + std::to_string(k) + " equal min(" + std::to_string(step) + ",${nsteps})\n";
-    d += "variable part" + std::to_string(k) + " equal v_until" + std::to_string(k) + "-" + std::to_string(done) + "\n";
-    d += "run ${part" + std::to_string(k) + "}\n";
+    const std::string until = "until" + std::to_string(++k), part = "part" + std::to_string(k);
+    d += "variable " + until + " equal " + stepsUpTo(step) + "\n";
+    d += "variable " + part + " equal v_" + until + "-" + previous + "\n";
+    d += "if \"${" + part + "} > 0\" then \"run ${" + part + "}\"\n";
     std::erase_if(remaining, [&](const Mesh& m) { return std::find(ids.begin(), ids.end(), m.id) != ids.end(); });
     std::string cmds = "\"unfix walls\"";
     for (const std::string& id : ids) cmds += " \"unfix move_" + id + "\" \"unfix " + id + "\"";
     cmds += " \"" + wallFix(remaining) + "\"";
     d += "# gate opening at t = " + num(step * dt) + " s\n";
     d += "if \"${nsteps} > " + std::to_string(step) + "\" then " + cmds + "\n";
-    done = step;
+    previous = "v_" + until;
   }
-  d += "variable last equal ${nsteps}-min(" + std::to_string(done) + ",${nsteps})\nrun ${last}\n";
+  if (k == 0) d += "run ${nsteps}\n";
+  else {
+    d += "variable last equal ${nsteps}-" + previous + "\n";
+    d += "if \"${last} > 0\" then \"run ${last}\"\n";
+  }
   out.deck = d;
   return out;
 }

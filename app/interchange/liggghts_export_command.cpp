@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
 #include "app/run/initial_state.h"
 #include "app/run/json_file.h"
@@ -32,12 +33,17 @@ std::string initialSource(const Scene& scene) {
 }  // namespace
 
 int runExportCommand(const std::vector<std::string>& raw) {
-  const CliArgs args = parseCliArgs(raw, {"--out", "--set"}, {});
+  CliArgs args;
+  try {
+    args = parseCliArgs(raw, {"--out", "--set"}, {});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   if (args.positional.empty() || args.positional[0] != "liggghts")
-    throw std::invalid_argument("expected the format 'liggghts' (sawtooth export liggghts SCENE.yaml --out DIR)");
-  if (args.positional.size() != 2) throw std::invalid_argument("expected one scene file after 'liggghts'");
+    throw UsageError("expected the format 'liggghts' (sawtooth export liggghts SCENE.yaml --out DIR)");
+  if (args.positional.size() != 2) throw UsageError("expected one scene file after 'liggghts'");
   const std::string outDir = args.value("--out", "");
-  if (outDir.empty()) throw std::invalid_argument("--out DIR is required");
+  if (outDir.empty()) throw UsageError("--out DIR is required");
   const std::vector<std::string> sets = args.all("--set");
   const Scene scene = readScene(args.positional[1], sets);
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_export_command.h"
 #include "app/run/json_file.h"
@@ -129,13 +130,18 @@ LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int 
 }
 
 int runImportCommand(const std::vector<std::string>& raw) {
-  const CliArgs args = parseCliArgs(raw, {"--scene", "--out", "--set"}, {});
+  CliArgs args;
+  try {
+    args = parseCliArgs(raw, {"--scene", "--out", "--set"}, {});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   if (args.positional.empty() || args.positional[0] != "liggghts")
-    throw std::invalid_argument("expected the format 'liggghts' (sawtooth import liggghts DUMPS --scene SCENE.yaml --out DIR)");
-  if (args.positional.size() != 2) throw std::invalid_argument("expected one dump file, pattern or folder after 'liggghts'");
+    throw UsageError("expected the format 'liggghts' (sawtooth import liggghts DUMPS --scene SCENE.yaml --out DIR)");
+  if (args.positional.size() != 2) throw UsageError("expected one dump file, pattern or folder after 'liggghts'");
   const std::string source = args.positional[1], scenePath = args.value("--scene", ""), outDir = args.value("--out", "");
-  if (scenePath.empty()) throw std::invalid_argument("--scene SCENE.yaml is required");
-  if (outDir.empty()) throw std::invalid_argument("--out DIR is required");
+  if (scenePath.empty()) throw UsageError("--scene SCENE.yaml is required");
+  if (outDir.empty()) throw UsageError("--out DIR is required");
   const Scene scene = readScene(scenePath, args.all("--set"));
 
   // The export's record, when the dumps sit beside it: its dt must be the scene's, or the times are wrong.

@@ -47,7 +47,7 @@ TEST(LiggghtsExport, QuickstartWritesTheDeckTheSettledBeadsAndTheMeshes) {
   fs::remove(dir.string() + ".out");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
   for (const char* f : {"in.sawtooth", "initial_state.data", "base.stl", "end_walls.stl", "lid.stl", "plates.stl",
-                        "gate_left.stl", "gate_right.stl", "sawtooth_export.json"})
+                        "sawtooth_export.json"})
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp");
 
@@ -56,10 +56,10 @@ TEST(LiggghtsExport, QuickstartWritesTheDeckTheSettledBeadsAndTheMeshes) {
   EXPECT_NE(data.find("\n300 atoms\n4 atom types\n"), std::string::npos);
   EXPECT_NE(data.find("\nAtoms\n\n1 "), std::string::npos);
   EXPECT_NE(data.find("\nVelocities\n\n1 "), std::string::npos);
-  // The gates never open in the quickstart: both panels stay, no unfix.
+  // The quickstart's gates never open (open_time: never): whole end walls, no panels, no unfix.
   const std::string deck = slurp(dir / "in.sawtooth");
   EXPECT_NE(deck.find("read_data initial_state.data"), std::string::npos);
-  EXPECT_NE(deck.find("meshes base end_walls lid plates gate_left gate_right limitForce on"), std::string::npos);
+  EXPECT_NE(deck.find("meshes base end_walls lid plates limitForce on"), std::string::npos);
   EXPECT_EQ(deck.find("unfix"), std::string::npos);
   EXPECT_NE(deck.find("variable nsteps index 2000000"), std::string::npos);  // 4 s at dt = 2 us
   // The paper's laws have no LIGGGHTS form: the nearest laws are named in the deck and the output.
@@ -118,7 +118,7 @@ TEST(LiggghtsExport, GatesLeaveTheRunAtTheirOpeningTime) {
   const LiggghtsFiles f = liggghtsFiles(s, {}, "test");
   EXPECT_EQ(countOf(f.deck, "fix gate_left all mesh/surface"), 1);
   EXPECT_EQ(countOf(f.deck, "gate_right"), 0);
-  EXPECT_NE(f.deck.find("variable until1 equal min(25000,${nsteps})"), std::string::npos);
+  EXPECT_NE(f.deck.find("variable until1 equal (25000+${nsteps}-abs(25000-${nsteps}))/2"), std::string::npos);
   EXPECT_NE(f.deck.find("if \"${nsteps} > 25000\" then \"unfix walls\" \"unfix move_gate_left\" \"unfix gate_left\" "
                         "\"fix walls all wall/gran model hertz tangential history mesh n_meshes 4 meshes base end_walls "
                         "lid plates limitForce on\""),

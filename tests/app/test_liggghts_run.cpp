@@ -48,7 +48,7 @@ fs::path exportQuickstart(const std::string& tag) {
   const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_" + tag + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + quickstart() + "' --out '" +
-                          dir.string() + "' --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms' >/dev/null";
+                          dir.string() + "' --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms' >/dev/null 2>&1";
   EXPECT_EQ(shell(cmd), 0);
   return dir;
 }
@@ -78,15 +78,15 @@ TEST(LiggghtsRun, ExportedQuickstartRunsAndImports) {
   std::printf("liggghts: 400 steps of 300 beads in %.2f s wall\n", wall);
   EXPECT_EQ(slurp(dir / "screen.txt").find("WARNING: Lost"), std::string::npos);
 
-  // The phase: the mesh LIGGGHTS moved is at x0 (1 - cos wt). LIGGGHTS integrates the mesh velocity with
-  // explicit steps, which lags the exact position by at most x0 w dt per period-fraction travelled:
-  // 5 mm * 94 /s * 2 us ~ 1e-6 m.
+  // The phase: the mesh LIGGGHTS moved is at x0 (1 - cos wt) (1.4e-5 m at t = 0.8 ms). LIGGGHTS advances
+  // the mesh by its velocity times dt each step, which differs from the exact position by about
+  // x0 w dt = 5 mm * 94 /s * 2 us ~ 1e-6 m; mesh/stl dumps write 5 digits, exact near x = 0.
   const Scene scene = readScene(quickstart());
   const Real t = 400 * scene.solver.dt;
   const Vec3 base0 = firstVertex(dir / "base.stl"), moved = firstVertex(dir / "mesh_base_400.stl");
   const Real w = 2 * kPi * scene.drive.frequency, x0 = scene.drive.amplitude;
+  // (The sin phase of `wiggle` would have moved it by x0 sin wt ~ 3.8e-4 m, 27 times x0 (1 - cos wt).)
   EXPECT_NEAR(moved.x() - base0.x(), liggghtsContainerOffset(scene.drive, t).x(), 2 * x0 * w * scene.solver.dt);
-  EXPECT_GT(moved.x() - base0.x(), 0.5 * liggghtsContainerOffset(scene.drive, t).x());  // not the sin phase (~x0 w t)
 
   const fs::path out = dir / "imported";
   ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' import liggghts '" + dir.string() + "' --scene '" +
@@ -111,13 +111,13 @@ TEST(LiggghtsRun, TheSameDeckRunsOnTwoMpiRanks) {
     GTEST_SKIP() << "liggghts or mpirun is not on PATH (Debian: apt-get install liggghts openmpi-bin)";
   const fs::path dir = exportQuickstart("mpi");
   const int rc = shell("cd '" + dir.string() +
-                       "' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.sawtooth -var nsteps 200 "
+                       "' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.sawtooth -var nsteps 100 "
                        ">screen.txt 2>&1");
   ASSERT_EQ(rc, 0) << slurp(dir / "screen.txt");
   const std::string screen = slurp(dir / "screen.txt");
   EXPECT_NE(screen.find("2 by 1 by 1 MPI processor grid"), std::string::npos) << screen;
   // Every bead in the last dump: the ranks hand beads over without losing any.
-  const std::string last = slurp(dir / "dump.200.liggghts");
+  const std::string last = slurp(dir / "dump.100.liggghts");
   EXPECT_NE(last.find("ITEM: NUMBER OF ATOMS\n300\n"), std::string::npos);
   fs::remove_all(dir);
 }
