@@ -132,11 +132,10 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   const ContainerMeshes cm = containerMeshes(scene);
   std::vector<Mesh> fixed;
   auto addMesh = [&](const char* id, const TriangleMesh& tris, int type) {
-    if (tris.empty()) return false;
+    if (tris.empty()) return;
     const std::string file = std::string(id) + ".stl";
     out.meshes.emplace_back(file, stlAsciiText(id, tris));
     fixed.push_back({id, file, type});
-    return true;
   };
   addMesh("base", cm.base, mat.wallType);
   addMesh("end_walls", cm.endWalls, mat.wallType);

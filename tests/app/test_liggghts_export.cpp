@@ -126,5 +126,26 @@ TEST(LiggghtsExport, GatesLeaveTheRunAtTheirOpeningTime) {
       << f.deck;
 }
 
+TEST(LiggghtsExport, MindlinAndRollingMapToTheirLiggghtsModels) {
+  Scene s = paperDefaultScene();
+  s.model.tangential = TangentialLaw::Mindlin;
+  s.model.wallTangential = WallTangentialLaw::Mindlin;
+  s.model.rolling = RollingLaw::Epsd2;
+  s.model.rollingFriction = 0.05;
+  const LiggghtsFiles f = liggghtsFiles(s, {}, "test");
+  EXPECT_NE(f.deck.find("pair_style gran model hertz tangential history rolling_friction epsd2 limitForce on"),
+            std::string::npos);
+  EXPECT_NE(f.deck.find("fix walls all wall/gran model hertz tangential history rolling_friction epsd2 mesh "),
+            std::string::npos);
+  EXPECT_NE(f.deck.find("coefficientRollingFriction peratomtypepair 4 &\n    0.050000000000000003 "), std::string::npos);
+  // Mindlin everywhere: no tangential law in the list of nearest laws.
+  for (const std::string& n : f.notes) EXPECT_EQ(n.find("tangential"), std::string::npos) << n;
+  s.model.rolling = RollingLaw::ConstantTorque;
+  EXPECT_NE(liggghtsFiles(s, {}, "test").deck.find("tangential history rolling_friction cdt limitForce on"),
+            std::string::npos);
+  s.model.rolling = RollingLaw::None;
+  EXPECT_EQ(liggghtsFiles(s, {}, "test").deck.find("rolling"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace saw
