@@ -17,3 +17,14 @@ endforeach()
 # sim/ must not depend on rendering, images, video or YAML (design card).
 add_test(NAME sim_include_boundary
   COMMAND ${CMAKE_COMMAND} -DSIM_DIR=${CMAKE_SOURCE_DIR}/sim -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_includes.cmake)
+
+# Sweeps on a real single-node Slurm (slurm-wlm, munge) and with GNU parallel (parallel): each skips,
+# saying why, where its tools are missing or its daemons cannot start.
+foreach(tool slurm parallel)
+  string(SUBSTRING ${tool} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${tool} 1 -1 rest)
+  add_test(NAME Cluster${first}${rest}.SweepResumesAfterAStoppedRun
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${tool}_sweep.sh $<TARGET_FILE:sawtooth> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Cluster${first}${rest}.SweepResumesAfterAStoppedRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()

@@ -10,6 +10,7 @@ namespace {
 
 const std::vector<CommandUsage> kCommands = {
     {"run", "sawtooth run SCENE.yaml [--out DIR] [--set key.path=value]... [--no-render] [--quiet] [--force]\n"
+            "       [--log FILE]\n"
             "       sawtooth run SCENE.yaml --resume DIR | --extend DURATION DIR | --out DIR --continue",
      "  Simulates one scene and writes series.csv, run.json, particle states, checkpoint.bin and, unless\n"
      "  --no-render, movie.mp4, snapshots and plots.\n"
@@ -17,12 +18,14 @@ const std::vector<CommandUsage> kCommands = {
      "  --force                replace the run files a folder holds (otherwise such a folder is refused)\n"
      "  --resume DIR           continue the interrupted run in DIR from its checkpoint, to its end\n"
      "  --extend DURATION DIR  continue the finished run in DIR for DURATION more (e.g. 30s), appending\n"
-     "  --continue             with --out DIR: resume DIR if it holds an unfinished run of this scene,\n"
-     "                         else start afresh there (for job scripts: resubmitting is safe)\n"
+     "  --continue             with --out DIR: nothing to do if DIR holds this run completed; resume DIR\n"
+     "                         if it holds an unfinished run of this scene; else start afresh there (for\n"
+     "                         job scripts: resubmitting is safe)\n"
      "  --set key.path=value   override one scene key, validated like the file; repeatable, e.g.\n"
      "                         --set solver.dt=2e-6 --set \"drive.frequency=10 Hz\" --set species[1].restitution=0.9\n"
      "  --no-render            no movie, snapshots or plots (output.render: false)\n"
-     "  --quiet                only warnings and errors on stderr\n"},
+     "  --quiet                only warnings and errors on stderr\n"
+     "  --log FILE             append every line (progress and the final line too, even with --quiet) to FILE\n"},
     {"check", "sawtooth check SCENE.yaml [--set key.path=value]...",
      "  Validates the scene and prints what a run would face: the contact time and steps per collision\n"
      "  of every contact type, Gamma, the bead count, warnings, and a run time estimated from a short\n"
@@ -30,19 +33,27 @@ const std::vector<CommandUsage> kCommands = {
      "  --set key.path=value   override one scene key, as for run; repeatable\n"},
     {"sweep",
      "sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
-     "    [--aggregate-only] [--quick] [--quiet] [--set key.path=value]...",
+     "    [--slurm-time T] [--slurm-mem M] [--aggregate-only] [--include-incomplete] [--quick] [--quiet]\n"
+     "    [--set key.path=value]...\n"
+     "       sawtooth sweep --aggregate-only --out DIR [--include-incomplete]",
      "  Runs the scene's top-level 'sweep:' block as parallel, resumable runs, e.g.\n"
      "    sweep: {vary: {container.asymmetry: [0, 0.25, 0.5]}, seeds: 3, average_from: 5 s}\n"
      "  (seeds: a list, or a count N for 1..N; linked keys: NAME: {keys: [k1, k2], values: [...]};\n"
      "  species[*] stands for every species; quick: {...} overrides for --quick; set: [k=v] for all runs).\n"
-     "  Runs go to DIR/<key=value>_seed<s>; finished runs are reused; DIR/aggregate.csv collects <q>_t over\n"
-     "  [average_from, end], final q, dx_cm, q_exit and run time.\n"
+     "  Runs go to DIR/<key=value>_seed<s> (each with its log.txt); finished runs are reused; DIR/aggregate.csv\n"
+     "  collects <q>_t over [average_from, end], final q, dx_cm, q_exit and run time of the completed runs.\n"
      "  --jobs N               runs at once (default: the number of cores)\n"
      "  --out DIR              sweep folder (default outputs/<scene file name>-sweep)\n"
-     "  --slurm FILE           write a Slurm array job for the runs instead of running them\n"
+     "  --slurm FILE           write a Slurm array job for the runs instead of running them (resubmitting\n"
+     "                         it is safe: finished runs are skipped, interrupted ones continue)\n"
+     "  --slurm-time T         the tasks' --time (default: the estimate of `check`, x3, at least 10 min)\n"
+     "  --slurm-mem M          the tasks' --mem, e.g. 2G (default: from the bead count, with a margin)\n"
      "  --parallel FILE        write a GNU parallel job list for the runs instead of running them\n"
      "  --dry-run              print each run's command line (finished ones marked) and run nothing\n"
-     "  --aggregate-only       run nothing; write aggregate.csv from the run folders as they are\n"
+     "  --aggregate-only       run nothing; write aggregate.csv from the run folders and the plan frozen in\n"
+     "                         DIR (a SCENE.yaml given must plan the same sweep); exit 3 naming the runs\n"
+     "                         that are missing or did not complete\n"
+     "  --include-incomplete   keep the means of runs that did not complete (truncated series) in aggregate.csv\n"
      "  --quick                apply the sweep block's quick: overrides (a smoke version)\n"
      "  --quiet                no per-run progress lines\n"
      "  --set key.path=value   override one scene key in every run; repeatable\n"},

@@ -12,7 +12,9 @@
 #include "app/run/initial_state.h"
 #include "app/run/movie_observer.h"
 #include "app/run/output_files.h"
+#include "app/run/json_file.h"
 #include "app/run/run_folder.h"
+#include "app/run/run_log.h"
 #include "app/run/run_loop.h"
 #include "app/run/run_report.h"
 #include "app/scene/scene_error.h"
@@ -36,18 +38,18 @@ enum class Mode { Fresh, Resume, Extend };
 
 struct RunRequest {
   Mode mode = Mode::Fresh;
-  std::string scenePath, outDir;
+  std::string scenePath, outDir, logPath;
   std::vector<std::string> sets;
   Real extendBy = 0;
   bool noRender = false, quiet = false, force = false;
   bool continueIfPossible = false;  // --continue: what a job script needs, so that resubmitting is safe
+  bool finishedAlready = false;     // --continue found this very run completed in the folder: nothing to do
 };
 
-LogSink stderrSink(bool quiet) {
-  return [quiet](LogLevel level, std::string_view msg) {
-    if (quiet && level == LogLevel::Info) return;
+LogSink runLogSink(RunLog& runLog) {
+  return [&runLog](LogLevel level, std::string_view msg) {
     const char* tag = level == LogLevel::Error ? "error: " : level == LogLevel::Warning ? "warning: " : "";
-    std::fprintf(stderr, "%s%.*s\n", tag, static_cast<int>(msg.size()), msg.data());
+    runLog.line(tag + std::string(msg), level == LogLevel::Info);
   };
 }
 
@@ -69,7 +71,8 @@ RunRequest parseRequest(std::vector<std::string> raw) {
     raw.erase(raw.begin() + static_cast<long>(k), raw.begin() + static_cast<long>(k) + 3);
     break;
   }
-  const CliArgs args = parseCliArgs(raw, {"--out", "--set", "--resume"}, {"--no-render", "--quiet", "--force", "--continue"});
+  const CliArgs args =
+      parseCliArgs(raw, {"--out", "--set", "--resume", "--log"}, {"--no-render", "--quiet", "--force", "--continue"});
   if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
   r.scenePath = args.positional[0];
   r.sets = args.all("--set");
@@ -77,6 +80,8 @@ RunRequest parseRequest(std::vector<std::string> raw) {
   r.quiet = args.has("--quiet");
   r.force = args.has("--force");
   r.continueIfPossible = args.has("--continue");
+  r.logPath = args.value("--log", "");
+  if (args.options.count("--log") && r.logPath.empty()) throw std::invalid_argument("--log needs a file name");
   const bool resume = !args.all("--resume").empty();
   if (resume && r.mode == Mode::Extend) throw std::invalid_argument("--resume and --extend exclude each other");
   if (resume) {
@@ -125,9 +130,17 @@ Checkpoint continuation(const RunRequest& req, Scene& scene) {
   return c;
 }
 
-// --continue: resume the folder's checkpoint when it is an unfinished run of this very scene; otherwise
-// (none, another scene, a finished or aborted run) start afresh, replacing the folder's run files.
+// --continue: nothing to do when the folder holds this very run completed (its run.json says so, with
+// this scene's hash); resume the folder's checkpoint when it is an unfinished run of this scene;
+// otherwise (none, another scene or settings, an aborted run) start afresh, replacing the run files.
 void chooseContinuation(RunRequest& req, const Scene& scene, const LogSink& log) {
+  const nlohmann::json report = readJsonFileOrNull(req.outDir + "/run.json");
+  const std::string hash = sceneHashHex(resolvedSceneJson(scene));
+  if (jsonString(report, {"status"}) == "completed" && jsonString(report, {"scene_hash"}) == hash) {
+    req.finishedAlready = true;
+    log(LogLevel::Info, req.outDir + " holds this run completed (scene hash " + hash + "): nothing to do");
+    return;
+  }
   if (std::filesystem::exists(req.outDir + "/checkpoint.bin")) {
     RunRequest resume = req;
     resume.mode = Mode::Resume;
@@ -159,11 +172,13 @@ void claimFolder(const RunRequest& req, const std::string& outDir) {
                        " (or --extend DURATION " + outDir + "), replace it with --force, or choose another --out");
 }
 
-int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world) {
-  std::fprintf(stderr,
-               "error: %s: refusing to run: %s. Below %.0f steps per collision both integrators create "
-               "energy (docs/MODEL.md §2.3); set solver.allow_unresolved: true to run anyway.\n",
-               scenePath.c_str(), world.stability().describeWorst(scene.solver.dt).c_str(), kRefuseStepsPerCollision);
+int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world, RunLog& runLog) {
+  char below[32];
+  std::snprintf(below, sizeof below, "%.0f", kRefuseStepsPerCollision);
+  runLog.line("error: " + scenePath + ": refusing to run: " + world.stability().describeWorst(scene.solver.dt) +
+                  ". Below " + below + " steps per collision both integrators create energy (docs/MODEL.md §2.3); "
+                  "set solver.allow_unresolved: true to run anyway.",
+              false);
   return 2;
 }
 
@@ -180,6 +195,7 @@ std::optional<Checkpoint> prepareWorld(RunRequest& req, const LogSink& log, Scen
   scene = readScene(req.scenePath, req.sets);
   if (req.noRender) scene.output.render = false;
   if (req.continueIfPossible) chooseContinuation(req, scene, log);
+  if (req.finishedAlready) return std::nullopt;
   if (req.mode == Mode::Fresh) {
     world = makeInitialWorld(scene, log);
     return std::nullopt;
@@ -200,27 +216,31 @@ void restoreOutputs(const std::vector<RunObserver*>& observers, const RunProgres
   }
 }
 
-RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, bool quiet) {
+RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, RunLog& runLog) {
   RunLoopSettings settings;
   settings.duration = scene.solver.duration;
   settings.sampleInterval = scene.output.sampleInterval;
   settings.checkpointInterval = scene.output.checkpointInterval;
   settings.checkpointPath = outDir + "/checkpoint.bin";
   settings.sceneHash = checkpointSceneHash(scene);
-  settings.progressLines = !quiet;
+  settings.progressSink = [&runLog](const std::string& line) { runLog.line(line, true); };
   return settings;
 }
 
 // The last stage: run.json and the one-line verdict on stderr.
-void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir) {
+void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir, RunLog& runLog) {
   writeFileAtomic(outDir + "/run.json", runReportJson(rep));
   const World& world = *rep.world;
+  char b[4096];
   if (world.aborted()) {
-    std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
-                 req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
-  } else if (!req.quiet) {
-    std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", rep.scene->name.c_str(),
-                 rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+    std::snprintf(b, sizeof b, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s",
+                  req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
+    runLog.line(b, false);
+  } else {
+    std::snprintf(b, sizeof b, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s",
+                  rep.scene->name.c_str(), rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6,
+                  outDir.c_str());
+    runLog.line(b, true);
   }
 }
 
@@ -233,23 +253,26 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   } catch (const std::exception& e) {
     return usageError("run", e.what());
   }
-  const LogSink log = stderrSink(req.quiet);
+  RunLog runLog(req.logPath, req.quiet);
+  const LogSink log = runLogSink(runLog);
   Scene scene;
   std::unique_ptr<World> world;
   std::optional<Checkpoint> resumed;
   try {
     resumed = prepareWorld(req, log, scene, world);
   } catch (const SceneError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    runLog.line(std::string("error: ") + e.what(), false);
     return 2;
   } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    runLog.line(std::string("error: ") + e.what(), false);
     return 2;
   } catch (const SimError& e) {
-    std::fprintf(stderr, "error: %s: %s\n", req.scenePath.c_str(), e.what());
+    runLog.line("error: " + req.scenePath + ": " + e.what(), false);
     return 2;
   }
-  if (world->stability().refuse() && !scene.solver.allowUnresolved) return refuseUnresolved(req.scenePath, scene, *world);
+  if (req.finishedAlready) return 0;
+  if (world->stability().refuse() && !scene.solver.allowUnresolved)
+    return refuseUnresolved(req.scenePath, scene, *world, runLog);
   if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
   for (const std::string& w : sceneWarnings(scene)) log(LogLevel::Warning, w);
 
@@ -261,12 +284,17 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     lock = std::make_unique<RunFolderLock>(outDir);
     if (req.mode == Mode::Fresh) claimFolder(req, outDir);
   } catch (const RunFolderError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    runLog.line(std::string("error: ") + e.what(), false);
     return 2;
   }
+  runLog.open();
   const std::string resolved = resolvedSceneJson(scene);
   const std::string hash = sceneHashHex(resolved);
-  if (!req.quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
+  {
+    std::string derived = describeDerived(scene, *world);
+    if (!derived.empty() && derived.back() == '\n') derived.pop_back();
+    runLog.line(derived, true);
+  }
 
   // Stage 3: the outputs, as observers of the run loop's schedule.
   installRunSignalHandlers();
@@ -284,20 +312,20 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     try {
       restoreOutputs(observers, progress);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s/checkpoint.bin: the outputs' progress does not fit this scene: %s\n",
-                   outDir.c_str(), e.what());
+      runLog.line("error: " + outDir + "/checkpoint.bin: the outputs' progress does not fit this scene: " + e.what(),
+                  false);
       return 2;
     }
   }
 
   // Stage 4: the run, then its report.
-  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, req.quiet), log);
+  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, runLog), log);
   const RunOutcome out = loop.run();
   const int code = exitCodeOf(out, world->aborted());
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
                             out.checkpointSeconds, loop.progress().resumes};
-  reportRun(rep, req, outDir);
+  reportRun(rep, req, outDir, runLog);
   return code;
 }
 

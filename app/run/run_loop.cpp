@@ -155,9 +155,12 @@ void RunLoop::printProgress() {
   const Real t = world_.time(), duration = settings_.duration;
   const double el = now - settledWall_;
   const double eta = t > settledTime_ ? el * (duration - t) / (t - settledTime_) : 0;
-  std::fprintf(stderr, "  t = %.3f / %.3f s   q = %.1f %%   %.2f M particle-steps/s   ETA %.0f s\n", t, duration,
-               progress_.samples.empty() ? 0.0 : progress_.samples.back().q,
-               world_.particles().size() * (world_.steps() - settledSteps_) / std::max(el, 1e-9) / 1e6, eta);
+  char line[160];
+  std::snprintf(line, sizeof line, "  t = %.3f / %.3f s   q = %.1f %%   %.2f M particle-steps/s   ETA %.0f s", t, duration,
+                progress_.samples.empty() ? 0.0 : progress_.samples.back().q,
+                world_.particles().size() * (world_.steps() - settledSteps_) / std::max(el, 1e-9) / 1e6, eta);
+  if (settings_.progressSink) settings_.progressSink(line);
+  else std::fprintf(stderr, "%s\n", line);
 }
 
 }  // namespace saw

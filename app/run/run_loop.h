@@ -4,6 +4,7 @@
 // post-mortem) and at the end (for --extend). It never writes an output file itself.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,8 @@ struct RunLoopSettings {
   double checkpointInterval = 60;    // wall seconds between periodic checkpoints; 0: none
   std::string checkpointPath;        // empty: no checkpoints
   std::string sceneHash;             // recorded in every checkpoint
-  bool progressLines = true;         // a progress line to stderr every few seconds
+  bool progressLines = true;         // a progress line every few seconds
+  std::function<void(const std::string&)> progressSink;  // where they go; empty: stderr
 };
 
 struct RunOutcome {

@@ -80,14 +80,33 @@ RunSummary summarizeRun(const std::string& dir, double averageFrom) {
 }
 
 std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
-                                       const std::string& sweepDir) {
+                                       const std::string& sweepDir, const std::vector<std::string>& expectedHashes,
+                                       bool includeIncomplete) {
   std::vector<RunSummary> out;
-  for (const SweepRun& r : runs) {
-    RunSummary s = summarizeRun(sweepDir + "/" + r.folder, spec.averageFrom);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const SweepRun& r = runs[i];
+    const std::string dir = sweepDir + "/" + r.folder;
+    RunSummary s = summarizeRun(dir, spec.averageFrom);
+    if (i < expectedHashes.size() && !expectedHashes[i].empty() && s.status != "missing") {
+      const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
+      if (!json.is_null() && jsonString(json, {"scene_hash"}) != expectedHashes[i]) s.status = "other_scene";
+    }
+    if (s.status != "completed" && !includeIncomplete) s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = kNaN;
     s.axisValues = r.axisValues;
     s.seed = r.seed;
     s.folder = r.folder;
     out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<std::string> describeUnfinished(const std::vector<RunSummary>& rows, const std::string& sweepDir) {
+  std::vector<std::string> out;
+  for (const RunSummary& r : rows) {
+    if (r.status == "completed") continue;
+    std::string d = sweepDir + "/" + r.folder + " (" + (r.status.empty() ? std::string("no status") : r.status);
+    if (std::isfinite(r.tEnd) && r.status != "other_scene") d += " at t = " + num(r.tEnd) + " s";
+    out.push_back(d + ")");
   }
   return out;
 }

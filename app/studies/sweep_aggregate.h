@@ -19,7 +19,8 @@ struct RunSummary {
   double dxMean = 0;             // dx_cm averaged over the same window [m]
   double runtime = 0;            // wall_time_s of run.json; NaN without one
   double tEnd = 0;               // last series time [s]
-  std::string status;            // run.json status, "missing" (no series.csv) or "incomplete" (no run.json)
+  std::string status;            // run.json status, "missing" (no series.csv), "incomplete" (no run.json),
+                                 // "other_scene" (run.json of another scene hash than the plan's)
 };
 
 // Mean over rows with t >= averageFrom of a column, ignoring NaN; NaN when no row qualifies.
@@ -27,9 +28,17 @@ double windowMean(const std::vector<double>& t, const std::vector<double>& y, do
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom);
 
-// One summary per expanded run, in expansion order.
+// One summary per expanded run, in expansion order. expectedHashes (one per run, or empty: unchecked):
+// a run whose run.json carries another scene hash is "other_scene" (the scene changed since it ran).
+// A run that did not complete keeps its means (of a truncated series) only with includeIncomplete;
+// otherwise they are NaN, so that no mean of an unfinished run passes for a result.
 std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
-                                       const std::string& sweepDir);
+                                       const std::string& sweepDir,
+                                       const std::vector<std::string>& expectedHashes = {},
+                                       bool includeIncomplete = false);
+
+// "DIR/folder (interrupted at t = 0.12 s)", one per run that did not complete, for a message.
+std::vector<std::string> describeUnfinished(const std::vector<RunSummary>& rows, const std::string& sweepDir);
 
 // aggregate.csv text: one column per axis with its values as written ("15 Hz"), followed, for an axis
 // whose values carry a unit, by the same values as SI numbers in a column named <axis>_<SI unit>

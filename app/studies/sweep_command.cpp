@@ -1,37 +1,130 @@
 #include "app/studies/sweep_command.h"
 
-#include <cstdio>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <stdexcept>
 #include <thread>
 
 #include "app/cli/cli_args.h"
-#include "app/run/output_files.h"
-#include "app/studies/sweep_aggregate.h"
-#include "app/studies/sweep_plan.h"
 #include "app/cli/usage_error.h"
+#include "app/run/output_files.h"
+#include "app/run/run_estimate.h"
+#include "app/scene/scene_error.h"
+#include "app/scene/scene_reader.h"
+#include "app/studies/sweep_aggregate.h"
+#include "app/studies/sweep_job_files.h"
+#include "app/studies/sweep_plan.h"
+#include "render/io_error.h"
+#include "sim/sim_error.h"
+#include "sim/world.h"
 
 namespace saw {
+namespace {
+
+// A job file goes into a folder that exists and can be written: checked before anything is written.
+void requireWritableFolderOf(const std::string& file, const std::string& option) {
+  std::filesystem::path parent = std::filesystem::absolute(file).parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(parent, ec))
+    throw IoError(option + " " + file + ": the folder " + parent.string() + " does not exist (create it first)");
+  if (access(parent.c_str(), W_OK) != 0) throw IoError(option + " " + file + ": the folder " + parent.string() +
+                                                       " cannot be written");
+}
+
+// The command that aggregates the sweep later, with every option that shapes the plan and absolute paths.
+std::string aggregateCommand(const std::string& exe, const SweepPlan& plan, const CliArgs& args) {
+  std::string o = shellQuote(exe) + " sweep " + shellQuote(std::filesystem::absolute(plan.spec.scenePath).string()) +
+                  " --out " + shellQuote(plan.outDir) + " --aggregate-only";
+  if (args.has("--quick")) o += " --quick";
+  for (const std::string& s : args.all("--set")) o += " --set " + shellQuote(s);
+  return o;
+}
+
+// The seconds per step of the first run on this machine, measured like `check` does.
+double probeFirstRun(const SweepPlan& plan) {
+  if (plan.children.empty()) return 0;
+  const ChildRun& c = plan.children[0];
+  std::vector<std::string> own;
+  for (std::size_t k = 0; k + 1 < c.args.size(); ++k)
+    if (c.args[k] == "--set") own.push_back(c.args[k + 1]);
+  const Scene s = readSceneFromString(plan.frozenText, plan.frozenPath, own);
+  World world(s, InitialFill::RandomLattice);
+  return estimateRun(s, world).secondsPerStep;
+}
+
+SlurmResources slurmOptions(const CliArgs& args) {
+  SlurmResources r;
+  r.time = args.value("--slurm-time", "");
+  r.mem = args.value("--slurm-mem", "");
+  // What sbatch accepts: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS; a size with a unit.
+  if (args.options.count("--slurm-time") &&
+      !std::regex_match(r.time, std::regex(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})")))
+    throw std::invalid_argument("--slurm-time: expected minutes, HH:MM:SS or D-HH:MM:SS, found '" + r.time + "'");
+  if (args.options.count("--slurm-mem") && !std::regex_match(r.mem, std::regex(R"(\d+[KMGT]?)")))
+    throw std::invalid_argument("--slurm-mem: expected a size such as 800M or 4G, found '" + r.mem + "'");
+  return r;
+}
+
+// The plan to aggregate: the one frozen in the sweep folder. A scene given on the command line must
+// plan the very same sweep; another (edited since, other --set or --quick) is refused.
+SweepPlan frozenPlanChecked(const std::string& scenePath, const std::string& outDir, const CliArgs& args) {
+  const SweepPlan frozen = readFrozenPlan(outDir);
+  if (scenePath.empty()) return frozen;
+  const SweepPlan now = planSweep(scenePath, outDir, args.all("--set"), args.has("--quick"));
+  if (now.planHash != frozen.planHash)
+    throw SceneError(scenePath, 0, 0, "", "the sweep frozen in " + frozen.outDir + "/sweep_plan.json (plan hash " +
+                                              frozen.planHash + ", scene hash " + frozenSceneHash(frozen) + ")",
+                     "another sweep (plan hash " + now.planHash + ", scene hash " + frozenSceneHash(now) + ")",
+                     "the scene file, --set or --quick differ from when the sweep was planned; aggregate with the "
+                     "options it was planned with, or from the frozen plan alone: sawtooth sweep --aggregate-only "
+                     "--out " + shellQuote(frozen.outDir));
+  return frozen;
+}
+
+}  // namespace
 
 int runSweepCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   int jobs = 1;
+  SlurmResources slurmGiven;
   try {
-    args = parseCliArgs(rawArgs, {"--jobs", "--out", "--slurm", "--parallel", "--set"},
-                        {"--dry-run", "--aggregate-only", "--quick", "--quiet"});
-    if (args.positional.size() != 1) throw std::invalid_argument("expected one scene file");
+    args = parseCliArgs(rawArgs, {"--jobs", "--out", "--slurm", "--parallel", "--set", "--slurm-time", "--slurm-mem"},
+                        {"--dry-run", "--aggregate-only", "--include-incomplete", "--quick", "--quiet"});
+    const bool aggregateFromFolder = args.has("--aggregate-only") && args.positional.empty() && args.options.count("--out");
+    if (args.positional.size() != 1 && !aggregateFromFolder)
+      throw std::invalid_argument("expected one scene file (--aggregate-only --out DIR needs none)");
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     jobs = static_cast<int>(integerOption("--jobs", args.value("--jobs", std::to_string(hw)), 1, 4096));
+    slurmGiven = slurmOptions(args);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const std::string scenePath = args.positional[0];
-  const std::string stem = std::filesystem::path(scenePath).stem().string();
-  const SweepPlan plan = planSweep(scenePath, args.value("--out", "outputs/" + stem + "-sweep"), args.all("--set"),
-                                   args.has("--quick"));
+  const std::string scenePath = args.positional.empty() ? std::string() : args.positional[0];
+  const std::string outDefault = "outputs/" + std::filesystem::path(scenePath).stem().string() + "-sweep";
+  const std::string outDir = args.value("--out", outDefault);
+  const bool includeIncomplete = args.has("--include-incomplete");
+
+  if (args.has("--aggregate-only")) {
+    const SweepPlan plan = frozenPlanChecked(scenePath, outDir, args);
+    const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete);
+    const std::vector<std::string> unfinished = describeUnfinished(rows, plan.outDir);
+    std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %zu not completed)\n", plan.outDir.c_str(), rows.size(),
+                 unfinished.size());
+    for (const std::string& u : unfinished) std::fprintf(stderr, "  not completed: %s\n", u.c_str());
+    if (!unfinished.empty())
+      std::fprintf(stderr, "error: %zu of %zu runs did not complete; %s (run or resubmit them: they continue)\n",
+                   unfinished.size(), rows.size(),
+                   includeIncomplete ? "their truncated means are included (--include-incomplete)"
+                                     : "their means are left out (nan; --include-incomplete keeps them)");
+    return unfinished.empty() ? 0 : 3;
+  }
+
+  const SweepPlan plan = planSweep(scenePath, outDir, args.all("--set"), args.has("--quick"));
   const std::string exe = selfExecutable();
-  const std::string cwd = std::filesystem::current_path().string();
   std::fprintf(stderr, "sweep %s: %zu runs (%zu parameter points x %zu seeds) into %s\n", scenePath.c_str(),
                plan.runs.size(), plan.runs.size() / std::max<std::size_t>(plan.spec.seeds.size(), 1),
                plan.spec.seeds.size(), plan.outDir.c_str());
@@ -41,30 +134,41 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
       std::printf("%s%s\n", runIsDone(c) ? "# done: " : "", commandLine(exe, c).c_str());
     return 0;
   }
-  if (args.options.count("--slurm") || args.options.count("--parallel")) {
+  const bool slurm = args.options.count("--slurm") > 0, parallel = args.options.count("--parallel") > 0;
+  if (slurm || parallel) {
+    // Everything that can fail is done before the first file is written.
+    if (slurm) requireWritableFolderOf(args.value("--slurm", ""), "--slurm");
+    if (parallel) requireWritableFolderOf(args.value("--parallel", ""), "--parallel");
+    const std::string hint = aggregateCommand(exe, plan, args);
+    std::string script;
+    if (slurm) {
+      const bool measure = slurmGiven.time.empty();
+      script = slurmScript(plan, exe, slurmResources(plan, measure ? probeFirstRun(plan) : 0, slurmGiven), hint);
+    }
     writeFrozenScene(plan);
-    if (args.options.count("--slurm")) writeFileAtomic(args.value("--slurm", ""), slurmScript(plan, exe, cwd));
-    if (args.options.count("--parallel"))
-      writeFileAtomic(args.value("--parallel", ""), parallelJobList(plan, exe, cwd));
-    std::fprintf(stderr, "wrote job files for %zu runs; run them, then: sawtooth sweep %s --out %s --aggregate-only\n",
-                 plan.runs.size(), scenePath.c_str(), plan.outDir.c_str());
+    if (slurm) writeFileAtomic(args.value("--slurm", ""), script);
+    if (parallel) writeFileAtomic(args.value("--parallel", ""), parallelJobList(plan, exe));
+    std::fprintf(stderr, "wrote job files for %zu runs", plan.runs.size());
+    if (slurm)
+      std::fprintf(stderr, "; submit: sbatch %s",
+                   shellQuote(std::filesystem::absolute(args.value("--slurm", "")).string()).c_str());
+    if (parallel)
+      std::fprintf(stderr, "; run: parallel --jobs N < %s",
+                   shellQuote(std::filesystem::absolute(args.value("--parallel", "")).string()).c_str());
+    std::fprintf(stderr, "\nresubmitting is safe (finished runs are skipped); afterwards aggregate with:\n  %s\n",
+                 hint.c_str());
     return 0;
   }
-  int code = 0;
-  if (!args.has("--aggregate-only")) {
-    writeFrozenScene(plan);
-    const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
-    std::fprintf(stderr, "sweep: %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
-                 formatDuration(r.wallSeconds).c_str());
-    if (r.interrupted) code = 130;
-    else if (r.failed) code = 3;
-  }
-  const std::vector<RunSummary> rows = writeAggregate(plan);
-  int missing = 0;
-  for (const RunSummary& s : rows) missing += s.status != "completed";
-  std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %d not completed)\n", plan.outDir.c_str(), rows.size(),
-               missing);
-  return code;
+  writeFrozenScene(plan);
+  const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
+  std::fprintf(stderr, "sweep: %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
+               formatDuration(r.wallSeconds).c_str());
+  const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete);
+  const std::vector<std::string> unfinished = describeUnfinished(rows, plan.outDir);
+  std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %zu not completed)\n", plan.outDir.c_str(), rows.size(),
+               unfinished.size());
+  if (r.interrupted) return 130;
+  return r.failed || !unfinished.empty() ? 3 : 0;
 }
 
 }  // namespace saw

@@ -1,7 +1,9 @@
-// From a scene with a sweep block to the list of child runs: the sweep folder holds the scene frozen
-// as resolved JSON (sweep_scene.json, so a later edit of the scene file cannot mix into a resumed
-// sweep unnoticed), one folder per run, aggregate.csv, and optionally Slurm / GNU parallel job files
-// that run exactly the same command lines.
+// From a scene with a sweep block to the list of child runs. The sweep folder holds the plan frozen:
+// the scene as resolved JSON (sweep_scene.json, which the runs read) and sweep_plan.json (the axes,
+// seeds, averaging window, every run's folder, overrides and expected scene hash, and a hash of all
+// of it), so a later edit of the scene file can neither mix into a resumed sweep nor change what an
+// aggregation counts; one folder per run, aggregate.csv, and optionally Slurm / GNU parallel job files
+// (sweep_job_files.h) that run exactly the same command lines. Every path in a plan is absolute.
 #pragma once
 
 #include <string>
@@ -15,9 +17,10 @@ namespace saw {
 struct SweepPlan {
   SweepSpec spec;
   std::vector<SweepRun> runs;
-  std::string outDir;                // the sweep folder
+  std::string outDir;                // the sweep folder, absolute
   std::string frozenPath;            // outDir/sweep_scene.json
   std::string frozenText;            // its content
+  std::string planHash;              // of the frozen scene and every run's folder, overrides and scene hash
   std::vector<ChildRun> children;    // one per run, same order
 };
 
@@ -25,19 +28,19 @@ struct SweepPlan {
 SweepPlan planSweep(const std::string& scenePath, const std::string& outDir, const std::vector<std::string>& sets,
                     bool quick);
 
-// Write outDir/sweep_scene.json (the children read it).
+// Write outDir/sweep_scene.json (the children read it) and outDir/sweep_plan.json.
 void writeFrozenScene(const SweepPlan& plan);
 
-// Write outDir/aggregate.csv from the run folders and return the rows.
-std::vector<struct RunSummary> writeAggregate(const SweepPlan& plan);
+// The plan frozen in outDir/sweep_plan.json (children without command lines: enough to aggregate).
+// Throws SceneError naming the file when it is missing or damaged.
+SweepPlan readFrozenPlan(const std::string& outDir);
 
-// POSIX shell quoting ('...' with ' escaped) where needed.
-std::string shellQuote(const std::string& s);
-// "EXE run SCENE --out DIR --set k=v ... --quiet", shell-quoted.
-std::string commandLine(const std::string& exe, const ChildRun& run);
-// One command per line, for `parallel --jobs N < FILE`; run from cwd.
-std::string parallelJobList(const SweepPlan& plan, const std::string& exe, const std::string& cwd);
-// A Slurm job array (one task per run) running the same command lines.
-std::string slurmScript(const SweepPlan& plan, const std::string& exe, const std::string& cwd);
+// The scene hash of a frozen scene text (sceneHashHex of it, 16 hex digits).
+std::string frozenSceneHash(const SweepPlan& plan);
+
+// Write outDir/aggregate.csv from the run folders and return the rows. A run whose run.json carries
+// another scene hash than the plan expects counts as "other_scene"; the means of a run that did not
+// complete are left out (nan) unless includeIncomplete.
+std::vector<struct RunSummary> writeAggregate(const SweepPlan& plan, bool includeIncomplete = false);
 
 }  // namespace saw

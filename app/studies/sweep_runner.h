@@ -1,9 +1,10 @@
 // Running many `sawtooth run` child processes: up to N at once (posix_spawn of this same binary, no
-// shell), each writing its log to FOLDER/log.txt, with a progress line (runs done / total, ETA) on
+// shell), each appending its output to FOLDER/log.txt, with a progress line (runs done / total, ETA) on
 // stderr. A run whose folder holds run.json with status "completed" (and, when known, the expected
 // scene hash) is reused, not redone; an interrupted, aborted or missing run is (re)started.
 #pragma once
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct ChildRun {
   double cost = 1;                 // relative work (simulated seconds x beads) for the ETA
   std::string expectedHash;        // scene hash run.json must carry to count as done; empty: any
   double duration = 0;             // simulated seconds after settling: progress = last series.csv t / duration
+  double steps = 0;                // (settle_time + duration) / dt, for a job's time limit
+  std::size_t beads = 0;
+  int threads = 1;                 // solver.threads, for a job's CPU count
 };
 
 // The path of the running binary (readlink /proc/self/exe), for scripts. Child runs spawn

@@ -2,15 +2,14 @@
 // contact times and steps per collision per pair, Gamma, bead count, warnings and an estimated run time
 // with what the estimate assumed.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "app/cli/cli_args.h"
 #include "app/run/run_command.h"
+#include "app/run/run_estimate.h"
 #include "app/run/run_report.h"
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader.h"
@@ -23,30 +22,18 @@
 namespace saw {
 namespace {
 
-// Estimates the cost from a short timed burst of real steps on this scene: the first steps of
-// settling, with the scene's thread count, on this machine as loaded as it is now; then prints what
-// the estimate assumed, so that a miss can be read.
+// Prints the estimate from a short timed burst of real steps and what it assumed, so that a miss can
+// be read.
 void printRunEstimate(const Scene& scene, World& world) {
-  const int probe = 300;
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
-  const auto t0 = std::chrono::steady_clock::now();
-  world.advanceSteps(probe);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
-  const double sec = wall / probe;
-  const double steps = (scene.solver.settleTime + scene.solver.duration) / scene.solver.dt;
-  // Below kMinBeadsPerThreadedLoop beads the step runs on one thread whatever solver.threads says.
-  const int threads =
-      static_cast<long>(world.particles().size()) < kMinBeadsPerThreadedLoop ? 1 : scene.solver.threads;
+  const RunEstimate e = estimateRun(scene, world);
+  const double sec = e.secondsPerStep, steps = e.steps, share = e.cpuShare;
+  const int probe = e.probeSteps, threads = e.threads;
   const unsigned cores = std::thread::hardware_concurrency();
   std::printf("estimated solver time: %.3g s (%.3g steps at %.3g ms per step, rendering extra)\n", steps * sec,
               steps, 1e3 * sec);
   // The rate, where it was measured, and how much of the threads' time the process actually ran.
-  const std::size_t beads = world.particles().size();
+  const std::size_t beads = e.beads;
   const std::string serialNote = " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)";
-  const double share = cpu / std::max(wall * threads, 1e-12);
   std::printf("  assumed: the wall-clock rate of %d steps timed just now, the first steps of settling (beads "
               "falling from the lattice): %.3g M particle-steps/s with %zu beads on %d thread(s)%s, %u core(s) "
               "on this machine\n",

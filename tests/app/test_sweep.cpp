@@ -8,6 +8,7 @@
 
 #include "app/scene/scene_error.h"
 #include "app/studies/sweep_aggregate.h"
+#include "app/studies/sweep_job_files.h"
 #include "app/studies/sweep_plan.h"
 #include "app/studies/sweep_runner.h"
 #include "app/studies/sweep_spec.h"
@@ -224,11 +225,14 @@ TEST(SweepScripts, SlurmAndParallelRunTheSameCommands) {
   const SweepPlan plan = planSweep(scenePath.string(), (d / "out").string(), {"solver.duration=1 s"}, false);
   ASSERT_EQ(plan.children.size(), 6u);
   EXPECT_EQ(plan.children[0].args[1], (d / "out/sweep_scene.json").string());
-  const std::string par = parallelJobList(plan, "/bin/sawtooth", "/work dir");
+  const std::string par = parallelJobList(plan, "/bin/sawtooth");
   EXPECT_EQ(std::count(par.begin(), par.end(), '\n'), 6);
-  EXPECT_NE(par.find("cd '/work dir' && /bin/sawtooth run "), std::string::npos) << par;
-  EXPECT_NE(par.find("--set container.asymmetry=0.5 --set solver.seed=3 --no-render --quiet\n"), std::string::npos);
-  const std::string sl = slurmScript(plan, "/bin/sawtooth", "/work dir");
+  EXPECT_EQ(par.rfind("/bin/sawtooth run " + (d / "out/sweep_scene.json").string() + " --out ", 0), 0u) << par;
+  EXPECT_NE(par.find("--continue --set container.asymmetry=0.5 --set solver.seed=3 --no-render --log " +
+                     (d / "out/container.asymmetry=0.5_seed3/log.txt").string() + " --quiet\n"),
+            std::string::npos)
+      << par;
+  const std::string sl = slurmScript(plan, "/bin/sawtooth", slurmResources(plan, 1e-4, {}), "sawtooth sweep ...");
   EXPECT_NE(sl.find("#SBATCH --array=0-5\n"), std::string::npos);
   EXPECT_NE(sl.find("  5) " + commandLine("/bin/sawtooth", plan.children[5]) + " ;;\n"), std::string::npos) << sl;
   // The sweep-wide --set is baked into the frozen scene, not repeated per run.
