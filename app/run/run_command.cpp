@@ -290,7 +290,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   runLog.open();
   const std::string resolved = resolvedSceneJson(scene);
   const std::string hash = sceneHashHex(resolved);
-  {
+  if (!req.quiet || !req.logPath.empty()) {
     std::string derived = describeDerived(scene, *world);
     if (!derived.empty() && derived.back() == '\n') derived.pop_back();
     runLog.line(derived, true);

@@ -15,6 +15,8 @@ parallel --version 2>/dev/null | grep -q "GNU parallel" || skip "parallel is not
 T=$(mktemp -d "${TMPDIR:-/tmp}/sawtooth_parallel.XXXXXX")
 PARALLEL_PID=
 trap '[ -n "$PARALLEL_PID" ] && kill "$PARALLEL_PID" 2>/dev/null; wait 2>/dev/null; rm -rf "$T"' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM  # a ctest timeout: the EXIT trap still stops what was started
 
 W="$T/my sweep"
 mkdir -p "$W" "$T/elsewhere"

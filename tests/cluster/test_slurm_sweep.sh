@@ -17,6 +17,8 @@ for c in munged munge unmunge slurmctld slurmd sbatch squeue scancel sinfo; do
 done
 T=$(mktemp -d "${TMPDIR:-/tmp}/sawtooth_slurm.XXXXXX")
 trap 'slurm_stop; rm -rf "$T"' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM  # a ctest timeout: the EXIT trap still stops what was started
 slurm_start "$T/slurm" || skip "a local Slurm cannot start here: $SLURM_START_ERROR"
 echo "slurm up after ${SECONDS} s"
 
