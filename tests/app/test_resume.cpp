@@ -140,7 +140,10 @@ TEST(Resume, SigintThenResumeGivesTheSameBytes) {
   const std::string ref = tempDir("ref_int"), dir = tempDir("int");
   ASSERT_EQ(run(with({"run", kScene, "--out", ref}, shortRun())), 0);
   const pid_t pid = spawn(with({"run", kScene, "--out", dir}, shortRun()));
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // Signal once the run is in its loop (its first checkpoint exists, so its handlers are installed): a
+  // fixed delay would fall into the start-up on a loaded machine, where SIGINT's default action kills.
+  for (int k = 0; k < 1000 && !fs::exists(dir + "/checkpoint.bin"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   kill(pid, SIGINT);
   const int code = waitExit(pid);
   if (code == 0) GTEST_SKIP() << "the run finished before the signal (a very fast machine)";
