@@ -13,11 +13,15 @@ extern "C" {
 #include <memory>
 #include <stdexcept>
 
+#include "render/io_error.h"
+#include "render/write_faults.h"
+
 namespace saw {
 
 namespace {
 
 std::string avError(int code) {
+  if (code < 0 && -code < 4096) return describeErrno(-code);
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, buf, sizeof buf);
   return buf;
@@ -115,12 +119,12 @@ class Output {
     stream_->time_base = first.stream->time_base;
     stream_->avg_frame_rate = first.stream->avg_frame_rate;
     rc = avio_open(&format_->pb, path_.c_str(), AVIO_FLAG_WRITE);
-    if (rc < 0) fail("cannot open for writing", rc);
+    if (rc < 0) failWrite("cannot open for writing", rc);
     AVDictionary* options = nullptr;
     av_dict_set(&options, "movflags", "+faststart", 0);
     rc = avformat_write_header(format_, &options);
     av_dict_free(&options);
-    if (rc < 0) fail("cannot write the MP4 header", rc);
+    if (rc < 0) failWrite("cannot write the MP4 header", rc);
   }
   ~Output() { close(); }
   Output(const Output&) = delete;
@@ -149,8 +153,10 @@ class Output {
   // Write the held packets and the index.
   void finish() {
     while (!pending_.empty()) writeOldest();
-    const int rc = av_write_trailer(format_);
-    if (rc < 0) fail("cannot write the MP4 index", rc);
+    int rc = av_write_trailer(format_);
+    if (rc >= 0 && format_->pb) rc = format_->pb->error;
+    if (rc >= 0 && writeFailureInjected(path_)) rc = AVERROR(ENOSPC);
+    if (rc < 0) failWrite("cannot write the MP4 index", rc);
     close();
   }
 
@@ -162,12 +168,18 @@ class Output {
     close();
     throw std::runtime_error("movie " + path_ + ": " + what + (code ? ": " + avError(code) : std::string()));
   }
+  [[noreturn]] void failWrite(const std::string& what, int code) {
+    close();
+    // Named as published: path_ is the temporary PATH.tmp.
+    const std::string published = path_.size() > 4 ? path_.substr(0, path_.size() - 4) : path_;
+    throw IoError("cannot write movie " + published + ": " + what + (code ? ": " + avError(code) : std::string()));
+  }
   void writeOldest() {
     PacketPtr p = std::move(pending_.front());
     pending_.pop_front();
     writtenDts_ = p->dts;
     const int rc = av_interleaved_write_frame(format_, p.get());
-    if (rc < 0) fail("cannot write a packet", rc);
+    if (rc < 0) failWrite("cannot write a packet", rc);
   }
   void close() {
     pending_.clear();
@@ -227,7 +239,10 @@ void concatMovies(const std::vector<std::string>& parts, const std::string& out)
   }
   std::error_code ec;
   std::filesystem::rename(tmp, out, ec);
-  if (ec) throw std::runtime_error("movie " + out + ": cannot rename " + tmp + ": " + ec.message());
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot rename " + tmp + " to " + out + ": " + describeErrno(ec.value()));
+  }
 }
 
 MovieExtent probeMovie(const std::string& path) {

@@ -12,11 +12,16 @@ extern "C" {
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/io_error.h"
+#include "render/write_faults.h"
+
 namespace saw {
 
 namespace {
 
 std::string avError(int code) {
+  // libav's errors of system calls are negated errno values: say them as every writer does.
+  if (code < 0 && -code < 4096) return describeErrno(-code);
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, buf, sizeof buf);
   return buf;
@@ -35,6 +40,7 @@ struct MovieEncoder::Impl {
   AVPacket* packet = nullptr;
   std::int64_t frames = 0, lastPts = -1;
   bool open = false, droppedReported = false;
+  bool writeFailed = false;  // the last encode() failed writing the file, not encoding
 
   void say(const std::string& m) const {
     if (log) log(m);
@@ -42,6 +48,13 @@ struct MovieEncoder::Impl {
   [[noreturn]] void fail(const std::string& what, int code) {
     release();
     throw std::runtime_error("movie " + path + ": " + what + (code ? ": " + avError(code) : std::string()));
+  }
+  // A failure to write the file: nothing of it is worth keeping, the temporary file goes.
+  [[noreturn]] void failWrite(const std::string& what, int code) {
+    release();
+    std::error_code ec;
+    std::filesystem::remove(tmpPath, ec);
+    throw IoError("cannot write movie " + path + ": " + what + (code ? ": " + avError(code) : std::string()));
   }
   // Send one frame (or nullptr to flush) and write every packet the encoder hands back.
   int encode(AVFrame* f) {
@@ -51,7 +64,10 @@ struct MovieEncoder::Impl {
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       rc = av_interleaved_write_frame(format, packet);
-      if (rc < 0) return rc;
+      if (rc < 0) {
+        writeFailed = true;
+        return rc;
+      }
     }
     return rc == AVERROR(EAGAIN) || rc == AVERROR_EOF ? 0 : rc;
   }
@@ -128,7 +144,7 @@ MovieEncoder::MovieEncoder(const std::string& path, const MovieSettings& s, Rend
 
   // File: the header now, the index at the front on finish (faststart) for streaming playback.
   rc = avio_open(&m.format->pb, m.tmpPath.c_str(), AVIO_FLAG_WRITE);
-  if (rc < 0) m.fail("cannot open " + m.tmpPath + " for writing", rc);
+  if (rc < 0) m.failWrite("cannot open " + m.tmpPath, rc);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);
   // A movie segment that starts at frame k > 0 (a run resumed from a checkpoint) records the start
@@ -140,7 +156,7 @@ MovieEncoder::MovieEncoder(const std::string& path, const MovieSettings& s, Rend
   av_dict_set_int(&options, "movie_timescale", timescale, 0);
   rc = avformat_write_header(m.format, &options);
   av_dict_free(&options);
-  if (rc < 0) m.fail("cannot write the MP4 header", rc);
+  if (rc < 0) m.failWrite("the MP4 header", rc);
 
   // Pixel conversion RGB24 -> yuv420p, and the reusable frame.
   m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
@@ -176,8 +192,11 @@ void MovieEncoder::addFrame(const Image& img, std::int64_t k) {
   const int stride[1] = {img.width * 3};
   sws_scale(m.sws, src, stride, 0, m.codec->height, m.frame->data, m.frame->linesize);
   m.frame->pts = k;
+  m.writeFailed = false;
   rc = m.encode(m.frame);
+  if (rc < 0 && m.writeFailed) m.failWrite("frame " + std::to_string(k), rc);
   if (rc < 0) throw std::runtime_error("movie " + m.path + ": encoding failed: " + avError(rc));
+  if (m.frames >= 1 && writeFailureInjected(m.path)) m.failWrite("frame " + std::to_string(k), AVERROR(ENOSPC));
   m.lastPts = k;
   ++m.frames;
 }
@@ -189,23 +208,32 @@ bool MovieEncoder::finish() {
   // Flush the encoder's delayed frames, write the index, close and publish the file.
   int rc = frames > 0 ? m.encode(nullptr) : 0;
   if (rc >= 0 && frames > 0) rc = av_write_trailer(m.format);
-  m.release();
-  std::error_code ec;
+  if (rc >= 0 && m.format->pb) rc = m.format->pb->error;
+  if (rc >= 0 && m.format->pb) rc = avio_closep(&m.format->pb);
   if (frames == 0) {
+    m.release();
+    std::error_code ec;
     std::filesystem::remove(m.tmpPath, ec);
     m.say("movie: no frames were rendered; " + m.path + " not written");
     return false;
   }
-  if (rc < 0) {
-    m.say("movie: finalising " + m.tmpPath + " failed: " + avError(rc));
-    return false;
-  }
+  if (rc < 0) m.failWrite("finalising " + m.tmpPath, rc);
+  m.release();
+  std::error_code ec;
   std::filesystem::rename(m.tmpPath, m.path, ec);
   if (ec) {
-    m.say("movie: cannot rename " + m.tmpPath + " to " + m.path + ": " + ec.message());
-    return false;
+    std::filesystem::remove(m.tmpPath, ec);
+    throw IoError("cannot rename " + m.tmpPath + " to " + m.path + ": " + describeErrno(ec.value()));
   }
   return true;
+}
+
+void MovieEncoder::discard() {
+  Impl& m = *impl_;
+  if (!m.open) return;
+  m.release();
+  std::error_code ec;
+  std::filesystem::remove(m.tmpPath, ec);
 }
 
 bool MovieEncoder::finishAs(const std::string& finalPath) {

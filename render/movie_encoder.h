@@ -30,7 +30,9 @@ struct MovieSettings {
 
 class MovieEncoder {
  public:
-  // Opens PATH.tmp and writes the header. Throws std::runtime_error naming the file on failure.
+  // Opens PATH.tmp and writes the header. Throws std::runtime_error naming the file on failure, IoError
+  // (render/io_error.h) when the file cannot be written. addFrame() and finish() throw IoError too when
+  // writing fails (a full disk): the temporary file is removed then and the encoder is closed.
   MovieEncoder(const std::string& path, const MovieSettings& settings, RenderLog log = {});
   ~MovieEncoder();
   MovieEncoder(const MovieEncoder&) = delete;
@@ -44,6 +46,8 @@ class MovieEncoder {
   // finish(), publishing PATH.tmp as finalPath instead of PATH (path() then returns finalPath): a
   // movie that turns out to be the first of several segments keeps one encoder and one rename.
   bool finishAs(const std::string& finalPath);
+  // Close without publishing: the temporary file is removed.
+  void discard();
 
   std::int64_t framesWritten() const;
   const std::string& codecName() const;  // "libx264" or the fallback

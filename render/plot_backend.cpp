@@ -1,17 +1,22 @@
 #include "render/plot_backend.h"
 
 #include <plplot/plstream.h>
+#include <sys/statvfs.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cerrno>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
 
 #include "render/io_error.h"
+#include "render/write_faults.h"
 
 namespace saw {
 
@@ -61,6 +66,31 @@ struct Range {
 struct Rect {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
+
+// True when the file ends as a whole file of the device's format ends: PNG with its IEND chunk, SVG
+// with its closing tag, PDF with its end-of-file marker.
+bool endsAsItsFormat(const std::string& file, const std::string& device) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff n = std::min<std::streamoff>(size, 64);
+  std::string tail(static_cast<std::size_t>(n), '\0');
+  in.seekg(size - n);
+  in.read(tail.data(), n);
+  if (!in) return false;
+  const char* marker = device == "pngcairo" ? "IEND" : device == "svg" || device == "svgcairo" ? "</svg>" : "%%EOF";
+  return tail.find(marker) != std::string::npos;
+}
+
+// Why a file PLplot wrote is cut short: a full disk when its file system has no room left.
+std::string cutShortCause(const std::string& file) {
+  struct statvfs fs {};
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  if (statvfs(dir.empty() ? "." : dir.c_str(), &fs) == 0 &&
+      static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < 1024.0 * 1024.0)
+    return "the file was cut short: " + describeErrno(ENOSPC);
+  return "the file was cut short (the plotting library could not write all of it)";
+}
 
 // Device, page and colours: white background, black ink, the palette from index 2.
 void openStream(plstream& pls, const std::string& device, const std::string& file, int pageW, int pageH) {
@@ -331,6 +361,9 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   }
 
   const std::string tmp = path + ".tmp";
+  // PLplot ends the program when it cannot open its file: find out first, and say why.
+  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) std::fclose(probe);
+  else throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
   {
     plstream pls;  // a new PLplot stream, ended (and its file closed) when it goes out of scope
     openStream(pls, device, tmp, pageW, pageH);
@@ -392,12 +425,23 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     if (legend.size() > 0) legendAt(pls, legend, legendBox.x0, 1 - legendBox.y1, true);
   }
 
-  // Publish the finished file.
+  // Publish the finished file. PLplot does not report failed writes: a file that does not end as its
+  // format ends was cut short (a full disk).
   std::error_code ec;
-  if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0)
+  if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0) {
+    std::filesystem::remove(tmp, ec);
     throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
+  }
+  const bool whole = endsAsItsFormat(tmp, device);
+  if (!whole || writeFailureInjected(path)) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot write " + path + ": " + (whole ? describeErrno(ENOSPC) : cutShortCause(tmp)));
+  }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot rename " + tmp + " to " + path + ": " + describeErrno(ec.value()));
+  }
   return L;
 }
 

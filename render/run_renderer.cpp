@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "render/frame_annotations.h"
+#include "render/io_error.h"
 #include "render/frame_renderer.h"
 #include "render/movie_concat.h"
 #include "render/movie_encoder.h"
@@ -52,6 +53,17 @@ RunRenderer::~RunRenderer() {
     finishMovie();
   } catch (...) {
   }
+}
+
+void RunRenderer::recordWriteFailure(const IoError& e) {
+  if (log_) log_(std::string("render: ") + e.what());
+  if (writeFailure_.empty()) writeFailure_ = e.what();
+}
+
+std::string RunRenderer::takeWriteFailure() {
+  std::string f;
+  f.swap(writeFailure_);
+  return f;
 }
 
 void RunRenderer::disable(const std::string& what, const std::exception& e) {
@@ -136,6 +148,12 @@ void RunRenderer::frame(const FrameView& view) {
     }
     movie_->addFrame(img, slot);
     ++timing_.frames;
+  } catch (const IoError& e) {
+    // The encoder removed its unfinished file; segments finished before stay.
+    movieFailed_ = true;
+    if (movie_) movie_->discard();
+    movie_.reset();
+    recordWriteFailure(e);
   } catch (const std::exception& e) {
     movieFailed_ = true;
     if (log_) log_(std::string("render: movie disabled: ") + e.what());
@@ -152,6 +170,8 @@ void RunRenderer::snapshot(const FrameView& view, Real t) {
   const std::string path = (std::filesystem::path(outDir_) / name).string();
   try {
     writePng(path, renderAnnotated(view, false), provenanceChunks(scene_.name, sceneHash_, t));
+  } catch (const IoError& e) {
+    recordWriteFailure(e);
   } catch (const std::exception& e) {
     if (log_) log_(std::string("render: snapshot not written: ") + e.what());
   }
@@ -170,6 +190,8 @@ void RunRenderer::finish(std::span<const Sample> series) {
     try {
       std::filesystem::create_directories(outDir_);
       writeRunPlots(series, outDir_, scene_.name);
+    } catch (const IoError& e) {
+      recordWriteFailure(e);
     } catch (const std::exception& e) {
       if (log_) log_(std::string("render: plots not written: ") + e.what());
     }
@@ -197,6 +219,9 @@ void RunRenderer::checkpoint() {
         movieFailed_ = true;
         if (log_) log_("render: movie segment " + part + " not written; the movie is off for the rest of the run");
       }
+    } catch (const IoError& e) {
+      movieFailed_ = true;
+      recordWriteFailure(e);
     } catch (const std::exception& e) {
       movieFailed_ = true;
       if (log_) log_(std::string("render: movie segment not written: ") + e.what());
@@ -324,6 +349,8 @@ void RunRenderer::finishMovie() {
           log_("render: wrote " + movie_->path() + " (" + std::to_string(movie_->framesWritten()) + " frames, " +
                movie_->codecName() + ")");
       }
+    } catch (const IoError& e) {
+      recordWriteFailure(e);
     } catch (const std::exception& e) {
       if (log_) log_(std::string("render: movie not finalised: ") + e.what());
     }
@@ -337,7 +364,20 @@ void RunRenderer::finishMovie() {
   const std::string movie = (std::filesystem::path(outDir_) / "movie.mp4").string();
   if (parts.empty() || (parts.size() == 1 && parts.front() == movie)) return;
   try {
+    // One segment from the first frame on is the movie already: renamed, it needs no second copy
+    // (and no room for one on a full disk).
+    if (parts.size() == 1 && movieEnd_ == 0) {
+      std::filesystem::rename(parts.front(), movie);
+      if (log_) log_("render: wrote " + movie + " (" + std::to_string(fileFrames_) + " frames)");
+      segments_ = 1;
+      movieEnd_ = fileSlot_ = nextSlot_;
+      return;
+    }
     concatMovies(parts, movie);
+  } catch (const IoError& e) {
+    recordWriteFailure(e);
+    if (log_) log_("render: movie segments not joined; they are left in " + outDir_);
+    return;
   } catch (const std::exception& e) {
     if (log_)
       log_(std::string("render: movie segments not joined: ") + e.what() + "; they are left in " + outDir_);

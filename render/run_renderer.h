@@ -5,8 +5,10 @@
 // seconds. When the run loop's calls are coarser than 1/fps, the skipped frame slots repeat the last
 // frame, so movie time stays locked to simulated time.
 //
-// A failure inside rendering (no GL context, disk full) is reported through the log and turns
-// rendering off for the rest of the run; it never throws into the run loop. With output.render off
+// A failure inside rendering (no GL context) is reported through the log and turns rendering off for
+// the rest of the run; it never throws into the run loop. A failure to write a file (IoError: a full
+// disk, a read-only folder) removes that file's temporary and is kept for takeWriteFailure(), which the
+// run's observers turn into a stop of the run (exit code 4). With output.render off
 // every call does nothing. The movie is finalised by finish(), or by the destructor after an early
 // stop (numerical abort, SIGINT/SIGTERM flag): either way movie.mp4 is a valid file.
 //
@@ -44,6 +46,7 @@ class FrameRenderer;
 class MovieEncoder;
 struct MovieExtent;
 class TextOverlay;
+struct IoError;
 
 class RunRenderer {
  public:
@@ -85,12 +88,16 @@ class RunRenderer {
     double outputSeconds = 0;  // PNG snapshots and plots
   };
   const Timing& timing() const { return timing_; }
+  // The first write failure since the last call ("cannot write DIR/q.png: No space left on device
+  // (ENOSPC)"), or empty.
+  std::string takeWriteFailure();
   bool active() const { return active_; }
 
  private:
   bool ensureRenderer();
   Image renderAnnotated(const FrameView& view, bool inset);
   void disable(const std::string& what, const std::exception& e);
+  void recordWriteFailure(const IoError& e);
   bool movieOn() const { return scene_.output.render && scene_.output.movie; }
   std::string segmentPath(int index) const;
   void removeLeftovers(int keep) const;
@@ -111,6 +118,7 @@ class RunRenderer {
   std::unique_ptr<TextOverlay> text_;
   std::unique_ptr<MovieEncoder> movie_;
   Timing timing_;
+  std::string writeFailure_;
 };
 
 }  // namespace saw

@@ -5,6 +5,19 @@
 
 namespace saw {
 
+HeavyLight heavyAndLightSpecies(std::span<const Real> densities) {
+  HeavyLight r;
+  const int n = static_cast<int>(densities.size());
+  for (int i = 0; i < n; ++i)
+    if (densities[i] > densities[r.heavy]) r.heavy = i;
+  if (n > 1) {
+    r.light = r.heavy == 0 ? 1 : 0;
+    for (int i = 0; i < n; ++i)
+      if (i != r.heavy && densities[i] < densities[r.light]) r.light = i;
+  }
+  return r;
+}
+
 Real separationFactor(const HalfCounts& c) {
   const int total = c.leftHeavy + c.leftLight + c.rightHeavy + c.rightLight;
   if (total == 0) return std::numeric_limits<Real>::quiet_NaN();

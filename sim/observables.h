@@ -12,6 +12,13 @@ struct HalfCounts {
   int leftHeavy = 0, leftLight = 0, rightHeavy = 0, rightLight = 0;
 };
 
+// The species q and Delta x_cm compare (paper: steel and plastic): heavy = the densest, light = the
+// least dense of the others (-1 when there is one species). Ties go to the lower index.
+struct HeavyLight {
+  int heavy = 0, light = -1;
+};
+HeavyLight heavyAndLightSpecies(std::span<const Real> densities);
+
 // q = (|Nh - Nl|_right + |Nh - Nl|_left) / (N_right + N_left) x 100 %; NaN when there are no beads.
 Real separationFactor(const HalfCounts& c);
 

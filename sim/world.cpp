@@ -54,15 +54,11 @@ void World::setUpModel() {
   outline_ = buildOutline(scene_, -1e300);
 
   // Heavy = densest species, light = least dense (paper: steel and plastic).
-  const int n = static_cast<int>(scene_.species.size());
-  for (int i = 0; i < n; ++i) {
-    if (scene_.species[i].density > scene_.species[heavy_].density) heavy_ = i;
-  }
-  if (n > 1) {
-    light_ = heavy_ == 0 ? 1 : 0;
-    for (int i = 0; i < n; ++i)
-      if (i != heavy_ && scene_.species[i].density < scene_.species[light_].density) light_ = i;
-  }
+  std::vector<Real> densities;
+  for (const Species& sp : scene_.species) densities.push_back(sp.density);
+  const HeavyLight hl = heavyAndLightSpecies(densities);
+  heavy_ = hl.heavy;
+  light_ = hl.light;
 
   const bool slab = scene_.model.dimension == Dimension::Slab;
   kernel_ = {slab, table_.anyFriction, scene_.model.damping == DampingMode::Tsuji};
@@ -96,7 +92,8 @@ void World::setUpModel() {
 
   int total = 0;
   for (const Species& s : scene_.species) total += s.count;
-  for (const Species& s : scene_.species) speciesFraction_.push_back(total > 0 ? Real(s.count) / total : 1.0 / n);
+  const Real evenShare = 1.0 / static_cast<Real>(scene_.species.size());
+  for (const Species& s : scene_.species) speciesFraction_.push_back(total > 0 ? Real(s.count) / total : evenShare);
 }
 
 int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega, int id) {

@@ -74,7 +74,10 @@ Checkpoint readCheckpoint(const std::string& path) {
   if (!in) throw CheckpointError(path + ": cannot read the checkpoint: " + std::strerror(errno));
   std::ostringstream buf;
   buf << in.rdbuf();
-  const std::string bytes = buf.str();
+  return parseCheckpoint(buf.str(), path);
+}
+
+Checkpoint parseCheckpoint(std::string_view bytes, const std::string& path) {
   const std::string redo = "; start the run again with --force (its outputs are replaced)";
   if (bytes.size() < kMagicBytes || bytes.compare(0, kMagicBytes, kMagic) != 0)
     throw CheckpointError(path + ": not a Sawtooth checkpoint (no checkpoint header)" + redo);

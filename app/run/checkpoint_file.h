@@ -19,6 +19,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/real.h"
@@ -53,6 +54,8 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c);
 // Throws CheckpointError saying whether the file is missing, truncated, damaged or of another format,
 // and what to do.
 Checkpoint readCheckpoint(const std::string& path);
+// The same check of bytes already read (path only names them in messages).
+Checkpoint parseCheckpoint(std::string_view bytes, const std::string& path);
 
 struct CheckpointError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -11,40 +12,76 @@
 #include "app/run/particle_csv.h"
 #include "render/io_error.h"
 #include "render/series_table.h"
+#include "render/write_faults.h"
 #include "sim/hash.h"
 
 namespace saw {
 
 SeriesWriter::SeriesWriter(const std::string& path) : path_(path), tmp_(path + ".tmp") {
   f_ = std::fopen(tmp_.c_str(), "w");
-  if (!f_) throw IoError("cannot write " + tmp_ + ": " + std::strerror(errno));
+  if (!f_) throw IoError("cannot write " + tmp_ + ": " + describeErrno(errno));
   std::fprintf(f_, "%s\n", seriesCsvHeader().c_str());
 }
 
-SeriesWriter::~SeriesWriter() { finish(); }
+SeriesWriter::~SeriesWriter() {
+  try {
+    finish();
+  } catch (const IoError&) {
+    // finish() removed the temporary file; a destructor has no one to tell.
+  }
+}
+
+void SeriesWriter::fail(int err) {
+  std::fclose(f_);
+  f_ = nullptr;
+  std::remove(tmp_.c_str());
+  throw IoError("cannot write " + path_ + ": " + describeErrno(err));
+}
 
 void SeriesWriter::write(const Sample& s) {
   if (!f_) return;
-  std::fprintf(f_, "%s\n", formatSeriesRow(s).c_str());
+  if (std::fprintf(f_, "%s\n", formatSeriesRow(s).c_str()) < 0) fail(errno);
+  if (writeFailureInjected(path_)) fail(ENOSPC);
 }
 
 void SeriesWriter::finish() {
   if (!f_) return;
-  std::fclose(f_);
+  // stdio holds the last rows: a full disk shows itself only at the flush.
+  if (std::fflush(f_) != 0 || std::ferror(f_)) fail(errno ? errno : EIO);
+  if (std::fclose(f_) != 0) {
+    const int err = errno;
+    f_ = nullptr;
+    std::remove(tmp_.c_str());
+    throw IoError("cannot write " + path_ + ": " + describeErrno(err));
+  }
   f_ = nullptr;
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
+  if (ec) {
+    std::remove(tmp_.c_str());
+    throw IoError("cannot rename " + tmp_ + " to " + path_ + ": " + describeErrno(ec.value()));
+  }
 }
 
 void writeFileAtomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw IoError("cannot write " + tmp + ": " + std::strerror(errno));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw IoError("failed writing " + tmp + ": " + std::strerror(errno));
+  if (!f) throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  int err = written ? 0 : errno;
+  if (std::fclose(f) != 0 && written) err = errno;
+  if (err == 0 && writeFailureInjected(path)) err = ENOSPC;
+  if (err != 0) {
+    // A half-written temporary file would only take space (and mislead whoever finds it).
+    std::remove(tmp.c_str());
+    throw IoError("cannot write " + path + ": " + describeErrno(err));
+  }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw IoError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw IoError("cannot rename " + tmp + " to " + path + ": " + describeErrno(ec.value()));
+  }
 }
 
 std::string particlesCsv(const World& w) {

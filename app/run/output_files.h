@@ -12,7 +12,9 @@
 namespace saw {
 
 // Streams series.csv (columns and row format: render/series_table.h) to series.csv.tmp; finish()
-// renames it into place (also after an abort). Throws IoError when the file cannot be created.
+// renames it into place (also after an abort). Throws IoError when the file cannot be created, and
+// from write() or finish() when it cannot be written (a full disk): the temporary file is removed
+// then and later calls do nothing.
 class SeriesWriter {
  public:
   explicit SeriesWriter(const std::string& path);
@@ -21,11 +23,13 @@ class SeriesWriter {
   void finish();
 
  private:
+  [[noreturn]] void fail(int err);
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
 };
 
-// Write text to path atomically (path.tmp, then rename). Throws IoError (render/io_error.h) on failure.
+// Write text to path atomically (path.tmp, then rename). Throws IoError (render/io_error.h) naming path
+// and the cause on failure, and leaves no path.tmp behind.
 void writeFileAtomic(const std::string& path, const std::string& text);
 
 // The particle state file of the world (app/run/particle_csv.h: id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,

@@ -22,6 +22,7 @@
 #include "app/run/snapshot_observer.h"
 #include "app/trajectory/trajectory_observers.h"
 #include "app/scene/units.h"
+#include "render/io_error.h"
 #include "render/run_renderer.h"
 #include "sim/sim_error.h"
 #include "sim/sim_state.h"
@@ -159,6 +160,11 @@ void claimFolder(const RunRequest& req, const std::string& outDir) {
                        " (or --extend DURATION " + outDir + "), replace it with --force, or choose another --out");
 }
 
+// The space a run keeps in reserve in its lock file, freed when an output cannot be written (a full
+// disk) so that the files still open can be finished and run.json can say what happened (a run.json
+// is a few kB).
+constexpr std::size_t kRunReserveBytes = 64 * 1024;
+
 int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world) {
   std::fprintf(stderr,
                "error: %s: refusing to run: %s. Below %.0f steps per collision both integrators create "
@@ -167,8 +173,11 @@ int refuseUnresolved(const std::string& scenePath, const Scene& scene, const Wor
   return 2;
 }
 
+// docs/EXIT_CODES.md: a numerical abort first (the outputs up to it are valid, the settings are not),
+// then an output that could not be written, then the signal that stopped the run.
 int exitCodeOf(const RunOutcome& o, bool aborted) {
   if (aborted) return 3;
+  if (!o.writeError.empty()) return 4;
   return o.signal ? 128 + o.signal : 0;
 }
 
@@ -211,17 +220,31 @@ RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, bool
   return settings;
 }
 
-// The last stage: run.json and the one-line verdict on stderr.
-void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir) {
-  writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+// The last stage: run.json and the one-line verdict on stderr. Returns the exit code: rep's, or 4 when
+// run.json itself cannot be written.
+int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir, int signal) {
+  std::string reportError;
+  try {
+    writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+  } catch (const IoError& e) {
+    reportError = e.what();
+  }
   const World& world = *rep.world;
   if (world.aborted()) {
     std::fprintf(stderr, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s\n",
                  req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
-  } else if (!req.quiet) {
+  } else if (!rep.writeError.empty()) {
+    std::fprintf(stderr, "error: %s\n  the run stopped at t = %.6g s%s; the outputs completed before are in %s%s\n",
+                 rep.writeError.c_str(), world.time(), rep.duringSettling ? " (settling)" : "", outDir.c_str(),
+                 reportError.empty() ? " and run.json records the failure" : "");
+  } else if (!req.quiet || signal) {
     std::fprintf(stderr, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s\n", rep.scene->name.c_str(),
-                 rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+                 runStatusDetail(rep, signal).c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6,
+                 outDir.c_str());
   }
+  if (reportError.empty()) return rep.exitCode;
+  std::fprintf(stderr, "error: %s (the run's report)\n", reportError.c_str());
+  return 4;
 }
 
 }  // namespace
@@ -258,7 +281,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
       !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
   std::unique_ptr<RunFolderLock> lock;
   try {
-    lock = std::make_unique<RunFolderLock>(outDir);
+    lock = std::make_unique<RunFolderLock>(outDir, kRunReserveBytes);
     if (req.mode == Mode::Fresh) claimFolder(req, outDir);
   } catch (const RunFolderError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -291,14 +314,16 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   }
 
   // Stage 4: the run, then its report.
-  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, req.quiet), log);
+  RunLoopSettings settings = loopSettings(scene, outDir, req.quiet);
+  settings.onWriteFailure = [&lock] { lock->releaseReserve(); };
+  RunLoop loop(*world, observers, std::move(progress), std::move(settings), log);
   const RunOutcome out = loop.run();
   const int code = exitCodeOf(out, world->aborted());
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
-                            out.checkpointSeconds, loop.progress().resumes};
-  reportRun(rep, req, outDir);
-  return code;
+                            out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError};
+  lock->releaseReserve();
+  return reportRun(rep, req, outDir, out.signal);
 }
 
 }  // namespace saw

@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "render/io_error.h"
+#include "render/write_faults.h"
+
 namespace saw {
 namespace {
 
@@ -37,23 +40,29 @@ bool processAlive(long pid) { return pid > 0 && (kill(static_cast<pid_t>(pid), 0
 
 }  // namespace
 
-RunFolderLock::RunFolderLock(const std::string& dir) : path_((fs::path(dir) / "run.lock").string()) {
+RunFolderLock::RunFolderLock(const std::string& dir, std::size_t reserveBytes)
+    : path_((fs::path(dir) / "run.lock").string()) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw RunFolderError("cannot create output folder " + dir + ": " + ec.message());
+  if (ec) throw IoError("cannot create output folder " + dir + ": " + describeErrno(ec.value()));
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int fd = open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd >= 0) {
-      const std::string pid = std::to_string(getpid()) + "\n";
-      const bool ok = write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
+      // The pid line, then the reserve: newlines, which a reader of the pid skips.
+      std::string text = std::to_string(getpid()) + "\n";
+      pidBytes_ = text.size();
+      text.append(reserveBytes, '\n');
+      const bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+      const int err = errno;
       close(fd);
       if (!ok) {
         unlink(path_.c_str());
-        throw RunFolderError("cannot write " + path_ + ": " + std::strerror(errno));
+        throw IoError("cannot write " + path_ + ": " + describeErrno(err ? err : ENOSPC));
       }
+      reserved_ = reserveBytes > 0;
       return;
     }
-    if (errno != EEXIST) throw RunFolderError("cannot create " + path_ + ": " + std::strerror(errno));
+    if (errno != EEXIST) throw IoError("cannot create " + path_ + ": " + describeErrno(errno));
     long holder = 0;
     std::ifstream(path_) >> holder;
     if (processAlive(holder))
@@ -66,6 +75,14 @@ RunFolderLock::RunFolderLock(const std::string& dir) : path_((fs::path(dir) / "r
 }
 
 RunFolderLock::~RunFolderLock() { unlink(path_.c_str()); }
+
+void RunFolderLock::releaseReserve() {
+  if (!reserved_) return;
+  reserved_ = false;
+  // A failure leaves the lock as it is: it still names its holder, only the spare room stays taken.
+  const int rc = truncate(path_.c_str(), static_cast<off_t>(pidBytes_));
+  (void)rc;
+}
 
 std::vector<std::string> runFilesIn(const std::string& dir) {
   std::vector<std::string> names;

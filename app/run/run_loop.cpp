@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "render/io_error.h"
 #include "sim/sim_state.h"
 #include "sim/world.h"
 
@@ -42,24 +43,51 @@ RunLoop::RunLoop(World& world, std::vector<RunObserver*> observers, RunProgress 
 
 double RunLoop::wallSoFar() const { return progress_.wallSeconds + (nowSeconds() - startWall_); }
 
-bool RunLoop::stopRequested() const { return world_.aborted() || gSignal.load() != 0; }
+bool RunLoop::stopRequested() const {
+  return world_.aborted() || gSignal.load() != 0 || !outcome_.writeError.empty();
+}
+
+void RunLoop::noteWriteFailure(const std::string& what) {
+  if (!outcome_.writeError.empty()) {
+    if (log_) log_(LogLevel::Warning, what);
+    return;
+  }
+  outcome_.writeError = what;
+  if (settings_.onWriteFailure) settings_.onWriteFailure();
+}
 
 RunOutcome RunLoop::run() {
   startWall_ = lastCheckpointWall_ = lastProgressWall_ = nowSeconds();
-  settle();
-  drive();
-  // Every way out writes a checkpoint first: completed (to --extend), interrupted (to --resume),
-  // aborted (the state at the abort, for a post-mortem).
-  const int sig = gSignal.load();
-  outcome_.status = world_.aborted() ? "aborted" : sig ? "interrupted" : "completed";
-  outcome_.signal = sig;
-  checkpoint(outcome_.status.c_str());
-  // The outputs describe the last state reached: an interrupted run gets a last row there.
+  try {
+    settle();
+    drive();
+  } catch (const IoError& e) {
+    noteWriteFailure(e.what());
+  }
+  // Every way out writes a checkpoint first: completed (to --extend), interrupted (to --resume; also
+  // after a write failure, once there is room again), aborted (the state at the abort, for a post-mortem).
   const Real dt = world_.scene().solver.dt;
+  const int sig = gSignal.load();
+  outcome_.signal = sig;
+  outcome_.duringSettling = world_.time() < -0.5 * dt;
+  const bool stoppedEarly = sig != 0 || !outcome_.writeError.empty();
+  checkpoint(world_.aborted() ? "aborted" : stoppedEarly ? "interrupted" : "completed");
+  // The outputs describe the last state reached: an interrupted run gets a last row there.
   if (!world_.aborted() && !progress_.samples.empty() && progress_.samples.back().t < world_.time() - 0.5 * dt)
     progress_.samples.push_back(world_.sample());
   const RunView view{world_, progress_.samples};
-  for (RunObserver* o : observers_) o->finish(view);
+  // Each observer finishes its files even when another cannot.
+  for (RunObserver* o : observers_) {
+    try {
+      o->finish(view);
+    } catch (const IoError& e) {
+      noteWriteFailure(e.what());
+    }
+  }
+  outcome_.status = world_.aborted()                 ? "aborted"
+                    : !outcome_.writeError.empty()   ? "write_failed"
+                    : sig                            ? "interrupted"
+                                                     : "completed";
   outcome_.wallSeconds = wallSoFar();
   outcome_.settleWallSeconds = progress_.settleWallSeconds;
   outcome_.settleSteps = std::max(0L, progress_.settleSteps);
@@ -125,7 +153,13 @@ void RunLoop::checkpoint(const char* status) {
   if (settings_.checkpointPath.empty()) return;
   const double start = nowSeconds();
   const RunView view{world_, progress_.samples};
-  for (RunObserver* o : observers_) o->onCheckpoint(view);
+  for (RunObserver* o : observers_) {
+    try {
+      o->onCheckpoint(view);
+    } catch (const IoError& e) {
+      noteWriteFailure(e.what());
+    }
+  }
   Checkpoint c;
   c.build = programBuild();
   c.sceneHash = settings_.sceneHash;
@@ -137,9 +171,10 @@ void RunLoop::checkpoint(const char* status) {
   for (const RunObserver* o : observers_) c.progress.outputs[std::string(o->name())] = o->progress();
   try {
     writeCheckpoint(settings_.checkpointPath, c);
-  } catch (const std::exception& e) {
-    // A failed checkpoint costs the ability to resume, not the run: say so once per failure.
-    if (log_) log_(LogLevel::Warning, std::string("checkpoint not written: ") + e.what());
+  } catch (const IoError& e) {
+    // A checkpoint that cannot be written is a write failure like any other: the run stops (a full
+    // disk would fail every output next) and the earlier checkpoint, if any, stays to resume from.
+    noteWriteFailure(e.what());
   }
   ++outcome_.checkpoints;
   const double end = nowSeconds();

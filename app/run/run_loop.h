@@ -2,8 +2,14 @@
 // an observer's next time, the end — lets every observer look at the state, and writes a checkpoint
 // every checkpoint interval of wall time, at SIGINT / SIGTERM / SIGHUP, at a numerical abort (for a
 // post-mortem) and at the end (for --extend). It never writes an output file itself.
+//
+// An output that cannot be written (an observer or the checkpoint throws IoError: a full disk, a
+// read-only folder) stops the run like a signal: the loop tells onWriteFailure (which frees the space
+// the run kept in reserve), writes a checkpoint to resume from, and still lets every observer finish
+// its files; the status is then write_failed and writeError says which file and why.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,11 +28,14 @@ struct RunLoopSettings {
   std::string checkpointPath;        // empty: no checkpoints
   std::string sceneHash;             // recorded in every checkpoint
   bool progressLines = true;         // a progress line to stderr every few seconds
+  std::function<void()> onWriteFailure;  // called once, at the first write failure
 };
 
 struct RunOutcome {
-  std::string status;                // completed | interrupted | aborted
+  std::string status;                // completed | interrupted | aborted | write_failed
   int signal = 0;                    // the signal that stopped the run, 0 if none
+  bool duringSettling = false;       // it stopped before the drive started (t < 0)
+  std::string writeError;            // the first write failure ("cannot write FILE: CAUSE"), if any
   double wallSeconds = 0, settleWallSeconds = 0;  // including earlier processes of a resumed run
   long settleSteps = 0;
   int checkpoints = 0;               // written by this process
@@ -51,6 +60,7 @@ class RunLoop {
   void printProgress();
   double wallSoFar() const;
   bool stopRequested() const;
+  void noteWriteFailure(const std::string& what);
 
   World& world_;
   std::vector<RunObserver*> observers_;

@@ -1,5 +1,6 @@
 #include "app/run/run_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,19 @@ Json jnum(double v) {
 
 }  // namespace
 
+std::string runStatusDetail(const RunReportInputs& r, int signal) {
+  char t[64];
+  std::snprintf(t, sizeof t, "%.6g", r.world ? r.world->time() : 0.0);
+  const std::string phase = r.duringSettling ? " during settling" : "";
+  if (r.status == "aborted") return "aborted" + phase + " at t = " + t + " s: " + r.abortReason;
+  if (r.status == "write_failed") return "write failed" + phase + " at t = " + t + " s: " + r.writeError;
+  if (r.status == "interrupted") {
+    const char* name = signal > 0 ? sigabbrev_np(signal) : nullptr;
+    return "interrupted" + phase + " at t = " + t + " s" + (name ? std::string(" (SIG") + name + ")" : std::string());
+  }
+  return r.status;
+}
+
 double runParticleStepsPerSecond(const RunReportInputs& r) {
   const double solver = r.world->profile().total();
   return solver > 0 ? static_cast<double>(r.world->particles().size()) * r.world->steps() / solver : 0;
@@ -52,6 +66,10 @@ std::string runReportJson(const RunReportInputs& r) {
   o["status"] = r.status;
   o["exit_code"] = r.exitCode;
   o["abort_reason"] = r.abortReason.empty() ? Json(nullptr) : Json(r.abortReason);
+  o["status_detail"] = runStatusDetail(r, r.exitCode > 128 ? r.exitCode - 128 : 0);
+  o["write_error"] = r.writeError.empty() ? Json(nullptr) : Json(r.writeError);
+  // Where the run stopped: settling (t < 0, drive off) or driving.
+  o["stopped_during"] = r.duringSettling ? "settling" : "drive";
   o["model"] = {{"frame", "container (pseudo-force -m A(t))"},
                 {"dimension", nameOf(s.model.dimension)},
                 {"integrator", nameOf(s.solver.integrator)},
@@ -60,7 +78,10 @@ std::string runReportJson(const RunReportInputs& r) {
                 {"clamp_attractive", s.model.clampAttractive},
                 {"gear_c0", "3/20"},
                 {"friction_kernel", w.kernel().friction}};
-  o["time_simulated_s"] = jnum(w.time());
+  // Simulated time since the drive started; a run stopped while settling has driven for none of it,
+  // and settle_time_simulated_s says how far settling got.
+  o["time_simulated_s"] = jnum(std::max<Real>(0, w.time()));
+  o["settle_time_simulated_s"] = jnum(std::clamp<Real>(s.solver.settleTime + std::min<Real>(0, w.time()), 0, s.solver.settleTime));
   o["steps"] = w.steps();
   o["settle_steps"] = r.settleSteps;
   o["wall_time_s"] = jnum(r.wallSeconds);

@@ -22,7 +22,13 @@ struct RunReportInputs {
   int checkpoints = 0;             // written by this process
   double checkpointSeconds = 0;    // wall time they took
   int resumes = 0;                 // earlier processes this run continues (--resume, --extend)
+  bool duringSettling = false;     // it stopped before the drive started
+  std::string writeError;          // the first output that could not be written, and why; empty if none
 };
+
+// One line for people: "completed", "interrupted during settling (SIGINT)", "aborted at t = ... s: ...",
+// "write failed: cannot write ...". run.json's status_detail and the run's last line on stderr.
+std::string runStatusDetail(const RunReportInputs& r, int signal);
 
 std::string runReportJson(const RunReportInputs& r);
 double runParticleStepsPerSecond(const RunReportInputs& r);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/run/output_files.h"
+#include "render/io_error.h"
 #include "render/run_renderer.h"
 #include "sim/world.h"
 
@@ -22,7 +23,10 @@ void SnapshotObserver::onTime(const RunView& view) {
   const Real t = view.world.time();
   for (; next_ < times_.size() && t >= times_[next_] - 0.5 * dt_; ++next_) {
     writeFileAtomic(outDir_ + "/" + snapshotName("particles", times_[next_], ".csv"), particlesCsv(view.world));
-    if (renderer_) renderer_->snapshot(view.world.frame(view.series), times_[next_]);
+    if (renderer_) {
+      renderer_->snapshot(view.world.frame(view.series), times_[next_]);
+      if (std::string f = renderer_->takeWriteFailure(); !f.empty()) throw IoError(f);
+    }
   }
 }
 

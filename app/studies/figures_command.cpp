@@ -134,7 +134,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   recordRunPhase(ctx, r);
   std::fprintf(stderr, "figures: runs %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
                formatDuration(r.wallSeconds).c_str());
-  if (r.interrupted) return 130;
+  if (r.interrupted) return runnerExitCode(r);
 
   std::vector<FigureOutput> figs;
   const int problems = aggregateAndCompose(ctx, figs);
@@ -145,7 +145,8 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   std::fprintf(stderr, "figures: wrote %s (%zu claims) in %s total\n", reportPath.c_str(), claims.size(),
                formatDuration(wall).c_str());
   for (const Claim& c : claims) std::fprintf(stderr, "  %-13s %s\n", c.verdict.c_str(), c.claim.c_str());
-  return (r.failed || problems) ? 3 : 0;
+  if (r.failed) return runnerExitCode(r);
+  return problems ? 3 : 0;
 }
 
 }  // namespace saw

@@ -56,8 +56,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
     const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
     std::fprintf(stderr, "sweep: %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
                  formatDuration(r.wallSeconds).c_str());
-    if (r.interrupted) code = 130;
-    else if (r.failed) code = 3;
+    code = runnerExitCode(r);
   }
   const std::vector<RunSummary> rows = writeAggregate(plan);
   int missing = 0;

@@ -1,7 +1,7 @@
 #include "app/studies/sweep_runner.h"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,27 +27,53 @@ namespace {
 std::atomic<int> gStop{0};
 extern "C" void onStopSignal(int sig) { gStop.store(sig); }
 
+// Starts `exe run.args...` with stdout and stderr in run.dir/log.txt and stdin from /dev/null. The child
+// asks the kernel for SIGTERM when the parent dies (PR_SET_PDEATHSIG), so no run outlives a sweep that
+// was killed, even by SIGKILL: each stops as on SIGTERM, with valid outputs and its run.json. Between
+// fork and exec only async-signal-safe calls: everything else is prepared before the fork.
 pid_t spawnChild(const ChildRun& run, const std::string& exe) {
-  std::filesystem::create_directories(run.dir);
-  // A stale report of an earlier, unfinished attempt must not survive into this one.
   std::error_code ec;
+  std::filesystem::create_directories(run.dir, ec);
+  // A stale report of an earlier, unfinished attempt must not survive into this one.
   std::filesystem::remove(run.dir + "/run.json", ec);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
   const std::string log = run.dir + "/log.txt";
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   std::vector<std::string> argvStore;
   argvStore.push_back(exe);
   argvStore.insert(argvStore.end(), run.args.begin(), run.args.end());
   std::vector<char*> argv;
   for (std::string& a : argvStore) argv.push_back(a.data());
   argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid != 0) return pid;  // the parent (or -1: fork failed)
+  // Default dispositions first: a SIGTERM before exec (the parent died just now) must end the child,
+  // not run the parent's handler. Then the death signal, and a parent that died before it was set.
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  signal(SIGHUP, SIG_DFL);
+  signal(SIGPIPE, SIG_DFL);
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(128 + SIGTERM);
+  const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
+  if (out < 0 || in < 0 || dup2(out, 1) < 0 || dup2(out, 2) < 0 || dup2(in, 0) < 0) _exit(127);
+  execve(exe.c_str(), argv.data(), environ);
+  _exit(127);
+}
+
+// The last line of a child's log that reports an error, or "".
+std::string lastErrorLine(const std::string& dir) {
+  std::ifstream in(dir + "/log.txt", std::ios::binary | std::ios::ate);
+  if (!in) return "";
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 8192);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  std::istringstream lines(tail);
+  std::string line, last;
+  while (std::getline(lines, line))
+    if (line.find("error: ") != std::string::npos) last = line;
+  return last.size() > 300 ? last.substr(0, 300) + "..." : last;
 }
 
 // Simulated time reached by a running child: the t of the last complete line of its series.csv
@@ -69,6 +96,41 @@ double lastSeriesTime(const std::string& dir) {
 }
 
 }  // namespace
+
+ChildExit classifyChildExit(int wstatus) {
+  if (WIFSIGNALED(wstatus)) {
+    const int sig = WTERMSIG(wstatus);
+    const char* name = sigabbrev_np(sig);
+    return {ChildExitKind::Interrupted, std::string("killed by ") + (name ? std::string("SIG") + name : "a signal") +
+                                            " (signal " + std::to_string(sig) + ")"};
+  }
+  const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  switch (code) {
+    case 0: return {ChildExitKind::Other, "exit 0 without a completed run.json"};
+    case 2: return {ChildExitKind::BadInput, "bad input (exit 2)"};
+    case 3: return {ChildExitKind::NumericalAbort, "numerical abort (exit 3)"};
+    case 4: return {ChildExitKind::Output, "an output could not be written (exit 4)"};
+    case 127: return {ChildExitKind::Other, "the program could not be started (exit 127)"};
+    default: break;
+  }
+  if (code > 128 && code < 128 + 65) {
+    const char* name = sigabbrev_np(code - 128);
+    return {ChildExitKind::Interrupted, "interrupted by " + (name ? std::string("SIG") + name : std::string("a signal")) +
+                                            " (exit " + std::to_string(code) + ")"};
+  }
+  return {ChildExitKind::Other, "exit " + std::to_string(code)};
+}
+
+int runnerExitCode(const RunnerResult& r) {
+  if (r.interrupted) return 128 + (r.signal > 0 ? r.signal : SIGINT);
+  if (r.failed == 0) return 0;
+  const auto any = [&](ChildExitKind k) { return r.failedBy[static_cast<int>(k)] > 0; };
+  if (any(ChildExitKind::NumericalAbort)) return 3;
+  if (any(ChildExitKind::Output)) return 4;
+  if (any(ChildExitKind::BadInput)) return 2;
+  if (any(ChildExitKind::Interrupted)) return 130;
+  return 70;
+}
 
 std::string formatDuration(double s) {
   if (!(s >= 0) || s > 1e7) return "?";
@@ -132,8 +194,11 @@ class ChildPool {
       const pid_t pid = spawnChild(r, exe_);
       if (pid < 0) {
         ++res_.failed;
+        ++res_.failedBy[static_cast<int>(ChildExitKind::Other)];
         doneCost_ += r.cost;
-        if (progress_) std::fprintf(progress_, "\n[%s] cannot start %s\n", label_.c_str(), r.dir.c_str());
+        if (progress_)
+          std::fprintf(progress_, "\n[%s] cannot start %s: %s\n", label_.c_str(), r.dir.c_str(),
+                       std::strerror(errno));
       } else {
         running_[pid] = todo_[next_];
       }
@@ -145,17 +210,22 @@ class ChildPool {
     for (auto& [pid, i] : running_) kill(pid, SIGTERM);
   }
 
-  // A child has exited: completed when it exited 0 and its run.json says so; a failure unless stopped.
+  // A child has exited: completed when it exited 0 and its run.json says so; a failure unless stopped,
+  // counted by its cause and named with it.
   void finished(pid_t pid, int wstatus) {
     const ChildRun& r = runs_[running_[pid]];
     const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && runStatus(r.dir) == "completed";
     if (ok) ++res_.completed;
     else if (!gStop.load()) {
       ++res_.failed;
-      if (progress_)
-        std::fprintf(progress_, "%s[%s] run failed (exit %d): %s (see %s/log.txt)\n", tty_ ? "\n" : "",
-                     label_.c_str(), WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus),
-                     r.dir.c_str(), r.dir.c_str());
+      const ChildExit cause = classifyChildExit(wstatus);
+      ++res_.failedBy[static_cast<int>(cause.kind)];
+      if (progress_) {
+        const std::string why = lastErrorLine(r.dir);
+        std::fprintf(progress_, "%s[%s] run failed: %s: %s%s%s (log: %s/log.txt)\n", tty_ ? "\n" : "",
+                     label_.c_str(), r.dir.c_str(), cause.text.c_str(), why.empty() ? "" : "; ", why.c_str(),
+                     r.dir.c_str());
+      }
     }
     doneCost_ += r.cost;
     running_.erase(pid);
@@ -205,6 +275,9 @@ RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std:
   gStop.store(0);
   auto oldInt = std::signal(SIGINT, onStopSignal);
   auto oldTerm = std::signal(SIGTERM, onStopSignal);
+  auto oldHup = std::signal(SIGHUP, onStopSignal);
+  // A closed stderr (a pipe whose reader went away) must not kill the sweep before aggregate.csv.
+  auto oldPipe = std::signal(SIGPIPE, SIG_IGN);
   bool reportNow = true;
   while (!pool.finishedAll()) {
     pool.startUpTo(jobs);
@@ -224,8 +297,11 @@ RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std:
   if (reportNow) pool.report(true);
   RunnerResult res = pool.result();
   res.interrupted = gStop.load() != 0;
+  res.signal = gStop.load();
   std::signal(SIGINT, oldInt);
   std::signal(SIGTERM, oldTerm);
+  std::signal(SIGHUP, oldHup);
+  std::signal(SIGPIPE, oldPipe);
   res.wallSeconds = pool.elapsed();
   if (progress && pool.tty()) std::fprintf(progress, "\n");
   return res;

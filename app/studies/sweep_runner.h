@@ -1,6 +1,7 @@
-// Running many `sawtooth run` child processes: up to N at once (posix_spawn of this same binary, no
+// Running many `sawtooth run` child processes: up to N at once (fork and exec of this same binary, no
 // shell), each writing its log to FOLDER/log.txt, with a progress line (runs done / total, ETA) on
-// stderr. A run whose folder holds run.json with status "completed" (and, when known, the expected
+// stderr. Children die with the parent (each gets SIGTERM when it dies, however it dies); a child that
+// fails is named with its cause (numerical abort, killed by SIGKILL, ...) and its log's last error. A run whose folder holds run.json with status "completed" (and, when known, the expected
 // scene hash) is reused, not redone; an interrupted, aborted or missing run is (re)started.
 #pragma once
 
@@ -28,11 +29,28 @@ std::string runStatus(const std::string& dir);
 // True when DIR/run.json says completed and (if expectedHash is set) carries that scene hash.
 bool runIsDone(const ChildRun& run);
 
+// Why a child run failed, from its wait status: its exit code (docs/EXIT_CODES.md) or the signal that
+// killed it.
+enum class ChildExitKind : int { BadInput, NumericalAbort, Output, Interrupted, Other, Count };
+struct ChildExit {
+  ChildExitKind kind = ChildExitKind::Other;
+  std::string text;  // "numerical abort (exit 3)", "killed by SIGKILL (signal 9)", ...
+};
+ChildExit classifyChildExit(int wstatus);
+
 struct RunnerResult {
   int total = 0, reused = 0, completed = 0, failed = 0;
-  bool interrupted = false;
+  int failedBy[static_cast<int>(ChildExitKind::Count)] = {};  // failed runs by cause
+  bool interrupted = false;  // the parent received SIGINT, SIGTERM or SIGHUP (signal) and stopped the runs
+  int signal = 0;
   double wallSeconds = 0;
 };
+
+// The exit code of a command that ran children (docs/EXIT_CODES.md): 128 + the signal when it was
+// interrupted; else, over the failed runs, 3 if one stopped at a numerical abort, 4 if one could not
+// write an output, 2 for bad input, 130 if one was interrupted or killed by a signal, 70 otherwise;
+// 0 when none failed.
+int runnerExitCode(const RunnerResult& r);
 
 // Run every run that is not done, at most jobs at once. Progress goes to progress (nullptr: quiet),
 // prefixed by label. Returns when all have finished or after SIGINT/SIGTERM (children are stopped).

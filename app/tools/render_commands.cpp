@@ -1,5 +1,6 @@
 #include "app/tools/render_commands.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -64,6 +65,26 @@ std::vector<SweepCurve> aggregateCurves(const std::vector<std::string>& files, c
   return curves;
 }
 
+// A state drawn with another scene's cell shows beads in the teeth or the walls: say so, with how many.
+void warnIfStateDoesNotFit(const std::string& statePath, const ParticleState& state, const Scene& scene) {
+  const StateFit fit = stateFitOf(state, scene);
+  const auto where = [&](int i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    char b[160];
+    std::snprintf(b, sizeof b, "id %d at x = %.4g m, y = %.4g m", state.id[k], state.x[k], state.y[k]);
+    return std::string(b);
+  };
+  if (fit.insideWalls > 0)
+    std::fprintf(stderr,
+                 "warning: %s: %d of %zu beads lie inside the walls of scene '%s' (e.g. %s): the scene does not "
+                 "match the state; render it with the scene of the run that wrote it\n",
+                 statePath.c_str(), fit.insideWalls, state.size(), scene.name.c_str(), where(fit.firstInside).c_str());
+  if (fit.farOutside > 0)
+    std::fprintf(stderr, "warning: %s: %d of %zu beads lie far outside the cell of scene '%s' (e.g. %s), "
+                 "outside the picture\n", statePath.c_str(), fit.farOutside, state.size(), scene.name.c_str(),
+                 where(fit.firstOutside).c_str());
+}
+
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
@@ -115,8 +136,12 @@ int runRenderCommand(const std::vector<std::string>& args) {
 
   // Draw the state and write it with its provenance.
   const ParticleState state = readParticleState(statePath, scene);
+  warnIfStateDoesNotFit(statePath, state, scene);
   const ContainerOutline outline = buildOutline(scene, t);
-  const FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
+  FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
+  // The caption's q is the state's own (eq. 4), as the run's series row at that time has it.
+  const Sample sample = sampleOfState(state, scene, t);
+  view.series = std::span<const Sample>(&sample, 1);
   FrameRenderer renderer(style);
   Image img = renderer.render(view);
   if (!p.has("--no-caption")) {
@@ -127,7 +152,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
     annotateFrame(img, view, text, a);
   }
   writePng(outPath, img, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
-  std::printf("wrote %s (%zu beads, t = %.3f s, %s frame)\n", outPath.c_str(), state.size(), t, frame.c_str());
+  char qText[32] = "q = -";
+  if (std::isfinite(sample.q)) std::snprintf(qText, sizeof qText, "q = %.1f %%", sample.q);
+  std::printf("wrote %s (%zu beads, t = %.3f s, %s, %s frame)\n", outPath.c_str(), state.size(), t, qText,
+              frame.c_str());
   return 0;
 }
 

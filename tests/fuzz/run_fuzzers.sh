@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (tests/fuzz/CMakeLists.txt) with clang in their own build folder and
 # runs each for SECONDS seconds from a seed corpus: the scenes in scenes/ (each with the file it
-# includes), the PNGs of tests/render/data and the small seeds in tests/fuzz/seeds/.
+# includes), the PNGs and particle states of tests/render/data and the small seeds in tests/fuzz/seeds/
+# (a checkpoint of a 20-bead run among them).
 #   tests/fuzz/run_fuzzers.sh SECONDS [BUILD_DIR]      (default BUILD_DIR: build-fuzz)
 # Exit 0 when no harness found anything; otherwise 1, with the crashing inputs in
 # BUILD_DIR/findings/<harness>/ (make each one a regular test, then fix it).
@@ -14,12 +15,13 @@ jobs=${FUZZ_BUILD_JOBS:-2}
 
 cmake -S "$root" -B "$build" -DSAWTOOTH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
-cmake --build "$build" -j"$jobs" --target fuzz_scene_reader_main fuzz_png_reader_main fuzz_series_reader_main
+harnesses=(scene_reader png_reader series_reader particle_csv checkpoint_reader)
+cmake --build "$build" -j"$jobs" --target "${harnesses[@]/%/_main}"
 
 # Seed corpora, rebuilt each time from the sources so that they follow the scenes.
 corpus=$build/corpus
 rm -rf "$corpus"
-mkdir -p "$corpus/scene_reader" "$corpus/png_reader" "$corpus/series_reader"
+for harness in "${harnesses[@]}"; do mkdir -p "$corpus/$harness"; done
 for scene in "$root"/scenes/*.yaml; do
   inc=$(sed -n 's/^include:[[:space:]]*\([^[:space:]#]*\).*/\1/p' "$scene" | head -n1)
   {
@@ -33,9 +35,18 @@ done
 cp "$root"/tests/fuzz/seeds/scene/* "$corpus/scene_reader/"
 cp "$root"/tests/render/data/*.png "$root"/tests/fuzz/seeds/png/* "$corpus/png_reader/"
 cp "$root"/tests/fuzz/seeds/series/* "$corpus/series_reader/"
+# The particle harness reads its first byte as the mode (odd: species checked against steel, plastic).
+for csv in "$root"/tests/render/data/*.csv "$root"/tests/fuzz/seeds/particles/*; do
+  { printf '1'; cat "$csv"; } >"$corpus/particle_csv/checked_$(basename "$csv")"
+  { printf '0'; cat "$csv"; } >"$corpus/particle_csv/unchecked_$(basename "$csv")"
+done
+# The checkpoint harness adds the magic line and the checksum itself: its seeds are the bodies between.
+for bin in "$root"/tests/fuzz/seeds/checkpoint/*; do
+  tail -c +21 "$bin" | head -c -8 >"$corpus/checkpoint_reader/$(basename "$bin")"
+done
 
 status=0
-for harness in scene_reader png_reader series_reader; do
+for harness in "${harnesses[@]}"; do
   findings=$build/findings/$harness
   mkdir -p "$findings"
   echo "== fuzz_$harness: $seconds s"

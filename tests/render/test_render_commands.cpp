@@ -7,6 +7,10 @@
 #include <fstream>
 
 #include "app/run/particle_csv.h"
+#include "app/run/particle_state_io.h"
+#include "app/scene/scene_reader.h"
+#include "render/particle_state.h"
+#include "sim/container_geometry.h"
 #include "app/tools/render_commands.h"
 #include "app/scene/scene_error.h"
 #include "app/cli/usage_error.h"
@@ -62,6 +66,55 @@ TEST(RenderCommand, DrawsASavedState) {
   }
   EXPECT_TRUE(haveTime);
   EXPECT_TRUE(haveHash);
+}
+
+// A state's q follows from the state (eq. 4 over the container halves), so a still of it shows q; a
+// state drawn with a scene whose walls cut through its beads is the wrong scene, and render says so.
+TEST(RenderCommand, ShowsTheStatesQAndWarnsOfBeadsInsideWalls) {
+  const std::string dir = tempDir("render_q");
+  std::ofstream(dir + "/scene.yaml") << "name: cmdtest\n";
+  const Scene scene = readScene(dir + "/scene.yaml");
+  const Container& c = scene.container;
+  const Real L = c.length(), above = c.toothHeight + 0.01, r = 0.003;
+  // The highest point of the first tooth, and a bead whose centre is 4 mm below it, in the tooth.
+  Real xTooth = 0;
+  for (Real x = 0; x < c.period; x += c.period / 200)
+    if (baseHeight(c, x) > baseHeight(c, xTooth)) xTooth = x;
+  ParticleState s;
+  const auto add = [&](int id, int species, Real x, Real y) {
+    s.id.push_back(id), s.species.push_back(species), s.x.push_back(x), s.y.push_back(y);
+    s.z.push_back(c.gap / 2), s.radius.push_back(r);
+  };
+  add(0, 0, 0.10 * L, above);  // steel left
+  add(1, 0, 0.15 * L, above);
+  add(2, 1, 0.85 * L, above);  // plastic right
+  add(3, 1, 0.90 * L, above);
+  add(4, 1, xTooth, baseHeight(c, xTooth) - 0.004);  // plastic, left, inside the tooth
+  // Left |2 - 1| + right |0 - 2| over 5 beads.
+  const Sample q = sampleOfState(s, scene, 0);
+  EXPECT_DOUBLE_EQ(q.q, 100.0 * 3 / 5);
+  EXPECT_EQ(q.nLeftHeavy, 2);
+  EXPECT_EQ(q.nLeftLight, 1);
+  EXPECT_EQ(stateFitOf(s, scene).insideWalls, 1);
+  EXPECT_EQ(stateFitOf(s, scene).firstInside, 4);
+
+  writeParticleState(dir + "/particles_0.000.csv", s, scene);
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  const int code = runRenderCommand({dir + "/particles_0.000.csv", "--scene", dir + "/scene.yaml", "--out",
+                                     dir + "/state.png", "--width", "160", "--height", "90"});
+  const std::string out = testing::internal::GetCapturedStdout(), err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, 0);
+  EXPECT_NE(out.find("q = 60.0 %"), std::string::npos) << out;
+  EXPECT_NE(err.find("1 of 5 beads lie inside the walls of scene 'cmdtest' (e.g. id 4"), std::string::npos) << err;
+
+  // Beads where the scene's walls are not cut: no warning. One bead far away: a warning of its own.
+  ParticleState fits = s;
+  fits.y.back() = above;
+  EXPECT_EQ(stateFitOf(fits, scene).insideWalls, 0);
+  fits.x.back() = 1e6;
+  EXPECT_EQ(stateFitOf(fits, scene).insideWalls, 0);
+  EXPECT_EQ(stateFitOf(fits, scene).farOutside, 1);
 }
 
 TEST(RenderCommand, BadInputThrowsTheTypedErrors) {
