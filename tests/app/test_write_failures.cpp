@@ -169,7 +169,7 @@ TEST(WriteFailures, ReadOnlyFolderExitsFourNamingTheCause) {
     EXPECT_TRUE(contains(o.output, cause)) << o.output;
     EXPECT_FALSE(contains(o.output, "terminate called")) << o.output;
   }
-  fs::permissions(ro, fs::perms::owner_all);
+  if (!tmpfs.mounted()) fs::permissions(ro, fs::perms::owner_all);
 }
 
 // One run per kind of output file, each made to fail: the run stops with exit 4 naming that file,
@@ -189,7 +189,14 @@ TEST(WriteFailures, EveryKindOfOutputFileFailsCleanly) {
       {"checkpoint.bin", "checkpoint.bin"}, {"beads_000002.vtp", "beads_000002.vtp"},
       {"container.pvd", "container.pvd"},   {"dump.*.sawtooth", "dump."},
   };
+  // Under the sanitizers (every run several times slower) one kind from each writer: the CSV stream,
+  // the atomic text writer, the PNG writer, the movie encoder.
+  const bool sanitizers = std::getenv("SAWTOOTH_SANITIZER_BUILD") != nullptr;
   for (const Kind& k : kinds) {
+    const std::string pattern = k.pattern;
+    if (sanitizers && pattern != "series.csv" && pattern != "run.json" && pattern != "snapshot_0.002.png" &&
+        pattern != "movie*.mp4")
+      continue;
     SCOPED_TRACE(k.pattern);
     const fs::path out = d / (std::string("out_") + std::to_string(&k - kinds));
     const Outcome o = runBinary(d, "run " + (d / "scene.yaml").string() + " --out " + out.string() + " --quiet",

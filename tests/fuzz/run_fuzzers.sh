@@ -16,7 +16,9 @@ jobs=${FUZZ_BUILD_JOBS:-2}
 cmake -S "$root" -B "$build" -DSAWTOOTH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 harnesses=(scene_reader png_reader series_reader particle_csv checkpoint_reader)
-cmake --build "$build" -j"$jobs" --target "${harnesses[@]/%/_main}"
+targets=()
+for harness in "${harnesses[@]}"; do targets+=("fuzz_${harness}_main"); done
+cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
 # Seed corpora, rebuilt each time from the sources so that they follow the scenes.
 corpus=$build/corpus
