@@ -44,7 +44,7 @@ const Command kCommands[] = {
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
-// (compare: images differ), 2 (check: REFUSED), 3 (numerical abort) or 130/143 themselves and throw
+// (compare: images differ), 2 (check: REFUSED), 3 (numerical abort), 4 or 129/130/143 themselves and throw
 // every error; the mapping from error to code is in runCommand() below.
 //
 //   code  meaning                                   raised as
@@ -57,12 +57,16 @@ const Command kCommands[] = {
 //                                                     std::out_of_range, and any other std::runtime_error
 //                                                     (an input file that cannot be read or used: the
 //                                                     message names it); check's REFUSED verdict
-//   3     numerical abort (run), failed runs (sweep)  returned by the command
-//   4     an output cannot be written                 IoError, std::filesystem::filesystem_error
+//   3     numerical abort (run; sweep: a run of it)   returned by the command
+//   4     an output cannot be written                 IoError, std::filesystem::filesystem_error; returned
+//                                                     by run when an output failed during the run (its
+//                                                     run.json says write_failed), by sweep for such a run
 //   70    internal error (a bug: please report it)    any other std::exception (std::bad_alloc,
 //                                                     std::logic_error), or an exception of no known type
-//   130   stopped by SIGINT, outputs valid            returned by run / sweep
-//   143   stopped by SIGTERM, outputs valid           returned by run
+//   129   stopped by SIGHUP, outputs valid            returned by run / sweep
+//   130   stopped by SIGINT, outputs valid            returned by run / sweep (sweep also when one of its
+//                                                     runs was interrupted or killed by a signal)
+//   143   stopped by SIGTERM, outputs valid           returned by run / sweep
 enum ExitCode : int {
   kExitOk = 0,
   kExitBadInput = 2,

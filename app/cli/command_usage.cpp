@@ -168,7 +168,7 @@ std::string topLevelHelp() {
        "  sawtooth --help | --version\n"
        "\n"
        "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 4 an output cannot be\n"
-       "written, 70 internal error, 130/143 interrupted (docs/EXIT_CODES.md)\n"
+       "written, 70 internal error, 129/130/143 interrupted (docs/EXIT_CODES.md)\n"
        "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
        "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n"
        "model reference: docs/MODEL.md\n";

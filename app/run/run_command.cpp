@@ -256,6 +256,9 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   } catch (const std::exception& e) {
     return usageError("run", e.what());
   }
+  // From the start: a signal while the scene is read or the beads are placed is kept, and the run
+  // stops at its first step with valid outputs, rather than dying with none.
+  installRunSignalHandlers();
   const LogSink log = stderrSink(req.quiet);
   Scene scene;
   std::unique_ptr<World> world;
@@ -292,7 +295,6 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   if (!req.quiet) std::fprintf(stderr, "%s", describeDerived(scene, *world).c_str());
 
   // Stage 3: the outputs, as observers of the run loop's schedule.
-  installRunSignalHandlers();
   RunRenderer renderer(scene, outDir, hash, [&](const std::string& m) { log(LogLevel::Info, m); });
   SeriesObserver series(outDir);
   SnapshotObserver snapshots(outDir, scene.output.snapshots, scene.solver.dt, &renderer);
