@@ -175,6 +175,9 @@ void RunLoop::checkpoint(const char* status) {
     // A checkpoint that cannot be written is a write failure like any other: the run stops (a full
     // disk would fail every output next) and the earlier checkpoint, if any, stays to resume from.
     noteWriteFailure(e.what());
+  } catch (const std::exception& e) {
+    // Anything else (no memory for the state's bytes) costs the ability to resume, not the run.
+    if (log_) log_(LogLevel::Warning, std::string("checkpoint not written: ") + e.what());
   }
   ++outcome_.checkpoints;
   const double end = nowSeconds();
