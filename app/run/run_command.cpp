@@ -24,6 +24,7 @@
 #include "app/run/snapshot_observer.h"
 #include "app/trajectory/trajectory_observers.h"
 #include "app/scene/units.h"
+#include "render/io_error.h"
 #include "render/run_renderer.h"
 #include "sim/sim_error.h"
 #include "sim/sim_state.h"
@@ -172,6 +173,11 @@ void claimFolder(const RunRequest& req, const std::string& outDir) {
                        " (or --extend DURATION " + outDir + "), replace it with --force, or choose another --out");
 }
 
+// The space a run keeps in reserve in its lock file, freed when an output cannot be written (a full
+// disk) so that the files still open can be finished and run.json can say what happened (a run.json
+// is a few kB).
+constexpr std::size_t kRunReserveBytes = 64 * 1024;
+
 int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world, RunLog& runLog) {
   char below[32];
   std::snprintf(below, sizeof below, "%.0f", kRefuseStepsPerCollision);
@@ -182,8 +188,11 @@ int refuseUnresolved(const std::string& scenePath, const Scene& scene, const Wor
   return 2;
 }
 
+// docs/EXIT_CODES.md: a numerical abort first (the outputs up to it are valid, the settings are not),
+// then an output that could not be written, then the signal that stopped the run.
 int exitCodeOf(const RunOutcome& o, bool aborted) {
   if (aborted) return 3;
+  if (!o.writeError.empty()) return 4;
   return o.signal ? 128 + o.signal : 0;
 }
 
@@ -227,21 +236,36 @@ RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, RunL
   return settings;
 }
 
-// The last stage: run.json and the one-line verdict on stderr.
-void reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir, RunLog& runLog) {
-  writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+// The last stage: run.json and the one-line verdict (stderr and the --log file). Returns the exit code:
+// rep's, or 4 when run.json itself cannot be written.
+int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir, RunLog& runLog,
+              int signal) {
+  std::string reportError;
+  try {
+    writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+  } catch (const IoError& e) {
+    reportError = e.what();
+  }
   const World& world = *rep.world;
   char b[4096];
   if (world.aborted()) {
     std::snprintf(b, sizeof b, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s",
                   req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
     runLog.line(b, false);
+  } else if (!rep.writeError.empty()) {
+    std::snprintf(b, sizeof b, "error: %s\n  the run stopped at t = %.6g s%s; the outputs completed before are in %s%s",
+                  rep.writeError.c_str(), world.time(), rep.duringSettling ? " (settling)" : "", outDir.c_str(),
+                  reportError.empty() ? " and run.json records the failure" : "");
+    runLog.line(b, false);
   } else {
     std::snprintf(b, sizeof b, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s",
-                  rep.scene->name.c_str(), rep.status.c_str(), rep.wallSeconds, runParticleStepsPerSecond(rep) / 1e6,
-                  outDir.c_str());
-    runLog.line(b, true);
+                  rep.scene->name.c_str(), runStatusDetail(rep, signal).c_str(), rep.wallSeconds,
+                  runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+    runLog.line(b, /*quietable=*/signal == 0);  // a stopped run says so even under --quiet
   }
+  if (reportError.empty()) return rep.exitCode;
+  std::fprintf(stderr, "error: %s (the run's report)\n", reportError.c_str());
+  return 4;
 }
 
 }  // namespace
@@ -253,6 +277,9 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   } catch (const std::exception& e) {
     return usageError("run", e.what());
   }
+  // From the start: a signal while the scene is read or the beads are placed is kept, and the run
+  // stops at its first step with valid outputs, rather than dying with none.
+  installRunSignalHandlers();
   RunLog runLog(req.logPath, req.quiet);
   const LogSink log = runLogSink(runLog);
   Scene scene;
@@ -281,7 +308,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
       !req.outDir.empty() ? req.outDir : scene.output.dir.empty() ? "outputs/" + scene.name : scene.output.dir;
   std::unique_ptr<RunFolderLock> lock;
   try {
-    lock = std::make_unique<RunFolderLock>(outDir);
+    lock = std::make_unique<RunFolderLock>(outDir, kRunReserveBytes);
     if (req.mode == Mode::Fresh) claimFolder(req, outDir);
   } catch (const RunFolderError& e) {
     runLog.line(std::string("error: ") + e.what(), false);
@@ -297,7 +324,6 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   }
 
   // Stage 3: the outputs, as observers of the run loop's schedule.
-  installRunSignalHandlers();
   RunRenderer renderer(scene, outDir, hash, [&](const std::string& m) { log(LogLevel::Info, m); });
   SeriesObserver series(outDir);
   SnapshotObserver snapshots(outDir, scene.output.snapshots, scene.solver.dt, &renderer);
@@ -319,14 +345,16 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   }
 
   // Stage 4: the run, then its report.
-  RunLoop loop(*world, observers, std::move(progress), loopSettings(scene, outDir, runLog), log);
+  RunLoopSettings settings = loopSettings(scene, outDir, runLog);
+  settings.onWriteFailure = [&lock] { lock->releaseReserve(); };
+  RunLoop loop(*world, observers, std::move(progress), std::move(settings), log);
   const RunOutcome out = loop.run();
   const int code = exitCodeOf(out, world->aborted());
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
-                            out.checkpointSeconds, loop.progress().resumes};
-  reportRun(rep, req, outDir, runLog);
-  return code;
+                            out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError};
+  lock->releaseReserve();
+  return reportRun(rep, req, outDir, runLog, out.signal);
 }
 
 }  // namespace saw

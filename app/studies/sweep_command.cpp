@@ -167,8 +167,9 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
   const std::vector<std::string> unfinished = describeUnfinished(rows, plan.outDir);
   std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %zu not completed)\n", plan.outDir.c_str(), rows.size(),
                unfinished.size());
-  if (r.interrupted) return 130;
-  return r.failed || !unfinished.empty() ? 3 : 0;
+  // A failed or interrupted run says why (runnerExitCode); a plan with runs left unfinished is exit 3.
+  if (const int code = runnerExitCode(r)) return code;
+  return unfinished.empty() ? 0 : 3;
 }
 
 }  // namespace saw
