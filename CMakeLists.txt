@@ -86,6 +86,20 @@ target_compile_definitions(sawtooth_app PUBLIC SAWTOOTH_SOURCE_DIR="${CMAKE_SOUR
 target_include_directories(sawtooth_app PRIVATE ${SAWTOOTH_BUILD_INFO_DIR})
 add_dependencies(sawtooth_app sawtooth_build_info)
 
+# The flags that decide how the solver rounds, for the regression manifest (app/run/provenance.h): a
+# baseline recorded under other flags is stale, not a regression.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SAWTOOTH_BUILD_TYPE_UPPER)
+set(SAWTOOTH_FLAG_TEXT "${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SAWTOOTH_BUILD_TYPE_UPPER}} -fno-math-errno")
+if(SAWTOOTH_NATIVE)
+  string(APPEND SAWTOOTH_FLAG_TEXT " -march=native -ffp-contract=off")
+endif()
+if(SAWTOOTH_SANITIZE)
+  string(APPEND SAWTOOTH_FLAG_TEXT " -fsanitize=address,undefined")
+endif()
+string(REGEX REPLACE "  +" " " SAWTOOTH_FLAG_TEXT "${SAWTOOTH_FLAG_TEXT}")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/app/run/provenance.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SAWTOOTH_BUILD_FLAGS=\"${SAWTOOTH_FLAG_TEXT}\"")
+
 add_executable(sawtooth app/main.cpp)
 target_link_libraries(sawtooth PRIVATE sawtooth_app)
 

@@ -15,6 +15,7 @@
 #include "app/studies/figures_command.h"
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
+#include "app/tools/regress_command.h"
 #include "app/tools/render_commands.h"
 #include "app/run/run_command.h"
 #include "app/scene/scene_error.h"
@@ -40,16 +41,18 @@ const Command kCommands[] = {
     {"tradeoff", saw::runTradeoffCommand}, {"bench", saw::runBenchCommand},
     {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
     {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
-    {"compare", saw::runCompareCommand},
+    {"compare", saw::runCompareCommand},   {"regress", saw::runRegressCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
-// (compare: images differ), 2 (check: REFUSED), 3 (numerical abort) or 130/143 themselves and throw
+// (compare: images differ; regress: regressed), 2 (check: REFUSED), 3 (numerical abort), 5 (regress:
+// stale baseline) or 130/143 themselves and throw
 // every error; the mapping from error to code is in runCommand() below.
 //
 //   code  meaning                                   raised as
 //   0     success
 //   1     compare: the images differ                 returned by compare
+//         regress check: a case regressed            returned by regress
 //   2     bad input                                   UsageError (bad command line: the reason, then the
 //                                                     command's usage), SceneError (scene file or --set),
 //                                                     ParticleCsvError (a particle state file), SimError (a
@@ -59,6 +62,8 @@ const Command kCommands[] = {
 //                                                     message names it); check's REFUSED verdict
 //   3     numerical abort (run), failed runs (sweep)  returned by the command
 //   4     an output cannot be written                 IoError, std::filesystem::filesystem_error
+//   5     regress check: the baseline is stale       returned by regress (another compiler, flags or
+//                                                     thread count recorded it)
 //   70    internal error (a bug: please report it)    any other std::exception (std::bad_alloc,
 //                                                     std::logic_error), or an exception of no known type
 //   130   stopped by SIGINT, outputs valid            returned by run / sweep

@@ -102,7 +102,13 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
         for (int yy = std::max(0, y - 1); yy <= std::min(a.height - 1, y + 1) && !counted; ++yy)
           for (int xx = std::max(0, x - 1); xx <= std::min(a.width - 1, x + 1); ++xx)
             if ((xx != x || yy != y) && bad[static_cast<std::size_t>(yy) * a.width + xx]) counted = true;
-      if (counted) ++r.badPixels;
+      if (counted) {
+        r.badX0 = r.badPixels == 0 ? x : std::min(r.badX0, x);
+        r.badY0 = r.badPixels == 0 ? y : r.badY0;  // rows are visited top to bottom
+        r.badX1 = std::max(r.badX1, x);
+        r.badY1 = y;
+        ++r.badPixels;
+      }
       if (diff) {
         std::uint8_t* dp = diff->pixel(x, y);
         dp[0] = 255;

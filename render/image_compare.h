@@ -37,6 +37,9 @@ struct CompareResult {
   std::int64_t rawDifferent = 0;  // pixels with d > threshold
   std::int64_t badPixels = 0;     // raw-different pixels not forgiven (window range, not isolated)
   bool match = false;
+  // Where the bad pixels are: their bounding box, inclusive pixel coordinates (x right, y down from
+  // the top-left corner); badX1 < badX0 when there are none.
+  int badX0 = 0, badY0 = 0, badX1 = -1, badY1 = -1;
 
   // One line: "match: 0 bad pixels (limit 8), 12 raw, max diff 31, mean 0.02, PSNR 61.3 dB".
   std::string summary(const CompareOptions& options) const;

@@ -121,6 +121,22 @@ const std::vector<CommandUsage> kCommands = {
      "  --tolerance N          pixels allowed to differ (default 8)\n"
      "  --threshold T          per-channel difference, 0..255, that makes a pixel differ (default 48)\n"
      "  --diff DIFF.png        write an image of the differing pixels\n"},
+    {"regress",
+     "sawtooth regress record SUITE.yaml --baseline DIR [--quiet]\n"
+     "       sawtooth regress check SUITE.yaml --baseline DIR [--out REPORT_DIR] [--allow-stale]",
+     "  Visual regression suites (docs/REGRESS.md). A suite lists cases: a scene with --set overrides, the\n"
+     "  times to snapshot and the tolerances (images: the metric of compare; series.csv columns: the largest\n"
+     "  deviation allowed; the final state hash: report or must_match).\n"
+     "  record                 run every case; store its snapshots, series.csv and DIR/manifest.json (build,\n"
+     "                         compiler and flags, thread counts, scene and state hashes, machine)\n"
+     "  check                  rerun every case and compare with DIR: one line per case, and\n"
+     "                         REPORT_DIR/report.html (baseline | new | difference, curves overlaid)\n"
+     "  --baseline DIR         the baseline folder (required)\n"
+     "  --out REPORT_DIR       check: the runs and the report (default outputs/regress/<suite name>)\n"
+     "  --allow-stale          check: compare even when the baseline is stale\n"
+     "  --quiet                record: no line per case\n"
+     "  Exit codes: 0 all within tolerance (or recorded), 1 a case regressed, 2 bad input, 5 the baseline\n"
+     "  is stale (recorded by another compiler, other flags or another thread count: re-record it).\n"},
 };
 
 std::vector<std::string> commandNames() {
@@ -167,8 +183,9 @@ std::string topLevelHelp() {
   s += "  sawtooth COMMAND --help | sawtooth help COMMAND   the full usage of one command\n"
        "  sawtooth --help | --version\n"
        "\n"
-       "exit codes: 0 ok, 1 images differ (compare), 2 bad input, 3 numerical abort, 4 an output cannot be\n"
-       "written, 70 internal error, 130/143 interrupted (docs/EXIT_CODES.md)\n"
+       "exit codes: 0 ok, 1 images differ (compare) or a case regressed (regress), 2 bad input, 3 numerical\n"
+       "abort, 4 an output cannot be written, 5 stale baseline (regress), 70 internal error, 130/143\n"
+       "interrupted (docs/EXIT_CODES.md)\n"
        "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
        "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n"
        "model reference: docs/MODEL.md\n";

@@ -49,6 +49,22 @@ bool buildDirty() { return build_info::kDirty; }
 
 std::string buildCommitLabel() { return build_info::kCommitLabel; }
 
+std::string compilerVersion() {
+#if defined(__clang__)
+  return std::string("clang++ ") + __clang_version__;
+#else
+  return std::string("g++ ") + __VERSION__;
+#endif
+}
+
+std::string buildFlags() {
+#ifdef SAWTOOTH_BUILD_FLAGS
+  return SAWTOOTH_BUILD_FLAGS;
+#else
+  return "unknown";
+#endif
+}
+
 std::string versionLine() {
   std::string s = std::string("sawtooth ") + SAWTOOTH_VERSION + " (commit " + buildCommit();
   if (buildCommit() == "unknown") return s + ": not built from a git checkout)";

@@ -24,6 +24,11 @@ bool buildDirty();
 // buildCommit() with "-dirty" appended for a dirty tree: "5ed27d2-dirty". The PNG provenance chunk
 // sawtooth:commit carries the same text.
 std::string buildCommitLabel();
+// The compiler that built this binary: "g++ 12.2.0" or "clang++ 14.0.6".
+std::string compilerVersion();
+// The build type and the flags that decide how the solver rounds (CMake records them at configure
+// time): "Release: -O3 -DNDEBUG -fno-math-errno -march=native -ffp-contract=off".
+std::string buildFlags();
 // `sawtooth --version`: "sawtooth 0.1.0 (commit 5ed27d2, built with uncommitted changes)".
 std::string versionLine();
 
