@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 namespace saw::regress_test {
 
 namespace fs = std::filesystem;
@@ -87,6 +89,11 @@ inline fs::path tinySuiteDir(const std::string& name) {
   writeText(d / "tiny.yaml", tinyScene());
   writeText(d / "suite.yaml", tinySuite());
   return d;
+}
+
+// Removes a test's folder when the test passed; a failing test leaves it for a look.
+inline void removeUnlessFailed(const fs::path& dir) {
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

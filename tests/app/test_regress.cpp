@@ -61,6 +61,7 @@ TEST(Regress, RecordedThenCheckedUnchangedPasses) {
   EXPECT_TRUE(fs::exists(d / "report/report.html"));
   EXPECT_TRUE(fs::exists(d / "report/images/a/diff_snapshot_0.000.png"));
   EXPECT_TRUE(fs::exists(d / "report/images/a/curve_q.png"));
+  removeUnlessFailed(d);
 }
 
 TEST(Regress, ARecolouredSpeciesFailsItsCaseNamingTheImage) {
@@ -75,6 +76,7 @@ TEST(Regress, ARecolouredSpeciesFailsItsCaseNamingTheImage) {
   EXPECT_TRUE(contains(b, "state hash identical")) << b;
   EXPECT_TRUE(contains(caseLine(o.out, "a"), "ok   a:")) << o.out;
   EXPECT_TRUE(contains(o.out, "1 of 2 cases regressed")) << o.out;
+  removeUnlessFailed(d);
 }
 
 TEST(Regress, AMovedGateFailsItsCaseNamingTheImage) {
@@ -87,6 +89,7 @@ TEST(Regress, AMovedGateFailsItsCaseNamingTheImage) {
   const std::string html = readText(d / "report/report.html");
   EXPECT_TRUE(contains(html, "images/b/diff_snapshot_0.000.png")) << html.substr(0, 2000);
   EXPECT_TRUE(contains(html, "Scene hash: changed")) << html.substr(0, 2000);
+  removeUnlessFailed(d);
 }
 
 TEST(Regress, AChangedRestitutionFailsItsCaseNamingTheColumn) {
@@ -98,6 +101,7 @@ TEST(Regress, AChangedRestitutionFailsItsCaseNamingTheColumn) {
   EXPECT_TRUE(contains(b, "(tolerance 1e-06)")) << b;
   EXPECT_TRUE(contains(b, "state hash differs")) << b;
   EXPECT_TRUE(contains(caseLine(o.out, "a"), "ok   a:")) << o.out;
+  removeUnlessFailed(d);
 }
 
 TEST(Regress, AStaleBaselineIsSaidSoInsteadOfARegression) {
@@ -125,6 +129,7 @@ TEST(Regress, AStaleBaselineIsSaidSoInsteadOfARegression) {
   EXPECT_EQ(threads.code, 5) << threads.out << threads.err;
   EXPECT_TRUE(contains(threads.err, "case b was recorded with solver.threads = 1, the suite now gives 2"))
       << threads.err;
+  removeUnlessFailed(d);
 }
 
 // Each bad suite names the file, the line and the key path, and is exit 2 before anything runs.
@@ -170,6 +175,7 @@ TEST(Regress, BadSuiteInputIsExit2NamingTheKey) {
   const Outcome none = sawtooth("regress check suite.yaml --baseline nowhere", d);
   EXPECT_EQ(none.code, 2);
   EXPECT_TRUE(contains(none.err, "nowhere/manifest.json: no baseline manifest")) << none.err;
+  removeUnlessFailed(d);
 }
 
 }  // namespace

@@ -40,8 +40,10 @@ TEST(RegressReport, OpensInAHeadlessBrowserWithItsImagesAndTheFailureFirst) {
   ASSERT_NE(posB, std::string::npos);
   EXPECT_LT(posB, posA);
 
-  if (!haveChromium()) GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the report was "
-                                       "not opened in a browser";
+  if (!haveChromium()) {
+    removeUnlessFailed(d);
+    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the report was not opened in a browser";
+  }
   // One browser start (the slow part, ~2 s on an idle machine): the DOM after load, where the script
   // counted the images that decoded (naturalWidth > 0), and a screenshot of the page.
   const fs::path shotPath = d / "shot.png";
@@ -70,6 +72,7 @@ TEST(RegressReport, OpensInAHeadlessBrowserWithItsImagesAndTheFailureFirst) {
   for (std::size_t k = 0; k + 2 < shot.image.rgb.size(); k += 3)
     coloured += shot.image.rgb[k] != shot.image.rgb[k + 1] || shot.image.rgb[k + 1] != shot.image.rgb[k + 2];
   EXPECT_GT(coloured, 1000u);  // the snapshots' beads and the verdict colours, not a white page
+  removeUnlessFailed(d);
 }
 
 }  // namespace
