@@ -144,14 +144,16 @@ int refuseStale(const RegressRequest& req, const std::vector<std::string>& why) 
 int check(const RegressRequest& req, const RegressSuite& suite, const std::vector<CaseThreads>& threads) {
   const RegressManifest m = readManifest(req.baselineDir + "/manifest.json");
   requireRecorded(suite, m, req);
-  RegressReport rep{suite.name, suite.path, req.baselineDir, &m, thisBuild(), staleReasons(m, thisBuild(), threads), {}};
+  RegressReport rep{suite.name, suite.path, req.baselineDir, &m, thisBuild(), staleReasons(m, thisBuild(), threads),
+                    {}};
   if (!rep.staleNotes.empty() && !req.allowStale) return refuseStale(req, rep.staleNotes);
   const std::string out = req.outDir.empty() ? "outputs/regress/" + suite.name : req.outDir;
   fs::remove_all(out + "/images");
   int failed = 0;
   for (const RegressCase& c : suite.cases) {
     const CaseRun run = runCase(c, out + "/runs/" + c.name);
-    rep.cases.push_back(compareCase(c, *m.find(c.name), req.baselineDir + "/" + c.name, run, out + "/images/" + c.name));
+    const std::string baseDir = req.baselineDir + "/" + c.name;
+    rep.cases.push_back(compareCase(c, *m.find(c.name), baseDir, run, out + "/images/" + c.name));
     failed += rep.cases.back().pass() ? 0 : 1;
     std::printf("%s\n", rep.cases.back().summaryLine().c_str());
     std::fflush(stdout);

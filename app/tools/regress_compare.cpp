@@ -148,7 +148,8 @@ CaseCheck compareCase(const RegressCase& c, const ManifestCase& base, const std:
   } catch (const std::runtime_error&) {
     b.source = cc.newSeries;  // no new series (a run that failed to start): every column is missing
   }
-  for (const auto& [column, tolerance] : c.tolerances.series) cc.columns.push_back(compareColumn(column, tolerance, a, b));
+  for (const auto& [column, tolerance] : c.tolerances.series)
+    cc.columns.push_back(compareColumn(column, tolerance, a, b));
   return cc;
 }
 

@@ -31,7 +31,8 @@ nlohmann::ordered_json caseJson(const ManifestCase& c) {
 }
 
 std::vector<std::string> stringList(const nlohmann::json& j, const std::string& key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_array()) throw std::runtime_error(where + "." + key + ": expected a list of strings");
+  if (!j.contains(key) || !j[key].is_array())
+    throw std::runtime_error(where + "." + key + ": expected a list of strings");
   std::vector<std::string> out;
   for (const auto& e : j[key]) {
     if (!e.is_string()) throw std::runtime_error(where + "." + key + ": expected a list of strings");

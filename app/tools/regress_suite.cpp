@@ -138,7 +138,8 @@ void parseTolerances(const Ctx& c, const YAML::Node& n, const std::string& key, 
       parseSeriesTolerance(c, it->second, key + "." + k, t);
     } else if (k == "state_hash") {
       const std::string v = it->second.IsScalar() ? it->second.Scalar() : "";
-      if (v != "report" && v != "must_match") c.fail(it->second, key + "." + k, "report or must_match", nodeText(it->second));
+      if (v != "report" && v != "must_match")
+        c.fail(it->second, key + "." + k, "report or must_match", nodeText(it->second));
       t.stateHashMustMatch = v == "must_match";
     } else {
       c.unknown(it->first, key + "." + k, {"image", "series", "state_hash"});
@@ -177,11 +178,12 @@ RegressCase parseCase(const Ctx& c, const YAML::Node& n, const std::string& key,
         c.fail(it->second, path, "a name of letters, digits, '_', '-' and '.' (a folder name)", nodeText(it->second));
       rc.name = it->second.Scalar();
     } else if (k == "scene") {
-      if (!it->second.IsScalar() || it->second.Scalar().empty()) c.fail(it->second, path, "a scene file", nodeText(it->second));
+      if (!it->second.IsScalar() || it->second.Scalar().empty())
+        c.fail(it->second, path, "a scene file", nodeText(it->second));
       rc.sceneAsWritten = it->second.Scalar();
       const fs::path base = fs::path(c.file).parent_path();
-      rc.scenePath = (fs::path(rc.sceneAsWritten).is_absolute() ? fs::path(rc.sceneAsWritten) : base / rc.sceneAsWritten)
-                         .lexically_normal().string();
+      const fs::path written(rc.sceneAsWritten);
+      rc.scenePath = (written.is_absolute() ? written : base / written).lexically_normal().string();
       if (!fs::is_regular_file(rc.scenePath))
         c.fail(it->second, path, "a scene file (relative to the suite's folder)", nodeText(it->second),
                "no such file: " + rc.scenePath);
@@ -250,7 +252,8 @@ RegressSuite readRegressSuiteFromString(const std::string& text, const std::stri
   CaseDefaults d;
   parseSuiteKeys(c, root, suite, d);
   const YAML::Node cases = root["cases"];
-  if (!cases || !cases.IsSequence() || cases.size() == 0) c.fail(cases ? cases : root, "cases", "a non-empty list of cases", nodeText(cases));
+  if (!cases || !cases.IsSequence() || cases.size() == 0)
+    c.fail(cases ? cases : root, "cases", "a non-empty list of cases", nodeText(cases));
   std::set<std::string> names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string key = "cases[" + std::to_string(i) + "]";
