@@ -33,7 +33,7 @@ World::World(const Scene& scene, InitialFill fill, LogSink log)
     fillRandomLattice();
     time_ = startTime_ = -scene_.solver.settleTime;
   }
-  counts_.initial = static_cast<int>(p_.size());
+  boundaries_.counts.initial = static_cast<int>(p_.size());
   // A gate whose time has already come is open from the first force evaluation.
   updateGates();
 }
@@ -94,9 +94,7 @@ void World::setUpModel() {
   speedLimit_ = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
                                                       std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
 
-  int total = 0;
-  for (const Species& s : scene_.species) total += s.count;
-  for (const Species& s : scene_.species) speciesFraction_.push_back(total > 0 ? Real(s.count) / total : 1.0 / n);
+  boundaries_.configure(scene_);
 }
 
 int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega, int id) {
@@ -116,8 +114,8 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
   neighbours_.invalidate();
   // The runaway guard must also stay far above the speeds beads are given (tests, inlet).
   speedLimit_ = std::max(speedLimit_, 10 * velocity.norm() + 1);
-  // Beads added after the start are counted by the inlet (counts_.inserted), not as initial ones.
-  if (!primed_) counts_.initial = static_cast<int>(p_.size());
+  // Beads added after the start are counted by the inlet (counts().inserted), not as initial ones.
+  if (!primed_) boundaries_.counts.initial = static_cast<int>(p_.size());
   return static_cast<int>(i);
 }
 
@@ -141,17 +139,17 @@ SimState World::state() const {
   s.rng = rng.str();
   s.nextId = nextId_;
   s.speedLimit = speedLimit_;
-  s.counts = counts_;
+  s.counts = boundaries_.counts;
   for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) s.exitTimes[a][b] = exitTimes_[a][b];
+    for (int b = 0; b < 2; ++b) s.exitTimes[a][b] = boundaries_.exitTimes[a][b];
   s.diagnostics = diag_;
   s.intervalMaxOverlap = intervalMaxOverlap_;
   s.intervalMinSteps = intervalMinSteps_;
-  s.energyStarted = energyStarted_;
-  s.energy0 = energy0_;
-  s.work = work_;
-  s.dissipated = dissipated_;
-  s.injected = injected_;
+  s.energyStarted = ledger_.started;
+  s.energy0 = ledger_.energy0;
+  s.work = ledger_.work;
+  s.dissipated = ledger_.dissipated;
+  s.injected = ledger_.injected;
   return s;
 }
 
@@ -172,17 +170,17 @@ void World::restore(const SimState& s) {
   if (rng.fail()) throw SimError("the state's random-number generator state is damaged");
   nextId_ = s.nextId;
   speedLimit_ = s.speedLimit;
-  counts_ = s.counts;
+  boundaries_.counts = s.counts;
   for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) exitTimes_[a][b] = s.exitTimes[a][b];
+    for (int b = 0; b < 2; ++b) boundaries_.exitTimes[a][b] = s.exitTimes[a][b];
   diag_ = s.diagnostics;
   intervalMaxOverlap_ = s.intervalMaxOverlap;
   intervalMinSteps_ = s.intervalMinSteps;
-  energyStarted_ = s.energyStarted;
-  energy0_ = s.energy0;
-  work_ = s.work;
-  dissipated_ = s.dissipated;
-  injected_ = s.injected;
+  ledger_.started = s.energyStarted;
+  ledger_.energy0 = s.energy0;
+  ledger_.work = s.work;
+  ledger_.dissipated = s.dissipated;
+  ledger_.injected = s.injected;
 }
 
 void World::fillRandomLattice() {
@@ -385,14 +383,6 @@ void World::endStep(int teamSize) {
   observe();
 }
 
-bool World::outsideCell(std::size_t k) const {
-  const Real x = p_.pos[0][k], y = p_.pos[1][k], r = p_.radius[k];
-  const Container& c = scene_.container;
-  // baseHeight <= toothHeight: the cheap test first spares most beads on the teeth its fmod.
-  return x < 0 || x > geometry_.length || y > geometry_.height + r ||
-         (y < c.toothHeight - r && y < baseHeight(c, x) - r);
-}
-
 void World::monitorBlock(BeadRange r, const Vec3& A) {
   // Per chunk of kBeadChunk beads (blocks are whole chunks), so observe() sums the same partial sums in
   // the same order for any thread count.
@@ -409,7 +399,8 @@ void World::monitorBlock(BeadRange r, const Vec3& A) {
       const Real v2 = vx * vx + vy * vy + vz * vz;
       // NaN fails every comparison: !(v2 <= maxV2) keeps it.
       if (!(v2 <= m.maxV2)) m.maxV2 = v2;
-      m.outside = m.outside || outsideCell(i);
+      m.outside = m.outside || Boundaries::outsideCell(scene_.container, geometry_, p_.pos[0][i], p_.pos[1][i],
+                                                       p_.radius[i]);
     }
     monitors_[static_cast<std::size_t>(c)] = m;
   }
@@ -420,54 +411,36 @@ void World::boundaries() {
   // The step's monitors flagged every chunk holding a centre outside the cell; most steps have none.
   bool anyOutside = false;
   for (const ChunkMonitor& m : monitors_) anyOutside = anyOutside || m.outside;
-  // A bead leaves through an open gate when its centre crosses the end wall's plane inside the opening
-  // (it is then half out and moving out; the end wall no longer acts on it). A centre crossing the plane
-  // anywhere else has tunnelled through a wall: an error.
+  // A bead leaves through an open gate inside its opening; a centre outside the cell anywhere else has
+  // tunnelled through a wall: an error.
   for (std::size_t k = anyOutside ? p_.size() : 0; k-- > 0;) {
-    if (!outsideCell(k)) continue;
     const Real x = p_.pos[0][k], y = p_.pos[1][k];
-    const bool outLeft = x < 0, outRight = x > geometry_.length;
-    if (outLeft || outRight) {
-      const bool open = outLeft ? leftOpen_ : rightOpen_;
-      const Real lower = outLeft ? geometry_.leftLower : geometry_.rightLower;
-      const Real upper = outLeft ? geometry_.leftUpper : geometry_.rightUpper;
-      if (open && y > lower && y < upper) {
-        const int side = outLeft ? 0 : 1, sp = p_.species[k];
-        if (sp == heavy_ || sp == light_) {
-          const int kind = sp == heavy_ ? 0 : 1;
-          ++counts_.exited[side][kind];
-          exitTimes_[side][kind].push_back(time_);
-        } else {
-          ++counts_.exitedOther;
-        }
-        injected_ -= beadEnergy(k);
+    if (!Boundaries::outsideCell(scene_.container, geometry_, x, y, p_.radius[k])) continue;
+    switch (boundaries_.crossing(geometry_, x, y)) {
+      case Crossing::Exit:
+        boundaries_.recordExit(x < 0 ? 0 : 1, p_.species[k], heavy_, light_, time_);
+        ledger_.injected -= beadEnergy(p_, k, scene_.model.gravity);
         removeBead(k);
-        ++counts_.pending;
         continue;
-      }
-      abort(fmt("bead %.0f left the cell through a closed wall at x = %.4g m, y = %.4g m (t = %.6g s): the "
-                "time step or stiffness let it tunnel; reduce solver.dt or raise the stiffness",
-                p_.id[k], x, y, time_));
-      return;
+      case Crossing::ClosedWall:
+        abort(fmt("bead %.0f left the cell through a closed wall at x = %.4g m, y = %.4g m (t = %.6g s): the "
+                  "time step or stiffness let it tunnel; reduce solver.dt or raise the stiffness",
+                  p_.id[k], x, y, time_));
+        return;
+      case Crossing::BaseOrTop:
+        abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or "
+                  "raise the stiffness",
+                  p_.id[k], x, y));
+        return;
     }
-    abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or raise the "
-              "stiffness",
-              p_.id[k], x, y));
-    return;
   }
-  if (scene_.inlet.enabled && counts_.pending > 0 && steps_ % 100 == 0) tryInsert();
+  if (scene_.inlet.enabled && boundaries_.counts.pending > 0 && steps_ % 100 == 0) tryInsert();
 }
 
 void World::updateGates() {
-  // Gates open at their time: the end walls get an opening with two convex edges.
-  const Container& c = scene_.container;
-  const bool lo = c.left.enabled && time_ >= c.left.openTime, ro = c.right.enabled && time_ >= c.right.openTime;
-  if (lo != leftOpen_ || ro != rightOpen_) {
-    leftOpen_ = lo;
-    rightOpen_ = ro;
-    geometry_ = buildGeometry(scene_, lo, ro, maxDiameter_ / 2);
-    outline_ = buildOutline(scene_, time_);
-  }
+  if (!boundaries_.updateGates(scene_.container, time_)) return;
+  geometry_ = buildGeometry(scene_, boundaries_.leftOpen(), boundaries_.rightOpen(), maxDiameter_ / 2);
+  outline_ = buildOutline(scene_, time_);
 }
 
 void World::removeBead(std::size_t i) {
@@ -480,32 +453,16 @@ void World::removeBead(std::size_t i) {
 void World::tryInsert() {
   // One random-species bead at the inlet once the insertion sphere is free (Sec. 2: the inflow equals
   // the outflow, so N stays constant). No room: the bead stays pending and we retry in 100 steps.
-  const Container& c = scene_.container;
-  std::uniform_real_distribution<Real> u01(0, 1);
-  const Real pick = u01(rng_);
-  int sp = 0;
-  for (Real acc = 0; sp < static_cast<int>(speciesFraction_.size()) - 1; ++sp) {
-    acc += speciesFraction_[sp];
-    if (pick < acc) break;
+  const Boundaries::Insertion in = boundaries_.nextInsertion(scene_, outline_, rng_);
+  if (!Boundaries::roomFor(p_, in.position, scene_.species[in.species].diameter / 2)) {
+    ++diag_.insertFailures;
+    return;
   }
-  const Real r = scene_.species[sp].diameter / 2;
-  const Real x0 = outline_.inlet.x(), y0 = outline_.inlet.y();
-  std::uniform_real_distribution<Real> jit(-scene_.inlet.jitter, scene_.inlet.jitter);
-  const Vec3 pos(std::clamp(x0 + jit(rng_), r, c.length() - r), std::min(y0, c.height - r), c.gap / 2);
-  for (std::size_t j = 0; j < p_.size(); ++j) {
-    const Vec3 d(p_.pos[0][j] - pos.x(), p_.pos[1][j] - pos.y(), p_.pos[2][j] - pos.z());
-    const Real minDist = 1.02 * (r + p_.radius[j]);
-    if (d.squaredNorm() < minDist * minDist) {
-      ++diag_.insertFailures;
-      return;
-    }
-  }
-  const int i = addBead(sp, pos, Vec3(0, -scene_.inlet.speed, 0));
+  const int i = addBead(in.species, in.position, Vec3(0, -scene_.inlet.speed, 0));
   // A new bead starts with the body force only; its contacts appear at the next force evaluation.
   p_.force[1][i] = -p_.mass[i] * scene_.model.gravity;
-  injected_ += beadEnergy(static_cast<std::size_t>(i));
-  ++counts_.inserted;
-  --counts_.pending;
+  ledger_.injected += beadEnergy(p_, static_cast<std::size_t>(i), scene_.model.gravity);
+  boundaries_.recordInsertion();
 }
 
 void World::observe() {
@@ -521,8 +478,7 @@ void World::observe() {
     if (!(m.maxV2 <= maxV2)) maxV2 = m.maxV2;
   }
   const Real dt = scene_.solver.dt;
-  work_ += power * dt;
-  dissipated_ += diss * dt;
+  ledger_.addStep(power, diss, dt);
   intervalMaxOverlap_ = std::max(intervalMaxOverlap_, maxOverlap);
   intervalMinSteps_ = std::min(intervalMinSteps_, minSteps);
   diag_.maxOverlapOverD = std::max(diag_.maxOverlapOverD, maxOverlap);
@@ -555,35 +511,9 @@ void World::abort(std::string reason) {
   }
 }
 
-Real World::beadEnergy(std::size_t i) const {
-  Real v2 = 0, w2 = 0;
-  for (int c = 0; c < 3; ++c) {
-    v2 += p_.vel[c][i] * p_.vel[c][i];
-    w2 += p_.omega[c][i] * p_.omega[c][i];
-  }
-  return 0.5 * p_.mass[i] * v2 + 0.5 * w2 / p_.invInertia[i] + p_.mass[i] * scene_.model.gravity * p_.pos[1][i];
-}
+Real World::containerFrameEnergy() const { return saw::containerFrameEnergy(p_, scene_.model.gravity); }
 
-Real World::containerFrameEnergy() const {
-  Real e = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) e += beadEnergy(i) + p_.elasticEnergy[i];
-  return e;
-}
-
-Real World::labKineticEnergy() const {
-  const Vec3 V = driveAt(scene_.drive, time_).velocity;
-  Real e = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    Real v2 = 0, w2 = 0;
-    for (int c = 0; c < 3; ++c) {
-      const Real v = p_.vel[c][i] + V[c];
-      v2 += v * v;
-      w2 += p_.omega[c][i] * p_.omega[c][i];
-    }
-    e += 0.5 * p_.mass[i] * v2 + 0.5 * w2 / p_.invInertia[i];
-  }
-  return e;
-}
+Real World::labKineticEnergy() const { return saw::labKineticEnergy(p_, driveAt(scene_.drive, time_).velocity); }
 
 Sample World::sample() {
   primeIfNeeded();
@@ -599,33 +529,24 @@ Sample World::sample() {
   if (light_ >= 0) {
     s.q = separationFactor(hc);
     s.dxCm = centreOfMassDifference(x, sp, heavy_, light_);
-    s.qExit = separationFactor({counts_.exited[0][0], counts_.exited[0][1], counts_.exited[1][0], counts_.exited[1][1]});
-    // Sliding window: exits within the last exitWindow seconds (exit times are sorted).
+    const BeadCounts& c = boundaries_.counts;
+    s.qExit = separationFactor({c.exited[0][0], c.exited[0][1], c.exited[1][0], c.exited[1][1]});
+    // Sliding window: exits within the last exitWindow seconds.
     int win[2][2];
-    for (int side = 0; side < 2; ++side)
-      for (int kind = 0; kind < 2; ++kind) {
-        const auto& v = exitTimes_[side][kind];
-        win[side][kind] = static_cast<int>(v.end() - std::lower_bound(v.begin(), v.end(), time_ - scene_.output.exitWindow));
-      }
+    boundaries_.exitsSince(time_ - scene_.output.exitWindow, win);
     s.qExitWindow = separationFactor({win[0][0], win[0][1], win[1][0], win[1][1]});
   }
-  s.exitedLeftHeavy = counts_.exited[0][0];
-  s.exitedLeftLight = counts_.exited[0][1];
-  s.exitedRightHeavy = counts_.exited[1][0];
-  s.exitedRightLight = counts_.exited[1][1];
-  s.inserted = counts_.inserted;
+  const BeadCounts& counts = boundaries_.counts;
+  s.exitedLeftHeavy = counts.exited[0][0];
+  s.exitedLeftLight = counts.exited[0][1];
+  s.exitedRightHeavy = counts.exited[1][0];
+  s.exitedRightLight = counts.exited[1][1];
+  s.inserted = counts.inserted;
   s.nBeads = static_cast<int>(p_.size());
   s.kineticEnergy = labKineticEnergy();
   s.maxOverlapOverD = intervalMaxOverlap_;
   s.minStepsPerCollision = std::isfinite(intervalMinSteps_) ? intervalMinSteps_ : Sample::kNaN;
-  const Real e = containerFrameEnergy();
-  if (!energyStarted_) {
-    energyStarted_ = true;
-    energy0_ = e;
-    work_ = dissipated_ = injected_ = 0;
-  }
-  const Real scale = std::abs(work_) + dissipated_;
-  s.energyResidual = scale > 0 ? (e - energy0_ - work_ + dissipated_ - injected_) / scale : 0;
+  s.energyResidual = ledger_.residual(containerFrameEnergy());
   diag_.maxAbsEnergyResidual = std::max(diag_.maxAbsEnergyResidual, std::abs(s.energyResidual));
   const DriveState ds = driveAt(scene_.drive, time_);
   s.containerX = ds.displacement.x();

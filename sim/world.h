@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "sim/block_balancer.h"
+#include "sim/boundaries.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
+#include "sim/energy_ledger.h"
 #include "sim/forces.h"
 #include "sim/frame_view.h"
 #include "sim/integrator.h"
@@ -79,15 +81,15 @@ class World {
   const StabilityReport& stability() const { return stability_; }
   const StageProfile& profile() const { return profile_; }
   const RunDiagnostics& diagnostics() const { return diag_; }
-  const BeadCounts& counts() const { return counts_; }
+  const BeadCounts& counts() const { return boundaries_.counts; }
   const ForceKernelChoice& kernel() const { return kernel_; }
   int heavySpecies() const { return heavy_; }
   int lightSpecies() const { return light_; }
   // Energy in the container frame: kinetic + rotational + gravitational + elastic [J].
   Real containerFrameEnergy() const;
   Real labKineticEnergy() const;
-  Real workDone() const { return work_; }
-  Real dissipated() const { return dissipated_; }
+  Real workDone() const { return ledger_.work; }
+  Real dissipated() const { return ledger_.dissipated; }
 
  private:
   void setUpModel();   // everything that follows from the scene alone
@@ -104,7 +106,6 @@ class World {
   void stepOnTeam(const Team& team); // each thread: the stages on its block of beads
   void endStep(int teamSize);        // serial: rebalancing, boundaries, observers
   void monitorBlock(BeadRange r, const Vec3& A);   // per-chunk monitor partials of the block's beads
-  bool outsideCell(std::size_t k) const;           // centre beyond an end wall, the top or the base
   void boundaries();
   void updateGates();
   void observe();
@@ -112,7 +113,6 @@ class World {
   void rebuildNeighbours();
   void tryInsert();
   void abort(std::string reason);
-  Real beadEnergy(std::size_t i) const;
 
   Scene scene_;
   LogSink log_;
@@ -141,18 +141,12 @@ class World {
   bool driveStarts_ = false;    // this step ends at the drive start, t = 0
   Vec3 stepAcceleration_{0, 0, 0};  // A(t) at the step's end, for the monitors' pseudo-force power
   bool primed_ = false;
-  bool leftOpen_ = false, rightOpen_ = false;
   int heavy_ = 0, light_ = -1, nextId_ = 0;
   Real maxDiameter_ = 0, speedLimit_ = 0;
-  std::vector<Real> speciesFraction_;   // inlet species probabilities
-  std::vector<Real> exitTimes_[2][2];   // for the sliding-window q_exit
-  BeadCounts counts_;
+  Boundaries boundaries_;               // gates, exits and the inlet (sim/boundaries.h)
   RunDiagnostics diag_;
   Real intervalMaxOverlap_ = 0, intervalMinSteps_ = std::numeric_limits<Real>::infinity();
-  // Energy bookkeeping (docs/MODEL.md §2.5): W = pseudo-force work, D = dissipation, injected = net energy
-  // of inserted minus removed beads; residual = E - E0 - W + D - injected.
-  bool energyStarted_ = false;
-  Real energy0_ = 0, work_ = 0, dissipated_ = 0, injected_ = 0;
+  EnergyLedger ledger_;                 // docs/MODEL.md §2.5 (sim/energy_ledger.h)
   StageProfile profile_;
   std::string abortReason_;
 };
