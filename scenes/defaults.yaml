@@ -83,6 +83,10 @@ model:
   calibration_speed: 0.5 m/s # v_ref for paper_calibrated, a typical impact speed (docs/MODEL.md §1.4)
   clamp_attractive: true     # F_n >= 0 (docs/MODEL.md §1.4)
   gravity: 9.81 m/s2
+  tangential: haff_werner    # bead-bead friction: the paper's eq. (2); 'mindlin': Hertz-Mindlin spring with history
+  wall_tangential: kondic    # walls, lid and plates: Kondic's law; 'mindlin': the same spring as between beads
+  rolling: none              # rolling resistance: none, 'cdt' (constant torque) or 'epsd2' (spring-dashpot)
+  rolling_friction: 0        # mu_r of the rolling law (dimensionless)
 
 solver:
   integrator: gear5          # the paper's Gear predictor-corrector (docs/MODEL.md §2.1)

@@ -9,6 +9,14 @@ namespace saw {
 namespace {
 
 Real inverseModulus(Real E, Real nu) { return E > 0 ? (1 - nu * nu) / E : 0; }
+// 1/G* contribution of one body (Mindlin 1949; LIGGGHTS' G* for Hertz-Mindlin): 2 (2 - nu)(1 + nu) / E.
+Real inverseShearModulus(Real E, Real nu) { return E > 0 ? 2 * (2 - nu) * (1 + nu) / E : 0; }
+
+// LIGGGHTS' damping ratio from the restitution coefficient: beta = ln e / sqrt(ln^2 e + pi^2), <= 0.
+Real liggghtsBeta(Real e) {
+  const Real l = std::log(e);
+  return l / std::sqrt(l * l + kPi * kPi);
+}
 
 Real mixRestitution(RestitutionMixing m, Real a, Real b) {
   switch (m) {
@@ -19,7 +27,8 @@ Real mixRestitution(RestitutionMixing m, Real a, Real b) {
   return std::sqrt(a * b);
 }
 
-// Fill K, the damping constant and t_c for one contact type (docs/MODEL.md §1.3, §1.4).
+// Fill K, the damping constant, t_c and the Mindlin and rolling constants for one contact type
+// (docs/MODEL.md §1.3, §1.4 and "Contact laws"). p.shearModulus holds the uncapped G* on entry.
 void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessCap) {
   p.effModulus = stiffnessCap > 0 ? std::min(p.trueModulus, stiffnessCap) : p.trueModulus;
   // Reading C: k_n = 4/3 E' sqrt(R_eff d), so eq. (1) is Hertz, K = 4/3 E' sqrt(R_eff).
@@ -49,7 +58,17 @@ void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessC
       p.damping = alpha * std::sqrt(m * K);
       break;
     }
+    case DampingMode::Liggghts: {
+      // gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), S_n = 2 E* sqrt(R* delta): the delta^(1/4) profile.
+      p.damping = -2 * std::sqrt(5.0 / 6.0) * liggghtsBeta(e) * std::sqrt(2 * p.effModulus * std::sqrt(p.effRadius) * m);
+      break;
+    }
   }
+  // Mindlin: k_t = S_t = 8 G* sqrt(R* delta), gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*) (LIGGGHTS' Hertz-Mindlin).
+  if (p.trueModulus > 0) p.shearModulus *= p.effModulus / p.trueModulus;
+  p.tangentialStiffness = 8 * p.shearModulus * std::sqrt(p.effRadius);
+  p.tangentialDampingCoef = -2 * std::sqrt(5.0 / 6.0) * liggghtsBeta(e) * std::sqrt(p.tangentialStiffness * m);
+  p.rollingResistance = model.rollingFriction * p.effRadius;
   p.contactTimeCoef = kHertzUnitContactTime * std::pow(m / K, 0.4);
 }
 
@@ -81,6 +100,7 @@ ContactTable buildContactTable(const Scene& scene) {
       p.effMass = ma * mb / (ma + mb);
       p.effRadius = ra * rb / (ra + rb);
       p.trueModulus = 1 / (inverseModulus(a.youngs, a.poisson) + inverseModulus(b.youngs, b.poisson));
+      p.shearModulus = 1 / (inverseShearModulus(a.youngs, a.poisson) + inverseShearModulus(b.youngs, b.poisson));
       p.restitution = i == j ? a.restitution : mixRestitution(scene.friction.mixing, a.restitution, b.restitution);
       p.muDynamic = scene.friction.pairDynamic.empty() ? 0 : scene.friction.pairDynamic[i][j];
       finish(p, 0.5 * (a.diameter + b.diameter), scene.model, scene.solver.stiffnessCap);
@@ -90,6 +110,7 @@ ContactTable buildContactTable(const Scene& scene) {
     w.effMass = ma;
     w.effRadius = ra;
     w.trueModulus = 1 / (inverseModulus(a.youngs, a.poisson) + invWall);
+    w.shearModulus = 1 / (inverseShearModulus(a.youngs, a.poisson) + inverseShearModulus(c.wallYoungs, c.wallPoisson));
     w.restitution = c.wallRestitution > 0 ? c.wallRestitution : a.restitution;
     finish(w, a.diameter, scene.model, scene.solver.stiffnessCap);
     ContactParams pl = w;
@@ -104,6 +125,10 @@ ContactTable buildContactTable(const Scene& scene) {
     friction = friction || a.wallDynamic > 0 || a.wallStatic > 0;
     if (scene.model.dimension == Dimension::Slab) friction = friction || a.plateDynamic > 0 || a.plateStatic > 0;
   }
+  // Mindlin between beads acts through the pair mu alone; rolling resistance needs the spins too.
+  if (scene.model.tangential == TangentialLaw::Mindlin)
+    for (const ContactParams& p : t.pair) friction = friction || p.muDynamic > 0;
+  if (scene.model.rolling != RollingLaw::None) friction = friction || scene.model.rollingFriction > 0;
   t.anyFriction = friction;
   return t;
 }

@@ -21,6 +21,12 @@ struct ContactParams {
   Real trueModulus = 0;    // E' before the cap [Pa]
   Real restitution = 1;    // target e
   Real contactTimeCoef = 0;  // elastic Hertz t_c = contactTimeCoef * v^(-1/5)
+  // Mindlin (sim/tangential_laws.h): k_t = tangentialStiffness sqrt(delta), tangentialStiffness = 8 G* sqrt(R*)
+  // [N/m^1.5]; gamma_t = tangentialDampingCoef delta^(1/4) [kg/(s m^0.25)]. G* is capped like E'.
+  Real shearModulus = 0;     // G* after the stiffness cap [Pa]
+  Real tangentialStiffness = 0;
+  Real tangentialDampingCoef = 0;
+  Real rollingResistance = 0;  // mu_r R*: the rolling torque per newton of normal force [m]
   std::string label;       // "steel-steel", "plastic-wall", ...
   Real contactTime(Real speed) const;
 };
@@ -30,7 +36,7 @@ struct ContactTable {
   std::vector<ContactParams> pair;   // [i * nSpecies + j], symmetric
   std::vector<ContactParams> wall;   // [species]: base, end walls, top
   std::vector<ContactParams> plate;  // [species]: front/back plates
-  Real tangentialDamping = 0;        // gamma_t [kg/s]
+  Real tangentialDamping = 0;        // gamma_t of Haff-Werner [kg/s]
   bool anyFriction = false;          // false: no tangential forces anywhere, rotation not integrated
   const ContactParams& of(int si, int sj) const { return pair[si * nSpecies + sj]; }
 };

@@ -1,6 +1,10 @@
 // Helpers shared by the two force passes (pair_forces.cpp, wall_forces.cpp): component loads and stores
 // for the kernel the scene chose, and the dispatch from ForceKernelChoice to a compiled kernel. Internal to
 // sim/: include it only from the force passes.
+//
+// The laws a kernel is compiled for are types (sim/contact_law.h, tangential_laws.h, rolling_laws.h), fixed
+// at scene load: a new law is one unit there and one line in the dispatch below, and a scene that does not
+// use a law runs none of its code.
 #pragma once
 
 #include <array>
@@ -8,6 +12,8 @@
 
 #include "sim/contact_law.h"
 #include "sim/forces.h"
+#include "sim/rolling_laws.h"
+#include "sim/tangential_laws.h"
 
 namespace saw::force_detail {
 
@@ -38,22 +44,58 @@ inline void store(Particles& p, std::size_t i, const Vec3& f, const Vec3& torque
   }
 }
 
-// Runs fn.template operator()<kSlab, kFriction, Damping>() for the kernel the scene chose.
-template <class Fn>
+// The wall tangential laws (sim/wall_forces.cpp): Kondic's rolling/sliding law or the Mindlin spring.
+struct KondicWallLaw {
+  static constexpr bool kNeedsRotation = true;
+  static constexpr bool kHistory = false;
+};
+struct MindlinWallLaw {
+  static constexpr bool kNeedsRotation = true;
+  static constexpr bool kHistory = true;
+};
+struct FrictionlessWallLaw {
+  static constexpr bool kNeedsRotation = false;
+  static constexpr bool kHistory = false;
+};
+
+// Runs fn.template operator()<kSlab, Damping, Tangential, Rolling>() with the laws the scene chose; the
+// tangential laws are those of `pairs` (TangentialLaw -> FrictionlessLaw, HaffWernerLaw, MindlinLaw) or of the
+// walls (WallTangentialLaw -> FrictionlessWallLaw, KondicWallLaw, MindlinWallLaw).
+template <bool kWalls, class Fn>
 void dispatch(const ForceKernelChoice& c, Fn&& fn) {
-  auto damping = [&]<bool kSlab, bool kFriction>() {
-    if (c.tsuji)
-      fn.template operator()<kSlab, kFriction, TsujiDamping>();
+  auto rolling = [&]<bool kSlab, class Damping, class Tangential>() {
+    if (c.rolling == RollingLaw::ConstantTorque)
+      fn.template operator()<kSlab, Damping, Tangential, ConstantTorqueRollingLaw>();
     else
-      fn.template operator()<kSlab, kFriction, SqrtDeltaDamping>();
+      fn.template operator()<kSlab, Damping, Tangential, NoRollingLaw>();
   };
-  if (c.slab) {
-    if (c.friction) damping.template operator()<true, true>();
-    else damping.template operator()<true, false>();
-  } else {
-    if (c.friction) damping.template operator()<false, true>();
-    else damping.template operator()<false, false>();
-  }
+  auto tangential = [&]<bool kSlab, class Damping>() {
+    if constexpr (kWalls) {
+      if (!c.friction)
+        fn.template operator()<kSlab, Damping, FrictionlessWallLaw, NoRollingLaw>();
+      else if (c.wallTangential == WallTangentialLaw::Mindlin)
+        rolling.template operator()<kSlab, Damping, MindlinWallLaw>();
+      else
+        rolling.template operator()<kSlab, Damping, KondicWallLaw>();
+    } else {
+      if (!c.friction)
+        fn.template operator()<kSlab, Damping, FrictionlessLaw, NoRollingLaw>();
+      else if (c.tangential == TangentialLaw::Mindlin)
+        rolling.template operator()<kSlab, Damping, MindlinLaw>();
+      else
+        rolling.template operator()<kSlab, Damping, HaffWernerLaw>();
+    }
+  };
+  auto damping = [&]<bool kSlab>() {
+    if (c.tsuji)
+      tangential.template operator()<kSlab, TsujiDamping>();
+    else
+      tangential.template operator()<kSlab, SqrtDeltaDamping>();
+  };
+  if (c.slab)
+    damping.template operator()<true>();
+  else
+    damping.template operator()<false>();
 }
 
 }  // namespace saw::force_detail

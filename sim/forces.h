@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/cache_aligned.h"
+#include "sim/contact_history.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/neighbour_list.h"
@@ -24,6 +25,7 @@ struct ForceContext {
   Real dt = 0, invDt = 0;
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
   Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
+  ContactHistory* history = nullptr;  // springs of the laws that keep one (read committed, write next)
 };
 
 // A bead's own side of its contacts, summed while the owner walks its slots: forces, the sum of n x F_t
@@ -42,11 +44,12 @@ struct PartnerShare {
 // Per touching contact of the pair pass (indexed like PairScratch::contacts), for the owners' totals.
 struct ContactResults {
   std::array<AlignedVector<Real>, 3> force, cross;  // on the first bead; n x F_t
+  std::array<AlignedVector<Real>, 3> rolling;       // rolling torque on the first bead (rolling laws only)
   AlignedVector<Real> dissNormal, dissTangential, elastic, overlapRatio, approach;
   AlignedVector<unsigned char> fresh;  // the contact began within this step
   void resize(std::size_t n) {
-    for (auto* v : {&force[0], &force[1], &force[2], &cross[0], &cross[1], &cross[2], &dissNormal,
-                    &dissTangential, &elastic, &overlapRatio, &approach})
+    for (auto* v : {&force[0], &force[1], &force[2], &cross[0], &cross[1], &cross[2], &rolling[0], &rolling[1],
+                    &rolling[2], &dissNormal, &dissTangential, &elastic, &overlapRatio, &approach})
       v->resize(n);
     fresh.resize(n);
   }
@@ -63,11 +66,14 @@ struct PairScratch {
   void fit(std::size_t slots, std::size_t beads);
 };
 
-// Which kernel a scene needs, fixed at load ("model only what a scene requires").
+// Which kernel a scene needs, fixed at load ("model only what a scene requires"; sim/force_kernels.h).
 struct ForceKernelChoice {
   bool slab = true;        // plates and 3D motion
   bool friction = true;    // tangential forces and rotation
-  bool tsuji = false;      // damping profile delta^0.25 instead of delta^0.5
+  bool tsuji = false;      // damping profile delta^0.25 instead of delta^0.5 (Tsuji, LIGGGHTS)
+  TangentialLaw tangential = TangentialLaw::HaffWerner;
+  WallTangentialLaw wallTangential = WallTangentialLaw::Kondic;
+  RollingLaw rolling = RollingLaw::None;
 };
 
 // Both stages run over one thread's block of beads (sim/threading.h); stage 2 of any bead needs stage 1

@@ -1,4 +1,5 @@
-// Stage 1 of the force evaluation: bead-bead contacts (paper eqs. 1 and 2) over the pair slots of a block.
+// Stage 1 of the force evaluation: bead-bead contacts (paper eq. 1 and the scene's tangential and rolling
+// laws) over the pair slots of a block.
 #include "sim/forces.h"
 
 #include <algorithm>
@@ -17,9 +18,11 @@ using namespace force_detail;
 // scatter into the slots' records does not vectorize); ownerSums moves them on. The
 // operations and their order are those of the Vec3 expressions (d.squaredNorm(), vrel.dot(n), n.cross(ft),
 // ...), and branches are selects, so the results are bitwise those of one contact at a time.
-template <bool kSlab, bool kFriction, class Damping>
+template <bool kSlab, class Damping, class Tangential, class Rolling>
 void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
                  int e0, int e1) {
+  constexpr bool kFriction = Tangential::kNeedsRotation;
+  constexpr bool kSpring = Tangential::kHistory > 0;
   const Real* x = p.pos[0].data();
   const Real* y = p.pos[1].data();
   const Real* z = p.pos[2].data();
@@ -48,6 +51,17 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
   Real* overlapRatio = out.overlapRatio.data();
   Real* approachSpeed = out.approach.data();
   unsigned char* fresh = out.fresh.data();
+  Real* rollX = out.rolling[0].data();
+  Real* rollY = out.rolling[1].data();
+  Real* rollZ = out.rolling[2].data();
+  // Per slot: the committed springs (read) and the next ones (written); sim/contact_history.h.
+  ContactHistory* h = ctx.history;
+  const Real* springX = kSpring ? h->pairSpring[0].data() : nullptr;
+  const Real* springY = kSpring ? h->pairSpring[1].data() : nullptr;
+  const Real* springZ = kSpring ? h->pairSpring[2].data() : nullptr;
+  Real* nextX = kSpring ? h->pairNext[0].data() : nullptr;
+  Real* nextY = kSpring ? h->pairNext[1].data() : nullptr;
+  Real* nextZ = kSpring ? h->pairNext[2].data() : nullptr;
 #pragma omp simd
   for (int e = e0; e < e1; ++e) {
     const int k = contacts[e], i = owner[k], j = nb[k];
@@ -62,7 +76,7 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
     const ContactParams* cp = params + (species[i] * nSpecies + species[j]);
     const NormalContact nc = normalContact<Damping>(overlap, approach, cp->hertz, cp->damping, clampFloor);
     Real fx = nc.force * nx, fy = nc.force * ny, fz = nc.force * nz;
-    Real cx = 0, cy = 0, cz = 0, dissT = 0;
+    Real cx = 0, cy = 0, cz = 0, dissT = 0, elasticT = 0;
     if constexpr (kFriction) {
       // Contact-point slip u = vrel - (R_i w_i + R_j w_j) x n, and its tangential part.
       const Real ax = kSlab ? ri * wx[i] + rj * wx[j] : Real(0), ay = kSlab ? ri * wy[i] + rj * wy[j] : Real(0);
@@ -71,16 +85,32 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
       const Real un = sx * nx + sy * ny + sz * nz;
       const Real tx = sx - un * nx, ty = sy - un * ny, tz = sz - un * nz;
       const Real vt2 = tx * tx + ty * ty + tz * tz;
-      const Real kt = haffWernerFactor(vt2, nc.force, gammaT, cp->muDynamic);
-      const Real ftx = -kt * tx, fty = -kt * ty, ftz = -kt * tz;
-      const bool slips = vt2 > 0;
-      fx = slips ? fx + ftx : fx;
-      fy = slips ? fy + fty : fy;
-      fz = slips ? fz + ftz : fz;
-      cx = slips ? ny * ftz - nz * fty : Real(0);
-      cy = slips ? nz * ftx - nx * ftz : Real(0);
-      cz = slips ? nx * fty - ny * ftx : Real(0);
-      dissT = slips ? kt * vt2 : Real(0);
+      Spring s;
+      if constexpr (kSpring) s = {springX[k], springY[k], springZ[k]};
+      const TangentialForce t = Tangential::evaluate({nx, ny, nz, tx, ty, tz, vt2, overlap, nc.force}, *cp, gammaT, dt, s);
+      if constexpr (kSpring) {
+        nextX[k] = s.x;
+        nextY[k] = s.y;
+        nextZ[k] = s.z;
+        elasticT = t.elastic;
+      }
+      const bool on = t.active;
+      fx = on ? fx + t.fx : fx;
+      fy = on ? fy + t.fy : fy;
+      fz = on ? fz + t.fz : fz;
+      cx = on ? ny * t.fz - nz * t.fy : Real(0);
+      cy = on ? nz * t.fx - nx * t.fz : Real(0);
+      cz = on ? nx * t.fy - ny * t.fx : Real(0);
+      dissT = on ? t.dissipation : Real(0);
+      if constexpr (Rolling::kActive) {
+        // The relative spin w_i - w_j (planar: about z only).
+        const Real rx = kSlab ? wx[i] - wx[j] : Real(0), ry = kSlab ? wy[i] - wy[j] : Real(0);
+        const RollingTorque m = Rolling::evaluate(nx, ny, nz, rx, ry, wz[i] - wz[j], nc.force, *cp);
+        rollX[e] = m.mx;
+        rollY[e] = m.my;
+        rollZ[e] = m.mz;
+        dissT += m.dissipation;
+      }
     }
     forceX[e] = fx;
     forceY[e] = fy;
@@ -90,7 +120,7 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
     crossZ[e] = cz;
     dissNormal[e] = nc.dissipation;
     dissTangential[e] = dissT;
-    elastic[e] = nc.elasticEnergy;
+    elastic[e] = kSpring ? nc.elasticEnergy + elasticT : nc.elasticEnergy;
     overlapRatio[e] = overlap / sumR;
     approachSpeed[e] = approach;
     fresh[e] = overlap < approach * dt;  // began within this step
@@ -99,8 +129,11 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
 
 // Adds the contacts of contacts[e0..e1) to their owners' totals, in slot order (sc.owner of the block's
 // beads must be zeroed first), and copies each one's force and n x F_t into its slot's record. A contact
-// that began within this step also gives its Hertz duration at the impact speed, in steps.
-inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner,
+// that began within this step also gives its Hertz duration at the impact speed, in steps. A rolling torque M
+// on the first bead enters its sum of n x F_t as -M / R_i and its partner's as +M / R_j (the torque of a
+// bead is -R times that sum).
+template <class Rolling>
+void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner,
                       const int* nb, int e0, int e1) {
   const ContactTable& table = *ctx.table;
   const ContactResults& in = sc.results;
@@ -117,9 +150,16 @@ inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& 
     own.dissipation += in.dissTangential[ue];
     const Vec3 force(in.force[0][ue], in.force[1][ue], in.force[2][ue]);
     const Vec3 cross(in.cross[0][ue], in.cross[1][ue], in.cross[2][ue]);
-    sc.share[k] = {force.x(), force.y(), force.z(), cross.x(), cross.y(), cross.z()};
+    if constexpr (Rolling::kActive) {
+      const Vec3 m(in.rolling[0][ue], in.rolling[1][ue], in.rolling[2][ue]);
+      const Vec3 partner = cross + m / p.radius[static_cast<std::size_t>(nb[k])];
+      sc.share[k] = {force.x(), force.y(), force.z(), partner.x(), partner.y(), partner.z()};
+      own.torqueTerm += cross - m / p.radius[i];
+    } else {
+      sc.share[k] = {force.x(), force.y(), force.z(), cross.x(), cross.y(), cross.z()};
+      own.torqueTerm += cross;
+    }
     own.force += force;
-    own.torqueTerm += cross;
     own.elastic += in.elastic[ue];
     own.maxOverlap = std::max(own.maxOverlap, in.overlapRatio[ue]);
   }
@@ -129,7 +169,7 @@ inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& 
 // slots touch, so a branch on each slot's distance is mispredicted often. Instead: (1) every slot's
 // touching flag, branch-free, (2) the touching slots compacted into a list, (3) the contact laws on that
 // list, (4) the owners' totals, which still add their contacts in slot order.
-template <bool kSlab, bool kFriction, class Damping>
+template <bool kSlab, class Damping, class Tangential, class Rolling>
 void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
               BeadRange r) {
   const int k0 = nl.start(static_cast<std::size_t>(r.begin)), k1 = nl.start(static_cast<std::size_t>(r.end));
@@ -160,9 +200,12 @@ void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& c
     contacts[m] = k;
     m += touching[k];
   }
-  contactLaws<kSlab, kFriction, Damping>(p, ctx, sc, owner, nb, k0, m);
+  // A law with a spring: every slot of the block starts the step with none; touching ones get theirs.
+  if constexpr (Tangential::kHistory > 0)
+    for (auto& next : ctx.history->pairNext) std::fill(next.begin() + k0, next.begin() + k1, Real(0));
+  contactLaws<kSlab, Damping, Tangential, Rolling>(p, ctx, sc, owner, nb, k0, m);
   for (long i = r.begin; i < r.end; ++i) sc.owner[static_cast<std::size_t>(i)] = BeadTotals{};
-  ownerSums(p, ctx, sc, owner, nb, k0, m);
+  ownerSums<Rolling>(p, ctx, sc, owner, nb, k0, m);
 }
 
 }  // namespace
@@ -182,8 +225,8 @@ void PairScratch::fit(std::size_t slots, std::size_t beads) {
 
 void computePairForces(const ForceKernelChoice& c, const Particles& p, const NeighbourList& nl,
                        const ForceContext& ctx, PairScratch& sc, BeadRange r) {
-  dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
-    pairPass<kSlab, kFriction, Damping>(p, nl, ctx, sc, r);
+  dispatch<false>(c, [&]<bool kSlab, class Damping, class Tangential, class Rolling>() {
+    pairPass<kSlab, Damping, Tangential, Rolling>(p, nl, ctx, sc, r);
   });
 }
 

@@ -21,6 +21,9 @@ enum class DampingMode {
   PaperLiteral,     // gamma_n from the ln-e formula, as printed: e_eff ~ 0.93-0.99
   PaperCalibrated,  // eq. (1) form, gamma_n chosen so that e_eff(calibrationSpeed) = e   (default)
   Tsuji,            // F = K d^1.5 + alpha sqrt(mK) d^0.25 d': velocity-independent e
+  // LIGGGHTS' Hertz damping: F_d = 2 sqrt(5/6) |beta| sqrt(S_n m*) d', S_n = 2 E* sqrt(R* d),
+  // beta = ln e / sqrt(ln^2 e + pi^2) (model.damping: liggghts; docs/MODEL.md "LIGGGHTS damping")
+  Liggghts,
 };
 
 // Reading of the garbled k_n (docs/MODEL.md §1.3).
@@ -129,6 +132,9 @@ struct Model {
   WallTangentialLaw wallTangential = WallTangentialLaw::Kondic;
   RollingLaw rolling = RollingLaw::None;
   Real rollingFriction = 0;       // mu_r (dimensionless), used when rolling != None
+  // Mindlin's single Coulomb coefficient (LIGGGHTS: one coefficientFriction per type pair) is the dynamic
+  // one of the contact: friction.pair mu_d between beads, species wall_dynamic at the base, end walls and
+  // lid, plate_dynamic at the plates. The static coefficients serve Kondic only.
 };
 
 struct Solver {

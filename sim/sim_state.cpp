@@ -5,8 +5,11 @@
 namespace saw {
 namespace {
 
+static_assert(sizeof(PairSpring) == 8 + 3 * sizeof(Real) && sizeof(WallSpring) == 8 + 3 * sizeof(Real),
+              "contact springs are written as raw bytes: no padding");
+
 // Bumped whenever the layout below changes; a checkpoint of another layout is refused.
-constexpr std::uint32_t kStateLayout = 1;
+constexpr std::uint32_t kStateLayout = 2;
 
 // One list of the bead arrays, so writing and reading cannot disagree on their order.
 template <class P, class RealFn, class IntFn>
@@ -47,6 +50,8 @@ std::string serializeState(const SimState& s) {
   w.put(s.diagnostics);
   w.put(s.intervalMaxOverlap); w.put(s.intervalMinSteps);
   w.put(static_cast<std::uint8_t>(s.energyStarted)); w.put(s.energy0); w.put(s.work); w.put(s.dissipated); w.put(s.injected);
+  w.putVector(s.contacts.pairs);
+  w.putVector(s.contacts.walls);
   return w.take();
 }
 
@@ -70,6 +75,8 @@ SimState deserializeState(std::string_view bytes) {
   s.intervalMaxOverlap = r.get<Real>(); s.intervalMinSteps = r.get<Real>();
   s.energyStarted = r.get<std::uint8_t>() != 0; s.energy0 = r.get<Real>(); s.work = r.get<Real>();
   s.dissipated = r.get<Real>(); s.injected = r.get<Real>();
+  r.getVector(s.contacts.pairs);
+  r.getVector(s.contacts.walls);
   if (!r.atEnd()) r.fail("bytes after the end of the state");
   // Every bead array must have one entry per bead, or the solver would read past an array.
   const std::size_t n = s.beads.size();
@@ -80,6 +87,8 @@ SimState deserializeState(std::string_view bytes) {
   if (s.neighbours.valid)
     for (const auto& v : s.neighbours.positionsAtBuild) consistent = consistent && v.size() == n;
   if (!consistent) r.fail("bead arrays of different lengths");
+  for (const WallSpring& w : s.contacts.walls)
+    if (w.bead < 0 || static_cast<std::size_t>(w.bead) >= n) r.fail("a wall spring of a bead the state does not hold");
   return s;
 }
 

@@ -50,6 +50,22 @@ struct NeighbourState {
   std::array<std::vector<Real>, 3> positionsAtBuild;
 };
 
+// Contact springs of the laws that keep one (sim/contact_history.h), in a canonical order so that equal
+// states give equal bytes. Both structs are 32 bytes without padding (they are written as raw bytes).
+struct PairSpring {
+  int idLow, idHigh;   // bead ids, idLow < idHigh
+  Real spring[3];      // displacement of bead idLow relative to idHigh [m]
+};
+struct WallSpring {
+  int bead;            // bead index (the bead order is the state's)
+  int key;             // wall feature (sim/contact_history.h)
+  Real spring[3];      // [m]
+};
+struct ContactHistoryState {
+  std::vector<PairSpring> pairs;  // sorted by (idLow, idHigh)
+  std::vector<WallSpring> walls;  // by bead index, then entry
+};
+
 struct SimState {
   // Beads, including the forces of the last evaluation: Verlet's next half kick and Gear's corrector
   // read them, and the energy ledger reads the elastic energy stored in the contacts.
@@ -69,6 +85,7 @@ struct SimState {
   // Energy ledger: E - E0 - W + D - injected is the residual (docs/MODEL.md §2.5).
   bool energyStarted = false;
   Real energy0 = 0, work = 0, dissipated = 0, injected = 0;
+  ContactHistoryState contacts;        // empty unless a law keeps a spring (model.tangential: mindlin, ...)
 };
 
 // The bytes of a state (host byte order; a checkpoint records the build that wrote it) and back.

@@ -1,9 +1,10 @@
 // Stage 2 of the force evaluation, per bead of a block: the gather of the pair forces, then wall, corner and
-// plate contacts and Kondic wall friction for the beads near a wall.
+// plate contacts, rolling resistance and the wall tangential law (Kondic or Mindlin) for the beads near a wall.
 #include "sim/forces.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "sim/force_kernels.h"
 
@@ -15,6 +16,8 @@ using namespace force_detail;
 struct WallContact {
   Vec3 normal;          // into the bead
   Real normalForce;
+  Real overlap;
+  int key;              // the wall feature, for its spring (sim/contact_history.h)
   const ContactParams* params;
 };
 constexpr int kMaxWallContacts = 8;
@@ -23,7 +26,7 @@ constexpr int kMaxWallContacts = 8;
 // every force it receives as a second bead (and the same n x F_t), in slot order. Writes the bead's force,
 // torque and diagnostics, and lists the beads that may touch a wall or plate (wallCandidates, from r.begin):
 // in the shaken bed most beads touch none, and they need nothing more.
-template <bool kSlab, bool kFriction>
+template <bool kSlab, bool kFriction, bool kWallSprings>
 long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc, BeadRange r) {
   const ContainerGeometry& g = *ctx.geometry;
   const int* slots = nl.partnerSlots();
@@ -61,13 +64,52 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     if constexpr (kSlab) near = near | (p.pos[2][i] < ri) | (p.pos[2][i] > g.gap - ri);
     candidates[m] = static_cast<int>(b);
     m += near;
+    // Wall springs: a bead starts the step with none; the wall contacts it has get theirs.
+    if constexpr (kWallSprings)
+      std::fill_n(ctx.history->wallNextKey.begin() + static_cast<long>(i * kWallSprings), kWallSprings, kNoWall);
   }
   return m;
 }
 
-// Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then Kondic friction.
-template <bool kSlab, bool kFriction, class Damping>
+// The Mindlin spring of each wall contact of bead i (sim/tangential_laws.h), the wall at rest: the committed
+// spring of the same wall feature, if any, advanced and written to the bead's next entries in contact order.
+template <class WallLaw>
+void mindlinWallFriction(const ForceContext& ctx, std::size_t i, const WallContact* walls, int nWalls, Real ri,
+                         const Vec3& vi, const Vec3& wi, Vec3& f, Vec3& torque, Real& dissipation, Real& elastic) {
+  ContactHistory& h = *ctx.history;
+  const std::size_t base = i * kWallSprings;
+  for (int k = 0; k < nWalls; ++k) {
+    const WallContact& wc = walls[k];
+    const Vec3& n = wc.normal;
+    const Vec3 slipFull = vi - ri * wi.cross(n);
+    const Vec3 slip = slipFull - slipFull.dot(n) * n;
+    Spring s;
+    for (int e = 0; e < kWallSprings; ++e)
+      if (h.wallKey[base + e] == wc.key) {
+        const Real* old = &h.wallSpring[3 * (base + e)];
+        s = {old[0], old[1], old[2]};
+      }
+    const TangentialForce t = MindlinLaw::evaluate(
+        {n.x(), n.y(), n.z(), slip.x(), slip.y(), slip.z(), slip.squaredNorm(), wc.overlap, wc.normalForce},
+        *wc.params, 0, ctx.dt, s);
+    h.wallNextKey[base + k] = wc.key;
+    Real* next = &h.wallNext[3 * (base + k)];
+    next[0] = s.x;
+    next[1] = s.y;
+    next[2] = s.z;
+    const Vec3 ft(t.fx, t.fy, t.fz);
+    f += ft;
+    torque += (-ri * n).cross(ft);
+    dissipation += t.dissipation;
+    elastic += t.elastic;
+  }
+}
+
+// Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then rolling
+// resistance and the wall tangential law.
+template <bool kSlab, class Damping, class WallLaw, class Rolling>
 void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
+  constexpr bool kFriction = WallLaw::kNeedsRotation;
   const ContactTable& table = *ctx.table;
   const Real ri = p.radius[i], mi = p.mass[i];
   const int si = p.species[i];
@@ -83,7 +125,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
   // Wall normal contacts: faces and convex corners near the bead (x-bucketed), then the plates.
   WallContact walls[kMaxWallContacts];
   int nWalls = 0;
-  auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp) {
+  auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp, int key) {
     const Real approach = -vi.dot(n);
     const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
     f += nc.force * n;
@@ -91,7 +133,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
     elastic += nc.elasticEnergy;
     maxOverlap = std::max(maxOverlap, overlap / (2 * ri));
     if (overlap < approach * ctx.dt) minSteps = std::min(minSteps, cp.contactTime(approach) * invDt);
-    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, &cp};
+    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, overlap, key, &cp};
   };
   const ContainerGeometry& g = *ctx.geometry;
   const ContactParams& wallParams = table.wall[si];
@@ -112,7 +154,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
       // must not be pushed back through the wall. Base and top also catch a centre up to R behind them.
       const Real behind = face.kind == WallKind::EndWall ? 0 : -ri;
       if (fd.inside && fd.signedDistance < ri && fd.signedDistance > behind)
-        addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams);
+        addWall(Vec3(face.normal.x(), face.normal.y(), 0), ri - fd.signedDistance, wallParams, 1 + fIndex);
     }
     for (int vIndex : g.bucketVertices[bucket]) {
       const WallVertex& v = g.vertices[vIndex];
@@ -125,18 +167,30 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
         if (a >= 0 && distanceToFace(g.faces[a], c2).inside) onFace = true;
       if (onFace) continue;
       const Real dist = std::sqrt(dist2);
-      addWall(Vec3(dv.x() / dist, dv.y() / dist, 0), ri - dist, wallParams);
+      addWall(Vec3(dv.x() / dist, dv.y() / dist, 0), ri - dist, wallParams, -(1 + vIndex));
     }
   }
   if constexpr (kSlab) {
     const ContactParams& plateParams = table.plate[si];
-    if (xi.z() < ri) addWall(Vec3(0, 0, 1), ri - xi.z(), plateParams);
-    if (xi.z() > g.gap - ri) addWall(Vec3(0, 0, -1), xi.z() + ri - g.gap, plateParams);
+    if (xi.z() < ri) addWall(Vec3(0, 0, 1), ri - xi.z(), plateParams, kPlateLowKey);
+    if (xi.z() > g.gap - ri) addWall(Vec3(0, 0, -1), xi.z() + ri - g.gap, plateParams, kPlateHighKey);
   }
 
+  // Rolling resistance against the wall at rest (before Kondic, whose rolling force includes this torque).
+  if constexpr (Rolling::kActive) {
+    for (int k = 0; k < nWalls; ++k) {
+      const Vec3& n = walls[k].normal;
+      const RollingTorque m =
+          Rolling::evaluate(n.x(), n.y(), n.z(), wi.x(), wi.y(), wi.z(), walls[k].normalForce, *walls[k].params);
+      torque += Vec3(m.mx, m.my, m.mz);
+      dissipation += m.dissipation;
+    }
+  }
+  if constexpr (std::is_same_v<WallLaw, MindlinWallLaw>)
+    mindlinWallFriction<WallLaw>(ctx, i, walls, nWalls, ri, vi, wi, f, torque, dissipation, elastic);
   // Kondic wall friction last: the rolling force needs every other force and torque on the bead.
   // Several wall contacts are treated one after another (docs/MODEL.md §1.7, item 5).
-  if constexpr (kFriction) {
+  if constexpr (std::is_same_v<WallLaw, KondicWallLaw>) {
     for (int k = 0; k < nWalls; ++k) {
       const WallContact& wc = walls[k];
       const Vec3& n = wc.normal;
@@ -162,11 +216,11 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
 
 void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                        PairScratch& sc, BeadRange r) {
-  dispatch(c, [&]<bool kSlab, bool kFriction, class Damping>() {
-    const long candidates = gatherPass<kSlab, kFriction>(p, nl, ctx, sc, r);
+  dispatch<true>(c, [&]<bool kSlab, class Damping, class WallLaw, class Rolling>() {
+    const long candidates = gatherPass<kSlab, WallLaw::kNeedsRotation, WallLaw::kHistory>(p, nl, ctx, sc, r);
     for (long e = 0; e < candidates; ++e) {
       const std::size_t i = static_cast<std::size_t>(sc.wallCandidates[static_cast<std::size_t>(r.begin + e)]);
-      wallForcesOnBead<kSlab, kFriction, Damping>(p, ctx, i);
+      wallForcesOnBead<kSlab, Damping, WallLaw, Rolling>(p, ctx, i);
     }
   });
 }

@@ -65,7 +65,17 @@ void World::setUpModel() {
   }
 
   const bool slab = scene_.model.dimension == Dimension::Slab;
-  kernel_ = {slab, table_.anyFriction, scene_.model.damping == DampingMode::Tsuji};
+  const Model& model = scene_.model;
+  if (model.rolling == RollingLaw::Epsd2)
+    throw SimError("model.rolling: epsd2 is not implemented in this build; use none or cdt");
+  kernel_ = {slab,
+             table_.anyFriction,
+             model.damping == DampingMode::Tsuji || model.damping == DampingMode::Liggghts,
+             model.tangential,
+             model.wallTangential,
+             model.rolling};
+  history_.configure(table_.anyFriction && model.tangential == TangentialLaw::Mindlin,
+                     table_.anyFriction && model.wallTangential == WallTangentialLaw::Mindlin);
   const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction};
   if (scene_.solver.integrator == Integrator::Gear5)
     integrator_ = Gear5(ic);
@@ -77,6 +87,7 @@ void World::setUpModel() {
   forceCtx_.dt = scene_.solver.dt;
   forceCtx_.invDt = 1 / scene_.solver.dt;
   forceCtx_.clampFloor = scene_.model.clampAttractive ? 0 : -std::numeric_limits<Real>::infinity();
+  forceCtx_.history = &history_;
   // Kondic's deadbeat slip removal (docs/MODEL.md §1.7, item 2) is exact for Verlet, but with Gear's
   // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
@@ -111,6 +122,7 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
     p_.vel[2][i] = p_.omega[0][i] = p_.omega[1][i] = 0;
   }
   std::visit([&](auto& in) { in.onAdd(i); }, integrator_);
+  history_.onAdd();
   neighbours_.invalidate();
   // The runaway guard must also stay far above the speeds beads are given (tests, inlet).
   speedLimit_ = std::max(speedLimit_, 10 * velocity.norm() + 1);
@@ -150,6 +162,7 @@ SimState World::state() const {
   s.work = ledger_.work;
   s.dissipated = ledger_.dissipated;
   s.injected = ledger_.injected;
+  s.contacts = history_.state(p_, neighbours_);
   return s;
 }
 
@@ -161,6 +174,8 @@ void World::restore(const SimState& s) {
   if (auto* g = std::get_if<Gear5>(&integrator_)) g->setHistory(s.integrator);
   neighbours_.restore(p_, s.neighbours);
   if (s.neighbours.valid) pairScratch_.fit(neighbours_.slots(), p_.size());
+  history_.restore(s.contacts, p_.size());
+  if (s.neighbours.valid) history_.attach(p_, neighbours_);
   time_ = s.time;
   startTime_ = s.startTime;
   steps_ = s.steps;
@@ -232,12 +247,15 @@ void World::rebuildNeighbours() {
   // neighbours in memory, and the threads' blocks of beads become strips. The order depends only on the
   // positions, so results stay independent of the thread count. Small scenes (tests that follow a bead by
   // its index) keep their order: they gain nothing from it.
+  history_.detach(p_, neighbours_);
   if (static_cast<long>(p_.size()) >= kMinBeadsForSpatialOrder) {
     neighbours_.spatialOrder(p_, order_);
     p_.permute(order_);
     std::visit([&](auto& in) { in.permute(order_); }, integrator_);
+    history_.permute(order_);
   }
   neighbours_.build(p_);
+  history_.attach(p_, neighbours_);
   pairScratch_.fit(neighbours_.slots(), p_.size());
 }
 
@@ -374,6 +392,7 @@ void World::stepOnTeam(const Team& team) {
 }
 
 void World::endStep(int teamSize) {
+  history_.commit();  // the springs of this step's last force evaluation
   if (teamSize > 1) balancer_.rebalance(teamSize, static_cast<long>(p_.size()));
   {
     StageTimer t(profile_, Stage::Boundaries);
@@ -439,13 +458,19 @@ void World::boundaries() {
 
 void World::updateGates() {
   if (!boundaries_.updateGates(scene_.container, time_)) return;
+  // The end walls' faces are renumbered: wall springs would point at other features.
+  history_.clearWallSprings();
   geometry_ = buildGeometry(scene_, boundaries_.leftOpen(), boundaries_.rightOpen(), maxDiameter_ / 2);
   outline_ = buildOutline(scene_, time_);
 }
 
 void World::removeBead(std::size_t i) {
+  // Pair springs are keyed by id before the indices change; the leaving bead's are dropped.
+  history_.detach(p_, neighbours_);
+  history_.forgetBead(p_.id[i]);
   p_.removeSwap(i, [&](std::size_t a, std::size_t last) {
     std::visit([&](auto& in) { in.onRemove(a, last); }, integrator_);
+    history_.onRemove(a, last);
   });
   neighbours_.invalidate();
 }

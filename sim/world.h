@@ -16,6 +16,7 @@
 
 #include "sim/block_balancer.h"
 #include "sim/boundaries.h"
+#include "sim/contact_history.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/energy_ledger.h"
@@ -125,6 +126,7 @@ class World {
   Particles p_;
   NeighbourList neighbours_;
   PairScratch pairScratch_;
+  ContactHistory history_;  // springs of the contact laws that keep one (sim/contact_history.h)
   std::vector<int> order_;  // spatial order of the beads, refilled at each neighbour build
   // Per-step partial sums of the monitors, per chunk of kBeadChunk beads (thread-count independent).
   struct ChunkMonitor {

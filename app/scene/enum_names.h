@@ -50,9 +50,28 @@ struct EnumNames<Dimension> {
 
 template <>
 struct EnumNames<DampingMode> {
-  static constexpr std::array<EnumWord<DampingMode>, 3> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
+  static constexpr std::array<EnumWord<DampingMode>, 4> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
                                                                {DampingMode::PaperLiteral, "paper_literal"},
-                                                               {DampingMode::Tsuji, "tsuji"}}};
+                                                               {DampingMode::Tsuji, "tsuji"},
+                                                               {DampingMode::Liggghts, "liggghts"}}};
+};
+
+template <>
+struct EnumNames<TangentialLaw> {
+  static constexpr std::array<EnumWord<TangentialLaw>, 2> table{
+      {{TangentialLaw::HaffWerner, "haff_werner"}, {TangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<WallTangentialLaw> {
+  static constexpr std::array<EnumWord<WallTangentialLaw>, 2> table{
+      {{WallTangentialLaw::Kondic, "kondic"}, {WallTangentialLaw::Mindlin, "mindlin"}}};
+};
+
+template <>
+struct EnumNames<RollingLaw> {
+  static constexpr std::array<EnumWord<RollingLaw>, 3> table{
+      {{RollingLaw::None, "none"}, {RollingLaw::ConstantTorque, "cdt"}, {RollingLaw::Epsd2, "epsd2"}}};
 };
 
 template <>

@@ -233,6 +233,10 @@ void writeModel(std::string& out, Object& root, const Scene& s) {
   o.key("calibration_speed") += number(m.calibrationSpeed);
   o.key("clamp_attractive") += boolean(m.clampAttractive);
   o.key("gravity") += number(m.gravity);
+  o.key("tangential") += quoted(nameOf(m.tangential));
+  o.key("wall_tangential") += quoted(nameOf(m.wallTangential));
+  o.key("rolling") += quoted(nameOf(m.rolling));
+  o.key("rolling_friction") += number(m.rollingFriction);
   o.close();
 }
 

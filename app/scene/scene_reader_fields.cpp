@@ -48,7 +48,8 @@ void SceneBuilder::applySections(const MapReader& root) {
   if (root.has("drive")) applyDrive(root.sub("drive", {"direction", "frequency", "amplitude"}));
   if (root.has("model"))
     applyModel(root.sub("model", {"dimension", "damping", "kn_reading", "calibration_speed",
-                                  "clamp_attractive", "gravity"}));
+                                  "clamp_attractive", "gravity", "tangential", "wall_tangential", "rolling",
+                                  "rolling_friction"}));
   if (root.has("solver"))
     applySolver(root.sub("solver", {"integrator", "dt", "duration", "settle_time", "seed",
                                     "threads", "stiffness_cap", "allow_unresolved", "impact_speed",
@@ -247,6 +248,10 @@ void SceneBuilder::applyModel(const MapReader& mm) {
   m.quantity("calibration_speed", Quantity::Speed, md.calibrationSpeed, Range::positive());
   m.boolean("clamp_attractive", md.clampAttractive);
   m.quantity("gravity", Quantity::Acceleration, md.gravity, Range::nonNegative());
+  m.choice("tangential", md.tangential, wordTable<TangentialLaw>());
+  m.choice("wall_tangential", md.wallTangential, wordTable<WallTangentialLaw>());
+  m.choice("rolling", md.rolling, wordTable<RollingLaw>());
+  m.quantity("rolling_friction", Quantity::Dimensionless, md.rollingFriction, Range::nonNegative());
 }
 
 void SceneBuilder::applySolver(const MapReader& sm) {

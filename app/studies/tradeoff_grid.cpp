@@ -34,6 +34,7 @@ const char* dampingShort(DampingMode m) {
     case DampingMode::PaperLiteral: return "lit";
     case DampingMode::PaperCalibrated: return "cal";
     case DampingMode::Tsuji: return "tsuji";
+    case DampingMode::Liggghts: return "liggghts";
   }
   return "?";
 }

@@ -52,8 +52,15 @@ TEST(EnumNames, EveryTableIsCompleteAndMatchesTheReader) {
                               [](const Scene& s) { return s.drive.direction; });
   expectWords<Dimension>({Dimension::Slab, Dimension::Planar}, "model", "dimension",
                          [](const Scene& s) { return s.model.dimension; });
-  expectWords<DampingMode>({DampingMode::PaperLiteral, DampingMode::PaperCalibrated, DampingMode::Tsuji}, "model",
-                           "damping", [](const Scene& s) { return s.model.damping; });
+  expectWords<DampingMode>({DampingMode::PaperLiteral, DampingMode::PaperCalibrated, DampingMode::Tsuji,
+                            DampingMode::Liggghts},
+                           "model", "damping", [](const Scene& s) { return s.model.damping; });
+  expectWords<TangentialLaw>({TangentialLaw::HaffWerner, TangentialLaw::Mindlin}, "model", "tangential",
+                             [](const Scene& s) { return s.model.tangential; });
+  expectWords<WallTangentialLaw>({WallTangentialLaw::Kondic, WallTangentialLaw::Mindlin}, "model", "wall_tangential",
+                                 [](const Scene& s) { return s.model.wallTangential; });
+  expectWords<RollingLaw>({RollingLaw::None, RollingLaw::ConstantTorque, RollingLaw::Epsd2}, "model", "rolling",
+                          [](const Scene& s) { return s.model.rolling; });
   expectWords<KnReading>({KnReading::Hertz, KnReading::LiteralOcr}, "model", "kn_reading",
                          [](const Scene& s) { return s.model.knReading; });
   expectWords<Integrator>({Integrator::Gear5, Integrator::Verlet}, "solver", "integrator",

@@ -1,0 +1,154 @@
+#include "sim/contact_history.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace saw {
+namespace {
+
+bool keyLess(const PairSpring& a, const PairSpring& b) {
+  return std::tie(a.idLow, a.idHigh) < std::tie(b.idLow, b.idHigh);
+}
+
+}  // namespace
+
+void ContactHistory::keyedFromSlots(const Particles& p, const NeighbourList& nl, std::vector<PairSpring>& out) const {
+  // Every slot with a spring, oriented from the lower id (a spring seen from the other bead is reversed).
+  const int* owner = nl.slotOwners();
+  const int* nb = nl.neighbours();
+  for (std::size_t k = 0; k < nl.slots() && k < pairSpring[0].size(); ++k) {
+    const Real sx = pairSpring[0][k], sy = pairSpring[1][k], sz = pairSpring[2][k];
+    if (sx == 0 && sy == 0 && sz == 0) continue;
+    const int a = p.id[static_cast<std::size_t>(owner[k])], b = p.id[static_cast<std::size_t>(nb[k])];
+    if (a < b)
+      out.push_back({a, b, {sx, sy, sz}});
+    else
+      out.push_back({b, a, {-sx, -sy, -sz}});
+  }
+}
+
+void ContactHistory::detach(const Particles& p, const NeighbourList& nl) {
+  if (!pairs_ || !attached_) return;
+  keyed_.clear();
+  keyedFromSlots(p, nl, keyed_);
+  std::sort(keyed_.begin(), keyed_.end(), keyLess);
+  attached_ = false;
+}
+
+void ContactHistory::attach(const Particles& p, const NeighbourList& nl) {
+  if (!pairs_) return;
+  const std::size_t slots = nl.slots();
+  for (int c = 0; c < 3; ++c) {
+    pairSpring[c].assign(slots, 0);
+    pairNext[c].assign(slots, 0);
+  }
+  // Each slot looks up its id pair; a pair that is no longer a slot has separated (its spring is dropped).
+  const int* owner = nl.slotOwners();
+  const int* nb = nl.neighbours();
+  for (std::size_t k = 0; k < slots && !keyed_.empty(); ++k) {
+    const int a = p.id[static_cast<std::size_t>(owner[k])], b = p.id[static_cast<std::size_t>(nb[k])];
+    const PairSpring probe{std::min(a, b), std::max(a, b), {0, 0, 0}};
+    const auto it = std::lower_bound(keyed_.begin(), keyed_.end(), probe, keyLess);
+    if (it == keyed_.end() || it->idLow != probe.idLow || it->idHigh != probe.idHigh) continue;
+    const Real sign = a < b ? 1 : -1;
+    for (int c = 0; c < 3; ++c) pairSpring[c][k] = sign * it->spring[c];
+  }
+  keyed_.clear();
+  attached_ = true;
+}
+
+void ContactHistory::forgetBead(int id) {
+  std::erase_if(keyed_, [id](const PairSpring& s) { return s.idLow == id || s.idHigh == id; });
+}
+
+void ContactHistory::commit() {
+  if (pairs_)
+    for (int c = 0; c < 3; ++c) pairSpring[c].swap(pairNext[c]);
+  if (walls_) {
+    wallKey.swap(wallNextKey);
+    wallSpring.swap(wallNext);
+  }
+}
+
+void ContactHistory::onAdd() {
+  if (!walls_) return;
+  for (auto* k : {&wallKey, &wallNextKey}) k->insert(k->end(), kWallSprings, kNoWall);
+  for (auto* s : {&wallSpring, &wallNext}) s->insert(s->end(), 3 * kWallSprings, 0);
+}
+
+void ContactHistory::onRemove(std::size_t i, std::size_t last) {
+  if (!walls_) return;
+  // The last bead's entries move into i's place, as Particles::removeSwap moves the bead.
+  for (auto* k : {&wallKey, &wallNextKey}) {
+    std::copy_n(k->begin() + static_cast<long>(last * kWallSprings), kWallSprings,
+                k->begin() + static_cast<long>(i * kWallSprings));
+    k->resize(last * kWallSprings);
+  }
+  for (auto* s : {&wallSpring, &wallNext}) {
+    std::copy_n(s->begin() + static_cast<long>(3 * last * kWallSprings), 3 * kWallSprings,
+                s->begin() + static_cast<long>(3 * i * kWallSprings));
+    s->resize(3 * last * kWallSprings);
+  }
+}
+
+void ContactHistory::permute(const std::vector<int>& order) {
+  if (!walls_) return;
+  // Only the committed entries matter: the next ones are rewritten by the following force pass.
+  scratchKey_.resize(wallKey.size());
+  scratchSpring_.resize(wallSpring.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t from = static_cast<std::size_t>(order[k]);
+    std::copy_n(wallKey.begin() + static_cast<long>(from * kWallSprings), kWallSprings,
+                scratchKey_.begin() + static_cast<long>(k * kWallSprings));
+    std::copy_n(wallSpring.begin() + static_cast<long>(3 * from * kWallSprings), 3 * kWallSprings,
+                scratchSpring_.begin() + static_cast<long>(3 * k * kWallSprings));
+  }
+  std::copy(scratchKey_.begin(), scratchKey_.end(), wallKey.begin());
+  std::copy(scratchSpring_.begin(), scratchSpring_.end(), wallSpring.begin());
+}
+
+void ContactHistory::clearWallSprings() {
+  std::fill(wallKey.begin(), wallKey.end(), kNoWall);
+  std::fill(wallSpring.begin(), wallSpring.end(), 0);
+}
+
+ContactHistoryState ContactHistory::state(const Particles& p, const NeighbourList& nl) const {
+  ContactHistoryState s;
+  if (pairs_) {
+    if (attached_)
+      keyedFromSlots(p, nl, s.pairs);
+    else
+      s.pairs = keyed_;
+    std::sort(s.pairs.begin(), s.pairs.end(), keyLess);
+  }
+  if (walls_) {
+    for (std::size_t e = 0; e < wallKey.size(); ++e) {
+      if (wallKey[e] == kNoWall) continue;
+      s.walls.push_back({static_cast<int>(e / kWallSprings), wallKey[e],
+                         {wallSpring[3 * e], wallSpring[3 * e + 1], wallSpring[3 * e + 2]}});
+    }
+  }
+  return s;
+}
+
+void ContactHistory::restore(const ContactHistoryState& s, std::size_t beads) {
+  keyed_ = s.pairs;
+  std::sort(keyed_.begin(), keyed_.end(), keyLess);
+  attached_ = false;
+  if (!walls_) return;
+  wallKey.assign(beads * kWallSprings, kNoWall);
+  wallNextKey.assign(beads * kWallSprings, kNoWall);
+  wallSpring.assign(3 * beads * kWallSprings, 0);
+  wallNext.assign(3 * beads * kWallSprings, 0);
+  // Entries of one bead fill its block from the first, in their saved order.
+  std::vector<int> fill(beads, 0);
+  for (const WallSpring& w : s.walls) {
+    const std::size_t b = static_cast<std::size_t>(w.bead);
+    if (w.bead < 0 || b >= beads || fill[b] >= kWallSprings) continue;
+    const std::size_t e = b * kWallSprings + static_cast<std::size_t>(fill[b]++);
+    wallKey[e] = w.key;
+    for (int c = 0; c < 3; ++c) wallSpring[3 * e + static_cast<std::size_t>(c)] = w.spring[c];
+  }
+}
+
+}  // namespace saw

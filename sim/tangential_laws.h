@@ -1,0 +1,105 @@
+// Tangential contact laws, one unit each (docs/MODEL.md §1.6 and "Contact laws"). A law declares
+//   kHistory       Reals of memory it keeps per contact (sim/contact_history.h), 0 or 3;
+//   kNeedsRotation whether the bead spins are integrated and enter the contact-point slip;
+//   evaluate(in, params, gammaT, dt, spring) -> the tangential force on the first body,
+// and is picked once at scene load (sim/force_kernels.h), so a scene pays only for the law it uses. The
+// same units serve bead pairs (sim/pair_forces.cpp) and, for Mindlin, bead-wall contacts (sim/wall_forces.cpp).
+// They are written in components, so the pair pass's loop over contacts vectorizes.
+#pragma once
+
+#include <cmath>
+
+#include "sim/contact_law.h"
+#include "sim/contact_params.h"
+#include "sim/real.h"
+
+namespace saw {
+
+struct TangentialInput {
+  Real nx, ny, nz;   // unit normal, from the second body to the first
+  Real tx, ty, tz;   // tangential slip velocity of the contact point, first body relative to second [m/s]
+  Real vt2;          // tx^2 + ty^2 + tz^2 [m^2/s^2]
+  Real overlap;      // [m], > 0
+  Real normalForce;  // the normal law's force [N]
+};
+
+struct TangentialForce {
+  Real fx, fy, fz;   // on the first body [N]
+  Real dissipation;  // power removed [W]
+  Real elastic;      // energy stored in the spring [J]
+  bool active;       // false: no tangential force at all (the caller leaves the normal force untouched)
+};
+
+// A contact's spring: the tangential displacement of the first body relative to the second [m].
+struct Spring {
+  Real x = 0, y = 0, z = 0;
+};
+
+// No tangential force and no rotation (every friction coefficient and gamma_t zero).
+struct FrictionlessLaw {
+  static constexpr int kHistory = 0;
+  static constexpr bool kNeedsRotation = false;
+  static TangentialForce evaluate(const TangentialInput&, const ContactParams&, Real, Real, Spring&) {
+    return {0, 0, 0, 0, 0, false};
+  }
+};
+
+// Haff & Werner (paper eq. 2): viscous gamma_t v_t capped by mu_d |F_n|; memoryless.
+struct HaffWernerLaw {
+  static constexpr int kHistory = 0;
+  static constexpr bool kNeedsRotation = true;
+  static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real gammaT, Real, Spring&) {
+    const Real k = haffWernerFactor(in.vt2, in.normalForce, gammaT, cp.muDynamic);
+    const bool slips = in.vt2 > 0;
+    return {-k * in.tx, -k * in.ty, -k * in.tz, slips ? k * in.vt2 : Real(0), 0, slips};
+  }
+};
+
+// Hertz-Mindlin with a tangential spring (Mindlin 1949; Mindlin & Deresiewicz 1953, no-slip limit), as
+// LIGGGHTS' `tangential history`: k_t = 8 G* sqrt(R* delta), gamma_t = 2 sqrt(5/6) |beta| sqrt(k_t m*), the
+// spring rotated into the contact plane each step, and Coulomb's limit mu |F_n| on the spring force with the
+// spring rescaled to it while sliding (no damping then, as LIGGGHTS).
+struct MindlinLaw {
+  static constexpr int kHistory = 3;
+  static constexpr bool kNeedsRotation = true;
+  static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real, Real dt, Spring& s) {
+    // The slip of this step, then the spring rotated into the current contact plane: its normal part
+    // projected out and its length kept (LAMMPS granular; LIGGGHTS 3.x only projects, which differs at
+    // second order in the plane's rotation per step).
+    Real sx = s.x + in.tx * dt, sy = s.y + in.ty * dt, sz = s.z + in.tz * dt;
+    const Real length2 = sx * sx + sy * sy + sz * sz;
+    const Real sn = sx * in.nx + sy * in.ny + sz * in.nz;
+    sx -= sn * in.nx;
+    sy -= sn * in.ny;
+    sz -= sn * in.nz;
+    const Real projected2 = sx * sx + sy * sy + sz * sz;
+    const Real keep = projected2 > 0 ? std::sqrt(length2 / projected2) : Real(1);
+    sx *= keep;
+    sy *= keep;
+    sz *= keep;
+    // Spring force at the current stiffness; Coulomb's limit on it.
+    const Real root = std::sqrt(in.overlap);
+    const Real kt = cp.tangentialStiffness * root;
+    Real fx = -kt * sx, fy = -kt * sy, fz = -kt * sz;
+    const Real spring2 = fx * fx + fy * fy + fz * fz;
+    const Real cap = cp.muDynamic * std::abs(in.normalForce);
+    const bool slides = spring2 > cap * cap;
+    const Real ratio = slides ? cap / std::sqrt(spring2) : Real(1);
+    fx *= ratio;
+    fy *= ratio;
+    fz *= ratio;
+    sx *= ratio;
+    sy *= ratio;
+    sz *= ratio;
+    // Sticking: tangential damping on top (gamma_t = c_t delta^(1/4)).
+    const Real gt = cp.tangentialDampingCoef * std::sqrt(root);
+    fx = slides ? fx : fx - gt * in.tx;
+    fy = slides ? fy : fy - gt * in.ty;
+    fz = slides ? fz : fz - gt * in.tz;
+    const Real dissipation = slides ? -(fx * in.tx + fy * in.ty + fz * in.tz) : gt * in.vt2;
+    s = {sx, sy, sz};
+    return {fx, fy, fz, dissipation, 0.5 * kt * (sx * sx + sy * sy + sz * sz), true};
+  }
+};
+
+}  // namespace saw
