@@ -21,11 +21,6 @@ bool Boundaries::updateGates(const Container& c, Real time) {
   return true;
 }
 
-bool Boundaries::outsideCell(const Container& c, const ContainerGeometry& g, Real x, Real y, Real r) {
-  // baseHeight <= toothHeight: the cheap test first spares most beads on the teeth its fmod.
-  return x < 0 || x > g.length || y > g.height + r || (y < c.toothHeight - r && y < baseHeight(c, x) - r);
-}
-
 Crossing Boundaries::crossing(const ContainerGeometry& g, Real x, Real y) const {
   // A bead leaves through an open gate when its centre crosses the end wall's plane inside the opening
   // (it is then half out and moving out; the end wall no longer acts on it). A centre crossing the plane

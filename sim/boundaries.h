@@ -31,8 +31,12 @@ class Boundaries {
   bool leftOpen() const { return leftOpen_; }
   bool rightOpen() const { return rightOpen_; }
 
-  // The centre (x, y) of a bead of radius r is beyond an end wall, the top or the base.
-  static bool outsideCell(const Container& c, const ContainerGeometry& g, Real x, Real y, Real r);
+  // The centre (x, y) of a bead of radius r is beyond an end wall, the top or the base. Inline: the
+  // monitors ask it for every bead at every step.
+  static bool outsideCell(const Container& c, const ContainerGeometry& g, Real x, Real y, Real r) {
+    // baseHeight <= toothHeight: the cheap test first spares most beads on the teeth its fmod.
+    return x < 0 || x > g.length || y > g.height + r || (y < c.toothHeight - r && y < baseHeight(c, x) - r);
+  }
   // For a centre outside the cell: which way it went.
   Crossing crossing(const ContainerGeometry& g, Real x, Real y) const;
   // A bead of species sp left through side 0 (left) or 1 (right) at `time`; it waits for re-insertion.

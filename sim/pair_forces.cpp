@@ -18,8 +18,10 @@ using namespace force_detail;
 // scatter into the slots' records does not vectorize); ownerSums moves them on. The
 // operations and their order are those of the Vec3 expressions (d.squaredNorm(), vrel.dot(n), n.cross(ft),
 // ...), and branches are selects, so the results are bitwise those of one contact at a time.
+// Inlined by force, as the passes below: with several laws per file GCC otherwise stops inlining them into
+// the dispatched kernel, which costs ~15 % of the bench.
 template <bool kSlab, class Damping, class Tangential, class Rolling>
-void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
+[[gnu::always_inline]] inline void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
                  int e0, int e1) {
   constexpr bool kFriction = Tangential::kNeedsRotation;
   constexpr bool kSpring = Tangential::kHistory > 0;
@@ -133,7 +135,7 @@ void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, c
 // on the first bead enters its sum of n x F_t as -M / R_i and its partner's as +M / R_j (the torque of a
 // bead is -R times that sum).
 template <class Rolling>
-void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner,
+[[gnu::always_inline]] inline void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner,
                       const int* nb, int e0, int e1) {
   const ContactTable& table = *ctx.table;
   const ContactResults& in = sc.results;
@@ -170,7 +172,7 @@ void ownerSums(const Particles& p, const ForceContext& ctx, PairScratch& sc, con
 // touching flag, branch-free, (2) the touching slots compacted into a list, (3) the contact laws on that
 // list, (4) the owners' totals, which still add their contacts in slot order.
 template <bool kSlab, class Damping, class Tangential, class Rolling>
-void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
+[[gnu::always_inline]] inline void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
               BeadRange r) {
   const int k0 = nl.start(static_cast<std::size_t>(r.begin)), k1 = nl.start(static_cast<std::size_t>(r.end));
   const int* owner = nl.slotOwners();

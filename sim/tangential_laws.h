@@ -57,8 +57,8 @@ struct HaffWernerLaw {
 
 // Hertz-Mindlin with a tangential spring (Mindlin 1949; Mindlin & Deresiewicz 1953, no-slip limit), as
 // LIGGGHTS' `tangential history`: k_t = 8 G* sqrt(R* delta), gamma_t = 2 sqrt(5/6) |beta| sqrt(k_t m*), the
-// spring rotated into the contact plane each step, and Coulomb's limit mu |F_n| on the spring force with the
-// spring rescaled to it while sliding (no damping then, as LIGGGHTS).
+// spring rotated into the contact plane each step, and Coulomb's limit mu |F_n| on the tangential force with
+// the spring rescaled to it while sliding.
 struct MindlinLaw {
   static constexpr int kHistory = 3;
   static constexpr bool kNeedsRotation = true;
@@ -77,25 +77,28 @@ struct MindlinLaw {
     sx *= keep;
     sy *= keep;
     sz *= keep;
-    // Spring force at the current stiffness; Coulomb's limit on it.
+    // Spring plus damping (gamma_t = c_t delta^(1/4)) at the current stiffness, and Coulomb's limit on their
+    // sum; at the limit the spring carries the whole limited force, s = -F_t / k_t, as LIGGGHTS rescales it.
+    // (LIGGGHTS 3.x tests the spring part alone and adds the damping on top while sticking, so its force can
+    // exceed mu |F_n| by gamma_t |v_t|; LAMMPS' gran/hertz/history keeps the damping out of the rescaled
+    // spring, which reverses the force at the start of a fast sliding contact.)
     const Real root = std::sqrt(in.overlap);
     const Real kt = cp.tangentialStiffness * root;
-    Real fx = -kt * sx, fy = -kt * sy, fz = -kt * sz;
-    const Real spring2 = fx * fx + fy * fy + fz * fz;
+    const Real gt = cp.tangentialDampingCoef * std::sqrt(root);
+    Real fx = -kt * sx - gt * in.tx, fy = -kt * sy - gt * in.ty, fz = -kt * sz - gt * in.tz;
+    const Real force2 = fx * fx + fy * fy + fz * fz;
     const Real cap = cp.muDynamic * std::abs(in.normalForce);
-    const bool slides = spring2 > cap * cap;
-    const Real ratio = slides ? cap / std::sqrt(spring2) : Real(1);
+    const bool slides = force2 > cap * cap;
+    const Real ratio = slides ? cap / std::sqrt(force2) : Real(1);
     fx *= ratio;
     fy *= ratio;
     fz *= ratio;
-    sx *= ratio;
-    sy *= ratio;
-    sz *= ratio;
-    // Sticking: tangential damping on top (gamma_t = c_t delta^(1/4)).
-    const Real gt = cp.tangentialDampingCoef * std::sqrt(root);
-    fx = slides ? fx : fx - gt * in.tx;
-    fy = slides ? fy : fy - gt * in.ty;
-    fz = slides ? fz : fz - gt * in.tz;
+    const Real invKt = kt > 0 ? 1 / kt : Real(0);
+    sx = slides ? -fx * invKt : sx;
+    sy = slides ? -fy * invKt : sy;
+    sz = slides ? -fz * invKt : sz;
+    // Sticking, only the damping dissipates (the spring is conservative at a fixed overlap); sliding, the
+    // friction force's power.
     const Real dissipation = slides ? -(fx * in.tx + fy * in.ty + fz * in.tz) : gt * in.vt2;
     s = {sx, sy, sz};
     return {fx, fy, fz, dissipation, 0.5 * kt * (sx * sx + sy * sy + sz * sz), true};

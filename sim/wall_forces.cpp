@@ -125,7 +125,8 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
   // Wall normal contacts: faces and convex corners near the bead (x-bucketed), then the plates.
   WallContact walls[kMaxWallContacts];
   int nWalls = 0;
-  auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp, int key) {
+  // Inlined by force: with several laws per file GCC otherwise keeps this lambda a call (~5 % of the bench).
+  auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp, int key) __attribute__((always_inline)) {
     const Real approach = -vi.dot(n);
     const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
     f += nc.force * n;
