@@ -50,15 +50,10 @@ struct EnumNames<Dimension> {
 
 template <>
 struct EnumNames<DampingMode> {
-  static constexpr std::array<EnumWord<DampingMode>, 3> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
+  static constexpr std::array<EnumWord<DampingMode>, 4> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
                                                                {DampingMode::PaperLiteral, "paper_literal"},
-                                                               {DampingMode::Tsuji, "tsuji"}}};
-};
-
-template <>
-struct EnumNames<KnReading> {
-  static constexpr std::array<EnumWord<KnReading>, 2> table{
-      {{KnReading::Hertz, "hertz"}, {KnReading::LiteralOcr, "literal_ocr"}}};
+                                                               {DampingMode::Tsuji, "tsuji"},
+                                                               {DampingMode::Liggghts, "liggghts"}}};
 };
 
 template <>
@@ -75,9 +70,14 @@ struct EnumNames<WallTangentialLaw> {
 
 template <>
 struct EnumNames<RollingLaw> {
-  static constexpr std::array<EnumWord<RollingLaw>, 3> table{{{RollingLaw::None, "none"},
-                                                              {RollingLaw::ConstantTorque, "cdt"},
-                                                              {RollingLaw::Epsd2, "epsd2"}}};
+  static constexpr std::array<EnumWord<RollingLaw>, 3> table{
+      {{RollingLaw::None, "none"}, {RollingLaw::ConstantTorque, "cdt"}, {RollingLaw::Epsd2, "epsd2"}}};
+};
+
+template <>
+struct EnumNames<KnReading> {
+  static constexpr std::array<EnumWord<KnReading>, 2> table{
+      {{KnReading::Hertz, "hertz"}, {KnReading::LiteralOcr, "literal_ocr"}}};
 };
 
 template <>

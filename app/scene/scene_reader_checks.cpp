@@ -176,17 +176,12 @@ void checkTrajectory(const SceneBuilder& b) {
   }
 }
 
-// The solver's force loop (sim/pair_forces.cpp, sim/wall_forces.cpp) integrates the paper's laws only:
-// a scene asking for another is refused, never run with the paper's law in its place.
+// Every contact law the key table names is integrated by the force loop except epsd2 rolling: a scene
+// asking for it is refused, never run with another law in its place.
 void checkLawsAreIntegrated(const SceneBuilder& b) {
-  const Model& m = b.scene.model;
-  auto refuse = [&](const std::string& key, const std::string& expected, const char* found) {
-    auto [path, at] = b.blame({"model." + key});
-    b.fail(at, path, expected, std::string("'") + found + "'", "this build integrates only the paper's contact laws");
-  };
-  if (m.tangential != TangentialLaw::HaffWerner) refuse("tangential", "haff_werner", nameOf(m.tangential));
-  if (m.wallTangential != WallTangentialLaw::Kondic) refuse("wall_tangential", "kondic", nameOf(m.wallTangential));
-  if (m.rolling != RollingLaw::None) refuse("rolling", "none", nameOf(m.rolling));
+  if (b.scene.model.rolling != RollingLaw::Epsd2) return;
+  auto [path, at] = b.blame({"model.rolling"});
+  b.fail(at, path, "none or cdt", "'epsd2'", "this build does not integrate the epsd2 rolling law");
 }
 
 }  // namespace

@@ -143,18 +143,14 @@ TEST(SceneKeys, ContactLawKeysReadTheirMembers) {
             std::string::npos);
 }
 
-// The words of the other laws are known to the reader, but the force loop integrates only the paper's.
+// Every law word reads into its member, except epsd2 rolling, which the force loop does not integrate: it
+// is refused at its line, never run with another law.
 TEST(SceneKeys, ALawTheSolverDoesNotIntegrateIsRefused) {
-  for (const auto& [key, word, expected] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{{"tangential", "mindlin", "haff_werner"},
-                                                                      {"wall_tangential", "mindlin", "kondic"},
-                                                                      {"rolling", "cdt", "none"},
-                                                                      {"rolling", "epsd2", "none"}}) {
-    const std::string what = errorOf("name: t\nmodel:\n  " + key + ": " + word + "\n");
-    EXPECT_NE(what.find("t.yaml:3:"), std::string::npos) << what;
-    EXPECT_NE(what.find("model." + key + ": expected " + expected + ", found '" + word + "'"), std::string::npos)
-        << what;
-  }
+  const std::string what = errorOf("name: t\nmodel:\n  rolling: epsd2\n");
+  EXPECT_NE(what.find("t.yaml:3:"), std::string::npos) << what;
+  EXPECT_NE(what.find("model.rolling: expected none or cdt, found 'epsd2'"), std::string::npos) << what;
+  for (const char* law : {"tangential: mindlin", "wall_tangential: mindlin", "rolling: cdt", "damping: liggghts"})
+    EXPECT_EQ(errorOf(std::string("name: t\nmodel:\n  ") + law + "\n"), "no error") << law;
 }
 
 TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {
