@@ -78,5 +78,26 @@ TEST(Determinism, SeedMatters) {
   EXPECT_NE(World(a, InitialFill::RandomLattice).stateHash(), World(b, InitialFill::RandomLattice).stateHash());
 }
 
+// Hertz-Mindlin between beads with cdt rolling resistance: the pair springs are keyed by bead ids and
+// written per slot by the slot's owner, so 1, 2 and 3 threads give the same state hash; the state must
+// hold pair springs (the hash covers them).
+TEST(Determinism, MindlinThreadCountDoesNotChangeTheHash) {
+  const long steps = test::slowBuild() ? 1200 : 1500;
+  auto mindlinRun = [&](int threads) {
+    Scene s = latticeScene(threads, 320);
+    s.model.tangential = TangentialLaw::Mindlin;
+    s.model.rolling = RollingLaw::ConstantTorque;
+    s.model.rollingFriction = 0.05;
+    World w(s, InitialFill::RandomLattice);
+    w.advanceSteps(steps);
+    EXPECT_FALSE(w.aborted()) << w.abortReason();
+    EXPECT_GT(w.state().contacts.pairs.size(), 0u);
+    return w.stateHash();
+  };
+  const std::uint64_t one = mindlinRun(1);
+  EXPECT_EQ(one, mindlinRun(2));
+  EXPECT_EQ(one, mindlinRun(3));
+}
+
 }  // namespace
 }  // namespace saw

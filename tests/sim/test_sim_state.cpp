@@ -67,6 +67,22 @@ TEST_P(StateRoundTrip, SplitRunEqualsStraightRun) {
   EXPECT_EQ(whole, saveLoadContinue(s, 500, 2 * n - 500));
 }
 
+// Mindlin springs between beads and at the walls are part of the state: a save and load at a step where
+// many contacts hold one (and across the gate opening, which clears the wall springs) continues bit for bit.
+TEST(StateRoundTrip, MindlinSpringsAcrossTheSplit) {
+  Scene s = gatedScene(Integrator::Gear5, 2);
+  s.model.tangential = TangentialLaw::Mindlin;
+  s.model.wallTangential = WallTangentialLaw::Mindlin;
+  s.model.damping = DampingMode::Liggghts;
+  const long n = test::slowBuild() ? 500 : 700;
+  World whole(s, InitialFill::RandomLattice);
+  whole.advanceSteps(2 * n);
+  ASSERT_FALSE(whole.aborted()) << whole.abortReason();
+  const SimState st = whole.state();
+  EXPECT_GT(st.contacts.pairs.size() + st.contacts.walls.size(), 0u) << "the run must hold springs";
+  EXPECT_EQ(whole.stateHash(), saveLoadContinue(s, n - 50, n + 50));
+}
+
 INSTANTIATE_TEST_SUITE_P(IntegratorsAndThreads, StateRoundTrip,
                          ::testing::Combine(::testing::Values(Integrator::Verlet, Integrator::Gear5),
                                             ::testing::Values(1, 2)));
