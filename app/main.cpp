@@ -19,6 +19,7 @@
 #include "app/run/run_command.h"
 #include "app/scene/scene_error.h"
 #include "app/studies/sweep_command.h"
+#include "app/studies/sensitivity_command.h"
 #include "app/studies/tradeoff_command.h"
 #include "app/cli/usage_error.h"
 #include "render/io_error.h"
@@ -40,7 +41,7 @@ const Command kCommands[] = {
     {"tradeoff", saw::runTradeoffCommand}, {"bench", saw::runBenchCommand},
     {"bench-render", saw::runBenchRenderCommand}, {"render", saw::runRenderCommand},
     {"plot", saw::runPlotCommand},         {"panel", saw::runPanelCommand},
-    {"compare", saw::runCompareCommand},
+    {"compare", saw::runCompareCommand},   {"sensitivity", saw::runSensitivityCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1

@@ -48,7 +48,7 @@ const std::vector<CommandUsage> kCommands = {
      "  --set key.path=value   override one scene key in every run; repeatable\n"},
     {"figures",
      "sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
-     "    [--compose-only] [--docs-figures DIR]",
+     "    [--compose-only] [--docs-figures DIR] [--set key.path=value]...",
      "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ...\n"
      "  fig8.png, fig2b.mp4, fig2c.mp4, fig8.mp4 and the reproduction report.\n"
      "  --quick                a < 10 minute smoke version at the fast setting; its verdicts are not evidence\n"
@@ -60,7 +60,28 @@ const std::vector<CommandUsage> kCommands = {
      "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"
      "  --compose-only         run nothing; redraw the figures and the report from the run folders\n"
      "  --docs-figures DIR     also write compact copies (<= 1600 px wide) of the images there and link\n"
-     "                         them from the report (default docs/figures for the full REPRODUCTION.md)\n"},
+     "                         them from the report (default docs/figures for the full REPRODUCTION.md)\n"
+     "  --set key.path=value   override a key in every figure scene (repeatable; validated like the file, an\n"
+     "                         unknown key is refused); recorded in each sweep_scene.json and in the report\n"},
+    {"sensitivity",
+     "sawtooth sensitivity [PLAN.yaml] [--out DIR] [--jobs N] [--quick] [--resume] [--only PARAM,...]\n"
+     "    [--dry-run] [--report FILE] [--report-only] [--scenes DIR]",
+     "  How the paper's claims depend on what it leaves unstated: each parameter of PLAN.yaml (default\n"
+     "  scenes/sensitivity.yaml) changed one at a time around paper_common, then the plan's crossed pairs; each\n"
+     "  point is the figure runs its claims need, in DIR/<param>=<value>/, decided by the rules of\n"
+     "  REPRODUCTION.md. A point whose values the scene reader refuses is reported as not run, with the reason.\n"
+     "  --out DIR              study folder (default outputs/sensitivity, with --quick outputs/sensitivity-quick)\n"
+     "  --jobs N               runs at once (default: the number of cores)\n"
+     "  --quick                the plan's quick: setting (a smoke test of the machinery, not evidence)\n"
+     "  --resume               continue the study in DIR: finished runs are reused, interrupted ones resumed\n"
+     "                         (without it an existing study in DIR is refused)\n"
+     "  --only LIST            only these parameters, comma-separated (and the crosses of two of them)\n"
+     "  --dry-run              print every run (done or to run) and the CPU-hour estimate of `check`; runs\n"
+     "                         nothing (writes only DIR/scenes, the study's copy of the figure scenes)\n"
+     "  --report FILE          the report (default docs/SENSITIVITY.md, with --quick DIR/SENSITIVITY.md); its\n"
+     "                         plots go to the folder sensitivity/ next to it\n"
+     "  --report-only          run nothing; write the report from the runs that exist\n"
+     "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"},
     {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]",
      "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"
      "  stiffness cap) against a converged reference; writes DIR/tradeoff.csv, tradeoff.md, pareto.png and\n"

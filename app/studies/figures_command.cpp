@@ -30,10 +30,11 @@ std::string defaultScenesDir() {
 // The command line into args and ctx (quick, figures, jobs). Throws UsageError.
 void parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
   try {
-    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes", "--docs-figures"},
+    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes", "--docs-figures", "--set"},
                         {"--quick", "--compose-only"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
     ctx.quick = args.has("--quick");
+    ctx.sets = args.all("--set");
     ctx.figures = args.options.count("--only") ? parseFigureList(args.value("--only", "")) : figureNames();
     const std::string j = args.value("--jobs", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
     ctx.jobs = static_cast<int>(integerOption("--jobs", j, 1, 4096));
@@ -127,6 +128,19 @@ int writeDocsFigures(const FiguresContext& ctx, std::vector<FigureOutput>& figs)
   return problems;
 }
 
+// The report with the command line's --set overrides stated at the top of its settings section (each
+// sweep's frozen scene, sweep_scene.json, holds their resolved values).
+std::string withOverrides(std::string report, const std::vector<std::string>& sets) {
+  if (sets.empty()) return report;
+  std::string line = "Every figure scene ran with the overrides";
+  for (const std::string& s : sets) line += " `--set " + s + "`";
+  line += " (applied before each sweep's own settings).\n\n";
+  const std::string heading = "## Settings\n\n";
+  const std::size_t at = report.find(heading);
+  if (at == std::string::npos) return report + "\n" + line;
+  return report.insert(at + heading.size(), line);
+}
+
 }  // namespace
 
 int runFiguresCommand(const std::vector<std::string>& rawArgs) {
@@ -170,7 +184,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const FigureLinks links{linkPrefix(reportPath, ctx.docsFiguresDir.empty() ? ctx.outDir : ctx.docsFiguresDir),
                           linkPrefix(reportPath, ctx.outDir)};
-  writeFileAtomic(reportPath, reproductionReport(ctx, figs, claims, links, wall));
+  writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, wall), ctx.sets));
   std::fprintf(stderr, "figures: wrote %s (%zu claims) in %s total\n", reportPath.c_str(), claims.size(),
                formatDuration(wall).c_str());
   for (const Claim& c : claims) std::fprintf(stderr, "  %-13s %s\n", c.verdict.c_str(), c.claim.c_str());

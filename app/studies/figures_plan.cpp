@@ -47,7 +47,7 @@ void planFigures(FiguresContext& ctx) {
       if (ctx.sweeps.count(stem)) continue;
       FigureSweep s;
       s.stem = stem;
-      s.plan = planSweep(ctx.scenesDir + "/" + stem + ".yaml", ctx.outDir + "/runs/" + stem, {}, ctx.quick);
+      s.plan = planSweep(ctx.scenesDir + "/" + stem + ".yaml", ctx.outDir + "/runs/" + stem, ctx.sets, ctx.quick);
       ctx.sweeps[stem] = std::move(s);
     }
   }

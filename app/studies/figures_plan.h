@@ -31,6 +31,7 @@ struct FiguresContext {
   bool quick = false;
   int jobs = 2;
   std::vector<std::string> figures;
+  std::vector<std::string> sets;   // --set overrides applied to every figure scene (before each sweep's own)
   std::map<std::string, FigureSweep> sweeps;  // by scene stem
   double runWallSeconds = 0;       // wall time of the run phase (this invocation)
   double totalRunSeconds = 0;      // sum of the runs' own wall times (reused ones included)

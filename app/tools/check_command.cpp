@@ -15,6 +15,7 @@
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader.h"
 #include "app/scene/scene_warnings.h"
+#include "app/tools/step_timing.h"
 #include "app/cli/usage_error.h"
 #include "sim/sim_error.h"
 #include "sim/threading.h"
@@ -28,14 +29,8 @@ namespace {
 // the estimate assumed, so that a miss can be read.
 void printRunEstimate(const Scene& scene, World& world) {
   const int probe = 300;
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
-  const auto t0 = std::chrono::steady_clock::now();
-  world.advanceSteps(probe);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
-  const double sec = wall / probe;
+  const StepTiming timing = timeStepBurst(world, probe);
+  const double sec = timing.wallPerStep, wall = sec * probe, cpu = timing.cpuPerStep * probe;
   const double steps = (scene.solver.settleTime + scene.solver.duration) / scene.solver.dt;
   // Below kMinBeadsPerThreadedLoop beads the step runs on one thread whatever solver.threads says.
   const int threads =

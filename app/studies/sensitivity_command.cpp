@@ -1,0 +1,131 @@
+#include "app/studies/sensitivity_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/usage_error.h"
+#include "app/run/output_files.h"
+#include "app/studies/sensitivity_estimate.h"
+#include "app/studies/sensitivity_plan.h"
+#include "app/studies/sensitivity_points.h"
+#include "app/studies/sensitivity_report.h"
+#include "app/studies/sweep_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace saw {
+namespace {
+
+struct SensitivityOptions {
+  std::string planPath, outDir, reportPath, scenesDir;
+  std::vector<std::string> only;
+  int jobs = 1;
+  bool quick = false, resume = false, dryRun = false, reportOnly = false;
+};
+
+std::string sourceFile(const std::string& rel) {
+  if (fs::exists(rel)) return rel;
+  return std::string(SAWTOOTH_SOURCE_DIR) + "/" + rel;
+}
+
+SensitivityOptions parseOptions(const std::vector<std::string>& raw) {
+  SensitivityOptions o;
+  CliArgs a;
+  try {
+    a = parseCliArgs(raw, {"--out", "--jobs", "--only", "--report", "--scenes"},
+                     {"--quick", "--resume", "--dry-run", "--report-only"});
+    if (a.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + a.positional[1] + "'");
+    const std::string j = a.value("--jobs", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
+    o.jobs = static_cast<int>(integerOption("--jobs", j, 1, 4096));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  o.quick = a.has("--quick"), o.resume = a.has("--resume"), o.dryRun = a.has("--dry-run");
+  o.reportOnly = a.has("--report-only");
+  o.planPath = a.positional.empty() ? sourceFile("scenes/sensitivity.yaml") : a.positional[0];
+  o.outDir = a.value("--out", o.quick ? "outputs/sensitivity-quick" : "outputs/sensitivity");
+  o.reportPath = a.value("--report", o.quick ? o.outDir + "/SENSITIVITY.md" : std::string("docs/SENSITIVITY.md"));
+  o.scenesDir = a.value("--scenes", fs::path(sourceFile("scenes/paper_common.yaml")).parent_path().string());
+  o.only = splitCommaList(a.value("--only", ""));
+  return o;
+}
+
+void printDryRun(const StudyEstimate& e, const std::vector<SensitivityPoint>& points) {
+  for (const SensitivityPoint& p : points)
+    if (!p.notRun.empty()) std::printf("not run: %s: %s\n", p.folder.c_str(), p.notRun.c_str());
+  int toRun = 0;
+  for (const RunEstimate& r : e.runs) {
+    std::printf("%-8s %s  (%s, %.2g CPU-h)\n", r.done ? "done" : "run", r.dir.c_str(), r.point.c_str(),
+                r.cpuSeconds / 3600);
+    toRun += !r.done;
+  }
+  std::printf("%zu points, %zu runs (%d to run); estimated %.1f CPU-hours to run, %.1f for the whole study\n",
+              points.size(), e.runs.size(), toRun, e.cpuSecondsToRun / 3600, e.cpuSeconds / 3600);
+  std::printf("  from `sawtooth check`'s estimate (a timed burst of settling steps per figure scene):");
+  for (const auto& [stem, rate] : e.cpuPerParticleStep) std::printf(" %s %.3g us", stem.c_str(), rate * 1e6);
+  std::printf(" per particle-step; a packed, shaken bed costs more, a loaded machine takes longer in wall time\n");
+}
+
+// The report from whatever runs exist; returns the path written.
+void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points) {
+  std::vector<PointResult> results;
+  for (SensitivityPoint& p : points) results.push_back(evaluatePoint(p, plan));
+  const fs::path report = fs::absolute(o.reportPath);
+  const std::string plotDir = (report.parent_path() / "sensitivity").string();
+  fs::create_directories(report.parent_path());
+  writeFileAtomic(report.string(), sensitivityReport(plan, results, o.outDir, plotDir, "sensitivity/"));
+  std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int runSensitivityCommand(const std::vector<std::string>& raw) {
+  const SensitivityOptions o = parseOptions(raw);
+  const SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick);
+  std::vector<SensitivityPoint> points;
+  try {
+    points = expandSensitivityPoints(plan, o.only);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--only: ") + e.what());
+  }
+  const bool runs = !o.dryRun && !o.reportOnly;
+  if (runs && !o.resume && fs::exists(o.outDir + "/baseline"))
+    throw UsageError(o.outDir + " already holds a study: add --resume to continue it (finished runs are reused), "
+                     "or choose another --out");
+  const std::string scenes = writeStudyScenes(plan, o.scenesDir, o.outDir, true);
+  planSensitivityPoints(points, plan, scenes, o.outDir);
+  const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, false, runs);
+  const std::vector<ChildRun> crossed = sensitivityChildren(points, true, runs);
+  if (o.dryRun) {
+    printDryRun(estimateStudy(points), points);
+    return 0;
+  }
+  writeFileAtomic(o.outDir + "/plan.yaml", fileText(o.planPath));
+  for (const SensitivityPoint& p : points)
+    if (!p.notRun.empty()) std::fprintf(stderr, "sensitivity: not run: %s: %s\n", p.folder.c_str(), p.notRun.c_str());
+  RunnerResult r1, r2;
+  if (runs) {
+    std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then %zu crossed, %d at once, into %s\n",
+                 points.size(), oneAtATime.size(), crossed.size(), o.jobs, o.outDir.c_str());
+    r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)");
+    if (!r1.interrupted) r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)");
+    std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n", r1.completed + r2.completed,
+                 r1.reused + r2.reused, r1.failed + r2.failed, formatDuration(r1.wallSeconds + r2.wallSeconds).c_str());
+  }
+  writeReport(o, plan, points);
+  if (r1.interrupted || r2.interrupted) return 130;
+  return (r1.failed + r2.failed) ? 3 : 0;
+}
+
+}  // namespace saw

@@ -1,0 +1,73 @@
+// The plan of the sensitivity study (scenes/sensitivity.yaml): which of the paper's unstated choices are
+// varied, over which values and why; the setting every run uses; seeds, run lengths and averaging windows
+// per figure scene; which claims are evaluated (and so which figure runs each point needs); the pairs of
+// parameters crossed after the one-at-a-time pass. Read with yaml-cpp and validated before anything runs:
+// any problem is a SceneError naming the file, line, key, what was expected and what was found.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/scene/scene_error.h"
+
+namespace saw {
+
+// One value of a parameter: its label (table, folder name) and the scene overrides it applies. No
+// overrides: the paper_common baseline.
+struct SensitivityValue {
+  std::string label;
+  std::vector<std::string> sets;  // "key.path=value"
+  bool baseline() const { return sets.empty(); }
+};
+
+struct SensitivityParameter {
+  std::string name;               // "tangential"
+  std::string reason;             // one line: why this range is physically plausible
+  std::vector<SensitivityValue> values;
+  int line = 0;                   // of the parameter in the plan file
+};
+
+// Per figure scene (scenes/<stem>.yaml): what the study changes in its sweep block and run length.
+struct SensitivityScene {
+  int seeds = 0;                  // 0: the scene's own
+  std::string duration;           // solver.duration as written ("60 s"); empty: the scene's own
+  std::string averageFrom;        // sweep.average_from; empty: the scene's own
+  std::string varyYaml;           // replacement sweep.vary block (YAML text); empty: the scene's own
+};
+
+// The run settings: the ones of the plan, or of its quick: block with --quick.
+struct SensitivitySetting {
+  std::vector<std::string> sets;                 // applied to every run of every point, before its own
+  std::map<std::string, SensitivityScene> scenes;  // by scene stem
+};
+
+struct SensitivityPlan {
+  std::string path;
+  std::string settingNote;        // why this setting (one line, for the report)
+  SensitivitySetting setting;
+  std::vector<std::string> claims;                 // claim ids, in the plan's order
+  std::map<std::string, std::vector<std::string>> claimFigures;  // id -> fig2 ... fig8
+  std::vector<SensitivityParameter> parameters;
+  std::vector<std::pair<std::string, std::string>> crosses;
+};
+
+// The claims the study knows: id, the start of the claim's text in the reproduction report, the
+// figures its rule needs, the statistic shown in the tables (its label in the claim's measured text)
+// and its unit.
+struct SensitivityClaimInfo {
+  const char* id;
+  const char* claimPrefix;
+  const char* figure;        // the figure whose runs it needs (its scenes: figureScenes)
+  const char* statistic;     // what the table shows
+  const char* label;         // where it is in Claim::measured: the text just before "mean ± spread"
+  const char* unit;
+};
+const std::vector<SensitivityClaimInfo>& sensitivityClaims();
+const SensitivityClaimInfo* findSensitivityClaim(const std::string& id);
+
+// Read and validate. quick: use the file's quick: setting instead of its setting. Throws SceneError.
+SensitivityPlan readSensitivityPlan(const std::string& path, bool quick);
+SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick);
+
+}  // namespace saw

@@ -1,0 +1,147 @@
+#include "app/studies/sensitivity_points.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/run/output_files.h"
+#include "app/studies/sweep_plan.h"
+
+namespace fs = std::filesystem;
+
+namespace saw {
+namespace {
+
+const SensitivityParameter& parameterNamed(const SensitivityPlan& plan, const std::string& name) {
+  for (const SensitivityParameter& p : plan.parameters)
+    if (p.name == name) return p;
+  throw std::invalid_argument("unknown parameter '" + name + "'");
+}
+
+SensitivityPoint pointOf(const std::vector<std::pair<const SensitivityParameter*, const SensitivityValue*>>& at) {
+  SensitivityPoint pt;
+  for (const auto& [p, v] : at) {
+    pt.folder += (pt.folder.empty() ? "" : "+") + sweepFolderPart(p->name, v->label);
+    pt.coords.emplace_back(p->name, v->label);
+    pt.sets.insert(pt.sets.end(), v->sets.begin(), v->sets.end());
+  }
+  pt.crossed = at.size() > 1;
+  return pt;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// One figure scene with the plan's seeds, run length, averaging window and vary block, no --quick block
+// and no rendering (the claims read series.csv only).
+std::string studySceneText(const fs::path& source, const SensitivityScene* sc, const std::string& planPath) {
+  YAML::Node n = YAML::LoadFile(source.string());
+  YAML::Node sw = n["sweep"];
+  if (!sw || !sw.IsMap()) sw = n["sweep"] = YAML::Node(YAML::NodeType::Map);
+  sw.remove("quick");
+  sw["render"] = false;
+  if (sc && sc->seeds > 0) sw["seeds"] = sc->seeds;
+  if (sc && !sc->averageFrom.empty()) sw["average_from"] = sc->averageFrom;
+  if (sc && !sc->varyYaml.empty()) sw["vary"] = YAML::Load(sc->varyYaml);
+  if (sc && !sc->duration.empty()) n["solver"]["duration"] = sc->duration;
+  YAML::Emitter e;
+  e << n;
+  return "# Written by `sawtooth sensitivity` from " + source.filename().string() + " and the setting of " + planPath +
+         "; rewritten on every invocation.\n" + e.c_str() + "\n";
+}
+
+}  // namespace
+
+std::vector<SensitivityPoint> expandSensitivityPoints(const SensitivityPlan& plan, const std::vector<std::string>& only) {
+  for (const std::string& n : only) (void)parameterNamed(plan, n);
+  const auto kept = [&](const std::string& n) { return only.empty() || std::count(only.begin(), only.end(), n) > 0; };
+  std::vector<SensitivityPoint> points(1);
+  points[0].folder = "baseline";
+  for (const SensitivityParameter& p : plan.parameters) {
+    if (!kept(p.name)) continue;
+    for (const SensitivityValue& v : p.values)
+      if (!v.baseline()) points.push_back(pointOf({{&p, &v}}));
+  }
+  for (const auto& [a, b] : plan.crosses) {
+    if (!kept(a) || !kept(b)) continue;
+    const SensitivityParameter &pa = parameterNamed(plan, a), &pb = parameterNamed(plan, b);
+    for (const SensitivityValue& va : pa.values)
+      for (const SensitivityValue& vb : pb.values)
+        if (!va.baseline() && !vb.baseline()) points.push_back(pointOf({{&pa, &va}, {&pb, &vb}}));
+  }
+  return points;
+}
+
+std::vector<std::string> studyFigures(const SensitivityPlan& plan) {
+  std::set<std::string> figs;
+  for (const auto& [id, list] : plan.claimFigures) figs.insert(list.begin(), list.end());
+  std::vector<std::string> ordered;
+  for (const std::string& f : figureNames())
+    if (figs.count(f)) ordered.push_back(f);
+  return ordered;
+}
+
+std::string writeStudyScenes(const SensitivityPlan& plan, const std::string& scenesDir, const std::string& outDir,
+                             bool write) {
+  const std::string dir = outDir + "/scenes";
+  if (!write) return dir;
+  std::set<std::string> stems;
+  for (const std::string& f : studyFigures(plan))
+    for (const std::string& s : figureScenes(f)) stems.insert(s);
+  fs::create_directories(dir);
+  for (const fs::directory_entry& e : fs::directory_iterator(scenesDir)) {
+    if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
+    const std::string stem = e.path().stem().string();
+    if (!stems.count(stem)) {
+      writeFileAtomic(dir + "/" + e.path().filename().string(), readText(e.path()));
+      continue;
+    }
+    const auto it = plan.setting.scenes.find(stem);
+    writeFileAtomic(dir + "/" + stem + ".yaml",
+                    studySceneText(e.path(), it == plan.setting.scenes.end() ? nullptr : &it->second, plan.path));
+  }
+  return dir;
+}
+
+void planSensitivityPoints(std::vector<SensitivityPoint>& points, const SensitivityPlan& plan,
+                           const std::string& studyScenes, const std::string& outDir) {
+  for (SensitivityPoint& pt : points) {
+    FiguresContext& ctx = pt.ctx;
+    ctx.outDir = outDir + "/" + pt.folder;
+    ctx.scenesDir = studyScenes;
+    ctx.figures = studyFigures(plan);
+    ctx.sets = plan.setting.sets;
+    ctx.sets.insert(ctx.sets.end(), pt.sets.begin(), pt.sets.end());
+    try {
+      planFigures(ctx);
+    } catch (const std::runtime_error& e) {
+      if (pt.coords.empty()) throw;  // the baseline itself: the plan's setting is wrong
+      pt.notRun = e.what();
+      ctx.sweeps.clear();
+    }
+  }
+}
+
+std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write) {
+  std::vector<ChildRun> all;
+  for (SensitivityPoint& pt : points) {
+    if (pt.crossed != crossed || !pt.notRun.empty()) continue;
+    for (auto& [stem, s] : pt.ctx.sweeps) {
+      if (write) writeFrozenScene(s.plan);
+      all.insert(all.end(), s.plan.children.begin(), s.plan.children.end());
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const ChildRun& a, const ChildRun& b) { return a.cost > b.cost; });
+  return all;
+}
+
+}  // namespace saw

@@ -1,0 +1,289 @@
+#include "app/studies/sensitivity_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "app/studies/sweep_plan.h"
+#include "render/plots.h"
+
+namespace fs = std::filesystem;
+
+namespace saw {
+namespace {
+
+std::string num(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+std::string statText(const PointClaim& c) {
+  if (!c.stat.ok) return "–";
+  return num(c.stat.value) + " ± " + num(c.stat.se);
+}
+
+// The table's two first columns for a point.
+std::pair<std::string, std::string> pointColumns(const SensitivityPoint& p) {
+  if (p.coords.empty()) return {"(baseline)", "paper_common"};
+  std::string a, b;
+  for (const auto& [name, label] : p.coords) {
+    a += (a.empty() ? "" : " × ") + name;
+    b += (b.empty() ? "" : ", ") + label;
+  }
+  return {a, b};
+}
+
+std::string pointName(const SensitivityPoint& p) {
+  if (p.coords.empty()) return "the baseline (paper_common)";
+  std::string s;
+  for (const auto& [name, label] : p.coords) s += (s.empty() ? "" : " and ") + name + " = " + label;
+  return s;
+}
+
+const PointResult* baselineOf(const std::vector<PointResult>& results) {
+  for (const PointResult& r : results)
+    if (r.point->coords.empty()) return &r;
+  return nullptr;
+}
+
+// The one-at-a-time points of a parameter, with the baseline at its own value: (label, result).
+std::vector<std::pair<std::string, const PointResult*>> parameterLine(const SensitivityParameter& p,
+                                                                      const std::vector<PointResult>& results) {
+  std::vector<std::pair<std::string, const PointResult*>> line;
+  for (const SensitivityValue& v : p.values) {
+    const PointResult* at = nullptr;
+    for (const PointResult& r : results) {
+      const auto& c = r.point->coords;
+      if (v.baseline() ? c.empty() : (c.size() == 1 && c[0].first == p.name && c[0].second == v.label)) at = &r;
+    }
+    if (at) line.emplace_back(v.label, at);
+  }
+  return line;
+}
+
+// The parameter whose one-at-a-time values move the claim's statistic furthest from the baseline's, in
+// units of the combined standard error (the raw change where that is zero).
+const SensitivityParameter* mostInfluential(const SensitivityPlan& plan, const std::string& id,
+                                            const std::vector<PointResult>& results) {
+  const PointResult* base = baselineOf(results);
+  if (!base || !base->claims.count(id) || !base->claims.at(id).stat.ok) return nullptr;
+  const ClaimStatistic b = base->claims.at(id).stat;
+  const SensitivityParameter* best = nullptr;
+  double bestEffect = -1;
+  for (const SensitivityParameter& p : plan.parameters)
+    for (const auto& [label, r] : parameterLine(p, results)) {
+      const auto it = r->claims.find(id);
+      if (it == r->claims.end() || !it->second.stat.ok) continue;
+      const double se = std::hypot(b.se, it->second.stat.se), d = std::fabs(it->second.stat.value - b.value);
+      const double effect = se > 0 ? d / se : d;
+      if (std::isfinite(effect) && effect > bestEffect) bestEffect = effect, best = &p;
+    }
+  return best;
+}
+
+// The claim's statistic against one parameter (its labels as numbers, else their positions); "" on success.
+std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParameter& p,
+                      const std::vector<PointResult>& results, const std::string& path, std::string& xNote) {
+  const auto line = parameterLine(p, results);
+  bool numeric = true;
+  for (const auto& [label, r] : line) {
+    char* end = nullptr;
+    std::strtod(label.c_str(), &end);
+    numeric = numeric && end != label.c_str();
+  }
+  std::vector<SweepPoint> pts;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const auto it = line[i].second->claims.find(info.id);
+    if (it == line[i].second->claims.end() || !it->second.stat.ok || !std::isfinite(it->second.stat.value)) continue;
+    const double x = numeric ? std::strtod(line[i].first.c_str(), nullptr) : static_cast<double>(i);
+    pts.push_back({x, it->second.stat.value, std::isfinite(it->second.stat.se) ? it->second.stat.se : 0});
+  }
+  xNote = numeric ? p.name : p.name + " (position in the table's order)";
+  if (pts.size() < 2) return "fewer than two points of " + p.name + " measured";
+  try {
+    plotSweep(pts, xNote, std::string(info.statistic) + " [" + info.unit + "] ± SE", info.statistic, path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void writeClaimTable(std::ostringstream& o, const SensitivityClaimInfo& info, const std::vector<PointResult>& results) {
+  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | verdict | note |\n"
+    << "|---|---|---|---|---|\n";
+  for (const PointResult& r : results) {
+    const auto [a, b] = pointColumns(*r.point);
+    const auto it = r.claims.find(info.id);
+    const PointClaim c = it == r.claims.end() ? PointClaim{"missing", "", {}} : it->second;
+    const bool decided = c.verdict == "agrees" || c.verdict == "disagrees";
+    o << "| " << a << " | " << b << " | " << statText(c) << " | " << (decided ? "**" + c.verdict + "**" : c.verdict)
+      << " | " << c.note << " |\n";
+  }
+}
+
+std::vector<std::string> pointsWith(const std::vector<PointResult>& results, const std::string& id, const std::string& verdict) {
+  std::vector<std::string> out;
+  for (const PointResult& r : results)
+    if (r.claims.count(id) && r.claims.at(id).verdict == verdict) out.push_back(pointName(*r.point));
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  if (v.empty()) return "none";
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : "; ") + x;
+  return s;
+}
+
+// The plain statement, from the tables: where each claim holds, and where all of them hold together.
+void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  o << "## Where each claim holds\n\nComputed from the tables below (points whose runs are all finished).\n\n";
+  const PointResult* base = baselineOf(results);
+  for (const std::string& id : plan.claims) {
+    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
+    const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
+    o << "- **" << id << "** (baseline: " << atBase << "). Agrees at: " << joined(pointsWith(results, id, "agrees"))
+      << ". Disagrees at: " << joined(pointsWith(results, id, "disagrees")) << ".";
+    if (atBase == "disagrees") {
+      const auto fix = pointsWith(results, id, "agrees");
+      o << (fix.empty() ? " No setting of the study makes it hold, so the paper's result is not explained by these choices."
+                        : " If the paper's runs satisfied it, they differed from paper_common as at one of the agreeing points.");
+    }
+    (void)info;
+    o << "\n";
+  }
+  std::vector<std::string> all;
+  for (const PointResult& r : results) {
+    bool every = !plan.claims.empty();
+    for (const std::string& id : plan.claims) every = every && r.claims.count(id) && r.claims.at(id).verdict == "agrees";
+    if (every) all.push_back(pointName(*r.point));
+  }
+  o << "\nEvery claim agrees at: " << joined(all) << ".\n\n";
+}
+
+void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
+  o << "## Setting\n\n" << (plan.settingNote.empty() ? "" : plan.settingNote + "\n\n") << "Every run:";
+  for (const std::string& s : plan.setting.sets) o << " `" << s << "`";
+  o << ".\n\n| scene | seeds | duration | average from |\n|---|---|---|---|\n";
+  for (const auto& [stem, s] : plan.setting.scenes)
+    o << "| `" << stem << "` | " << (s.seeds ? std::to_string(s.seeds) : "scene's") << " | "
+      << (s.duration.empty() ? "scene's" : s.duration) << " | " << (s.averageFrom.empty() ? "scene's" : s.averageFrom)
+      << " |\n";
+  o << "\n## Parameters\n\n| parameter | values | why this range |\n|---|---|---|\n";
+  for (const SensitivityParameter& p : plan.parameters) {
+    std::string vs;
+    for (const SensitivityValue& v : p.values) vs += (vs.empty() ? "" : ", ") + (v.baseline() ? "**" + v.label + "**" : v.label);
+    o << "| " << p.name << " | " << vs << " | " << p.reason << " |\n";
+  }
+  o << "\nBold: the paper_common value (the baseline point).";
+  if (!plan.crosses.empty()) {
+    o << " Crossed after the one-at-a-time pass:";
+    for (const auto& [a, b] : plan.crosses) o << " " << a << " × " << b << ";";
+  }
+  o << "\n\n";
+}
+
+void writeMissing(std::ostringstream& o, const std::vector<PointResult>& results) {
+  o << "## Missing points\n\n";
+  int missing = 0;
+  for (const PointResult& r : results) {
+    if (!r.point->notRun.empty()) o << "- " << r.point->folder << ": not run: " << r.point->notRun << "\n", ++missing;
+    else if (r.runsDone < r.runsTotal)
+      o << "- " << r.point->folder << ": " << r.runsDone << " of " << r.runsTotal << " runs finished\n", ++missing;
+  }
+  if (!missing) o << "None: every planned point has all its runs.\n";
+  o << "\n";
+}
+
+}  // namespace
+
+ClaimStatistic parseClaimStatistic(const std::string& measured, const std::string& label) {
+  ClaimStatistic s;
+  const std::size_t at = measured.find(label);
+  if (at == std::string::npos) return s;
+  const char* p = measured.c_str() + at + label.size();
+  char* end = nullptr;
+  s.value = std::strtod(p, &end);
+  if (end == p) return s;
+  s.ok = true;
+  s.se = std::nan("");
+  const std::string rest(end);
+  const std::string pmSign = " ± ";
+  if (rest.compare(0, pmSign.size(), pmSign) != 0) return s;
+  const char* q = end + pmSign.size();
+  const double spread = std::strtod(q, &end);
+  if (end == q) return s;
+  const std::string tail(end);
+  if (tail.rfind(" (SE)", 0) == 0) s.se = spread;
+  else if (tail.rfind(" (std, n = ", 0) == 0) s.se = spread / std::sqrt(std::max(1.0, std::atof(end + 11)));
+  return s;
+}
+
+PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) {
+  PointResult r;
+  r.point = &point;
+  if (!point.notRun.empty()) {
+    for (const std::string& id : plan.claims) r.claims[id] = {"not run", point.notRun, {}};
+    return r;
+  }
+  std::map<std::string, std::pair<int, int>> doneByStem;
+  for (auto& [stem, s] : point.ctx.sweeps) {
+    s.rows = writeAggregate(s.plan);
+    for (const RunSummary& row : s.rows) doneByStem[stem].first += row.status == "completed";
+    doneByStem[stem].second = static_cast<int>(s.rows.size());
+    r.runsDone += doneByStem[stem].first, r.runsTotal += doneByStem[stem].second;
+  }
+  const std::vector<Claim> claims = evaluateClaims(point.ctx);
+  for (const std::string& id : plan.claims) {
+    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
+    int done = 0, total = 0;
+    for (const std::string& stem : figureScenes(info.figure)) done += doneByStem[stem].first, total += doneByStem[stem].second;
+    if (done < total) {
+      r.claims[id] = {"missing", std::to_string(done) + " of " + std::to_string(total) + " runs", {}};
+      continue;
+    }
+    for (const Claim& c : claims)
+      if (c.claim.rfind(info.claimPrefix, 0) == 0) {
+        r.claims[id] = {c.verdict, "", parseClaimStatistic(c.measured, info.label)};
+        r.rules[id] = c.rule;
+      }
+  }
+  return r;
+}
+
+std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& results,
+                              const std::string& outDir, const std::string& plotDir, const std::string& plotLink) {
+  std::ostringstream o;
+  o << "# Sensitivity of the paper's claims to what it leaves unstated\n\nGenerated by `sawtooth sensitivity` "
+       "from the runs in `" << outDir << "` (plan `" << plan.path << "`); do not edit by hand. Each point is the "
+       "figure runs the claims need, at paper_common with one choice changed (or two, crossed); verdicts follow the "
+       "rules of REPRODUCTION.md, applied to that point's runs.\n\n";
+  writeHolds(o, plan, results);
+  writeSetting(o, plan);
+  fs::create_directories(plotDir);
+  for (const std::string& id : plan.claims) {
+    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
+    std::string rule;
+    for (const PointResult& r : results)
+      if (r.rules.count(id)) rule = r.rules.at(id);
+    o << "## Claim " << id << "\n\n" << (rule.empty() ? "" : "Rule: " + rule + "\n\n");
+    writeClaimTable(o, info, results);
+    if (const SensitivityParameter* p = mostInfluential(plan, id, results)) {
+      std::string xNote;
+      const std::string why = plotClaim(info, *p, results, plotDir + "/" + id + ".png", xNote);
+      if (why.empty()) o << "\n![" << id << " against " << p->name << "](" << plotLink << id << ".png)\n\n"
+                         << "The statistic against " << xNote << ", the parameter that moves it most.\n\n";
+      else o << "\nNo plot against " << p->name << ": " << why << ".\n\n";
+    } else {
+      o << "\nNo plot: the baseline's statistic is not measured yet.\n\n";
+    }
+  }
+  writeMissing(o, results);
+  return o.str();
+}
+
+}  // namespace saw

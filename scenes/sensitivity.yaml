@@ -1,0 +1,138 @@
+# The sensitivity study (`sawtooth sensitivity`): how each claim of REPRODUCTION.md depends on the choices
+# the paper leaves unstated. Every point is the figure runs the claims need, at scenes/paper_common.yaml
+# with one parameter changed (then the crossed pairs), decided by REPRODUCTION.md's rules. The report is
+# docs/SENSITIVITY.md.
+name: sensitivity
+
+setting_note: >-
+  The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
+  README.md's comparison with the recommended setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
+  verdicts and the same numbers within the spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
+  allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Verdicts that change at a point
+  are to be confirmed there at the recommended setting (`sawtooth figures --set` with that point's keys).
+
+# Applied to every run of every point, before the point's own values.
+setting:
+  set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa"]
+  scenes:
+    # Saturation needs runs that saturate: at 15 Hz t90 is ~9 s (REPRODUCTION.md), so 60 s runs judged
+    # over their second half.
+    fig2_horizontal: {seeds: 3, duration: 60 s, average_from: 30 s}
+    fig2_vertical: {seeds: 3, duration: 60 s, average_from: 30 s}
+    fig5_kappa: {seeds: 3, duration: 8 s, average_from: 4 s}
+    fig7_plate_friction: {seeds: 3, duration: 6 s, average_from: 3 s}
+    fig8_continuous: {seeds: 3, duration: 50 s, average_from: 35 s}
+
+# --quick: a smoke test of the whole machinery in minutes; its verdicts are not evidence.
+quick:
+  set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=0.5 s", "solver.settle_time=0.1 s",
+        "gates.left.open_time=0.3 s", "gates.right.open_time=0.3 s"]
+  scenes:
+    fig2_horizontal: {seeds: 2, average_from: 0.25 s}
+    fig2_vertical: {seeds: 2, average_from: 0.25 s}
+    fig5_kappa: {seeds: 2, average_from: 0.25 s, vary: {container.asymmetry: [0, 0.5]}}
+    fig7_plate_friction:
+      seeds: 2
+      average_from: 0.25 s
+      vary: {plate_friction: {keys: ["species[*].plate_friction.static", "species[*].plate_friction.dynamic"], values: [0, 1.0]}}
+    fig8_continuous: {seeds: 2, average_from: 0.3 s}
+
+# Each claim and the figures whose runs its rule reads.
+claims:
+  saturation: [fig3, fig4]                # disagrees at paper_common: t90 ~ 9 s, not "seconds"
+  kappa_trend: [fig5, fig6]               # disagrees: <q>_t falls with kappa up to 0.4
+  plate_friction: [fig7]                  # disagrees: q falls by a third from mu = 0 to 1
+  dx_sign: [fig3]                         # agrees at paper_common
+  horizontal_above_vertical: [fig4]       # agrees
+  symmetric_teeth: [fig5, fig6]           # agrees
+  steady_state: [fig8]                    # agrees
+
+# One value of each parameter is paper_common's (no set:, or the baseline: value); it is the shared
+# baseline point and is run once.
+parameters:
+  tangential:
+    reason: >-
+      Haff-Werner gamma_t = 2 g/s (paper) is far below the Coulomb limit for a 6 mm bead sliding at 0.5 m/s
+      (1 mN against mu m g ~ 3 mN), 20 g/s reaches it and 200 g/s is Coulomb-limited in nearly every contact;
+      Hertz-Mindlin is the elastic law the paper could equally have meant
+    values:
+      - {value: 2 g/s}
+      - {value: 20 g/s, set: ["friction.tangential_damping=20 g/s"]}
+      - {value: 200 g/s, set: ["friction.tangential_damping=200 g/s"]}
+      - {value: mindlin, set: ["model.tangential=mindlin", "model.wall_tangential=mindlin"]}
+  wall_friction:
+    reason: >-
+      Table 2 is empty: bead-PMMA friction on the sawtooth base and end walls spans ~0.1 (clean, polished)
+      to ~0.6 (worn, dusty) for steel and polymer spheres; paper_common uses 0.3-0.5
+    keys: [species.steel.wall_friction.static, species.steel.wall_friction.dynamic,
+           species.plastic.wall_friction.static, species.plastic.wall_friction.dynamic]
+    baseline: paper_common
+    values: [0.1, paper_common, 0.6]
+  plate_friction:
+    reason: >-
+      The front/back plates' friction is unstated for Figs. 2-6 and 8 (Fig. 7 varies it): the same PMMA
+      range, 0.1 to 0.6, around paper_common's 0.3-0.5
+    keys: [species.steel.plate_friction.static, species.steel.plate_friction.dynamic,
+           species.plastic.plate_friction.static, species.plastic.plate_friction.dynamic]
+    baseline: paper_common
+    values: [0.1, paper_common, 0.6]
+  rolling:
+    reason: >-
+      The paper has no rolling resistance, but beads rolling on the plates of a cell only slightly wider than d
+      meet some; rolling friction 0.01-0.05 (in units of R) spans steel to soft polymer spheres, in the two
+      usual models (constant torque, elastic-plastic spring-dashpot)
+    values:
+      - {value: none}
+      - {value: cdt 0.01, set: ["model.rolling=cdt", "model.rolling_friction=0.01"]}
+      - {value: epsd2 0.01, set: ["model.rolling=epsd2", "model.rolling_friction=0.01"]}
+      - {value: epsd2 0.05, set: ["model.rolling=epsd2", "model.rolling_friction=0.05"]}
+  bead_count:
+    reason: >-
+      "Roughly equal numbers" without a total: 400 beads fill the cell to about the upper gate edge, 600 to
+      about 3 d above it (paper_common: 500, 1-2 d above)
+    values:
+      - {value: "400", set: ["species.steel.count=200", "species.plastic.count=200"]}
+      - {value: "500"}
+      - {value: "600", set: ["species.steel.count=300", "species.plastic.count=300"]}
+  gap:
+    reason: >-
+      "Slightly larger than d": from 1.05 d (beads touch both plates often) to 1.3 d (room to tilt past each
+      other, still a monolayer); paper_common 1.1 d
+    keys: [container.gap]
+    baseline: 6.6 mm
+    values: [6.3 mm, 6.6 mm, 7.8 mm]
+  cell_height:
+    reason: >-
+      Unstated: a lower lid caps the beads thrown up at 15 Hz, a higher one changes nothing if the bed never
+      reaches it; 15 cm to 30 cm around paper_common's 20 cm
+    keys: [container.height]
+    baseline: 20 cm
+    values: [15 cm, 20 cm, 30 cm]
+  restitution_mixing:
+    reason: >-
+      Table 1 gives e per species only; the steel-plastic e is unstated: geometric mean (paper_common), the
+      arithmetic mean, or the smaller of the two
+    keys: [friction.restitution_mixing]
+    baseline: geometric
+    values: [geometric, arithmetic, min]
+  bead_friction:
+    reason: >-
+      Table 2 is empty for bead-bead friction too: 0.1 (polished steel) to 0.6 (rough polymer) around
+      paper_common's 0.3-0.4
+    values:
+      - {value: "0.1", set: ["friction.pair.steel-steel=0.1", "friction.pair.plastic-plastic=0.1", "friction.pair.steel-plastic=0.1"]}
+      - {value: paper_common}
+      - {value: "0.6", set: ["friction.pair.steel-steel=0.6", "friction.pair.plastic-plastic=0.6", "friction.pair.steel-plastic=0.6"]}
+  calibration_speed:
+    reason: >-
+      The speed at which Table 1's restitution holds is unstated; impacts in the shaken bed range from
+      ~0.2 m/s (bed) to ~1.7 m/s (thrown beads); paper_common calibrates at 0.5 m/s
+    keys: [model.calibration_speed]
+    baseline: 0.5 m/s
+    values: [0.2 m/s, 0.5 m/s, 1.5 m/s]
+
+# Crossed after the one-at-a-time pass: the choices expected to matter most for the disagreeing claims
+# (sliding dissipation between beads and on the plates). Revise from the one-at-a-time tables.
+cross:
+  - [tangential, plate_friction]
+  - [tangential, wall_friction]

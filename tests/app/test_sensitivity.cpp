@@ -1,0 +1,188 @@
+// The sensitivity study: plan-file validation (file, key and line in every message), the expansion into
+// points, the statistic read from a claim's measured text, and, through the binary, --dry-run's list, a
+// tiny study that writes its report, resumes without rerunning and reports a refused value as not run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "app/studies/sensitivity_plan.h"
+#include "app/studies/sensitivity_points.h"
+#include "app/studies/sensitivity_report.h"
+
+namespace fs = std::filesystem;
+
+namespace saw {
+namespace {
+
+const char* kMinimalPlan =
+    "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+    "claims: {plate_friction: [fig7]}\n"
+    "parameters:\n"
+    "  gap: {reason: r, keys: [container.gap], baseline: 6.6 mm, values: [6.6 mm, 7.2 mm]}\n";
+
+// The SceneError of a plan text, or a failure when it is accepted.
+SceneError planError(const std::string& text) {
+  try {
+    readSensitivityPlanFromString(text, "plan.yaml", false);
+  } catch (const SceneError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return SceneError("", 0, 0, "", "", "");
+}
+
+TEST(SensitivityPlan, ErrorsNameFileKeyAndLine) {
+  SceneError e = planError(std::string(kMinimalPlan) + "crosss: []\n");
+  EXPECT_EQ(e.file, "plan.yaml");
+  EXPECT_EQ(e.line, 5);
+  EXPECT_EQ(e.keyPath, "crosss");
+  e = planError("setting: {}\nclaims: {plate_friction: [fig7]}\nparameters:\n  gap: {keys: [container.gap], baseline: 1, values: [1, 2]}\n");
+  EXPECT_EQ(e.keyPath, "parameters.gap.reason");
+  EXPECT_EQ(e.line, 4);
+  e = planError("setting: {}\nclaims: {plate_friction: [fig7]}\nparameters:\n  gap:\n    reason: r\n    values: [1, 2]\n");
+  EXPECT_EQ(e.keyPath, "parameters.gap.values[0]");  // plain values need keys:
+  EXPECT_EQ(e.line, 6);
+  e = planError("setting: {}\nclaims: {saturation: [fig7]}\nparameters: {}\n");
+  EXPECT_EQ(e.keyPath, "claims.saturation");  // saturation reads the Fig. 2-4 runs
+  EXPECT_NE(std::string(e.what()).find("fig2_horizontal"), std::string::npos) << e.what();
+  e = planError("setting: {}\nclaims: {plate_friction: [fig7]}\nparameters:\n"
+                "  law: {reason: r, values: [{value: a}, {value: b}]}\n");
+  EXPECT_EQ(e.keyPath, "parameters.law.values");  // two baselines
+  e = planError(std::string(kMinimalPlan) + "cross: [[gap, tangential]]\n");
+  EXPECT_EQ(e.keyPath, "cross[0]");
+  EXPECT_EQ(e.line, 5);
+  e = planError("setting: {scenes: {fig9: {seeds: 3}}}\nclaims: {plate_friction: [fig7]}\nparameters: {}\n");
+  EXPECT_EQ(e.keyPath, "setting.scenes.fig9");
+  EXPECT_EQ(e.line, 1);
+}
+
+TEST(SensitivityPlan, ShippedPlanReadsAndExpands) {
+  for (bool quick : {false, true}) {
+    const SensitivityPlan p = readSensitivityPlan(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/sensitivity.yaml", quick);
+    EXPECT_EQ(p.claims.size(), sensitivityClaims().size());
+    ASSERT_GE(p.parameters.size(), 8u);
+    for (const SensitivityParameter& q : p.parameters) EXPECT_FALSE(q.reason.empty()) << q.name;
+    for (const auto& [stem, s] : p.setting.scenes) EXPECT_GE(s.seeds, quick ? 2 : 3) << stem;
+  }
+}
+
+TEST(SensitivityPoints, BaselineThenOneAtATimeThenCrosses) {
+  const SensitivityPlan p = readSensitivityPlanFromString(
+      std::string(kMinimalPlan) + "  law: {reason: r, values: [{value: a}, {value: b, set: [x=1]}, {value: c, set: [x=2]}]}\n"
+                                  "cross: [[gap, law]]\n",
+      "plan.yaml", false);
+  const std::vector<SensitivityPoint> pts = expandSensitivityPoints(p, {});
+  std::vector<std::string> folders;
+  for (const SensitivityPoint& s : pts) folders.push_back(s.folder);
+  EXPECT_EQ(folders, (std::vector<std::string>{"baseline", "gap=7.2_mm", "law=b", "law=c", "gap=7.2_mm+law=b",
+                                               "gap=7.2_mm+law=c"}));
+  EXPECT_EQ(pts[4].sets, (std::vector<std::string>{"container.gap=7.2 mm", "x=1"}));
+  EXPECT_TRUE(pts[4].crossed);
+  EXPECT_EQ(expandSensitivityPoints(p, {"law"}).size(), 3u);  // the cross needs both
+  EXPECT_THROW(expandSensitivityPoints(p, {"gapp"}), std::invalid_argument);
+}
+
+TEST(SensitivityReport, ReadsTheStatisticOfAClaim) {
+  const std::string m = "horizontal: growth 73.3 ± 3.7 (std, n = 3) percentage points, t90 = 8.79 ± 0.31 (std, n = 3) s.";
+  const ClaimStatistic t = parseClaimStatistic(m, "t90 =");
+  ASSERT_TRUE(t.ok);
+  EXPECT_DOUBLE_EQ(t.value, 8.79);
+  EXPECT_NEAR(t.se, 0.31 / std::sqrt(3.0), 1e-12);
+  const ClaimStatistic d = parseClaimStatistic("μ = 0: 1; Δ over the range = -16.0 ± 2.8 (SE), mean", "Δ over the range =");
+  ASSERT_TRUE(d.ok);
+  EXPECT_DOUBLE_EQ(d.value, -16.0);
+  EXPECT_DOUBLE_EQ(d.se, 2.8);
+  EXPECT_FALSE(parseClaimStatistic(m, "slope").ok);
+  EXPECT_FALSE(parseClaimStatistic("exit rate n/a", "exit rate").ok);
+}
+
+// --- through the binary -----------------------------------------------------------------------------
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sawtooth_sensitivity_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A plan of two points (and one refused), each the Fig. 7 runs of 20 beads in a 2-tooth cell for a few
+// milliseconds: seconds in all.
+fs::path writeTinyPlan(const fs::path& d) {
+  const bool sanitizer = std::getenv("SAWTOOTH_SANITIZER_BUILD") != nullptr;
+  const std::string duration = sanitizer ? "0.004 s" : "0.02 s";
+  std::ofstream(d / "plan.yaml")
+      << "setting:\n  set: [\"solver.dt=1e-5 s\", \"solver.stiffness_cap=2e7 Pa\", \"container.teeth=2\", "
+         "\"container.height=8 cm\", \"species.steel.count=10\", \"species.plastic.count=10\", "
+         "\"solver.settle_time=0.005 s\", \"solver.duration=" << duration << "\"]\n"
+         "  scenes:\n    fig7_plate_friction:\n      seeds: 2\n      average_from: 0 s\n"
+         "      vary: {plate_friction: {keys: [\"species[*].plate_friction.static\", "
+         "\"species[*].plate_friction.dynamic\"], values: [0, 1.0]}}\n"
+         "claims: {plate_friction: [fig7]}\n"
+         "parameters:\n"
+         "  gap: {reason: r, keys: [container.gap], baseline: 6.6 mm, values: [6.6 mm, 7.2 mm]}\n"
+         "  law: {reason: r, values: [{value: paper}, {value: bogus, set: [\"model.tangential=no_such_law\"]}]}\n";
+  return d / "plan.yaml";
+}
+
+int sawtooth(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(SAWTOOTH_BINARY) + " sensitivity " + args + " > '" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string common(const fs::path& d) {
+  return "'" + (d / "plan.yaml").string() + "' --out '" + (d / "study").string() + "' --report '" +
+         (d / "SENSITIVITY.md").string() + "' --scenes '" + SAWTOOTH_SOURCE_DIR + "/scenes' --jobs 2";
+}
+
+TEST(SensitivityStudy, DryRunListsEveryRunAndRunsNothing) {
+  const fs::path d = tempDir("dry");
+  writeTinyPlan(d);
+  ASSERT_EQ(sawtooth(common(d) + " --dry-run", d / "out.txt"), 0) << readAll(d / "out.txt");
+  const std::string out = readAll(d / "out.txt");
+  // baseline and gap=7.2 mm: 2 plate-friction values x 2 seeds each; law=bogus is not run.
+  for (const char* run : {"baseline/runs/fig7_plate_friction/plate_friction=0_seed1",
+                          "baseline/runs/fig7_plate_friction/plate_friction=1.0_seed2",
+                          "gap=7.2_mm/runs/fig7_plate_friction/plate_friction=1.0_seed1"})
+    EXPECT_NE(out.find(run), std::string::npos) << run << "\n" << out;
+  EXPECT_NE(out.find("3 points, 8 runs (8 to run)"), std::string::npos) << out;
+  EXPECT_NE(out.find("CPU-hours"), std::string::npos) << out;
+  EXPECT_NE(out.find("not run: law=bogus"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "study/baseline"));
+}
+
+TEST(SensitivityStudy, TinyStudyWritesReportResumesAndReportsRefusedValues) {
+  const fs::path d = tempDir("tiny");
+  writeTinyPlan(d);
+  ASSERT_EQ(sawtooth(common(d), d / "first.txt"), 0) << readAll(d / "first.txt");
+  const std::string report = readAll(d / "SENSITIVITY.md");
+  EXPECT_NE(report.find("## Claim plate_friction"), std::string::npos) << report;
+  EXPECT_NE(report.find("| gap | 7.2 mm |"), std::string::npos) << report;
+  EXPECT_NE(report.find("law=bogus: not run: "), std::string::npos) << report;
+  EXPECT_NE(report.find("model.tangential"), std::string::npos) << report;  // the reader's reason
+  EXPECT_NE(report.find("Agrees at:"), std::string::npos) << report;
+  const fs::path runJson = d / "study/baseline/runs/fig7_plate_friction/plate_friction=0_seed1/run.json";
+  ASSERT_TRUE(fs::exists(runJson));
+  const auto written = fs::last_write_time(runJson);
+  // An existing study is refused without --resume, and resumed with it, reusing every finished run.
+  EXPECT_EQ(sawtooth(common(d), d / "again.txt"), 2) << readAll(d / "again.txt");
+  ASSERT_EQ(sawtooth(common(d) + " --resume", d / "resume.txt"), 0) << readAll(d / "resume.txt");
+  EXPECT_EQ(fs::last_write_time(runJson), written);
+  EXPECT_NE(readAll(d / "resume.txt").find("0 completed"), std::string::npos) << readAll(d / "resume.txt");
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace saw
