@@ -70,14 +70,24 @@ void printDryRun(const StudyEstimate& e, const std::vector<SensitivityPoint>& po
   std::printf(" per particle-step; a packed, shaken bed costs more, a loaded machine takes longer in wall time\n");
 }
 
-// The report from whatever runs exist; returns the path written.
+// The study folder as the report names it: relative to the working directory, or its last two
+// components when it lies elsewhere (a report in the repository names no path outside it).
+std::string displayedOutDir(const std::string& outDir) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(fs::absolute(outDir), fs::current_path(), ec);
+  if (!ec && !rel.empty() && rel.begin()->string() != "..") return rel.generic_string();
+  const fs::path abs = fs::absolute(outDir).lexically_normal();
+  return (abs.parent_path().filename() / abs.filename()).generic_string();
+}
+
+// The report from whatever runs exist.
 void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points) {
   std::vector<PointResult> results;
   for (SensitivityPoint& p : points) results.push_back(evaluatePoint(p, plan));
   const fs::path report = fs::absolute(o.reportPath);
   const std::string plotDir = (report.parent_path() / "sensitivity").string();
   fs::create_directories(report.parent_path());
-  writeFileAtomic(report.string(), sensitivityReport(plan, results, o.outDir, plotDir, "sensitivity/"));
+  writeFileAtomic(report.string(), sensitivityReport(plan, results, displayedOutDir(o.outDir), plotDir, "sensitivity/"));
   std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
 }
 

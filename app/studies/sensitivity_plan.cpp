@@ -137,6 +137,7 @@ SensitivityValue readValue(const PlanReader& r, const YAML::Node& v, const std::
   SensitivityValue out;
   if (v.IsMap()) {
     r.keysOf(v, key, {"value", "set"});
+    if (!v["value"]) r.fail(v, key + ".value", "the value's label", "nothing");
     out.label = r.scalar(v["value"], key + ".value", "the value's label");
     if (v["set"]) out.sets = r.overrides(v["set"], key + ".set");
     return out;
@@ -154,6 +155,7 @@ SensitivityParameter readParameter(const PlanReader& r, const std::string& name,
   SensitivityParameter p;
   p.name = name;
   p.line = n.Mark().line + 1;
+  if (!n["reason"]) r.fail(n, key + ".reason", "a one-line physical reason for the range", "nothing");
   p.reason = r.scalar(n["reason"], key + ".reason", "a one-line physical reason for the range");
   std::vector<std::string> keys;
   if (n["keys"]) {

@@ -132,15 +132,19 @@ void planSensitivityPoints(std::vector<SensitivityPoint>& points, const Sensitiv
 }
 
 std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write) {
+  // Point after point, so that a study stopped part-way leaves whole points (the baseline first) for the
+  // report; longest first within a point, so that the job slots finish it together.
   std::vector<ChildRun> all;
   for (SensitivityPoint& pt : points) {
     if (pt.crossed != crossed || !pt.notRun.empty()) continue;
+    const std::size_t from = all.size();
     for (auto& [stem, s] : pt.ctx.sweeps) {
       if (write) writeFrozenScene(s.plan);
       all.insert(all.end(), s.plan.children.begin(), s.plan.children.end());
     }
+    std::stable_sort(all.begin() + static_cast<long>(from), all.end(),
+                     [](const ChildRun& a, const ChildRun& b) { return a.cost > b.cost; });
   }
-  std::stable_sort(all.begin(), all.end(), [](const ChildRun& a, const ChildRun& b) { return a.cost > b.cost; });
   return all;
 }
 

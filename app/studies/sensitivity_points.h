@@ -42,7 +42,8 @@ void planSensitivityPoints(std::vector<SensitivityPoint>& points, const Sensitiv
                            const std::string& studyScenes, const std::string& outDir);
 
 // The child runs of the planned points, the one-at-a-time ones (crossed = false) or the crossed ones,
-// longest first; writes each sweep's frozen scene when write is set.
+// point by point in the plan's order, longest first within a point; writes each sweep's frozen scene
+// when write is set.
 std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write);
 
 }  // namespace saw

@@ -7,6 +7,7 @@
 #include "app/studies/figures_compose.h"
 #include "app/studies/figures_plan.h"
 #include "app/studies/figures_report.h"
+#include "app/scene/scene_error.h"
 
 namespace saw {
 namespace {
@@ -46,6 +47,21 @@ TEST(Figures, MeanOverRunsGivesMeanAndStdPerSampledRow) {
   EXPECT_NEAR(m.values[2][0], std::sqrt(2.0), 1e-12);
   EXPECT_DOUBLE_EQ(m.values[1][1], 30);  // NaN ignored
   EXPECT_DOUBLE_EQ(m.values[2][1], 0);
+}
+
+TEST(Figures, SetOverridesReachEveryFrozenSceneAndUnknownKeysAreRefused) {
+  FiguresContext ctx;
+  ctx.scenesDir = std::string(SAWTOOTH_SOURCE_DIR) + "/scenes";
+  ctx.outDir = "unused";  // planning writes nothing
+  ctx.figures = {"fig7", "fig8"};
+  ctx.sets = {"container.gap=7.2 mm"};
+  planFigures(ctx);
+  ASSERT_EQ(ctx.sweeps.size(), 2u);
+  for (const auto& [stem, s] : ctx.sweeps) EXPECT_NE(s.plan.frozenText.find("\"gap\": 0.0072"), std::string::npos) << stem;
+  FiguresContext bad = ctx;
+  bad.sweeps.clear();
+  bad.sets = {"container.gapp=7.2 mm"};
+  EXPECT_THROW(planFigures(bad), SceneError);
 }
 
 }  // namespace
