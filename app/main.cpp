@@ -23,6 +23,7 @@
 #include "app/run/run_command.h"
 #include "app/scene/scene_error.h"
 #include "app/studies/sweep_command.h"
+#include "app/studies/sensitivity_command.h"
 #include "app/studies/tradeoff_command.h"
 #include "app/cli/usage_error.h"
 #include "render/io_error.h"
@@ -47,6 +48,7 @@ const Command kCommands[] = {
     {"compare", saw::runCompareCommand},   {"keys", saw::runKeysCommand},
     {"export", saw::runExportCommand},     {"import", saw::runImportCommand},
     {"regress", saw::runRegressCommand},
+    {"sensitivity", saw::runSensitivityCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
