@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-
 #include <sstream>
+#include <tuple>
 
 #include "sim/drive.h"
 #include "sim/hash.h"
@@ -148,16 +148,13 @@ SimState World::state() const {
   s.nextId = nextId_;
   s.speedLimit = speedLimit_;
   s.counts = boundaries_.counts;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) s.exitTimes[a][b] = boundaries_.exitTimes[a][b];
+  std::copy(&boundaries_.exitTimes[0][0], &boundaries_.exitTimes[0][0] + 4, &s.exitTimes[0][0]);
   s.diagnostics = diag_;
   s.intervalMaxOverlap = intervalMaxOverlap_;
   s.intervalMinSteps = intervalMinSteps_;
   s.energyStarted = ledger_.started;
-  s.energy0 = ledger_.energy0;
-  s.work = ledger_.work;
-  s.dissipated = ledger_.dissipated;
-  s.injected = ledger_.injected;
+  std::tie(s.energy0, s.work, s.dissipated, s.injected) =
+      std::tie(ledger_.energy0, ledger_.work, ledger_.dissipated, ledger_.injected);
   s.contacts = history_.state(p_, neighbours_);
   return s;
 }
@@ -182,16 +179,13 @@ void World::restore(const SimState& s) {
   nextId_ = s.nextId;
   speedLimit_ = s.speedLimit;
   boundaries_.counts = s.counts;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) boundaries_.exitTimes[a][b] = s.exitTimes[a][b];
+  std::copy(&s.exitTimes[0][0], &s.exitTimes[0][0] + 4, &boundaries_.exitTimes[0][0]);
   diag_ = s.diagnostics;
   intervalMaxOverlap_ = s.intervalMaxOverlap;
   intervalMinSteps_ = s.intervalMinSteps;
   ledger_.started = s.energyStarted;
-  ledger_.energy0 = s.energy0;
-  ledger_.work = s.work;
-  ledger_.dissipated = s.dissipated;
-  ledger_.injected = s.injected;
+  std::tie(ledger_.energy0, ledger_.work, ledger_.dissipated, ledger_.injected) =
+      std::tie(s.energy0, s.work, s.dissipated, s.injected);
 }
 
 void World::fillRandomLattice() {
