@@ -16,7 +16,7 @@ namespace {
 // every: all enumerators of E, listed by hand, so that an enumerator missing from its table fails here.
 template <class E>
 void expectWords(const std::vector<E>& every, const std::string& section, const std::string& key,
-                 const std::function<E(const Scene&)>& field) {
+                 const std::function<E(const Scene&)>& field, const std::set<E>& refusedByTheFinalCheck = {}) {
   SCOPED_TRACE(section + "." + key);
   EXPECT_EQ(EnumNames<E>::table.size(), every.size());
   std::set<std::string> words;
@@ -26,6 +26,7 @@ void expectWords(const std::vector<E>& every, const std::string& section, const 
     EXPECT_TRUE(words.insert(w).second) << "word '" << w << "' twice";
     ASSERT_TRUE(parse<E>(w).has_value()) << w;
     EXPECT_EQ(*parse<E>(w), e) << w;
+    if (refusedByTheFinalCheck.count(e)) continue;
     // The reader takes the word, and the resolved scene writes it back.
     const Scene s = readSceneFromString("name: t\n" + section + ":\n  " + key + ": " + w + "\n", "t.yaml");
     EXPECT_EQ(field(s), e) << w;
@@ -59,8 +60,9 @@ TEST(EnumNames, EveryTableIsCompleteAndMatchesTheReader) {
                              [](const Scene& s) { return s.model.tangential; });
   expectWords<WallTangentialLaw>({WallTangentialLaw::Kondic, WallTangentialLaw::Mindlin}, "model", "wall_tangential",
                                  [](const Scene& s) { return s.model.wallTangential; });
+  // epsd2 is read (parse) but refused by the final check (test_scene_keys.cpp), so no scene holds it.
   expectWords<RollingLaw>({RollingLaw::None, RollingLaw::ConstantTorque, RollingLaw::Epsd2}, "model", "rolling",
-                          [](const Scene& s) { return s.model.rolling; });
+                          [](const Scene& s) { return s.model.rolling; }, {RollingLaw::Epsd2});
   expectWords<KnReading>({KnReading::Hertz, KnReading::LiteralOcr}, "model", "kn_reading",
                          [](const Scene& s) { return s.model.knReading; });
   expectWords<Integrator>({Integrator::Gear5, Integrator::Verlet}, "solver", "integrator",
@@ -121,7 +123,7 @@ TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
   EXPECT_EQ(wordList({"a"}), "a");
   EXPECT_EQ(wordList({"a", "b"}), "a or b");
   EXPECT_EQ(wordList({"a", "b", "c"}), "a, b or c");
-  EXPECT_EQ(wordList(wordsOf<DampingMode>()), "paper_calibrated, paper_literal or tsuji");
+  EXPECT_EQ(wordList(wordsOf<DampingMode>()), "paper_calibrated, paper_literal, tsuji or liggghts");
 }
 
 }  // namespace

@@ -138,7 +138,7 @@ TEST(SceneErrors, WrongTypes) {
   expectMessage("name: t\ncontainer:\n  teeth: 2.5\n", {"t.yaml:3:", "container.teeth:", "an integer", "'2.5'"});
   expectMessage("name: t\nsolver:\n  dt:\n", {"t.yaml:3:3: solver.dt:", "a time", "found nothing"});
   expectMessage("name: t\nmodel:\n  damping: paper_calibrate\n",
-                {"t.yaml:3:", "model.damping:", "one of paper_calibrated, paper_literal or tsuji",
+                {"t.yaml:3:", "model.damping:", "one of paper_calibrated, paper_literal, tsuji or liggghts",
                  "did you mean 'paper_calibrated'?"});
   expectMessage("name: t\nsolver:\n  dt: 15 Hz\n",
                 {"t.yaml:3:", "solver.dt:", "expected a time", "found '15 Hz'", "'Hz' is a frequency"});
