@@ -120,4 +120,13 @@ void checkYamlSize(const std::string& text, const std::string& displayName) {
   parser.HandleNextDocument(counter);
 }
 
+YAML::Node loadYamlDocument(const std::string& text, const std::string& displayName) {
+  try {
+    checkYamlSize(text, displayName);
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", "a syntax error", e.msg);
+  }
+}
+
 }  // namespace saw

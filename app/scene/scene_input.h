@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 namespace saw {
 
 inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;  // 4 MiB
@@ -26,5 +28,10 @@ std::string readSceneFile(const std::string& path, std::string& out);
 // or the document more than kMaxYamlNodes nodes. A syntax error is left to the caller's YAML::Load
 // (YAML::ParserException propagates).
 void checkYamlSize(const std::string& text, const std::string& displayName);
+
+// checkYamlSize, then the document: every YAML file the program reads (scenes, sweep blocks, suites,
+// study plans) goes through here, so each has the same limits and the same syntax-error message (SceneError
+// naming displayName, line and column).
+YAML::Node loadYamlDocument(const std::string& text, const std::string& displayName);
 
 }  // namespace saw

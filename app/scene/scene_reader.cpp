@@ -111,14 +111,7 @@ class Loader {
 
   void loadText(const std::string& text, const std::string& display, bool top) {
     b_.layer = {display, false};
-    YAML::Node root;
-    try {
-      checkYamlSize(text, display);
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw SceneError(display, e.mark.line + 1, e.mark.column + 1, "", "valid YAML",
-                       "a syntax error", e.msg);
-    }
+    YAML::Node root = loadYamlDocument(text, display);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file overlays nothing
     MapReader m(b_, root, "", rootKeys());
     if (top && !m.has("name"))

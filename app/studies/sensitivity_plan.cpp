@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/scene/scene_input.h"
 #include "app/studies/figures_plan.h"
 
 namespace saw {
@@ -225,12 +226,7 @@ SensitivityPlan readSensitivityPlan(const std::string& path, bool quick) {
 
 SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick) {
   const PlanReader r{displayName};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", e.msg);
-  }
+  YAML::Node root = loadYamlDocument(text, displayName);
   r.keysOf(root, "", {"name", "setting_note", "setting", "quick", "claims", "parameters", "cross"});
   SensitivityPlan p;
   p.path = displayName;

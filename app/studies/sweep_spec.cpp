@@ -179,13 +179,7 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
   SweepSpec spec;
   spec.scenePath = displayName;
   spec.sceneText = blankSweepBlock(text);
-  YAML::Node root;
-  try {
-    checkYamlSize(text, displayName);
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", "a syntax error", e.msg);
-  }
+  YAML::Node root = loadYamlDocument(text, displayName);
   std::vector<std::string> sets;
   if (root.IsMap() && root["sweep"]) {
     spec.hasSweepBlock = true;

@@ -238,13 +238,7 @@ RegressSuite readRegressSuite(const std::string& path) {
 
 RegressSuite readRegressSuiteFromString(const std::string& text, const std::string& displayName) {
   const Ctx c{displayName};
-  YAML::Node root;
-  try {
-    checkYamlSize(text, displayName);
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(displayName, e.mark.line + 1, e.mark.column + 1, "", "valid YAML", "a syntax error", e.msg);
-  }
+  YAML::Node root = loadYamlDocument(text, displayName);
   if (!root.IsMap()) c.fail(root, "", "a map (name, set, snapshots, tolerances, cases)", nodeText(root));
   RegressSuite suite;
   suite.path = displayName;

@@ -82,7 +82,9 @@ TEST(Determinism, SeedMatters) {
 // written per slot by the slot's owner, so 1, 2 and 3 threads give the same state hash; the state must
 // hold pair springs (the hash covers them).
 TEST(Determinism, MindlinThreadCountDoesNotChangeTheHash) {
-  const long steps = test::slowBuild() ? 1200 : 1500;
+  // 1500 steps in every build: the lattice's beads first touch after ~1300 steps, so a shorter run holds
+  // no spring and its hash would not test them.
+  const long steps = 1500;
   auto mindlinRun = [&](int threads) {
     Scene s = latticeScene(threads, 320);
     s.model.tangential = TangentialLaw::Mindlin;

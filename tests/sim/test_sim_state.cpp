@@ -74,7 +74,9 @@ TEST(StateRoundTrip, MindlinSpringsAcrossTheSplit) {
   s.model.tangential = TangentialLaw::Mindlin;
   s.model.wallTangential = WallTangentialLaw::Mindlin;
   s.model.damping = DampingMode::Liggghts;
-  const long n = test::slowBuild() ? 500 : 700;
+  // 700 steps in every build: the beads of the lattice first touch after ~600 steps, and a shorter run
+  // (as the other round trips take under the sanitizers) would hold no spring to carry across.
+  const long n = 700;
   World whole(s, InitialFill::RandomLattice);
   whole.advanceSteps(2 * n);
   ASSERT_FALSE(whole.aborted()) << whole.abortReason();
