@@ -110,7 +110,9 @@ void readClaims(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
     }
     if (!it->second.IsSequence() || it->second.size() == 0) r.fail(it->second, key, "a list of figures (fig2 ... fig8)", r.found(it->second));
     std::vector<std::string> figs;
-    for (const YAML::Node& f : it->second) {
+    // A copy: it->second lives in a proxy that dies with the expression, not with the loop.
+    const YAML::Node figureList = it->second;
+    for (const YAML::Node& f : figureList) {
       const std::string name = r.scalar(f, key, "a figure name (fig2 ... fig8)");
       try {
         for (const std::string& g : parseFigureList(name)) figs.push_back(g);
