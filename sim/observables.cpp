@@ -46,4 +46,19 @@ Real centreOfMassDifference(std::span<const Real> x, std::span<const int> specie
   return sumL / nL - sumH / nH;
 }
 
+Real separationFactor(const int counts[2][2]) {
+  return separationFactor({counts[0][0], counts[0][1], counts[1][0], counts[1][1]});
+}
+
+void sampleBed(Sample& s, std::span<const Real> x, std::span<const int> species, int heavy, int light, Real xMid) {
+  const HalfCounts hc = countHalves(x, species, heavy, light, xMid);
+  s.nLeftHeavy = hc.leftHeavy;
+  s.nLeftLight = hc.leftLight;
+  s.nRightHeavy = hc.rightHeavy;
+  s.nRightLight = hc.rightLight;
+  if (light < 0) return;
+  s.q = separationFactor(hc);
+  s.dxCm = centreOfMassDifference(x, species, heavy, light);
+}
+
 }  // namespace saw

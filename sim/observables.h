@@ -5,6 +5,7 @@
 #include <span>
 
 #include "sim/real.h"
+#include "sim/sample.h"
 
 namespace saw {
 
@@ -27,5 +28,12 @@ HalfCounts countHalves(std::span<const Real> x, std::span<const int> species, in
 
 // x_cm,light - x_cm,heavy (equal masses within a species, so each x_cm is a mean); NaN if either is absent.
 Real centreOfMassDifference(std::span<const Real> x, std::span<const int> species, int heavy, int light);
+
+// q over beads counted per [side][heavy/light] (the exit records), as separationFactor.
+Real separationFactor(const int counts[2][2]);
+
+// The bed's part of a sample, from the positions alone: the four half counts, and q and Delta x_cm when
+// there is a light species. One place for World::sample and the import of other codes' dumps.
+void sampleBed(Sample& s, std::span<const Real> x, std::span<const int> species, int heavy, int light, Real xMid);
 
 }  // namespace saw

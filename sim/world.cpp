@@ -536,20 +536,13 @@ Sample World::sample() {
   s.t = time_;
   const std::span<const Real> x(p_.pos[0]);
   const std::span<const int> sp(p_.species);
-  const HalfCounts hc = countHalves(x, sp, heavy_, light_, geometry_.length / 2);
-  s.nLeftHeavy = hc.leftHeavy;
-  s.nLeftLight = hc.leftLight;
-  s.nRightHeavy = hc.rightHeavy;
-  s.nRightLight = hc.rightLight;
+  sampleBed(s, x, sp, heavy_, light_, geometry_.length / 2);
   if (light_ >= 0) {
-    s.q = separationFactor(hc);
-    s.dxCm = centreOfMassDifference(x, sp, heavy_, light_);
-    const BeadCounts& c = boundaries_.counts;
-    s.qExit = separationFactor({c.exited[0][0], c.exited[0][1], c.exited[1][0], c.exited[1][1]});
+    s.qExit = separationFactor(boundaries_.counts.exited);
     // Sliding window: exits within the last exitWindow seconds.
     int win[2][2];
     boundaries_.exitsSince(time_ - scene_.output.exitWindow, win);
-    s.qExitWindow = separationFactor({win[0][0], win[0][1], win[1][0], win[1][1]});
+    s.qExitWindow = separationFactor(win);
   }
   const BeadCounts& counts = boundaries_.counts;
   s.exitedLeftHeavy = counts.exited[0][0];

@@ -97,22 +97,16 @@ LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int 
     }
     if (f == 0) out.initialBeads = static_cast<int>(fr.atoms.size());
     s.t = t;
-    const HalfCounts hc = countHalves(x, sp, heavy, light, length / 2);
-    s.nLeftHeavy = hc.leftHeavy;
-    s.nLeftLight = hc.leftLight;
-    s.nRightHeavy = hc.rightHeavy;
-    s.nRightLight = hc.rightLight;
+    sampleBed(s, x, sp, heavy, light, length / 2);
     if (light >= 0) {
-      s.q = separationFactor(hc);
-      s.dxCm = centreOfMassDifference(x, sp, heavy, light);
-      s.qExit = separationFactor({exited[0][0], exited[0][1], exited[1][0], exited[1][1]});
+      s.qExit = separationFactor(exited);
       int win[2][2];
       for (int side = 0; side < 2; ++side)
         for (int kind = 0; kind < 2; ++kind) {
           const std::vector<Real>& v = exitTimes[side][kind];
           win[side][kind] = static_cast<int>(v.end() - std::lower_bound(v.begin(), v.end(), t - scene.output.exitWindow));
         }
-      s.qExitWindow = separationFactor({win[0][0], win[0][1], win[1][0], win[1][1]});
+      s.qExitWindow = separationFactor(win);
     }
     s.exitedLeftHeavy = exited[0][0];
     s.exitedLeftLight = exited[0][1];
