@@ -21,6 +21,10 @@ add_compile_options(-Wall -Wextra)
 if(SAWTOOTH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Line tables (-g1) name file and line in every sanitizer report at a third of the compile time of full
+  # debug information; -O1 halves the compile time of the tests and the app (-O2 stays on the solver,
+  # whose loops the sanitized tests spend their time in: set on sawtooth_sim below).
+  add_compile_options(-g1 -O1)
 endif()
 # Release: fast but IEEE-exact (no -ffast-math), so results are reproducible bit for bit.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
@@ -57,6 +61,9 @@ target_compile_definitions(sawtooth_sim PUBLIC SAWTOOTH_VERSION="${PROJECT_VERSI
 # The solver never reads errno: without this, every std::sqrt is a call guarded by a branch, and the
 # pair pass's contact loop (sim/pair_forces.cpp) cannot be vectorized. Results are unchanged (IEEE sqrt).
 target_compile_options(sawtooth_sim PRIVATE -fno-math-errno)
+if(SAWTOOTH_SANITIZE)
+  target_compile_options(sawtooth_sim PRIVATE -O2)  # after the -O1 above, so it wins
+endif()
 if(SAWTOOTH_NATIVE)
   target_compile_options(sawtooth_sim PRIVATE -march=native -ffp-contract=off)
 endif()

@@ -26,7 +26,8 @@ constexpr int kMaxWallContacts = 8;
 // every force it receives as a second bead (and the same n x F_t), in slot order. Writes the bead's force,
 // torque and diagnostics, and lists the beads that may touch a wall or plate (wallCandidates, from r.begin):
 // in the shaken bed most beads touch none, and they need nothing more.
-template <bool kSlab, bool kFriction, bool kWallSprings>
+// (kWallHistory: the wall law keeps springs. Not named kWallSprings: that is the entries per bead.)
+template <bool kSlab, bool kFriction, bool kWallHistory>
 long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc, BeadRange r) {
   const ContainerGeometry& g = *ctx.geometry;
   const int* slots = nl.partnerSlots();
@@ -65,7 +66,7 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     candidates[m] = static_cast<int>(b);
     m += near;
     // Wall springs: a bead starts the step with none; the wall contacts it has get theirs.
-    if constexpr (kWallSprings)
+    if constexpr (kWallHistory)
       std::fill_n(ctx.history->wallNextKey.begin() + static_cast<long>(i * kWallSprings), kWallSprings, kNoWall);
   }
   return m;

@@ -178,18 +178,10 @@ void checkTrajectory(const SceneBuilder& b) {
 
 // Every contact law the key table names is integrated by the force loop except epsd2 rolling: a scene
 // asking for it is refused, never run with another law in its place.
-// Bead-wall Mindlin springs are not yet independent of the thread count (a corner spring can be lost with
-// two threads), so such a scene runs on one thread: same scene and seed, same result, on every machine.
 void checkLawsAreIntegrated(const SceneBuilder& b) {
   if (b.scene.model.rolling == RollingLaw::Epsd2) {
     auto [path, at] = b.blame({"model.rolling"});
     b.fail(at, path, "none or cdt", "'epsd2'", "this build does not integrate the epsd2 rolling law");
-  }
-  if (b.scene.model.wallTangential == WallTangentialLaw::Mindlin && b.scene.solver.threads > 1) {
-    auto [path, at] = b.blame({"solver.threads", "model.wall_tangential"});
-    b.fail(at, path, "solver.threads: 1 with model.wall_tangential: mindlin",
-           std::to_string(b.scene.solver.threads) + " threads",
-           "bead-wall Mindlin springs do not yet give the same result for every thread count in this build");
   }
 }
 

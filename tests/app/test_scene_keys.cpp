@@ -149,9 +149,8 @@ TEST(SceneKeys, ALawTheSolverDoesNotIntegrateIsRefused) {
   const std::string what = errorOf("name: t\nmodel:\n  rolling: epsd2\n");
   EXPECT_NE(what.find("t.yaml:3:"), std::string::npos) << what;
   EXPECT_NE(what.find("model.rolling: expected none or cdt, found 'epsd2'"), std::string::npos) << what;
-  const std::string threads = errorOf("name: t\nmodel: {wall_tangential: mindlin}\nsolver: {threads: 2}\n");
-  EXPECT_NE(threads.find("expected solver.threads: 1 with model.wall_tangential: mindlin, found 2 threads"),
-            std::string::npos) << threads;
+  EXPECT_EQ(errorOf("name: t\nmodel: {wall_tangential: mindlin}\nsolver: {threads: 2}\n"), "no error")
+      << "bead-wall Mindlin runs on any thread count (tests/sim/test_determinism.cpp)";
   for (const char* law : {"tangential: mindlin", "wall_tangential: mindlin", "rolling: cdt", "damping: liggghts"})
     EXPECT_EQ(errorOf(std::string("name: t\nmodel:\n  ") + law + "\n"), "no error") << law;
 }

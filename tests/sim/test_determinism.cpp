@@ -101,5 +101,25 @@ TEST(Determinism, MindlinThreadCountDoesNotChangeTheHash) {
   EXPECT_EQ(one, mindlinRun(3));
 }
 
+// Hertz-Mindlin at the walls and plates too: the wall springs of a bead are written by the thread that owns
+// the bead, keyed by wall feature, so 1, 2 and 3 threads give the same hash; the state must hold wall
+// springs (the hash covers them).
+TEST(Determinism, WallMindlinThreadCountDoesNotChangeTheHash) {
+  const long steps = 1500;  // as above: the first bead-bead contacts come after ~1300 steps
+  auto mindlinRun = [&](int threads) {
+    Scene s = latticeScene(threads, 320);
+    s.model.tangential = TangentialLaw::Mindlin;
+    s.model.wallTangential = WallTangentialLaw::Mindlin;
+    World w(s, InitialFill::RandomLattice);
+    w.advanceSteps(steps);
+    EXPECT_FALSE(w.aborted()) << w.abortReason();
+    EXPECT_GT(w.state().contacts.walls.size(), 0u);
+    return w.stateHash();
+  };
+  const std::uint64_t one = mindlinRun(1);
+  EXPECT_EQ(one, mindlinRun(2));
+  EXPECT_EQ(one, mindlinRun(3));
+}
+
 }  // namespace
 }  // namespace saw

@@ -279,5 +279,30 @@ TEST(MindlinObliqueImpact, ReboundFollowsThorntonsTrend) {
   EXPECT_GT(slipSliding, 0.1) << "gross sliding: the contact point still moves forwards";
 }
 
+// A wall spring lives as long as its contact: once the bead has left the floor no spring of it is kept
+// (a stale one would resume at the next touch of the same wall feature). The impacting bead is the second
+// of two, so its springs are not the first entries of the per-bead arrays.
+TEST(MindlinWallSpring, EndsWithItsContact) {
+  Scene s = test::flatFloorScene();
+  s.model.wallTangential = WallTangentialLaw::Mindlin;
+  s.model.damping = DampingMode::Liggghts;
+  s.model.gravity = 0;
+  s.solver.dt = 1e-7;
+  World w(s, InitialFill::Empty);
+  const Real R = s.species[kSteel].diameter / 2;
+  w.addBead(kSteel, Vec3(0.02, 10 * R, s.container.gap / 2), Vec3(0, 0, 0));  // at rest in mid-air
+  w.addBead(kSteel, Vec3(0.05, R + 2e-6, s.container.gap / 2), Vec3(0.3, -0.5, 0));
+  const auto& p = w.particles();
+  bool touched = false;
+  while (!(p.pos[1][1] > R + 2e-6 && p.vel[1][1] > 0) && w.time() < 1e-3) {
+    w.step();
+    touched = touched || !w.state().contacts.walls.empty();
+  }
+  ASSERT_LT(w.time(), 1e-3) << "the bead must leave the floor";
+  EXPECT_TRUE(touched) << "the impact must have had a wall spring";
+  w.step();
+  EXPECT_TRUE(w.state().contacts.walls.empty()) << w.state().contacts.walls.size() << " springs outlive their contact";
+}
+
 }  // namespace
 }  // namespace saw
