@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "app/interchange/liggghts_inlet.h"
 #include "app/interchange/liggghts_materials.h"
 #include "app/interchange/stl_mesh.h"
 #include "app/scene/enum_names.h"
@@ -71,8 +72,9 @@ std::vector<std::string> mappingNotes(const Scene& scene, const LiggghtsMaterial
     n.push_back("solver.stiffness_cap: per-type Young's moduli fitted to every contact's capped E* (see the table)");
   for (const std::string& s : mat.mismatches) n.push_back("moduli: " + s);
   if (scene.inlet.enabled)
-    n.push_back("inlet: not exported (LIGGGHTS 3.8 has no insertion that follows the outflow): the deck "
-                "runs without insertion, so the bead count falls as beads leave");
+    n.push_back("inlet: LIGGGHTS 3.8 has no insertion that follows the outflow -> the deck's own attempt every " +
+                std::to_string(kInletAttemptSteps) + " steps after the last gate opening (create_atoms where the "
+                "spot is free, inlet.liggghts), with LIGGGHTS' random numbers");
   return n;
 }
 
@@ -244,8 +246,14 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
     d += "if \"${nsteps} > " + std::to_string(step) + "\" then " + cmds + "\n";
     previous = "v_" + until;
   }
-  if (k == 0) d += "run ${nsteps}\n";
-  else {
+  if (scene.inlet.enabled) {
+    // Beads leave only through open gates, so insertion starts with the last part of the run.
+    const LiggghtsInlet inlet = liggghtsInlet(scene, static_cast<long>(beads.size()));
+    d += inlet.run;
+    out.inlet = inlet.attempt;
+  } else if (k == 0) {
+    d += "run ${nsteps}\n";
+  } else {
     d += "variable last equal ${nsteps}-" + previous + "\n";
     d += "if \"${last} > 0\" then \"run ${last}\"\n";
   }

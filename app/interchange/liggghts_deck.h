@@ -28,6 +28,7 @@ struct LiggghtsFiles {
   std::string deck;                                        // in.sawtooth
   std::string data;                                        // initial_state.data
   std::vector<std::pair<std::string, std::string>> meshes; // STL file name, its text
+  std::string inlet;                                       // inlet.liggghts (app/interchange/liggghts_inlet.h); empty without an inlet
   // What the deck expresses differently from the scene, one line each ("model.tangential: haff_werner ->
   // tangential history (...)"); also at the top of the deck.
   std::vector<std::string> notes;

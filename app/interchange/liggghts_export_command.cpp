@@ -10,6 +10,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
+#include "app/interchange/liggghts_inlet.h"
 #include "app/run/initial_state.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
@@ -81,6 +82,7 @@ int runExportCommand(const std::vector<std::string>& raw) {
   writeFileAtomic(dir + kLiggghtsDeck, files.deck);
   writeFileAtomic(dir + kLiggghtsData, files.data);
   for (const auto& [name, text] : files.meshes) writeFileAtomic(dir + name, text);
+  if (!files.inlet.empty()) writeFileAtomic(dir + kLiggghtsInletFile, files.inlet);
   nlohmann::ordered_json j;
   j["format"] = "liggghts";
   j["version"] = SAWTOOTH_VERSION;

@@ -77,6 +77,13 @@ LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int 
                                  ", expected a species type from 1 to " + std::to_string(nSpecies));
       auto [it, isNew] = tracks.try_emplace(a.id);
       Track& tr = it->second;
+      // LIGGGHTS gives an inserted atom the next id above the highest present, which can be the id of a
+      // bead that has left: an exited id back inside the cell is a new bead.
+      const Real xNow = a.pos.x() - offset.x();
+      if (!isNew && tr.exited && xNow >= 0 && xNow <= length) {
+        tr = Track{};
+        isNew = true;
+      }
       if (isNew) {
         tr.species = a.type - 1;
         if (f > 0) ++inserted;

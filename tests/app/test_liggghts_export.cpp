@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include <string>
 
 #include "app/interchange/liggghts_deck.h"
+#include "app/interchange/liggghts_inlet.h"
 #include "app/interchange/liggghts_materials.h"
 #include "sim/contact_params.h"
 
@@ -124,6 +127,48 @@ TEST(LiggghtsExport, GatesLeaveTheRunAtTheirOpeningTime) {
                         "lid plates limitForce on\""),
             std::string::npos)
       << f.deck;
+}
+
+// The inlet: the run after the last gate opening goes in pieces of up to 100 steps (Sawtooth's attempt
+// interval), each followed by the attempt file; the attempt picks the species by its share of the
+// initial beads, frees a sphere of 1.02 (r + r_max), and gives the new atom its species' diameter and
+// density. LIGGGHTS' random() takes only primes above 10000 as seeds.
+TEST(LiggghtsExport, TheInletInsertsBetweenPiecesOfTheLastPart) {
+  Scene s = paperDefaultScene();
+  s.solver.dt = 1e-5;
+  s.solver.duration = 1;
+  s.container.left.openTime = 0.25;
+  s.inlet.enabled = true;
+  s.inlet.speed = 0.2;
+  s.species[0].count = 300;
+  s.species[1].count = 100;
+  const LiggghtsFiles f = liggghtsFiles(s, std::vector<LiggghtsBead>(400), "test");
+  const std::size_t opening = f.deck.find("# gate opening"), loop = f.deck.find("label inlet_loop");
+  ASSERT_NE(loop, std::string::npos) << f.deck;
+  EXPECT_LT(opening, loop) << "insertion starts after the gate opens";
+  EXPECT_NE(f.deck.find("variable inlet_keep index 400"), std::string::npos);
+  EXPECT_NE(f.deck.find("run ${inlet_piece}\ninclude inlet.liggghts\njump SELF inlet_loop"), std::string::npos);
+  EXPECT_EQ(countOf(f.deck, "run ${last}"), 0) << "the last part runs in pieces only";
+  EXPECT_NE(f.inlet.find("variable inlet_type equal 1+(${inlet_u}>=0.75)"), std::string::npos) << f.inlet;
+  const Real rMax = std::max(s.species[0].diameter, s.species[1].diameter) / 2;
+  char free[96];
+  std::snprintf(free, sizeof free, "variable inlet_free equal 1.02*(${inlet_r}+%.17g)", rMax);
+  EXPECT_NE(f.inlet.find(free), std::string::npos) << f.inlet;
+  EXPECT_NE(f.inlet.find("velocity inlet_new set 0 -0.20000000000000001 0 units box"), std::string::npos);
+  EXPECT_NE(f.inlet.find("set group inlet_new diameter ${inlet_d} density ${inlet_rho}"), std::string::npos);
+  for (std::uint64_t seed : {0ull, 1ull, 12345ull, 999999ull}) {
+    const long p = liggghtsSeed(seed);
+    EXPECT_GT(p, 10000);
+    for (long k = 2; k * k <= p; ++k) ASSERT_NE(p % k, 0) << p << " is not prime";
+  }
+  bool listed = false;
+  for (const std::string& n : f.notes) listed = listed || n.rfind("inlet: ", 0) == 0;
+  EXPECT_TRUE(listed) << "the inlet's mapping is listed";
+  // Without an inlet: no attempt file, one plain last run.
+  s.inlet.enabled = false;
+  const LiggghtsFiles plain = liggghtsFiles(s, {}, "test");
+  EXPECT_TRUE(plain.inlet.empty());
+  EXPECT_EQ(countOf(plain.deck, "inlet"), 0);
 }
 
 TEST(LiggghtsExport, MindlinAndRollingMapToTheirLiggghtsModels) {

@@ -86,6 +86,24 @@ TEST(LiggghtsImport, HandComputedObservablesInTheContainerFrame) {
   EXPECT_EQ(im.vanished, 1);
 }
 
+// LIGGGHTS numbers an inserted atom one above the highest id present, so after the highest-numbered bead
+// has left, the next inserted bead has its id: back inside the cell, it is a new bead, not the old one.
+TEST(LiggghtsImport, AnIdBackInsideTheCellAfterItsExitIsAnInsertedBead) {
+  Scene s = tinyScene();
+  s.drive.amplitude = 0;  // container frame = dump frame
+  const std::string text = frame(0, {"1 1 0.010 0.03 0.0033 0 0 0 0.003", "2 2 0.020 0.03 0.0033 0 0 0 0.003"}) +
+                           frame(100, {"1 1 0.010 0.03 0.0033 0 0 0 0.003", "2 2 -0.004 0.03 0.0033 0 0 0 0.003"}) +
+                           frame(200, {"1 1 0.010 0.03 0.0033 0 0 0 0.003"}) +
+                           frame(300, {"1 1 0.010 0.03 0.0033 0 0 0 0.003", "2 1 0.045 0.10 0.0033 0 0 0 0.003"});
+  const LiggghtsImport im = importLiggghtsFrames(s, s.solver.dt, 0, 1, parseDumpText(text, "reuse.dump"));
+  ASSERT_EQ(im.series.size(), 4u);
+  EXPECT_EQ(im.exited, 1) << "bead 2 left once (seen outside), and is not counted again when it is gone";
+  EXPECT_EQ(im.series[1].exitedLeftLight, 1);
+  EXPECT_EQ(im.series[3].inserted, 1);
+  EXPECT_EQ(im.series[3].nBeads, 2);
+  EXPECT_EQ(im.series[3].nRightHeavy, 1) << "the new bead 2 is steel (type 1), right of the midline";
+}
+
 TEST(LiggghtsImport, RefusesAnAtomTypeThatIsNoSpecies) {
   const Scene s = tinyScene();
   const std::vector<DumpFrame> frames = parseDumpText(frame(0, {"1 3 0.01 0.03 0.003 0 0 0 0.003"}), "wall.dump");

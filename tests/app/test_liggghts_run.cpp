@@ -106,6 +106,47 @@ TEST(LiggghtsRun, ExportedQuickstartRunsAndImports) {
   fs::remove_all(dir);
 }
 
+// The inlet in LIGGGHTS: gates open from the start, and the deck told to keep one bead more than it has
+// (-var inlet_keep 301), so the first attempt (after 100 steps) inserts one bead, of a scene species'
+// radius, at the inlet point within the jitter, and the spot stays taken (the bead falls 1 mm in 400
+// steps, far less than the 6 mm the free sphere needs), so no second one follows.
+TEST(LiggghtsRun, TheInletInsertsABeadWhereSawtoothWould) {
+  if (!onPath("liggghts")) GTEST_SKIP() << "liggghts is not on PATH (Debian: apt-get install liggghts)";
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_inlet_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string sets = " --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms' --set inlet.enabled=true"
+                           " --set 'gates.left.open_time=0 s' --set 'gates.right.open_time=0 s'";
+  ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + quickstart() + "' --out '" + dir.string() +
+                  "'" + sets + " >/dev/null 2>&1"),
+            0);
+  ASSERT_EQ(shell("cd '" + dir.string() + "' && liggghts -in in.sawtooth -var nsteps 500 -var ndump 500 -var inlet_keep 301"
+                  " -log log.liggghts >screen.txt 2>&1"),
+            0)
+      << slurp(dir / "screen.txt");
+  std::istringstream dump(slurp(dir / "dump.500.liggghts"));
+  std::string line;
+  int atoms = 0;
+  bool found = false;
+  while (std::getline(dump, line)) {
+    std::istringstream row(line);
+    int id = 0, type = 0;
+    Real x, y, z, vx, vy, vz, r;
+    if (!(row >> id >> type >> x >> y >> z >> vx >> vy >> vz >> r)) continue;
+    ++atoms;
+    if (id != 301) continue;
+    found = true;
+    const Scene scene = readScene(quickstart());
+    EXPECT_NEAR(r, scene.species[static_cast<std::size_t>(type - 1)].diameter / 2, 1e-12);
+    EXPECT_NEAR(x, scene.container.length() / 2, scene.inlet.jitter + 1e-12);
+    // Inserted at y0 = H - 2 d after step 100, then 400 steps (0.8 ms) of free fall: 3 um lower.
+    const Real y0 = scene.container.height - 2 * scene.species[0].diameter, fall = 0.5 * 9.81 * 0.8e-3 * 0.8e-3;
+    EXPECT_NEAR(y, y0 - fall, 1e-6);
+  }
+  EXPECT_TRUE(found) << "no atom 301 in dump.500.liggghts";
+  EXPECT_EQ(atoms, 301);
+  fs::remove_all(dir);
+}
+
 TEST(LiggghtsRun, TheSameDeckRunsOnTwoMpiRanks) {
   if (!onPath("liggghts") || !onPath("mpirun"))
     GTEST_SKIP() << "liggghts or mpirun is not on PATH (Debian: apt-get install liggghts openmpi-bin)";
