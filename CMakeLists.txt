@@ -25,6 +25,10 @@ if(SAWTOOTH_SANITIZE)
   # debug information; -O1 halves the compile time of the tests and the app (-O2 stays on the solver,
   # whose loops the sanitized tests spend their time in: set on sawtooth_sim below).
   add_compile_options(-g1 -O1)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # The instrumentation keeps some `omp simd` loops scalar; clang says so for each (a remark, not a fault).
+    add_compile_options(-Wno-pass-failed)
+  endif()
 endif()
 # Release: fast but IEEE-exact (no -ffast-math), so results are reproducible bit for bit.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")

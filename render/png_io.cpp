@@ -232,6 +232,11 @@ std::FILE* openForReading(const std::string& path) {
 
 PngFile readPng(const std::string& path) { return readPngStream(openForReading(path), path, false); }
 
+void writeShrunkCopy(const std::string& from, const std::string& to, int maxWidth) {
+  const PngFile full = readPng(from);
+  writePng(to, shrunkToWidth(full.image, maxWidth), full.text);
+}
+
 PngSize readPngSize(const std::string& path) {
   const PngFile f = readPngStream(openForReading(path), path, true);
   return {f.image.width, f.image.height};

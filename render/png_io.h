@@ -31,6 +31,10 @@ inline constexpr std::int64_t kMaxPngPixels = 100'000'000;
 // Largest ancillary chunk read (text, colour profile); a sawtooth PNG's text chunks are < 1 kB.
 inline constexpr std::size_t kMaxPngChunkBytes = 8u << 20;
 
+// A copy of the PNG `from` at most maxWidth pixels wide (render/image.h shrunkToWidth), its text chunks
+// (provenance) kept: the compact figures committed with a report whose full-size images are not.
+void writeShrunkCopy(const std::string& from, const std::string& to, int maxWidth);
+
 // The size from the header alone (same checks and limit as readPng).
 struct PngSize {
   int width = 0, height = 0;

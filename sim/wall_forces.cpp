@@ -61,8 +61,8 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     // Beads inside the wall-free core of the cell (above the teeth, away from end walls and top) and away
     // from both plates touch no wall. Bitwise |: a third of the beads touch a plate, so branches mispredict.
     const Real ri = p.radius[i];
-    bool near = g.nearWall(p.pos[0][i], p.pos[1][i], ri);
-    if constexpr (kSlab) near = near | (p.pos[2][i] < ri) | (p.pos[2][i] > g.gap - ri);
+    int near = g.nearWall(p.pos[0][i], p.pos[1][i], ri);
+    if constexpr (kSlab) near = near | int(p.pos[2][i] < ri) | int(p.pos[2][i] > g.gap - ri);
     candidates[m] = static_cast<int>(b);
     m += near;
     // Wall springs: a bead starts the step with none; the wall contacts it has get theirs.

@@ -93,13 +93,15 @@ const std::vector<CommandUsage> kCommands = {
      "                         plots go to the folder sensitivity/ next to it\n"
      "  --report-only          run nothing; write the report from the runs that exist\n"
      "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"},
-    {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume]",
+    {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume] [--docs-figures DIR]",
      "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"
      "  stiffness cap) against a converged reference; writes DIR/tradeoff.csv, tradeoff.md, pareto.png and\n"
      "  the cell cache DIR/cells/. Without SCENE.yaml the base is the paper's materials in a 6-tooth cell.\n"
      "  --quick                a < 2 minute smoke version (40 beads, 0.03 s, five candidates)\n"
      "  --out DIR              output folder (default outputs/tradeoff, with --quick outputs/tradeoff_quick)\n"
-     "  --resume               reuse the cells already measured in DIR/cells/\n"},
+     "  --resume               reuse the cells already measured in DIR/cells/\n"
+     "  --docs-figures DIR     also write a compact copy (<= 1600 px wide) of pareto.png there (the\n"
+     "                         report docs/TRADEOFF.md links docs/figures/pareto.png)\n"},
     {"bench",
      "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar]\n"
      "    [--sizes 500,1000,2000,4000]",

@@ -116,8 +116,7 @@ int writeDocsFigures(const FiguresContext& ctx, std::vector<FigureOutput>& figs)
     for (const std::string& file : f.files) {
       if (file.size() < 4 || file.substr(file.size() - 4) != ".png") continue;
       try {
-        const PngFile full = readPng(ctx.outDir + "/" + file);
-        writePng(ctx.docsFiguresDir + "/" + file, shrunkToWidth(full.image, kDocsFigureWidth), full.text);
+        writeShrunkCopy(ctx.outDir + "/" + file, ctx.docsFiguresDir + "/" + file, kDocsFigureWidth);
       } catch (const std::exception& e) {
         f.problems.push_back(std::string("compact copy not written: ") + e.what());
         std::fprintf(stderr, "  %s: compact copy not written: %s\n", f.figure.c_str(), e.what());

@@ -17,9 +17,11 @@
 #include "app/scene/enum_names.h"
 #include "app/run/output_files.h"
 #include "app/scene/scene_reader.h"
+#include "app/studies/figures_plan.h"
 #include "app/studies/tradeoff_report.h"
 #include "app/cli/usage_error.h"
 #include "render/io_error.h"
+#include "render/png_io.h"
 #include "render/series_table.h"
 #include "sim/stability.h"
 
@@ -369,7 +371,7 @@ void runStudy(const Scene& base, const StudyConfig& cfg, const std::string& dir,
 int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   try {
-    args = parseCliArgs(rawArgs, {"--out"}, {"--quick", "--resume"});
+    args = parseCliArgs(rawArgs, {"--out", "--docs-figures"}, {"--quick", "--resume"});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -393,6 +395,17 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
   runStudy(base, cfg, dir, resume, baseText, info);
   std::fprintf(stderr, "sawtooth tradeoff: done in %.0f s; %s/tradeoff.md, tradeoff.csv, pareto.png\n",
                info.studyWallSeconds, dir.c_str());
+  // The compact plot that docs/TRADEOFF.md links (outputs/ is not committed).
+  if (const std::string docs = args.value("--docs-figures", ""); !docs.empty()) {
+    fs::create_directories(docs, ec);
+    if (ec) throw IoError("cannot create " + docs + ": " + ec.message());
+    try {
+      writeShrunkCopy(dir + "/pareto.png", docs + "/pareto.png", kDocsFigureWidth);
+    } catch (const std::exception& e) {
+      throw IoError(std::string("the compact copy of pareto.png was not written: ") + e.what());
+    }
+    std::fprintf(stderr, "sawtooth tradeoff: compact copy %s/pareto.png\n", docs.c_str());
+  }
   return 0;
 }
 

@@ -33,14 +33,17 @@ const std::string kScene = std::string(SAWTOOTH_TEST_DATA) + "/../scenes/quickst
 // A short quickstart: 300 beads, 0.25 s of settling and 0.4 s of shaking, a checkpoint every 20 ms of
 // wall time, snapshots inside the run (at 0 in the shorter runs), no movie (the movie is tested in test_render).
 // Under the sanitizers every step is several times slower: there the beads are softened to dt = 1e-5 s
-// (five times fewer steps); the reference and the resumed runs use the same settings either way.
+// (five times fewer steps) and settle for 0.05 s (the settling phase is still crossed by checkpoints, as
+// one checkpoint is written every 20 ms of wall time); the reference and the resumed runs use the same
+// settings either way.
 std::vector<std::string> shortRun(double duration = 0.4) {
+  const bool sanitizers = std::getenv("SAWTOOTH_SANITIZER_BUILD") != nullptr;
   std::vector<std::string> a = {
-      "--set", "solver.duration=" + std::to_string(duration) + " s", "--set", "solver.settle_time=0.25 s",
+      "--set", "solver.duration=" + std::to_string(duration) + " s",
+      "--set", sanitizers ? "solver.settle_time=0.05 s" : "solver.settle_time=0.25 s",
       "--set", duration >= 0.25 ? "output.snapshots=[0.1, 0.25]" : "output.snapshots=[0]",
       "--set", "output.checkpoint_interval=0.02 s", "--no-render", "--quiet"};
-  if (std::getenv("SAWTOOTH_SANITIZER_BUILD"))
-    a.insert(a.end(), {"--set", "solver.dt=1e-5 s", "--set", "solver.stiffness_cap=2e7 Pa"});
+  if (sanitizers) a.insert(a.end(), {"--set", "solver.dt=1e-5 s", "--set", "solver.stiffness_cap=2e7 Pa"});
   return a;
 }
 

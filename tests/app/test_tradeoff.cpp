@@ -3,6 +3,10 @@
 // round trip, and the --quick study end to end (files written, --resume reproduces them from cache).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "render/png_io.h"
+
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -237,8 +241,13 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   EXPECT_NE(csv.find("reference_gear5_n100_real_slab_cal"), std::string::npos);
   EXPECT_NE(csv.find("verlet_dt1e-5_real_slab_cal"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "cells" / "verlet_dt1e-5_real_slab_cal.json"));
-  ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume"}), 0);
+  // The resumed study also writes the compact plot for the docs: same text chunks, at most 1600 px wide.
+  ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume", "--docs-figures", (dir / "docs").string()}), 0);
   EXPECT_EQ(readTextFile((dir / "tradeoff.csv").string()), csv);
+  const PngFile full = readPng((dir / "pareto.png").string()), compact = readPng((dir / "docs" / "pareto.png").string());
+  EXPECT_LE(compact.image.width, 1600);
+  EXPECT_EQ(compact.image.width, std::min(full.image.width, 1600));
+  EXPECT_EQ(compact.text, full.text);
   EXPECT_THROW(runTradeoffCommand({"--bogus"}), UsageError);  // main exits with 2
   fs::remove_all(dir);
 }

@@ -86,11 +86,21 @@ void expectOnlyCompleteFiles(const fs::path& dir) {
     EXPECT_FALSE(endsWith(name, ".tmp")) << "a temporary file is left";
     EXPECT_NE(name, "run.lock") << "the lock is released";
     const std::string path = (dir / name).string();
-    if (endsWith(name, ".png")) EXPECT_NO_THROW(readPng(path));
-    if (endsWith(name, ".mp4")) EXPECT_GT(probeMovie(path).frames, 0);
-    if (name.rfind("particles_", 0) == 0) EXPECT_NO_THROW(readParticleCsv(path));
-    if (name == "series.csv") EXPECT_NO_THROW(readSeriesCsv(path));
-    if (name == "run.json") EXPECT_FALSE(readJsonFileOrNull(path).is_null()) << "run.json parses";
+    if (endsWith(name, ".png")) {
+      EXPECT_NO_THROW(readPng(path));
+    }
+    if (endsWith(name, ".mp4")) {
+      EXPECT_GT(probeMovie(path).frames, 0);
+    }
+    if (name.rfind("particles_", 0) == 0) {
+      EXPECT_NO_THROW(readParticleCsv(path));
+    }
+    if (name == "series.csv") {
+      EXPECT_NO_THROW(readSeriesCsv(path));
+    }
+    if (name == "run.json") {
+      EXPECT_FALSE(readJsonFileOrNull(path).is_null()) << "run.json parses";
+    }
   }
 }
 
@@ -216,7 +226,9 @@ TEST(WriteFailures, EveryKindOfOutputFileFailsCleanly) {
     EXPECT_EQ(jsonString(report, {"status"}), "write_failed");
     EXPECT_TRUE(contains(jsonString(report, {"write_error"}), k.named)) << jsonString(report, {"write_error"});
     // The state at the stop is kept whenever its own file did not fail.
-    if (std::string(k.pattern) != "particles_final.csv") EXPECT_TRUE(fs::exists(out / "particles_final.csv"));
+    if (std::string(k.pattern) != "particles_final.csv") {
+      EXPECT_TRUE(fs::exists(out / "particles_final.csv"));
+    }
   }
 }
 

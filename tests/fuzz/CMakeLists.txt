@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SAWTOOTH_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+# Line tables name file and line in every report, at a fraction of the compile time of full debug information.
+set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only)
 
 file(GLOB FUZZ_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/scene/*.cpp)
 add_library(fuzz_scene_reader STATIC ${FUZZ_SCENE_SOURCES} ${CMAKE_SOURCE_DIR}/sim/scene.cpp)
