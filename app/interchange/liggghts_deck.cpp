@@ -19,7 +19,7 @@ std::string fmt(const char* f, double v) {
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
-std::string num(double v) { return fmt("%.17g", v); }
+std::string num(double v) { return liggghtsNumber(v); }
 
 // A per-type-pair table as `property/global ... peratomtypepair T v11 v12 ...`.
 std::string pairTable(const LiggghtsMaterials& m, const std::vector<Real>& v) {
@@ -114,6 +114,8 @@ struct Mesh {
 };
 
 }  // namespace
+
+std::string liggghtsNumber(double v) { return fmt("%.17g", v); }
 
 Vec3 liggghtsContainerOffset(const Drive& drive, Real t) {
   return driveAt(drive, t).displacement - driveAt(drive, 0).displacement;

@@ -40,6 +40,9 @@ struct LiggghtsFiles {
 LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>& beads,
                             const std::string& initialSource);
 
+// A number as the deck writes it: %.17g, so LIGGGHTS reads back the same double.
+std::string liggghtsNumber(double v);
+
 // The container's displacement in the deck's frame at drive time t >= 0: X(t) - X(0) along the axis.
 Vec3 liggghtsContainerOffset(const Drive& drive, Real t);
 

@@ -1,18 +1,14 @@
 #include "app/interchange/liggghts_inlet.h"
 
 #include <algorithm>
-#include <cstdio>
 
+#include "app/interchange/liggghts_deck.h"
 #include "sim/container_geometry.h"
 
 namespace saw {
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return liggghtsNumber(v); }
 
 // LIGGGHTS' min() and max() reduce a compute; of two numbers they are written with abs().
 std::string minOf(const std::string& a, const std::string& b) { return "((" + a + ")+(" + b + ")-abs((" + a + ")-(" + b + ")))/2"; }
