@@ -25,6 +25,7 @@
 #include "app/studies/sweep_command.h"
 #include "app/studies/sensitivity_command.h"
 #include "app/studies/tradeoff_command.h"
+#include "app/studies/validate_command.h"
 #include "app/cli/usage_error.h"
 #include "render/io_error.h"
 #include "sim/sim_error.h"
@@ -49,6 +50,7 @@ const Command kCommands[] = {
     {"export", saw::runExportCommand},     {"import", saw::runImportCommand},
     {"regress", saw::runRegressCommand},
     {"sensitivity", saw::runSensitivityCommand},
+    {"validate", saw::runValidateCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1

@@ -76,8 +76,10 @@ std::vector<std::string> mappingNotes(const Scene& scene, const LiggghtsMaterial
   return n;
 }
 
-std::string dataFile(const Scene& scene, const LiggghtsMaterials& mat, const std::vector<LiggghtsBead>& beads,
-                     const std::string& source, const Vec3& lo, const Vec3& hi) {
+}  // namespace
+
+std::string liggghtsDataFile(const Scene& scene, const LiggghtsMaterials& mat, const std::vector<LiggghtsBead>& beads,
+                             const std::string& source, const Vec3& lo, const Vec3& hi) {
   std::string s = "LIGGGHTS data file of scene " + scene.name + " (" + source + "), container frame at t = 0, SI\n\n";
   s += std::to_string(beads.size()) + " atoms\n" + std::to_string(mat.types) + " atom types\n\n";
   const char* ax[3] = {"x", "y", "z"};
@@ -99,6 +101,27 @@ std::string dataFile(const Scene& scene, const LiggghtsMaterials& mat, const std
   }
   return s;
 }
+
+std::string liggghtsContactModel(const Scene& scene) {
+  return "model hertz tangential history" +
+         std::string(scene.model.rolling == RollingLaw::ConstantTorque ? " rolling_friction cdt"
+                     : scene.model.rolling == RollingLaw::Epsd2        ? " rolling_friction epsd2"
+                                                                       : "");
+}
+
+std::string liggghtsMaterialFixes(const Scene& scene, const LiggghtsMaterials& mat) {
+  std::string d;
+  d += "fix m1 all property/global youngsModulus peratomtype" + perType(mat.youngs) + "\n";
+  d += "fix m2 all property/global poissonsRatio peratomtype" + perType(mat.poisson) + "\n";
+  d += "fix m3 all property/global coefficientRestitution peratomtypepair " + pairTable(mat, mat.restitution) + "\n";
+  d += "fix m4 all property/global coefficientFriction peratomtypepair " + pairTable(mat, mat.friction) + "\n";
+  if (scene.model.rolling != RollingLaw::None)
+    d += "fix m5 all property/global coefficientRollingFriction peratomtypepair " + pairTable(mat, mat.rollingFriction) +
+         "\n";
+  return d;
+}
+
+namespace {
 
 // min(step, nsteps) as a LIGGGHTS formula: its min() is the reduction of a compute, not of two numbers.
 std::string stepsUpTo(long step) {
@@ -159,14 +182,11 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   const int axis = scene.drive.direction == DriveDirection::Horizontal ? 0 : 1;
   Vec3 lo(-2 * dMax, -2 * dMax, -0.5 * dMax), hi(c.length() + 2 * dMax, c.height + 2 * dMax, c.gap + 0.5 * dMax);
   hi[axis] += 2 * scene.drive.amplitude;
-  out.data = dataFile(scene, mat, beads, initialSource, lo, hi);
+  out.data = liggghtsDataFile(scene, mat, beads, initialSource, lo, hi);
 
   const Real period = 1 / scene.drive.frequency;
   const std::string axisVec = axis == 0 ? "1 0 0" : "0 1 0";
-  const std::string model = "model hertz tangential history" +
-                            std::string(scene.model.rolling == RollingLaw::ConstantTorque ? " rolling_friction cdt"
-                                        : scene.model.rolling == RollingLaw::Epsd2        ? " rolling_friction epsd2"
-                                                                                           : "");
+  const std::string model = liggghtsContactModel(scene);
   const std::string limit = scene.model.clampAttractive ? "limitForce on" : "limitForce off";
   auto wallFix = [&](const std::vector<Mesh>& meshes) {
     std::string s = "fix walls all wall/gran " + model + " mesh n_meshes " + std::to_string(meshes.size()) + " meshes";
@@ -198,13 +218,7 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "processors * * 1    # decompose along x and y only: the gap is one bead wide\n";
   d += std::string("read_data ") + kLiggghtsData + "\n";
   d += "neighbor " + num(dMax / 6) + " bin\nneigh_modify delay 0\n\n";
-  d += "fix m1 all property/global youngsModulus peratomtype" + perType(mat.youngs) + "\n";
-  d += "fix m2 all property/global poissonsRatio peratomtype" + perType(mat.poisson) + "\n";
-  d += "fix m3 all property/global coefficientRestitution peratomtypepair " + pairTable(mat, mat.restitution) + "\n";
-  d += "fix m4 all property/global coefficientFriction peratomtypepair " + pairTable(mat, mat.friction) + "\n";
-  if (scene.model.rolling != RollingLaw::None)
-    d += "fix m5 all property/global coefficientRollingFriction peratomtypepair " + pairTable(mat, mat.rollingFriction) +
-         "\n";
+  d += liggghtsMaterialFixes(scene, mat);
   d += "\npair_style gran " + model + " " + limit + "\npair_coeff * *\n";
   d += "timestep " + num(dt) + "\n";
   d += "fix gravity all gravity " + num(scene.model.gravity) + " vector 0 -1 0\n\n";

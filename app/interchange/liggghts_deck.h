@@ -39,6 +39,16 @@ struct LiggghtsFiles {
 LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>& beads,
                             const std::string& initialSource);
 
+struct LiggghtsMaterials;
+
+// The pieces of a deck that other decks share (the validation's impact deck): the contact model words
+// ("model hertz tangential history rolling_friction cdt"), the material fixes m1 .. m5, and the data file
+// of beads in a box [lo, hi] (atom_style granular, with velocities).
+std::string liggghtsContactModel(const Scene& scene);
+std::string liggghtsMaterialFixes(const Scene& scene, const LiggghtsMaterials& mat);
+std::string liggghtsDataFile(const Scene& scene, const LiggghtsMaterials& mat, const std::vector<LiggghtsBead>& beads,
+                             const std::string& source, const Vec3& lo, const Vec3& hi);
+
 // The container's displacement in the deck's frame at drive time t >= 0: X(t) - X(0) along the axis.
 Vec3 liggghtsContainerOffset(const Drive& drive, Real t);
 

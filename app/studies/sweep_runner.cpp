@@ -37,8 +37,9 @@ pid_t spawnChild(const ChildRun& run, const std::string& exe) {
   // A stale report of an earlier, unfinished attempt must not survive into this one.
   std::filesystem::remove(run.dir + "/run.json", ec);
   const std::string log = run.dir + "/log.txt";
+  const std::string program = run.program.empty() ? exe : run.program;
   std::vector<std::string> argvStore;
-  argvStore.push_back(exe);
+  argvStore.push_back(program);
   argvStore.insert(argvStore.end(), run.args.begin(), run.args.end());
   std::vector<char*> argv;
   for (std::string& a : argvStore) argv.push_back(a.data());
@@ -57,7 +58,8 @@ pid_t spawnChild(const ChildRun& run, const std::string& exe) {
   const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (out < 0 || in < 0 || dup2(out, 1) < 0 || dup2(out, 2) < 0 || dup2(in, 0) < 0) _exit(127);
-  execve(exe.c_str(), argv.data(), environ);
+  if (!run.workDir.empty() && chdir(run.workDir.c_str()) != 0) _exit(127);
+  execve(program.c_str(), argv.data(), environ);
   _exit(127);
 }
 
@@ -215,7 +217,8 @@ class ChildPool {
   // counted by its cause and named with it.
   void finished(pid_t pid, int wstatus) {
     const ChildRun& r = runs_[running_[pid]];
-    const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 && runStatus(r.dir) == "completed";
+    const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 &&
+                    (!r.program.empty() || runStatus(r.dir) == "completed");
     if (ok) ++res_.completed;
     else if (!gStop.load()) {
       ++res_.failed;

@@ -22,6 +22,11 @@ struct ChildRun {
   double steps = 0;                // (settle_time + duration) / dt, for a job's time limit
   std::size_t beads = 0;
   int threads = 1;                 // solver.threads, for a job's CPU count
+  // Another program than the runner's executable (an absolute path; empty: the runner's), started in
+  // workDir (empty: the runner's working directory). Such a run counts as completed when it exits 0;
+  // what makes it done for runIsDone (its run.json) is then the caller's to write.
+  std::string program = {};
+  std::string workDir = {};
 };
 
 // The path of the running binary (readlink /proc/self/exe), for scripts. Child runs spawn

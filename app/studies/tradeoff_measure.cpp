@@ -17,6 +17,8 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+}  // namespace
+
 // The scene of an isolated collision: no gravity, no inlet, plain end walls. The drive is replaced by a
 // 1e-4 Hz vertical one of 1 km amplitude: World's runaway guard scales with the drive's peak speed and
 // the fall speed through the cell, and with both zero it would stop every run above 1 m/s. This drive
@@ -33,8 +35,6 @@ Scene collisionScene(const Scene& scene) {
   for (Species& sp : s.species) sp.count = 0;
   return s;
 }
-
-}  // namespace
 
 RestitutionResult measureRestitution(const Scene& scene, int speciesA, int speciesB, Real speed, int stepsAfter) {
   const Scene s = collisionScene(scene);

@@ -11,6 +11,11 @@
 
 namespace saw {
 
+// The scene of an isolated collision: no gravity, no beads, no inlet, no gate openings in the end walls;
+// the drive is a 1e-4 Hz vertical one of 1 km amplitude that keeps World's runaway guard (which scales
+// with the drive's peak speed) at ~14 m/s while moving the walls by < 1e-6 of v during a collision.
+Scene collisionScene(const Scene& scene);
+
 // One head-on collision with gravity and drive off (docs/MODEL.md §3 T1, T3).
 struct RestitutionResult {
   std::string label;            // "steel-steel", "steel-wall", ...

@@ -1,0 +1,177 @@
+// `sawtooth validate liggghts`: the agreement rule on synthetic numbers, the restitution measurement on
+// the analytic case of Hertz with LIGGGHTS' damping (Sawtooth alone), the options, and a tiny study run
+// twice in both codes (the second invocation reuses every run). The LIGGGHTS tests are in the suite
+// LiggghtsRun (which CI's sanitizer pass leaves out) and skip, saying why, without liggghts.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/scene/scene_reader.h"
+#include "app/studies/tradeoff_measure.h"
+#include "app/studies/validate_agreement.h"
+#include "app/studies/validate_speed.h"
+
+namespace saw {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string matchedScene() { return std::string(SAWTOOTH_TEST_DATA) + "/../scenes/validation/matched.yaml"; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `sawtooth ARGS` with stdout and stderr into log; its exit code.
+int sawtooth(const std::string& args, const fs::path& log) {
+  const int st = std::system((std::string("'") + SAWTOOTH_BINARY + "' " + args + " >'" + log.string() + "' 2>&1").c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+TEST(ValidateAgreement, ADifferenceWithinTwoStandardErrorsPlusTheToleranceAgrees) {
+  const Estimate a{0.70, 0.01, 3}, b{0.72, 0.01, 3};
+  const Agreement g = agreementOf(a, b, 0.005);  // bound 2 sqrt(2) 0.01 + 0.005 = 0.0333 > 0.02
+  EXPECT_EQ(g.verdict, "agrees");
+  EXPECT_NEAR(g.difference, -0.02, 1e-15);
+  EXPECT_NEAR(g.bound, 2 * std::sqrt(2e-4) + 0.005, 1e-15);
+  // Exactly at the bound still agrees; deterministic values have SE 0 and only the tolerance.
+  EXPECT_EQ(agreementOf(exactValue(1.0), exactValue(1.25), 0.25).verdict, "agrees");
+}
+
+TEST(ValidateAgreement, ADifferenceBeyondTheBoundDiffers) {
+  const Estimate a{0.70, 0.001, 3}, b{0.72, 0.001, 3};
+  EXPECT_EQ(agreementOf(a, b, 0.005).verdict, "differs");  // bound 0.0078 < 0.02
+  EXPECT_EQ(agreementOf(exactValue(0.70), exactValue(0.71), 0.005).verdict, "differs");
+}
+
+TEST(ValidateAgreement, OneSeedOrNoValueIsInconclusive) {
+  const Estimate one = estimateOf({0.5});  // one seed: no standard error
+  EXPECT_EQ(one.n, 1);
+  EXPECT_TRUE(std::isnan(one.se));
+  EXPECT_EQ(agreementOf(one, estimateOf({0.5, 0.6}), 1.0).verdict, "inconclusive");
+  EXPECT_EQ(agreementOf(estimateOf({}), exactValue(1), 1.0).verdict, "inconclusive");
+  const Estimate three = estimateOf({1, 2, 3, NAN});  // NaN (a failed run) is left out
+  EXPECT_EQ(three.n, 3);
+  EXPECT_DOUBLE_EQ(three.mean, 2);
+  EXPECT_DOUBLE_EQ(three.se, 1 / std::sqrt(3.0));
+}
+
+// Hertz with LIGGGHTS' damping, F = K d^(3/2) + alpha sqrt(m K) d^(1/4) d', alpha = sqrt(5) |beta|,
+// beta = ln e / sqrt(ln^2 e + pi^2) (gamma_n = 2 sqrt(5/6) |beta| sqrt(S_n m), S_n = 2 E* sqrt(R d) = 1.5 K
+// sqrt(d)), clamped at F >= 0, scales with d* = (m v^2 / K)^(2/5), t* = d*/v to
+// x'' = -max(0, x^(3/2) + alpha x^(1/4) x'), x(0) = 0, x'(0) = 1: e depends on alpha alone, not on the
+// speed, the mass or the modulus. Here by RK4 at h = 2e-5 (the scaled contact lasts ~3.3; halving h
+// changes e by < 1e-7).
+double scaledRestitution(double alpha) {
+  auto acc = [&](double x, double v) {
+    const double xp = std::max(x, 0.0);
+    return -std::max(0.0, std::pow(xp, 1.5) + alpha * std::pow(xp, 0.25) * v);
+  };
+  double x = 0, v = 1;
+  const double h = 2e-5;
+  for (long k = 0; k < 10000000 && (k == 0 || x > 0); ++k) {
+    const double k1x = v, k1v = acc(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  return -v;
+}
+
+// Every pair and bead-wall contact of the matched scene at dt = 1e-7 s (>= 2700 steps per collision):
+// Sawtooth's e against the scaled law, at two speeds. Velocity Verlet with the half-step velocity in the
+// damping is first order in dt / t_c for e: 1/2700 ~ 4e-4, hence the tolerance 1e-3.
+TEST(ValidateRestitution, HertzWithLiggghtsDampingGivesTheScaledLawsRestitution) {
+  const Scene s = readScene(matchedScene(), {"solver.dt=1e-7 s"});
+  for (const double speed : {0.5, 2.0}) {
+    const std::vector<RestitutionResult> all = measureAllRestitution(s, speed);
+    ASSERT_EQ(all.size(), 5u);  // steel-steel, steel-plastic, plastic-plastic, steel-wall, plastic-wall
+    const double table[5] = {0.70, std::sqrt(0.70 * 0.87), 0.87, 0.70, 0.87};
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      SCOPED_TRACE(all[k].label + " at " + std::to_string(speed) + " m/s");
+      ASSERT_FALSE(all[k].aborted) << all[k].abortReason;
+      const double le = std::log(table[k]);
+      const double expected = scaledRestitution(std::sqrt(5.0) * std::abs(le) / std::sqrt(le * le + M_PI * M_PI));
+      EXPECT_NEAR(all[k].restitution, expected, 1e-3);
+      // The clamp makes e a little larger than the table's value (docs/MODEL.md §1.4), never smaller.
+      EXPECT_GT(expected, table[k]);
+    }
+  }
+}
+
+TEST(ValidateSpeed, TheLoopTimeLineGivesParticleStepsPerSecond) {
+  const std::string log = "Setting up run ...\nLoop time of 2.5 on 2 procs for 5000 steps with 1000 atoms\n";
+  EXPECT_DOUBLE_EQ(liggghtsLoopRate(log), 1000.0 * 5000 / 2.5);
+  EXPECT_TRUE(std::isnan(liggghtsLoopRate("ERROR: Lost atoms\n")));
+}
+
+TEST(ValidateCommand, BadOptionsExit2NamingThem) {
+  const fs::path log = fs::temp_directory_path() / ("sawtooth_validate_opts_" + std::to_string(getpid()));
+  struct Case {
+    const char* args;
+    const char* says;
+  };
+  for (const Case& c : {Case{"validate lammps", "expected the code to validate against: 'liggghts'"},
+                        Case{"validate liggghts --seeds 0", "--seeds expects an integer from 1 to 100, found '0'"},
+                        Case{"validate liggghts --duration fast", "--duration expects a time"},
+                        Case{"validate liggghts --duration -2s", "--duration expects a time"},
+                        Case{"validate liggghts --sizes 500,x", "--sizes expects an integer"},
+                        Case{"validate liggghts --set solver.dt=-1 --no-speed --out /nonexistent/v", "solver.dt"}}) {
+    SCOPED_TRACE(c.args);
+    EXPECT_EQ(sawtooth(c.args, log), 2);
+    EXPECT_NE(slurp(log).find(c.says), std::string::npos) << slurp(log);
+  }
+  EXPECT_FALSE(fs::exists("/nonexistent/v"));
+  fs::remove(log);
+}
+
+bool onPath(const char* program) {
+  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// A tiny study (4 + 4 beads, 1 seed, 0.02 s) in both codes, then the same command again: the second
+// invocation makes no run and leaves every run's files as they were; the report has every table.
+TEST(LiggghtsRun, ValidateRunsBothCodesAndReusesFinishedRuns) {
+  if (!onPath("liggghts")) GTEST_SKIP() << "liggghts is not on PATH (Debian: apt-get install liggghts)";
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_validate_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string args = "validate liggghts --seeds 1 --duration 0.02s --no-speed --jobs 2 --out '" + dir.string() +
+                           "' --report '" + (dir / "V.md").string() +
+                           "' --set species[0].count=4 --set species[1].count=4 --set 'solver.settle_time=0.02 s'"
+                           " --set 'solver.duration=0.02 s' --set 'output.sample_interval=0.01 s'";
+  ASSERT_EQ(sawtooth(args, dir.string() + ".log1"), 0) << slurp(dir.string() + ".log1");
+  const fs::path sawSeries = dir / "horizontal_k0_0.02s/seed1/sawtooth/series.csv";
+  const fs::path ligSeries = dir / "vertical_k0.5_0.02s/seed1/liggghts/series.csv";
+  ASSERT_TRUE(fs::exists(sawSeries));
+  ASSERT_TRUE(fs::exists(ligSeries));
+  ASSERT_TRUE(fs::exists(dir / "bed/seed1/liggghts/run.json"));
+  const auto t1 = fs::last_write_time(sawSeries), t2 = fs::last_write_time(ligSeries);
+  ASSERT_EQ(sawtooth(args, dir.string() + ".log2"), 0) << slurp(dir.string() + ".log2");
+  const std::string second = slurp(dir.string() + ".log2");
+  EXPECT_NE(second.find("(0 to make)"), std::string::npos) << second;
+  EXPECT_EQ(fs::last_write_time(sawSeries), t1);
+  EXPECT_EQ(fs::last_write_time(ligSeries), t2);
+  const std::string report = slurp(dir / "V.md");
+  for (const char* part : {"## Head-on impacts", "| steel-wall |", "## Oblique impact", "## Settled bed",
+                           "| horizontal, κ = 0.5 |", "## What the paper's laws change", "14 of 14 runs completed"})
+    EXPECT_NE(report.find(part), std::string::npos) << part;
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".log1");
+  fs::remove(dir.string() + ".log2");
+}
+
+}  // namespace
+}  // namespace saw
