@@ -189,7 +189,7 @@ int runValidateCommand(const std::vector<std::string>& raw) {
   ValidationData d;
   d.command = "sawtooth validate liggghts";
   for (const std::string& a : raw)
-    if (a != "liggghts") d.command += " " + a;
+    if (a != "liggghts") d.command += " " + (a.find(' ') == std::string::npos ? a : "'" + a + "'");
   d.scenePath = "scenes/validation/" + fs::path(o.scenePath).filename().string();
   d.outDisplay = displayedDir(o.outDir);
   d.commit = buildCommitLabel();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -114,6 +115,7 @@ RunValues sawtoothRunValues(const std::string& dir, const ValidationCase& c, dou
   if (v.status != "completed") return v;
   v.seconds = s.runtime;
   v.series = dir + "/series.csv";
+  v.commit = jsonString(readJsonFileOrNull(dir + "/run.json"), {"commit"});
   if (!c.bed) {
     v.q = s.qMean;
     v.dx = s.dxMean;
@@ -154,8 +156,16 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
   fs::create_directories(plotDir);
   std::string r;
   r += "# Sawtooth against LIGGGHTS on matched physics\n\n";
-  r += "Written by `" + d.command + "` (commit " + d.commit + ", " + d.date + ", " + d.machine +
-       "); every number below is from that build on that machine. Runs are in `" + d.outDisplay +
+  std::set<std::string> commits;
+  for (const UnitResult& u : d.units)
+    for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper})
+      if (!v->commit.empty()) commits.insert(v->commit);
+  std::string runCommits;
+  for (const std::string& c : commits) runCommits += (runCommits.empty() ? "" : ", ") + c;
+  r += "Written by `" + d.command + "` (commit " + d.commit + ", " + d.date + ") on " + d.machine +
+       ". The impacts are measured by that build; the bed and shaking runs were made by commit " +
+       (runCommits.empty() ? std::string("–") : runCommits) +
+       " (their run.json) on the same machine, the speed table says its own. Runs are in `" + d.outDisplay +
        "` (not committed); rerunning the command reuses every finished run and measures only what is missing.\n\n";
 
   r += "## Matched physics\n\n";
@@ -221,10 +231,10 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "law (`model.wall_tangential: kondic`), for comparison only.\n\n";
   r += "| incidence θ | rebound: Sawtooth / LIGGGHTS / Kondic | v_t'/v_n: Sawtooth | LIGGGHTS | diff | bound | verdict "
        "| Rω'/v_n: Sawtooth | LIGGGHTS | diff | bound | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::vector<SweepCurve> curves(3);
-  curves[0].label = "Sawtooth (Mindlin)";
-  curves[1].label = "LIGGGHTS";
-  curves[2].label = "Sawtooth (Kondic)";
+  std::vector<SweepCurve> curves(3), spins(3);
+  curves[0].label = spins[0].label = "Sawtooth (Mindlin)";
+  curves[1].label = spins[1].label = "LIGGGHTS";
+  curves[2].label = spins[2].label = "Sawtooth (Kondic)";
   // e of the oblique species on the wall, head-on, for the tolerances' (1 + e).
   double eWall = NAN;
   for (const ImpactRow& row : d.impacts)
@@ -244,14 +254,22 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     curves[0].points.push_back({row.c.angleDeg, row.sawtooth.reboundDeg, 0});
     curves[1].points.push_back({row.c.angleDeg, row.liggghts.reboundDeg, 0});
     curves[2].points.push_back({row.c.angleDeg, row.kondic.reboundDeg, 0});
+    spins[0].points.push_back({row.c.angleDeg, row.sawtooth.spin, 0});
+    spins[1].points.push_back({row.c.angleDeg, row.liggghts.spin, 0});
+    spins[2].points.push_back({row.c.angleDeg, row.kondic.spin, 0});
   }
-  std::erase_if(curves, [](const SweepCurve& c) {
+  const auto noValue = [](const SweepCurve& c) {
     return std::none_of(c.points.begin(), c.points.end(), [](const SweepPoint& p) { return std::isfinite(p.mean); });
-  });
+  };
+  std::erase_if(curves, noValue);
+  std::erase_if(spins, noValue);
   if (!curves.empty() && !curves.front().points.empty()) {
-    plotSweepCurves(curves, "incidence angle [deg]", "rebound angle [deg]", "Oblique impact on a flat wall",
-                    plotDir + "/oblique.png");
-    r += "\n![rebound angle against incidence](" + plotPrefix + "oblique.png)\n";
+    plotSweepCurves(curves, "incidence angle [deg]", "rebound angle [deg]", "Oblique impact: rebound angle",
+                    plotDir + "/oblique_rebound.png");
+    plotSweepCurves(spins, "incidence angle [deg]", "R omega' / v_n", "Oblique impact: spin after the rebound",
+                    plotDir + "/oblique_spin.png");
+    r += "\n![rebound angle against incidence](" + plotPrefix + "oblique_rebound.png)\n![spin against incidence](" +
+         plotPrefix + "oblique_spin.png)\n";
   }
   r += "\n";
 
@@ -343,12 +361,14 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
         SeriesTable t = meanCurve(files, col, scale, label);
         t.columns[1] = yname;
         req.tables.push_back(t);
-        req.labels.push_back(label + " (" + std::to_string(files.size()) + " seeds)");
+        req.labels.push_back(label + " (" + std::to_string(files.size()) + (files.size() == 1 ? " seed)" : " seeds)"));
       }
       if (req.tables.empty()) continue;
       req.yColumn = yname;
       req.title = c.label + ": mean over seeds";
-      const std::string name = std::string(col) + "_" + c.name + ".png";
+      // Named without the duration, so that the full study's plots replace the reduced one's.
+      const std::string stem = c.name.substr(0, c.name.rfind('_'));
+      const std::string name = std::string(col) + "_" + stem + ".png";
       plotSeries(req, plotDir + "/" + name);
       plots += "![" + std::string(col) + ", " + c.label + "](" + plotPrefix + name + ")\n";
     }

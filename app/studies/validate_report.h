@@ -27,6 +27,7 @@ struct RunValues {
   double yMean = NAN, top = NAN;   // bed: mean centre height, 95th percentile of the bead tops [m]
   double seconds = NAN;            // the run's own time (Sawtooth wall time, LIGGGHTS loop time)
   std::string series;              // series.csv path ("" when missing)
+  std::string commit;              // the build that made the run (run.json)
 };
 
 struct UnitResult {

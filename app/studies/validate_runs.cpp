@@ -131,7 +131,8 @@ std::vector<ChildRun> exportChildren(const std::string& scenePath, const std::ve
     if (exportIsCurrent(scenePath, u)) continue;
     ChildRun c;
     c.dir = u.exportDir();
-    c.program = selfExecutable();
+    // This binary's running image, even if the file is rebuilt meanwhile (a fork keeps /proc/self/exe).
+    c.program = "/proc/self/exe";
     c.args = {"export", "liggghts", scenePath, "--out", u.exportDir()};
     for (const std::string& a : setArgs(u.sets)) c.args.push_back(a);
     c.cost = 1;

@@ -121,7 +121,8 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
   for (int n : su.sizes) {
     ChildRun c;
     c.dir = dir + "/N" + std::to_string(n);
-    c.program = selfExecutable();
+    // This binary's running image, even if the file is rebuilt meanwhile (a fork keeps /proc/self/exe).
+    c.program = "/proc/self/exe";
     c.args = {"export", "liggghts", su.scenePath, "--out", c.dir};
     for (const std::string& s : sizeSets(su, n)) c.args.insert(c.args.end(), {"--set", s});
     exports.push_back(c);
