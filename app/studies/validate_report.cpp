@@ -90,7 +90,8 @@ SeriesTable meanCurve(const std::vector<std::string>& files, const std::string& 
 // The tolerances, each the size of a difference the two implementations are known to have on matched
 // physics (never fitted to the results):
 //  - restitution 0.005: both codes integrate the same law with velocity Verlet and half-step damping at
-//    >= 27 steps per collision, where the time-step error of e is ~0.5 % (docs/MODEL.md §2.4, 20 steps);
+//    >= 26 steps per collision at the impacts' 0.5 m/s (>= 21 at 1.71 m/s, `sawtooth check`), where the
+//    time-step error of e is ~0.5 % (docs/MODEL.md §2.4, 20 steps);
 //    contact onset and the clamp can fall one step apart.
 //  - oblique impact: LIGGGHTS applies Coulomb's limit to the spring alone and adds the tangential damping
 //    on top while sticking (docs/MODEL.md §1.11); that damping is ~10 % of the tangential force at these
@@ -176,9 +177,10 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "history`), constant-torque rolling resistance μ_r = 0.02 (`cdt`), velocity Verlet, dt = 1e-5 s, the same "
        "friction table. Deliberate choices, the same in both codes:\n\n";
   r += "- **Softened contacts.** Every contact's E* is capped at 2e7 Pa (`solver.stiffness_cap`), below every real E*, "
-       "so LIGGGHTS' per-type moduli reproduce each contact's E* exactly. That allows the paper's dt = 1e-5 s with ≥ 27 "
-       "steps per collision at 0.5 m/s; at steel's real modulus both codes would need dt ~ 1e-7 s, 100× the cost, "
-       "for a comparison of implementations that does not depend on the modulus.\n";
+       "so LIGGGHTS' per-type moduli reproduce each contact's E* exactly. That allows the paper's dt = 1e-5 s with ≥ 21 "
+       "steps per collision at the largest expected impact speed, 1.71 m/s (`sawtooth check`; ≥ 26 at the impacts' "
+       "0.5 m/s); at the real moduli 20 steps per steel–steel collision need dt ≈ 8e-7 s, 12× the steps, for a "
+       "comparison of implementations that does not depend on the modulus.\n";
   r += "- **One Poisson ratio, 0.30, for beads and walls.** LIGGGHTS builds G* from per-type E and ν, Sawtooth caps "
        "each contact's G* in the ratio of its E'; with one ν both give G*/E* = (1 − ν)/(2(2 − ν)) for every contact, "
        "so the tangential stiffness matches too (with Table 1's ν it would differ by 1–4 % per pair).\n";
@@ -197,7 +199,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "seeds (SE 0 for one deterministic impact). The tolerances are the sizes of the differences the two "
        "implementations are known to have, not fitted to the results (`app/studies/validate_report.cpp`):\n\n";
   r += "| quantity | tol | why |\n|---|---|---|\n";
-  r += "| restitution e | " + f("%.3f", tol.restitution) + " | same law, same integrator, ≥ 27 steps per collision: "
+  r += "| restitution e | " + f("%.3f", tol.restitution) + " | same law, same integrator, ≥ 26 steps per collision: "
        "the time-step error of e is ~0.5 %; contact onset and the force clamp can fall one step apart |\n";
   r += "| tangential rebound v_t'/v_n | " + f("%.2f", tol.tangentialPerMu) + " μ(1 + e) | LIGGGHTS' Coulomb limit "
        "leaves out the tangential damping, ~10 % of the tangential force (damping ratio |β| ≈ 0.1) |\n";

@@ -24,7 +24,7 @@ model:
 solver:
   # Softened contacts, the same in both codes: every contact's E* is 2e7 Pa (the cap is below every real
   # E*, so LIGGGHTS' per-type moduli reproduce it exactly), which allows the paper's dt = 1e-5 s with
-  # >= 27 steps per collision at 0.5 m/s. A matched comparison needs the same modulus in both codes, not
+  # >= 21 steps per collision at 1.71 m/s (`sawtooth check`). A matched comparison needs the same modulus in both codes, not
   # steel's; this is the fast setting of docs/TRADEOFF.md, whose q(t) agrees with the stiff setting within
   # the spread over seeds (README, "Reproducing the paper").
   integrator: verlet

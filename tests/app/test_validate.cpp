@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/scene/scene_reader.h"
+#include "app/studies/sweep_runner.h"
 #include "app/studies/tradeoff_measure.h"
 #include "app/studies/validate_agreement.h"
 #include "app/studies/validate_speed.h"
@@ -136,6 +137,28 @@ TEST(ValidateCommand, BadOptionsExit2NamingThem) {
   }
   EXPECT_FALSE(fs::exists("/nonexistent/v"));
   fs::remove(log);
+}
+
+// The runner starts another program (here sh) in its work folder, as the LIGGGHTS runs are started; such
+// a run counts as completed on exit 0 and as failed otherwise, with no run.json either way.
+TEST(ValidateRunner, AnotherProgramRunsInItsWorkFolder) {
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_validate_runner_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "work");
+  ChildRun ok, bad;
+  ok.dir = (dir / "ok").string();
+  ok.program = "/bin/sh";
+  ok.workDir = (dir / "work").string();
+  ok.args = {"-c", "pwd > here.txt"};
+  bad = ok;
+  bad.dir = (dir / "bad").string();
+  bad.args = {"-c", "exit 3"};
+  const RunnerResult r = runChildren({ok, bad}, 2, "/nonexistent", nullptr, "test");
+  EXPECT_EQ(r.completed, 1);
+  EXPECT_EQ(r.failed, 1);
+  EXPECT_EQ(slurp(dir / "work/here.txt"), fs::canonical(dir / "work").string() + "\n");
+  EXPECT_TRUE(fs::exists(dir / "ok/log.txt"));  // the log stays in the run's own folder
+  fs::remove_all(dir);
 }
 
 bool onPath(const char* program) {
