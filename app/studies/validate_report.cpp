@@ -49,7 +49,13 @@ std::string est(const Estimate& e, const char* fmt, double scale = 1) {
   return f(fmt, e.mean * scale) + " ± " + f(fmt, e.se * scale) + " (" + std::to_string(e.n) + ")";
 }
 
-std::string verdictCell(const Agreement& g, const char* fmt, double scale = 1) {
+// The verdicts of one report, counted for its summary.
+struct VerdictTally {
+  int agrees = 0, differs = 0, inconclusive = 0;
+};
+
+std::string verdictCell(const Agreement& g, const char* fmt, VerdictTally& tally, double scale = 1) {
+  (g.verdict == "agrees" ? tally.agrees : g.verdict == "differs" ? tally.differs : tally.inconclusive) += 1;
   return f(fmt, g.difference * scale) + " | " + f(fmt, g.bound * scale) + " | **" + g.verdict + "**";
 }
 
@@ -169,6 +175,8 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        " (their run.json) on the same machine, the speed table says its own. Runs are in `" + d.outDisplay +
        "` (not committed); rerunning the command reuses every finished run and measures only what is missing.\n\n";
 
+  const std::size_t summaryAt = r.size();
+  VerdictTally tally;
   r += "## Matched physics\n\n";
   r += "Both codes run `" + d.scenePath + "`: the paper's cell (10 teeth, 43 cm, gap 6.6 mm, 250 steel + 250 plastic "
        "beads of 6 mm, Table 1 densities and restitutions, 15 Hz, 5 mm) with the laws both codes have: Hertz normal "
@@ -179,8 +187,8 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
   r += "- **Softened contacts.** Every contact's E* is capped at 2e7 Pa (`solver.stiffness_cap`), below every real E*, "
        "so LIGGGHTS' per-type moduli reproduce each contact's E* exactly. That allows the paper's dt = 1e-5 s with ≥ 21 "
        "steps per collision at the largest expected impact speed, 1.71 m/s (`sawtooth check`; ≥ 26 at the impacts' "
-       "0.5 m/s); at the real moduli 20 steps per steel–steel collision need dt ≈ 8e-7 s, 12× the steps, for a "
-       "comparison of implementations that does not depend on the modulus.\n";
+       "0.5 m/s). At the real moduli 20 steps per steel–steel collision need dt ≈ 8e-7 s, 12× the steps; a "
+       "comparison of two implementations of the same law does not need the real modulus, only the same one.\n";
   r += "- **One Poisson ratio, 0.30, for beads and walls.** LIGGGHTS builds G* from per-type E and ν, Sawtooth caps "
        "each contact's G* in the ratio of its E'; with one ν both give G*/E* = (1 − ν)/(2(2 − ν)) for every contact, "
        "so the tangential stiffness matches too (with Table 1's ν it would differ by 1–4 % per pair).\n";
@@ -202,7 +210,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
   r += "| restitution e | " + f("%.3f", tol.restitution) + " | same law, same integrator, ≥ 26 steps per collision: "
        "the time-step error of e is ~0.5 %; contact onset and the force clamp can fall one step apart |\n";
   r += "| tangential rebound v_t'/v_n | " + f("%.2f", tol.tangentialPerMu) + " μ(1 + e) | LIGGGHTS' Coulomb limit "
-       "leaves out the tangential damping, ~10 % of the tangential force (damping ratio |β| ≈ 0.1) |\n";
+       "leaves out the tangential damping, ~10 % of the tangential force (damping ratio −β ≈ 0.1) |\n";
   r += "| spin Rω'/v_n | " + f("%.2f", tol.spinPerMu) + " μ(1 + e) | the same impulse, × 5/2 for a solid sphere |\n";
   r += "| ⟨q⟩_t | " + f("%.0f", tol.q) + " percentage points | changing integrator details (fast against stiff "
        "setting, README) moves ⟨q⟩_t by up to 4 points |\n";
@@ -222,7 +230,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     const Agreement g = agreementOf(exactValue(row.sawtooth.restitution), exactValue(row.liggghts.restitution),
                                     tol.restitution);
     r += "| " + row.c.label + " | " + f("%.4f", row.tableE) + " | " + f("%.4f", row.sawtooth.restitution) + " | " +
-         f("%.4f", row.liggghts.restitution) + " | " + verdictCell(g, "%.4f") + " |\n";
+         f("%.4f", row.liggghts.restitution) + " | " + verdictCell(g, "%.4f", tally) + " |\n";
   }
   r += "\n(\"table e\" is the scene's restitution of the pair, which LIGGGHTS' damping formula is built from; with the "
        "force clamp both codes give a slightly higher e, the same in both.)\n\n";
@@ -251,8 +259,8 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     r += "| " + f("%g°", row.c.angleDeg) + " | " + f("%.1f°", row.sawtooth.reboundDeg) + " / " +
          f("%.1f°", row.liggghts.reboundDeg) + " / " + f("%.1f°", row.kondic.reboundDeg) + " | " +
          f("%.3f", row.sawtooth.tangential) + " | " + f("%.3f", row.liggghts.tangential) + " | " +
-         verdictCell(gt, "%.3f") + " | " + f("%.3f", row.sawtooth.spin) + " | " + f("%.3f", row.liggghts.spin) +
-         " | " + verdictCell(gs, "%.3f") + " |\n";
+         verdictCell(gt, "%.3f", tally) + " | " + f("%.3f", row.sawtooth.spin) + " | " + f("%.3f", row.liggghts.spin) +
+         " | " + verdictCell(gs, "%.3f", tally) + " |\n";
     curves[0].points.push_back({row.c.angleDeg, row.sawtooth.reboundDeg, 0});
     curves[1].points.push_back({row.c.angleDeg, row.liggghts.reboundDeg, 0});
     curves[2].points.push_back({row.c.angleDeg, row.kondic.reboundDeg, 0});
@@ -311,7 +319,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
       const Estimate s = estimates(us, field, &UnitResult::sawtooth), l = estimates(us, field, &UnitResult::liggghts);
       const Agreement g = agreementOf(s, l, tol.bedPerD * d.diameter);
       r += std::string("| ") + (k == 0 ? "mean centre height [mm]" : "95th percentile of the bead tops [mm]") + " | " +
-           est(s, "%.2f", 1e3) + " | " + est(l, "%.2f", 1e3) + " | " + verdictCell(g, "%.2f", 1e3) + " |\n";
+           est(s, "%.2f", 1e3) + " | " + est(l, "%.2f", 1e3) + " | " + verdictCell(g, "%.2f", tally, 1e3) + " |\n";
     }
   }
   r += "\n";
@@ -335,8 +343,8 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
                    xl = estimates(us, &RunValues::dx, &UnitResult::liggghts),
                    xp = estimates(us, &RunValues::dx, &UnitResult::paper);
     const Agreement gq = agreementOf(qs, ql, tol.q), gx = agreementOf(xs, xl, tol.dxPerHalfLength * d.cellLength / 2);
-    r += "| " + c.label + " | " + est(qs, "%.1f") + " | " + est(ql, "%.1f") + " | " + verdictCell(gq, "%.1f") + " | " +
-         est(xs, "%.2f", 100) + " | " + est(xl, "%.2f", 100) + " | " + verdictCell(gx, "%.2f", 100) + " |\n";
+    r += "| " + c.label + " | " + est(qs, "%.1f") + " | " + est(ql, "%.1f") + " | " + verdictCell(gq, "%.1f", tally) + " | " +
+         est(xs, "%.2f", 100) + " | " + est(xl, "%.2f", 100) + " | " + verdictCell(gx, "%.2f", tally, 100) + " |\n";
     const Agreement pq = agreementOf(qp, qs, 0), px = agreementOf(xp, xs, 0);
     auto beyond = [](const Agreement& g) {
       return g.verdict == "inconclusive" ? std::string("inconclusive") : g.verdict == "differs" ? "yes" : "no";
@@ -383,6 +391,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "stays LIGGGHTS'. \"Beyond the seeds\" applies the rule above with tol 0: |change| > 2 SE.\n\n";
   r += paperTable + "\n";
 
+  std::pair<double, double> one{INFINITY, -INFINITY}, two{INFINITY, -INFINITY};  // speed ratio ranges
   r += "## Speed on the matched scene\n\n";
   if (!d.speedNote.empty()) r += d.speedNote + "\n\n";
   if (!d.speed.empty()) {
@@ -412,6 +421,8 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     for (const SpeedRow& s : d.speed) {
       const auto [q1, s1] = rounds(s.sawtooth1, s.liggghts1);
       const auto [q2, s2] = rounds(s.sawtooth2, s.liggghts2);
+      for (const auto& [q, range] : {std::pair{med(q1), &one}, std::pair{med(q2), &two}})
+        if (std::isfinite(q)) range->first = std::min(range->first, q), range->second = std::max(range->second, q);
       r += "| " + std::to_string(s.n) + " | " + f("%.1f M", med(s.sawtooth1) / 1e6) + " | " +
            f("%.1f M", med(s.liggghts1) / 1e6) + " | " + f("%.1f×", med(q1)) + " (" + s1 + ") | " +
            f("%.1f M", med(s.sawtooth2) / 1e6) + (s.n < 512 ? " (serial below 512 beads)" : "") + " | " +
@@ -420,6 +431,17 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     r += "\n";
   }
 
+  std::string summary = "## Summary\n\n";
+  summary += "- " + std::to_string(tally.agrees + tally.differs + tally.inconclusive) + " comparisons of the two codes: " +
+             std::to_string(tally.agrees) + " agree, " + std::to_string(tally.differs) + " differ, " +
+             std::to_string(tally.inconclusive) + " inconclusive, by the rule below (T = " + f("%g", d.duration) +
+             " s of shaking, " + std::to_string(d.seeds) + (d.seeds == 1 ? " seed" : " seeds") + ").\n";
+  if (std::isfinite(one.first))
+    summary += "- Speed, Sawtooth over LIGGGHTS (medians over rounds, N = 500 … 4000): " + f("%.1f", one.first) + "–" +
+               f("%.1f", one.second) + "× on one core, " + f("%.1f", two.first) + "–" + f("%.1f", two.second) +
+               "× on two.\n";
+  summary += "- What the paper's Haff–Werner/Kondic laws change against Mindlin: the section of that name.\n\n";
+  r.insert(summaryAt, summary);
   r += "## What was run\n\n";
   r += "- Impacts: " + std::to_string(d.impacts.size()) + " cases in each code (one LIGGGHTS run of all of them).\n";
   r += "- Settled bed and shaking: " + std::to_string(total - missing) + " of " + std::to_string(total) +
