@@ -401,7 +401,6 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
          "`World::advanceSteps`; LIGGGHTS' loop time), measured " + d.speedMeasured +
          ". The machine was shared with other work, so read the rounds as well as the medians. Sawtooth on 2 threads "
          "runs `model.wall_tangential: " + d.speed.front().sawtooth2Law + "`" +
-         (d.speed.front().sawtooth2Law == "kondic" ? " (Mindlin at the walls runs on one thread only in this build)" : "") +
          ".\n\n";
     r += "| N | Sawtooth 1 thread | LIGGGHTS 1 rank | ratio (rounds) | Sawtooth 2 threads | LIGGGHTS 2 ranks | ratio "
          "(rounds) |\n|---|---|---|---|---|---|---|\n";

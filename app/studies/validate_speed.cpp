@@ -18,6 +18,7 @@
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
+#include "app/scene/enum_names.h"
 #include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_runner.h"
@@ -140,15 +141,8 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
     SpeedRow r;
     r.n = n;
     sets.push_back("solver.threads=2");
-    try {
-      two.push_back(readScene(su.scenePath, sets));
-      r.sawtooth2Law = "mindlin";
-    } catch (const SceneError&) {
-      // model.wall_tangential: mindlin runs on one thread only: two threads need the paper's wall law.
-      sets.push_back("model.wall_tangential=kondic");
-      two.push_back(readScene(su.scenePath, sets));
-      r.sawtooth2Law = "kondic";
-    }
+    two.push_back(readScene(su.scenePath, sets));
+    r.sawtooth2Law = nameOf(two.back().model.wallTangential);
     rows.push_back(r);
   }
   const std::string ranks2 = su.mpirun.empty() ? "" : su.mpirun + (geteuid() == 0 ? " --allow-run-as-root" : "") +

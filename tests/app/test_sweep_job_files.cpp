@@ -53,10 +53,18 @@ std::string quoted(const std::string& s) {
 // Runs the binary with args (shell-quoted here) from folder cwd; returns the exit code, output in out.
 int runBinary(const std::vector<std::string>& args, std::string& out, const fs::path& cwd = fs::temp_directory_path()) {
   const fs::path log = fs::temp_directory_path() / ("sawtooth_jobs_out_" + std::to_string(getpid()) + ".txt");
-  std::string cmd = "cd ";  // appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on "cd " + string
-  cmd += quoted(cwd.string()) + " && " + quoted(SAWTOOTH_BINARY);
-  for (const std::string& a : args) cmd += " " + quoted(a);
-  cmd += " > " + quoted(log.string()) + " 2>&1";
+  // Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive) on "literal" + std::string here.
+  std::string cmd = "cd ";
+  cmd += quoted(cwd.string());
+  cmd += " && ";
+  cmd += quoted(SAWTOOTH_BINARY);
+  for (const std::string& a : args) {
+    cmd += ' ';
+    cmd += quoted(a);
+  }
+  cmd += " > ";
+  cmd += quoted(log.string());
+  cmd += " 2>&1";
   const int status = std::system(cmd.c_str());
   out = slurp(log);
   fs::remove(log);
