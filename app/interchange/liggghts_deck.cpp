@@ -1,4 +1,5 @@
 #include "app/interchange/liggghts_deck.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,7 @@
 namespace saw {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(const char* f, double v) { return printfNumber(f, v); }
 std::string num(double v) { return liggghtsNumber(v); }
 
 // A per-type-pair table as `property/global ... peratomtypepair T v11 v12 ...`.

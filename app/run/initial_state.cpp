@@ -1,4 +1,5 @@
 #include "app/run/initial_state.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +18,7 @@
 namespace saw {
 namespace {
 
-std::string num(Real v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(Real v) { return printfNumber("%.6g", v); }
 
 [[noreturn]] void fail(const std::string& file, int line, int id, const std::string& expected, const std::string& found) {
   throw SceneError(file, line, line > 0 ? 1 : 0, "bead " + std::to_string(id), expected, found);

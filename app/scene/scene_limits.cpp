@@ -1,4 +1,5 @@
 #include "app/scene/scene_limits.h"
+#include "app/cli/text_format.h"
 
 #include <cstdio>
 
@@ -8,11 +9,7 @@ namespace saw {
 
 namespace {
 
-std::string general(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string general(double v) { return printfNumber("%.3g", v); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "app/studies/sensitivity_report.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +16,7 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-std::string num(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string num(double v) { return printfNumber("%.3g", v); }
 
 std::string statText(const PointClaim& c) {
   if (!c.stat.ok) return "–";

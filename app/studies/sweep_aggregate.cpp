@@ -1,4 +1,5 @@
 #include "app/studies/sweep_aggregate.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,9 +28,7 @@ double lastFinite(const std::vector<double>& y) {
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "nan";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.8g", v);
-  return b;
+  return printfNumber("%.8g", v);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "app/studies/tradeoff_grid.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +17,7 @@ namespace {
 
 // "6.6e+09" -> "6.6e9", "1e-05" -> "1e-5": short and file-safe.
 std::string shortNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  std::string s = buf;
+  std::string s = printfNumber("%.3g", v);
   for (const char* from : {"e+0", "e+", "e-0"}) {
     const auto p = s.find(from);
     if (p != std::string::npos) {

@@ -1,4 +1,5 @@
 #include "app/studies/validate_report.h"
+#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,9 +27,7 @@ namespace {
 
 std::string f(const char* fmt, double v) {
   if (!std::isfinite(v)) return "–";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  std::string t = b;
+  std::string t = printfNumber(fmt, v);
   // A value that rounds to zero is written without a sign.
   if (t[0] == '-' && t.find_first_not_of("-0.", 0) == std::string::npos) t.erase(0, 1);
   return t;

@@ -1,4 +1,5 @@
 #include "app/studies/validate_runs.h"
+#include "app/cli/text_format.h"
 
 #include <unistd.h>
 
@@ -20,11 +21,7 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-std::string seconds(double t) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%gs", t);
-  return b;
-}
+std::string seconds(double t) { return printfNumber("%gs", t); }
 
 std::vector<std::string> setArgs(const std::vector<std::string>& sets) {
   std::vector<std::string> a;

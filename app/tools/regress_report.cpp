@@ -1,4 +1,5 @@
 #include "app/tools/regress_report.h"
+#include "app/cli/text_format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -27,9 +28,7 @@ std::string esc(const std::string& s) {
 
 std::string num(double v, const char* fmt = "%.4g") {
   if (std::isinf(v)) return "inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
+  return printfNumber(fmt, v);
 }
 
 std::string rel(const std::string& path, const std::string& outDir) {
