@@ -21,10 +21,11 @@ struct NoRollingLaw {
 };
 
 // Constant directional torque (LIGGGHTS `rolling_friction cdt`; Ai et al. 2011, model A):
-// M = -mu_r R* |F_n| w_r / |w_r|, w_r the relative spin w_1 - w_2 without its twist about n.
+// M = -mu_r R* |F_n| w_r / |w_r|, w_r the relative spin w_1 - w_2 without its twist about n. Inlined by
+// force, as MindlinLaw::evaluate, so the contact loop that calls both stays vectorized.
 struct ConstantTorqueRollingLaw {
   static constexpr bool kActive = true;
-  static RollingTorque evaluate(Real nx, Real ny, Real nz, Real wx, Real wy, Real wz, Real normalForce,
+  [[gnu::always_inline]] static RollingTorque evaluate(Real nx, Real ny, Real nz, Real wx, Real wy, Real wz, Real normalForce,
                                 const ContactParams& cp) {
     const Real wn = wx * nx + wy * ny + wz * nz;
     const Real rx = wx - wn * nx, ry = wy - wn * ny, rz = wz - wn * nz;

@@ -58,11 +58,12 @@ struct HaffWernerLaw {
 // Hertz-Mindlin with a tangential spring (Mindlin 1949; Mindlin & Deresiewicz 1953, no-slip limit), as
 // LIGGGHTS' `tangential history`: k_t = 8 G* sqrt(R* delta), gamma_t = 2 sqrt(5/6) |beta| sqrt(k_t m*), the
 // spring rotated into the contact plane each step, and Coulomb's limit mu |F_n| on the tangential force with
-// the spring rescaled to it while sliding.
+// the spring rescaled to it while sliding. Inlined by force: left to itself GCC keeps it a call in the
+// pair pass's contact loop when a rolling law is inlined there too, and the loop is then not vectorized.
 struct MindlinLaw {
   static constexpr int kHistory = 3;
   static constexpr bool kNeedsRotation = true;
-  static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real, Real dt, Spring& s) {
+  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real, Real dt, Spring& s) {
     // The slip of this step, then the spring rotated into the current contact plane: its normal part
     // projected out and its length kept (LAMMPS granular; LIGGGHTS 3.x only projects, which differs at
     // second order in the plane's rotation per step).
