@@ -83,8 +83,8 @@ LiggghtsInlet liggghtsInlet(const Scene& scene, long initialBeads) {
     type += "+(${inlet_u}>=" + num(acc) + ")";
   }
   a += "variable inlet_type equal " + type + "\n";
-  a += "variable inlet_r equal (" + perType(scene, [](const Species& s) { return s.diameter; }) + ")/2\n";
   a += "variable inlet_d equal " + perType(scene, [](const Species& s) { return s.diameter; }) + "\n";
+  a += "variable inlet_r equal ${inlet_d}/2\n";
   a += "variable inlet_rho equal " + perType(scene, [](const Species& s) { return s.density; }) + "\n";
   // x = clamp(x0 + jitter, r, L - r), y = min(y0, H - r), z = gap / 2, as Sawtooth places it.
   const std::string x = num(outline.inlet.x()) + "+${inlet_j}";

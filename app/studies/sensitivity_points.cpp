@@ -11,6 +11,7 @@
 
 #include "app/run/output_files.h"
 #include "app/studies/sweep_plan.h"
+#include "app/run/provenance.h"
 
 namespace fs = std::filesystem;
 
@@ -32,13 +33,6 @@ SensitivityPoint pointOf(const std::vector<std::pair<const SensitivityParameter*
   }
   pt.crossed = at.size() > 1;
   return pt;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // One figure scene with the plan's seeds, run length, averaging window and vary block, no --quick block
@@ -102,7 +96,7 @@ std::string writeStudyScenes(const SensitivityPlan& plan, const std::string& sce
     if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
     const std::string stem = e.path().stem().string();
     if (!stems.count(stem)) {
-      writeFileAtomic(dir + "/" + e.path().filename().string(), readText(e.path()));
+      writeFileAtomic(dir + "/" + e.path().filename().string(), readFileOrEmpty(e.path().string()));
       continue;
     }
     const auto it = plan.setting.scenes.find(stem);

@@ -17,6 +17,7 @@
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/tradeoff_measure.h"
 #include "app/studies/validate_agreement.h"
+#include "app/run/provenance.h"
 #include "render/plots.h"
 #include "render/series_table.h"
 
@@ -31,13 +32,6 @@ std::string f(const char* fmt, double v) {
   // A value that rounds to zero is written without a sign.
   if (t[0] == '-' && t.find_first_not_of("-0.", 0) == std::string::npos) t.erase(0, 1);
   return t;
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // "0.701 ± 0.004 (3)"
@@ -136,7 +130,7 @@ RunValues sawtoothRunValues(const std::string& dir, const ValidationCase& c, dou
 RunValues liggghtsRunValues(const std::string& dir, const ValidationCase& c, double duration) {
   RunValues v = sawtoothRunValues(dir, ValidationCase{c.name, c.label, c.sets, false}, duration);
   if (v.status != "completed") return v;
-  const std::string log = readAll(dir + "/log.liggghts");
+  const std::string log = readFileOrEmpty(dir + "/log.liggghts");
   double loop = NAN;
   for (std::size_t at = log.find("Loop time of "); at != std::string::npos; at = log.find("Loop time of ", at + 1)) {
     double t = 0;

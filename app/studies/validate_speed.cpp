@@ -22,25 +22,13 @@
 #include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_runner.h"
+#include "app/studies/sweep_job_files.h"
 #include "sim/world.h"
 
 namespace fs = std::filesystem;
 
 namespace saw {
 namespace {
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // The sets of one size: the bench's cell (0.20 m high, 0.40 m above 2000 beads), a deck of `steps` steps.
 std::vector<std::string> sizeSets(const SpeedSetup& su, int n) {
@@ -53,11 +41,11 @@ std::vector<std::string> sizeSets(const SpeedSetup& su, int n) {
 }
 
 double liggghtsRate(const std::string& dir, const std::string& launcher, long steps, const std::string& log) {
-  const std::string cmd = "cd " + quoted(dir) + " && " + launcher + " -in " + kLiggghtsDeck + " -var nsteps " +
+  const std::string cmd = "cd " + shellQuote(dir) + " && " + launcher + " -in " + kLiggghtsDeck + " -var nsteps " +
                           std::to_string(steps) + " -var ndump " + std::to_string(steps) + " -echo none -log " +
                           log + " > /dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) return NAN;
-  return liggghtsLoopRate(readAll(dir + "/" + log));
+  return liggghtsLoopRate(readFileOrEmpty(dir + "/" + log));
 }
 
 double sawtoothRate(const Scene& s, long steps) {
