@@ -31,7 +31,6 @@ void ContactHistory::detach(const Particles& p, const NeighbourList& nl) {
   if (!pairs_ || !attached_) return;
   keyed_.clear();
   keyedFromSlots(p, nl, keyed_);
-  std::sort(keyed_.begin(), keyed_.end(), keyLess);
   attached_ = false;
 }
 
@@ -42,19 +41,31 @@ void ContactHistory::attach(const Particles& p, const NeighbourList& nl) {
     pairSpring[c].assign(slots, 0);
     pairNext[c].assign(slots, 0);
   }
-  // Each slot looks up its id pair; a pair that is no longer a slot has separated (its spring is dropped).
-  const int* owner = nl.slotOwners();
+  attached_ = true;
+  if (keyed_.empty()) return;
+  // Each spring finds its pair's slot among the few owned by the pair's lower index (the list's rule); a
+  // pair that is no longer a slot has separated and its spring is dropped. This runs serially at every
+  // rebuild, so it scans a bead's own slots instead of searching all springs for every slot.
+  int maxId = -1;
+  for (int id : p.id) maxId = std::max(maxId, id);
+  beadOfId_.assign(static_cast<std::size_t>(maxId + 1), -1);
+  for (std::size_t i = 0; i < p.size(); ++i) beadOfId_[static_cast<std::size_t>(p.id[i])] = static_cast<int>(i);
   const int* nb = nl.neighbours();
-  for (std::size_t k = 0; k < slots && !keyed_.empty(); ++k) {
-    const int a = p.id[static_cast<std::size_t>(owner[k])], b = p.id[static_cast<std::size_t>(nb[k])];
-    const PairSpring probe{std::min(a, b), std::max(a, b), {0, 0, 0}};
-    const auto it = std::lower_bound(keyed_.begin(), keyed_.end(), probe, keyLess);
-    if (it == keyed_.end() || it->idLow != probe.idLow || it->idHigh != probe.idHigh) continue;
-    const Real sign = a < b ? 1 : -1;
-    for (int c = 0; c < 3; ++c) pairSpring[c][k] = sign * it->spring[c];
+  for (const PairSpring& s : keyed_) {
+    if (s.idLow < 0 || s.idHigh > maxId) continue;
+    const int a = beadOfId_[static_cast<std::size_t>(s.idLow)], b = beadOfId_[static_cast<std::size_t>(s.idHigh)];
+    if (a < 0 || b < 0) continue;
+    const int owner = std::min(a, b), partner = std::max(a, b);
+    for (int k = nl.start(static_cast<std::size_t>(owner)), end = nl.start(static_cast<std::size_t>(owner) + 1);
+         k < end; ++k) {
+      if (nb[k] != partner) continue;
+      // The spring is the lower id's displacement; the slot's is its owner's.
+      const Real sign = owner == a ? 1 : -1;
+      for (int c = 0; c < 3; ++c) pairSpring[c][static_cast<std::size_t>(k)] = sign * s.spring[c];
+      break;
+    }
   }
   keyed_.clear();
-  attached_ = true;
 }
 
 void ContactHistory::forgetBead(int id) {

@@ -67,7 +67,8 @@ class ContactHistory {
   void keyedFromSlots(const Particles& p, const NeighbourList& nl, std::vector<PairSpring>& out) const;
   bool pairs_ = false, walls_ = false;
   bool attached_ = false;               // pairSpring matches the neighbour list's slots
-  std::vector<PairSpring> keyed_;       // detached springs, sorted by (idLow, idHigh)
+  std::vector<PairSpring> keyed_;       // detached springs, one per id pair (in no particular order)
+  std::vector<int> beadOfId_;           // attach's index of each bead id, -1 for ids not in the cell
   std::vector<int> scratchKey_;
   std::vector<Real> scratchSpring_;
 };

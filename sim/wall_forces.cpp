@@ -72,12 +72,26 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
   return m;
 }
 
-// The Mindlin spring of each wall contact of bead i (sim/tangential_laws.h), the wall at rest: the committed
-// spring of the same wall feature, if any, advanced and written to the bead's next entries in contact order.
-template <class WallLaw>
-void mindlinWallFriction(const ForceContext& ctx, std::size_t i, const WallContact* walls, int nWalls, Real ri,
-                         const Vec3& vi, const Vec3& wi, Vec3& f, Vec3& torque, Real& dissipation, Real& elastic) {
-  ContactHistory& h = *ctx.history;
+// The bead-wall Mindlin contacts of a run of candidate beads, in components, so that the law runs in one
+// vectorized loop as the pair pass's does: one contact at a time, its square roots and divisions were a
+// quarter of the whole step of the matched validation scene (perf, 500 beads). Rows keep each bead's
+// contacts in order and a bead's rows never straddle two flushes, so every sum is formed in the order of
+// the one-contact-at-a-time code and the results are bitwise the same (-ffp-contract=off on sim/).
+struct WallSpringBatch {
+  static constexpr int kRows = 128;
+  int n = 0;
+  alignas(64) Real nx[kRows], ny[kRows], nz[kRows], tx[kRows], ty[kRows], tz[kRows], vt2[kRows];
+  alignas(64) Real overlap[kRows], normalForce[kRows], sx[kRows], sy[kRows], sz[kRows];
+  alignas(64) Real fx[kRows], fy[kRows], fz[kRows], dissipation[kRows], elastic[kRows];
+  const ContactParams* params[kRows];
+  int bead[kRows], key[kRows], entry[kRows];
+  bool roomForABead() const { return n <= kRows - kMaxWallContacts; }
+};
+
+// Bead i's wall contacts as rows, the wall at rest: the contact-point slip and the committed spring of
+// the same wall feature, if any; the spring goes to the bead's next entry k (contact order).
+void addWallSprings(const ContactHistory& h, std::size_t i, const WallContact* walls, int nWalls, Real ri,
+                    const Vec3& vi, const Vec3& wi, WallSpringBatch& b) {
   const std::size_t base = i * kWallSprings;
   for (int k = 0; k < nWalls; ++k) {
     const WallContact& wc = walls[k];
@@ -90,26 +104,57 @@ void mindlinWallFriction(const ForceContext& ctx, std::size_t i, const WallConta
         const Real* old = &h.wallSpring[3 * (base + e)];
         s = {old[0], old[1], old[2]};
       }
+    const int r = b.n++;
+    b.nx[r] = n.x(), b.ny[r] = n.y(), b.nz[r] = n.z();
+    b.tx[r] = slip.x(), b.ty[r] = slip.y(), b.tz[r] = slip.z(), b.vt2[r] = slip.squaredNorm();
+    b.overlap[r] = wc.overlap, b.normalForce[r] = wc.normalForce;
+    b.sx[r] = s.x, b.sy[r] = s.y, b.sz[r] = s.z;
+    b.params[r] = wc.params;
+    b.bead[r] = static_cast<int>(i), b.key[r] = wc.key, b.entry[r] = static_cast<int>(base) + k;
+  }
+}
+
+// The Mindlin law on every row (sim/tangential_laws.h), then each row's force, torque, energies and next
+// spring onto its bead, on top of what wallForcesOnBead stored.
+template <bool kSlab>
+void flushWallSprings(Particles& p, const ForceContext& ctx, WallSpringBatch& b) {
+  const Real dt = ctx.dt;
+#pragma omp simd
+  for (int r = 0; r < b.n; ++r) {
+    Spring s{b.sx[r], b.sy[r], b.sz[r]};
     const TangentialForce t = MindlinLaw::evaluate(
-        {n.x(), n.y(), n.z(), slip.x(), slip.y(), slip.z(), slip.squaredNorm(), wc.overlap, wc.normalForce},
-        *wc.params, 0, ctx.dt, s);
-    h.wallNextKey[base + k] = wc.key;
-    Real* next = &h.wallNext[3 * (base + k)];
-    next[0] = s.x;
-    next[1] = s.y;
-    next[2] = s.z;
-    const Vec3 ft(t.fx, t.fy, t.fz);
+        {b.nx[r], b.ny[r], b.nz[r], b.tx[r], b.ty[r], b.tz[r], b.vt2[r], b.overlap[r], b.normalForce[r]},
+        *b.params[r], 0, dt, s);
+    b.sx[r] = s.x, b.sy[r] = s.y, b.sz[r] = s.z;
+    b.fx[r] = t.fx, b.fy[r] = t.fy, b.fz[r] = t.fz;
+    b.dissipation[r] = t.dissipation, b.elastic[r] = t.elastic;
+  }
+  ContactHistory& h = *ctx.history;
+  for (int r = 0; r < b.n; ++r) {
+    const std::size_t i = static_cast<std::size_t>(b.bead[r]);
+    const Real ri = p.radius[i];
+    const Vec3 n(b.nx[r], b.ny[r], b.nz[r]), ft(b.fx[r], b.fy[r], b.fz[r]);
+    Vec3 f = load<kSlab>(p.force, i);
+    Vec3 torque = kSlab ? load<true>(p.torque, i) : Vec3(0, 0, p.torque[2][i]);
     f += ft;
     torque += (-ri * n).cross(ft);
-    dissipation += t.dissipation;
-    elastic += t.elastic;
+    store<kSlab, true>(p, i, f, torque);
+    p.dissipation[i] += b.dissipation[r];
+    p.elasticEnergy[i] += b.elastic[r];
+    const std::size_t e = static_cast<std::size_t>(b.entry[r]);
+    h.wallNextKey[e] = b.key[r];
+    Real* next = &h.wallNext[3 * e];
+    next[0] = b.sx[r];
+    next[1] = b.sy[r];
+    next[2] = b.sz[r];
   }
+  b.n = 0;
 }
 
 // Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then rolling
 // resistance and the wall tangential law.
 template <bool kSlab, class Damping, class WallLaw, class Rolling>
-void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
+void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, [[maybe_unused]] WallSpringBatch* springs) {
   constexpr bool kFriction = WallLaw::kNeedsRotation;
   const ContactTable& table = *ctx.table;
   const Real ri = p.radius[i], mi = p.mass[i];
@@ -188,8 +233,9 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i) {
       dissipation += m.dissipation;
     }
   }
+  // Mindlin at the walls: the contacts become rows of the batch, evaluated after the bead is stored.
   if constexpr (std::is_same_v<WallLaw, MindlinWallLaw>)
-    mindlinWallFriction<WallLaw>(ctx, i, walls, nWalls, ri, vi, wi, f, torque, dissipation, elastic);
+    addWallSprings(*ctx.history, i, walls, nWalls, ri, vi, wi, *springs);
   // Kondic wall friction last: the rolling force needs every other force and torque on the bead.
   // Several wall contacts are treated one after another (docs/MODEL.md §1.7, item 5).
   if constexpr (std::is_same_v<WallLaw, KondicWallLaw>) {
@@ -220,10 +266,17 @@ void computeWallForces(const ForceKernelChoice& c, Particles& p, const Neighbour
                        PairScratch& sc, BeadRange r) {
   dispatch<true>(c, [&]<bool kSlab, class Damping, class WallLaw, class Rolling>() {
     const long candidates = gatherPass<kSlab, WallLaw::kNeedsRotation, WallLaw::kHistory>(p, nl, ctx, sc, r);
+    constexpr bool kBatch = std::is_same_v<WallLaw, MindlinWallLaw>;
+    [[maybe_unused]] std::conditional_t<kBatch, WallSpringBatch, char> springs;
+    WallSpringBatch* batch = nullptr;
+    if constexpr (kBatch) batch = &springs;
     for (long e = 0; e < candidates; ++e) {
       const std::size_t i = static_cast<std::size_t>(sc.wallCandidates[static_cast<std::size_t>(r.begin + e)]);
-      wallForcesOnBead<kSlab, Damping, WallLaw, Rolling>(p, ctx, i);
+      if constexpr (kBatch)
+        if (!springs.roomForABead()) flushWallSprings<kSlab>(p, ctx, springs);
+      wallForcesOnBead<kSlab, Damping, WallLaw, Rolling>(p, ctx, i, batch);
     }
+    if constexpr (kBatch) flushWallSprings<kSlab>(p, ctx, springs);
   });
 }
 
