@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-
+#include "app/run/cpu_clock.h"
 #include "sim/threading.h"
 #include "sim/world.h"
 
@@ -12,13 +11,11 @@ namespace saw {
 RunEstimate estimateRun(const Scene& scene, World& world, int probeSteps) {
   RunEstimate e;
   e.probeSteps = probeSteps;
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   world.advanceSteps(probeSteps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
+  const double cpu = processCpuSeconds() - cpu0;
   e.secondsPerStep = wall / std::max(probeSteps, 1);
   e.steps = (scene.solver.settleTime + scene.solver.duration) / scene.solver.dt;
   e.beads = world.particles().size();

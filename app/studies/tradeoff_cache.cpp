@@ -1,85 +1,14 @@
 #include "app/studies/tradeoff_cache.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace saw {
-namespace {
-
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char ch : s) {
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += static_cast<char>(ch);
-    } else if (ch < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-      out += buf;
-    } else {
-      out += static_cast<char>(ch);
-    }
-  }
-  return out + "\"";
-}
-
-struct Parser {
-  const std::string& t;
-  std::size_t i = 0;
-  [[noreturn]] void fail(const std::string& why) const {
-    throw std::runtime_error("offset " + std::to_string(i) + ": " + why);
-  }
-  void ws() {
-    while (i < t.size() && (t[i] == ' ' || t[i] == '\n' || t[i] == '\r' || t[i] == '\t')) ++i;
-  }
-  bool eat(char c) {
-    ws();
-    if (i < t.size() && t[i] == c) {
-      ++i;
-      return true;
-    }
-    return false;
-  }
-  std::string string() {
-    if (!eat('"')) fail("expected a string");
-    std::string s;
-    while (i < t.size() && t[i] != '"') {
-      char c = t[i++];
-      if (c == '\\') {
-        if (i >= t.size()) fail("unterminated escape");
-        const char e = t[i++];
-        switch (e) {
-          case 'n': s += '\n'; break;
-          case 't': s += '\t'; break;
-          case 'r': s += '\r'; break;
-          case 'b': s += '\b'; break;
-          case 'f': s += '\f'; break;
-          case 'u': {
-            if (i + 4 > t.size()) fail("short \\u escape");
-            const long cp = std::strtol(t.substr(i, 4).c_str(), nullptr, 16);
-            i += 4;
-            if (cp >= 0x80) fail("only \\u00XX escapes are supported");
-            s += static_cast<char>(cp);
-            break;
-          }
-          default: s += e;
-        }
-      } else {
-        s += c;
-      }
-    }
-    if (i >= t.size()) fail("unterminated string");
-    ++i;
-    return s;
-  }
-};
-
-}  // namespace
 
 void FlatJson::remember(const std::string& key) {
   if (numbers_.count(key) == 0 && strings_.count(key) == 0) order_.push_back(key);
@@ -110,58 +39,42 @@ std::string FlatJson::str(const std::string& key, const std::string& fallback) c
 }
 
 std::string FlatJson::dump() const {
-  std::string out = "{\n";
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    const std::string& key = order_[k];
-    out += "  " + quote(key) + ": ";
+  // nlohmann writes doubles in their shortest form that reads back to the same value.
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  for (const std::string& key : order_) {
     if (auto s = strings_.find(key); s != strings_.end()) {
-      out += quote(s->second);
+      o[key] = s->second;
+    } else if (const double v = numbers_.at(key); std::isfinite(v)) {
+      o[key] = v;
     } else {
-      const double v = numbers_.at(key);
-      if (std::isfinite(v)) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", v);
-        out += buf;
-      } else {
-        out += "null";
-      }
+      o[key] = nullptr;
     }
-    out += k + 1 < order_.size() ? ",\n" : "\n";
   }
-  return out + "}\n";
+  return o.dump(2) + "\n";
 }
 
 FlatJson FlatJson::parse(const std::string& text) {
+  nlohmann::ordered_json o;
+  try {
+    o = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error("offset " + std::to_string(e.byte) + ": " + e.what());
+  }
+  if (!o.is_object()) throw std::runtime_error(std::string("expected an object, found ") + o.type_name());
   FlatJson j;
-  Parser p{text};
-  if (!p.eat('{')) p.fail("expected '{'");
-  if (p.eat('}')) return j;
-  do {
-    p.ws();
-    const std::string key = p.string();
-    if (!p.eat(':')) p.fail("expected ':' after \"" + key + "\"");
-    p.ws();
-    if (p.i < text.size() && text[p.i] == '"') {
-      j.set(key, p.string());
-    } else if (text.compare(p.i, 4, "null") == 0) {
-      p.i += 4;
-      j.set(key, std::numeric_limits<double>::quiet_NaN());
-    } else if (text.compare(p.i, 4, "true") == 0) {
-      p.i += 4;
-      j.set(key, 1.0);
-    } else if (text.compare(p.i, 5, "false") == 0) {
-      p.i += 5;
-      j.set(key, 0.0);
-    } else {
-      const char* start = text.c_str() + p.i;
-      char* end = nullptr;
-      const double v = std::strtod(start, &end);
-      if (end == start) p.fail("expected a number, string or null for \"" + key + "\"");
-      p.i += static_cast<std::size_t>(end - start);
-      j.set(key, v);
-    }
-  } while (p.eat(','));
-  if (!p.eat('}')) p.fail("expected ',' or '}'");
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    const auto& v = it.value();
+    if (v.is_string())
+      j.set(it.key(), v.get<std::string>());
+    else if (v.is_null())
+      j.set(it.key(), std::numeric_limits<double>::quiet_NaN());
+    else if (v.is_boolean())
+      j.set(it.key(), v.get<bool>() ? 1.0 : 0.0);
+    else if (v.is_number())
+      j.set(it.key(), v.get<double>());
+    else
+      throw std::runtime_error("\"" + it.key() + "\": expected a number, string or null, found " + v.type_name());
+  }
   return j;
 }
 

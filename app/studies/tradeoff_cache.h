@@ -1,5 +1,5 @@
-// A flat JSON object of numbers and strings, for the study's per-candidate cache files
-// (DIR/cells/<name>.json). Keys keep their insertion order; NaN and infinities are written as null and
+// A flat JSON object of numbers and strings (written and read with nlohmann-json), for the study's
+// per-candidate cache files (DIR/cells/<name>.json). Keys keep their insertion order; NaN and infinities are written as null and
 // read back as NaN. Nested values are not supported (the cache does not need them).
 #pragma once
 
@@ -21,7 +21,8 @@ class FlatJson {
   const std::vector<std::string>& keys() const { return order_; }
 
   std::string dump() const;  // one key per line
-  // Throws std::runtime_error "offset N: reason" on anything but a flat object.
+  // Throws std::runtime_error (the offset of a syntax error, or the key of a nested value) on anything but
+  // a flat object.
   static FlatJson parse(const std::string& text);
 
  private:

@@ -99,7 +99,8 @@ class Study {
       : base_(std::move(base)), cfg_(cfg), dir_(std::move(dir)), cells_(dir_ + "/cells"), resume_(resume) {
     impactSpeed_ = expectedImpactSpeed(base_);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "|duration=%.17g|interval=%.17g|quick=%d|seeds=%d", cfg_.duration,
+    // "cost=cpu": costs are timed in CPU seconds; cells timed in wall seconds are measured again.
+    std::snprintf(buf, sizeof buf, "|duration=%.17g|interval=%.17g|quick=%d|seeds=%d|cost=cpu", cfg_.duration,
                   cfg_.sampleInterval, cfg_.quick ? 1 : 0, cfg_.seeds);
     studyKey_ = sceneHashHex(resolvedSceneJson(base_) + buf);
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/run/cpu_clock.h"
 #include "app/run/particle_csv.h"
 #include "sim/world.h"
 
@@ -187,13 +188,15 @@ CellRunResult runCell(const Scene& scene, const std::vector<BeadState>& initial,
   r.minStepsPerCollision = std::isfinite(d.minStepsPerCollision) ? d.minStepsPerCollision : Sample::kNaN;
   r.maxAbsEnergyResidual = d.maxAbsEnergyResidual;
   r.finalEnergyResidual = r.series.back().energyResidual;
-  // Timing bursts on the driven bed: the machine is shared, so keep the median of a few.
+  // Timing bursts on the driven bed, in process CPU time (the solver runs on this one thread), so that
+  // other work on a shared machine takes no part in the cost; the median of a few for what remains (caches
+  // and memory bandwidth shared with that work).
   for (int b = 0; b < bursts && !w.aborted(); ++b) {
-    const auto tb = Clock::now();
+    const double cpu0 = processCpuSeconds();
     const long before = w.steps();
     w.advanceSteps(burstSteps);
     const long k = w.steps() - before;
-    const double el = secondsSince(tb);
+    const double el = processCpuSeconds() - cpu0;
     if (!w.aborted() && el > 0) r.burstRates.push_back(static_cast<double>(w.particles().size()) * k / el);
   }
   r.particleStepsPerSecond = !r.burstRates.empty() ? median(r.burstRates)

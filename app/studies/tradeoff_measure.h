@@ -1,6 +1,6 @@
 // The measurements of the speed/accuracy study (docs/TRADEOFF.md): head-on restitution per contact type, the
 // short cell run from a shared initial state, the distance between two runs' q(t) and dx_cm(t) curves,
-// and the cost (particle-steps per second, median of three timing bursts).
+// and the cost (particle-steps per CPU second, median of three timing bursts).
 #pragma once
 
 #include <string>
@@ -63,7 +63,7 @@ struct CellRunResult {
   Real minStepsPerCollision = Sample::kNaN;  // measured t_c(v)/dt, smallest over contacts begun
   Real maxAbsEnergyResidual = 0;             // max |Sample::energyResidual|
   Real finalEnergyResidual = Sample::kNaN;   // Sample::energyResidual at the end of the run
-  std::vector<double> burstRates;            // particle-steps per second of each timing burst
+  std::vector<double> burstRates;            // particle-steps per CPU second of each timing burst
   double particleStepsPerSecond = 0;         // median of burstRates (the run's own rate if none)
 };
 

@@ -283,8 +283,9 @@ void appendSetup(std::string& s, const std::vector<TradeoffResult>& results, con
        " or twice the reference's own residual, whichever is larger)" +
        ", and the three cell-run distances over their seed spread. Score ≤ 1: no error a user can see. "
        "Aborted runs score ∞.\n";
-  s += "- Cost = beads / (dt × particle-steps per second): wall seconds per simulated second on one core; the rate "
-       "is the median of three timing bursts on the driven bed (the machine is shared and noisy).\n\n";
+  s += "- Cost = beads / (dt × particle-steps per CPU second): CPU seconds per simulated second on one core; the "
+       "rate is the median of three timing bursts on the driven bed, timed in process CPU time, so that other work "
+       "on the machine enters only through the caches and memory bandwidth it shares.\n\n";
 }
 
 // The recommended setting, the cheapest acceptable one at the real moduli, the unresolved count and the
@@ -427,7 +428,7 @@ void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& p
   tol.y.insert(tol.y.end(), {Sample::kNaN, ylo - 1.2 * (yhi - ylo), Sample::kNaN});
   PlotSpec spec;
   spec.title = "Speed against accuracy (aborted runs not shown)";
-  spec.xLabel = "log#d10#u cost [wall s per simulated s]";
+  spec.xLabel = "log#d10#u cost [CPU s per simulated s]";
   spec.yLabel = "log#d10#u error score";
   for (PlotCurve* c : {&gear, &verlet, &refc, &front, &tol})
     if (!c->x.empty()) spec.curves.push_back(*c);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/cli/cli_args.h"
+#include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
 #include "app/cli/usage_error.h"
 #include "render/render_bench.h"
@@ -59,13 +60,11 @@ BenchRow measure(int n, Integrator integ, Dimension dim, int threads, long steps
   w.advanceTo(0.05);
   const StageProfile before = w.profile();
   const long buildsBefore = w.diagnostics().neighbourBuilds;
-  timespec c0{}, c1{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   w.advanceSteps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
-  const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
+  const double cpu = processCpuSeconds() - cpu0;
   BenchRow r;
   r.n = static_cast<int>(w.particles().size());
   r.wall = wall;

@@ -31,7 +31,7 @@ solver:
   dt: 1e-5 s
   stiffness_cap: 2e7 Pa
   settle_time: 0.3 s
-  threads: 1                 # model.wall_tangential: mindlin runs on one thread
+  threads: 1                 # each study run on one core; the speed comparison sets 1 and 2
   duration: 20 s
 output:
   sample_interval: 0.05 s    # LIGGGHTS writes one dump per sample: 400 dumps of 500 beads in 20 s
