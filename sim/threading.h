@@ -17,8 +17,9 @@
 
 namespace saw {
 
-// Below this many beads the step runs serially: the barriers cost more than they save.
-constexpr long kMinBeadsPerThreadedLoop = 512;
+// Below this many beads (two chunks per thread of a pair) the step runs serially: the barriers and the
+// uneven stages cost more than they save.
+constexpr long kMinBeadsPerThreadedLoop = 256;
 // Blocks start at multiples of this (64 doubles = 8 cache lines), so no two threads write one cache line
 // and the monitors' per-chunk partial sums never straddle two blocks.
 constexpr long kBeadChunk = 64;
