@@ -428,8 +428,9 @@ void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& p
   tol.y.insert(tol.y.end(), {Sample::kNaN, ylo - 1.2 * (yhi - ylo), Sample::kNaN});
   PlotSpec spec;
   spec.title = "Speed against accuracy (aborted runs not shown)";
-  spec.xLabel = "log#d10#u cost [CPU s per simulated s]";
-  spec.yLabel = "log#d10#u error score";
+  // Subscript digits, not PLplot's #d escape: a lowered line would fall below the page's bottom margin.
+  spec.xLabel = "log₁₀ cost [CPU s per simulated s]";
+  spec.yLabel = "log₁₀ error score";
   for (PlotCurve* c : {&gear, &verlet, &refc, &front, &tol})
     if (!c->x.empty()) spec.curves.push_back(*c);
   PlotBackend::draw(spec, path);
