@@ -51,8 +51,8 @@ model:
 
 solver:
   # DOCUMENTED DEVIATION (docs/MODEL.md §2.4, §2.6): the paper's dt = 1e-5 s gives ~1.6 steps per steel-steel
-  # collision at the real moduli and creates energy (docs/TRADEOFF.md). The figure runs use the accuracy
-  # study's recommended production setting: velocity Verlet, every pair's E' capped at 1.2e9 Pa, dt = 2e-6 s
+  # collision at the real moduli and creates energy (docs/TRADEOFF.md). The figure runs use a setting the
+  # accuracy study accepts for slab scenes: velocity Verlet, every pair's E' capped at 1.2e9 Pa, dt = 2e-6 s
   # (>= 21 steps per collision at the 1.71 m/s impact speed; the study's dt for 20 steps is 2.15e-6 s,
   # rounded down). Study score 0.93: restitution within 0.0014 of the converged value, peak overlap
   # 0.93 % of d; steel-steel contacts last ~6x longer than at the real modulus ((E'/E'_cap)^(2/5)). The fast

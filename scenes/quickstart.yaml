@@ -18,8 +18,8 @@ species:                     # materials come from defaults.yaml (entries named 
 drive: {direction: horizontal, frequency: 15 Hz, amplitude: 5 mm}
 
 solver:
-  # The accuracy study's recommendation (docs/TRADEOFF.md): Verlet at 20 steps per shortest collision
-  # with every contact's E' capped at 1.2e9 Pa. DOCUMENTED DEVIATION from the real moduli (steel-steel
+  # A setting the accuracy study accepts for slab scenes (docs/TRADEOFF.md, score 0.93): Verlet at 20 steps
+  # per shortest collision with every contact's E' capped at 1.2e9 Pa. DOCUMENTED DEVIATION from the real moduli (steel-steel
   # is softened 97x): restitution stays exact (calibrated damping) and overlaps stay below 1 % of d,
   # while contacts last longer. The paper's dt = 1e-5 s with the real moduli creates energy (§2.4).
   integrator: verlet

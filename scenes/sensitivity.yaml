@@ -6,10 +6,10 @@ name: sensitivity
 
 setting_note: >-
   The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
-  README.md's comparison with the recommended setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
+  README.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
   verdicts and the same numbers within the spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
   allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Verdicts that change at a point
-  are to be confirmed there at the recommended setting (`sawtooth figures --set` with that point's keys).
+  are to be confirmed there at the production setting (`sawtooth figures --set` with that point's keys).
 
 # Applied to every run of every point, before the point's own values.
 setting:
