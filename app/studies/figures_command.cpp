@@ -84,8 +84,10 @@ void recordRunPhase(FiguresContext& ctx, const RunnerResult& r) {
 int aggregateAndCompose(FiguresContext& ctx, std::vector<FigureOutput>& figs) {
   for (auto& [stem, s] : ctx.sweeps) {
     s.rows = writeAggregate(s.plan);
-    for (const RunSummary& row : s.rows)
+    for (const RunSummary& row : s.rows) {
       if (std::isfinite(row.runtime)) ctx.totalRunSeconds += row.runtime;
+      if (!row.commit.empty()) ++ctx.runCommits[row.commit];
+    }
   }
   fs::create_directories(ctx.outDir);
   figs = composeFigures(ctx);
@@ -152,6 +154,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const bool allFigures = ctx.figures.size() == figureNames().size();
   const std::string reportPath =
       args.value("--report", (!ctx.quick && allFigures) ? std::string("REPRODUCTION.md") : ctx.outDir + "/REPRODUCTION.md");
+  ctx.reportPath = reportPath;
   const bool composeOnly = args.has("--compose-only");
   // The committed report links committed images: by default the full report at the top of the repository
   // gets compact copies under docs/figures (next to it); any other report links outputs/ directly.

@@ -35,9 +35,11 @@ struct FiguresContext {
   std::map<std::string, FigureSweep> sweeps;  // by scene stem
   double runWallSeconds = 0;       // wall time of the run phase (this invocation)
   double totalRunSeconds = 0;      // sum of the runs' own wall times (reused ones included)
+  std::map<std::string, int> runCommits;  // the commits that made the runs (run.json), with their run counts
   int failedRuns = 0;
   std::string lastRunPhase;        // the last invocation that simulated runs (last_run_phase.json), or empty
   std::string docsFiguresDir;      // compact copies of the PNG figures for the committed report; empty: none
+  std::string reportPath;          // the report this invocation writes (REPRODUCTION.md)
 };
 
 // Width limit of the compact copies in FiguresContext::docsFiguresDir [pixels].

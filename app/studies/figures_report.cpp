@@ -11,6 +11,7 @@
 #include "app/scene/enum_names.h"
 #include "app/run/json_file.h"
 #include "app/scene/scene_reader.h"
+#include "app/studies/sweep_job_files.h"
 #include "app/studies/sweep_runner.h"
 #include "sim/contact_params.h"
 
@@ -478,9 +479,19 @@ void writeDeviations(std::ostringstream& o, const FiguresContext& ctx) {
 void writeProvenance(std::ostringstream& o, const FiguresContext& ctx, double totalWall) {
   o << "\n## Provenance and run time\n\n";
   const std::string commit = shellOutput("git rev-parse HEAD 2>/dev/null");
-  const std::string dirty = shellOutput("git status --porcelain 2>/dev/null | head -1");
+  // What this command writes (the report, its compact figures) is not a change of the tree it describes.
+  std::string outputs = " " + shellQuote(":(exclude)" + ctx.reportPath);
+  if (!ctx.docsFiguresDir.empty()) outputs += " " + shellQuote(":(exclude)" + ctx.docsFiguresDir);
+  const std::string dirty = shellOutput("git status --porcelain -- ." + outputs + " 2>/dev/null | head -1");
   o << "- report composed at commit: " << (commit.empty() ? "unknown (no git)" : commit) << (dirty.empty() ? "" : " (working tree has changes)")
     << "\n";
+  // The runs' own commits: a report composed later (or on a changed tree) describes runs of another build.
+  o << "- runs made by:";
+  if (ctx.runCommits.empty()) o << " unknown (no run.json names a commit)";
+  for (auto it = ctx.runCommits.begin(); it != ctx.runCommits.end(); ++it)
+    o << (it == ctx.runCommits.begin() ? " " : ", ") << "commit " << it->first << " (" << it->second
+      << (it->second == 1 ? " run)" : " runs)");
+  o << "\n";
   o << "- machine: " << std::thread::hardware_concurrency() << " cores (nproc), " << cpuModel() << "\n";
   o << "- jobs: " << ctx.jobs << " runs at once, one thread each\n";
   o << "- this invocation: " << formatDuration(totalWall) << " wall (run phase " << formatDuration(ctx.runWallSeconds)

@@ -51,6 +51,7 @@ RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
   s.status = json.is_null() ? "incomplete" : jsonString(json, {"status"});
   s.runtime = jsonNumber(json, {"wall_time_s"});
+  s.commit = jsonString(json, {"commit"});
   if (!std::filesystem::exists(dir + "/series.csv")) {
     s.status = "missing";
     return s;

@@ -18,6 +18,7 @@ struct RunSummary {
   double qMean = 0, qFinal = 0, dxFinal = 0, qExitFinal = 0;  // NaN where unavailable; dx in m
   double dxMean = 0;             // dx_cm averaged over the same window [m]
   double runtime = 0;            // wall_time_s of run.json; NaN without one
+  std::string commit;            // the commit of the program that made the run (run.json), or empty
   double tEnd = 0;               // last series time [s]
   std::string status;            // run.json status, "missing" (no series.csv), "incomplete" (no run.json),
                                  // "other_scene" (run.json of another scene hash than the plan's)

@@ -165,13 +165,15 @@ TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
   const fs::path d = tempDir("aggregate");
   writeText(d / "container.asymmetry=0_seed1/series.csv",
             "t,q,q_exit,dx_cm\n0,2,nan,0\n0.25,10,nan,0.001\n0.5,20,50,0.002\n0.75,30,60,0.003\n1.0,40,nan,0.004\n");
-  writeText(d / "container.asymmetry=0_seed1/run.json", "{\"status\": \"completed\", \"wall_time_s\": 12.5}\n");
+  writeText(d / "container.asymmetry=0_seed1/run.json",
+            "{\"status\": \"completed\", \"wall_time_s\": 12.5, \"commit\": \"54afcb8\"}\n");
   const RunSummary s = summarizeRun((d / "container.asymmetry=0_seed1").string(), 0.5);
   EXPECT_DOUBLE_EQ(s.qMean, (20.0 + 30.0 + 40.0) / 3);  // rows with t >= 0.5
   EXPECT_DOUBLE_EQ(s.qFinal, 40);
   EXPECT_DOUBLE_EQ(s.qExitFinal, 60);                   // the last finite value
   EXPECT_DOUBLE_EQ(s.dxFinal, 0.004);
   EXPECT_DOUBLE_EQ(s.runtime, 12.5);
+  EXPECT_EQ(s.commit, "54afcb8");  // the report names the build that made its runs
   EXPECT_EQ(s.status, "completed");
 
   const SweepSpec spec = readSweepSpecFromString(
