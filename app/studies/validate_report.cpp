@@ -20,6 +20,7 @@
 #include "app/run/provenance.h"
 #include "render/plots.h"
 #include "render/series_table.h"
+#include "sim/threading.h"
 
 namespace fs = std::filesystem;
 
@@ -417,7 +418,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
         if (std::isfinite(q)) range->first = std::min(range->first, q), range->second = std::max(range->second, q);
       r += "| " + std::to_string(s.n) + " | " + f("%.1f M", med(s.sawtooth1) / 1e6) + " | " +
            f("%.1f M", med(s.liggghts1) / 1e6) + " | " + f("%.1f×", med(q1)) + " (" + s1 + ") | " +
-           f("%.1f M", med(s.sawtooth2) / 1e6) + (s.n < 512 ? " (serial below 512 beads)" : "") + " | " +
+           f("%.1f M", med(s.sawtooth2) / 1e6) + (s.n < kMinBeadsPerThreadedLoop ? " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)" : "") + " | " +
            f("%.1f M", med(s.liggghts2) / 1e6) + " | " + f("%.1f×", med(q2)) + " (" + s2 + ") |\n";
     }
     r += "\n";
