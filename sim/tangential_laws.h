@@ -39,7 +39,7 @@ struct Spring {
 struct FrictionlessLaw {
   static constexpr int kHistory = 0;
   static constexpr bool kNeedsRotation = false;
-  static TangentialForce evaluate(const TangentialInput&, const ContactParams&, Real, Real, Spring&) {
+  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput&, const ContactParams&, Real, Real, Spring&) {
     return {0, 0, 0, 0, 0, false};
   }
 };
@@ -48,7 +48,8 @@ struct FrictionlessLaw {
 struct HaffWernerLaw {
   static constexpr int kHistory = 0;
   static constexpr bool kNeedsRotation = true;
-  static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real gammaT, Real, Spring&) {
+  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real gammaT,
+                                                        Real, Spring&) {
     const Real k = haffWernerFactor(in.vt2, in.normalForce, gammaT, cp.muDynamic);
     const bool slips = in.vt2 > 0;
     return {-k * in.tx, -k * in.ty, -k * in.tz, slips ? k * in.vt2 : Real(0), 0, slips};
