@@ -143,8 +143,7 @@ ContactHistoryState ContactHistory::state(const Particles& p, const NeighbourLis
 }
 
 void ContactHistory::restore(const ContactHistoryState& s, std::size_t beads) {
-  keyed_ = s.pairs;
-  std::sort(keyed_.begin(), keyed_.end(), keyLess);
+  keyed_ = s.pairs;  // attach() needs no order
   attached_ = false;
   if (!walls_) return;
   wallKey.assign(beads * kWallSprings, kNoWall);

@@ -39,17 +39,19 @@ struct Spring {
 struct FrictionlessLaw {
   static constexpr int kHistory = 0;
   static constexpr bool kNeedsRotation = false;
-  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput&, const ContactParams&, Real, Real, Spring&) {
+  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput&, const ContactParams&, Real, Real,
+                                                        Spring&) {
     return {0, 0, 0, 0, 0, false};
   }
 };
 
-// Haff & Werner (paper eq. 2): viscous gamma_t v_t capped by mu_d |F_n|; memoryless.
+// Haff & Werner (paper eq. 2): viscous gamma_t v_t capped by mu_d |F_n|; memoryless. Inlined by force, as
+// Mindlin below: left a call, the paper's pair contact loop is not vectorized (its bench 3-8 % slower).
 struct HaffWernerLaw {
   static constexpr int kHistory = 0;
   static constexpr bool kNeedsRotation = true;
-  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp, Real gammaT,
-                                                        Real, Spring&) {
+  [[gnu::always_inline]] static TangentialForce evaluate(const TangentialInput& in, const ContactParams& cp,
+                                                        Real gammaT, Real, Spring&) {
     const Real k = haffWernerFactor(in.vt2, in.normalForce, gammaT, cp.muDynamic);
     const bool slips = in.vt2 > 0;
     return {-k * in.tx, -k * in.ty, -k * in.tz, slips ? k * in.vt2 : Real(0), 0, slips};

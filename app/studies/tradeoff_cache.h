@@ -1,6 +1,6 @@
 // A flat JSON object of numbers and strings (written and read with nlohmann-json), for the study's
-// per-candidate cache files (DIR/cells/<name>.json). Keys keep their insertion order; NaN and infinities are written as null and
-// read back as NaN. Nested values are not supported (the cache does not need them).
+// per-candidate cache files (DIR/cells/<name>.json). Keys keep their insertion order; NaN and infinities
+// are written as null and read back as NaN. Nested values are not supported (the cache does not need them).
 #pragma once
 
 #include <map>

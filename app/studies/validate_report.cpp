@@ -416,9 +416,10 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
       const auto [q2, s2] = rounds(s.sawtooth2, s.liggghts2);
       for (const auto& [q, range] : {std::pair{med(q1), &one}, std::pair{med(q2), &two}})
         if (std::isfinite(q)) range->first = std::min(range->first, q), range->second = std::max(range->second, q);
+      const std::string serialNote = " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)";
       r += "| " + std::to_string(s.n) + " | " + f("%.1f M", med(s.sawtooth1) / 1e6) + " | " +
            f("%.1f M", med(s.liggghts1) / 1e6) + " | " + f("%.1f×", med(q1)) + " (" + s1 + ") | " +
-           f("%.1f M", med(s.sawtooth2) / 1e6) + (s.n < kMinBeadsPerThreadedLoop ? " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)" : "") + " | " +
+           f("%.1f M", med(s.sawtooth2) / 1e6) + (s.n < kMinBeadsPerThreadedLoop ? serialNote : "") + " | " +
            f("%.1f M", med(s.liggghts2) / 1e6) + " | " + f("%.1f×", med(q2)) + " (" + s2 + ") |\n";
     }
     r += "\n";
