@@ -15,12 +15,20 @@ setting_note: >-
 setting:
   set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa"]
   scenes:
-    # Saturation needs runs that saturate: at 15 Hz t90 is ~9 s (REPRODUCTION.md), so 60 s runs judged
-    # over their second half.
-    fig2_horizontal: {seeds: 3, duration: 60 s, average_from: 30 s}
-    fig2_vertical: {seeds: 3, duration: 60 s, average_from: 30 s}
-    fig5_kappa: {seeds: 3, duration: 8 s, average_from: 4 s}
-    fig7_plate_friction: {seeds: 3, duration: 6 s, average_from: 3 s}
+    # Saturation needs runs that saturate: at 15 Hz t90 is 8.5 s (horizontal) and 12.7 s (vertical) in
+    # REPRODUCTION.md. The rule asks whether t90 < 5 s; a run whose q has settled by 10 s has its plateau in
+    # [15 s, 30 s], so 30 s runs decide the verdict both ways (a t90 beyond ~15 s is then a lower bound).
+    fig2_horizontal: {seeds: 3, duration: 30 s, average_from: 15 s}
+    fig2_vertical: {seeds: 3, duration: 30 s, average_from: 15 s}
+    # The kappa trend is a slope over kappa <= 0.4 and the symmetric-teeth claim reads kappa = 0.5: three
+    # values span the first (the figure's six cost twice as much), the fourth is the second.
+    fig5_kappa: {seeds: 3, duration: 8 s, average_from: 4 s, vary: {container.asymmetry: [0, 0.2, 0.4, 0.5]}}
+    # The plate-friction claim is the change of a least-squares line over mu in [0, 1]: four values.
+    fig7_plate_friction:
+      seeds: 3
+      duration: 6 s
+      average_from: 3 s
+      vary: {plate_friction: {keys: ["species[*].plate_friction.static", "species[*].plate_friction.dynamic"], values: [0, 0.2, 0.6, 1.0]}}
     fig8_continuous: {seeds: 3, duration: 50 s, average_from: 35 s}
 
 # --quick: a smoke test of the whole machinery in minutes; its verdicts are not evidence.
@@ -60,14 +68,6 @@ parameters:
       - {value: 20 g/s, set: ["friction.tangential_damping=20 g/s"]}
       - {value: 200 g/s, set: ["friction.tangential_damping=200 g/s"]}
       - {value: mindlin, set: ["model.tangential=mindlin", "model.wall_tangential=mindlin"]}
-  wall_friction:
-    reason: >-
-      Table 2 is empty: bead-PMMA friction on the sawtooth base and end walls spans ~0.1 (clean, polished)
-      to ~0.6 (worn, dusty) for steel and polymer spheres; paper_common uses 0.3-0.5
-    keys: [species.steel.wall_friction.static, species.steel.wall_friction.dynamic,
-           species.plastic.wall_friction.static, species.plastic.wall_friction.dynamic]
-    baseline: paper_common
-    values: [0.1, paper_common, 0.6]
   plate_friction:
     reason: >-
       The front/back plates' friction is unstated for Figs. 2-6 and 8 (Fig. 7 varies it): the same PMMA
@@ -76,6 +76,22 @@ parameters:
            species.plastic.plate_friction.static, species.plastic.plate_friction.dynamic]
     baseline: paper_common
     values: [0.1, paper_common, 0.6]
+  wall_friction:
+    reason: >-
+      Table 2 is empty: bead-PMMA friction on the sawtooth base and end walls spans ~0.1 (clean, polished)
+      to ~0.6 (worn, dusty) for steel and polymer spheres; paper_common uses 0.3-0.5
+    keys: [species.steel.wall_friction.static, species.steel.wall_friction.dynamic,
+           species.plastic.wall_friction.static, species.plastic.wall_friction.dynamic]
+    baseline: paper_common
+    values: [0.1, paper_common, 0.6]
+  bead_friction:
+    reason: >-
+      Table 2 is empty for bead-bead friction too: 0.1 (polished steel) to 0.6 (rough polymer) around
+      paper_common's 0.3-0.4
+    values:
+      - {value: "0.1", set: ["friction.pair.steel-steel=0.1", "friction.pair.plastic-plastic=0.1", "friction.pair.steel-plastic=0.1"]}
+      - {value: paper_common}
+      - {value: "0.6", set: ["friction.pair.steel-steel=0.6", "friction.pair.plastic-plastic=0.6", "friction.pair.steel-plastic=0.6"]}
   rolling:
     reason: >-
       The paper has no rolling resistance, but beads rolling on the plates of a cell only slightly wider than d
@@ -84,8 +100,22 @@ parameters:
     values:
       - {value: none}
       - {value: cdt 0.01, set: ["model.rolling=cdt", "model.rolling_friction=0.01"]}
+      - {value: cdt 0.05, set: ["model.rolling=cdt", "model.rolling_friction=0.05"]}
       - {value: epsd2 0.01, set: ["model.rolling=epsd2", "model.rolling_friction=0.01"]}
-      - {value: epsd2 0.05, set: ["model.rolling=epsd2", "model.rolling_friction=0.05"]}
+  restitution_mixing:
+    reason: >-
+      Table 1 gives e per species only; the steel-plastic e is unstated: geometric mean (paper_common), the
+      arithmetic mean, or the smaller of the two
+    keys: [friction.restitution_mixing]
+    baseline: geometric
+    values: [geometric, arithmetic, min]
+  calibration_speed:
+    reason: >-
+      The speed at which Table 1's restitution holds is unstated; impacts in the shaken bed range from
+      ~0.2 m/s (bed) to ~1.7 m/s (thrown beads); paper_common calibrates at 0.5 m/s
+    keys: [model.calibration_speed]
+    baseline: 0.5 m/s
+    values: [0.2 m/s, 0.5 m/s, 1.5 m/s]
   bead_count:
     reason: >-
       "Roughly equal numbers" without a total: 400 beads fill the cell to about the upper gate edge, 600 to
@@ -108,28 +138,6 @@ parameters:
     keys: [container.height]
     baseline: 20 cm
     values: [15 cm, 20 cm, 30 cm]
-  restitution_mixing:
-    reason: >-
-      Table 1 gives e per species only; the steel-plastic e is unstated: geometric mean (paper_common), the
-      arithmetic mean, or the smaller of the two
-    keys: [friction.restitution_mixing]
-    baseline: geometric
-    values: [geometric, arithmetic, min]
-  bead_friction:
-    reason: >-
-      Table 2 is empty for bead-bead friction too: 0.1 (polished steel) to 0.6 (rough polymer) around
-      paper_common's 0.3-0.4
-    values:
-      - {value: "0.1", set: ["friction.pair.steel-steel=0.1", "friction.pair.plastic-plastic=0.1", "friction.pair.steel-plastic=0.1"]}
-      - {value: paper_common}
-      - {value: "0.6", set: ["friction.pair.steel-steel=0.6", "friction.pair.plastic-plastic=0.6", "friction.pair.steel-plastic=0.6"]}
-  calibration_speed:
-    reason: >-
-      The speed at which Table 1's restitution holds is unstated; impacts in the shaken bed range from
-      ~0.2 m/s (bed) to ~1.7 m/s (thrown beads); paper_common calibrates at 0.5 m/s
-    keys: [model.calibration_speed]
-    baseline: 0.5 m/s
-    values: [0.2 m/s, 0.5 m/s, 1.5 m/s]
 
 # Crossed after the one-at-a-time pass: the choices expected to matter most for the disagreeing claims
 # (sliding dissipation between beads and on the plates). Revise from the one-at-a-time tables.

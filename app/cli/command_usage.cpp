@@ -76,11 +76,14 @@ const std::vector<CommandUsage> kCommands = {
      "                         unknown key is refused); recorded in each sweep_scene.json and in the report\n"},
     {"sensitivity",
      "sawtooth sensitivity [PLAN.yaml] [--out DIR] [--jobs N] [--quick] [--resume] [--only PARAM,...]\n"
-     "    [--dry-run] [--report FILE] [--report-only] [--scenes DIR]",
+     "    [--dry-run] [--report FILE] [--report-only] [--scenes DIR] [--records DIR]",
      "  How the paper's claims depend on what it leaves unstated: each parameter of PLAN.yaml (default\n"
      "  scenes/sensitivity.yaml) changed one at a time around paper_common, then the plan's crossed pairs; each\n"
      "  point is the figure runs its claims need, in DIR/<param>=<value>/, decided by the rules of\n"
      "  REPRODUCTION.md. A point whose values the scene reader refuses is reported as not run, with the reason.\n"
+     "  A point whose runs are all complete is recorded at once (its verdicts and statistics, a few hundred\n"
+     "  bytes, in the records folder): a recorded point is not run again while its runs' scenes are the plan's,\n"
+     "  so a study continues in a checkout without the run folders of the earlier ones.\n"
      "  --out DIR              study folder (default outputs/sensitivity, with --quick outputs/sensitivity-quick)\n"
      "  --jobs N               runs at once (default: the number of cores)\n"
      "  --quick                the plan's quick: setting (a smoke test of the machinery, not evidence)\n"
@@ -91,8 +94,9 @@ const std::vector<CommandUsage> kCommands = {
      "                         nothing (writes only DIR/scenes, the study's copy of the figure scenes)\n"
      "  --report FILE          the report (default docs/SENSITIVITY.md, with --quick DIR/SENSITIVITY.md); its\n"
      "                         plots go to the folder sensitivity/ next to it\n"
-     "  --report-only          run nothing; write the report from the runs that exist\n"
-     "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"},
+     "  --report-only          run nothing; write the report from the runs and records that exist\n"
+     "  --scenes DIR           where the figure scenes are (default scenes/, else the source tree's)\n"
+     "  --records DIR          the point records (default: sensitivity/points next to the report)\n"},
     {"validate",
      "sawtooth validate liggghts [--quick] [--jobs N] [--out DIR] [--report FILE] [--seeds K] [--duration T]\n"
      "    [--scene FILE] [--sizes 500,1000,2000,4000] [--speed-steps S] [--no-speed] [--speed-only]\n"

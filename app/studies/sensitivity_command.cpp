@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -12,6 +15,7 @@
 #include "app/studies/sensitivity_estimate.h"
 #include "app/studies/sensitivity_plan.h"
 #include "app/studies/sensitivity_points.h"
+#include "app/studies/sensitivity_record.h"
 #include "app/studies/sensitivity_report.h"
 #include "app/studies/sweep_runner.h"
 
@@ -21,7 +25,7 @@ namespace saw {
 namespace {
 
 struct SensitivityOptions {
-  std::string planPath, outDir, reportPath, scenesDir;
+  std::string planPath, outDir, reportPath, scenesDir, recordDir;
   std::vector<std::string> only;
   int jobs = 1;
   bool quick = false, resume = false, dryRun = false, reportOnly = false;
@@ -36,7 +40,7 @@ SensitivityOptions parseOptions(const std::vector<std::string>& raw) {
   SensitivityOptions o;
   CliArgs a;
   try {
-    a = parseCliArgs(raw, {"--out", "--jobs", "--only", "--report", "--scenes"},
+    a = parseCliArgs(raw, {"--out", "--jobs", "--only", "--report", "--scenes", "--records"},
                      {"--quick", "--resume", "--dry-run", "--report-only"});
     if (a.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + a.positional[1] + "'");
     const std::string j = a.value("--jobs", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
@@ -49,6 +53,7 @@ SensitivityOptions parseOptions(const std::vector<std::string>& raw) {
   o.planPath = a.positional.empty() ? sourceFile("scenes/sensitivity.yaml") : a.positional[0];
   o.outDir = a.value("--out", o.quick ? "outputs/sensitivity-quick" : "outputs/sensitivity");
   o.reportPath = a.value("--report", o.quick ? o.outDir + "/SENSITIVITY.md" : std::string("docs/SENSITIVITY.md"));
+  o.recordDir = a.value("--records", (fs::path(o.reportPath).parent_path() / "sensitivity" / "points").string());
   o.scenesDir = a.value("--scenes", fs::path(sourceFile("scenes/paper_common.yaml")).parent_path().string());
   o.only = splitCommaList(a.value("--only", ""));
   return o;
@@ -70,25 +75,72 @@ void printDryRun(const StudyEstimate& e, const std::vector<SensitivityPoint>& po
   std::printf(" per particle-step; a packed, shaken bed costs more, a loaded machine takes longer in wall time\n");
 }
 
-// The study folder as the report names it: relative to the working directory, or its last two
-// components when it lies elsewhere (a report in the repository names no path outside it).
-std::string displayedOutDir(const std::string& outDir) {
+// A folder as the report names it: relative to the working directory, or its last two components when
+// it lies elsewhere (a report in the repository names no path outside it).
+std::string displayedDir(const std::string& dir) {
   std::error_code ec;
-  const fs::path rel = fs::relative(fs::absolute(outDir), fs::current_path(), ec);
+  const fs::path rel = fs::relative(fs::absolute(dir), fs::current_path(), ec);
   if (!ec && !rel.empty() && rel.begin()->string() != "..") return rel.generic_string();
-  const fs::path abs = fs::absolute(outDir).lexically_normal();
+  const fs::path abs = fs::absolute(dir).lexically_normal();
   return (abs.parent_path().filename() / abs.filename()).generic_string();
 }
 
-// The report from whatever runs exist.
-void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points) {
+// The points' records that match their planned runs (nullopt: none, or stale, which is said).
+std::vector<std::optional<PointRecord>> loadRecords(const SensitivityOptions& o, std::vector<SensitivityPoint>& points) {
+  std::vector<std::optional<PointRecord>> records;
+  for (SensitivityPoint& p : points) {
+    std::string why;
+    records.push_back(p.notRun.empty() ? readPointRecord(o.recordDir, p, why) : std::nullopt);
+    if (!why.empty()) std::fprintf(stderr, "sensitivity: %s\n", why.c_str());
+    p.recorded = records.back().has_value();
+  }
+  return records;
+}
+
+// Evaluate a point from its runs and record it when they are all complete. Returns the result.
+PointResult evaluateAndRecord(const SensitivityOptions& o, SensitivityPoint& p, const SensitivityPlan& plan) {
+  PointResult r = evaluatePoint(p, plan);
+  if (p.notRun.empty() && r.runsTotal > 0 && r.runsDone == r.runsTotal) writePointRecord(o.recordDir, r);
+  return r;
+}
+
+// The report from whatever runs and records exist: a point's runs where they are all there, else its record.
+void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
+                 const std::vector<std::optional<PointRecord>>& records) {
   std::vector<PointResult> results;
-  for (SensitivityPoint& p : points) results.push_back(evaluatePoint(p, plan));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    PointResult r = evaluateAndRecord(o, points[i], plan);
+    if (records[i] && r.runsDone < r.runsTotal) r = resultFromRecord(points[i], *records[i]);
+    results.push_back(std::move(r));
+  }
   const fs::path report = fs::absolute(o.reportPath);
   const std::string plotDir = (report.parent_path() / "sensitivity").string();
   fs::create_directories(report.parent_path());
-  writeFileAtomic(report.string(), sensitivityReport(plan, results, displayedOutDir(o.outDir), plotDir, "sensitivity/"));
+  writeFileAtomic(report.string(), sensitivityReport(plan, results, displayedDir(o.outDir), displayedDir(o.recordDir),
+                                                     plotDir, "sensitivity/"));
   std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
+}
+
+// After each completed run: when it was its point's last, the point is evaluated and recorded at once,
+// so a study killed later keeps every point it finished.
+ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const SensitivityPlan& plan,
+                                    std::vector<SensitivityPoint>& points, const std::vector<ChildRun>& children) {
+  auto pointOfDir = std::make_shared<std::map<std::string, std::size_t>>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (const auto& [stem, s] : points[i].ctx.sweeps)
+      for (const ChildRun& c : s.plan.children) (*pointOfDir)[c.dir] = i;
+  return [&o, &plan, &points, &children, pointOfDir](std::size_t index) {
+    const auto it = pointOfDir->find(children[index].dir);
+    if (it == pointOfDir->end()) return;
+    SensitivityPoint& p = points[it->second];
+    for (const auto& [stem, s] : p.ctx.sweeps)
+      for (const ChildRun& c : s.plan.children)
+        if (!runIsDone(c)) return;
+    const PointResult r = evaluateAndRecord(o, p, plan);
+    if (r.runsDone == r.runsTotal)
+      std::fprintf(stderr, "\nsensitivity: point %s finished; recorded in %s\n", p.folder.c_str(),
+                   pointRecordPath(o.recordDir, p).c_str());
+  };
 }
 
 std::string fileText(const std::string& path) {
@@ -115,6 +167,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
                      "or choose another --out");
   const std::string scenes = writeStudyScenes(plan, o.scenesDir, o.outDir, true);
   planSensitivityPoints(points, plan, scenes, o.outDir);
+  const std::vector<std::optional<PointRecord>> records = loadRecords(o, points);
   const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, false, runs);
   const std::vector<ChildRun> crossed = sensitivityChildren(points, true, runs);
   if (o.dryRun) {
@@ -128,12 +181,15 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
   if (runs) {
     std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then %zu crossed, %d at once, into %s\n",
                  points.size(), oneAtATime.size(), crossed.size(), o.jobs, o.outDir.c_str());
-    r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)");
-    if (!r1.interrupted) r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)");
+    r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)",
+                     recordFinishedPoints(o, plan, points, oneAtATime));
+    if (!r1.interrupted)
+      r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)",
+                       recordFinishedPoints(o, plan, points, crossed));
     std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n", r1.completed + r2.completed,
                  r1.reused + r2.reused, r1.failed + r2.failed, formatDuration(r1.wallSeconds + r2.wallSeconds).c_str());
   }
-  writeReport(o, plan, points);
+  writeReport(o, plan, points, records);
   if (r1.interrupted || r2.interrupted) return 130;
   return (r1.failed + r2.failed) ? 3 : 0;
 }

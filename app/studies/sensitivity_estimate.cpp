@@ -50,7 +50,7 @@ StudyEstimate estimateStudy(const std::vector<SensitivityPoint>& points) {
       if (pt.crossed != crossed || !pt.notRun.empty()) continue;
       for (const auto& [stem, s] : pt.ctx.sweeps)
         for (const ChildRun& c : s.plan.children) {
-          StudyRunCost r{pt.folder, stem, c.dir, runIsDone(c), 0};
+          StudyRunCost r{pt.folder, stem, c.dir, pt.recorded || runIsDone(c), 0};
           const auto rate = e.cpuPerParticleStep.find(stem);
           if (rate != e.cpuPerParticleStep.end()) r.cpuSeconds = particleSteps(childScene(s.plan, c)) * rate->second;
           e.cpuSeconds += r.cpuSeconds;

@@ -130,7 +130,7 @@ std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points,
   // report; longest first within a point, so that the job slots finish it together.
   std::vector<ChildRun> all;
   for (SensitivityPoint& pt : points) {
-    if (pt.crossed != crossed || !pt.notRun.empty()) continue;
+    if (pt.crossed != crossed || !pt.notRun.empty() || pt.recorded) continue;
     const std::size_t from = all.size();
     for (auto& [stem, s] : pt.ctx.sweeps) {
       if (write) writeFrozenScene(s.plan);

@@ -23,6 +23,7 @@ struct SensitivityPoint {
   bool crossed = false;
   FiguresContext ctx;                                    // its figure sweeps (planned)
   std::string notRun;                                    // why it cannot run; empty: planned
+  bool recorded = false;                                 // its result is in its point record: not run again
 };
 
 // Baseline, one-at-a-time points and crossed pairs. only: parameter names to keep (empty: all; a cross
@@ -41,8 +42,8 @@ std::vector<std::string> studyFigures(const SensitivityPlan& plan);
 void planSensitivityPoints(std::vector<SensitivityPoint>& points, const SensitivityPlan& plan,
                            const std::string& studyScenes, const std::string& outDir);
 
-// The child runs of the planned points, the one-at-a-time ones (crossed = false) or the crossed ones,
-// point by point in the plan's order, longest first within a point; writes each sweep's frozen scene
+// The child runs of the planned points that are not recorded, the one-at-a-time ones (crossed = false)
+// or the crossed ones, point by point in the plan's order, longest first within a point; writes each sweep's frozen scene
 // when write is set.
 std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write);
 

@@ -35,14 +35,18 @@ struct PointResult {
   int runsDone = 0, runsTotal = 0;
   std::map<std::string, PointClaim> claims;  // by claim id
   std::map<std::string, std::string> rules;  // claim id -> rule text (from the claims evaluated)
+  std::map<std::string, int> commits;        // the commits that made its runs, with their run counts
+  bool fromRecord = false;                   // read from its point record, not from run folders
 };
 
 // Aggregate a planned point's runs (aggregate.csv per sweep) and evaluate its claims; a claim whose
 // sweeps are not all finished is "missing".
 PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan);
 
-// The report; plots are written into plotDir and linked as plotLink/<claim>.png.
+// The report; plots are written into plotDir and linked as plotLink/<claim>.png. outDir and recordDir
+// are the study folder and the point records' folder as the report names them.
 std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& results,
-                              const std::string& outDir, const std::string& plotDir, const std::string& plotLink);
+                              const std::string& outDir, const std::string& recordDir, const std::string& plotDir,
+                              const std::string& plotLink);
 
 }  // namespace saw

@@ -167,8 +167,9 @@ using Clock = std::chrono::steady_clock;
 // progress line.
 class ChildPool {
  public:
-  ChildPool(const std::vector<ChildRun>& runs, const std::string& exe, std::FILE* progress, const std::string& label)
-      : runs_(runs), exe_(exe), progress_(progress), label_(label) {
+  ChildPool(const std::vector<ChildRun>& runs, const std::string& exe, std::FILE* progress, const std::string& label,
+            const ChildCompleted& onCompleted)
+      : runs_(runs), exe_(exe), progress_(progress), label_(label), onCompleted_(onCompleted) {
     res_.total = static_cast<int>(runs.size());
     for (std::size_t i = 0; i < runs.size(); ++i) {
       if (runIsDone(runs[i])) {
@@ -216,7 +217,8 @@ class ChildPool {
   // A child has exited: completed when it exited 0 and its run.json says so; a failure unless stopped,
   // counted by its cause and named with it.
   void finished(pid_t pid, int wstatus) {
-    const ChildRun& r = runs_[running_[pid]];
+    const std::size_t index = running_[pid];
+    const ChildRun& r = runs_[index];
     const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 &&
                     (!r.program.empty() || runStatus(r.dir) == "completed");
     if (ok) ++res_.completed;
@@ -233,6 +235,7 @@ class ChildPool {
     }
     doneCost_ += r.cost;
     running_.erase(pid);
+    if (ok && onCompleted_) onCompleted_(index);
   }
 
   // The progress line: at most once a second on a terminal, once a minute in a log, unless forced.
@@ -262,6 +265,7 @@ class ChildPool {
   const std::string& exe_;
   std::FILE* progress_;
   const std::string& label_;
+  const ChildCompleted& onCompleted_;
   RunnerResult res_;
   std::vector<std::size_t> todo_;  // indices into runs_ of the runs that are not done
   std::size_t next_ = 0;           // todo_[next_] starts next
@@ -274,8 +278,8 @@ class ChildPool {
 }  // namespace
 
 RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std::string& exe, std::FILE* progress,
-                         const std::string& label) {
-  ChildPool pool(runs, exe, progress, label);
+                         const std::string& label, const ChildCompleted& onCompleted) {
+  ChildPool pool(runs, exe, progress, label, onCompleted);
   gStop.store(0);
   auto oldInt = std::signal(SIGINT, onStopSignal);
   auto oldTerm = std::signal(SIGTERM, onStopSignal);

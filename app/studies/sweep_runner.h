@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,10 +63,14 @@ struct RunnerResult {
 // 0 when none failed.
 int runnerExitCode(const RunnerResult& r);
 
+// Called in the parent after each run that completed (not for reused ones), with its index in runs:
+// what a study does as soon as a run's results exist (the sensitivity study records finished points).
+using ChildCompleted = std::function<void(std::size_t)>;
+
 // Run every run that is not done, at most jobs at once. Progress goes to progress (nullptr: quiet),
 // prefixed by label. Returns when all have finished or after SIGINT/SIGTERM (children are stopped).
 RunnerResult runChildren(const std::vector<ChildRun>& runs, int jobs, const std::string& executable,
-                         std::FILE* progress, const std::string& label);
+                         std::FILE* progress, const std::string& label, const ChildCompleted& onCompleted = {});
 
 // "1h02m", "5m07s", "12s".
 std::string formatDuration(double seconds);

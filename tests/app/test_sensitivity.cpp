@@ -1,6 +1,7 @@
 // The sensitivity study: plan-file validation (file, key and line in every message), the expansion into
 // points, the statistic read from a claim's measured text, and, through the binary, --dry-run's list, a
-// tiny study that writes its report, resumes without rerunning and reports a refused value as not run.
+// tiny study that writes its report, resumes without rerunning and reports a refused value as not run,
+// and the point records that carry a finished point into a study folder without its runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -142,8 +143,8 @@ int sawtooth(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-std::string common(const fs::path& d) {
-  return "'" + (d / "plan.yaml").string() + "' --out '" + (d / "study").string() + "' --report '" +
+std::string common(const fs::path& d, const std::string& study = "study") {
+  return "'" + (d / "plan.yaml").string() + "' --out '" + (d / study).string() + "' --report '" +
          (d / "SENSITIVITY.md").string() + "' --scenes '" + SAWTOOTH_SOURCE_DIR + "/scenes' --jobs 2";
 }
 
@@ -181,6 +182,56 @@ TEST(SensitivityStudy, TinyStudyWritesReportResumesAndReportsRefusedValues) {
   ASSERT_EQ(sawtooth(common(d) + " --resume", d / "resume.txt"), 0) << readAll(d / "resume.txt");
   EXPECT_EQ(fs::last_write_time(runJson), written);
   EXPECT_NE(readAll(d / "resume.txt").find("0 completed"), std::string::npos) << readAll(d / "resume.txt");
+  fs::remove_all(d);
+}
+
+// The table rows of a report ("| gap | 7.2 mm | ... |"), which must not depend on where the results came from.
+std::string claimRows(const std::string& report) {
+  std::istringstream in(report);
+  std::string line, rows;
+  while (std::getline(in, line))
+    if (line.rfind("| gap |", 0) == 0 || line.rfind("| (baseline) |", 0) == 0) rows += line + "\n";
+  return rows;
+}
+
+TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolder) {
+  const fs::path d = tempDir("records");
+  writeTinyPlan(d);
+  ASSERT_EQ(sawtooth(common(d), d / "first.txt"), 0) << readAll(d / "first.txt");
+  const std::string first = readAll(d / "SENSITIVITY.md");
+  // Each finished point is recorded next to the report as soon as its last run completes.
+  const fs::path records = d / "sensitivity/points";
+  ASSERT_TRUE(fs::exists(records / "baseline.json")) << readAll(d / "first.txt");
+  ASSERT_TRUE(fs::exists(records / "gap=7.2_mm.json"));
+  EXPECT_FALSE(fs::exists(records / "law=bogus.json"));  // refused: nothing ran
+  EXPECT_NE(readAll(d / "first.txt").find("point gap=7.2_mm finished; recorded in"), std::string::npos);
+  // A checkout without the run folders (another --out, as a fresh clone has no outputs/): nothing runs,
+  // and the report's tables are those of the first study, read from the records.
+  const std::string other = common(d, "elsewhere");
+  ASSERT_EQ(sawtooth(other, d / "second.txt"), 0) << readAll(d / "second.txt");
+  EXPECT_NE(readAll(d / "second.txt").find("0 one-at-a-time runs"), std::string::npos) << readAll(d / "second.txt");
+  const std::string second = readAll(d / "SENSITIVITY.md");
+  ASSERT_FALSE(claimRows(first).empty()) << first;
+  EXPECT_EQ(claimRows(second), claimRows(first));
+  EXPECT_NE(second.find("2 of them read from their records"), std::string::npos) << second;
+  // A record of other runs (its key no longer matches the plan's scenes) is stale: the point runs again.
+  {
+    std::string text = readAll(records / "gap=7.2_mm.json");
+    const std::size_t at = text.find("\"key\": \"");
+    ASSERT_NE(at, std::string::npos) << text;
+    text[at + 9] = text[at + 9] == '0' ? '1' : '0';
+    std::ofstream(records / "gap=7.2_mm.json") << text;
+  }
+  fs::remove_all(d / "elsewhere");
+  ASSERT_EQ(sawtooth(other, d / "third.txt"), 0) << readAll(d / "third.txt");
+  const std::string third = readAll(d / "third.txt");
+  EXPECT_NE(third.find("stale record"), std::string::npos) << third;
+  EXPECT_NE(third.find("4 one-at-a-time runs"), std::string::npos) << third;  // gap=7.2 mm's 2 values x 2 seeds
+  // A file that is not a record is an error naming it, not a silent rerun.
+  std::ofstream(records / "baseline.json") << "{\"format\": 7}";
+  EXPECT_EQ(sawtooth(other + " --dry-run", d / "fourth.txt"), 2) << readAll(d / "fourth.txt");
+  EXPECT_NE(readAll(d / "fourth.txt").find("baseline.json: expected a point record"), std::string::npos)
+      << readAll(d / "fourth.txt");
   fs::remove_all(d);
 }
 

@@ -1,0 +1,44 @@
+// A finished point's result kept beside the report (docs/sensitivity/points/<point>.json): its claims'
+// verdicts and statistics, the rules that decided them, the commits that made its runs and a key of
+// those runs (their scene hashes). The run folders live in outputs/, which a fresh checkout does not
+// have; with the records a study continues in any checkout, and the report is rebuilt from them. A
+// record whose key differs from the point's planned runs (the plan, the setting or a scene changed) is
+// stale: it is neither used nor trusted, and the point runs again.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "app/studies/sensitivity_report.h"
+
+namespace saw {
+
+// What the report needs of a point, as recorded.
+struct PointRecord {
+  std::string folder, key;
+  int runs = 0;
+  std::map<std::string, int> commits;        // commit -> runs it made
+  std::map<std::string, PointClaim> claims;  // by claim id
+  std::map<std::string, std::string> rules;  // claim id -> rule text
+};
+
+// The key of a planned point: a hash of every run's sweep, folder and expected scene hash, in plan order.
+// It names no path, so the same plan gives the same key in any checkout and study folder.
+std::string pointKey(const SensitivityPoint& point);
+
+// The record file of a point in recordDir.
+std::string pointRecordPath(const std::string& recordDir, const SensitivityPoint& point);
+
+// Write the record of an evaluated point whose runs are all complete (atomically).
+void writePointRecord(const std::string& recordDir, const PointResult& result);
+
+// The point's record when recordDir holds one with the point's key; nullopt when there is none or it is
+// stale (why says which). Throws std::runtime_error naming the file when the file is not a record.
+std::optional<PointRecord> readPointRecord(const std::string& recordDir, const SensitivityPoint& point,
+                                           std::string& why);
+
+// The point's result as the report reads it, from its record.
+PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& record);
+
+}  // namespace saw
