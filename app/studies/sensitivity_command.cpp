@@ -121,6 +121,13 @@ void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::
   std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
 }
 
+bool allRunsDone(const SensitivityPoint& p) {
+  for (const auto& [stem, s] : p.ctx.sweeps)
+    for (const ChildRun& c : s.plan.children)
+      if (!runIsDone(c)) return false;
+  return true;
+}
+
 // After each completed run: when it was its point's last, the point is evaluated and recorded at once,
 // so a study killed later keeps every point it finished.
 ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const SensitivityPlan& plan,
@@ -133,9 +140,7 @@ ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const Sensitivi
     const auto it = pointOfDir->find(children[index].dir);
     if (it == pointOfDir->end()) return;
     SensitivityPoint& p = points[it->second];
-    for (const auto& [stem, s] : p.ctx.sweeps)
-      for (const ChildRun& c : s.plan.children)
-        if (!runIsDone(c)) return;
+    if (!allRunsDone(p)) return;
     const PointResult r = evaluateAndRecord(o, p, plan);
     if (r.runsDone == r.runsTotal)
       std::fprintf(stderr, "\nsensitivity: point %s finished; recorded in %s\n", p.folder.c_str(),
@@ -181,6 +186,9 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
   if (runs) {
     std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then %zu crossed, %d at once, into %s\n",
                  points.size(), oneAtATime.size(), crossed.size(), o.jobs, o.outDir.c_str());
+    // Points finished before this invocation (their runs all reused) are recorded before anything runs.
+    for (SensitivityPoint& p : points)
+      if (p.notRun.empty() && !p.recorded && allRunsDone(p)) evaluateAndRecord(o, p, plan);
     r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)",
                      recordFinishedPoints(o, plan, points, oneAtATime));
     if (!r1.interrupted)

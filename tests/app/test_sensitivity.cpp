@@ -214,6 +214,10 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   ASSERT_FALSE(claimRows(first).empty()) << first;
   EXPECT_EQ(claimRows(second), claimRows(first));
   EXPECT_NE(second.find("2 of them read from their records"), std::string::npos) << second;
+  // A study whose runs were finished before records existed records them before it runs anything.
+  fs::remove(records / "baseline.json");
+  ASSERT_EQ(sawtooth(common(d) + " --resume --only gap --jobs 1", d / "resumed.txt"), 0) << readAll(d / "resumed.txt");
+  EXPECT_TRUE(fs::exists(records / "baseline.json")) << readAll(d / "resumed.txt");
   // A record of other runs (its key no longer matches the plan's scenes) is stale: the point runs again.
   {
     std::string text = readAll(records / "gap=7.2_mm.json");
