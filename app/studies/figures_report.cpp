@@ -195,7 +195,7 @@ Claim kappaSlopeClaim(const FigureSweep& s, const KappaRuns& r) {
   c.rule = "least-squares slope of per-seed <q>_t on κ over κ ≤ 0.4; agrees if slope > 2 SE, disagrees if "
            "slope < -2 SE, else inconclusive.";
   c.measured = r.perPoint + "slope (κ ≤ 0.4) = " + fmt("%.1f", f.slope) + " ± " + fmt("%.1f", f.slopeErr) +
-               " %/unit κ";
+               " (SE) %/unit κ";
   const int seeds = static_cast<int>(s.plan.spec.seeds.size());
   c.verdict = verdictTwoSe(f.slope, f.slopeErr, seeds >= 2 ? f.n : 1);
   return c;

@@ -1,5 +1,6 @@
 #include "app/studies/sensitivity_record.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -46,7 +47,11 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
   for (const auto& [id, c] : r.claims) {
     nlohmann::ordered_json cj;
     cj["verdict"] = c.verdict;
-    if (c.stat.ok) cj["statistic"] = c.stat.value, cj["se"] = c.stat.se;
+    // JSON has no NaN: an unknown standard error is left out, and read back as NaN.
+    if (c.stat.ok && std::isfinite(c.stat.value)) {
+      cj["statistic"] = c.stat.value;
+      if (std::isfinite(c.stat.se)) cj["se"] = c.stat.se;
+    }
     if (r.rules.count(id)) cj["rule"] = r.rules.at(id);
     claims[id] = cj;
   }
@@ -83,7 +88,7 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
       if (cj.contains("statistic")) {
         c.stat.ok = true;
         c.stat.value = cj.at("statistic").get<double>();
-        c.stat.se = cj.at("se").get<double>();
+        c.stat.se = cj.contains("se") && !cj.at("se").is_null() ? cj.at("se").get<double>() : std::nan("");
       }
       if (cj.contains("rule")) rec.rules[id] = cj.at("rule").get<std::string>();
       rec.claims[id] = c;

@@ -98,6 +98,12 @@ TEST(SensitivityReport, ReadsTheStatisticOfAClaim) {
   ASSERT_TRUE(d.ok);
   EXPECT_DOUBLE_EQ(d.value, -16.0);
   EXPECT_DOUBLE_EQ(d.se, 2.8);
+  // The kappa trend's slope carries the fit's standard error and a unit after it.
+  const ClaimStatistic k = parseClaimStatistic("κ = 0.5: 1.8 ± 1.0 (std, n = 3); slope (κ ≤ 0.4) = -127.4 ± 14.1 (SE) "
+                                               "%/unit κ", "slope (κ ≤ 0.4) =");
+  ASSERT_TRUE(k.ok);
+  EXPECT_DOUBLE_EQ(k.value, -127.4);
+  EXPECT_DOUBLE_EQ(k.se, 14.1);
   EXPECT_FALSE(parseClaimStatistic(m, "slope").ok);
   EXPECT_FALSE(parseClaimStatistic("exit rate n/a", "exit rate").ok);
 }
