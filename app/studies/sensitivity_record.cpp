@@ -43,6 +43,7 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
   j["key"] = pointKey(*r.point);
   j["runs"] = r.runsTotal;
   j["run_commits"] = r.commits;
+  j["run_seconds"] = r.runSeconds;
   nlohmann::ordered_json claims = nlohmann::ordered_json::object();
   for (const auto& [id, c] : r.claims) {
     nlohmann::ordered_json cj;
@@ -82,6 +83,7 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
     rec.key = j.at("key").get<std::string>();
     rec.runs = j.at("runs").get<int>();
     rec.commits = j.at("run_commits").get<std::map<std::string, int>>();
+    rec.runSeconds = j.value("run_seconds", 0.0);
     for (const auto& [id, cj] : j.at("claims").items()) {
       PointClaim c;
       c.verdict = cj.at("verdict").get<std::string>();
@@ -111,6 +113,7 @@ PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& r
   r.claims = record.claims;
   r.rules = record.rules;
   r.commits = record.commits;
+  r.runSeconds = record.runSeconds;
   r.fromRecord = true;
   return r;
 }

@@ -19,6 +19,7 @@ struct PointRecord {
   std::string folder, key;
   int runs = 0;
   std::map<std::string, int> commits;        // commit -> runs it made
+  double runSeconds = 0;                     // the runs' own wall times [s]
   std::map<std::string, PointClaim> claims;  // by claim id
   std::map<std::string, std::string> rules;  // claim id -> rule text
 };

@@ -41,6 +41,13 @@ std::string pointName(const SensitivityPoint& p) {
   return s;
 }
 
+std::string joined(const std::vector<std::string>& v) {
+  if (v.empty()) return "none";
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : "; ") + x;
+  return s;
+}
+
 const PointResult* baselineOf(const std::vector<PointResult>& results) {
   for (const PointResult& r : results)
     if (r.point->coords.empty()) return &r;
@@ -62,24 +69,75 @@ std::vector<std::pair<std::string, const PointResult*>> parameterLine(const Sens
   return line;
 }
 
-// The parameter whose one-at-a-time values move the claim's statistic furthest from the baseline's, in
-// units of the combined standard error (the raw change where that is zero).
+// How far a point's statistic lies from the baseline's: the change, and the change in units of the
+// combined standard error (the raw change where that is zero or unknown).
+struct Effect {
+  bool ok = false;
+  double change = 0, z = 0;
+};
+Effect effectOf(const PointResult* base, const PointResult& r, const std::string& id) {
+  Effect e;
+  if (!base || !base->claims.count(id) || !r.claims.count(id)) return e;
+  const ClaimStatistic b = base->claims.at(id).stat, s = r.claims.at(id).stat;
+  if (!b.ok || !s.ok || !std::isfinite(b.value) || !std::isfinite(s.value)) return e;
+  e.change = s.value - b.value;
+  const double se = std::hypot(b.se, s.se);
+  e.z = std::isfinite(se) && se > 0 ? std::fabs(e.change) / se : std::fabs(e.change);
+  e.ok = std::isfinite(e.z);
+  return e;
+}
+
+// Each parameter's largest one-at-a-time effect on a claim, largest first.
+std::vector<std::pair<const SensitivityParameter*, double>> rankedParameters(const SensitivityPlan& plan,
+                                                                           const std::string& id,
+                                                                           const std::vector<PointResult>& results) {
+  const PointResult* base = baselineOf(results);
+  std::vector<std::pair<const SensitivityParameter*, double>> ranked;
+  for (const SensitivityParameter& p : plan.parameters) {
+    double best = -1;
+    for (const auto& [label, r] : parameterLine(p, results))
+      if (r != base)
+        if (const Effect e = effectOf(base, *r, id); e.ok) best = std::max(best, e.z);
+    if (best >= 0) ranked.emplace_back(&p, best);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return ranked;
+}
+
+// The parameter whose one-at-a-time values move the claim's statistic furthest from the baseline's.
 const SensitivityParameter* mostInfluential(const SensitivityPlan& plan, const std::string& id,
                                             const std::vector<PointResult>& results) {
+  const auto ranked = rankedParameters(plan, id, results);
+  return ranked.empty() ? nullptr : ranked.front().first;
+}
+
+// Per claim, the parameters that move it most (one at a time), and whether any changes its verdict: what
+// the crossed pairs should combine.
+void writeWhatMoves(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  o << "## What moves each claim\n\nThe largest change of each claim's statistic from the baseline's over a "
+       "parameter's one-at-a-time values, in units of the combined standard error (|Δ| / √(SE₁² + SE₂²)); the "
+       "three largest per claim, and the points where the verdict differs from the baseline's.\n\n";
   const PointResult* base = baselineOf(results);
-  if (!base || !base->claims.count(id) || !base->claims.at(id).stat.ok) return nullptr;
-  const ClaimStatistic b = base->claims.at(id).stat;
-  const SensitivityParameter* best = nullptr;
-  double bestEffect = -1;
-  for (const SensitivityParameter& p : plan.parameters)
-    for (const auto& [label, r] : parameterLine(p, results)) {
-      const auto it = r->claims.find(id);
-      if (it == r->claims.end() || !it->second.stat.ok) continue;
-      const double se = std::hypot(b.se, it->second.stat.se), d = std::fabs(it->second.stat.value - b.value);
-      const double effect = se > 0 ? d / se : d;
-      if (std::isfinite(effect) && effect > bestEffect) bestEffect = effect, best = &p;
+  for (const std::string& id : plan.claims) {
+    const auto ranked = rankedParameters(plan, id, results);
+    o << "- **" << id << "**: ";
+    if (ranked.empty()) {
+      o << "not measured yet.\n";
+      continue;
     }
-  return best;
+    for (std::size_t i = 0; i < ranked.size() && i < 3; ++i)
+      o << (i ? ", " : "") << ranked[i].first->name << " " << printfNumber("%.1f", ranked[i].second) << " SE";
+    const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
+    std::vector<std::string> flips;
+    for (const PointResult& r : results) {
+      if (&r == base || !r.claims.count(id)) continue;
+      const std::string v = r.claims.at(id).verdict;
+      if ((v == "agrees" || v == "disagrees" || v == "inconclusive") && v != atBase)
+        flips.push_back(pointName(*r.point) + " (" + v + ")");
+    }
+    o << ". Verdict differs from the baseline's (" << atBase << ") at: " << joined(flips) << ".\n";
+  }
+  o << "\n";
 }
 
 // The claim's statistic against one parameter (its labels as numbers, else their positions); "" on success.
@@ -110,15 +168,19 @@ std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParamet
 }
 
 void writeClaimTable(std::ostringstream& o, const SensitivityClaimInfo& info, const std::vector<PointResult>& results) {
-  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | verdict | note |\n"
-    << "|---|---|---|---|---|\n";
+  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | change from baseline | verdict | "
+       "note |\n|---|---|---|---|---|---|\n";
+  const PointResult* base = baselineOf(results);
   for (const PointResult& r : results) {
     const auto [a, b] = pointColumns(*r.point);
     const auto it = r.claims.find(info.id);
     const PointClaim c = it == r.claims.end() ? PointClaim{"missing", "", {}} : it->second;
+    if (c.verdict == "missing") continue;  // listed once, under "Missing points"
     const bool decided = c.verdict == "agrees" || c.verdict == "disagrees";
-    o << "| " << a << " | " << b << " | " << statText(c) << " | " << (decided ? "**" + c.verdict + "**" : c.verdict)
-      << " | " << c.note << " |\n";
+    const Effect e = &r == base ? Effect{} : effectOf(base, r, info.id);
+    const std::string change = e.ok ? printfNumber("%+.3g", e.change) + " (" + printfNumber("%.1f", e.z) + " SE)" : "–";
+    o << "| " << a << " | " << b << " | " << statText(c) << " | " << change << " | "
+      << (decided ? "**" + c.verdict + "**" : c.verdict) << " | " << c.note << " |\n";
   }
 }
 
@@ -129,26 +191,31 @@ std::vector<std::string> pointsWith(const std::vector<PointResult>& results, con
   return out;
 }
 
-std::string joined(const std::vector<std::string>& v) {
-  if (v.empty()) return "none";
-  std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : "; ") + x;
-  return s;
-}
-
 // The plain statement, from the tables: where each claim holds, and where all of them hold together.
 void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
-  o << "## Where each claim holds\n\nComputed from the tables below (points whose runs are all finished).\n\n";
+  o << "## Where each claim holds\n\nComputed from the tables below: a point counts for a claim once the runs that "
+       "claim reads are all finished.\n\n";
   const PointResult* base = baselineOf(results);
   for (const std::string& id : plan.claims) {
     const SensitivityClaimInfo& info = *findSensitivityClaim(id);
     const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
     o << "- **" << id << "** (baseline: " << atBase << "). Agrees at: " << joined(pointsWith(results, id, "agrees"))
       << ". Disagrees at: " << joined(pointsWith(results, id, "disagrees")) << ".";
+    int decided = 0, planned = 0;
+    for (const PointResult& r : results) {
+      if (!r.point->notRun.empty()) continue;
+      ++planned;
+      const auto it = r.claims.find(id);
+      decided += it != r.claims.end() && it->second.verdict != "missing";
+    }
     if (atBase == "disagrees") {
       const auto fix = pointsWith(results, id, "agrees");
-      o << (fix.empty() ? " No setting of the study makes it hold, so the paper's result is not explained by these choices."
-                        : " If the paper's runs satisfied it, they differed from paper_common as at one of the agreeing points.");
+      if (!fix.empty())
+        o << " If the paper's runs satisfied it, they differed from paper_common as at one of the agreeing points.";
+      else if (decided < planned)
+        o << " Measured at " << decided << " of " << planned << " points so far; none makes it hold.";
+      else
+        o << " No setting of the study makes it hold, so the paper's result is not explained by these choices.";
     }
     (void)info;
     o << "\n";
@@ -232,7 +299,9 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
     s.rows = writeAggregate(s.plan);
     for (const RunSummary& row : s.rows) {
       doneByStem[stem].first += row.status == "completed";
-      if (row.status == "completed") ++r.commits[row.commit.empty() ? "unknown" : row.commit];
+      if (row.status != "completed") continue;
+      ++r.commits[row.commit.empty() ? "unknown" : row.commit];
+      if (std::isfinite(row.runtime)) r.runSeconds += row.runtime;
     }
     doneByStem[stem].second = static_cast<int>(s.rows.size());
     r.runsDone += doneByStem[stem].first, r.runsTotal += doneByStem[stem].second;
@@ -261,7 +330,9 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
   std::ostringstream o;
   int recorded = 0, finished = 0;
   std::map<std::string, int> commits;
+  double runSeconds = 0;
   for (const PointResult& r : results) {
+    runSeconds += r.runSeconds;
     recorded += r.fromRecord;
     finished += r.point->notRun.empty() && r.runsTotal > 0 && r.runsDone == r.runsTotal;
     for (const auto& [c, n] : r.commits) commits[c] += n;
@@ -274,8 +345,11 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
        "changed (or two, crossed); verdicts follow the rules of REPRODUCTION.md, applied to that point's runs. "
     << finished << " of " << results.size() << " points finished, " << recorded << " of them read from their "
        "records (a record keeps a finished point's verdicts and statistics, so the study continues in a checkout "
-       "without its run folders).\n\n- runs made by: " << (madeBy.empty() ? "none yet" : madeBy) << "\n\n";
+       "without its run folders).\n\n- runs made by: " << (madeBy.empty() ? "none yet" : madeBy) << "\n- run time of the "
+       "finished runs: " << printfNumber("%.2f", runSeconds / 3600) << " hours (each run on one thread, so about as "
+       "many CPU-hours); `sawtooth sensitivity --dry-run` estimates what is still to run\n\n";
   writeHolds(o, plan, results);
+  writeWhatMoves(o, plan, results);
   writeSetting(o, plan);
   fs::create_directories(plotDir);
   for (const std::string& id : plan.claims) {

@@ -36,6 +36,7 @@ struct PointResult {
   std::map<std::string, PointClaim> claims;  // by claim id
   std::map<std::string, std::string> rules;  // claim id -> rule text (from the claims evaluated)
   std::map<std::string, int> commits;        // the commits that made its runs, with their run counts
+  double runSeconds = 0;                     // the finished runs' own wall times (one thread each) [s]
   bool fromRecord = false;                   // read from its point record, not from run folders
 };
 
