@@ -139,8 +139,8 @@ parameters:
     baseline: 20 cm
     values: [15 cm, 20 cm, 30 cm]
 
-# Crossed after the one-at-a-time pass: the choices expected to matter most for the disagreeing claims
-# (sliding dissipation between beads and on the plates). Revise from the one-at-a-time tables.
-cross:
-  - [tangential, plate_friction]
-  - [tangential, wall_friction]
+# Crossed after the one-at-a-time pass: every pair of the two parameters that move the claims disagreeing at
+# the baseline most (largest change of a claim's statistic in SE units; docs/SENSITIVITY.md "What moves each
+# claim"), chosen by the study itself once that pass is complete. {auto: 3} crosses three (three pairs,
+# about three times the runs).
+cross: {auto: 2}

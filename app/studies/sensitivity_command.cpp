@@ -104,21 +104,59 @@ PointResult evaluateAndRecord(const SensitivityOptions& o, SensitivityPoint& p, 
   return r;
 }
 
-// The report from whatever runs and records exist: a point's runs where they are all there, else its record.
-void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
-                 const std::vector<std::optional<PointRecord>>& records) {
+// Every point's result: from its runs where they are all there, else from its record (a point with
+// neither is evaluated as it is: missing). fromRecordsOnly: read no run folder (writes nothing), for
+// --dry-run. Complete points are recorded unless fromRecordsOnly.
+std::vector<PointResult> collectResults(const SensitivityOptions& o, const SensitivityPlan& plan,
+                                        std::vector<SensitivityPoint>& points,
+                                        const std::vector<std::optional<PointRecord>>& records, bool fromRecordsOnly) {
   std::vector<PointResult> results;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    PointResult r = evaluateAndRecord(o, points[i], plan);
-    if (records[i] && r.runsDone < r.runsTotal) r = resultFromRecord(points[i], *records[i]);
+    PointResult r;
+    r.point = &points[i];
+    if (!fromRecordsOnly) r = evaluateAndRecord(o, points[i], plan);
+    const bool complete = !fromRecordsOnly && r.runsTotal > 0 && r.runsDone == r.runsTotal;
+    if (records[i] && !complete) r = resultFromRecord(points[i], *records[i]);
     results.push_back(std::move(r));
   }
+  return results;
+}
+
+// The report from whatever runs and records exist.
+void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
+                 const std::vector<std::optional<PointRecord>>& records) {
+  const std::vector<PointResult> results = collectResults(o, plan, points, records, false);
   const fs::path report = fs::absolute(o.reportPath);
   const std::string plotDir = (report.parent_path() / "sensitivity").string();
   fs::create_directories(report.parent_path());
   writeFileAtomic(report.string(), sensitivityReport(plan, results, displayedDir(o.outDir), displayedDir(o.recordDir),
                                                      plotDir, "sensitivity/"));
   std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
+}
+
+// With cross: {auto: N}, once the one-at-a-time pass is complete: choose the crossed pairs from its
+// results, plan their points (appended to points) and load their records. Returns whether it did.
+bool addChosenCrosses(const SensitivityOptions& o, SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
+                      std::vector<std::optional<PointRecord>>& records, const std::string& scenes,
+                      bool fromRecordsOnly) {
+  if (!plan.autoCross || !plan.crosses.empty()) return false;
+  const auto pairs = chooseCrosses(plan, collectResults(o, plan, points, records, fromRecordsOnly));
+  if (pairs.empty()) return false;
+  plan.crosses = pairs;
+  std::vector<SensitivityPoint> added;
+  for (SensitivityPoint& p : expandSensitivityPoints(plan, o.only))
+    if (p.crossed) added.push_back(std::move(p));
+  planSensitivityPoints(added, plan, scenes, o.outDir);
+  std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    points.push_back(std::move(added[i]));
+    records.push_back(std::move(addedRecords[i]));
+  }
+  std::string list;
+  for (const auto& [a, b] : pairs) list += (list.empty() ? "" : ", ") + a + " × " + b;
+  std::fprintf(stderr, "sensitivity: crossed pairs chosen from the one-at-a-time results: %s (%zu points)\n",
+               list.c_str(), added.size());
+  return true;
 }
 
 bool allRunsDone(const SensitivityPoint& p) {
@@ -159,7 +197,7 @@ std::string fileText(const std::string& path) {
 
 int runSensitivityCommand(const std::vector<std::string>& raw) {
   const SensitivityOptions o = parseOptions(raw);
-  const SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick);
+  SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick);
   std::vector<SensitivityPoint> points;
   try {
     points = expandSensitivityPoints(plan, o.only);
@@ -172,11 +210,17 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
                      "or choose another --out");
   const std::string scenes = writeStudyScenes(plan, o.scenesDir, o.outDir, true);
   planSensitivityPoints(points, plan, scenes, o.outDir);
-  const std::vector<std::optional<PointRecord>> records = loadRecords(o, points);
-  const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, false, runs);
-  const std::vector<ChildRun> crossed = sensitivityChildren(points, true, runs);
+  std::vector<std::optional<PointRecord>> records = loadRecords(o, points);
+  // Points finished before this invocation (their runs all reused) are recorded before anything runs.
+  if (runs)
+    for (SensitivityPoint& p : points)
+      if (p.notRun.empty() && !p.recorded && allRunsDone(p)) evaluateAndRecord(o, p, plan);
+  addChosenCrosses(o, plan, points, records, scenes, o.dryRun);
   if (o.dryRun) {
     printDryRun(estimateStudy(points), points);
+    if (plan.autoCross && plan.crosses.empty())
+      std::printf("crossed: every pair of the %d parameters that move the disagreeing claims most, chosen once the "
+                  "one-at-a-time pass is complete (not counted above)\n", plan.autoCross);
     return 0;
   }
   writeFileAtomic(o.outDir + "/plan.yaml", fileText(o.planPath));
@@ -184,16 +228,18 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
     if (!p.notRun.empty()) std::fprintf(stderr, "sensitivity: not run: %s: %s\n", p.folder.c_str(), p.notRun.c_str());
   RunnerResult r1, r2;
   if (runs) {
-    std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then %zu crossed, %d at once, into %s\n",
-                 points.size(), oneAtATime.size(), crossed.size(), o.jobs, o.outDir.c_str());
-    // Points finished before this invocation (their runs all reused) are recorded before anything runs.
-    for (SensitivityPoint& p : points)
-      if (p.notRun.empty() && !p.recorded && allRunsDone(p)) evaluateAndRecord(o, p, plan);
+    const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, false, true);
+    std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then the crossed ones, %d at once, into %s\n",
+                 points.size(), oneAtATime.size(), o.jobs, o.outDir.c_str());
     r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)",
                      recordFinishedPoints(o, plan, points, oneAtATime));
-    if (!r1.interrupted)
+    if (!r1.interrupted) {
+      addChosenCrosses(o, plan, points, records, scenes, false);
+      const std::vector<ChildRun> crossed = sensitivityChildren(points, true, true);
+      std::fprintf(stderr, "sensitivity: %zu crossed runs\n", crossed.size());
       r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)",
                        recordFinishedPoints(o, plan, points, crossed));
+    }
     std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n", r1.completed + r2.completed,
                  r1.reused + r2.reused, r1.failed + r2.failed, formatDuration(r1.wallSeconds + r2.wallSeconds).c_str());
   }

@@ -182,7 +182,16 @@ SensitivityParameter readParameter(const PlanReader& r, const std::string& name,
 }
 
 void readCrosses(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
-  if (!n.IsSequence()) r.fail(n, "cross", "a list of parameter pairs [a, b]", r.found(n));
+  if (n.IsMap()) {
+    r.keysOf(n, "cross", {"auto"});
+    const std::string expected = "the number of parameters to cross, 2 to 4";
+    if (!n["auto"]) r.fail(n, "cross.auto", expected, "nothing");
+    const std::string t = r.scalar(n["auto"], "cross.auto", expected);
+    if (t != "2" && t != "3" && t != "4") r.fail(n["auto"], "cross.auto", expected, "'" + t + "'");
+    p.autoCross = t[0] - '0';
+    return;
+  }
+  if (!n.IsSequence()) r.fail(n, "cross", "a list of parameter pairs [a, b], or {auto: N}", r.found(n));
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string key = "cross[" + std::to_string(i) + "]";
     if (!n[i].IsSequence() || n[i].size() != 2) r.fail(n[i], key, "a pair [a, b] of parameter names", r.found(n[i]));

@@ -50,6 +50,10 @@ struct SensitivityPlan {
   std::map<std::string, std::vector<std::string>> claimFigures;  // id -> fig2 ... fig8
   std::vector<SensitivityParameter> parameters;
   std::vector<std::pair<std::string, std::string>> crosses;
+  // cross: {auto: N}: the crossed pairs are every pair of the N parameters that move the claims disagreeing
+  // at the baseline most, chosen from the one-at-a-time results once that pass is complete (crosses is
+  // empty until then). 0: the crosses are the listed ones.
+  int autoCross = 0;
 };
 
 // The claims the study knows: id, the start of the claim's text in the reproduction report, the

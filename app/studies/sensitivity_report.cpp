@@ -244,10 +244,13 @@ void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
     o << "| " << p.name << " | " << vs << " | " << p.reason << " |\n";
   }
   o << "\nBold: the paper_common value (the baseline point).";
-  if (!plan.crosses.empty()) {
+  if (plan.autoCross)
+    o << " Crossed after the one-at-a-time pass: every pair of the " << plan.autoCross << " parameters that move the "
+         "claims disagreeing at the baseline most (\"What moves each claim\")"
+      << (plan.crosses.empty() ? ", chosen once that pass is complete." : ":");
+  else if (!plan.crosses.empty())
     o << " Crossed after the one-at-a-time pass:";
-    for (const auto& [a, b] : plan.crosses) o << " " << a << " × " << b << ";";
-  }
+  for (const auto& [a, b] : plan.crosses) o << " " << a << " × " << b << ";";
   o << "\n\n";
 }
 
@@ -264,6 +267,35 @@ void writeMissing(std::ostringstream& o, const std::vector<PointResult>& results
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> chooseCrosses(const SensitivityPlan& plan,
+                                                               const std::vector<PointResult>& results) {
+  const PointResult* base = baselineOf(results);
+  if (!base || plan.autoCross < 2) return {};
+  for (const PointResult& r : results)
+    if (!r.point->crossed && r.point->notRun.empty() && (r.runsTotal == 0 || r.runsDone < r.runsTotal)) return {};
+  std::vector<std::string> claims;
+  for (const std::string& id : plan.claims)
+    if (base->claims.count(id) && base->claims.at(id).verdict == "disagrees") claims.push_back(id);
+  if (claims.empty()) claims = plan.claims;
+  std::map<std::string, double> score;
+  for (const std::string& id : claims)
+    for (const auto& [p, z] : rankedParameters(plan, id, results)) score[p->name] = std::max(score[p->name], z);
+  std::vector<const SensitivityParameter*> order;
+  for (const SensitivityParameter& p : plan.parameters)
+    if (score.count(p.name)) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const auto* a, const auto* b) { return score.at(a->name) > score.at(b->name); });
+  if (order.size() > static_cast<std::size_t>(plan.autoCross)) order.resize(static_cast<std::size_t>(plan.autoCross));
+  // Back into the plan's order, so that the pairs (and their folders) do not depend on the ranking's ties.
+  std::vector<std::string> chosen;
+  for (const SensitivityParameter& p : plan.parameters)
+    if (std::find(order.begin(), order.end(), &p) != order.end()) chosen.push_back(p.name);
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (std::size_t i = 0; i < chosen.size(); ++i)
+    for (std::size_t j = i + 1; j < chosen.size(); ++j) pairs.emplace_back(chosen[i], chosen[j]);
+  return pairs;
+}
 
 ClaimStatistic parseClaimStatistic(const std::string& measured, const std::string& label) {
   ClaimStatistic s;

@@ -44,6 +44,13 @@ struct PointResult {
 // sweeps are not all finished is "missing".
 PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan);
 
+// The crossed pairs of plan.autoCross, from the one-at-a-time results: every pair of the autoCross
+// parameters with the largest effect on the claims that disagree at the baseline (each parameter's
+// largest change over its values and those claims, in SE units; all claims when none disagrees), in the
+// plan's order. Empty while the baseline or a one-at-a-time point that can run is unfinished.
+std::vector<std::pair<std::string, std::string>> chooseCrosses(const SensitivityPlan& plan,
+                                                               const std::vector<PointResult>& results);
+
 // The report; plots are written into plotDir and linked as plotLink/<claim>.png. outDir and recordDir
 // are the study folder and the point records' folder as the report names them.
 std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& results,

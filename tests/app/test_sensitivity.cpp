@@ -108,6 +108,42 @@ TEST(SensitivityReport, ReadsTheStatisticOfAClaim) {
   EXPECT_FALSE(parseClaimStatistic("exit rate n/a", "exit rate").ok);
 }
 
+// cross: {auto: N} picks the N parameters with the largest one-at-a-time effect (in SE units) on the claims
+// that disagree at the baseline, and only once every one-at-a-time point is finished.
+TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingClaimsMost) {
+  const SensitivityPlan plan = readSensitivityPlanFromString(
+      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+      "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
+      "parameters:\n"
+      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}]}\n"
+      "  b: {reason: r, values: [{value: base}, {value: x, set: [k=2]}]}\n"
+      "  c: {reason: r, values: [{value: base}, {value: x, set: [k=3]}]}\n"
+      "cross: {auto: 2}\n",
+      "plan.yaml", false);
+  EXPECT_EQ(plan.autoCross, 2);
+  EXPECT_TRUE(plan.crosses.empty());
+  const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
+  ASSERT_EQ(pts.size(), 4u);  // no crossed point before the choice
+  // plate_friction disagrees at the baseline (10 ± 1); a moves it 0.4 SE, b 7.1 SE, c 2.8 SE. dx_sign
+  // agrees there, and a moves it most: it must not count.
+  const double plate[] = {10, 10.5, 20, 14}, dx[] = {0, 50, 0, 0};
+  std::vector<PointResult> results;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    PointResult r;
+    r.point = &pts[i];
+    r.runsDone = r.runsTotal = 4;
+    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}};
+    r.claims["dx_sign"] = {"agrees", "", {true, dx[i], 1}};
+    results.push_back(r);
+  }
+  EXPECT_EQ(chooseCrosses(plan, results), (std::vector<std::pair<std::string, std::string>>{{"b", "c"}}));
+  results[2].runsDone = 3;  // b's point unfinished: no choice yet
+  EXPECT_TRUE(chooseCrosses(plan, results).empty());
+  const SceneError e = planError(std::string(kMinimalPlan) + "cross: {auto: 5}\n");
+  EXPECT_EQ(e.keyPath, "cross.auto");
+  EXPECT_NE(std::string(e.what()).find("2 to 4"), std::string::npos) << e.what();
+}
+
 // --- through the binary -----------------------------------------------------------------------------
 
 fs::path tempDir(const std::string& name) {
@@ -141,6 +177,14 @@ fs::path writeTinyPlan(const fs::path& d) {
          "  gap: {reason: r, keys: [container.gap], baseline: 6.6 mm, values: [6.6 mm, 7.2 mm]}\n"
          "  law: {reason: r, values: [{value: paper}, {value: bogus, set: [\"model.tangential=no_such_law\"]}]}\n";
   return d / "plan.yaml";
+}
+
+// The tiny plan with two runnable parameters crossed automatically.
+void writeTinyAutoCrossPlan(const fs::path& d) {
+  writeTinyPlan(d);
+  std::ofstream(d / "plan.yaml", std::ios::app)
+      << "  height: {reason: r, keys: [container.height], baseline: 8 cm, values: [8 cm, 9 cm]}\n"
+         "cross: {auto: 2}\n";
 }
 
 int sawtooth(const std::string& args, const fs::path& log) {
@@ -242,6 +286,26 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   EXPECT_EQ(sawtooth(other + " --dry-run", d / "fourth.txt"), 2) << readAll(d / "fourth.txt");
   EXPECT_NE(readAll(d / "fourth.txt").find("baseline.json: expected a point record"), std::string::npos)
       << readAll(d / "fourth.txt");
+  fs::remove_all(d);
+}
+
+TEST(SensitivityStudy, AutomaticCrossIsChosenAfterTheOneAtATimePassAndRun) {
+  const fs::path d = tempDir("autocross");
+  writeTinyAutoCrossPlan(d);
+  ASSERT_EQ(sawtooth(common(d) + " --dry-run", d / "dry.txt"), 0) << readAll(d / "dry.txt");
+  EXPECT_NE(readAll(d / "dry.txt").find("chosen once the one-at-a-time pass is complete"), std::string::npos);
+  ASSERT_EQ(sawtooth(common(d), d / "run.txt"), 0) << readAll(d / "run.txt");
+  const std::string log = readAll(d / "run.txt");
+  // law=bogus is refused, so the two runnable parameters are the pair.
+  EXPECT_NE(log.find("crossed pairs chosen from the one-at-a-time results: gap × height (1 points)"), std::string::npos)
+      << log;
+  EXPECT_TRUE(fs::exists(d / "sensitivity/points/gap=7.2_mm+height=9_cm.json")) << log;
+  const std::string report = readAll(d / "SENSITIVITY.md");
+  EXPECT_NE(report.find("| gap × height | 7.2 mm, 9 cm |"), std::string::npos) << report;
+  // In a fresh study folder the records decide the choice (the dry run reads no run folder) and nothing runs.
+  ASSERT_EQ(sawtooth(common(d, "elsewhere") + " --dry-run", d / "dry2.txt"), 0) << readAll(d / "dry2.txt");
+  EXPECT_NE(readAll(d / "dry2.txt").find("(0 to run)"), std::string::npos) << readAll(d / "dry2.txt");
+  EXPECT_NE(readAll(d / "dry2.txt").find("gap=7.2_mm+height=9_cm"), std::string::npos) << readAll(d / "dry2.txt");
   fs::remove_all(d);
 }
 
