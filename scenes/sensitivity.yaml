@@ -8,8 +8,8 @@ setting_note: >-
   The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
   README.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
   verdicts and the same numbers within the spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
-  allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Verdicts that change at a point
-  are to be confirmed there at the production setting (`sawtooth figures --set` with that point's keys).
+  allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Where a verdict differs from
+  the baseline's, the study runs that point again at the production setting (confirm: below).
 
 # Applied to every run of every point, before the point's own values.
 setting:
@@ -144,3 +144,8 @@ parameters:
 # claim"), chosen by the study itself once that pass is complete. {auto: 3} crosses three (three pairs,
 # about three times the runs).
 cross: {auto: 2}
+
+# Where a claim's verdict differs from the baseline's, that point (its claim's figures) and the baseline (all
+# of them) run again at the production setting: the figure scenes' own, scenes/paper_common.yaml's dt = 2e-6 s
+# and cap 1.2e9 Pa (about 5x the steps), with the seeds, run lengths and windows above.
+confirm: {set: []}

@@ -159,6 +159,33 @@ bool addChosenCrosses(const SensitivityOptions& o, SensitivityPlan& plan, std::v
   return true;
 }
 
+// With confirm: in the plan, once no confirmation point is planned yet: the confirmation points of the
+// verdicts measured so far (their records loaded), appended to points. Returns whether any was added.
+bool addConfirmations(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
+                      std::vector<std::optional<PointRecord>>& records, const std::string& scenes,
+                      bool fromRecordsOnly) {
+  if (!plan.confirm) return false;
+  for (const SensitivityPoint& p : points)
+    if (p.confirm) return false;
+  std::vector<std::map<std::string, std::string>> verdicts;
+  for (const PointResult& r : collectResults(o, plan, points, records, fromRecordsOnly)) {
+    verdicts.emplace_back();
+    for (const auto& [id, c] : r.claims) verdicts.back()[id] = c.verdict;
+  }
+  std::vector<SensitivityPoint> added = confirmationPoints(plan, points, verdicts);
+  if (added.empty()) return false;
+  planSensitivityPoints(added, plan, scenes, o.outDir);
+  std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
+  std::string list;
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    list += (list.empty() ? "" : ", ") + added[i].folder;
+    points.push_back(std::move(added[i]));
+    records.push_back(std::move(addedRecords[i]));
+  }
+  std::fprintf(stderr, "sensitivity: to confirm at the confirm setting: %s\n", list.c_str());
+  return true;
+}
+
 bool allRunsDone(const SensitivityPoint& p) {
   for (const auto& [stem, s] : p.ctx.sweeps)
     for (const ChildRun& c : s.plan.children)
@@ -216,6 +243,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
     for (SensitivityPoint& p : points)
       if (p.notRun.empty() && !p.recorded && allRunsDone(p)) evaluateAndRecord(o, p, plan);
   addChosenCrosses(o, plan, points, records, scenes, o.dryRun);
+  if (o.dryRun || o.reportOnly) addConfirmations(o, plan, points, records, scenes, o.dryRun);
   if (o.dryRun) {
     printDryRun(estimateStudy(points), points);
     if (plan.autoCross && plan.crosses.empty())
@@ -226,26 +254,36 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
   writeFileAtomic(o.outDir + "/plan.yaml", fileText(o.planPath));
   for (const SensitivityPoint& p : points)
     if (!p.notRun.empty()) std::fprintf(stderr, "sensitivity: not run: %s: %s\n", p.folder.c_str(), p.notRun.c_str());
-  RunnerResult r1, r2;
+  RunnerResult r1, r2, r3;
   if (runs) {
-    const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, false, true);
+    const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, PointPass::OneAtATime, true);
     std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then the crossed ones, %d at once, into %s\n",
                  points.size(), oneAtATime.size(), o.jobs, o.outDir.c_str());
     r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)",
                      recordFinishedPoints(o, plan, points, oneAtATime));
     if (!r1.interrupted) {
       addChosenCrosses(o, plan, points, records, scenes, false);
-      const std::vector<ChildRun> crossed = sensitivityChildren(points, true, true);
+      const std::vector<ChildRun> crossed = sensitivityChildren(points, PointPass::Crossed, true);
       std::fprintf(stderr, "sensitivity: %zu crossed runs\n", crossed.size());
       r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)",
                        recordFinishedPoints(o, plan, points, crossed));
     }
-    std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n", r1.completed + r2.completed,
-                 r1.reused + r2.reused, r1.failed + r2.failed, formatDuration(r1.wallSeconds + r2.wallSeconds).c_str());
+    // The confirmations, once the grid is complete: where a verdict changed, at the confirm setting.
+    if (!r1.interrupted && !r2.interrupted && !r1.failed && !r2.failed) {
+      addConfirmations(o, plan, points, records, scenes, false);
+      const std::vector<ChildRun> confirm = sensitivityChildren(points, PointPass::Confirm, true);
+      std::fprintf(stderr, "sensitivity: %zu confirmation runs\n", confirm.size());
+      r3 = runChildren(confirm, o.jobs, "/proc/self/exe", stderr, "sensitivity (confirm)",
+                       recordFinishedPoints(o, plan, points, confirm));
+    }
+    std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n",
+                 r1.completed + r2.completed + r3.completed, r1.reused + r2.reused + r3.reused,
+                 r1.failed + r2.failed + r3.failed,
+                 formatDuration(r1.wallSeconds + r2.wallSeconds + r3.wallSeconds).c_str());
   }
   writeReport(o, plan, points, records);
-  if (r1.interrupted || r2.interrupted) return 130;
-  return (r1.failed + r2.failed) ? 3 : 0;
+  if (r1.interrupted || r2.interrupted || r3.interrupted) return 130;
+  return (r1.failed + r2.failed + r3.failed) ? 3 : 0;
 }
 
 }  // namespace saw

@@ -238,7 +238,7 @@ SensitivityPlan readSensitivityPlan(const std::string& path, bool quick) {
 SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick) {
   const PlanReader r{displayName};
   YAML::Node root = loadYamlDocument(text, displayName);
-  r.keysOf(root, "", {"name", "setting_note", "setting", "quick", "claims", "parameters", "cross"});
+  r.keysOf(root, "", {"name", "setting_note", "setting", "quick", "claims", "parameters", "cross", "confirm"});
   SensitivityPlan p;
   p.path = displayName;
   if (root["setting_note"]) p.settingNote = r.scalar(root["setting_note"], "setting_note", "one line");
@@ -258,6 +258,12 @@ SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std
     p.parameters.push_back(readParameter(r, name, it->second));
   }
   if (root["cross"]) readCrosses(r, root["cross"], p);
+  if (const YAML::Node c = root["confirm"]) {
+    if (!c.IsMap()) r.fail(c, "confirm", "a map {set: [...]}", r.found(c));
+    r.keysOf(c, "confirm", {"set"});
+    p.confirm = true;
+    p.confirmSets = quick ? p.setting.sets : (c["set"] ? r.overrides(c["set"], "confirm.set") : std::vector<std::string>{});
+  }
   return p;
 }
 

@@ -54,6 +54,11 @@ struct SensitivityPlan {
   // at the baseline most, chosen from the one-at-a-time results once that pass is complete (crosses is
   // empty until then). 0: the crosses are the listed ones.
   int autoCross = 0;
+  // confirm: {set: [...]}: the setting (overrides instead of setting.set; the scenes' seeds, lengths and
+  // windows stay) at which every point where a claim's verdict differs from the baseline's is run again,
+  // with the baseline, for that claim's figures. With --quick: the quick setting itself (a smoke test).
+  bool confirm = false;
+  std::vector<std::string> confirmSets;
 };
 
 // The claims the study knows: id, the start of the claim's text in the reproduction report, the

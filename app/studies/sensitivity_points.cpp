@@ -112,8 +112,8 @@ void planSensitivityPoints(std::vector<SensitivityPoint>& points, const Sensitiv
     FiguresContext& ctx = pt.ctx;
     ctx.outDir = outDir + "/" + pt.folder;
     ctx.scenesDir = studyScenes;
-    ctx.figures = studyFigures(plan);
-    ctx.sets = plan.setting.sets;
+    ctx.figures = pt.figures.empty() ? studyFigures(plan) : pt.figures;
+    ctx.sets = pt.confirm ? plan.confirmSets : plan.setting.sets;
     ctx.sets.insert(ctx.sets.end(), pt.sets.begin(), pt.sets.end());
     try {
       planFigures(ctx);
@@ -125,12 +125,12 @@ void planSensitivityPoints(std::vector<SensitivityPoint>& points, const Sensitiv
   }
 }
 
-std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write) {
+std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, PointPass pass, bool write) {
   // Point after point, so that a study stopped part-way leaves whole points (the baseline first) for the
   // report; longest first within a point, so that the job slots finish it together.
   std::vector<ChildRun> all;
   for (SensitivityPoint& pt : points) {
-    if (pt.crossed != crossed || !pt.notRun.empty() || pt.recorded) continue;
+    if (passOf(pt) != pass || !pt.notRun.empty() || pt.recorded) continue;
     const std::size_t from = all.size();
     for (auto& [stem, s] : pt.ctx.sweeps) {
       if (write) writeFrozenScene(s.plan);
@@ -140,6 +140,51 @@ std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points,
                      [](const ChildRun& a, const ChildRun& b) { return a.cost > b.cost; });
   }
   return all;
+}
+
+std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, const std::vector<SensitivityPoint>& points,
+                                                 const std::vector<std::map<std::string, std::string>>& verdicts) {
+  const auto decided = [](const std::string& v) { return v == "agrees" || v == "disagrees" || v == "inconclusive"; };
+  std::vector<SensitivityPoint> out;
+  std::size_t base = points.size();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].coords.empty() && !points[i].confirm) base = i;
+  if (!plan.confirm || base == points.size()) return out;
+  const auto figuresOf = [&](const std::set<std::string>& claims) {
+    std::set<std::string> figs;
+    for (const std::string& id : claims) {
+      const auto it = plan.claimFigures.find(id);
+      if (it != plan.claimFigures.end()) figs.insert(it->second.begin(), it->second.end());
+    }
+    std::vector<std::string> ordered;  // in the paper's order, as studyFigures
+    for (const std::string& f : figureNames())
+      if (figs.count(f)) ordered.push_back(f);
+    return ordered;
+  };
+  const auto confirmOf = [](const SensitivityPoint& p, std::vector<std::string> figures) {
+    SensitivityPoint c;
+    c.folder = "confirm/" + p.folder;
+    c.coords = p.coords;
+    c.sets = p.sets;
+    c.crossed = p.crossed;
+    c.confirm = true;
+    c.figures = std::move(figures);
+    return c;
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i == base || points[i].confirm) continue;
+    std::set<std::string> changed;
+    for (const auto& [id, v] : verdicts[i]) {
+      const auto b = verdicts[base].find(id);
+      if (b != verdicts[base].end() && decided(v) && decided(b->second) && v != b->second) changed.insert(id);
+    }
+    if (changed.empty()) continue;
+    out.push_back(confirmOf(points[i], figuresOf(changed)));
+  }
+  // The baseline with every figure: its runs do not depend on which claims changed where, so its record
+  // stays valid as the study grows, and it confirms the baseline's own verdicts too.
+  if (!out.empty()) out.insert(out.begin(), confirmOf(points[base], {}));
+  return out;
 }
 
 }  // namespace saw

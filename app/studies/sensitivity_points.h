@@ -6,6 +6,7 @@
 // as "not run" with the reader's message.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,7 +25,14 @@ struct SensitivityPoint {
   FiguresContext ctx;                                    // its figure sweeps (planned)
   std::string notRun;                                    // why it cannot run; empty: planned
   bool recorded = false;                                 // its result is in its point record: not run again
+  bool confirm = false;                                  // a confirmation at the plan's confirm setting
+  std::vector<std::string> figures;                      // the figures it runs; empty: all the plan's claims need
 };
+
+enum class PointPass { OneAtATime, Crossed, Confirm };
+inline PointPass passOf(const SensitivityPoint& p) {
+  return p.confirm ? PointPass::Confirm : p.crossed ? PointPass::Crossed : PointPass::OneAtATime;
+}
 
 // Baseline, one-at-a-time points and crossed pairs. only: parameter names to keep (empty: all; a cross
 // is kept when both of its parameters are); throws std::invalid_argument naming an unknown name.
@@ -42,9 +50,15 @@ std::vector<std::string> studyFigures(const SensitivityPlan& plan);
 void planSensitivityPoints(std::vector<SensitivityPoint>& points, const SensitivityPlan& plan,
                            const std::string& studyScenes, const std::string& outDir);
 
-// The child runs of the planned points that are not recorded, the one-at-a-time ones (crossed = false)
-// or the crossed ones, point by point in the plan's order, longest first within a point; writes each sweep's frozen scene
-// when write is set.
-std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, bool crossed, bool write);
+// The child runs of the planned points of one pass that are not recorded, point by point in the plan's
+// order, longest first within a point; writes each sweep's frozen scene when write is set.
+std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points, PointPass pass, bool write);
+
+// The confirmation points: for every finished point (one at a time or crossed) where a claim's verdict
+// differs from the baseline's, the same point at the confirm setting with the figures of those claims, and
+// the baseline with all its figures. verdicts: (point index, claim id) -> verdict.
+// Folders "confirm/<point>". Empty without confirm: in the plan or without a finished baseline.
+std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, const std::vector<SensitivityPoint>& points,
+                                                 const std::vector<std::map<std::string, std::string>>& verdicts);
 
 }  // namespace saw

@@ -57,8 +57,9 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
     claims[id] = cj;
   }
   j["claims"] = claims;
-  fs::create_directories(recordDir);
-  writeFileAtomic(pointRecordPath(recordDir, *r.point), jsonFileText(j));
+  const std::string path = pointRecordPath(recordDir, *r.point);
+  fs::create_directories(fs::path(path).parent_path());  // a confirmation's folder is confirm/<point>
+  writeFileAtomic(path, jsonFileText(j));
 }
 
 std::optional<PointRecord> readPointRecord(const std::string& recordDir, const SensitivityPoint& point,

@@ -50,7 +50,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 const PointResult* baselineOf(const std::vector<PointResult>& results) {
   for (const PointResult& r : results)
-    if (r.point->coords.empty()) return &r;
+    if (r.point->coords.empty() && !r.point->confirm) return &r;
   return nullptr;
 }
 
@@ -254,6 +254,47 @@ void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
   o << "\n\n";
 }
 
+// Each confirmed claim: its statistic and verdict at the study's setting and at the confirm setting.
+void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results,
+                        const std::vector<PointResult>& confirms) {
+  o << "## Confirmation at the production setting\n\n";
+  if (!plan.confirm) {
+    o << "The plan has no confirm: setting.\n\n";
+    return;
+  }
+  o << "Where a claim's verdict differs from the baseline's, the point is run again at the confirm setting (";
+  if (plan.confirmSets.empty()) o << "the figure scenes' own, i.e. scenes/paper_common.yaml's";
+  for (std::size_t i = 0; i < plan.confirmSets.size(); ++i) o << (i ? " " : "") << "`" << plan.confirmSets[i] << "`";
+  o << ") with the same seeds, run lengths and averaging windows, for that claim's figures, and the baseline with "
+       "all of them. This is the check that the fast setting decides the verdict as the production setting does.\n\n";
+  if (confirms.empty()) {
+    bool gridDone = true;
+    for (const PointResult& r : results)
+      gridDone = gridDone && (!r.point->notRun.empty() || (r.runsTotal > 0 && r.runsDone == r.runsTotal));
+    o << (gridDone ? "Nothing to confirm: no verdict of a finished point differs from the baseline's.\n\n"
+                   : "None run yet: confirmations start once the one-at-a-time and crossed points are finished.\n\n");
+    return;
+  }
+  o << "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const PointResult& c : confirms) {
+    const std::string folder = c.point->folder.substr(std::string("confirm/").size());
+    const PointResult* fast = nullptr;
+    for (const PointResult& r : results)
+      if (r.point->folder == folder) fast = &r;
+    for (const std::string& id : plan.claims) {
+      const auto it = c.claims.find(id);
+      if (it == c.claims.end()) continue;
+      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : PointClaim{"missing", "", {}};
+      const bool both = it->second.verdict != "missing" && f.verdict != "missing";
+      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.verdict << " | "
+        << statText(it->second) << " | " << it->second.verdict << " | "
+        << (both ? (it->second.verdict == f.verdict ? "yes" : "**no**") : "–") << " |\n";
+    }
+  }
+  o << "\n";
+}
+
 void writeMissing(std::ostringstream& o, const std::vector<PointResult>& results) {
   o << "## Missing points\n\n";
   int missing = 0;
@@ -273,7 +314,8 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
   const PointResult* base = baselineOf(results);
   if (!base || plan.autoCross < 2) return {};
   for (const PointResult& r : results)
-    if (!r.point->crossed && r.point->notRun.empty() && (r.runsTotal == 0 || r.runsDone < r.runsTotal)) return {};
+    if (!r.point->crossed && !r.point->confirm && r.point->notRun.empty() && (r.runsTotal == 0 || r.runsDone < r.runsTotal))
+      return {};
   std::vector<std::string> claims;
   for (const std::string& id : plan.claims)
     if (base->claims.count(id) && base->claims.at(id).verdict == "disagrees") claims.push_back(id);
@@ -356,14 +398,17 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
   return r;
 }
 
-std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& results,
+std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& all,
                               const std::string& outDir, const std::string& recordDir, const std::string& plotDir,
                               const std::string& plotLink) {
   std::ostringstream o;
+  // The grid's points make the tables; the confirmations have a section of their own.
+  std::vector<PointResult> results, confirms;
+  for (const PointResult& r : all) (r.point->confirm ? confirms : results).push_back(r);
   int recorded = 0, finished = 0;
   std::map<std::string, int> commits;
   double runSeconds = 0;
-  for (const PointResult& r : results) {
+  for (const PointResult& r : all) {
     runSeconds += r.runSeconds;
     recorded += r.fromRecord;
     finished += r.point->notRun.empty() && r.runsTotal > 0 && r.runsDone == r.runsTotal;
@@ -375,7 +420,7 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
        "from the runs in `" << outDir << "` and the point records in `" << recordDir << "` (plan `" << plan.path
     << "`); do not edit by hand. Each point is the figure runs the claims need, at paper_common with one choice "
        "changed (or two, crossed); verdicts follow the rules of REPRODUCTION.md, applied to that point's runs. "
-    << finished << " of " << results.size() << " points finished, " << recorded << " of them read from their "
+    << finished << " of " << all.size() << " points finished, " << recorded << " of them read from their "
        "records (a record keeps a finished point's verdicts and statistics, so the study continues in a checkout "
        "without its run folders).\n\n- runs made by: " << (madeBy.empty() ? "none yet" : madeBy) << "\n- run time of the "
        "finished runs: " << printfNumber("%.2f", runSeconds / 3600) << " hours (each run on one thread, so about as "
@@ -401,7 +446,8 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
       o << "\nNo plot: the baseline's statistic is not measured yet.\n\n";
     }
   }
-  writeMissing(o, results);
+  writeConfirmations(o, plan, results, confirms);
+  writeMissing(o, all);
   return o.str();
 }
 

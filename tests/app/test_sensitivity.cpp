@@ -144,6 +144,62 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
   EXPECT_NE(std::string(e.what()).find("2 to 4"), std::string::npos) << e.what();
 }
 
+// Confirmation points: the baseline with every figure, and each finished point whose verdict of a claim
+// differs from the baseline's, with that claim's figures only; a claim still missing changes nothing.
+TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChanged) {
+  const SensitivityPlan plan = readSensitivityPlanFromString(
+      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+      "claims: {plate_friction: [fig7], kappa_trend: [fig5, fig6]}\n"
+      "parameters:\n"
+      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}, {value: y, set: [k=2]}]}\n"
+      "confirm: {set: [\"solver.dt=2e-6 s\"]}\n",
+      "plan.yaml", false);
+  ASSERT_TRUE(plan.confirm);
+  EXPECT_EQ(plan.confirmSets, (std::vector<std::string>{"solver.dt=2e-6 s"}));
+  const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
+  ASSERT_EQ(pts.size(), 3u);
+  std::vector<std::map<std::string, std::string>> verdicts = {
+      {{"plate_friction", "disagrees"}, {"kappa_trend", "disagrees"}},
+      {{"plate_friction", "agrees"}, {"kappa_trend", "missing"}},      // a = x: plate friction changed
+      {{"plate_friction", "disagrees"}, {"kappa_trend", "disagrees"}}};  // a = y: nothing changed
+  const std::vector<SensitivityPoint> c = confirmationPoints(plan, pts, verdicts);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].folder, "confirm/baseline");
+  EXPECT_TRUE(c[0].figures.empty());  // all the plan's figures
+  EXPECT_EQ(c[1].folder, "confirm/a=x");
+  EXPECT_EQ(c[1].figures, (std::vector<std::string>{"fig7"}));
+  EXPECT_EQ(c[1].sets, (std::vector<std::string>{"k=1"}));
+  EXPECT_TRUE(c[1].confirm);
+  verdicts[1]["plate_friction"] = "disagrees";
+  EXPECT_TRUE(confirmationPoints(plan, pts, verdicts).empty());  // nothing changed: not even the baseline
+  SensitivityPlan without = plan;
+  without.confirm = false;
+  verdicts[1]["plate_friction"] = "agrees";
+  EXPECT_TRUE(confirmationPoints(without, pts, verdicts).empty());
+  // The report puts a confirmation beside the study's verdict and says when they differ.
+  std::vector<SensitivityPoint> all = pts;
+  all.insert(all.end(), c.begin(), c.end());
+  const auto result = [](const SensitivityPoint& p, const std::string& verdict, double stat) {
+    PointResult r;
+    r.point = &p;
+    r.runsDone = r.runsTotal = 4;
+    r.claims["plate_friction"] = {verdict, "", {true, stat, 1}};
+    return r;
+  };
+  const std::vector<PointResult> results = {result(all[0], "disagrees", -30), result(all[1], "agrees", -2),
+                                            result(all[2], "disagrees", -29), result(all[3], "disagrees", -31),
+                                            result(all[4], "disagrees", -25)};
+  const fs::path plots = fs::temp_directory_path() / ("sawtooth_sensitivity_confirm_" + std::to_string(getpid()));
+  const std::string report = sensitivityReport(plan, results, "study", "records", plots.string(), "p/");
+  fs::remove_all(plots);
+  EXPECT_NE(report.find("| a = x | plate_friction | -2 ± 1 | agrees | -25 ± 1 | disagrees | **no** |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| the baseline (paper_common) | plate_friction | -30 ± 1 | disagrees | -31 ± 1 | disagrees | yes |"),
+            std::string::npos) << report;
+  // The tables of the claims hold the grid's points only.
+  EXPECT_EQ(report.find("| (baseline) | paper_common | -31"), std::string::npos) << report;
+}
+
 // --- through the binary -----------------------------------------------------------------------------
 
 fs::path tempDir(const std::string& name) {
@@ -286,6 +342,41 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   EXPECT_EQ(sawtooth(other + " --dry-run", d / "fourth.txt"), 2) << readAll(d / "fourth.txt");
   EXPECT_NE(readAll(d / "fourth.txt").find("baseline.json: expected a point record"), std::string::npos)
       << readAll(d / "fourth.txt");
+  fs::remove_all(d);
+}
+
+TEST(SensitivityStudy, APointWhoseVerdictChangedIsConfirmedAtTheConfirmSetting) {
+  const fs::path d = tempDir("confirm");
+  writeTinyPlan(d);
+  // The confirm setting: the study's with half the time step (as the production setting refines the fast one).
+  std::ofstream(d / "plan.yaml", std::ios::app)
+      << "confirm: {set: [\"solver.dt=5e-6 s\", \"solver.stiffness_cap=2e7 Pa\", \"container.teeth=2\", "
+         "\"container.height=8 cm\", \"species.steel.count=10\", \"species.plastic.count=10\", "
+         "\"solver.settle_time=0.005 s\", \"solver.duration=0.02 s\"]}\n";
+  ASSERT_EQ(sawtooth(common(d), d / "first.txt"), 0) << readAll(d / "first.txt");
+  // Runs of 20 beads for milliseconds change no verdict, so nothing is confirmed ...
+  EXPECT_NE(readAll(d / "first.txt").find("0 confirmation runs"), std::string::npos) << readAll(d / "first.txt");
+  EXPECT_NE(readAll(d / "SENSITIVITY.md").find("Nothing to confirm"), std::string::npos);
+  // ... until a point's record says its verdict differs from the baseline's (the records decide in a study
+  // folder without the runs): that point (its Fig. 7 runs) and the baseline run again at the confirm setting.
+  const fs::path rec = d / "sensitivity/points/gap=7.2_mm.json";
+  std::string text = readAll(rec);
+  const std::size_t at = text.find("\"verdict\": \"");
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string was = text.substr(at + 12, text.find('"', at + 12) - (at + 12));
+  const std::string flipped = was == "agrees" ? "disagrees" : "agrees";
+  text.replace(at + 12, was.size(), flipped);
+  std::ofstream(rec) << text;
+  ASSERT_EQ(sawtooth(common(d, "elsewhere"), d / "second.txt"), 0) << readAll(d / "second.txt");
+  const std::string log = readAll(d / "second.txt");
+  EXPECT_NE(log.find("to confirm at the confirm setting: confirm/baseline, confirm/gap=7.2_mm"), std::string::npos) << log;
+  EXPECT_NE(log.find("8 confirmation runs"), std::string::npos) << log;  // 2 points x 2 values x 2 seeds
+  EXPECT_TRUE(fs::exists(d / "sensitivity/points/confirm/gap=7.2_mm.json"));
+  const std::string sweep = readAll(d / "elsewhere/confirm/gap=7.2_mm/runs/fig7_plate_friction/sweep_scene.json");
+  EXPECT_NE(sweep.find("\"dt\": 5e-06"), std::string::npos) << sweep;
+  const std::string report = readAll(d / "SENSITIVITY.md");
+  EXPECT_NE(report.find("| gap = 7.2 mm | plate_friction | "), std::string::npos) << report;
+  EXPECT_NE(report.find("| " + flipped + " | "), std::string::npos) << report;
   fs::remove_all(d);
 }
 
