@@ -50,6 +50,8 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
     cj["verdict"] = c.verdict;
     // JSON has no NaN: an unknown standard error is left out, and read back as NaN.
     if (c.stat.ok && std::isfinite(c.stat.value)) {
+      // Which statistic: a record of another one (the tables' choice changed) keeps its verdict only.
+      if (const SensitivityClaimInfo* info = findSensitivityClaim(id)) cj["statistic_of"] = info->label;
       cj["statistic"] = c.stat.value;
       if (std::isfinite(c.stat.se)) cj["se"] = c.stat.se;
     }
@@ -88,7 +90,9 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
     for (const auto& [id, cj] : j.at("claims").items()) {
       PointClaim c;
       c.verdict = cj.at("verdict").get<std::string>();
-      if (cj.contains("statistic")) {
+      const SensitivityClaimInfo* info = findSensitivityClaim(id);
+      const bool sameStatistic = info && cj.value("statistic_of", std::string()) == info->label;
+      if (cj.contains("statistic") && sameStatistic) {
         c.stat.ok = true;
         c.stat.value = cj.at("statistic").get<double>();
         c.stat.se = cj.contains("se") && !cj.at("se").is_null() ? cj.at("se").get<double>() : std::nan("");

@@ -275,7 +275,8 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
                    : "None run yet: confirmations start once the one-at-a-time and crossed points are finished.\n\n");
     return;
   }
-  o << "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
+  o << "Rows whose confirm-setting verdict is missing are planned: they run once the grid is complete.\n\n"
+       "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const PointResult& c : confirms) {
     const std::string folder = c.point->folder.substr(std::string("confirm/").size());

@@ -320,6 +320,17 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   ASSERT_FALSE(claimRows(first).empty()) << first;
   EXPECT_EQ(claimRows(second), claimRows(first));
   EXPECT_NE(second.find("2 of them read from their records"), std::string::npos) << second;
+  // A record of another statistic (the tables' choice for a claim changed since) keeps only its verdict.
+  {
+    std::string text = readAll(records / "gap=7.2_mm.json");
+    const std::size_t at = text.find("\"statistic_of\": \"");
+    ASSERT_NE(at, std::string::npos) << text;
+    text.insert(at + 17, "another ");
+    std::ofstream(records / "gap=7.2_mm.json") << text;
+    ASSERT_EQ(sawtooth(common(d, "elsewhere") + " --report-only", d / "other.txt"), 0) << readAll(d / "other.txt");
+    const std::string report = readAll(d / "SENSITIVITY.md");
+    EXPECT_NE(report.find("| gap | 7.2 mm | – | – | **"), std::string::npos) << report;
+  }
   // A study whose runs were finished before records existed records them before it runs anything.
   fs::remove(records / "baseline.json");
   ASSERT_EQ(sawtooth(common(d) + " --resume --only gap --jobs 1", d / "resumed.txt"), 0) << readAll(d / "resumed.txt");
