@@ -267,14 +267,19 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   // Markers and error bars at the ends of the x range would sit on the frame: pad x for them too.
   bool markers = false;
   for (const PlotCurve& c : spec.curves) markers |= c.markers || !c.yErr.empty();
-  if (xr.hi == xr.lo || markers) xr.pad();
+  if (!spec.xCategories.empty()) {
+    xr.lo = -0.5;  // every category, measured or not, half a slot from the frame
+    xr.hi = static_cast<double>(spec.xCategories.size()) - 0.5;
+  } else if (xr.hi == xr.lo || markers) {
+    xr.pad();
+  }
   yr.pad();
   for (const auto& [axis, r] : {std::pair{"x", xr}, std::pair{"y", yr}})
     if (!std::isfinite(r.hi - r.lo))
       throw std::runtime_error("cannot plot to " + path + ": the " + axis +
                                " values span more than a double can hold; no axis can show them");
   PlotLayout L;
-  const int xp = axisPower(xr.lo, xr.hi), yp = axisPower(yr.lo, yr.hi);
+  const int xp = spec.xCategories.empty() ? axisPower(xr.lo, xr.hi) : 0, yp = axisPower(yr.lo, yr.hi);
   L.xFactor = std::pow(10.0, -xp);
   L.yFactor = std::pow(10.0, -yp);
   xr.lo *= L.xFactor, xr.hi *= L.xFactor, yr.lo *= L.yFactor, yr.hi *= L.yFactor;
@@ -385,7 +390,13 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     pls.sxax(6, 0);
     pls.syax(6, 0);
     pls.width(1.5);
-    pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+    if (spec.xCategories.empty()) {
+      pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
+    } else {
+      pls.box("bcst", 1, 1, "bcnstv", 0, 0);  // a tick at every category, named below it
+      for (std::size_t i = 0; i < spec.xCategories.size(); ++i)
+        pls.mtex("b", 1.6, (static_cast<double>(i) - xr.lo) / (xr.hi - xr.lo), 0.5, spec.xCategories[i].c_str());
+    }
     pls.mtex("b", 3.2, 0.5, 0.5, L.xLabel.c_str());
     pls.mtex("l", 4.4, 0.5, 0.5, L.yLabel.c_str());
     if (spec.zeroLine && yr.lo < 0 && yr.hi > 0) {

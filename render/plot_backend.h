@@ -28,6 +28,9 @@ struct PlotSpec {
   std::string xLabel, yLabel;
   std::vector<PlotCurve> curves;
   bool zeroLine = false;     // a light line at y = 0
+  // A categorical x axis: x values are the positions 0 … n-1 of these labels, which the axis shows in
+  // place of numbers ("2 g/s", "mindlin"). Empty: a numeric axis.
+  std::vector<std::string> xCategories;
   int widthPx = 1200, heightPx = 800;  // PNG size; vector formats use 720 x 480 points scaled alike
 };
 

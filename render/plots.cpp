@@ -118,6 +118,26 @@ PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string
   return PlotBackend::draw(spec, outPath);
 }
 
+PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::vector<std::string>& categories,
+                               const std::string& xLabel, const std::string& yColumn, const std::string& title,
+                               const std::string& outPath) {
+  const AxisUnit yu = axisUnitFor(yColumn);
+  PlotSpec spec;
+  spec.title = title;
+  spec.xLabel = xLabel;
+  spec.yLabel = yu.label;
+  spec.xCategories = categories;
+  PlotCurve c;
+  c.markers = true;
+  for (const SweepPoint& p : points) {
+    c.x.push_back(p.parameter);
+    c.y.push_back(p.mean * yu.scale);
+    c.yErr.push_back(p.stdDev * yu.scale);
+  }
+  spec.curves.push_back(std::move(c));
+  return PlotBackend::draw(spec, outPath);
+}
+
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,
                                        const std::string& sceneName) {
   SeriesPlotRequest r;

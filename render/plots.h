@@ -44,6 +44,10 @@ struct SweepPoint {
 };
 PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
                      const std::string& title, const std::string& outPath);
+// The same against named values: point parameters are positions 0 … n-1 in categories.
+PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::vector<std::string>& categories,
+                               const std::string& xLabel, const std::string& yColumn, const std::string& title,
+                               const std::string& outPath);
 // Several such curves, each with a legend entry (empty label: none).
 struct SweepCurve {
   std::string label;

@@ -140,27 +140,32 @@ void writeWhatMoves(std::ostringstream& o, const SensitivityPlan& plan, const st
   o << "\n";
 }
 
-// The claim's statistic against one parameter (its labels as numbers, else their positions); "" on success.
+// The claim's statistic against one parameter: against its values where they are all numbers, else
+// against their labels in the plan's order; "" on success.
 std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParameter& p,
                       const std::vector<PointResult>& results, const std::string& path, std::string& xNote) {
-  const auto line = parameterLine(p, results);
   bool numeric = true;
-  for (const auto& [label, r] : line) {
+  std::vector<std::string> labels;
+  for (const SensitivityValue& v : p.values) {
     char* end = nullptr;
-    std::strtod(label.c_str(), &end);
-    numeric = numeric && end != label.c_str();
+    std::strtod(v.label.c_str(), &end);
+    numeric = numeric && end != v.label.c_str();
+    labels.push_back(v.label);
   }
   std::vector<SweepPoint> pts;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const auto it = line[i].second->claims.find(info.id);
-    if (it == line[i].second->claims.end() || !it->second.stat.ok || !std::isfinite(it->second.stat.value)) continue;
-    const double x = numeric ? std::strtod(line[i].first.c_str(), nullptr) : static_cast<double>(i);
+  for (const auto& [label, r] : parameterLine(p, results)) {
+    const auto it = r->claims.find(info.id);
+    if (it == r->claims.end() || !it->second.stat.ok || !std::isfinite(it->second.stat.value)) continue;
+    const double x = numeric ? std::strtod(label.c_str(), nullptr)
+                             : static_cast<double>(std::find(labels.begin(), labels.end(), label) - labels.begin());
     pts.push_back({x, it->second.stat.value, std::isfinite(it->second.stat.se) ? it->second.stat.se : 0});
   }
-  xNote = numeric ? p.name : p.name + " (position in the table's order)";
+  xNote = p.name;
   if (pts.size() < 2) return "fewer than two points of " + p.name + " measured";
+  const std::string y = std::string(info.statistic) + " [" + info.unit + "] ± SE";
   try {
-    plotSweep(pts, xNote, std::string(info.statistic) + " [" + info.unit + "] ± SE", info.statistic, path);
+    if (numeric) plotSweep(pts, xNote, y, info.statistic, path);
+    else plotSweepCategories(pts, labels, xNote, y, info.statistic, path);
   } catch (const std::exception& e) {
     return e.what();
   }

@@ -87,6 +87,20 @@ TEST(Plots, SweepWithErrorBars) {
   EXPECT_GT(std::filesystem::file_size(dir + "/sweep.png"), 2000u);
 }
 
+// A categorical axis spans every category, measured or not, half a slot from each side of the frame, and
+// a point sits at its category's slot.
+TEST(Plots, SweepAgainstNamedValues) {
+  const std::string dir = tempDir("categories");
+  const std::vector<SweepPoint> points = {{0, -21, 3.5}, {1, -19, 3.1}, {2, -4.6, 2.6}};
+  const std::vector<std::string> names = {"2 g/s", "20 g/s", "200 g/s", "mindlin"};
+  const PlotLayout L = plotSweepCategories(points, names, "tangential", "q_mean", "Δ against the law", dir + "/c.png");
+  EXPECT_DOUBLE_EQ(L.xLo, -0.5);
+  EXPECT_DOUBLE_EQ(L.xHi, 3.5);
+  EXPECT_DOUBLE_EQ(L.xFactor, 1);  // no power of ten on a categorical axis
+  EXPECT_NEAR(L.px(1.5), 0.5 * (L.data.x0 + L.data.x1), 1e-9);
+  EXPECT_GT(std::filesystem::file_size(dir + "/c.png"), 2000u);
+}
+
 TEST(Plots, RunPlotsFromSamples) {
   const std::string dir = tempDir("run");
   std::vector<Sample> series(40);
