@@ -145,7 +145,7 @@ parameters:
 # about three times the runs).
 cross: {auto: 2}
 
-# Where a claim's verdict differs from the baseline's, that point (its claim's figures) and the baseline (all
-# of them) run again at the production setting: the figure scenes' own, scenes/paper_common.yaml's dt = 2e-6 s
+# Where a claim's verdict differs from the baseline's, that point (its claim's figures) and the baseline (the
+# figures of every such claim) run again at the production setting: the figure scenes' own, scenes/paper_common.yaml's dt = 2e-6 s
 # and cap 1.2e9 Pa (about 5x the steps), with the seeds, run lengths and windows above.
 confirm: {set: []}

@@ -55,8 +55,8 @@ struct SensitivityPlan {
   // empty until then). 0: the crosses are the listed ones.
   int autoCross = 0;
   // confirm: {set: [...]}: the setting (overrides instead of setting.set; the scenes' seeds, lengths and
-  // windows stay) at which every point where a claim's verdict differs from the baseline's is run again,
-  // with the baseline, for that claim's figures. With --quick: the quick setting itself (a smoke test).
+  // windows stay) at which every point where a claim's verdict differs from the baseline's is run again
+  // for that claim's figures, and the baseline for those of every such claim. With --quick: the quick setting itself (a smoke test).
   bool confirm = false;
   std::vector<std::string> confirmSets;
 };

@@ -171,6 +171,7 @@ std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, co
     c.figures = std::move(figures);
     return c;
   };
+  std::set<std::string> anyChanged;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == base || points[i].confirm) continue;
     std::set<std::string> changed;
@@ -179,11 +180,12 @@ std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, co
       if (b != verdicts[base].end() && decided(v) && decided(b->second) && v != b->second) changed.insert(id);
     }
     if (changed.empty()) continue;
+    anyChanged.insert(changed.begin(), changed.end());
     out.push_back(confirmOf(points[i], figuresOf(changed)));
   }
-  // The baseline with every figure: its runs do not depend on which claims changed where, so its record
-  // stays valid as the study grows, and it confirms the baseline's own verdicts too.
-  if (!out.empty()) out.insert(out.begin(), confirmOf(points[base], {}));
+  // The baseline with the figures of every changed claim. The study plans confirmations once the grid is
+  // complete, so that set, and with it the baseline's runs and record key, is final by then.
+  if (!out.empty()) out.insert(out.begin(), confirmOf(points[base], figuresOf(anyChanged)));
   return out;
 }
 

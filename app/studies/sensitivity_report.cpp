@@ -270,8 +270,8 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
   o << "Where a claim's verdict differs from the baseline's, the point is run again at the confirm setting (";
   if (plan.confirmSets.empty()) o << "the figure scenes' own, i.e. scenes/paper_common.yaml's";
   for (std::size_t i = 0; i < plan.confirmSets.size(); ++i) o << (i ? " " : "") << "`" << plan.confirmSets[i] << "`";
-  o << ") with the same seeds, run lengths and averaging windows, for that claim's figures, and the baseline with "
-       "all of them. This is the check that the fast setting decides the verdict as the production setting does.\n\n";
+  o << ") with the same seeds, run lengths and averaging windows, for that claim's figures, and the baseline for "
+       "the figures of every such claim. This is the check that the fast setting decides the verdict as the production setting does.\n\n";
   if (confirms.empty()) {
     bool gridDone = true;
     for (const PointResult& r : results)

@@ -144,7 +144,7 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
   EXPECT_NE(std::string(e.what()).find("2 to 4"), std::string::npos) << e.what();
 }
 
-// Confirmation points: the baseline with every figure, and each finished point whose verdict of a claim
+// Confirmation points: the baseline with the changed claims' figures, and each finished point whose verdict of a claim
 // differs from the baseline's, with that claim's figures only; a claim still missing changes nothing.
 TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChanged) {
   const SensitivityPlan plan = readSensitivityPlanFromString(
@@ -165,7 +165,7 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
   const std::vector<SensitivityPoint> c = confirmationPoints(plan, pts, verdicts);
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].folder, "confirm/baseline");
-  EXPECT_TRUE(c[0].figures.empty());  // all the plan's figures
+  EXPECT_EQ(c[0].figures, (std::vector<std::string>{"fig7"}));  // the changed claims' figures
   EXPECT_EQ(c[1].folder, "confirm/a=x");
   EXPECT_EQ(c[1].figures, (std::vector<std::string>{"fig7"}));
   EXPECT_EQ(c[1].sets, (std::vector<std::string>{"k=1"}));
