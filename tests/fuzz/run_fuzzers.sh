@@ -4,6 +4,8 @@
 # includes), the PNGs and particle states of tests/render/data and the small seeds in tests/fuzz/seeds/
 # (a checkpoint of a 20-bead run among them).
 #   tests/fuzz/run_fuzzers.sh SECONDS [BUILD_DIR]      (default BUILD_DIR: build-fuzz)
+# FUZZ_TIMEOUT (default 10): libFuzzer's per-input limit in wall-clock seconds; raise it on a shared
+# machine, where an ordinary input that waits for a core would otherwise count as a timeout.
 # Exit 0 when no harness found anything; otherwise 1, with the crashing inputs in
 # BUILD_DIR/findings/<harness>/ (make each one a regular test, then fix it).
 set -euo pipefail
@@ -54,7 +56,7 @@ for harness in "${harnesses[@]}"; do
   echo "== fuzz_$harness: $seconds s"
   # -rss_limit_mb: a reader taking more than 2 GB for any input is a finding too.
   if ! (cd "$findings" && "$build/tests/fuzz/fuzz_$harness" -max_total_time="$seconds" -rss_limit_mb=2048 \
-        -timeout=10 -max_len=65536 -print_final_stats=1 "$corpus/$harness" 2>&1 | tail -n 25); then
+        -timeout="${FUZZ_TIMEOUT:-10}" -max_len=65536 -print_final_stats=1 "$corpus/$harness" 2>&1 | tail -n 25); then
     status=1
   fi
   if compgen -G "$findings/crash-*" >/dev/null || compgen -G "$findings/leak-*" >/dev/null ||
