@@ -2,16 +2,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/run/output_files.h"
+#include "app/run/provenance.h"
 #include "app/studies/sensitivity_estimate.h"
 #include "app/studies/sensitivity_plan.h"
 #include "app/studies/sensitivity_points.h"
@@ -213,12 +212,6 @@ ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const Sensitivi
   };
 }
 
-std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -251,7 +244,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
                   "one-at-a-time pass is complete (not counted above)\n", plan.autoCross);
     return 0;
   }
-  writeFileAtomic(o.outDir + "/plan.yaml", fileText(o.planPath));
+  writeFileAtomic(o.outDir + "/plan.yaml", readFileOrEmpty(o.planPath));
   for (const SensitivityPoint& p : points)
     if (!p.notRun.empty()) std::fprintf(stderr, "sensitivity: not run: %s: %s\n", p.folder.c_str(), p.notRun.c_str());
   RunnerResult r1, r2, r3;

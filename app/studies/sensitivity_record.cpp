@@ -2,14 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
+#include "app/run/provenance.h"
 #include "sim/hash.h"
 
 namespace fs = std::filesystem;
@@ -75,12 +74,9 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
                               " (delete the file to run the point again)");
   };
   if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (1u << 20)) throw bad("no regular file under 1 MB");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
   PointRecord rec;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text.str());
+    const nlohmann::json j = nlohmann::json::parse(readFileOrEmpty(path));
     if (j.at("format").get<std::string>() != kFormat) throw bad("format '" + j.at("format").get<std::string>() + "'");
     rec.folder = j.at("point").get<std::string>();
     rec.key = j.at("key").get<std::string>();
