@@ -141,8 +141,10 @@ parameters:
 
 # Crossed after the one-at-a-time pass: every pair of the two parameters that move the claims disagreeing at
 # the baseline most (largest change of a claim's statistic in SE units; docs/SENSITIVITY.md "What moves each
-# claim"), chosen by the study itself once that pass is complete. {auto: 3} crosses three (three pairs,
-# about three times the runs).
+# claim"), chosen by the study itself once that pass is complete. A crossed point runs only the figures of
+# the claims that disagree at the baseline (the cross asks whether a pair makes them hold); the agreeing
+# claims that read the same figures are measured there too. {auto: 3} crosses three (three pairs, about
+# three times the runs).
 cross: {auto: 2}
 
 # Where a claim's verdict differs from the baseline's, that point (its claim's figures) and the baseline (the

@@ -139,12 +139,19 @@ bool addChosenCrosses(const SensitivityOptions& o, SensitivityPlan& plan, std::v
                       std::vector<std::optional<PointRecord>>& records, const std::string& scenes,
                       bool fromRecordsOnly) {
   if (!plan.autoCross || !plan.crosses.empty()) return false;
-  const auto pairs = chooseCrosses(plan, collectResults(o, plan, points, records, fromRecordsOnly));
+  const std::vector<PointResult> results = collectResults(o, plan, points, records, fromRecordsOnly);
+  const auto pairs = chooseCrosses(plan, results);
   if (pairs.empty()) return false;
   plan.crosses = pairs;
+  // The cross asks whether a pair makes the disagreeing claims hold: its points run their figures only
+  // (Fig. 8's 50 s runs, a third of a point, serve the steady-state claim alone).
+  const std::vector<std::string> figures = figuresOfClaims(plan, crossedClaims(plan, results));
   std::vector<SensitivityPoint> added;
   for (SensitivityPoint& p : expandSensitivityPoints(plan, o.only))
-    if (p.crossed) added.push_back(std::move(p));
+    if (p.crossed) {
+      p.figures = figures;
+      added.push_back(std::move(p));
+    }
   planSensitivityPoints(added, plan, scenes, o.outDir);
   std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
   for (std::size_t i = 0; i < added.size(); ++i) {

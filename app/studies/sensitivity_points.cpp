@@ -84,6 +84,18 @@ std::vector<std::string> studyFigures(const SensitivityPlan& plan) {
   return ordered;
 }
 
+std::vector<std::string> figuresOfClaims(const SensitivityPlan& plan, const std::set<std::string>& claims) {
+  std::set<std::string> figs;
+  for (const std::string& id : claims) {
+    const auto it = plan.claimFigures.find(id);
+    if (it != plan.claimFigures.end()) figs.insert(it->second.begin(), it->second.end());
+  }
+  std::vector<std::string> ordered;  // in the paper's order, as studyFigures
+  for (const std::string& f : figureNames())
+    if (figs.count(f)) ordered.push_back(f);
+  return ordered;
+}
+
 std::string writeStudyScenes(const SensitivityPlan& plan, const std::string& scenesDir, const std::string& outDir,
                              bool write) {
   const std::string dir = outDir + "/scenes";
@@ -150,17 +162,6 @@ std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, co
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].coords.empty() && !points[i].confirm) base = i;
   if (!plan.confirm || base == points.size()) return out;
-  const auto figuresOf = [&](const std::set<std::string>& claims) {
-    std::set<std::string> figs;
-    for (const std::string& id : claims) {
-      const auto it = plan.claimFigures.find(id);
-      if (it != plan.claimFigures.end()) figs.insert(it->second.begin(), it->second.end());
-    }
-    std::vector<std::string> ordered;  // in the paper's order, as studyFigures
-    for (const std::string& f : figureNames())
-      if (figs.count(f)) ordered.push_back(f);
-    return ordered;
-  };
   const auto confirmOf = [](const SensitivityPoint& p, std::vector<std::string> figures) {
     SensitivityPoint c;
     c.folder = "confirm/" + p.folder;
@@ -181,11 +182,11 @@ std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, co
     }
     if (changed.empty()) continue;
     anyChanged.insert(changed.begin(), changed.end());
-    out.push_back(confirmOf(points[i], figuresOf(changed)));
+    out.push_back(confirmOf(points[i], figuresOfClaims(plan, changed)));
   }
   // The baseline with the figures of every changed claim. The study plans confirmations once the grid is
   // complete, so that set, and with it the baseline's runs and record key, is final by then.
-  if (!out.empty()) out.insert(out.begin(), confirmOf(points[base], figuresOf(anyChanged)));
+  if (!out.empty()) out.insert(out.begin(), confirmOf(points[base], figuresOfClaims(plan, anyChanged)));
   return out;
 }
 

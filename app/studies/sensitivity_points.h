@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,9 @@ std::string writeStudyScenes(const SensitivityPlan& plan, const std::string& sce
 
 // The figures the plan's claims need, in the paper's order.
 std::vector<std::string> studyFigures(const SensitivityPlan& plan);
+
+// The figures the given claims read, in the paper's order.
+std::vector<std::string> figuresOfClaims(const SensitivityPlan& plan, const std::set<std::string>& claims);
 
 // Plan every point's sweeps (SceneError of a point's own overrides -> notRun; of the baseline: thrown).
 void planSensitivityPoints(std::vector<SensitivityPoint>& points, const SensitivityPlan& plan,

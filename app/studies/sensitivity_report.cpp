@@ -225,13 +225,24 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
     (void)info;
     o << "\n";
   }
-  std::vector<std::string> all;
+  // A crossed point measures only some claims: where all it measured agree, it is listed apart, with the
+  // claims it leaves open.
+  std::vector<std::string> all, measuredAll;
   for (const PointResult& r : results) {
     bool every = !plan.claims.empty();
-    for (const std::string& id : plan.claims) every = every && r.claims.count(id) && r.claims.at(id).verdict == "agrees";
-    if (every) all.push_back(pointName(*r.point));
+    std::string open;
+    for (const std::string& id : plan.claims) {
+      const auto it = r.claims.find(id);
+      const bool absent = it == r.claims.end() || it->second.verdict == "missing";
+      if (absent && r.runsTotal > 0 && r.runsDone == r.runsTotal) open += (open.empty() ? "" : ", ") + id;
+      else every = every && !absent && it->second.verdict == "agrees";
+    }
+    if (every && open.empty()) all.push_back(pointName(*r.point));
+    else if (every) measuredAll.push_back(pointName(*r.point) + " (not measured there: " + open + ")");
   }
-  o << "\nEvery claim agrees at: " << joined(all) << ".\n\n";
+  o << "\nEvery claim agrees at: " << joined(all) << ".\n";
+  if (!measuredAll.empty()) o << "Every claim measured agrees at: " << joined(measuredAll) << ".\n";
+  o << "\n";
 }
 
 void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
@@ -252,7 +263,9 @@ void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
   if (plan.autoCross)
     o << " Crossed after the one-at-a-time pass: every pair of the " << plan.autoCross << " parameters that move the "
          "claims disagreeing at the baseline most (\"What moves each claim\")"
-      << (plan.crosses.empty() ? ", chosen once that pass is complete." : ":");
+      << (plan.crosses.empty() ? ", chosen once that pass is complete; their points run only the figures of "
+                                 "the claims that disagree at the baseline." : ", their points running only the "
+                                 "figures of the claims that disagree at the baseline:");
   else if (!plan.crosses.empty())
     o << " Crossed after the one-at-a-time pass:";
   for (const auto& [a, b] : plan.crosses) o << " " << a << " × " << b << ";";
@@ -315,6 +328,15 @@ void writeMissing(std::ostringstream& o, const std::vector<PointResult>& results
 
 }  // namespace
 
+std::set<std::string> crossedClaims(const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  const PointResult* base = baselineOf(results);
+  std::set<std::string> claims;
+  for (const std::string& id : plan.claims)
+    if (base && base->claims.count(id) && base->claims.at(id).verdict == "disagrees") claims.insert(id);
+  if (claims.empty()) claims.insert(plan.claims.begin(), plan.claims.end());
+  return claims;
+}
+
 std::vector<std::pair<std::string, std::string>> chooseCrosses(const SensitivityPlan& plan,
                                                                const std::vector<PointResult>& results) {
   const PointResult* base = baselineOf(results);
@@ -322,12 +344,8 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
   for (const PointResult& r : results)
     if (!r.point->crossed && !r.point->confirm && r.point->notRun.empty() && (r.runsTotal == 0 || r.runsDone < r.runsTotal))
       return {};
-  std::vector<std::string> claims;
-  for (const std::string& id : plan.claims)
-    if (base->claims.count(id) && base->claims.at(id).verdict == "disagrees") claims.push_back(id);
-  if (claims.empty()) claims = plan.claims;
   std::map<std::string, double> score;
-  for (const std::string& id : claims)
+  for (const std::string& id : crossedClaims(plan, results))
     for (const auto& [p, z] : rankedParameters(plan, id, results)) score[p->name] = std::max(score[p->name], z);
   std::vector<const SensitivityParameter*> order;
   for (const SensitivityParameter& p : plan.parameters)

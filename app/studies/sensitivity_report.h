@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct PointResult {
 // Aggregate a planned point's runs (aggregate.csv per sweep) and evaluate its claims; a claim whose
 // sweeps are not all finished is "missing".
 PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan);
+
+// The claims the crosses are for: those that disagree at the baseline (all claims when none does or the
+// baseline is not measured). A crossed point runs their figures only.
+std::set<std::string> crossedClaims(const SensitivityPlan& plan, const std::vector<PointResult>& results);
 
 // The crossed pairs of plan.autoCross, from the one-at-a-time results: every pair of the autoCross
 // parameters with the largest effect on the claims that disagree at the baseline (each parameter's

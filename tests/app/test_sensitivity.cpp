@@ -137,11 +137,45 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(plan, results), (std::vector<std::pair<std::string, std::string>>{{"b", "c"}}));
+  // The crossed points run the disagreeing claim's figure only; with no claim disagreeing, every claim's.
+  EXPECT_EQ(crossedClaims(plan, results), (std::set<std::string>{"plate_friction"}));
+  EXPECT_EQ(figuresOfClaims(plan, crossedClaims(plan, results)), (std::vector<std::string>{"fig7"}));
+  results[0].claims["plate_friction"].verdict = "agrees";
+  EXPECT_EQ(figuresOfClaims(plan, crossedClaims(plan, results)), (std::vector<std::string>{"fig3", "fig7"}));
+  results[0].claims["plate_friction"].verdict = "disagrees";
   results[2].runsDone = 3;  // b's point unfinished: no choice yet
   EXPECT_TRUE(chooseCrosses(plan, results).empty());
   const SceneError e = planError(std::string(kMinimalPlan) + "cross: {auto: 5}\n");
   EXPECT_EQ(e.keyPath, "cross.auto");
   EXPECT_NE(std::string(e.what()).find("2 to 4"), std::string::npos) << e.what();
+}
+
+// A point that measures only some claims (a crossed point runs the disagreeing claims' figures) is not
+// counted where every claim agrees; it is listed apart with the claims it leaves open.
+TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
+  const SensitivityPlan plan = readSensitivityPlanFromString(
+      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+      "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
+      "parameters:\n"
+      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}, {value: y, set: [k=2]}]}\n",
+      "plan.yaml", false);
+  const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
+  ASSERT_EQ(pts.size(), 3u);
+  std::vector<PointResult> results(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    results[i].point = &pts[i];
+    results[i].runsDone = results[i].runsTotal = 4;
+    results[i].claims["plate_friction"] = {"agrees", "", {true, 10, 1}};
+    if (i != 1) results[i].claims["dx_sign"] = {"agrees", "", {true, 5, 1}};
+  }
+  results[2].claims["dx_sign"].verdict = "disagrees";
+  const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_partial_" + std::to_string(getpid()));
+  const std::string report = sensitivityReport(plan, results, "out", "rec", plots.string(), "s/");
+  fs::remove_all(plots);
+  EXPECT_NE(report.find("Every claim agrees at: the baseline (paper_common).\n"), std::string::npos) << report;
+  EXPECT_NE(report.find("Every claim measured agrees at: a = x (not measured there: dx_sign).\n"), std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("a = y (not measured"), std::string::npos) << report;  // measured both; one disagrees
 }
 
 // Confirmation points: the baseline with the changed claims' figures, and each finished point whose verdict of a claim
