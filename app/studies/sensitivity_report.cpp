@@ -204,8 +204,16 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
   for (const std::string& id : plan.claims) {
     const SensitivityClaimInfo& info = *findSensitivityClaim(id);
     const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
-    o << "- **" << id << "** (baseline: " << atBase << "). Agrees at: " << joined(pointsWith(results, id, "agrees"))
-      << ". Disagrees at: " << joined(pointsWith(results, id, "disagrees")) << ".";
+    const auto agrees = pointsWith(results, id, "agrees"), disagrees = pointsWith(results, id, "disagrees"),
+               inconclusive = pointsWith(results, id, "inconclusive");
+    const std::size_t measured = agrees.size() + disagrees.size() + inconclusive.size();
+    o << "- **" << id << "** (baseline: " << atBase << "). ";
+    if (measured > 1 && (agrees.size() == measured || disagrees.size() == measured)) {
+      o << (agrees.empty() ? "Disagrees" : "Agrees") << " at every one of the " << measured << " points measured.";
+    } else {
+      o << "Agrees at: " << joined(agrees) << ". Disagrees at: " << joined(disagrees) << ".";
+      if (!inconclusive.empty()) o << " Inconclusive at: " << joined(inconclusive) << ".";
+    }
     int decided = 0, planned = 0;
     for (const PointResult& r : results) {
       if (!r.point->notRun.empty()) continue;

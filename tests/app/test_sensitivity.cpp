@@ -176,6 +176,11 @@ TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
   EXPECT_NE(report.find("Every claim measured agrees at: a = x (not measured there: dx_sign).\n"), std::string::npos)
       << report;
   EXPECT_EQ(report.find("a = y (not measured"), std::string::npos) << report;  // measured both; one disagrees
+  // A claim with one verdict everywhere says so; otherwise each verdict's points are listed.
+  EXPECT_NE(report.find("- **plate_friction** (baseline: agrees). Agrees at every one of the 3 points measured."),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("- **dx_sign** (baseline: agrees). Agrees at: the baseline (paper_common). Disagrees at: a = y."),
+            std::string::npos) << report;
 }
 
 // Confirmation points: the baseline with the changed claims' figures, and each finished point whose verdict of a claim
@@ -313,7 +318,8 @@ TEST(SensitivityStudy, TinyStudyWritesReportResumesAndReportsRefusedValues) {
   EXPECT_NE(report.find("| gap | 7.2 mm |"), std::string::npos) << report;
   EXPECT_NE(report.find("law=bogus: not run: "), std::string::npos) << report;
   EXPECT_NE(report.find("model.tangential"), std::string::npos) << report;  // the reader's reason
-  EXPECT_NE(report.find("Agrees at:"), std::string::npos) << report;
+  EXPECT_TRUE(report.find("Agrees at:") != std::string::npos || report.find(" at every one of the ") != std::string::npos)
+      << report;
   const fs::path runJson = d / "study/baseline/runs/fig7_plate_friction/plate_friction=0_seed1/run.json";
   ASSERT_TRUE(fs::exists(runJson));
   const auto written = fs::last_write_time(runJson);
