@@ -75,25 +75,22 @@ std::vector<SensitivityPoint> expandSensitivityPoints(const SensitivityPlan& pla
   return points;
 }
 
-std::vector<std::string> studyFigures(const SensitivityPlan& plan) {
-  std::set<std::string> figs;
-  for (const auto& [id, list] : plan.claimFigures) figs.insert(list.begin(), list.end());
-  std::vector<std::string> ordered;
-  for (const std::string& f : figureNames())
-    if (figs.count(f)) ordered.push_back(f);
-  return ordered;
-}
-
 std::vector<std::string> figuresOfClaims(const SensitivityPlan& plan, const std::set<std::string>& claims) {
   std::set<std::string> figs;
   for (const std::string& id : claims) {
     const auto it = plan.claimFigures.find(id);
     if (it != plan.claimFigures.end()) figs.insert(it->second.begin(), it->second.end());
   }
-  std::vector<std::string> ordered;  // in the paper's order, as studyFigures
+  std::vector<std::string> ordered;  // in the paper's order
   for (const std::string& f : figureNames())
     if (figs.count(f)) ordered.push_back(f);
   return ordered;
+}
+
+std::vector<std::string> studyFigures(const SensitivityPlan& plan) {
+  std::set<std::string> claims;
+  for (const auto& [id, list] : plan.claimFigures) claims.insert(id);
+  return figuresOfClaims(plan, claims);
 }
 
 std::string writeStudyScenes(const SensitivityPlan& plan, const std::string& scenesDir, const std::string& outDir,
