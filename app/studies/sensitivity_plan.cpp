@@ -215,7 +215,8 @@ const std::vector<SensitivityClaimInfo>& sensitivityClaims() {
       {"horizontal_above_vertical", "horizontal shaking gives", "fig4", "d = <q>_t(h) - <q>_t(v)", "d =", "points"},
       {"kappa_trend", "<q>_t increases slightly", "fig6", "slope of <q>_t on κ ≤ 0.4", "slope (κ ≤ 0.4) =", "%/unit κ"},
       {"symmetric_teeth", "separation vanishes", "fig5", "excess at κ = 0.5", "excess at κ = 0.5:", "points"},
-      {"plate_friction", "q is nearly independent", "fig7", "Δ<q>_t over μ_plate 0 … 1", "Δ over the range =", "points"},
+      {"plate_friction", "q is nearly independent", "fig7", "Δ<q>_t over μ_plate 0 … 1", "Δ over the range =", "points",
+       "mean <q>_t =", "Δ / mean <q>_t"},
       // The change of the exit rate between the halves decides the verdict more often than the rate itself.
       {"steady_state", "with the gates open", "fig8", "r2 - r1 (exit rate, second half - first)", "r2 - r1 =", "beads/s"},
   };

@@ -71,6 +71,10 @@ struct SensitivityClaimInfo {
   const char* statistic;     // what the table shows
   const char* label;         // where it is in Claim::measured: the text just before "mean ± spread"
   const char* unit;
+  // A rule that judges the statistic against another measured value (plate friction: |Δ| against 20 % of the
+  // mean <q>_t) names it: where it is in Claim::measured, and what the tables call the ratio. Null: none.
+  const char* scaleLabel = nullptr;
+  const char* scaleName = nullptr;
 };
 const std::vector<SensitivityClaimInfo>& sensitivityClaims();
 const SensitivityClaimInfo* findSensitivityClaim(const std::string& id);

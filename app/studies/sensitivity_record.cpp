@@ -54,6 +54,7 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
       cj["statistic"] = c.stat.value;
       if (std::isfinite(c.stat.se)) cj["se"] = c.stat.se;
     }
+    if (!c.measured.empty()) cj["measured"] = c.measured;
     if (r.rules.count(id)) cj["rule"] = r.rules.at(id);
     claims[id] = cj;
   }
@@ -93,6 +94,7 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
         c.stat.value = cj.at("statistic").get<double>();
         c.stat.se = cj.contains("se") && !cj.at("se").is_null() ? cj.at("se").get<double>() : std::nan("");
       }
+      if (sameStatistic) c.measured = cj.value("measured", std::string());
       if (cj.contains("rule")) rec.rules[id] = cj.at("rule").get<std::string>();
       rec.claims[id] = c;
     }

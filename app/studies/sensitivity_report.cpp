@@ -172,20 +172,29 @@ std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParamet
   return "";
 }
 
+// The statistic as a share of the value the rule judges it against ("-53 % of 39.8"), or "–".
+std::string scaleText(const SensitivityClaimInfo& info, const PointClaim& c) {
+  const ClaimStatistic scale = parseClaimStatistic(c.measured, info.scaleLabel);
+  if (!c.stat.ok || !scale.ok || !std::isfinite(c.stat.value) || !(std::fabs(scale.value) > 0)) return "–";
+  return printfNumber("%+.0f", 100 * c.stat.value / scale.value) + " % of " + printfNumber("%.3g", scale.value);
+}
+
 void writeClaimTable(std::ostringstream& o, const SensitivityClaimInfo& info, const std::vector<PointResult>& results) {
-  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | change from baseline | verdict | "
-       "note |\n|---|---|---|---|---|---|\n";
+  const bool scaled = info.scaleLabel != nullptr;
+  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | change from baseline | "
+    << (scaled ? std::string(info.scaleName) + " | " : "") << "verdict | note |\n|---|---|---|---|---|---|"
+    << (scaled ? "---|" : "") << "\n";
   const PointResult* base = baselineOf(results);
   for (const PointResult& r : results) {
     const auto [a, b] = pointColumns(*r.point);
     const auto it = r.claims.find(info.id);
-    const PointClaim c = it == r.claims.end() ? PointClaim{"missing", "", {}} : it->second;
+    const PointClaim c = it == r.claims.end() ? PointClaim{"missing", "", {}, ""} : it->second;
     if (c.verdict == "missing") continue;  // listed once, under "Missing points"
     const bool decided = c.verdict == "agrees" || c.verdict == "disagrees";
     const Effect e = &r == base ? Effect{} : effectOf(base, r, info.id);
     const std::string change = e.ok ? printfNumber("%+.3g", e.change) + " (" + printfNumber("%.1f", e.z) + " SE)" : "–";
     o << "| " << a << " | " << b << " | " << statText(c) << " | " << change << " | "
-      << (decided ? "**" + c.verdict + "**" : c.verdict) << " | " << c.note << " |\n";
+      << (scaled ? scaleText(info, c) + " | " : "") << (decided ? "**" + c.verdict + "**" : c.verdict) << " | " << c.note << " |\n";
   }
 }
 
@@ -197,7 +206,20 @@ std::vector<std::string> pointsWith(const std::vector<PointResult>& results, con
 }
 
 // The plain statement, from the tables: where each claim holds, and where all of them hold together.
-void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+// The point a confirmation reruns at the study's setting (its folder without "confirm/"), or null.
+const PointResult* studyPointOf(const PointResult& confirm, const std::vector<PointResult>& results) {
+  const std::string folder = confirm.point->folder.substr(std::string("confirm/").size());
+  for (const PointResult& r : results)
+    if (r.point->folder == folder) return &r;
+  return nullptr;
+}
+
+std::string verdictOf(const PointResult* r, const std::string& claim) {
+  return r && r->claims.count(claim) ? r->claims.at(claim).verdict : "missing";
+}
+
+void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results,
+                const std::vector<PointResult>& confirms) {
   o << "## Where each claim holds\n\nComputed from the tables below: a point counts for a claim once the runs that "
        "claim reads are all finished.\n\n";
   const PointResult* base = baselineOf(results);
@@ -221,8 +243,22 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
       const auto it = r.claims.find(id);
       decided += it != r.claims.end() && it->second.verdict != "missing";
     }
+    // The confirmations' verdicts, which the production setting decides: a verdict they change is named.
+    // A point agrees in the end where its confirmation agrees, or where it agrees unconfirmed.
+    std::vector<std::string> confirmed;
+    std::set<std::string> agreesInTheEnd, overturned;
+    for (const PointResult& c : confirms) {
+      const std::string v = verdictOf(&c, id);
+      if (v == "missing") continue;
+      const std::string study = verdictOf(studyPointOf(c, results), id);
+      confirmed.push_back(pointName(*c.point) + " " + v + (study != v ? " (" + study + " at the study's setting)" : ""));
+      (v == "agrees" ? agreesInTheEnd : overturned).insert(pointName(*c.point));
+    }
+    for (const std::string& a : agrees)
+      if (!overturned.count(a)) agreesInTheEnd.insert(a);
+    if (!confirmed.empty()) o << " At the production setting (\"Confirmation\" below): " << joined(confirmed) << ".";
     if (atBase == "disagrees") {
-      const auto fix = pointsWith(results, id, "agrees");
+      const std::set<std::string>& fix = agreesInTheEnd;
       if (!fix.empty())
         o << " If the paper's runs satisfied it, they differed from paper_common as at one of the agreeing points.";
       else if (decided < planned)
@@ -276,7 +312,9 @@ void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
                                  "figures of the claims that disagree at the baseline:");
   else if (!plan.crosses.empty())
     o << " Crossed after the one-at-a-time pass:";
-  for (const auto& [a, b] : plan.crosses) o << " " << a << " × " << b << ";";
+  for (std::size_t i = 0; i < plan.crosses.size(); ++i)
+    o << (i ? ", " : " ") << plan.crosses[i].first << " × " << plan.crosses[i].second
+      << (i + 1 == plan.crosses.size() ? "." : "");
   o << "\n\n";
 }
 
@@ -301,21 +339,26 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
                    : "None run yet: confirmations start once the one-at-a-time and crossed points are finished.\n\n");
     return;
   }
-  o << "Rows whose confirm-setting verdict is missing are planned: they run once the grid is complete.\n\n"
-       "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
+  bool anyMissing = false;
+  for (const PointResult& c : confirms)
+    for (const auto& [id, pc] : c.claims) anyMissing = anyMissing || pc.verdict == "missing";
+  if (anyMissing) o << "Rows whose confirm-setting verdict is missing are planned: they run once the grid is complete.\n\n";
+  o << "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const PointResult& c : confirms) {
-    const std::string folder = c.point->folder.substr(std::string("confirm/").size());
-    const PointResult* fast = nullptr;
-    for (const PointResult& r : results)
-      if (r.point->folder == folder) fast = &r;
+    const PointResult* fast = studyPointOf(c, results);
     for (const std::string& id : plan.claims) {
       const auto it = c.claims.find(id);
       if (it == c.claims.end()) continue;
-      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : PointClaim{"missing", "", {}};
+      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : PointClaim{"missing", "", {}, ""};
       const bool both = it->second.verdict != "missing" && f.verdict != "missing";
-      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.verdict << " | "
-        << statText(it->second) << " | " << it->second.verdict << " | "
+      const SensitivityClaimInfo* info = findSensitivityClaim(id);
+      const auto withScale = [&](const PointClaim& pc) {
+        const std::string s = info && info->scaleLabel ? scaleText(*info, pc) : "–";
+        return statText(pc) + (s == "–" ? "" : " (" + s + ")");
+      };
+      o << "| " << pointName(*c.point) << " | " << id << " | " << withScale(f) << " | " << f.verdict << " | "
+        << withScale(it->second) << " | " << it->second.verdict << " | "
         << (both ? (it->second.verdict == f.verdict ? "yes" : "**no**") : "–") << " |\n";
     }
   }
@@ -397,7 +440,7 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
   PointResult r;
   r.point = &point;
   if (!point.notRun.empty()) {
-    for (const std::string& id : plan.claims) r.claims[id] = {"not run", point.notRun, {}};
+    for (const std::string& id : plan.claims) r.claims[id] = {"not run", point.notRun, {}, ""};
     return r;
   }
   std::map<std::string, std::pair<int, int>> doneByStem;
@@ -418,12 +461,12 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
     int done = 0, total = 0;
     for (const std::string& stem : figureScenes(info.figure)) done += doneByStem[stem].first, total += doneByStem[stem].second;
     if (done < total) {
-      r.claims[id] = {"missing", std::to_string(done) + " of " + std::to_string(total) + " runs", {}};
+      r.claims[id] = {"missing", std::to_string(done) + " of " + std::to_string(total) + " runs", {}, ""};
       continue;
     }
     for (const Claim& c : claims)
       if (c.claim.rfind(info.claimPrefix, 0) == 0) {
-        r.claims[id] = {c.verdict, "", parseClaimStatistic(c.measured, info.label)};
+        r.claims[id] = {c.verdict, "", parseClaimStatistic(c.measured, info.label), c.measured};
         r.rules[id] = c.rule;
       }
   }
@@ -457,7 +500,7 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
        "without its run folders).\n\n- runs made by: " << (madeBy.empty() ? "none yet" : madeBy) << "\n- run time of the "
        "finished runs: " << printfNumber("%.2f", runSeconds / 3600) << " hours (each run on one thread, so about as "
        "many CPU-hours); `sawtooth sensitivity --dry-run` estimates what is still to run\n\n";
-  writeHolds(o, plan, results);
+  writeHolds(o, plan, results, confirms);
   writeWhatMoves(o, plan, results);
   writeSetting(o, plan);
   fs::create_directories(plotDir);

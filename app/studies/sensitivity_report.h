@@ -29,6 +29,7 @@ struct PointClaim {
   std::string verdict;   // agrees / disagrees / inconclusive, or "not run" / "missing"
   std::string note;      // why not run, or "k of n runs"
   ClaimStatistic stat;
+  std::string measured;  // the rule's measurement (Claim::measured), where the claim was evaluated
 };
 
 struct PointResult {

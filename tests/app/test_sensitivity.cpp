@@ -132,8 +132,8 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
     PointResult r;
     r.point = &pts[i];
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}};
-    r.claims["dx_sign"] = {"agrees", "", {true, dx[i], 1}};
+    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}, ""};
+    r.claims["dx_sign"] = {"agrees", "", {true, dx[i], 1}, ""};
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(plan, results), (std::vector<std::pair<std::string, std::string>>{{"b", "c"}}));
@@ -165,8 +165,8 @@ TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
   for (std::size_t i = 0; i < 3; ++i) {
     results[i].point = &pts[i];
     results[i].runsDone = results[i].runsTotal = 4;
-    results[i].claims["plate_friction"] = {"agrees", "", {true, 10, 1}};
-    if (i != 1) results[i].claims["dx_sign"] = {"agrees", "", {true, 5, 1}};
+    results[i].claims["plate_friction"] = {"agrees", "", {true, 10, 1}, ""};
+    if (i != 1) results[i].claims["dx_sign"] = {"agrees", "", {true, 5, 1}, ""};
   }
   results[2].claims["dx_sign"].verdict = "disagrees";
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_partial_" + std::to_string(getpid()));
@@ -222,7 +222,8 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
     PointResult r;
     r.point = &p;
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = {verdict, "", {true, stat, 1}};
+    r.claims["plate_friction"] = {verdict, "", {true, stat, 1}, "Δ over the range = " + std::to_string(stat) +
+                                                                   " ± 1.0 (SE), mean <q>_t = 40.0 %"};
     return r;
   };
   const std::vector<PointResult> results = {result(all[0], "disagrees", -30), result(all[1], "agrees", -2),
@@ -231,12 +232,23 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sensitivity_confirm_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(plan, results, "study", "records", plots.string(), "p/");
   fs::remove_all(plots);
-  EXPECT_NE(report.find("| a = x | plate_friction | -2 ± 1 | agrees | -25 ± 1 | disagrees | **no** |"), std::string::npos)
-      << report;
-  EXPECT_NE(report.find("| the baseline (paper_common) | plate_friction | -30 ± 1 | disagrees | -31 ± 1 | disagrees | yes |"),
+  // The rule judges Δ against 20 % of the mean <q>_t (40 here): the tables give Δ as a share of it.
+  EXPECT_NE(report.find("| a = x | plate_friction | -2 ± 1 (-5 % of 40) | agrees | -25 ± 1 (-62 % of 40) | disagrees | **no** |"),
             std::string::npos) << report;
+  EXPECT_NE(report.find("| the baseline (paper_common) | plate_friction | -30 ± 1 (-75 % of 40) | disagrees | -31 ± 1 "
+                        "(-78 % of 40) | disagrees | yes |"),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("| (baseline) | paper_common | -30 ± 1 | – | -75 % of 40 | **disagrees** |"), std::string::npos)
+      << report;
   // The tables of the claims hold the grid's points only.
   EXPECT_EQ(report.find("| (baseline) | paper_common | -31"), std::string::npos) << report;
+  // "Where each claim holds" gives the production setting's verdicts, and an agreement they overturn makes no
+  // setting that holds: a = x agrees at the study's setting only.
+  EXPECT_NE(report.find("At the production setting (\"Confirmation\" below): the baseline (paper_common) disagrees; "
+                        "a = x disagrees (agrees at the study's setting)."),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("No setting of the study makes it hold"), std::string::npos) << report;
+  EXPECT_EQ(report.find("If the paper's runs satisfied it"), std::string::npos) << report;
 }
 
 // --- through the binary -----------------------------------------------------------------------------
@@ -369,7 +381,7 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
     std::ofstream(records / "gap=7.2_mm.json") << text;
     ASSERT_EQ(sawtooth(common(d, "elsewhere") + " --report-only", d / "other.txt"), 0) << readAll(d / "other.txt");
     const std::string report = readAll(d / "SENSITIVITY.md");
-    EXPECT_NE(report.find("| gap | 7.2 mm | – | – | **"), std::string::npos) << report;
+    EXPECT_NE(report.find("| gap | 7.2 mm | – | – | – | **"), std::string::npos) << report;
   }
   // A study whose runs were finished before records existed records them before it runs anything.
   fs::remove(records / "baseline.json");
