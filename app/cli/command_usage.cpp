@@ -56,7 +56,8 @@ const std::vector<CommandUsage> kCommands = {
      "  --include-incomplete   keep the means of runs that did not complete (truncated series) in aggregate.csv\n"
      "  --quick                apply the sweep block's quick: overrides (a smoke version)\n"
      "  --quiet                no per-run progress lines\n"
-     "  --set key.path=value   override one scene key in every run; repeatable\n"},
+     "  --set key.path=value   override one scene key in every run; repeatable; sweep.seeds,\n"
+     "                         sweep.average_from and sweep.render change the sweep block itself\n"},
     {"figures",
      "sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
      "    [--compose-only] [--docs-figures DIR] [--set key.path=value]...",
@@ -73,7 +74,8 @@ const std::vector<CommandUsage> kCommands = {
      "  --docs-figures DIR     also write compact copies (<= 1600 px wide) of the images there and link\n"
      "                         them from the report (default docs/figures for the full REPRODUCTION.md)\n"
      "  --set key.path=value   override a key in every figure scene (repeatable; validated like the file, an\n"
-     "                         unknown key is refused); recorded in each sweep_scene.json and in the report\n"},
+     "                         unknown key is refused); recorded in each sweep_scene.json and in the report;\n"
+     "                         sweep.seeds, sweep.average_from and sweep.render change every figure's sweep\n"},
     {"sensitivity",
      "sawtooth sensitivity [PLAN.yaml] [--out DIR] [--jobs N] [--quick] [--resume] [--only PARAM,...]\n"
      "    [--dry-run] [--report FILE] [--report-only] [--scenes DIR] [--records DIR]",

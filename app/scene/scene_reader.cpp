@@ -229,6 +229,11 @@ void applyOverride(SceneBuilder& b, const std::string& text) {
     return;
   }
   if (parts[0].name == "include") b.fail(at, "include", "a scene key (--set cannot include files)", "'include'");
+  // The sweep block belongs to `sawtooth sweep` and `sawtooth figures`, which take sweep.seeds,
+  // sweep.average_from and sweep.render from --set themselves: a single run would ignore the override.
+  if (parts[0].name == "sweep")
+    b.fail(at, keyText, "a key of the scene's runs (sweep.seeds, sweep.average_from and sweep.render are "
+                        "overrides of `sawtooth sweep` and `sawtooth figures`)", "'" + keyText + "'");
   b.applySections(MapReader(b, wrap(0), "", rootKeys()));
 }
 

@@ -187,7 +187,35 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
     parseBlock(c, root["sweep"], "sweep", spec, sets, true, &quickNode);
     if (quick && quickNode) parseBlock(c, quickNode, "sweep.quick", spec, sets, false, nullptr);
   }
-  spec.overrides = extraOverrides;
+  // The command line's sweep.* overrides change the sweep block, after it and its quick: block; every
+  // other override goes to the scene of every run.
+  std::vector<std::string> sceneOverrides;
+  for (const std::string& o : extraOverrides) {
+    const std::size_t eq = o.find('=');
+    const std::string key = eq == std::string::npos ? o : o.substr(0, eq);
+    if (eq == std::string::npos || key.rfind("sweep.", 0) != 0) {
+      sceneOverrides.push_back(o);  // the scene reader names a malformed one
+      continue;
+    }
+    const Ctx set{"--set '" + o + "'"};
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      set.fail(YAML::Node(), key, "a YAML value", "'" + o.substr(eq + 1) + "'", e.msg);
+    }
+    if (key == "sweep.average_from") spec.averageFrom = parseTime(set, value, key);
+    else if (key == "sweep.seeds") spec.seeds = parseSeeds(set, value, key);
+    else if (key == "sweep.render") {
+      if (!value.IsScalar() || (value.Scalar() != "true" && value.Scalar() != "false"))
+        set.fail(value, key, "true or false", "'" + nodeText(value) + "'");
+      spec.render = value.Scalar() == "true";
+    } else {
+      set.fail(YAML::Node(), key, "sweep.seeds, sweep.average_from or sweep.render (the axes and sets of a "
+                                  "sweep are edited in its scene file)", "'" + key + "'");
+    }
+  }
+  spec.overrides = sceneOverrides;
   spec.overrides.insert(spec.overrides.end(), sets.begin(), sets.end());
 
   // The scene itself, with the command line's and the sweep's overrides: its species name species[*].

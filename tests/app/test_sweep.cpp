@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/scene/scene_error.h"
+#include "app/scene/scene_reader.h"
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/sweep_job_files.h"
 #include "app/studies/sweep_plan.h"
@@ -124,6 +125,34 @@ TEST(SweepSpec, QuickBlockReplacesSeedsAndAddsOverrides) {
   const SweepSpec q = readSweepSpecFromString(text, kScenePath, {}, true);
   EXPECT_EQ(q.seeds.size(), 1u);
   EXPECT_EQ(q.overrides, (std::vector<std::string>{"solver.duration=1 s"}));
+}
+
+// --set sweep.seeds / sweep.average_from / sweep.render change the sweep block (after its quick: block) and
+// reach no run's scene; any other sweep key, and a sweep key given to a single run, is refused: a run would
+// ignore it silently.
+TEST(SweepSpec, SweepOverridesFromTheCommandLineChangeTheBlock) {
+  const std::string text = scene("sweep:\n  seeds: 5\n  average_from: 3 s\n  quick: {seeds: 1}\n");
+  const SweepSpec s = readSweepSpecFromString(
+      text, kScenePath, {"solver.duration=30 s", "sweep.average_from=15 s", "sweep.seeds=[2, 4]", "sweep.render=true"},
+      true);
+  EXPECT_DOUBLE_EQ(s.averageFrom, 15.0);
+  EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{2, 4}));
+  EXPECT_TRUE(s.render);
+  EXPECT_EQ(s.overrides, (std::vector<std::string>{"solver.duration=30 s"}));
+  for (const std::string bad : {"sweep.vary.container.gap=[1]", "sweep.average_from=soon", "sweep.seeds=0"}) {
+    try {
+      readSweepSpecFromString(text, kScenePath, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("--set '" + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    (void)readSceneFromString(text, kScenePath, {"sweep.seeds=3"});
+    ADD_FAILURE() << "a single run accepted sweep.seeds";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("overrides of `sawtooth sweep`"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SweepExpand, CartesianProductTimesSeeds) {
