@@ -138,6 +138,19 @@ parameters:
     keys: [container.height]
     baseline: 20 cm
     values: [15 cm, 20 cm, 30 cm]
+  # A choice of how Figs. 5-7 were measured rather than of the model: the paper gives neither their run
+  # length nor their averaging window. Its points run those figures only, and the automatic crosses, which
+  # combine the model's choices, leave it out.
+  window:
+    reason: >-
+      The run length and averaging window of Figs. 5-7 are unstated; the scenes' 8 s (from 4 s) and 6 s (from
+      3 s) end before q saturates (t90 ~ 8 s at 15 Hz), while 30 s averaged from 15 s measures the plateau,
+      as Fig. 2 does
+    figures: [fig5, fig6, fig7]
+    cross: false
+    values:
+      - {value: scenes}
+      - {value: 30 s from 15 s, set: ["solver.duration=30 s", "sweep.average_from=15 s"]}
 
 # Crossed after the one-at-a-time pass: every pair of the two parameters that move the claims disagreeing at
 # the baseline most (largest change of a claim's statistic in SE units; docs/SENSITIVITY.md "What moves each

@@ -154,7 +154,7 @@ SensitivityValue readValue(const PlanReader& r, const YAML::Node& v, const std::
 
 SensitivityParameter readParameter(const PlanReader& r, const std::string& name, const YAML::Node& n) {
   const std::string key = "parameters." + name;
-  r.keysOf(n, key, {"reason", "keys", "baseline", "values"});
+  r.keysOf(n, key, {"reason", "keys", "baseline", "values", "figures", "cross"});
   SensitivityParameter p;
   p.name = name;
   p.line = n.Mark().line + 1;
@@ -174,6 +174,23 @@ SensitivityParameter readParameter(const PlanReader& r, const std::string& name,
     SensitivityValue v = readValue(r, vs[i], key + ".values[" + std::to_string(i) + "]", keys, baseline);
     if (!labels.insert(v.label).second) r.fail(vs[i], key + ".values[" + std::to_string(i) + "]", "a value not listed before", "'" + v.label + "' again");
     p.values.push_back(std::move(v));
+  }
+  if (const YAML::Node fs = n["figures"]) {
+    const std::string expected = "a list of figure names (fig2 ... fig8)";
+    if (!fs.IsSequence() || fs.size() == 0) r.fail(fs, key + ".figures", expected, r.found(fs));
+    for (const YAML::Node& f : fs) {
+      const std::string name = r.scalar(f, key + ".figures", expected);
+      try {
+        for (const std::string& g : parseFigureList(name)) p.figures.push_back(g);
+      } catch (const std::invalid_argument&) {
+        r.fail(f, key + ".figures", expected, "'" + name + "'");
+      }
+    }
+  }
+  if (const YAML::Node c = n["cross"]) {
+    const std::string t = r.scalar(c, key + ".cross", "true or false");
+    if (t != "true" && t != "false") r.fail(c, key + ".cross", "true or false", "'" + t + "'");
+    p.autoCross = t == "true";
   }
   const long bases = std::count_if(p.values.begin(), p.values.end(), [](const SensitivityValue& v) { return v.baseline(); });
   if (bases != 1)

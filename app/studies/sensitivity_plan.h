@@ -26,6 +26,10 @@ struct SensitivityParameter {
   std::string reason;             // one line: why this range is physically plausible
   std::vector<SensitivityValue> values;
   int line = 0;                   // of the parameter in the plan file
+  // figures: [...]: its points run these figures only (a measurement choice that belongs to some figures,
+  // such as their run length); empty: every figure the claims need.
+  std::vector<std::string> figures;
+  bool autoCross = true;          // cross: false: the automatic crosses never choose it
 };
 
 // Per figure scene (scenes/<stem>.yaml): what the study changes in its sweep block and run length.

@@ -30,6 +30,14 @@ SensitivityPoint pointOf(const std::vector<std::pair<const SensitivityParameter*
     pt.folder += (pt.folder.empty() ? "" : "+") + sweepFolderPart(p->name, v->label);
     pt.coords.emplace_back(p->name, v->label);
     pt.sets.insert(pt.sets.end(), v->sets.begin(), v->sets.end());
+    // A parameter of some figures only restricts the point to them (crossed: to the figures both allow).
+    if (!p->figures.empty()) {
+      std::vector<std::string> keep;
+      for (const std::string& f : p->figures)
+        if (pt.figures.empty() || std::count(pt.figures.begin(), pt.figures.end(), f)) keep.push_back(f);
+      if (keep.empty()) pt.notRun = "its parameters' figures: lists have no figure in common";
+      pt.figures = keep;
+    }
   }
   pt.crossed = at.size() > 1;
   return pt;

@@ -400,7 +400,7 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
     for (const auto& [p, z] : rankedParameters(plan, id, results)) score[p->name] = std::max(score[p->name], z);
   std::vector<const SensitivityParameter*> order;
   for (const SensitivityParameter& p : plan.parameters)
-    if (score.count(p.name)) order.push_back(&p);
+    if (score.count(p.name) && p.autoCross) order.push_back(&p);
   std::stable_sort(order.begin(), order.end(),
                    [&](const auto* a, const auto* b) { return score.at(a->name) > score.at(b->name); });
   if (order.size() > static_cast<std::size_t>(plan.autoCross)) order.resize(static_cast<std::size_t>(plan.autoCross));
