@@ -150,7 +150,8 @@ parameters:
     cross: false
     values:
       - {value: scenes}
-      - {value: 30 s from 15 s, set: ["solver.duration=30 s", "sweep.average_from=15 s"]}
+      - {value: 30 s from 15 s, set: ["solver.duration=30 s", "sweep.average_from=15 s"],
+         quick: ["solver.duration=1 s", "sweep.average_from=0.5 s"]}
 
 # Crossed after the one-at-a-time pass: every pair of the two parameters that move the claims disagreeing at
 # the baseline most (largest change of a claim's statistic in SE units; docs/SENSITIVITY.md "What moves each

@@ -16,6 +16,7 @@ namespace {
 // The file name and the plan's error messages: file:line:column, key, expected, found.
 struct PlanReader {
   std::string file;
+  bool quick = false;  // --quick: a value's quick: overrides replace its set:
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& expected,
                          const std::string& found) const {
     const YAML::Mark m = n.Mark();
@@ -139,10 +140,16 @@ SensitivityValue readValue(const PlanReader& r, const YAML::Node& v, const std::
                            const std::vector<std::string>& keys, const std::string& baseline) {
   SensitivityValue out;
   if (v.IsMap()) {
-    r.keysOf(v, key, {"value", "set"});
+    r.keysOf(v, key, {"value", "set", "quick"});
     if (!v["value"]) r.fail(v, key + ".value", "the value's label", "nothing");
     out.label = r.scalar(v["value"], key + ".value", "the value's label");
     if (v["set"]) out.sets = r.overrides(v["set"], key + ".set");
+    // quick: the overrides of a --quick smoke run, for a value whose own (a 30 s run) would dwarf it.
+    if (v["quick"]) {
+      if (!v["set"]) r.fail(v["quick"], key + ".quick", "quick: beside a set: (it replaces that set: under --quick)", "no set:");
+      const std::vector<std::string> q = r.overrides(v["quick"], key + ".quick");
+      if (r.quick) out.sets = q;
+    }
     return out;
   }
   out.label = r.scalar(v, key, "a value, or a map {value: LABEL, set: [key=value, ...]}");
@@ -255,7 +262,7 @@ SensitivityPlan readSensitivityPlan(const std::string& path, bool quick) {
 }
 
 SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick) {
-  const PlanReader r{displayName};
+  const PlanReader r{displayName, quick};
   YAML::Node root = loadYamlDocument(text, displayName);
   r.keysOf(root, "", {"name", "setting_note", "setting", "quick", "claims", "parameters", "cross", "confirm"});
   SensitivityPlan p;

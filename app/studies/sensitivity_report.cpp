@@ -237,8 +237,20 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
       if (!inconclusive.empty()) o << " Inconclusive at: " << joined(inconclusive) << ".";
     }
     int decided = 0, planned = 0;
+    const auto claimFigures = plan.claimFigures.find(id);
     for (const PointResult& r : results) {
       if (!r.point->notRun.empty()) continue;
+      // A point that runs some figures only (a crossed point, a parameter of some figures) plans the claims
+      // whose figure scenes it runs.
+      bool runsClaim = true;
+      if (!r.point->figures.empty() && claimFigures != plan.claimFigures.end()) {
+        std::set<std::string> runs;
+        for (const std::string& f : r.point->figures)
+          for (const std::string& stem : figureScenes(f)) runs.insert(stem);
+        for (const std::string& f : claimFigures->second)
+          for (const std::string& stem : figureScenes(f)) runsClaim = runsClaim && runs.count(stem) > 0;
+      }
+      if (!runsClaim) continue;
       ++planned;
       const auto it = r.claims.find(id);
       decided += it != r.claims.end() && it->second.verdict != "missing";

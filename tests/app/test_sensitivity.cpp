@@ -150,6 +150,64 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
   EXPECT_NE(std::string(e.what()).find("2 to 4"), std::string::npos) << e.what();
 }
 
+// figures: restricts a parameter's points to some figures (a crossed point to the figures both of its
+// parameters allow); cross: false keeps a parameter out of the automatic crosses however much it moves a
+// claim.
+TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCrosses) {
+  const SensitivityPlan plan = readSensitivityPlanFromString(
+      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+      "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
+      "parameters:\n"
+      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}]}\n"
+      "  b: {reason: r, values: [{value: base}, {value: x, set: [k=2]}]}\n"
+      "  w: {reason: r, figures: [fig7], cross: false, values: [{value: base}, {value: long, set: [k=3]}]}\n"
+      "cross: [[a, w]]\n",
+      "plan.yaml", false);
+  EXPECT_EQ(plan.parameters[2].figures, (std::vector<std::string>{"fig7"}));
+  EXPECT_FALSE(plan.parameters[2].autoCross);
+  EXPECT_TRUE(plan.parameters[0].autoCross);
+  const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
+  ASSERT_EQ(pts.size(), 5u);  // baseline, a, b, w, a x w
+  EXPECT_TRUE(pts[1].figures.empty());  // every figure
+  EXPECT_EQ(pts[3].folder, "w=long");
+  EXPECT_EQ(pts[3].figures, (std::vector<std::string>{"fig7"}));
+  EXPECT_EQ(pts[4].figures, (std::vector<std::string>{"fig7"}));
+  // w moves the disagreeing claim most (20 SE), then b (7.1) and a (0.4): an automatic pair is a x b.
+  SensitivityPlan automatic = plan;
+  automatic.crosses.clear();
+  automatic.autoCross = 2;
+  const double plate[] = {10, 10.5, 20, 38};
+  std::vector<PointResult> results;
+  for (std::size_t i = 0; i < 4; ++i) {
+    PointResult r;
+    r.point = &pts[i];
+    r.runsDone = r.runsTotal = 4;
+    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}, ""};
+    results.push_back(r);
+  }
+  EXPECT_EQ(chooseCrosses(automatic, results), (std::vector<std::pair<std::string, std::string>>{{"a", "b"}}));
+  // w does not run dx_sign's figure, so its point leaves no measurement of dx_sign outstanding.
+  for (std::size_t i = 0; i < 3; ++i) results[i].claims["dx_sign"] = {"disagrees", "", {true, 1, 1}, ""};
+  const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_figures_" + std::to_string(getpid()));
+  const std::string report = sensitivityReport(automatic, results, "out", "rec", plots.string(), "s/");
+  fs::remove_all(plots);
+  EXPECT_EQ(report.find("Measured at"), std::string::npos) << report;
+  EXPECT_NE(report.find("- **dx_sign** (baseline: disagrees). Disagrees at every one of the 3 points measured. No setting"),
+            std::string::npos) << report;
+  // quick: replaces a value's set: under --quick (a 30 s window would dwarf a smoke run).
+  const std::string withQuick = "setting: {set: []}\nquick: {set: []}\nclaims: {plate_friction: [fig7]}\nparameters:\n"
+                                "  w: {reason: r, values: [{value: base}, {value: long, set: [k=30], quick: [k=1]}]}\n";
+  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", false).parameters[0].values[1].sets,
+            (std::vector<std::string>{"k=30"}));
+  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", true).parameters[0].values[1].sets,
+            (std::vector<std::string>{"k=1"}));
+  for (const char* bad : {"figures: [fig9]", "figures: []", "cross: maybe"}) {
+    const SceneError e = planError(std::string(kMinimalPlan).substr(0, std::string(kMinimalPlan).find("values")) + bad +
+                                   ", " + std::string(kMinimalPlan).substr(std::string(kMinimalPlan).find("values")));
+    EXPECT_NE(std::string(e.what()).find(std::string("parameters.")), std::string::npos) << bad << ": " << e.what();
+  }
+}
+
 // A point that measures only some claims (a crossed point runs the disagreeing claims' figures) is not
 // counted where every claim agrees; it is listed apart with the claims it leaves open.
 TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
