@@ -108,15 +108,19 @@ TEST(SensitivityReport, ReadsTheStatisticOfAClaim) {
   EXPECT_FALSE(parseClaimStatistic("exit rate n/a", "exit rate").ok);
 }
 
+// Two claims of two figures and two parameters a, b of one value each besides the baseline.
+const char* kTwoClaimsTwoParameters =
+    "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
+    "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
+    "parameters:\n"
+    "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}]}\n"
+    "  b: {reason: r, values: [{value: base}, {value: x, set: [k=2]}]}\n";
+
 // cross: {auto: N} picks the N parameters with the largest one-at-a-time effect (in SE units) on the claims
 // that disagree at the baseline, and only once every one-at-a-time point is finished.
 TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingClaimsMost) {
   const SensitivityPlan plan = readSensitivityPlanFromString(
-      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
-      "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
-      "parameters:\n"
-      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}]}\n"
-      "  b: {reason: r, values: [{value: base}, {value: x, set: [k=2]}]}\n"
+      std::string(kTwoClaimsTwoParameters) +
       "  c: {reason: r, values: [{value: base}, {value: x, set: [k=3]}]}\n"
       "cross: {auto: 2}\n",
       "plan.yaml", false);
@@ -155,11 +159,7 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
 // claim.
 TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCrosses) {
   const SensitivityPlan plan = readSensitivityPlanFromString(
-      "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
-      "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
-      "parameters:\n"
-      "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}]}\n"
-      "  b: {reason: r, values: [{value: base}, {value: x, set: [k=2]}]}\n"
+      std::string(kTwoClaimsTwoParameters) +
       "  w: {reason: r, figures: [fig7], cross: false, values: [{value: base}, {value: long, set: [k=3]}]}\n"
       "cross: [[a, w]]\n",
       "plan.yaml", false);
