@@ -204,16 +204,14 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
     } catch (const YAML::Exception& e) {
       set.fail(YAML::Node(), key, "a YAML value", "'" + o.substr(eq + 1) + "'", e.msg);
     }
-    if (key == "sweep.average_from") spec.averageFrom = parseTime(set, value, key);
-    else if (key == "sweep.seeds") spec.seeds = parseSeeds(set, value, key);
-    else if (key == "sweep.render") {
-      if (!value.IsScalar() || (value.Scalar() != "true" && value.Scalar() != "false"))
-        set.fail(value, key, "true or false", "'" + nodeText(value) + "'");
-      spec.render = value.Scalar() == "true";
-    } else {
+    const std::string sub = key.substr(std::string("sweep.").size());
+    if (sub != "seeds" && sub != "average_from" && sub != "render")
       set.fail(YAML::Node(), key, "sweep.seeds, sweep.average_from or sweep.render (the axes and sets of a "
                                   "sweep are edited in its scene file)", "'" + key + "'");
-    }
+    // The same reading as the file's block: one key of it, given on the command line.
+    YAML::Node block(YAML::NodeType::Map);
+    block[sub] = value;
+    parseBlock(set, block, "sweep", spec, sets, false, nullptr);
   }
   spec.overrides = sceneOverrides;
   spec.overrides.insert(spec.overrides.end(), sets.begin(), sets.end());
