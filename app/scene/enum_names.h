@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "app/report/claims.h"
+#include "app/report/verdict.h"
 #include "sim/scene.h"
 
 namespace saw {
@@ -105,6 +107,25 @@ struct EnumNames<InitialFormat> {
   static constexpr std::array<EnumWord<InitialFormat>, 3> table{{{InitialFormat::Auto, "auto"},
                                                                  {InitialFormat::ParticleCsv, "csv"},
                                                                  {InitialFormat::LammpsData, "lammps_data"}}};
+};
+
+// A claim's verdict, as the reports, their JSON twins and the sensitivity records write it.
+template <>
+struct EnumNames<Verdict> {
+  static constexpr std::array<EnumWord<Verdict>, 4> table{{{Verdict::agrees, "agrees"},
+                                                         {Verdict::disagrees, "disagrees"},
+                                                         {Verdict::inconclusive, "inconclusive"},
+                                                         {Verdict::not_measured, "not_measured"}}};
+};
+
+// The rule kinds of scenes/claims.yaml.
+template <>
+struct EnumNames<RuleKind> {
+  static constexpr std::array<EnumWord<RuleKind>, 5> table{{{RuleKind::between, "between"},
+                                                          {RuleKind::below, "below"},
+                                                          {RuleKind::within, "within"},
+                                                          {RuleKind::ratio_within, "ratio_within"},
+                                                          {RuleKind::opposite_signs, "opposite_signs"}}};
 };
 
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).

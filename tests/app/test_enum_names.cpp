@@ -118,6 +118,19 @@ TEST(EnumNames, TrajectoryFormatTableIsCompleteAndMatchesTheReader) {
   }
 }
 
+TEST(EnumNames, VerdictTableIsCompleteAndOneToOne) {
+  const std::vector<Verdict> every = {Verdict::agrees, Verdict::disagrees, Verdict::inconclusive, Verdict::not_measured};
+  EXPECT_EQ(EnumNames<Verdict>::table.size(), every.size());
+  std::set<std::string> words;
+  for (Verdict v : every) {
+    const std::string w = nameOf(v);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second) << w;
+    EXPECT_EQ(parse<Verdict>(w), v) << w;
+  }
+  EXPECT_FALSE(parse<Verdict>("agree").has_value());
+}
+
 TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
   EXPECT_EQ(wordList({}), "");
   EXPECT_EQ(wordList({"a"}), "a");

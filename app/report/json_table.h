@@ -1,0 +1,24 @@
+// The JSON writer of Table, and the JSON form of the statistics' results, for the reports' twins
+// (REPRODUCTION.json, SENSITIVITY.json): a value that was not measured is null.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "app/report/statistics.h"
+#include "app/report/table.h"
+
+namespace saw {
+
+// An array with one object per row, members named by the column keys.
+nlohmann::ordered_json jsonTable(const Table& table);
+// A number, or null when not finite.
+nlohmann::ordered_json jsonNumberOrNull(double v);
+// {"value", "se", "n", "dof", "unit"}.
+nlohmann::ordered_json jsonQuantity(const stats::Quantity& q);
+// The Quantity of jsonQuantity's object (null members: NaN); throws nlohmann::json::exception on a
+// member of the wrong type.
+stats::Quantity quantityFromJson(const nlohmann::json& j);
+// {"lo", "hi", "level"}.
+nlohmann::ordered_json jsonInterval(const stats::Interval& ci);
+
+}  // namespace saw
