@@ -56,8 +56,8 @@ solver:
   # (>= 21 steps per collision at the 1.71 m/s impact speed; the study's dt for 20 steps is 2.15e-6 s,
   # rounded down). Study score 0.93: restitution within 0.0014 of the converged value, peak overlap
   # 0.93 % of d; steel-steel contacts last ~6x longer than at the real modulus ((E'/E'_cap)^(2/5)). The fast
-  # setting (verlet, dt = 1e-5 s, cap 2e7 Pa, overlaps 4-5 % of d) can be set here to compare: README.md,
-  # "Reproducing the paper", gives both settings' results.
+  # setting (verlet, dt = 1e-5 s, cap 2e7 Pa, overlaps 4-5 % of d) can be set here to compare: docs/REPRODUCING.md
+  # ("Sensitivity to the numerical setting") gives both settings' results.
   integrator: verlet
   dt: 2e-6 s
   stiffness_cap: 1.2e9 Pa

@@ -6,7 +6,7 @@ name: sensitivity
 
 setting_note: >-
   The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
-  README.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
+  docs/REPRODUCING.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
   verdicts and the same numbers within the spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
   allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Where a verdict differs from
   the baseline's, the study runs that point again at the production setting (confirm: below).

@@ -465,7 +465,7 @@ void writeDeviations(std::ostringstream& o, const FiguresContext& ctx) {
     << fmt("%.2g", n.stiffening)
     << "× longer than at the real moduli ((E'/E'_cap)^(2/5)) and their static overlaps are larger by "
        "(E'/E'_cap)^(2/3). Dense, slowly sheared packings (the separated state, the flow through the "
-       "gates) are where such softening could matter most; README.md (\"Reproducing the paper\") compares these "
+       "gates) are where such softening could matter most; docs/REPRODUCING.md (\"Sensitivity to the numerical setting\") compares these "
        "verdicts with a run at a 60× softer setting.\n"
        "- **Run lengths and seeds** are set by the 2-hour budget on 2 cores (see the table above), not by "
        "the paper, which does not state them. <q>_t is averaged over the second part of each run.\n"

@@ -99,7 +99,7 @@ SeriesTable meanCurve(const std::vector<std::string>& files, const std::string& 
 //    R omega by 2.5 times that (a solid sphere): tolerances 0.1 mu (1 + e) and 0.25 mu (1 + e) in units of
 //    the incoming normal speed.
 //  - <q>_t 5 percentage points: a change of integrator details of this size (the fast against the stiff
-//    numerical setting, README "Reproducing the paper") moves <q>_t by up to 4 points in the same cell.
+//    numerical setting, docs/REPRODUCING.md) moves <q>_t by up to 4 points in the same cell.
 //  - <dx_cm>_t 5 % of half the cell length: dx_cm = L/2 is complete separation, so this is the same 5 %
 //    as for q.
 //  - bed height 0.1 d: a tenth of a bead in a bed of ~7 layers, the height change of a ~1.5 % change of
@@ -207,7 +207,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "leaves out the tangential damping, ~10 % of the tangential force (damping ratio −β ≈ 0.1) |\n";
   r += "| spin Rω'/v_n | " + f("%.2f", tol.spinPerMu) + " μ(1 + e) | the same impulse, × 5/2 for a solid sphere |\n";
   r += "| ⟨q⟩_t | " + f("%.0f", tol.q) + " percentage points | changing integrator details (fast against stiff "
-       "setting, README) moves ⟨q⟩_t by up to 4 points |\n";
+       "setting, docs/REPRODUCING.md) moves ⟨q⟩_t by up to 4 points |\n";
   r += "| ⟨Δx_cm⟩_t | " + f("%.0f", 100 * tol.dxPerHalfLength) + " % of L/2 = " +
        f("%.1f", 100 * tol.dxPerHalfLength * d.cellLength / 2) + " cm | L/2 is complete separation: the same 5 % |\n";
   r += "| bed height | " + f("%.1f", tol.bedPerD) + " d = " + f("%.1f", 1e3 * tol.bedPerD * d.diameter) +

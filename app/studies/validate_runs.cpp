@@ -46,7 +46,7 @@ ChildRun liggghtsChild(const std::string& scenePath, const ValidationUnit& u, co
   c.expectedHash = sceneHashHex(resolvedSceneJson(s));
   int beads = 0;
   for (const Species& sp : s.species) beads += sp.count;
-  c.cost = 3 * s.solver.duration * beads;  // LIGGGHTS takes ~3x Sawtooth's time per step (README, Speed)
+  c.cost = 3 * s.solver.duration * beads;  // LIGGGHTS takes ~3x Sawtooth's time per step (docs/PERFORMANCE.md)
   c.beads = static_cast<std::size_t>(beads);
   return c;
 }

@@ -26,7 +26,7 @@ solver:
   # E*, so LIGGGHTS' per-type moduli reproduce it exactly), which allows the paper's dt = 1e-5 s with
   # >= 21 steps per collision at 1.71 m/s (`sawtooth check`). A matched comparison needs the same modulus in both codes, not
   # steel's; this is the fast setting of docs/TRADEOFF.md, whose q(t) agrees with the stiff setting within
-  # the spread over seeds (README, "Reproducing the paper").
+  # the spread over seeds (docs/REPRODUCING.md).
   integrator: verlet
   dt: 1e-5 s
   stiffness_cap: 2e7 Pa

@@ -1,10 +1,12 @@
 // The command line as a user meets it: the sawtooth binary (SAWTOOTH_BINARY) run for every command
-// with --help, with a bad option, misspelt, and with --version; and the scene warnings of `check`.
+// with --help, with a bad option, misspelt, and with --version; the scene warnings of `check`; and the
+// README's first scene and set-up lines.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -166,6 +168,49 @@ TEST(SceneWarnings, MoreThreadsThanCoresIsAWarningNamingTheKey) {
   EXPECT_TRUE(sceneWarnings(s, 0).empty());  // core count unknown: nothing to compare with
   s.solver.threads = 1;
   EXPECT_TRUE(sceneWarnings(s, 1).empty());
+}
+
+
+// ---- the README: a short guide whose scene and set-up lines stay true -------------------------------
+
+std::string readme() { return slurp(std::string(SAWTOOTH_SOURCE_DIR) + "/README.md"); }
+
+// The text of the fenced block that follows `marker` in the README (empty when there is none).
+std::string blockAfter(const std::string& text, const std::string& marker, const std::string& fence) {
+  const auto at = text.find(marker);
+  if (at == std::string::npos) return {};
+  const auto open = text.find(fence, at);
+  if (open == std::string::npos) return {};
+  const auto from = open + fence.size();
+  const auto close = text.find("\n```", from);
+  return close == std::string::npos ? std::string() : text.substr(from, close - from + 1);
+}
+
+TEST(Readme, TheFirstSceneIsTheSceneFileAndPassesCheckWithoutWarnings) {
+  const std::string path = std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/first_scene.yaml";
+  const std::string shown = blockAfter(readme(), "`scenes/first_scene.yaml`:", "```yaml\n");
+  ASSERT_FALSE(shown.empty()) << "README.md shows no ```yaml block after `scenes/first_scene.yaml`:";
+  EXPECT_EQ(shown, slurp(path)) << "the README's first scene differs from scenes/first_scene.yaml";
+  const Outcome o = sawtooth("check '" + path + "'");
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_FALSE(contains(o.out + o.err, "warning")) << o.out << o.err;
+}
+
+TEST(Readme, IsAGuideOfAtMost250LinesWithTheTwoSetUpCommandsAndExistingLinks) {
+  const std::string text = readme();
+  EXPECT_LE(std::count(text.begin(), text.end(), '\n'), 250);
+  // .ci/run runs the line after each marker; both install as root from a fresh apt index.
+  for (const std::string marker : {"# setup: install, build, run\n", "# setup: test\n"}) {
+    const auto at = text.find(marker);
+    ASSERT_NE(at, std::string::npos) << marker;
+    const std::string install = "apt-get update && apt-get install -y ";
+    EXPECT_EQ(text.compare(at + marker.size(), install.size(), install), 0) << marker;
+  }
+  // Every repository document the README names exists.
+  for (std::size_t at = text.find("`docs/"); at != std::string::npos; at = text.find("`docs/", at + 1)) {
+    const std::string name = text.substr(at + 1, text.find('`', at + 1) - at - 1);
+    EXPECT_TRUE(std::filesystem::exists(std::string(SAWTOOTH_SOURCE_DIR) + "/" + name)) << name;
+  }
 }
 
 }  // namespace
