@@ -26,11 +26,6 @@ Real currentQ(std::span<const Sample> series) {
   return Sample::kNaN;
 }
 
-Rgb8 toRgb8(const Rgb& c) {
-  auto ch = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
-  return {ch(c.r), ch(c.g), ch(c.b)};
-}
-
 // A filled anti-aliased disc.
 void disc(Image& img, float cx, float cy, float r, Rgb8 c) {
   for (int y = static_cast<int>(cy - r - 1); y <= static_cast<int>(cy + r + 1); ++y)

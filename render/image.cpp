@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/scene.h"
+
 namespace saw {
+
+Rgb8 toRgb8(const Rgb& c) {
+  auto ch = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+  return {ch(c.r), ch(c.g), ch(c.b)};
+}
 
 Image::Image(int w, int h, Rgb8 fill) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3) {
   for (std::size_t i = 0; i < rgb.size(); i += 3) {

@@ -12,6 +12,11 @@ struct Rgb8 {
   std::uint8_t r = 0, g = 0, b = 0;
 };
 
+struct Rgb;  // sim/scene.h: a colour as three floats in [0, 1]
+// The 8-bit colour of c, each channel rounded to the nearest of 0..255 (clamped to [0, 1] first): the
+// colour a scene's species has in the legend and in the trajectory's colour array.
+Rgb8 toRgb8(const Rgb& c);
+
 struct Image {
   int width = 0;
   int height = 0;

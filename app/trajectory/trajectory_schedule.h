@@ -20,6 +20,7 @@ class TrajectorySchedule {
  public:
   explicit TrajectorySchedule(const Scene& scene);
   long next() const { return next_; }             // the index of the next frame to write
+  long count() const { return count_; }           // frames in the whole run
   Real timeOf(long k) const { return static_cast<Real>(k) * every_; }
   Real nextDueTime() const;                       // kNeverDue after the last frame
   // Frame next() is due at simulated time t: t >= t_k - dt/2, the step nearest t_k.

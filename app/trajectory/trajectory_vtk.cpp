@@ -1,12 +1,16 @@
 // VtkTrajectoryWriter: the bead and container series for ParaView.
 #include "app/trajectory/trajectory_vtk.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/run/output_files.h"
+#include "app/trajectory/paraview_state.h"
 #include "app/trajectory/vtk_polydata.h"
+#include "render/image.h"
 #include "sim/container_geometry.h"
 #include "sim/drive.h"
+#include "sim/frame_view.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -15,7 +19,16 @@ namespace {
 
 const char* const kBeads = "beads_";
 const char* const kContainer = "container_";
+const char* const kCell = "cell_";
 const char* const kSuffix = ".vtp";
+
+// Which gates are open at time t (left, right): the cell's shape in the container frame changes only
+// with these.
+std::vector<bool> gatesOpenAt(const Scene& scene, Real t) {
+  std::vector<bool> open;
+  for (const GateView& g : buildOutline(scene, t).gates) open.push_back(g.open);
+  return open;
+}
 
 // The cell at one time in the lab frame: polygons for the base, end walls and lid, lines for the
 // outlines of the front (z = 0) and back (z = gap) plates.
@@ -84,8 +97,13 @@ VtpDocument beadDocument(const World& world, const Vec3& offset, const Vec3& dri
   const Particles& p = world.particles();
   const std::vector<std::size_t> order = beadsById(world);
   const std::size_t n = order.size();
-  std::vector<double> lab(3 * n), container(3 * n), vel(3 * n), omega(3 * n), force(3 * n), radius(n);
+  std::vector<double> lab(3 * n), container(3 * n), vel(3 * n), omega(3 * n), force(3 * n), radius(n),
+      diameter(n), mass(n);
   std::vector<std::int32_t> id(n), species(n);
+  std::vector<std::uint8_t> colour(3 * n);
+  // The colours the renderer gives the species (the legend's 8-bit values).
+  std::vector<Rgb8> speciesColour;
+  for (const SpeciesLook& s : lookOf(world.scene()).species) speciesColour.push_back(toRgb8(s.colour));
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order[k];
     for (int c = 0; c < 3; ++c) {
@@ -97,8 +115,12 @@ VtpDocument beadDocument(const World& world, const Vec3& offset, const Vec3& dri
       force[at] = p.force[c][i];
     }
     radius[k] = p.radius[i];
+    diameter[k] = 2 * p.radius[i];
+    mass[k] = p.mass[i];
     id[k] = p.id[i];
     species[k] = p.species[i];
+    const Rgb8 c = speciesColour.at(static_cast<std::size_t>(p.species[i]));
+    colour[3 * k] = c.r, colour[3 * k + 1] = c.g, colour[3 * k + 2] = c.b;
   }
   VtpDocument doc;
   doc.setPoints(std::move(lab));
@@ -110,6 +132,10 @@ VtpDocument beadDocument(const World& world, const Vec3& offset, const Vec3& dri
   doc.addPointArray("angular_velocity", std::move(omega), 3);
   doc.addPointArray("force", std::move(force), 3);
   doc.addPointArray("container_position", std::move(container), 3);
+  doc.addPointArray("colour", std::move(colour), 3);
+  doc.addPointArray("diameter", std::move(diameter), 1);
+  doc.addPointArray("mass", std::move(mass), 1);
+  doc.setActiveScalars("species");
   std::vector<std::string> names;
   for (const Species& s : world.scene().species) names.push_back(s.name);
   doc.addFieldArray("TimeValue", std::vector<double>{world.time()});
@@ -120,10 +146,20 @@ VtpDocument beadDocument(const World& world, const Vec3& offset, const Vec3& dri
 
 }  // namespace
 
+// The cell series starts a file at frame 0 and at each frame whose scheduled time finds the gates
+// otherwise than the frame before; frame k shows the last file started at or before k.
+bool VtkTrajectoryWriter::startsCell(long k) const {
+  return k == 0 || gatesOpenAt(scene(), schedule().timeOf(k)) != gatesOpenAt(scene(), schedule().timeOf(k - 1));
+}
+
 void VtkTrajectoryWriter::prepare() {
   removeFramesFrom(dir(), kBeads, kSuffix, schedule().next());
   removeFramesFrom(dir(), kContainer, kSuffix, schedule().next());
+  removeFramesFrom(dir(), kCell, kSuffix, schedule().next());
   writeCollections(schedule().next());
+  writeFileAtomic(dir() + "/sawtooth.pvsm",
+                  paraviewState(scene(), std::filesystem::absolute(dir()).lexically_normal().string(),
+                                schedule().timeOf(std::max(0L, schedule().count() - 1))));
 }
 
 void VtkTrajectoryWriter::writeFrame(const World& world, long k) {
@@ -134,18 +170,26 @@ void VtkTrajectoryWriter::writeFrame(const World& world, long k) {
                   beadDocument(world, d.displacement, d.velocity).encode(z));
   writeFileAtomic(dir() + "/" + frameFileName(kContainer, k, kSuffix),
                   containerDocument(*f.outline, d.displacement, world.time()).encode(z));
+  if (startsCell(k)) {
+    const Real t = schedule().timeOf(k);
+    writeFileAtomic(dir() + "/" + frameFileName(kCell, k, kSuffix),
+                    containerDocument(buildOutline(scene(), t), Vec3::Zero(), t).encode(z));
+  }
   writeCollections(k + 1);
 }
 
 void VtkTrajectoryWriter::writeCollections(long frames) {
   // The entries so far are kept, so that a frame costs one line each, not a rebuild of the list.
   for (long k = listed_; k < frames; ++k) {
+    if (startsCell(k)) cellInForce_ = k;
     beadEntries_ += pvdEntry(schedule().timeOf(k), frameFileName(kBeads, k, kSuffix));
     containerEntries_ += pvdEntry(schedule().timeOf(k), frameFileName(kContainer, k, kSuffix));
+    cellEntries_ += pvdEntry(schedule().timeOf(k), frameFileName(kCell, cellInForce_, kSuffix));
   }
   listed_ = frames;
   writeFileAtomic(dir() + "/beads.pvd", pvdCollection(beadEntries_));
   writeFileAtomic(dir() + "/container.pvd", pvdCollection(containerEntries_));
+  writeFileAtomic(dir() + "/cell.pvd", pvdCollection(cellEntries_));
 }
 
 }  // namespace saw

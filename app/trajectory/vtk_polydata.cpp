@@ -77,20 +77,6 @@ std::string encodeArray(const std::string& bytes, bool compress) {
   return out;
 }
 
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 VtpDocument::Array VtpDocument::makeArray(const std::string& name, const char* type, int components, long tuples,
@@ -116,6 +102,10 @@ void VtpDocument::addPointArray(const std::string& name, std::vector<std::int32_
 void VtpDocument::addPointArray(const std::string& name, std::vector<double> v, int components) {
   point_.push_back(makeArray(name, "Float64", components, static_cast<long>(v.size()) / components, v.data(),
                              v.size() * sizeof v[0]));
+}
+
+void VtpDocument::addPointArray(const std::string& name, std::vector<std::uint8_t> v, int components) {
+  point_.push_back(makeArray(name, "UInt8", components, static_cast<long>(v.size()) / components, v.data(), v.size()));
 }
 
 void VtpDocument::addCellArray(const std::string& name, std::vector<std::int32_t> v) {
@@ -161,7 +151,7 @@ std::string VtpDocument::encode(bool compress) const {
     char buf[160];
     std::snprintf(buf, sizeof buf, " NumberOfComponents=\"%d\"", a.components);
     xml += indent + "<DataArray type=\"" + std::string(a.type) + "\"" +
-           (named ? " Name=\"" + escaped(a.name) + "\"" : "") + buf +
+           (named ? " Name=\"" + xmlEscaped(a.name) + "\"" : "") + buf +
            (tuples ? " NumberOfTuples=\"" + std::to_string(a.tuples) + "\"" : "") +
            " format=\"appended\" offset=\"" + std::to_string(block.size()) + "\"/>\n";
     block += encodeArray(a.bytes, compress);
@@ -191,7 +181,8 @@ std::string VtpDocument::encode(bool compress) const {
          std::to_string(verts_.offsets.size()) + "\" NumberOfLines=\"" + std::to_string(lines_.offsets.size()) +
          "\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(polys_.offsets.size()) + "\">\n";
   if (!point_.empty()) {
-    xml += "      <PointData>\n";
+    xml += activeScalars_.empty() ? "      <PointData>\n"
+                                  : "      <PointData Scalars=\"" + xmlEscaped(activeScalars_) + "\">\n";
     for (const Array& a : point_) element(a, "        ", true, false);
     xml += "      </PointData>\n";
   }
@@ -212,11 +203,25 @@ std::string VtpDocument::encode(bool compress) const {
   return xml;
 }
 
+std::string xmlEscaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 std::string pvdEntry(double time, const std::string& file) {
   // Shortest text that reads back to the same double: 0.01, not 0.010000000000000000208.
   char buf[40];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, time);
-  return "    <DataSet timestep=\"" + std::string(buf, end) + "\" group=\"\" part=\"0\" file=\"" + escaped(file) +
+  return "    <DataSet timestep=\"" + std::string(buf, end) + "\" group=\"\" part=\"0\" file=\"" + xmlEscaped(file) +
          "\"/>\n";
 }
 

@@ -17,6 +17,9 @@ class VtpDocument {
   void setPoints(std::vector<double> xyz);  // 3 coordinates per point
   void addPointArray(const std::string& name, std::vector<std::int32_t> values);
   void addPointArray(const std::string& name, std::vector<double> values, int components);
+  void addPointArray(const std::string& name, std::vector<std::uint8_t> values, int components);
+  // The point array a reader colours by when nothing else is chosen (<PointData Scalars="...">).
+  void setActiveScalars(const std::string& name) { activeScalars_ = name; }
   void addCellArray(const std::string& name, std::vector<std::int32_t> values);
   void addFieldArray(const std::string& name, std::vector<double> values);
   void addFieldArray(const std::string& name, std::vector<std::int32_t> values);
@@ -44,11 +47,14 @@ class VtpDocument {
   Array points_;
   Cells verts_, lines_, polys_;
   long pointCount_ = 0;
+  std::string activeScalars_;
 };
 
 // A .pvd collection: pvdCollection(entries) with entries the concatenated pvdEntry lines, one
 // DataSet per (time, file name relative to the .pvd).
 std::string pvdEntry(double time, const std::string& file);
+// s with & < > " written as XML entities, for an attribute value.
+std::string xmlEscaped(const std::string& s);
 std::string pvdCollection(const std::string& entries);
 
 }  // namespace saw

@@ -1,6 +1,7 @@
 // The trajectory writers (VTK for ParaView, LAMMPS dump for OVITO): a small world driven through the
-// observers as the run loop drives them, the files read back with VTK's own reader (python3-vtk9) and
-// with LAMMPS read_dump where those are installed, and the restore path.
+// observers as the run loop drives them, the files read back with VTK's own reader (python3-paraview or
+// python3-vtk9) and with LAMMPS read_dump where those are installed, the restore path, and the ParaView
+// state file loaded by ParaView itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +19,10 @@
 #include "app/run/run_observer.h"
 #include "app/trajectory/trajectory_dump.h"
 #include "app/trajectory/trajectory_observers.h"
+#include "render/image.h"
+#include "render/png_io.h"
 #include "sim/drive.h"
+#include "sim/frame_view.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -144,7 +148,7 @@ std::string slurp(const std::string& path) {
 
 // ---- VTK read back -----------------------------------------------------------------------------
 
-// The Debian interpreter first: python3-vtk9 installs for it, not for other pythons on PATH.
+// The Debian interpreter first: python3-paraview (or python3-vtk9) installs VTK for it, not for other pythons on PATH.
 std::string vtkPython() {
   for (const char* py : {"/usr/bin/python3", "python3"}) {
     const std::string cmd = std::string(py) + " -c 'import vtkmodules.vtkIOXML' > /dev/null 2>&1";
@@ -164,6 +168,7 @@ struct VtkReadBack {
     double b[6] = {};
   };
   std::map<std::string, std::vector<Cell>> cells;
+  std::map<std::string, std::string> scalars;  // file -> active point scalars
 };
 
 VtkReadBack readWithVtk(const std::string& python, const std::string& dir) {
@@ -184,7 +189,9 @@ VtkReadBack readWithVtk(const std::string& python, const std::string& dir) {
       continue;
     }
     ls >> file;
-    if (kind == "vtp") {
+    if (kind == "scalars") {
+      ls >> r.scalars[file];
+    } else if (kind == "vtp") {
       for (long v; ls >> v;) r.counts[file].push_back(v);
     } else if (kind == "field") {
       std::string name;
@@ -210,9 +217,57 @@ VtkReadBack readWithVtk(const std::string& python, const std::string& dir) {
 
 double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
+// A container file: the cell of the scene shifted by offset, the left gate open or not.
+void checkCellFile(const VtkReadBack& r, const std::string& cont, const Scene& s, const Vec3& offset, bool leftOpen) {
+  SCOPED_TRACE(cont);
+  const Real L = s.container.length(), H = s.container.height, G = s.container.gap;
+  const Real dx = offset.x(), dy = offset.y();
+  EXPECT_EQ(r.field.at(cont).at("gate_open"), (std::vector<std::string>{leftOpen ? "1" : "0", "0"}));
+  // Tolerance: the writer adds the offset to each coordinate (one rounding of values ~0.1 m).
+  const double tol = 1e-15;
+  double xmin = 1e9, xmax = -1e9, ymax = -1e9;
+  std::vector<std::pair<double, double>> leftWall;
+  int base = 0, lids = 0, plates = 0;
+  for (const auto& c : r.cells.at(cont)) {
+    xmin = std::min(xmin, c.b[0]), xmax = std::max(xmax, c.b[1]), ymax = std::max(ymax, c.b[3]);
+    if (c.part == 3) {  // a plate outline lies in its plate, z = 0 or z = gap
+      ++plates;
+      EXPECT_EQ(c.b[4], c.b[5]);
+      EXPECT_TRUE(c.b[4] == 0 || c.b[4] == G) << c.b[4];
+      continue;
+    }
+    EXPECT_EQ(c.b[4], 0);  // the walls span the gap
+    EXPECT_EQ(c.b[5], G);
+    if (c.part == 0) ++base;
+    if (c.part == 2) {
+      ++lids;
+      EXPECT_NEAR(c.b[2], H + dy, tol);
+    }
+    if (c.part == 1 && std::abs(c.b[0] - dx) < tol) leftWall.emplace_back(c.b[2] - dy, c.b[3] - dy);
+  }
+  EXPECT_NEAR(xmin, dx, tol);
+  EXPECT_NEAR(xmax, L + dx, tol);
+  EXPECT_NEAR(ymax, H + dy, tol);
+  EXPECT_EQ(base, 2 * s.container.teeth);  // each tooth: an inclined and a vertical face
+  EXPECT_EQ(lids, 1);
+  EXPECT_EQ(plates, 2);
+  if (leftOpen) {
+    ASSERT_EQ(leftWall.size(), 2u);
+    std::sort(leftWall.begin(), leftWall.end());
+    EXPECT_NEAR(leftWall[0].second, s.container.left.lower, 1e-12);
+    EXPECT_NEAR(leftWall[1].first, s.container.left.lower + s.container.left.opening, 1e-12);
+    EXPECT_NEAR(leftWall[1].second, H, 1e-12);
+  } else {
+    ASSERT_EQ(leftWall.size(), 1u);
+    EXPECT_NEAR(leftWall[0].second, H, 1e-12);
+  }
+}
+
 void checkVtkFrames(const VtkReadBack& r, const Scene& s, const std::map<long, Recorded>& frames) {
   ASSERT_EQ(r.pvd.at("beads").size(), frames.size());
   ASSERT_EQ(r.pvd.at("container").size(), frames.size());
+  ASSERT_EQ(r.pvd.at("cell").size(), frames.size());
+  const FrameLook look = lookOf(s);
   char name[64];
   for (const auto& [k, f] : frames) {
     SCOPED_TRACE("frame " + std::to_string(k));
@@ -230,6 +285,7 @@ void checkVtkFrames(const VtkReadBack& r, const Scene& s, const std::map<long, R
     const auto& field = r.field.at(beads);
     EXPECT_EQ(num(field.at("TimeValue").at(0)), f.time);
     EXPECT_EQ(field.at("species_names"), (std::vector<std::string>{"steel", "plastic"}));
+    EXPECT_EQ(r.scalars.at(beads), "species");  // what ParaView colours by when nothing is chosen
     const auto& pd = r.pdata.at(beads);
     const auto& pts = r.points.at(beads);
     ASSERT_EQ(pts.size(), 3 * n);
@@ -238,6 +294,17 @@ void checkVtkFrames(const VtkReadBack& r, const Scene& s, const std::map<long, R
       EXPECT_EQ(num(pd.at("id").at(row)), id);
       EXPECT_EQ(num(pd.at("species").at(row)), b.species);
       EXPECT_EQ(num(pd.at("radius").at(row)), b.radius);
+      EXPECT_EQ(num(pd.at("diameter").at(row)), 2 * b.radius);
+      // A sphere of the species' density: m = rho pi d^3 / 6 (the solver's own product may round
+      // differently in the last bit or two).
+      const Species& sp = s.species[static_cast<std::size_t>(b.species)];
+      EXPECT_NEAR(num(pd.at("mass").at(row)), sp.density * M_PI * std::pow(sp.diameter, 3) / 6,
+                  1e-13 * sp.density * std::pow(sp.diameter, 3));
+      // The colour the renderer's legend gives the species, as 8-bit RGB.
+      const Rgb8 c = toRgb8(look.species[static_cast<std::size_t>(b.species)].colour);
+      EXPECT_EQ(pd.at("colour").at(3 * row), std::to_string(c.r));
+      EXPECT_EQ(pd.at("colour").at(3 * row + 1), std::to_string(c.g));
+      EXPECT_EQ(pd.at("colour").at(3 * row + 2), std::to_string(c.b));
       for (int c = 0; c < 3; ++c) {
         const std::size_t at = 3 * row + static_cast<std::size_t>(c);
         EXPECT_EQ(num(pd.at("container_position").at(at)), b.pos[c]);
@@ -251,50 +318,16 @@ void checkVtkFrames(const VtkReadBack& r, const Scene& s, const std::map<long, R
 
     // Container: the cell of the scene, shifted by the drive, the left gate open from frame 2 on.
     std::snprintf(name, sizeof name, "container_%06ld.vtp", k);
-    const std::string cont = name;
-    EXPECT_EQ(r.pvd.at("container")[static_cast<std::size_t>(k)].second, cont);
-    const bool leftOpen = f.time >= s.container.left.openTime;
-    EXPECT_EQ(r.field.at(cont).at("gate_open"), (std::vector<std::string>{leftOpen ? "1" : "0", "0"}));
-    const Real L = s.container.length(), H = s.container.height, G = s.container.gap;
-    const Real dx = f.offset.x(), dy = f.offset.y();
-    // Tolerance: the writer adds the offset to each coordinate (one rounding of values ~0.1 m).
-    const double tol = 1e-15;
-    double xmin = 1e9, xmax = -1e9, ymax = -1e9;
-    std::vector<std::pair<double, double>> leftWall;
-    int base = 0, lids = 0, plates = 0;
-    for (const auto& c : r.cells.at(cont)) {
-      xmin = std::min(xmin, c.b[0]), xmax = std::max(xmax, c.b[1]), ymax = std::max(ymax, c.b[3]);
-      if (c.part == 3) {  // a plate outline lies in its plate, z = 0 or z = gap
-        ++plates;
-        EXPECT_EQ(c.b[4], c.b[5]);
-        EXPECT_TRUE(c.b[4] == 0 || c.b[4] == G) << c.b[4];
-        continue;
-      }
-      EXPECT_EQ(c.b[4], 0);  // the walls span the gap
-      EXPECT_EQ(c.b[5], G);
-      if (c.part == 0) ++base;
-      if (c.part == 2) {
-        ++lids;
-        EXPECT_NEAR(c.b[2], H + dy, tol);
-      }
-      if (c.part == 1 && std::abs(c.b[0] - dx) < tol) leftWall.emplace_back(c.b[2] - dy, c.b[3] - dy);
-    }
-    EXPECT_NEAR(xmin, dx, tol);
-    EXPECT_NEAR(xmax, L + dx, tol);
-    EXPECT_NEAR(ymax, H + dy, tol);
-    EXPECT_EQ(base, 2 * s.container.teeth);  // each tooth: an inclined and a vertical face
-    EXPECT_EQ(lids, 1);
-    EXPECT_EQ(plates, 2);
-    if (leftOpen) {
-      ASSERT_EQ(leftWall.size(), 2u);
-      std::sort(leftWall.begin(), leftWall.end());
-      EXPECT_NEAR(leftWall[0].second, s.container.left.lower, 1e-12);
-      EXPECT_NEAR(leftWall[1].first, s.container.left.lower + s.container.left.opening, 1e-12);
-      EXPECT_NEAR(leftWall[1].second, H, 1e-12);
-    } else {
-      ASSERT_EQ(leftWall.size(), 1u);
-      EXPECT_NEAR(leftWall[0].second, H, 1e-12);
-    }
+    EXPECT_EQ(r.pvd.at("container")[static_cast<std::size_t>(k)].second, name);
+    checkCellFile(r, name, s, f.offset, f.time >= s.container.left.openTime);
+
+    // The cell in the container frame: one file while the gates stay as they are, a new one from the
+    // first frame whose scheduled time finds the left gate open.
+    const long opensAt = static_cast<long>(std::ceil(s.container.left.openTime / kEvery));
+    const long cellStart = k < opensAt ? 0 : opensAt;
+    std::snprintf(name, sizeof name, "cell_%06ld.vtp", cellStart);
+    EXPECT_EQ(r.pvd.at("cell")[static_cast<std::size_t>(k)].second, name);
+    checkCellFile(r, name, s, Vec3::Zero(), cellStart >= opensAt);
   }
 }
 
@@ -373,12 +406,18 @@ TEST_P(TrajectoryFiles, ReadBackEqualsTheWorld) {
   ASSERT_EQ(frames.size(), static_cast<std::size_t>(kFrames));
 
   for (const auto& [k, f] : frames) checkDumpFrame(dumpPath(dir.str(), k), f, s);
+  // The cell's shape changes once (the left gate opens between frames 1 and 2): two cell files.
+  std::vector<std::string> cells;
+  for (const auto& e : fs::directory_iterator(dir.str() + "/trajectory"))
+    if (e.path().filename().string().rfind("cell_", 0) == 0) cells.push_back(e.path().filename().string());
+  std::sort(cells.begin(), cells.end());
+  EXPECT_EQ(cells, (std::vector<std::string>{"cell_000000.vtp", "cell_000002.vtp"}));
   // Compression pays: the bead frames shrink (8 beads: mostly headers, still smaller).
   const auto bytes = fs::file_size(dir.str() + "/trajectory/beads_000004.vtp");
   RecordProperty("bead_frame_bytes", std::to_string(bytes));
 
   const std::string python = vtkPython();
-  if (python.empty()) GTEST_SKIP() << "python3 with VTK (Debian python3-vtk9) is not importable: VTK read-back skipped";
+  if (python.empty()) GTEST_SKIP() << "python3 with VTK (Debian python3-paraview or python3-vtk9) is not importable: VTK read-back skipped";
   checkVtkFrames(readWithVtk(python, dir.str()), s, frames);
 }
 
@@ -480,7 +519,7 @@ TEST(TrajectoryRestore, ContinuesNumberingFromTheProgress) {
     }
   }
   const std::string python = vtkPython();
-  if (python.empty()) GTEST_SKIP() << "python3 with VTK (Debian python3-vtk9) is not importable: VTK read-back skipped";
+  if (python.empty()) GTEST_SKIP() << "python3 with VTK (Debian python3-paraview or python3-vtk9) is not importable: VTK read-back skipped";
   const VtkReadBack r = readWithVtk(python, dir.str());
   ASSERT_EQ(r.pvd.at("beads").size(), 4u);
   frames.erase(4);
@@ -495,6 +534,100 @@ TEST(TrajectoryRestore, RejectsAMalformedProgress) {
   EXPECT_THROW(obs[1]->restore(""), std::runtime_error);
   EXPECT_NO_THROW(obs[1]->restore("frame 5"));
   EXPECT_EQ(obs[1]->nextDueTime(), kNeverDue);
+}
+
+// ---- ParaView state file -----------------------------------------------------------------------
+
+// Pixels of a screenshot whose chromaticity (r, g, b) / (r + g + b) is within 0.08 of a colour's: the
+// beads' shading scales their colour's brightness but keeps its chromaticity, and white background,
+// grey walls and the species' colours lie far apart in it.
+struct ColourBlob {
+  long pixels = 0;
+  double x = 0, y = 0;  // centroid [px], y down
+};
+
+ColourBlob blobOf(const Image& img, Rgb8 c) {
+  auto chroma = [](double r, double g, double b, double out[3]) {
+    const double sum = std::max(r + g + b, 1.0);
+    out[0] = r / sum, out[1] = g / sum, out[2] = b / sum;
+  };
+  double want[3], got[3];
+  chroma(c.r, c.g, c.b, want);
+  ColourBlob blob;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      if (p[0] + p[1] + p[2] < 60) continue;  // too dark to have a hue
+      chroma(p[0], p[1], p[2], got);
+      if (std::abs(got[0] - want[0]) + std::abs(got[1] - want[1]) + std::abs(got[2] - want[2]) > 0.08) continue;
+      ++blob.pixels, blob.x += x, blob.y += y;
+    }
+  if (blob.pixels > 0) blob.x /= static_cast<double>(blob.pixels), blob.y /= static_cast<double>(blob.pixels);
+  return blob;
+}
+
+// Debian's ParaView opens sawtooth.pvsm and draws frame 0: each species' beads as spheres of its
+// colour, of the beads' size, where the beads are in the container frame (through the camera the state
+// sets: parallel projection, the cell centred, its larger half-extent plus 5 % filling the view).
+TEST(ParaviewState, DebianParaviewDrawsTheBeadsInTheirColoursSizesAndPlaces) {
+  if (std::system("command -v pvpython > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "pvpython is not installed (Debian paraview and python3-paraview): state file not loaded";
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (Debian xvfb); Debian's ParaView cannot draw without X";
+  TempDir dir("traj_pvsm");
+  Scene s = trajectoryScene(true);
+  s.output.width = 640;
+  s.output.height = 360;
+  auto w = makeWorld(s);
+  auto obs = makeTrajectoryObservers(s, dir.str());
+  std::map<long, Recorded> frames;
+  drive(*w, obs, 1, frames);
+  finish(*w, obs);
+  const std::string state = dir.str() + "/trajectory/sawtooth.pvsm", png = dir.str() + "/paraview.png";
+  ASSERT_TRUE(fs::exists(state));
+  const std::string log = dir.str() + "/pvpython.log";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x1024x24' pvpython " SAWTOOTH_TEST_DATA
+                          "/app/data/paraview_screenshot.py '" + state + "' '" + png + "' 640 360 > '" + log + "' 2>&1";
+  // Under load ParaView sometimes finds the fresh Xvfb refusing its connection ("bad X server
+  // connection") and aborts before reading anything: that is the display, not the state file, so it
+  // is tried again, at most three times in all.
+  int code = -1;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    code = std::system(cmd.c_str());
+    if (code == 0 || slurp(log).find("bad X server connection") == std::string::npos) break;
+  }
+  ASSERT_EQ(code, 0) << cmd << "\n" << slurp(log);
+  const std::string printed = slurp(log);
+  EXPECT_NE(printed.find("source beads as spheres"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("source cell"), std::string::npos) << printed;
+  const Image img = readPng(png).image;
+  ASSERT_EQ(img.width, 640);
+  ASSERT_EQ(img.height, 360);
+
+  // Where frame 0's beads should appear: the view is 2 h world units high, centred on the cell.
+  const Real L = s.container.length(), H = s.container.height;
+  const double h = 1.05 * std::max(0.5 * H, 0.5 * L / (640.0 / 360.0));
+  const double pxPerMetre = 180.0 / h;
+  const FrameLook look = lookOf(s);
+  for (int species = 0; species < 2; ++species) {
+    SCOPED_TRACE(s.species[static_cast<std::size_t>(species)].name);
+    double x = 0, y = 0, area = 0;
+    for (const auto& [id, b] : frames.at(0).beads) {
+      if (b.species != species) continue;
+      const double r = b.radius * pxPerMetre;
+      x += 320 + (b.pos.x() - 0.5 * L) * pxPerMetre;
+      y += 180 - (b.pos.y() - 0.5 * H) * pxPerMetre;
+      area += M_PI * r * r;
+    }
+    const double n = 4;  // makeWorld alternates the two species over 8 beads
+    const ColourBlob blob = blobOf(img, toRgb8(look.species[static_cast<std::size_t>(species)].colour));
+    // 3 px (under 1 mm here) covers the polygonal spheres' outline and the plate outlines drawn over them;
+    // their area within 25 %: a 16-sided sphere's silhouette is 97 % of the disc, the darkest rim pixels
+    // carry too little light to be counted.
+    EXPECT_NEAR(blob.x, x / n, 3.0);
+    EXPECT_NEAR(blob.y, y / n, 3.0);
+    EXPECT_NEAR(static_cast<double>(blob.pixels), area, 0.25 * area);
+  }
 }
 
 TEST(TrajectoryObservers, NoneWhenNoFormat) {

@@ -198,6 +198,7 @@ TEST(WriteFailures, EveryKindOfOutputFileFailsCleanly) {
       {"dx_cm.svg", "dx_cm.svg"},           {"run.json", "run.json"},
       {"checkpoint.bin", "checkpoint.bin"}, {"beads_000002.vtp", "beads_000002.vtp"},
       {"container.pvd", "container.pvd"},   {"dump.*.sawtooth", "dump."},
+      {"sawtooth.pvsm", "sawtooth.pvsm"},
   };
   // Under the sanitizers (every run several times slower) one kind from each writer: the CSV stream,
   // the atomic text writer, the PNG writer, the movie encoder.

@@ -2,8 +2,9 @@
 
 Usage: python3 read_vtk_trajectory.py DIR. Exit 3 when VTK is not importable (the test then skips).
 Output lines (floats as repr: the shortest text that reads back to the same double):
-  pvd SERIES TIME FILE                    one per DataSet of SERIES.pvd (beads, container)
-  vtp FILE POINTS VERTS LINES POLYS
+  pvd SERIES TIME FILE                    one per DataSet of SERIES.pvd (beads, container, cell)
+  vtp FILE POINTS VERTS LINES POLYS       each file once, however many DataSets list it
+  scalars FILE NAME                       the active point scalars (when set)
   field FILE NAME V...                    FieldData arrays (strings for species_names)
   pdata FILE NAME COMPONENTS V...         point arrays, tuple after tuple
   points FILE V...                        x y z of each point
@@ -28,11 +29,14 @@ def values(array):
 
 
 def main(folder):
-    for series in ("beads", "container"):
+    seen = set()
+    for series in ("beads", "container", "cell"):
         path = os.path.join(folder, series + ".pvd")
         for ds in ET.parse(path).getroot().iter("DataSet"):
             print("pvd", series, ds.get("timestep"), ds.get("file"))
-            read(folder, ds.get("file"))
+            if ds.get("file") not in seen:
+                seen.add(ds.get("file"))
+                read(folder, ds.get("file"))
 
 
 def read(folder, name):
@@ -48,6 +52,8 @@ def read(folder, name):
         a = fd.GetAbstractArray(i)
         print("field", name, a.GetName(), *values(a))
     pdata = pd.GetPointData()
+    if pdata.GetScalars() is not None:
+        print("scalars", name, pdata.GetScalars().GetName())
     for i in range(pdata.GetNumberOfArrays()):
         a = pdata.GetArray(i)
         print("pdata", name, a.GetName(), a.GetNumberOfComponents(), *values(a))
