@@ -6,16 +6,20 @@
 namespace saw {
 
 HeavyLight heavyAndLightSpecies(std::span<const Real> densities) {
-  HeavyLight r;
   const int n = static_cast<int>(densities.size());
-  for (int i = 0; i < n; ++i)
-    if (densities[i] > densities[r.heavy]) r.heavy = i;
-  if (n > 1) {
-    r.light = r.heavy == 0 ? 1 : 0;
-    for (int i = 0; i < n; ++i)
-      if (i != r.heavy && densities[i] < densities[r.light]) r.light = i;
+  int densest = 0, lightest = 0;
+  for (int i = 1; i < n; ++i) {
+    if (densities[i] > densities[densest]) densest = i;
+    if (densities[i] < densities[lightest]) lightest = i;
   }
-  return r;
+  // Both must be one species each: a tie for the densest or the least dense leaves them undefined.
+  int atMax = 0, atMin = 0;
+  for (int i = 0; i < n; ++i) {
+    atMax += densities[i] == densities[densest];
+    atMin += densities[i] == densities[lightest];
+  }
+  if (n < 2 || atMax > 1 || atMin > 1) return {};
+  return {densest, lightest};
 }
 
 Real separationFactor(const HalfCounts& c) {

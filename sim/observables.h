@@ -14,9 +14,11 @@ struct HalfCounts {
 };
 
 // The species q and Delta x_cm compare (paper: steel and plastic): heavy = the densest, light = the
-// least dense of the others (-1 when there is one species). Ties go to the lower index.
+// least dense. Both are -1 (undefined: q and Delta x_cm are NaN) when there is one species or when two
+// species share the largest or the smallest density.
 struct HeavyLight {
-  int heavy = 0, light = -1;
+  int heavy = -1, light = -1;
+  bool defined() const { return light >= 0; }
 };
 HeavyLight heavyAndLightSpecies(std::span<const Real> densities);
 

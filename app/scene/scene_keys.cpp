@@ -54,6 +54,13 @@ SceneKey required(SceneKey k) {
   return k;
 }
 
+// A material key of a species: a species that is no known material must set it (and each key of a map).
+SceneKey material(SceneKey k) {
+  k.newMaterial = true;
+  for (SceneKey& c : k.keys) c = material(c);
+  return k;
+}
+
 SceneKey containerKeys() {
   return mapKey<Scene, Container>(
       "container", [](Scene& s) -> Container& { return s.container; }, "the cell and its sawtooth base",
@@ -181,16 +188,19 @@ SceneKey speciesKeys() {
           [](MapReader& m, Species& s, SceneBuilder& b) { b.applySpeciesName(m, s); },
           [](std::string& out, int, const Species& s, const Scene&) { out += json::quoted(s.name); })),
       quantityKey<Species>("diameter", MEMBER(Species, diameter), Quantity::Length, kPositive, "bead diameter d"),
-      quantityKey<Species>("density", MEMBER(Species, density), Quantity::Density, kPositive, "bead density"),
-      quantityKey<Species>("youngs", MEMBER(Species, youngs), Quantity::Pressure, kPositive, "Young's modulus E"),
-      quantityKey<Species>("poisson", MEMBER(Species, poisson), Quantity::Dimensionless, kPoisson,
-                           "Poisson's ratio nu"),
-      quantityKey<Species>("restitution", MEMBER(Species, restitution), Quantity::Dimensionless, kUnitInterval,
-                           "restitution e against a bead of the same species and against the walls"),
+      material(quantityKey<Species>("density", MEMBER(Species, density), Quantity::Density, kPositive,
+                                    "bead density")),
+      material(quantityKey<Species>("youngs", MEMBER(Species, youngs), Quantity::Pressure, kPositive,
+                                    "Young's modulus E")),
+      material(quantityKey<Species>("poisson", MEMBER(Species, poisson), Quantity::Dimensionless, kPoisson,
+                                    "Poisson's ratio nu")),
+      material(quantityKey<Species>("restitution", MEMBER(Species, restitution), Quantity::Dimensionless,
+                                    kUnitInterval,
+                                    "restitution e against a bead of the same species and against the walls")),
       colourKey<Species>("colour", MEMBER(Species, colour), "colour in images and movies"),
       required(integerKey<Species>("count", MEMBER(Species, count), 0, 10000000, "number of beads")),
-      frictionPairKeys("wall_friction", MEMBER(Species, wallStatic), MEMBER(Species, wallDynamic),
-                       "Kondic friction against the base and the end walls"),
+      material(frictionPairKeys("wall_friction", MEMBER(Species, wallStatic), MEMBER(Species, wallDynamic),
+                                "Kondic friction against the base and the end walls")),
       frictionPairKeys("plate_friction", MEMBER(Species, plateStatic), MEMBER(Species, plateDynamic),
                        "friction against the front and back plates; in a list entry, wall_friction's if absent"),
   };

@@ -30,6 +30,7 @@ struct SceneKey {
   std::vector<SceneKey> keys;      // a map's keys, a list's entry keys: reader, JSON and reference order
   bool inResolvedScene = true;     // false: read by another part ('include', 'sweep'), never written
   bool required = false;           // the file (a list entry) must set it: no default
+  bool newMaterial = false;        // a species of a new material (not a known one) must set it
   bool inlineJson = false;         // a map written on one line ({"corner": ..., "size": ...})
 
   // What the row does. owner points to the struct of type `owner` that holds the key's member; a map's

@@ -1,5 +1,6 @@
 // The key reference: every row of the key table with its path and its default, the value the row's own
-// writer gives for paperDefaultScene() (a species key: for a new species, Species{}), so the reference
+// writer gives for paperDefaultScene() (a species key: for a new species, Species{}, but for the material
+// keys a new species must give), so the reference
 // states the defaults the reader starts from and cannot drift from them.
 #include "app/scene/scene_keys_reference.h"
 
@@ -46,6 +47,7 @@ std::string defaultText(const Walked& w) {
   const SceneKey& k = *w.key;
   if (k.required) return "required";
   if (!k.inResolvedScene || k.type == "map" || k.type == "list of maps") return "";
+  if (k.newMaterial) return "the material's; new material: required";
   std::string v = compactJsonValue(k, w.owner, defaultScene());
   if (v.size() >= 2 && v.front() == '"' && v.back() == '"') return v == "\"\"" ? "\"\"" : v.substr(1, v.size() - 2);
   const bool isNumber = !v.empty() && (std::isdigit(static_cast<unsigned char>(v[0])) || v[0] == '-');
@@ -110,9 +112,17 @@ std::string sceneKeysMarkdown() {
       "Every key of a scene file, generated from the reader's own key table by `sawtooth keys --markdown`\n"
       "(a test fails when this file differs from it). A quantity may be written with a unit (`6 mm`,\n"
       "`15 Hz`, `7.714 g/cm3`, `2 g/s`, `216 GPa`, `9.81 m/s2`); a plain number is SI, and the *unit* column\n"
-      "names the SI unit. *Default* is the value a scene starts from when it sets nothing; a species key's\n"
-      "default is that of a species with a new name (the default list is the paper's steel and plastic,\n"
-      "`scenes/defaults.yaml`). The resolved scene in `run.json` writes every key in this order.\n"
+      "names the SI unit. *Default* is the value a scene starts from when it sets nothing. A species named\n"
+      "like a known material (the paper's steel and plastic, whose values `scenes/defaults.yaml` writes, or a\n"
+      "species of the list it replaces, e.g. an included file's) starts from that material; any other name is a\n"
+      "new material, which must give every key whose default reads \"new material: required\" (density,\n"
+      "Young's modulus, Poisson's ratio, restitution, wall friction): a missing one is an error naming it and\n"
+      "the species' line, never a value taken from another species. A new material's other keys take the\n"
+      "defaults shown, its plate friction its own wall friction, its pairs with other species `friction.pair`'s\n"
+      "0.3. The observables q and dx_cm compare the densest species (heavy) with the least dense (light):\n"
+      "with one species, or two that share the largest or the smallest density, both are undefined, the\n"
+      "run writes them as NaN, and `check` and `run` warn. The resolved scene in `run.json` writes every\n"
+      "key in this order.\n"
       "Values that involve more than one key (the gap against the diameters, gates inside the wall, room for\n"
       "the beads) are checked once the whole scene is read; see docs/LIMITS.md for the size limits.\n";
   for (const Walked& w : walked()) {

@@ -24,6 +24,17 @@ const SceneKey& speciesRow() {
   return *row;
 }
 
+// The material keys a new material's entry leaves out ("density", "wall_friction.dynamic"), in table order.
+void missingMaterialKeys(const SceneKey& map, const YAML::Node& node, const std::string& prefix,
+                         std::vector<std::string>& out) {
+  for (const SceneKey& k : map.keys) {
+    if (!k.newMaterial) continue;
+    const YAML::Node v = node.IsDefined() && node.IsMap() ? node[k.name] : YAML::Node();
+    if (!k.keys.empty()) missingMaterialKeys(k, v, prefix + k.name + ".", out);
+    else if (!v.IsDefined() || v.IsNull()) out.push_back(prefix + k.name);
+  }
+}
+
 }  // namespace
 
 void SceneBuilder::applySections(const MapReader& root) {
@@ -79,7 +90,7 @@ void SceneBuilder::applySpeciesList(MapReader& root) {
     fail(root.locOf("species"), "species", expected,
          "a list of " + std::to_string(list.size()));
   // The new list replaces the old one; an entry named like an old species starts from it (so
-  // "{name: plastic, count: 150}" keeps plastic's material), a new name from the Species defaults.
+  // "{name: plastic, count: 150}" keeps plastic's material), a new name gives its whole material.
   const std::vector<Species> old = scene.species;
   forget("species");
   record("species", root.locOf("species"));
@@ -93,14 +104,49 @@ void SceneBuilder::applySpeciesList(MapReader& root) {
              std::string(required[0] == 'n' ? "a species name" : "a bead count"), "nothing",
              "every species needs 'name' and 'count'");
     std::string name = m.value("name").IsScalar() ? m.value("name").Scalar() : "";
-    auto same = std::find_if(old.begin(), old.end(), [&](const Species& s) { return s.name == name; });
-    Species s = same != old.end() ? *same : Species{};
+    const std::vector<Species> known = knownMaterials(old);
+    auto same = std::find_if(known.begin(), known.end(), [&](const Species& k) { return k.name == name; });
+    Species s = same != known.end() ? *same : Species{};
     applySpeciesFields(m, s, true);
+    if (same == known.end()) requireMaterialKeys(m, known, locOf(list[i], list));
     for (const Species& f : fresh)
       if (f.name == s.name) m.fail("name", "a name not used by another species");
     fresh.push_back(s);
   }
   scene.species = fresh;
+}
+
+std::vector<Species> SceneBuilder::knownMaterials(const std::vector<Species>& old) {
+  // The species of the list being replaced (an included file's, the default list's), then the paper's
+  // (steel and plastic, as scenes/defaults.yaml writes them) that it does not hold.
+  std::vector<Species> known = old;
+  for (const Species& p : paperDefaultScene().species)
+    if (std::none_of(known.begin(), known.end(), [&](const Species& k) { return k.name == p.name; }))
+      known.push_back(p);
+  return known;
+}
+
+void SceneBuilder::requireMaterialKeys(const MapReader& m, const std::vector<Species>& known, const Loc& at) const {
+  // A new material is never filled in from another species: it gives each of its material keys.
+  std::vector<std::string> missing, all, names;
+  missingMaterialKeys(speciesRow(), m.node(), "", missing);
+  if (missing.empty()) return;
+  missingMaterialKeys(speciesRow(), YAML::Node(), "", all);
+  for (const Species& k : known) names.push_back(k.name);
+  auto join = [](const std::vector<std::string>& words, const std::string& prefix, const char* last) {
+    std::string text;
+    for (std::size_t k = 0; k < words.size(); ++k)
+      text += (k == 0 ? "" : k + 1 == words.size() ? last : ", ") + prefix + words[k];
+    return text;
+  };
+  // The found value is clipped in messages; the missing keys, which can be many, go in the note.
+  const std::string name = m.value("name").Scalar(), near = closest(name, names);
+  const std::string lacks = "a new material '" + name + "' lacks " + join(missing, m.path() + ".", " and ");
+  fail(at, m.path(),
+       "a known material (" + join(names, "", " or ") + ") or a new material that gives " + join(all, "", " and "),
+       "'" + name + "'",
+       near.empty() ? lacks + " (a new material is never filled in from another species: docs/SCENES.md)"
+                    : "did you mean '" + near + "'? (" + lacks + ")");
 }
 
 void SceneBuilder::applySpeciesOverride(const YAML::Node& node, size_t index) {

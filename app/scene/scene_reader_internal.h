@@ -155,6 +155,11 @@ class SceneBuilder {
 
  private:
   void applySpeciesFields(MapReader& m, Species& s, bool plateFollowsWall);
+  // The materials a species list entry may name without giving its values: the replaced list's species
+  // and the paper's. An entry with another name is a new material and must give every material key
+  // (the key table's newMaterial rows); requireMaterialKeys names those it leaves out, at its line.
+  static std::vector<Species> knownMaterials(const std::vector<Species>& old);
+  void requireMaterialKeys(const MapReader& m, const std::vector<Species>& known, const Loc& at) const;
   void applySnapshotInterval(const MapReader& m);
   void expandSnapshotInterval();
   void checkFinal();

@@ -1,8 +1,41 @@
 #include "app/scene/scene_warnings.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <thread>
 
+#include "sim/observables.h"
+
 namespace saw {
+
+namespace {
+
+// q and Delta x_cm compare the densest (heavy) and the least dense (light) species: without one of each
+// they are undefined, and written as NaN.
+void warnHeavyLightUndefined(const Scene& scene, std::vector<std::string>& out) {
+  std::vector<Real> densities;
+  for (const Species& s : scene.species) densities.push_back(s.density);
+  if (heavyAndLightSpecies(densities).defined()) return;
+  std::string why = "the scene has one species";
+  // The first two species that share the largest density, else the smallest.
+  for (const Real d : {*std::max_element(densities.begin(), densities.end()),
+                       *std::min_element(densities.begin(), densities.end())}) {
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < densities.size(); ++i)
+      if (densities[i] == d) at.push_back(i);
+    if (at.size() < 2) continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", d);
+    auto named = [&](std::size_t i) { return "species[" + std::to_string(i) + "] (" + scene.species[i].name + ")"; };
+    why = named(at[0]) + " and " + named(at[1]) + " have the same density, " + value + " kg/m^3";
+    break;
+  }
+  out.push_back("species: q and dx_cm are NaN in this run's series: they compare the densest (heavy) with the "
+                "least dense (light) species, and " + why + "; give one species the largest and one the smallest "
+                "species[].density to define them");
+}
+
+}  // namespace
 
 std::vector<std::string> sceneWarnings(const Scene& scene) {
   return sceneWarnings(scene, std::thread::hardware_concurrency());
@@ -17,6 +50,7 @@ std::vector<std::string> sceneWarnings(const Scene& scene, unsigned cores) {
                   std::to_string(cores) + " cores of this machine: threads will share cores and the run will be "
                   "slower than with solver.threads = " + std::to_string(cores) +
                   " (the results do not depend on the thread count)");
+  warnHeavyLightUndefined(scene, out);
   return out;
 }
 

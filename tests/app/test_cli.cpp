@@ -1,6 +1,6 @@
 // The command line as a user meets it: the sawtooth binary (SAWTOOTH_BINARY) run for every command
-// with --help, with a bad option, misspelt, and with --version; the scene warnings of `check`; and the
-// README's first scene and set-up lines.
+// with --help, with a bad option, misspelt, and with --version; the scene warnings of `check`; a run of a
+// few steps: its NaN observables; and the README's first scene and set-up lines.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/cli/command_usage.h"
 #include "app/run/provenance.h"
@@ -158,6 +159,49 @@ TEST(Cli, VersionNamesTheBuildCommit) {
   EXPECT_TRUE(contains(o.out, buildDirty() ? "uncommitted changes" : buildCommit() == "unknown" ? "unknown" : "clean"));
 }
 
+// A run of a few steps of the quickstart into dir (settling and shaking 10 ms each, no images).
+Outcome shortQuickstart(const std::string& dir, const std::string& sets = "") {
+  return sawtooth("run " + std::string(SAWTOOTH_TEST_DATA) + "/../scenes/quickstart.yaml --out '" + dir +
+                  "' --no-render --quiet --set 'solver.settle_time=0.01 s' --set 'solver.duration=0.01 s' "
+                  "--set 'output.snapshots=[end]' " + sets);
+}
+
+// The values of one column of a series.csv.
+std::vector<std::string> seriesColumn(const std::string& path, const std::string& name) {
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::vector<std::string> out;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto col = std::find(header.begin(), header.end(), name) - header.begin();
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    for (long k = 0; k <= col && std::getline(row, cell, ','); ++k) {}
+    out.push_back(cell);
+  }
+  return out;
+}
+
+// Two species of one density gave a q and a dx_cm of species 0 against species 1 as if heavy and light.
+TEST(RunOutputs, HeavyAndLightUndefinedWriteNaNWithAWarning) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("sawtooth_cli_nan_" + std::to_string(getpid()))).string();
+  std::filesystem::remove_all(dir);
+  const Outcome o = shortQuickstart(dir, "--set species.plastic.density=7714");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(contains(o.err, "warning: species: q and dx_cm are NaN")) << o.err;
+  for (const char* column : {"q", "dx_cm"}) {
+    const std::vector<std::string> values = seriesColumn(dir + "/series.csv", column);
+    ASSERT_FALSE(values.empty()) << column;
+    for (const std::string& v : values) EXPECT_EQ(v, "NaN") << column;
+  }
+  const Outcome check = sawtooth("check " + std::string(SAWTOOTH_TEST_DATA) +
+                                 "/../scenes/quickstart.yaml --set species.plastic.density=7714");
+  EXPECT_TRUE(contains(check.out, "warning: species: q and dx_cm are NaN")) << check.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneWarnings, MoreThreadsThanCoresIsAWarningNamingTheKey) {
   Scene s = paperDefaultScene();
   s.solver.threads = 4;
@@ -211,6 +255,20 @@ TEST(Readme, IsAGuideOfAtMost250LinesWithTheTwoSetUpCommandsAndExistingLinks) {
     const std::string name = text.substr(at + 1, text.find('`', at + 1) - at - 1);
     EXPECT_TRUE(std::filesystem::exists(std::string(SAWTOOTH_SOURCE_DIR) + "/" + name)) << name;
   }
+}
+
+// Two species of one density made q and dx_cm compare species 0 with species 1 as if they were heavy and light.
+TEST(SceneWarnings, HeavyAndLightUndefinedIsAWarningThatQIsNaN) {
+  Scene s = paperDefaultScene();
+  s.species[1].density = s.species[0].density;
+  auto w = sceneWarnings(s, 0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(contains(w[0], "q and dx_cm are NaN")) << w[0];
+  EXPECT_TRUE(contains(w[0], "species[0] (steel) and species[1] (plastic) have the same density, 7714 kg/m^3")) << w[0];
+  s.species.pop_back();
+  w = sceneWarnings(s, 0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(contains(w[0], "the scene has one species")) << w[0];
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ TEST(SceneKeys, ReferenceShowsDefaultsAndSentinels) {
                            "gates.left.open_time\tGate::openTime, Gate::enabled\ttime\ts\t>= 0; or 'never'\t30 s\n",
                            "solver.integrator\tSolver::integrator\tword\t\tgear5 or verlet\tgear5\n",
                            "species[].count\tSpecies::count\tinteger\t\tin [0, 10000000]\trequired\n",
-                           "species[].density\tSpecies::density\tdensity\tkg/m^3\t> 0\t7714 kg/m^3\n",
+                           "species[].density\tSpecies::density\tdensity\tkg/m^3\t> 0\tthe material's; new material: required\n",
                            "output.trajectory.formats\tTrajectory::formats\tlist of words\t\teach vtk or lammps_dump\t[]\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "not in\n" << text;
 }

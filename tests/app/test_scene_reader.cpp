@@ -94,7 +94,8 @@ TEST(SceneReader, SpeciesReplaceTheListAndInheritByName) {
   Scene s = read(R"(name: t
 species:
   - {name: plastic, count: 10}
-  - {name: glass, count: 20, density: 2.5 g/cm3, colour: [0, 0, 1], wall_friction: {static: 0.6, dynamic: 0.5}}
+  - {name: glass, count: 20, density: 2.5 g/cm3, youngs: 63 GPa, poisson: 0.23, restitution: 0.9,
+     colour: [0, 0, 1], wall_friction: {static: 0.6, dynamic: 0.5}}
 friction: {pair: {glass-plastic: 0.2}}
 )");
   ASSERT_EQ(s.species.size(), 2u);
@@ -112,13 +113,60 @@ friction: {pair: {glass-plastic: 0.2}}
   EXPECT_DOUBLE_EQ(mu[1][1], 0.3);  // glass-glass: unnamed pair
 }
 
+TEST(SceneReader, ANewMaterialHasTheValuesItGivesAndNoneOfSteels) {
+  Scene s = read(R"(name: t
+species:
+  - {name: steel, count: 10}
+  - {name: glass, count: 20, density: 2500, youngs: 63 GPa, poisson: 0.23, restitution: 0.9,
+     wall_friction: {static: 0.6, dynamic: 0.5}}
+)");
+  ASSERT_EQ(s.species.size(), 2u);
+  const Species& g = s.species[1];
+  EXPECT_DOUBLE_EQ(g.density, 2500);
+  EXPECT_DOUBLE_EQ(g.youngs, 63e9);
+  EXPECT_DOUBLE_EQ(g.poisson, 0.23);
+  EXPECT_DOUBLE_EQ(g.restitution, 0.9);
+  EXPECT_DOUBLE_EQ(g.wallStatic, 0.6);
+  EXPECT_DOUBLE_EQ(g.wallDynamic, 0.5);
+}
+
+// A species that is no known material was a silent copy of steel's material (its E', density, e).
+TEST(SceneErrors, AMisspeltMaterialGetsTheNearestKnownOne) {
+  const SceneError e = errorOf("name: t\nspecies:\n  - {name: steel, count: 150}\n  - {name: plastc, count: 150}\n");
+  EXPECT_EQ(e.file, "t.yaml");
+  EXPECT_EQ(e.line, 4);  // the species' own line
+  EXPECT_EQ(e.keyPath, "species[1]");
+  EXPECT_EQ(e.found, "'plastc'");
+  EXPECT_EQ(e.note.rfind("did you mean 'plastic'? (a new material 'plastc' lacks species[1].density, ", 0), 0u) << e.note;
+  EXPECT_NE(e.expected.find("a known material (steel or plastic)"), std::string::npos) << e.expected;
+}
+
+TEST(SceneErrors, ANewMaterialNamesEachMaterialKeyItLeavesOut) {
+  const SceneError e = errorOf(
+      "name: t\nspecies:\n  - {name: steel, count: 1}\n  - name: glass\n    count: 1\n    density: 2500\n"
+      "    wall_friction: {static: 0.6}\n");
+  EXPECT_EQ(e.line, 4);
+  EXPECT_EQ(e.keyPath, "species[1]");
+  EXPECT_EQ(e.found, "'glass'");
+  EXPECT_EQ(e.note, "a new material 'glass' lacks species[1].youngs, species[1].poisson, species[1].restitution and "
+                    "species[1].wall_friction.dynamic (a new material is never filled in from another species: "
+                    "docs/SCENES.md)");
+  EXPECT_NE(e.expected.find("density, youngs, poisson, restitution, wall_friction.static and wall_friction.dynamic"),
+            std::string::npos)
+      << e.expected;
+  // The same through --set, which has no line.
+  const SceneError set = errorOf("name: t\n", {"species=[{name: glass, count: 1}]"});
+  EXPECT_EQ(set.keyPath, "species[0]");
+  EXPECT_NE(set.note.find("lacks species[0].density,"), std::string::npos) << set.note;
+}
+
 // ---- errors: unknown keys, types, missing values --------------------------------------------
 
 TEST(SceneErrors, UnknownKeysSuggestTheNearest) {
   expectMessage("name: t\ncontainer:\n  teth: 5\n",
                 {"t.yaml:3:3: container.teth:", "found 'teth'", "did you mean 'teeth'?"});
   expectMessage("name: t\nsolvr: {dt: 1}\n", {"t.yaml:2:1: solvr:", "did you mean 'solver'?"});
-  expectMessage("name: t\nspecies:\n  - {name: a, count: 1, diamter: 6 mm}\n",
+  expectMessage("name: t\nspecies:\n  - {name: steel, count: 1, diamter: 6 mm}\n",
                 {"t.yaml:3:", "species[0].diamter", "did you mean 'diameter'?"});
   expectMessage("name: t\noutput: {zzzzzzzz: 1}\n", {"t.yaml:2:", "output.zzzzzzzz", "known: dir,"});
 }
@@ -148,7 +196,7 @@ TEST(SceneErrors, WrongTypes) {
 
 TEST(SceneErrors, MissingRequiredValues) {
   expectMessage("container: {teeth: 3}\n", {"t.yaml:1:1: name:", "a scene name", "found nothing"});
-  expectMessage("name: t\nspecies:\n  - {name: a, count: 1}\n  - {name: b}\n",
+  expectMessage("name: t\nspecies:\n  - {name: steel, count: 1}\n  - {name: plastic}\n",
                 {"t.yaml:4:", "species[1].count:", "a bead count", "found nothing"});
   expectMessage("name: t\nspecies:\n  - {count: 1}\n", {"t.yaml:3:", "species[0].name:", "found nothing"});
   expectMessage("name: 'bad name'\n", {"t.yaml:1:", "name:", "letters, digits", "'bad name'"});
@@ -160,8 +208,8 @@ TEST(SceneErrors, SpeciesListShape) {
   std::string nine = "name: t\nspecies:\n";
   for (int i = 0; i < 9; ++i) nine += "  - {name: s" + std::to_string(i) + ", count: 1}\n";
   expectMessage(nine, {"t.yaml:3:", "species:", "a list of 9"});
-  expectMessage("name: t\nspecies:\n  - {name: a, count: 1}\n  - {name: a, count: 2}\n",
-                {"t.yaml:4:", "species[1].name:", "not used by another species", "'a'"});
+  expectMessage("name: t\nspecies:\n  - {name: steel, count: 1}\n  - {name: steel, count: 2}\n",
+                {"t.yaml:4:", "species[1].name:", "not used by another species", "'steel'"});
   expectMessage("name: t\nfriction:\n  pair: {steel-glass: 0.3}\n",
                 {"t.yaml:3:", "friction.pair.steel-glass:", "species", "'glass'"});
   expectMessage("name: t\nfriction:\n  pair: {steel: 0.3}\n", {"t.yaml:3:", "friction.pair.steel:", "'a-b'"});
@@ -177,17 +225,17 @@ struct RangeCase {
 
 TEST(SceneErrors, OutOfRange) {
   const std::vector<RangeCase> cases = {
-      {"species:\n  - {name: a, count: 1, diameter: 0}", "species[0].diameter", "a length > 0", "'0'"},
-      {"species:\n  - {name: a, count: 1, density: -1}", "species[0].density", "a density > 0", "'-1'"},
-      {"species:\n  - {name: a, count: 1, youngs: 0 GPa}", "species[0].youngs", "a pressure > 0", "'0 GPa'"},
-      {"species:\n  - {name: a, count: 1, poisson: 0.5}", "species[0].poisson", "a number in (-1, 0.5)", "'0.5'"},
-      {"species:\n  - {name: a, count: 1}\n  - {name: b, count: 1, restitution: 1.3}", "species[1].restitution",
+      {"species:\n  - {name: steel, count: 1, diameter: 0}", "species[0].diameter", "a length > 0", "'0'"},
+      {"species:\n  - {name: steel, count: 1, density: -1}", "species[0].density", "a density > 0", "'-1'"},
+      {"species:\n  - {name: steel, count: 1, youngs: 0 GPa}", "species[0].youngs", "a pressure > 0", "'0 GPa'"},
+      {"species:\n  - {name: steel, count: 1, poisson: 0.5}", "species[0].poisson", "a number in (-1, 0.5)", "'0.5'"},
+      {"species:\n  - {name: steel, count: 1}\n  - {name: plastic, count: 1, restitution: 1.3}", "species[1].restitution",
        "a number in (0, 1]", "'1.3'"},
-      {"species:\n  - {name: a, count: 1, restitution: 0}", "species[0].restitution", "in (0, 1]", "'0'"},
-      {"species:\n  - {name: a, count: -1}", "species[0].count", "an integer in [0,", "'-1'"},
-      {"species:\n  - {name: a, count: 1, wall_friction: {static: -0.1}}", "species[0].wall_friction.static",
+      {"species:\n  - {name: steel, count: 1, restitution: 0}", "species[0].restitution", "in (0, 1]", "'0'"},
+      {"species:\n  - {name: steel, count: -1}", "species[0].count", "an integer in [0,", "'-1'"},
+      {"species:\n  - {name: steel, count: 1, wall_friction: {static: -0.1}}", "species[0].wall_friction.static",
        "a number in [0, 10]", "'-0.1'"},
-      {"species:\n  - {name: a, count: 1, plate_friction: {dynamic: 11}}", "species[0].plate_friction.dynamic",
+      {"species:\n  - {name: steel, count: 1, plate_friction: {dynamic: 11}}", "species[0].plate_friction.dynamic",
        "a number in [0, 10]", "'11'"},
       {"solver:\n  dt: 0", "solver.dt", "a time > 0", "'0'"},
       {"solver:\n  duration: -1 s", "solver.duration", "a time > 0", "'-1 s'"},
@@ -231,7 +279,7 @@ TEST(SceneErrors, OutOfRange) {
 }
 
 TEST(SceneErrors, MessageFormat) {
-  const SceneError e = errorOf("name: t\nspecies:\n  - {name: a, count: 1}\n  - name: b\n    count: 1\n"
+  const SceneError e = errorOf("name: t\nspecies:\n  - {name: steel, count: 1}\n  - name: plastic\n    count: 1\n"
                                "    restitution: 1.3\n");
   EXPECT_EQ(std::string(e.what()), "t.yaml:6:18: species[1].restitution: expected a number in (0, 1], found '1.3'");
   EXPECT_EQ(e.line, 6);
@@ -247,7 +295,7 @@ TEST(SceneErrors, UnquotedHashColourIsExplained) {
 }
 
 TEST(SceneErrors, StaticBelowDynamicFriction) {
-  expectMessage("name: t\nspecies:\n  - name: a\n    count: 1\n    wall_friction: {static: 0.2, dynamic: 0.3}\n",
+  expectMessage("name: t\nspecies:\n  - name: steel\n    count: 1\n    wall_friction: {static: 0.2, dynamic: 0.3}\n",
                 {"t.yaml:5:", "species[0].wall_friction.dynamic:", "static friction >= dynamic friction",
                  "found static 0.2 < dynamic 0.3"});
 }
@@ -260,7 +308,7 @@ TEST(SceneErrors, GapMustHoldAMonolayer) {
                  "found G = 5 mm"});
   expectMessage("name: t\ncontainer:\n  gap: 12 mm\n", {"t.yaml:3:", "container.gap:", "found G = 12 mm"});
   // The value set last is blamed: here the diameter.
-  expectMessage("name: t\nspecies:\n  - {name: a, count: 1, diameter: 7 mm}\n",
+  expectMessage("name: t\nspecies:\n  - {name: steel, count: 1, diameter: 7 mm}\n",
                 {"t.yaml:3:", "species[0].diameter:", "monolayer", "G = 6.6 mm"});
 }
 
@@ -283,7 +331,7 @@ TEST(SceneErrors, CellHeightAndInlet) {
 }
 
 TEST(SceneErrors, TooManyBeads) {
-  expectMessage("name: t\nspecies:\n  - {name: a, count: 5000}\n",
+  expectMessage("name: t\nspecies:\n  - {name: steel, count: 5000}\n",
                 {"t.yaml:3:", "species[0].count:", "at most 0.80 of the usable area 0.43 m x (0.2 m - tooth_height/2)",
                  "found 5000 beads covering 0.141372 m^2"});
   expectMessage("name: t\ncontainer:\n  height: 4.5 cm\n", {"t.yaml:3:", "container.height:", "0.80 of the usable area",

@@ -25,6 +25,22 @@ TEST(T11Diagnostics, SeparationFactorExamples) {
   EXPECT_TRUE(std::isnan(separationFactor({0, 0, 0, 0}))) << "an empty cell has no q: NaN, not 0";
 }
 
+// Heavy and light are the densest and the least dense species; where either is shared (or there is one
+// species) they are undefined, never an arbitrary choice by index.
+TEST(T11Diagnostics, HeavyAndLightAreDefinedOnlyByDistinctDensities) {
+  const auto hl = [](std::vector<Real> d) { return heavyAndLightSpecies(d); };
+  EXPECT_EQ(hl({7714, 822}).heavy, 0);
+  EXPECT_EQ(hl({7714, 822}).light, 1);
+  EXPECT_EQ(hl({822, 2500, 7714}).heavy, 2);
+  EXPECT_EQ(hl({822, 2500, 7714}).light, 0);
+  for (const std::vector<Real>& d : {std::vector<Real>{7714}, {2500, 2500}, {7714, 7714, 822}, {7714, 822, 822}}) {
+    SCOPED_TRACE(d.size());
+    EXPECT_EQ(hl(d).heavy, -1);
+    EXPECT_EQ(hl(d).light, -1);
+    EXPECT_FALSE(hl(d).defined());
+  }
+}
+
 TEST(T11Diagnostics, HalvesAndCentreOfMass) {
   const std::vector<Real> x = {0.1, 0.2, 0.3, 0.35, 0.05};
   const std::vector<int> sp = {0, 0, 1, 1, 2};  // species 2 is neither heavy nor light: ignored
