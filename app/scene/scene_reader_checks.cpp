@@ -150,13 +150,32 @@ void checkSeriesRows(const SceneBuilder& b) {
          showSi(s.solver.duration / s.output.sampleInterval, "rows"));
 }
 
+// A snapshot time outside the run is the snapshot's to fix even when a shorter solver.duration made it so
+// (a --set of the duration on a scene with snapshot times): name the time, its line, and a list that fits.
 void checkSnapshotTimes(const SceneBuilder& b) {
   const Scene& s = b.scene;
   for (size_t i = 0; i < s.output.snapshots.size(); ++i) {
     const Real t = s.output.snapshots[i];
     if (t >= 0 && t <= s.solver.duration) continue;
-    auto [path, at] = b.blame({"output.snapshots[" + std::to_string(i) + "]", "output.snapshots", "solver.duration"});
-    b.fail(at, path, "a snapshot time in [0, duration = " + showSi(s.solver.duration, "s") + "]", showSi(t, "s"));
+    const std::string path = "output.snapshots[" + std::to_string(i) + "]";
+    auto [own, at] = b.blame({path, "output.snapshots"});
+    const std::string expected = "a snapshot time in [0, solver.duration = " + showSi(s.solver.duration, "s") + "]";
+    if (t < 0) b.fail(at, path, expected, showSi(t, "s"));
+    // The times that fit, as written, then 'end' (the reader's word for the solver duration).
+    std::string fits;
+    for (size_t k = 0; k < b.snapshots.size() && k < s.output.snapshots.size(); ++k) {
+      const Real tk = s.output.snapshots[k];
+      if (b.snapshots[k].end || tk < 0 || tk > s.solver.duration) continue;
+      const auto w = b.where.find("output.snapshots[" + std::to_string(k) + "]");
+      fits += (w != b.where.end() && !w->second.text.empty() ? w->second.text : showSi(tk, "s")) + ", ";
+    }
+    const auto [last, durationAt] = b.blame({path, "output.snapshots", "solver.duration"});
+    const std::string why =
+        last == "solver.duration"
+            ? "solver.duration (" + durationAt.file + ") ends the run before this snapshot; "
+            : std::string();
+    b.fail(at, path, expected, showSi(t, "s"),
+           why + "keep the snapshots inside the run, e.g. --set \"output.snapshots=[" + fits + "end]\"");
   }
 }
 

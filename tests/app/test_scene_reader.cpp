@@ -342,11 +342,28 @@ TEST(SceneErrors, TooManyRowsAndSnapshotsOutsideTheRun) {
   expectMessage("name: t\noutput:\n  sample_interval: 1e-7 s\n",
                 {"t.yaml:3:", "output.sample_interval:", "at most 1e7 series rows", "found 5e+07 rows"});
   expectMessage("name: t\noutput:\n  snapshots: [0, 6 s]\n",
-                {"t.yaml:3:", "output.snapshots[1]:", "a snapshot time in [0, duration = 5 s]", "found 6 s"});
+                {"t.yaml:3:", "output.snapshots[1]:", "a snapshot time in [0, solver.duration = 5 s]", "found 6 s"});
   expectMessage("name: t\noutput:\n  snapshots: [-1]\n", {"t.yaml:3:", "output.snapshots[0]:", "found -1 s"});
   // "end" follows the duration, whichever layer sets it.
   EXPECT_EQ(read("name: t\noutput: {snapshots: [end]}\nsolver: {duration: 2 s}\n").output.snapshots,
             (std::vector<Real>{2}));
+}
+
+// A shorter --set solver.duration blamed solver.duration for the scene's snapshot times.
+TEST(SceneErrors, AShorterRunNamesTheSnapshotItCutsOffAndAListThatFits) {
+  const std::string scene = "name: t\noutput:\n  snapshots: [0, 1 s, 2 s, end]\n";
+  const std::vector<std::string> shorter = {"solver.duration=0.05 s"};
+  const SceneError e = errorOf(scene, shorter);
+  EXPECT_EQ(e.file, "t.yaml");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.keyPath, "output.snapshots[1]");
+  EXPECT_EQ(e.expected, "a snapshot time in [0, solver.duration = 0.05 s]");
+  EXPECT_EQ(e.found, "1 s");
+  EXPECT_EQ(e.note, "solver.duration (--set 'solver.duration=0.05 s') ends the run before this snapshot; keep the "
+                    "snapshots inside the run, e.g. --set \"output.snapshots=[0, end]\"");
+  // The suggestion works: the same run with it reads.
+  const Scene fixed = read(scene, {"solver.duration=0.05 s", "output.snapshots=[0, end]"});
+  EXPECT_EQ(fixed.output.snapshots, (std::vector<Real>{0, 0.05}));
 }
 
 // ---- --set overrides ----------------------------------------------------------------------------
