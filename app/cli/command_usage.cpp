@@ -197,19 +197,26 @@ const std::vector<CommandUsage> kCommands = {
      "  Writes the scene as LIGGGHTS 3.8 input into DIR: in.sawtooth (the deck), initial_state.data (the\n"
      "  beads the drive starts from, settled by Sawtooth for solver.settle_time; as read with\n"
      "  initial_state.skip_settling), STL meshes of the base, end walls, gate panels, plates and lid, and\n"
-     "  sawtooth_export.json. Run it with: cd DIR && liggghts -in in.sawtooth (or mpirun -np 2 liggghts\n"
-     "  -in in.sawtooth; -var nsteps N for a shorter run); it writes DIR/dump.<step>.liggghts. Settings\n"
+     "  sawtooth_export.json. Run it with the line the command prints: cd DIR && liggghts -in in.sawtooth\n"
+     "  -var nsteps N (or mpirun -np 2 ..., with --allow-run-as-root as root; a smaller N for a shorter\n"
+     "  run); it writes DIR/dump.<step>.liggghts. Settings\n"
      "  LIGGGHTS cannot express are mapped to the nearest law and listed in the output and the deck\n"
      "  (docs/LIGGGHTS.md).\n"
      "  --out DIR              the folder for the deck and its files (required)\n"
      "  --set key.path=value   override one scene key, as for run; repeatable\n"},
-    {"import", "sawtooth import liggghts DUMP_PATTERN_OR_DIR --scene SCENE.yaml --out DIR [--set key.path=value]...",
+    {"import",
+     "sawtooth import liggghts DUMP_PATTERN_OR_DIR --scene SCENE.yaml --out DIR [--set key.path=value]...\n"
+     "    [--scene-mismatch-ok]",
      "  Turns LIGGGHTS dumps (a folder's dump.* files, a pattern such as 'out/dump.*.liggghts', or one\n"
      "  file) into DIR/series.csv and DIR/run.json: q, dx_cm and the counts in the container frame, one row\n"
      "  per dump, so that plot, figures and compare read it like a Sawtooth run.\n"
-     "  --scene SCENE.yaml     the scene the deck was exported from (required; the same --set options)\n"
+     "  --scene SCENE.yaml     the scene the deck was exported from (required; the same --set options).\n"
+     "                         The resolved scene must be the one in the export's sawtooth_export.json:\n"
+     "                         each key that differs is named, and nothing is written\n"
      "  --out DIR              the folder for series.csv and run.json (required)\n"
-     "  --set key.path=value   override one scene key, as for export; repeatable\n"},
+     "  --set key.path=value   override one scene key, as for export; repeatable\n"
+     "  --scene-mismatch-ok    import with a scene that differs from the export's; run.json lists the\n"
+     "                         differences (scene_mismatch)\n"},
     {"regress",
      "sawtooth regress record SUITE.yaml --baseline DIR [--quiet]\n"
      "       sawtooth regress check SUITE.yaml --baseline DIR [--out REPORT_DIR] [--allow-stale]",

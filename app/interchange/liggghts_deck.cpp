@@ -135,6 +135,12 @@ struct Mesh {
 
 }  // namespace
 
+std::string liggghtsRunCommand(long steps, int ranks, bool asRoot) {
+  const std::string run = std::string("liggghts -in ") + kLiggghtsDeck + " -var nsteps " + std::to_string(steps);
+  if (ranks <= 1) return run;
+  return std::string("mpirun ") + (asRoot ? "--allow-run-as-root " : "") + "-np " + std::to_string(ranks) + " " + run;
+}
+
 std::string liggghtsNumber(double v) { return fmt("%.17g", v); }
 
 Vec3 liggghtsContainerOffset(const Drive& drive, Real t) {
@@ -151,6 +157,9 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   out.notes = mappingNotes(scene, mat);
   out.steps = std::lround(scene.solver.duration / dt);
   out.dumpEvery = std::max(1L, std::lround(scene.output.sampleInterval / dt));
+  // A progress line about every simulated second, as a Sawtooth run prints one every few seconds of wall time.
+  const long second = std::max(1L, std::lround(1.0 / dt));
+  out.thermoEvery = out.steps >= second ? second : std::max(1L, out.steps / 10);
 
   // Meshes: the walls one file each, so that a gate panel can leave the run on its own.
   const ContainerMeshes cm = containerMeshes(scene);
@@ -197,7 +206,8 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
 
   std::string d;
   d += "# LIGGGHTS 3.8 deck of the Sawtooth scene '" + scene.name + "', written by sawtooth export liggghts.\n";
-  d += "# Run: liggghts -in in.sawtooth   or   mpirun -np 2 liggghts -in in.sawtooth\n";
+  d += "# Run: " + liggghtsRunCommand(out.steps, 1, false) + "   or   " + liggghtsRunCommand(out.steps, 2, false) +
+       " (as root: mpirun --allow-run-as-root)\n";
   d += "# Shorter: liggghts -in in.sawtooth -var nsteps 300; -var ndump N: a dump every N steps. Dumps: dump.<step>.liggghts (sawtooth import liggghts).\n";
   d += "# Initial state: " + initialSource + ".\n";
   d += "# Frame: the container frame at t = 0; the walls move by x0 (1 - cos wt) along the drive axis.\n";
@@ -233,7 +243,8 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "fix integrate all nve/sphere\n";
   if (planar) d += "fix planar all planeforce 0 0 1\n";
   d += "\ncompute ke all ke\nthermo_style custom step atoms c_ke cpu\n";
-  d += "thermo " + std::to_string(std::max(1L, out.steps / 20)) + "\nthermo_modify lost ignore norm no\n";
+  d += "thermo " + std::to_string(out.thermoEvery) + "  # steps: " + fmt("%g", static_cast<double>(out.thermoEvery) * dt) +
+       " s of simulated time\nthermo_modify lost ignore norm no\n";
   d += std::string("dump beads all custom ${ndump} ") + kLiggghtsDumpPattern +
        " id type x y z vx vy vz radius omegax omegay omegaz\n";
   d += "if \"${meshdump} > 0\" then \"dump walls all mesh/stl ${meshdump} mesh_base_*.stl base\"\n";

@@ -34,11 +34,16 @@ struct LiggghtsFiles {
   std::vector<std::string> notes;
   long steps = 0;      // time steps of the whole run (variable nsteps)
   long dumpEvery = 0;  // steps between dumps
+  long thermoEvery = 0;  // steps between LIGGGHTS' thermo lines: one simulated second (a tenth of a shorter run)
 };
 
 // The deck and the files it reads. initialSource says where the beads came from (for the deck's header).
 LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>& beads,
                             const std::string& initialSource);
+
+// The command that runs the deck in its folder: "liggghts -in in.sawtooth -var nsteps N", on ranks > 1
+// through "mpirun -np R", which Open MPI refuses to start as root without --allow-run-as-root.
+std::string liggghtsRunCommand(long steps, int ranks, bool asRoot);
 
 // A number as the deck writes it: %.17g, so LIGGGHTS reads back the same double.
 std::string liggghtsNumber(double v);

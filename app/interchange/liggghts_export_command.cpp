@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/cli/cli_args.h"
@@ -107,8 +109,10 @@ int runExportCommand(const std::vector<std::string>& raw) {
     std::printf("mapped to the nearest LIGGGHTS law:\n");
     for (const std::string& n : files.notes) std::printf("  %s\n", n.c_str());
   }
-  std::printf("run: cd %s && liggghts -in %s   (or mpirun -np 2 liggghts -in %s)\n", outDir.c_str(), kLiggghtsDeck,
-              kLiggghtsDeck);
+  // Open MPI refuses to start as root unless told: the line must work as printed.
+  const bool root = geteuid() == 0;
+  std::printf("run: cd %s && %s   (or, on 2 ranks: %s)\n", outDir.c_str(),
+              liggghtsRunCommand(files.steps, 1, root).c_str(), liggghtsRunCommand(files.steps, 2, root).c_str());
   std::printf("then: sawtooth import liggghts %s --scene %s --out DIR\n", outDir.c_str(), args.positional[1].c_str());
   return 0;
 }

@@ -16,6 +16,7 @@
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
+#include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "sim/contact_params.h"
 #include "sim/drive.h"
@@ -32,6 +33,61 @@ struct Track {
 };
 
 int kindOf(int species, int heavy, int light) { return species == heavy ? 0 : species == light ? 1 : -1; }
+
+// "/species/0/count" as a key path: "species[0].count".
+std::string keyPathOf(const std::string& pointer) {
+  std::string path;
+  std::size_t from = 1;
+  while (from <= pointer.size()) {
+    const std::size_t to = std::min(pointer.find('/', from), pointer.size());
+    const std::string token = pointer.substr(from, to - from);
+    const bool index = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+    path += index ? "[" + token + "]" : (path.empty() ? "" : ".") + token;
+    from = to + 1;
+  }
+  return path;
+}
+
+}  // namespace
+
+std::vector<SceneMismatch> sceneMismatches(const nlohmann::json& exported, const nlohmann::json& imported) {
+  // Leaf by leaf (nlohmann's flatten: "/container/teeth" -> 6), in key order, then the keys only the
+  // export has.
+  const nlohmann::json a = exported.flatten(), b = imported.flatten();
+  std::vector<SceneMismatch> out;
+  for (const auto& [pointer, value] : b.items()) {
+    const auto it = a.find(pointer);
+    if (it == a.end() || *it != value)
+      out.push_back({keyPathOf(pointer), it == a.end() ? std::string("absent") : it->dump(), value.dump()});
+  }
+  for (const auto& [pointer, value] : a.items())
+    if (!b.contains(pointer)) out.push_back({keyPathOf(pointer), value.dump(), "absent"});
+  return out;
+}
+
+namespace {
+
+// The import's scene against the export's (sawtooth_export.json "scene"): dumps of one scene read with
+// another give observables of a cell they never ran in. Refused, naming each key, unless allowed.
+std::vector<SceneMismatch> checkSceneAgainstExport(const nlohmann::json& record, const std::string& exportJson,
+                                                   const Scene& scene, const std::string& scenePath,
+                                                   bool mismatchOk) {
+  if (!record.is_object() || !record.contains("scene")) return {};
+  const std::vector<SceneMismatch> diff =
+      sceneMismatches(record["scene"], nlohmann::json::parse(resolvedSceneJson(scene)));
+  if (diff.empty() || mismatchOk) return diff;
+  std::string found;
+  for (const SceneMismatch& d : diff)
+    found += (found.empty() ? "" : "; ") + d.key + ": export " + d.exported + ", import " + d.imported;
+  const std::string exportedAs = record.value("scene_file", std::string("?"));
+  std::string sets;
+  for (const auto& s : record.value("set", nlohmann::json::array())) sets += " --set '" + s.get<std::string>() + "'";
+  // The found value is clipped in messages: the keys, which can be many, go in the note.
+  throw SceneError(scenePath, 0, 0, "", "the scene of the export " + exportJson + " (" + exportedAs + sets + ")",
+                   std::to_string(diff.size()) + (diff.size() == 1 ? " key that differs" : " keys that differ"),
+                   found + "; import with the export's scene and --set options, or give --scene-mismatch-ok to "
+                           "import anyway (run.json then lists the differences)");
+}
 
 }  // namespace
 
@@ -133,7 +189,7 @@ LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int 
 int runImportCommand(const std::vector<std::string>& raw) {
   CliArgs args;
   try {
-    args = parseCliArgs(raw, {"--scene", "--out", "--set"}, {});
+    args = parseCliArgs(raw, {"--scene", "--out", "--set"}, {"--scene-mismatch-ok"});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -150,6 +206,8 @@ int runImportCommand(const std::vector<std::string>& raw) {
   const fs::path exportDir = fs::is_directory(source) ? fs::path(source) : fs::path(source).parent_path();
   const std::string exportJson = (exportDir.empty() ? fs::path(".") : exportDir).string() + "/" + kLiggghtsExportJson;
   const nlohmann::json record = readJsonFileOrNull(exportJson);
+  const std::vector<SceneMismatch> mismatch =
+      checkSceneAgainstExport(record, exportJson, scene, scenePath, args.has("--scene-mismatch-ok"));
   const double exportDt = jsonNumber(record, {"dt"});
   if (std::isfinite(exportDt) && exportDt != scene.solver.dt)
     throw std::runtime_error(exportJson + ": the deck was exported with dt = " + std::to_string(exportDt) +
@@ -188,6 +246,15 @@ int runImportCommand(const std::vector<std::string>& raw) {
                 {"exited_between_dumps", im.vanished},
                 {"inserted", im.series.back().inserted}};
   j["scene"] = nlohmann::ordered_json::parse(resolved);
+  if (!mismatch.empty()) {
+    // --scene-mismatch-ok: the keys in which this scene is not the one the deck ran.
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const SceneMismatch& d : mismatch)
+      list.push_back({{"key", d.key},
+                      {"export", nlohmann::ordered_json::parse(d.exported == "absent" ? "null" : d.exported)},
+                      {"import", nlohmann::ordered_json::parse(d.imported == "absent" ? "null" : d.imported)}});
+    j["scene_mismatch"] = list;
+  }
   writeFileAtomic(outDir + "/run.json", jsonFileText(j));
   std::printf("wrote %s/series.csv (%zu rows, t = %g .. %g s) and run.json from %zu dump files; beads %d at the "
               "start, %d at the end, %d left through the gates\n",

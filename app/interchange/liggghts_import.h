@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "app/interchange/liggghts_dump.h"
 #include "sim/sample.h"
 #include "sim/scene.h"
@@ -29,6 +31,14 @@ struct LiggghtsImport {
 // Throws std::runtime_error naming the file and the atom for an atom type that is not a species.
 LiggghtsImport importLiggghtsFrames(const Scene& scene, Real dt, int heavy, int light,
                                     const std::vector<DumpFrame>& frames);
+
+// One key in which the import's resolved scene differs from the export's: its path ("drive.frequency",
+// "species[0].count") and each side's JSON value ("absent" where a side lacks the key).
+struct SceneMismatch {
+  std::string key, exported, imported;
+};
+// Every leaf key whose value differs between two resolved scenes (the export's, the import's).
+std::vector<SceneMismatch> sceneMismatches(const nlohmann::json& exported, const nlohmann::json& imported);
 
 // `sawtooth import liggghts DUMP_PATTERN_OR_DIR --scene SCENE.yaml --out DIR [--set ...]`.
 int runImportCommand(const std::vector<std::string>& args);

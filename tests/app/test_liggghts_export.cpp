@@ -70,7 +70,13 @@ TEST(LiggghtsExport, QuickstartWritesTheDeckTheSettledBeadsAndTheMeshes) {
     EXPECT_NE(deck.find(std::string("#   ") + law), std::string::npos) << law;
     EXPECT_NE(out.find(law), std::string::npos) << law;
   }
-  EXPECT_NE(out.find("cd " + dir.string() + " && liggghts -in in.sawtooth"), std::string::npos);
+  // The run line works as printed: its step count, and as root the flag without which Open MPI refuses.
+  EXPECT_NE(out.find("cd " + dir.string() + " && liggghts -in in.sawtooth -var nsteps 2000000"), std::string::npos)
+      << out;
+  const std::string mpirun = geteuid() == 0 ? "mpirun --allow-run-as-root -np 2 " : "mpirun -np 2 ";
+  EXPECT_NE(out.find(mpirun + "liggghts -in in.sawtooth -var nsteps 2000000"), std::string::npos) << out;
+  // A thermo line every simulated second: 5e5 steps of 2 us (it was 1e5, every 0.2 s).
+  EXPECT_NE(deck.find("\nthermo 500000 "), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -4,9 +4,18 @@
 // refusals.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "app/interchange/liggghts_dump.h"
 #include "app/interchange/liggghts_import.h"
@@ -129,6 +138,69 @@ TEST(LiggghtsDump, NamesTheFileAndLineOfBadInput) {
   noX.replace(noX.find(" x y z"), 6, " a b c");
   EXPECT_NE(message(noX).find("lack 'x'"), std::string::npos);
   EXPECT_EQ(message(good + good.substr(0, 40)).find("bad.dump:"), 0u);
+}
+
+// `sawtooth ARGS` with stderr and stdout together in the returned text; code: its exit status.
+std::string sawtooth(const std::string& args, int& code) {
+  const std::string log = (std::filesystem::temp_directory_path() /
+                           ("sawtooth_import_test_" + std::to_string(getpid()) + ".log")).string();
+  const int status = std::system((std::string("'") + SAWTOOTH_BINARY + "' " + args + " >'" + log + "' 2>&1").c_str());
+  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove(log);
+  return ss.str();
+}
+
+// Dumps of a 300-bead, 6-tooth export read with a 200-bead, 5-tooth scene (or another drive frequency)
+// gave observables of a cell the deck never ran, with exit 0.
+TEST(LiggghtsImport, RefusesASceneThatDiffersFromTheExportsNamingEachKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_import_scene_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string scene = std::string("'") + SAWTOOTH_TEST_DATA + "/../scenes/quickstart.yaml'";
+  const std::string settle = " --set 'solver.settle_time=2 ms'";
+  int code = -1;
+  const std::string exported = sawtooth("export liggghts " + scene + " --out '" + dir.string() + "'" + settle, code);
+  ASSERT_EQ(code, 0) << exported;
+  // One dump frame beside the export's record, as LIGGGHTS would write it.
+  std::ofstream(dir / "dump.0.liggghts") << frame(0, {"1 1 0.010 0.03 0.0033 0 0 0 0.003",
+                                                      "2 2 0.200 0.03 0.0033 0 0 0 0.003"});
+  const std::string imp = "import liggghts '" + dir.string() + "' --scene " + scene + settle + " --out '";
+
+  // The export's scene and --set options: imported.
+  const std::string same = sawtooth(imp + (dir / "same").string() + "'", code);
+  EXPECT_EQ(code, 0) << same;
+
+  // Another drive: refused with exit 2, the key and both values named, nothing written.
+  const std::string drive = sawtooth(imp + (dir / "drive").string() + "' --set drive.frequency=10Hz", code);
+  EXPECT_EQ(code, 2) << drive;
+  EXPECT_EQ(drive.rfind("sawtooth import: error: ", 0), 0u) << drive;
+  EXPECT_NE(drive.find("found 1 key that differs; drive.frequency: export 15, import 10; "), std::string::npos) << drive;
+  EXPECT_NE(drive.find("--scene-mismatch-ok"), std::string::npos) << drive;
+  EXPECT_FALSE(fs::exists(dir / "drive"));
+
+  // Another cell: each key that differs.
+  const std::string cell = sawtooth(imp + (dir / "cell").string() +
+                                        "' --set container.teeth=5 --set species[0].count=100 --set species[1].count=100",
+                                    code);
+  EXPECT_EQ(code, 2) << cell;
+  for (const char* key : {"container.teeth: export 6, import 5", "species[0].count: export 150, import 100",
+                          "species[1].count: export 150, import 100"})
+    EXPECT_NE(cell.find(key), std::string::npos) << key << " in " << cell;
+  EXPECT_FALSE(fs::exists(dir / "cell"));
+
+  // --scene-mismatch-ok imports and lists the differences in run.json.
+  const std::string ok =
+      sawtooth(imp + (dir / "ok").string() + "' --set drive.frequency=10Hz --scene-mismatch-ok", code);
+  ASSERT_EQ(code, 0) << ok;
+  std::ifstream in(dir / "ok" / "run.json");
+  const nlohmann::json run = nlohmann::json::parse(in);
+  ASSERT_TRUE(run.contains("scene_mismatch")) << run.dump();
+  EXPECT_EQ(run["scene_mismatch"],
+            nlohmann::json::parse(R"([{"key": "drive.frequency", "export": 15, "import": 10}])"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
