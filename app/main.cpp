@@ -91,7 +91,7 @@ enum ExitCode : int {
 bool isHelp(const std::string& a) { return a == "--help" || a == "-h"; }
 
 int report(const std::string& cmd, const char* what, int code) {
-  std::fprintf(stderr, "sawtooth %s: error: %s\n", cmd.c_str(), what);
+  std::fprintf(stderr, "%s%s\n", saw::errorPrefix(cmd).c_str(), what);
   return code;
 }
 
@@ -133,7 +133,7 @@ int runCommand(const Command& c, const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    std::fprintf(stderr, "sawtooth: no command given\n\n%s", saw::topLevelHelp().c_str());
+    std::fprintf(stderr, "%sno command given\n\n%s", saw::errorPrefix("").c_str(), saw::topLevelHelp().c_str());
     return kExitBadInput;
   }
   const std::string cmd = args[0];
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (saw::findCommandUsage(args[0])) return saw::printUsage(args[0]);
-    std::fprintf(stderr, "sawtooth help: %s\n", saw::unknownCommandMessage(args[0]).c_str());
+    std::fprintf(stderr, "%s", saw::unknownCommandText("help", args[0]).c_str());
     return kExitBadInput;
   }
   for (const Command& c : kCommands) {
@@ -160,6 +160,6 @@ int main(int argc, char** argv) {
     if (std::any_of(args.begin(), args.end(), isHelp)) return saw::printUsage(cmd);
     return runCommand(c, args);
   }
-  std::fprintf(stderr, "sawtooth: %s\n\n%s", saw::unknownCommandMessage(cmd).c_str(), saw::topLevelHelp().c_str());
+  std::fprintf(stderr, "%s", saw::unknownCommandText("", cmd).c_str());
   return kExitBadInput;
 }

@@ -262,8 +262,12 @@ int printUsage(const std::string& command) {
   return 0;
 }
 
+std::string errorPrefix(const std::string& command) {
+  return command.empty() ? "sawtooth: error: " : "sawtooth " + command + ": error: ";
+}
+
 int usageError(const std::string& command, const std::string& why) {
-  std::fprintf(stderr, "sawtooth %s: %s\n\n%s", command.c_str(), why.c_str(), usageText(command).c_str());
+  std::fprintf(stderr, "%s%s\n\n%s", errorPrefix(command).c_str(), why.c_str(), usageText(command).c_str());
   return 2;
 }
 
@@ -296,6 +300,10 @@ std::string unknownCommandMessage(const std::string& word) {
   s += "; the commands are";
   for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : " ") + names[i];
   return s;
+}
+
+std::string unknownCommandText(const std::string& context, const std::string& word) {
+  return errorPrefix(context) + unknownCommandMessage(word) + "\nsee `sawtooth --help`\n";
 }
 
 }  // namespace saw

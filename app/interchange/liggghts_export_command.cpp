@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
@@ -59,7 +60,7 @@ int runExportCommand(const std::vector<std::string>& raw) {
     world->advanceTo(0);
   }
   if (world->aborted()) {
-    std::fprintf(stderr, "sawtooth export: the settling aborted: %s\n", world->abortReason().c_str());
+    std::fprintf(stderr, "%sthe settling aborted: %s\n", errorPrefix("export").c_str(), world->abortReason().c_str());
     return 3;
   }
   const Particles& p = world->particles();

@@ -33,6 +33,9 @@
 namespace saw {
 namespace {
 
+// Every error line of a run starts so, on stderr and in the run's log.
+const std::string kRunError = errorPrefix("run");
+
 
 // What the user asked for: a fresh run, or one that continues from the folder's checkpoint.
 enum class Mode { Fresh, Resume, Extend };
@@ -49,7 +52,7 @@ struct RunRequest {
 
 LogSink runLogSink(RunLog& runLog) {
   return [&runLog](LogLevel level, std::string_view msg) {
-    const char* tag = level == LogLevel::Error ? "error: " : level == LogLevel::Warning ? "warning: " : "";
+    const std::string tag = level == LogLevel::Error ? kRunError : level == LogLevel::Warning ? "warning: " : "";
     runLog.line(tag + std::string(msg), level == LogLevel::Info);
   };
 }
@@ -158,13 +161,23 @@ void chooseContinuation(RunRequest& req, const Scene& scene, const LogSink& log)
   req.force = true;
 }
 
-// A fresh run into a folder that holds another run's outputs would leave a mix of both.
-void claimFolder(const RunRequest& req, const std::string& outDir) {
+// A fresh run into a folder that holds another run's outputs would leave a mix of both. The folder may
+// hold this very run (its run.json has this scene's hash): then say how far it got and how to go on.
+void claimFolder(const RunRequest& req, const std::string& outDir, const Scene& scene) {
   const std::vector<std::string> files = runFilesIn(outDir);
   if (files.empty()) return;
   if (req.force) {
     clearRunFiles(outDir);
     return;
+  }
+  const nlohmann::json report = readJsonFileOrNull(outDir + "/run.json");
+  if (jsonString(report, {"scene_hash"}) == sceneHashHex(resolvedSceneJson(scene))) {
+    const std::string status = jsonString(report, {"status"});
+    if (status == "completed")
+      throw RunFolderError(outDir + " holds this run, completed (the same scene and --set options): run it for "
+                           "longer with --extend DURATION " + outDir + ", or run it again with --force");
+    throw RunFolderError(outDir + " holds this run, " + (status.empty() ? std::string("unfinished") : status) +
+                         ": continue it with --resume " + outDir + ", or start it again with --force");
   }
   std::string list;
   for (std::size_t k = 0; k < files.size() && k < 4; ++k) list += (k ? ", " : "") + files[k];
@@ -181,7 +194,7 @@ constexpr std::size_t kRunReserveBytes = 64 * 1024;
 int refuseUnresolved(const std::string& scenePath, const Scene& scene, const World& world, RunLog& runLog) {
   char below[32];
   std::snprintf(below, sizeof below, "%.0f", kRefuseStepsPerCollision);
-  runLog.line("error: " + scenePath + ": refusing to run: " + world.stability().describeWorst(scene.solver.dt) +
+  runLog.line(kRunError + scenePath + ": refusing to run: " + world.stability().describeWorst(scene.solver.dt) +
                   ". Below " + below + " steps per collision both integrators create energy (docs/MODEL.md §2.3); "
                   "set solver.allow_unresolved: true to run anyway.",
               false);
@@ -249,12 +262,12 @@ int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::stri
   const World& world = *rep.world;
   char b[4096];
   if (world.aborted()) {
-    std::snprintf(b, sizeof b, "error: %s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s",
-                  req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
+    std::snprintf(b, sizeof b, "%s%s: run stopped at t = %.6g s: %s\n  outputs up to that time are in %s",
+                  kRunError.c_str(), req.scenePath.c_str(), world.time(), world.abortReason().c_str(), outDir.c_str());
     runLog.line(b, false);
   } else if (!rep.writeError.empty()) {
-    std::snprintf(b, sizeof b, "error: %s\n  the run stopped at t = %.6g s%s; the outputs completed before are in %s%s",
-                  rep.writeError.c_str(), world.time(), rep.duringSettling ? " (settling)" : "", outDir.c_str(),
+    std::snprintf(b, sizeof b, "%s%s\n  the run stopped at t = %.6g s%s; the outputs completed before are in %s%s",
+                  kRunError.c_str(), rep.writeError.c_str(), world.time(), rep.duringSettling ? " (settling)" : "", outDir.c_str(),
                   reportError.empty() ? " and run.json records the failure" : "");
     runLog.line(b, false);
   } else {
@@ -264,7 +277,7 @@ int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::stri
     runLog.line(b, /*quietable=*/signal == 0);  // a stopped run says so even under --quiet
   }
   if (reportError.empty()) return rep.exitCode;
-  std::fprintf(stderr, "error: %s (the run's report)\n", reportError.c_str());
+  std::fprintf(stderr, "%s%s (the run's report)\n", kRunError.c_str(), reportError.c_str());
   return 4;
 }
 
@@ -288,13 +301,13 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   try {
     resumed = prepareWorld(req, log, scene, world);
   } catch (const SceneError& e) {
-    runLog.line(std::string("error: ") + e.what(), false);
+    runLog.line(kRunError + e.what(), false);
     return 2;
   } catch (const CheckpointError& e) {
-    runLog.line(std::string("error: ") + e.what(), false);
+    runLog.line(kRunError + e.what(), false);
     return 2;
   } catch (const SimError& e) {
-    runLog.line("error: " + req.scenePath + ": " + e.what(), false);
+    runLog.line(kRunError + req.scenePath + ": " + e.what(), false);
     return 2;
   }
   if (req.finishedAlready) return 0;
@@ -309,9 +322,9 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   std::unique_ptr<RunFolderLock> lock;
   try {
     lock = std::make_unique<RunFolderLock>(outDir, kRunReserveBytes);
-    if (req.mode == Mode::Fresh) claimFolder(req, outDir);
+    if (req.mode == Mode::Fresh) claimFolder(req, outDir, scene);
   } catch (const RunFolderError& e) {
-    runLog.line(std::string("error: ") + e.what(), false);
+    runLog.line(kRunError + e.what(), false);
     return 2;
   }
   runLog.open();
@@ -338,7 +351,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     try {
       restoreOutputs(observers, progress);
     } catch (const std::exception& e) {
-      runLog.line("error: " + outDir + "/checkpoint.bin: the outputs' progress does not fit this scene: " + e.what(),
+      runLog.line(kRunError + outDir + "/checkpoint.bin: the outputs' progress does not fit this scene: " + e.what(),
                   false);
       return 2;
     }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/run/output_files.h"
@@ -116,8 +117,8 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                  unfinished.size());
     for (const std::string& u : unfinished) std::fprintf(stderr, "  not completed: %s\n", u.c_str());
     if (!unfinished.empty())
-      std::fprintf(stderr, "error: %zu of %zu runs did not complete; %s (run or resubmit them: they continue)\n",
-                   unfinished.size(), rows.size(),
+      std::fprintf(stderr, "%s%zu of %zu runs did not complete; %s (run or resubmit them: they continue)\n",
+                   errorPrefix("sweep").c_str(), unfinished.size(), rows.size(),
                    includeIncomplete ? "their truncated means are included (--include-incomplete)"
                                      : "their means are left out (nan; --include-incomplete keeps them)");
     return unfinished.empty() ? 0 : 3;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
 #include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
@@ -160,7 +161,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
       throw SimError("--sizes " + std::to_string(n) + ": " + e.what());
     }
     if (!rows.back().abortReason.empty()) {
-      std::fprintf(stderr, "sawtooth bench: the N = %d run stopped, so it has no rate: %s\n", n,
+      std::fprintf(stderr, "%sthe N = %d run stopped, so it has no rate: %s\n", errorPrefix("bench").c_str(), n,
                    rows.back().abortReason.c_str());
       return 3;
     }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/run/output_files.h"
@@ -101,8 +102,8 @@ int record(const RegressRequest& req, const RegressSuite& suite, const std::vect
     const RegressCase& c = suite.cases[i];
     const CaseRun run = runCase(c, work + "/" + c.name);
     if (run.exitCode != 0) {
-      std::fprintf(stderr, "sawtooth regress record: case %s: the run ended with exit code %d; nothing recorded "
-                           "(its outputs are in %s)\n", c.name.c_str(), run.exitCode, run.dir.c_str());
+      std::fprintf(stderr, "%srecord: case %s: the run ended with exit code %d; nothing recorded "
+                           "(its outputs are in %s)\n", errorPrefix("regress").c_str(), c.name.c_str(), run.exitCode, run.dir.c_str());
       return run.exitCode;
     }
     if (!req.quiet)
@@ -133,8 +134,8 @@ void requireRecorded(const RegressSuite& suite, const RegressManifest& m, const 
 }
 
 int refuseStale(const RegressRequest& req, const std::vector<std::string>& why) {
-  std::fprintf(stderr, "sawtooth regress check: the baseline %s is stale, so differences would not show a "
-                       "regression:\n", req.baselineDir.c_str());
+  std::fprintf(stderr, "%scheck: the baseline %s is stale, so differences would not show a regression:\n",
+               errorPrefix("regress").c_str(), req.baselineDir.c_str());
   for (const std::string& w : why) std::fprintf(stderr, "  %s\n", w.c_str());
   std::fprintf(stderr, "re-record it with `sawtooth regress record %s --baseline %s`, or compare anyway with "
                        "--allow-stale\n", req.suitePath.c_str(), req.baselineDir.c_str());

@@ -1,6 +1,7 @@
 // The command line as a user meets it: the sawtooth binary (SAWTOOTH_BINARY) run for every command
 // with --help, with a bad option, misspelt, and with --version; the scene warnings of `check`; a run of a
-// few steps: its NaN observables; and the README's first scene and set-up lines.
+// few steps: its NaN observables and what it says of a folder that holds a run; and the README's first
+// scene and set-up lines.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -80,8 +81,25 @@ TEST(Cli, ABadOptionIsNamedThenTheUsageFollowsWithExit2) {
     EXPECT_EQ(o.code, 2);
     EXPECT_TRUE(contains(o.err, "'--no-such-option'")) << o.err;
     EXPECT_TRUE(contains(o.err, std::string("usage: sawtooth ") + c.name)) << o.err;
+    EXPECT_EQ(o.err.rfind(std::string("sawtooth ") + c.name + ": error: ", 0), 0u) << o.err;
     EXPECT_EQ(o.out, "");
   }
+}
+
+// Every error, whatever raised it, starts "sawtooth COMMAND: error: " (a run's error lines said "error: ",
+// a bad command line "sawtooth CMD: ", a scene error "sawtooth CMD: error: ").
+TEST(Cli, EveryErrorStartsWithTheCommandAndError) {
+  const std::string missing = "/nonexistent/scene.yaml";
+  for (const std::string cmd : {"run", "check", "export liggghts", "sweep"}) {
+    SCOPED_TRACE(cmd);
+    const Outcome o = sawtooth(cmd + " " + missing + (cmd == "export liggghts" ? " --out /tmp/x" : ""));
+    EXPECT_EQ(o.code, 2);
+    const std::string name = cmd.substr(0, cmd.find(' '));
+    EXPECT_EQ(o.err.rfind("sawtooth " + name + ": error: ", 0), 0u) << o.err;
+  }
+  const Outcome none = sawtooth("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.err.rfind("sawtooth: error: no command given", 0), 0u) << none.err;
 }
 
 TEST(Cli, AMisspeltOptionGetsASuggestion) {
@@ -111,11 +129,15 @@ TEST(Cli, BadOptionValuesSayWhatWasExpected) {
 TEST(Cli, AMisspeltCommandSuggestsTheNearestOne) {
   const Outcome o = sawtooth("rnu scenes/quickstart.yaml");
   EXPECT_EQ(o.code, 2);
-  EXPECT_TRUE(contains(o.err, "unknown command 'rnu'; did you mean 'run'?")) << o.err;
-  EXPECT_TRUE(contains(o.err, "usage:")) << o.err;
+  // The suggestion and where to look, not the whole usage.
+  EXPECT_EQ(o.err, "sawtooth: error: unknown command 'rnu'; did you mean 'run'?\nsee `sawtooth --help`\n");
   const Outcome far = sawtooth("xyzzyplugh");
   EXPECT_EQ(far.code, 2);
   EXPECT_TRUE(contains(far.err, "the commands are run, check")) << far.err;
+  EXPECT_FALSE(contains(far.err, "usage:")) << far.err;
+  const Outcome help = sawtooth("help rnu");
+  EXPECT_EQ(help.code, 2);
+  EXPECT_EQ(help.err, "sawtooth help: error: unknown command 'rnu'; did you mean 'run'?\nsee `sawtooth --help`\n");
 }
 
 TEST(Cli, TopLevelHelpListsEveryCommandAndItsOptions) {
@@ -269,6 +291,22 @@ TEST(SceneWarnings, HeavyAndLightUndefinedIsAWarningThatQIsNaN) {
   w = sceneWarnings(s, 0);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(contains(w[0], "the scene has one species")) << w[0];
+}
+
+// A run into the folder of the same run, completed, was told the folder "holds the outputs of another run".
+TEST(RunFolder, TheSameCompletedRunSaysSoAndNamesExtend) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("sawtooth_cli_same_" + std::to_string(getpid()))).string();
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(shortQuickstart(dir).code, 0);
+  const Outcome again = shortQuickstart(dir);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_TRUE(contains(again.err, "holds this run, completed")) << again.err;
+  EXPECT_TRUE(contains(again.err, "--extend DURATION " + dir)) << again.err;
+  EXPECT_FALSE(contains(again.err, "another run")) << again.err;
+  const Outcome other = shortQuickstart(dir, "--set solver.seed=5");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_TRUE(contains(other.err, "sawtooth run: error: " + dir + " holds the outputs of another run")) << other.err;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
