@@ -30,9 +30,10 @@ void warnHeavyLightUndefined(const Scene& scene, std::vector<std::string>& out) 
     why = named(at[0]) + " and " + named(at[1]) + " have the same density, " + value + " kg/m^3";
     break;
   }
-  out.push_back("species: q and dx_cm are NaN in this run's series: they compare the densest (heavy) with the "
-                "least dense (light) species, and " + why + "; give one species the largest and one the smallest "
-                "species[].density to define them");
+  out.push_back("species: q, q_exit and dx_cm are NaN in this run's series: they compare the densest (heavy) "
+                "with the least dense (light) species, and " + why +
+                (densities.size() > 1 ? "; give one species the largest and one the smallest species[].density"
+                                      : std::string()));
 }
 
 }  // namespace

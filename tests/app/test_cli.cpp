@@ -212,7 +212,7 @@ TEST(RunOutputs, HeavyAndLightUndefinedWriteNaNWithAWarning) {
   std::filesystem::remove_all(dir);
   const Outcome o = shortQuickstart(dir, "--set species.plastic.density=7714");
   ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_TRUE(contains(o.err, "warning: species: q and dx_cm are NaN")) << o.err;
+  EXPECT_TRUE(contains(o.err, "warning: species: q, q_exit and dx_cm are NaN")) << o.err;
   for (const char* column : {"q", "dx_cm"}) {
     const std::vector<std::string> values = seriesColumn(dir + "/series.csv", column);
     ASSERT_FALSE(values.empty()) << column;
@@ -220,7 +220,7 @@ TEST(RunOutputs, HeavyAndLightUndefinedWriteNaNWithAWarning) {
   }
   const Outcome check = sawtooth("check " + std::string(SAWTOOTH_TEST_DATA) +
                                  "/../scenes/quickstart.yaml --set species.plastic.density=7714");
-  EXPECT_TRUE(contains(check.out, "warning: species: q and dx_cm are NaN")) << check.out;
+  EXPECT_TRUE(contains(check.out, "warning: species: q, q_exit and dx_cm are NaN")) << check.out;
   std::filesystem::remove_all(dir);
 }
 
@@ -285,7 +285,7 @@ TEST(SceneWarnings, HeavyAndLightUndefinedIsAWarningThatQIsNaN) {
   s.species[1].density = s.species[0].density;
   auto w = sceneWarnings(s, 0);
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_TRUE(contains(w[0], "q and dx_cm are NaN")) << w[0];
+  EXPECT_TRUE(contains(w[0], "q, q_exit and dx_cm are NaN")) << w[0];
   EXPECT_TRUE(contains(w[0], "species[0] (steel) and species[1] (plastic) have the same density, 7714 kg/m^3")) << w[0];
   s.species.pop_back();
   w = sceneWarnings(s, 0);
