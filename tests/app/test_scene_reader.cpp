@@ -451,6 +451,22 @@ TEST_F(SceneFiles, IncludeIsOverlaid) {
   EXPECT_EQ(s.sourcePath, top);
 }
 
+// A material defined in an included file is known to the file that includes it: named there, it keeps
+// the included values, and plastic (no longer in the list) is still known as the paper's.
+TEST_F(SceneFiles, AMaterialOfAnIncludedFileIsKnown) {
+  write("glass.yaml", "name: base\nspecies:\n  - {name: steel, count: 5}\n"
+                      "  - {name: glass, count: 5, density: 2500, youngs: 63 GPa, poisson: 0.23, restitution: 0.9,\n"
+                      "     wall_friction: {static: 0.6, dynamic: 0.5}}\n");
+  const std::string top = write("top.yaml", "name: top\ninclude: glass.yaml\nspecies:\n  - {name: glass, count: 7}\n"
+                                            "  - {name: plastic, count: 7}\n");
+  const Scene s = readScene(top);
+  ASSERT_EQ(s.species.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.species[0].density, 2500);
+  EXPECT_DOUBLE_EQ(s.species[0].youngs, 63e9);
+  EXPECT_EQ(s.species[0].count, 7);
+  EXPECT_DOUBLE_EQ(s.species[1].density, 822);
+}
+
 TEST_F(SceneFiles, ErrorsInAnIncludedFileNameThatFile) {
   write("base.yaml", "solver:\n  dt: -1\n");
   const std::string top = write("top.yaml", "name: top\ninclude: base.yaml\n");
