@@ -293,6 +293,19 @@ TEST(SceneWarnings, HeavyAndLightUndefinedIsAWarningThatQIsNaN) {
   EXPECT_TRUE(contains(w[0], "the scene has one species")) << w[0];
 }
 
+// `check` of a misspelt material listed plastc-plastc with steel's E' and passed.
+TEST(Cli, CheckRefusesAMisspeltMaterialAtItsLine) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sawtooth_cli_plastc_" + std::to_string(getpid()) + ".yaml")).string();
+  std::ofstream(path) << "name: plastc\nspecies:\n  - {name: steel, count: 150}\n  - {name: plastc, count: 150}\n";
+  const Outcome o = sawtooth("check '" + path + "'");
+  std::filesystem::remove(path);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err.rfind("sawtooth check: error: " + path + ":4:5: species[1]: expected a known material", 0), 0u) << o.err;
+  EXPECT_TRUE(contains(o.err, "did you mean 'plastic'?")) << o.err;
+  EXPECT_FALSE(contains(o.out, "plastc-plastc")) << o.out;
+}
+
 // A run into the folder of the same run, completed, was told the folder "holds the outputs of another run".
 TEST(RunFolder, TheSameCompletedRunSaysSoAndNamesExtend) {
   const std::string dir = (std::filesystem::temp_directory_path() / ("sawtooth_cli_same_" + std::to_string(getpid()))).string();
