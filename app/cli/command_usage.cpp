@@ -60,9 +60,9 @@ const std::vector<CommandUsage> kCommands = {
      "                         sweep.average_from and sweep.render change the sweep block itself\n"},
     {"figures",
      "sawtooth figures [--quick] [--only fig5[,fig8]] [--jobs N] [--out DIR] [--report FILE] [--scenes DIR]\n"
-     "    [--compose-only] [--docs-figures DIR] [--set key.path=value]...",
+     "    [--compose-only] [--docs-figures DIR] [--set key.path=value]... [--claims FILE]",
      "  Runs (or reuses) the sweeps of scenes/fig*.yaml that the figures need and writes DIR/fig2.png ...\n"
-     "  fig8.png, fig2b.mp4, fig2c.mp4, fig8.mp4 and the reproduction report.\n"
+     "  fig8.png, fig2b.mp4, fig2c.mp4, fig8.mp4, the reproduction report and its twin (.json).\n"
      "  --quick                a < 10 minute smoke version at the fast setting; its verdicts are not evidence\n"
      "  --only LIST            only these figures, comma-separated (fig2 ... fig8)\n"
      "  --jobs N               runs at once (default: the number of cores)\n"
@@ -75,7 +75,8 @@ const std::vector<CommandUsage> kCommands = {
      "                         them from the report (default docs/figures for the full REPRODUCTION.md)\n"
      "  --set key.path=value   override a key in every figure scene (repeatable; validated like the file, an\n"
      "                         unknown key is refused); recorded in each sweep_scene.json and in the report;\n"
-     "                         sweep.seeds, sweep.average_from and sweep.render change every figure's sweep\n"},
+     "                         sweep.seeds, sweep.average_from and sweep.render change every figure's sweep\n"
+     "  --claims FILE          the claims and their rules (default scenes/claims.yaml)\n"},
     {"sensitivity",
      "sawtooth sensitivity [PLAN.yaml] [--out DIR] [--jobs N] [--quick] [--resume] [--only PARAM,...]\n"
      "    [--dry-run] [--report FILE] [--report-only] [--scenes DIR] [--records DIR]",

@@ -39,6 +39,12 @@ stats::Quantity quantityFromJson(const nlohmann::json& j) {
   return q;
 }
 
+std::string twinPath(const std::string& reportPath) {
+  const std::size_t dot = reportPath.rfind('.'), slash = reportPath.rfind('/');
+  const bool extension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (extension ? reportPath.substr(0, dot) : reportPath) + ".json";
+}
+
 nlohmann::ordered_json jsonInterval(const stats::Interval& ci) {
   return {{"lo", jsonNumberOrNull(ci.lo)}, {"hi", jsonNumberOrNull(ci.hi)}, {"level", ci.level}};
 }

@@ -2,6 +2,8 @@
 // (REPRODUCTION.json, SENSITIVITY.json): a value that was not measured is null.
 #pragma once
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "app/report/statistics.h"
@@ -18,6 +20,8 @@ nlohmann::ordered_json jsonQuantity(const stats::Quantity& q);
 // The Quantity of jsonQuantity's object (null members: NaN); throws nlohmann::json::exception on a
 // member of the wrong type.
 stats::Quantity quantityFromJson(const nlohmann::json& j);
+// The twin of a report: "REPRODUCTION.md" -> "REPRODUCTION.json", beside it.
+std::string twinPath(const std::string& reportPath);
 // {"lo", "hi", "level"}.
 nlohmann::ordered_json jsonInterval(const stats::Interval& ci);
 

@@ -38,7 +38,8 @@ std::string formatValueSe(const stats::Quantity& q, NumberFormat f) {
 
 std::string formatInterval(const stats::Interval& ci, NumberFormat f) {
   if (!ci.finite()) return kNotMeasuredText;
-  return "[" + formatNumber(ci.lo, f) + ", " + formatNumber(ci.hi, f) + "]";
+  std::string s = "[";
+  return s.append(formatNumber(ci.lo, f)).append(", ").append(formatNumber(ci.hi, f)).append("]");
 }
 
 }  // namespace saw

@@ -24,7 +24,7 @@ ReportProvenance currentProvenance(const std::map<std::string, int>& runCommits,
   p.runCommits = runCommits;
   const std::string commit = shellOutput("git rev-parse HEAD 2>/dev/null");
   std::string excluded;
-  for (const std::string& path : excludedPaths) excluded += " " + shellQuote(":(exclude)" + path);
+  for (const std::string& path : excludedPaths) excluded.append(" ").append(shellQuote(std::string(":(exclude)").append(path)));
   const std::string dirty = shellOutput("git status --porcelain -- ." + excluded + " 2>/dev/null | head -1");
   p.composedAt = commit.empty() ? "unknown (no git)" : commit + (dirty.empty() ? "" : " (working tree has changes)");
   p.machine = std::to_string(std::thread::hardware_concurrency()) + " cores (nproc), " + cpuModel();
@@ -52,6 +52,14 @@ std::string provenanceMarkdown(const ReportProvenance& p) {
   o += "- machine: " + p.machine + "\n";
   o += "- composed: " + p.date + ", load average " + p.load + "\n";
   return o;
+}
+
+std::string marginsNote(const std::string& claimsPath) {
+  const std::string commit = shellOutput("git log -1 --format=%h -- " + shellQuote(claimsPath) + " 2>/dev/null");
+  return "The margins are those of " + (commit.empty() ? std::string("the claims file") : "commit " + commit) +
+         " (the last change of " + claimsPath + "); they were fixed before any run or record was judged by them, "
+         "when the numbers of the reports made under the earlier two-standard-error rules were known, and no "
+         "parameter of the model was tuned towards them.";
 }
 
 nlohmann::ordered_json provenanceJson(const ReportProvenance& p) {

@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/scene/claims_reader.h"
+#include "app/scene/enum_names.h"
 #include "app/studies/figures_compose.h"
 #include "app/studies/figures_plan.h"
 #include "app/studies/figures_report.h"
@@ -30,7 +32,7 @@ std::string defaultScenesDir() {
 // The command line into args and ctx (quick, figures, jobs). Throws UsageError.
 void parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {
   try {
-    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes", "--docs-figures", "--set"},
+    args = parseCliArgs(rawArgs, {"--only", "--jobs", "--out", "--report", "--scenes", "--docs-figures", "--set", "--claims"},
                         {"--quick", "--compose-only"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
     ctx.quick = args.has("--quick");
@@ -161,7 +163,8 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const bool topReport = !args.options.count("--report") && !ctx.quick && allFigures;
   ctx.docsFiguresDir = args.value("--docs-figures", topReport ? "docs/figures" : "");
 
-  // Plan everything first: a bad scene fails here, before any run starts.
+  // Plan everything first: a bad scene or claims file fails here, before any run starts.
+  const ClaimsFile claimsFile = readClaimsFile(args.value("--claims", defaultClaimsPath()));
   planFigures(ctx);
   const std::vector<ChildRun> all = childRunsLongestFirst(ctx, composeOnly);
   std::string names;
@@ -182,14 +185,18 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   std::vector<FigureOutput> figs;
   int problems = aggregateAndCompose(ctx, figs);
   problems += writeDocsFigures(ctx, figs);
-  const std::vector<Claim> claims = evaluateClaims(ctx);
+  const std::vector<ClaimResult> claims = judgeClaims(claimsFile, measureClaims(ctx));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const FigureLinks links{linkPrefix(reportPath, ctx.docsFiguresDir.empty() ? ctx.outDir : ctx.docsFiguresDir),
                           linkPrefix(reportPath, ctx.outDir)};
-  writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, wall), ctx.sets));
-  std::fprintf(stderr, "figures: wrote %s (%zu claims) in %s total\n", reportPath.c_str(), claims.size(),
-               formatDuration(wall).c_str());
-  for (const Claim& c : claims) std::fprintf(stderr, "  %-13s %s\n", c.verdict.c_str(), c.claim.c_str());
+  const ReportProvenance provenance = reportProvenance(ctx);
+  const std::string claimsName = args.value("--claims", "scenes/claims.yaml");
+  writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, provenance, claimsName, wall), ctx.sets));
+  writeFileAtomic(twinPath(reportPath), jsonFileText(reproductionJson(ctx, claims, provenance)));
+  std::fprintf(stderr, "figures: wrote %s and %s (%zu claims) in %s total\n", reportPath.c_str(),
+               twinPath(reportPath).c_str(), claims.size(), formatDuration(wall).c_str());
+  for (const ClaimResult& c : claims)
+    std::fprintf(stderr, "  %-13s %s\n", nameOf(c.judgement.verdict), c.claim->id.c_str());
   if (r.failed) return runnerExitCode(r);
   return problems ? 3 : 0;
 }

@@ -1,25 +1,22 @@
-// REPRODUCTION.md: each claim of the paper against what the figure runs measured, decided by stated
-// rules on the spread over seeds; the figures, the settings, the deviations, commit, machine, run time.
+// REPRODUCTION.md and its twin REPRODUCTION.json: each claim of scenes/claims.yaml against what the
+// figure runs measured, decided by its rule (app/report/claims.h); the figures, the settings, the
+// deviations, and the provenance block (commits of the runs, machine, date, load). The claims and the
+// settings are Tables (app/report/table.h), written as Markdown here and as JSON in the twin.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "app/report/json_table.h"
+#include "app/report/report_provenance.h"
+#include "app/report/table.h"
+#include "app/studies/figures_claims.h"
 #include "app/studies/figures_compose.h"
 #include "app/studies/figures_plan.h"
 
 namespace saw {
-
-struct Claim {
-  std::string claim;      // the paper's statement
-  std::string figure;     // "Figs. 3, 4"
-  std::string measured;   // numbers with spread
-  std::string verdict;    // agrees / disagrees / inconclusive
-  std::string rule;       // how the verdict was decided
-};
-
-// Evaluate the claims for which the figures' runs are present.
-std::vector<Claim> evaluateClaims(const FiguresContext& ctx);
 
 // Where the report links its figures, each relative to the report's folder ("" or ending in '/'): the
 // images (ctx.outDir, or the committed compact copies of ctx.docsFiguresDir) and the movies (ctx.outDir).
@@ -28,19 +25,22 @@ struct FigureLinks {
   std::string movies;
 };
 
-// The whole report.
+// The provenance block of this report (its own outputs are not a change of the tree).
+ReportProvenance reportProvenance(const FiguresContext& ctx);
+
+// One row per claim: the claim and the paper's words, section and figures, what was measured, the
+// statistic, its interval, the verdict, the rule with its margin and reason.
+Table claimsTable(const std::vector<ClaimResult>& claims);
+
+// The whole report; claimsPath: the claims file as the report names it.
 std::string reproductionReport(const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
-                               const std::vector<Claim>& claims, const FigureLinks& links, double totalWallSeconds);
+                               const std::vector<ClaimResult>& claims, const FigureLinks& links,
+                               const ReportProvenance& provenance, const std::string& claimsPath,
+                               double totalWallSeconds);
 
-// Three-way decision on a difference d with standard error se: "agrees" when d > 2 se in the claimed
-// direction, "disagrees" when d < -2 se, "inconclusive" otherwise (and whenever fewer than 2 seeds).
-std::string verdictTwoSe(double d, double se, int n);
-
-// Least-squares slope of y on x and its standard error (NaN with fewer than 3 points).
-struct Fit {
-  double slope = 0, slopeErr = 0, intercept = 0;
-  int n = 0;
-};
-Fit linearFit(const std::vector<double>& x, const std::vector<double>& y);
+// The twin: every claim with its verdict, rule, statistic, interval, quantities and per-seed values;
+// the settings table; the provenance block.
+nlohmann::ordered_json reproductionJson(const FiguresContext& ctx, const std::vector<ClaimResult>& claims,
+                                        const ReportProvenance& provenance);
 
 }  // namespace saw

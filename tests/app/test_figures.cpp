@@ -1,4 +1,4 @@
-// The figures command's pure parts: figure names, the verdict rules of the report, and the mean over
+// The figures command's pure parts: figure names, the claims' measurements and report table, and the mean over
 // seeds used for Fig. 8's error bars. Composition itself is exercised by `sawtooth figures --quick`.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include "app/studies/figures_compose.h"
 #include "app/studies/figures_plan.h"
 #include "app/studies/figures_report.h"
+#include "app/scene/claims_reader.h"
 #include "app/scene/scene_error.h"
 
 namespace saw {
@@ -20,21 +21,58 @@ TEST(Figures, FigureListKeepsPaperOrderAndRejectsUnknownNames) {
   EXPECT_EQ(figureScenes("fig6"), (std::vector<std::string>{"fig5_kappa"}));
 }
 
-TEST(Figures, TwoStandardErrorRule) {
-  EXPECT_EQ(verdictTwoSe(3, 1, 3), "agrees");
-  EXPECT_EQ(verdictTwoSe(-3, 1, 3), "disagrees");
-  EXPECT_EQ(verdictTwoSe(1.5, 1, 3), "inconclusive");
-  EXPECT_EQ(verdictTwoSe(3, 0, 1), "inconclusive");  // one seed: no spread, no verdict
+// q = 10 + 10 t up to 8 s, then 90, sampled every 0.05 s. q0 is the mean over t ≤ 0.2 s (10 ... 12): 11; the
+// target is 11 + 0.9 (90 - 11) = 82.1. The window starting at t holds q of t ... t + 0.45 (mean 10 + 10 (t +
+// 0.225)): 81.75 at t = 6.95, 82.25 at t = 7.0, so t90 is reported at that window's centre, 7.25 s.
+TEST(Figures, GrowthAndT90OfALinearRise) {
+  std::vector<double> t, q;
+  for (int i = 0; i <= 400; ++i) {
+    t.push_back(0.05 * i);
+    q.push_back(t.back() < 8 ? 10 + 10 * t.back() : 90);
+  }
+  const Growth g = growthOf(t, q, 90);
+  EXPECT_NEAR(g.q0, 11, 1e-9);  // mean over t ≤ 0.2 s: 10, 10.5, 11, 11.5, 12
+  EXPECT_NEAR(g.tSat, 7.25, 1e-9);
+  const Growth never = growthOf(t, q, 200);
+  EXPECT_TRUE(std::isnan(never.tSat));
 }
 
-TEST(Figures, LinearFitRecoversSlopeAndItsError) {
-  const Fit f = linearFit({0, 1, 2, 3}, {1, 3, 5, 7});
-  EXPECT_NEAR(f.slope, 2, 1e-12);
-  EXPECT_NEAR(f.slopeErr, 0, 1e-12);
-  // Scattered points: a finite slope error.
-  const Fit g = linearFit({0, 1, 2, 3}, {1, 0, 3, 2});
-  EXPECT_TRUE(std::isfinite(g.slopeErr));
-  EXPECT_TRUE(std::isnan(linearFit({0, 1}, {0, 1}).slope));
+// A constant exit flow of 20 beads/s: both halves exit at that rate, and a flat q_exit_window has no change.
+TEST(Figures, ExitHalvesOfASteadyFlow) {
+  std::vector<double> t, n, qw;
+  for (int i = 0; i <= 100; ++i) t.push_back(0.5 * i), n.push_back(t.back() < 30 ? 0 : 20 * (t.back() - 30)), qw.push_back(95);
+  const ExitHalves h = exitHalves(t, n, qw, 35);
+  ASSERT_TRUE(h.valid);
+  EXPECT_NEAR(h.r1, 20, 1e-9);
+  EXPECT_NEAR(h.r2, 20, 1e-9);
+  EXPECT_NEAR(h.rate, 20, 1e-9);
+  EXPECT_NEAR(h.dq, 0, 1e-12);
+  EXPECT_FALSE(exitHalves(t, n, qw, 60).valid);  // the window starts after the end
+}
+
+// Claims the runs do not measure are listed, not measured, with the reason; the table and the twin hold
+// every claim of the file.
+TEST(Figures, EveryClaimOfTheFileIsReportedAndTheTwinHoldsItsQuantities) {
+  const ClaimsFile file = readClaimsFile(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/claims.yaml");
+  std::map<std::string, ClaimMeasurement> measured;
+  ClaimMeasurement& m = measured["horizontal_above_vertical"];
+  m.quantities = {{"q_difference", stats::meanOf({4, 5, 6}, "percentage points")}};
+  m.samples = {{"q_difference", {4, 5, 6}}};
+  m.measured = "d";
+  const std::vector<ClaimResult> r = judgeClaims(file, measured);
+  ASSERT_EQ(r.size(), file.claims.size());
+  const Table t = claimsTable(r);
+  ASSERT_EQ(t.rows.size(), file.claims.size());
+  for (const ClaimResult& c : r) {
+    const Verdict expected = c.claim->id == "horizontal_above_vertical" ? Verdict::agrees : Verdict::not_measured;
+    EXPECT_EQ(c.judgement.verdict, expected) << c.claim->id;
+    if (c.claim->id == "wall_friction") {
+      EXPECT_NE(c.note.find("sensitivity study"), std::string::npos) << c.note;
+    }
+  }
+  const std::string md = markdownTable(t);
+  EXPECT_NE(md.find("| **agrees** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("95 % interval of q_difference inside (0, 10) percentage points"), std::string::npos) << md;
 }
 
 TEST(Figures, MeanOverRunsGivesMeanAndStdPerSampledRow) {

@@ -1,0 +1,236 @@
+#include "app/studies/figures_claims.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "app/report/number_format.h"
+#include "app/studies/figures_compose.h"
+
+namespace saw {
+namespace {
+
+std::vector<std::size_t> completedRuns(const FigureSweep& s, const std::vector<std::size_t>& idx) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : idx)
+    if (i < s.rows.size() && s.rows[i].status == "completed") out.push_back(i);
+  return out;
+}
+
+std::vector<std::size_t> allCompleted(const FigureSweep& s) {
+  std::vector<std::size_t> v(s.plan.runs.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = i;
+  return completedRuns(s, v);
+}
+
+std::vector<double> columnOf(const SeriesTable& t, const char* name) {
+  const int c = t.column(name);
+  return c < 0 ? std::vector<double>() : t.values[c];
+}
+
+// "72.7 ± 4.3 (SD, n = 3)": the mean over seeds, their standard deviation and count.
+std::string spreadText(const std::vector<double>& v, int decimals) {
+  const stats::SampleSummary s = stats::summarize(v);
+  if (s.n == 0) return kNotMeasuredText;
+  return formatNumber(s.mean, fixedDigits(decimals)) + " ± " + formatNumber(s.sd, fixedDigits(decimals)) +
+         " (SD, n = " + std::to_string(s.n) + ")";
+}
+
+void add(ClaimMeasurement& m, const std::string& name, const std::vector<double>& perSeed, const std::string& unit) {
+  m.quantities.emplace_back(name, stats::meanOf(perSeed, unit));
+  m.samples.emplace_back(name, perSeed);
+}
+
+// The closed-gate drives of Figs. 2-4, per seed.
+struct DriveRuns {
+  std::vector<double> t90, growth, dx, q;
+};
+
+DriveRuns driveRuns(const FigureSweep& s) {
+  DriveRuns d;
+  for (std::size_t i : allCompleted(s)) {
+    const SeriesTable t = loadSeries(s, i);
+    const Growth g = growthOf(columnOf(t, "t"), columnOf(t, "q"), s.rows[i].qMean);
+    d.t90.push_back(g.tSat);
+    d.growth.push_back(s.rows[i].qMean - g.q0);
+    d.dx.push_back(s.rows[i].dxMean * 1000);
+    d.q.push_back(s.rows[i].qMean);
+  }
+  return d;
+}
+
+void measureDrives(const FigureSweep& hs, const FigureSweep& vs, std::map<std::string, ClaimMeasurement>& out) {
+  const DriveRuns h = driveRuns(hs), v = driveRuns(vs);
+  ClaimMeasurement& sat = out["saturation"];
+  add(sat, "t90_horizontal", h.t90, "s");
+  add(sat, "t90_vertical", v.t90, "s");
+  sat.measured = "t90 horizontal " + spreadText(h.t90, 2) + " s, vertical " + spreadText(v.t90, 2) + " s";
+  ClaimMeasurement& sign = out["dx_sign"];
+  add(sign, "dx_horizontal", h.dx, "mm");
+  add(sign, "dx_vertical", v.dx, "mm");
+  sign.measured = "<Δx_cm>_t horizontal " + spreadText(h.dx, 1) + " mm, vertical " + spreadText(v.dx, 1) + " mm";
+  ClaimMeasurement& growth = out["growth_same"];
+  add(growth, "growth_horizontal", h.growth, "percentage points");
+  add(growth, "growth_vertical", v.growth, "percentage points");
+  growth.measured = "growth horizontal " + spreadText(h.growth, 1) + " points, vertical " + spreadText(v.growth, 1) + " points";
+  ClaimMeasurement& above = out["horizontal_above_vertical"];
+  add(above, "q_horizontal", h.q, "%");
+  add(above, "q_vertical", v.q, "%");
+  const stats::Quantity d = stats::difference(above.quantities[0].second, above.quantities[1].second);
+  above.quantities.emplace(above.quantities.begin(), "q_difference", stats::Quantity{d.value, d.se, d.n, "percentage points", d.dof});
+  above.measured = "<q>_t horizontal " + spreadText(h.q, 1) + " %, vertical " + spreadText(v.q, 1) + " %";
+}
+
+// A swept axis's runs: x per run (the axis value), <q>_t and q near t = 0, and one "x: mean ± SD" per point.
+struct AxisRuns {
+  std::vector<double> x, q, q0;
+  std::string perPoint;
+};
+
+AxisRuns axisRuns(const FigureSweep& s, const char* symbol) {
+  AxisRuns r;
+  for (const auto& g : runsByPoint(s)) {
+    std::vector<double> qs;
+    for (std::size_t i : completedRuns(s, g)) {
+      const SeriesTable t = loadSeries(s, i);
+      r.x.push_back(std::atof(s.plan.runs[i].axisValues[0].c_str()));
+      r.q.push_back(s.rows[i].qMean);
+      r.q0.push_back(growthOf(columnOf(t, "t"), columnOf(t, "q"), s.rows[i].qMean).q0);
+      qs.push_back(s.rows[i].qMean);
+    }
+    if (!g.empty()) r.perPoint += std::string(symbol) + " = " + s.plan.runs[g[0]].axisValues[0] + ": " + spreadText(qs, 1) + "; ";
+  }
+  return r;
+}
+
+// The change of <q>_t over [lo, hi] of a least-squares line through the runs with x in [lo, hi].
+stats::Quantity changeOver(const AxisRuns& r, double lo, double hi, std::vector<double>& used) {
+  std::vector<double> x, q;
+  for (std::size_t i = 0; i < r.x.size(); ++i)
+    if (r.x[i] >= lo - 1e-9 && r.x[i] <= hi + 1e-9) x.push_back(r.x[i]), q.push_back(r.q[i]), used.push_back(r.q[i]);
+  return stats::scaled(stats::fitLine(x, q, "%").slope, hi - lo, "percentage points");
+}
+
+void measureKappa(const FigureSweep& s, std::map<std::string, ClaimMeasurement>& out) {
+  const AxisRuns r = axisRuns(s, "κ");
+  ClaimMeasurement& trend = out["kappa_trend"];
+  std::vector<double> used;
+  trend.quantities.emplace_back("kappa_rise", changeOver(r, 0, 0.4, used));
+  trend.samples.emplace_back("kappa_rise", used);
+  trend.measured = r.perPoint + "rise over κ in [0, 0.4] = " + formatValueSe(trend.quantities[0].second, fixedDigits(1)) +
+                   " (SE) points";
+  std::vector<double> excess;
+  for (std::size_t i = 0; i < r.x.size(); ++i)
+    if (std::fabs(r.x[i] - 0.5) < 1e-9) excess.push_back(r.q[i] - r.q0[i]);
+  ClaimMeasurement& sym = out["symmetric_teeth"];
+  add(sym, "excess_symmetric", excess, "percentage points");
+  sym.measured = "excess at κ = 0.5: " + spreadText(excess, 1) + " points";
+}
+
+void measurePlateFriction(const FigureSweep& s, std::map<std::string, ClaimMeasurement>& out) {
+  const AxisRuns r = axisRuns(s, "μ");
+  ClaimMeasurement& m = out["plate_friction"];
+  if (r.x.empty()) return;
+  std::vector<double> used;
+  const auto [lo, hi] = std::minmax_element(r.x.begin(), r.x.end());
+  m.quantities.emplace_back("plate_friction_change", changeOver(r, *lo, *hi, used));
+  m.samples.emplace_back("plate_friction_change", used);
+  m.measured = r.perPoint + "change over the range = " + formatValueSe(m.quantities[0].second, fixedDigits(1)) +
+               " (SE) points, mean <q>_t = " + formatNumber(stats::summarize(r.q).mean, fixedDigits(1)) + " %";
+}
+
+void measureContinuous(const FigureSweep& s, std::map<std::string, ClaimMeasurement>& out) {
+  std::vector<double> drift, dq, rate;
+  for (std::size_t i : allCompleted(s)) {
+    const SeriesTable t = loadSeries(s, i);
+    std::vector<double> exited(t.rows(), 0.0);
+    for (const char* col : {"exited_left_heavy", "exited_left_light", "exited_right_heavy", "exited_right_light"}) {
+      const std::vector<double> c = columnOf(t, col);
+      for (std::size_t r = 0; r < c.size() && r < exited.size(); ++r) exited[r] += c[r];
+    }
+    const ExitHalves h = exitHalves(columnOf(t, "t"), exited, columnOf(t, "q_exit_window"), s.plan.spec.averageFrom);
+    if (!h.valid) continue;
+    drift.push_back(h.rate > 0 ? (h.r2 - h.r1) / h.rate : kNotANumber);
+    dq.push_back(h.dq);
+    rate.push_back(h.rate);
+  }
+  ClaimMeasurement& steady = out["steady_state"];
+  add(steady, "exit_rate_drift", drift, "share of the rate");
+  add(steady, "exit_rate", rate, "beads/s");
+  steady.measured = "exit rate " + spreadText(rate, 2) + " beads/s; (r2 - r1) / r = " + spreadText(drift, 3);
+  ClaimMeasurement& immediate = out["final_value_immediately"];
+  add(immediate, "exit_q_change", dq, "percentage points");
+  immediate.measured = "Δq_exit_window = " + spreadText(dq, 1) + " points";
+}
+
+}  // namespace
+
+Growth growthOf(const std::vector<double>& ts, const std::vector<double>& q, double qStat) {
+  Growth g;
+  if (ts.empty() || q.size() != ts.size()) return g;
+  std::vector<double> early;
+  for (std::size_t i = 0; i < ts.size() && ts[i] <= 0.2; ++i) early.push_back(q[i]);
+  g.q0 = stats::summarize(early).mean;
+  const double target = g.q0 + 0.9 * (qStat - g.q0);
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    std::vector<double> window;
+    for (std::size_t j = i; j < ts.size() && ts[j] < ts[i] + 0.5; ++j) window.push_back(q[j]);
+    const double m = stats::summarize(window).mean;
+    if (std::isfinite(m) && ts[i] + 0.5 <= ts.back() + 1e-9 && m >= target) {
+      g.tSat = ts[i] + 0.25;
+      break;
+    }
+  }
+  return g;
+}
+
+ExitHalves exitHalves(const std::vector<double>& ts, const std::vector<double>& exited,
+                      const std::vector<double>& qWindow, double t0) {
+  ExitHalves h;
+  if (ts.size() < 4 || exited.size() != ts.size()) return h;
+  std::size_t a = 0;
+  while (a < ts.size() && ts[a] < t0) ++a;
+  const std::size_t e = ts.size() - 1;
+  if (a >= e) return h;
+  const std::size_t m = (a + e) / 2;
+  h.valid = true;
+  h.r1 = (exited[m] - exited[a]) / std::max(ts[m] - ts[a], 1e-9);
+  h.r2 = (exited[e] - exited[m]) / std::max(ts[e] - ts[m], 1e-9);
+  h.rate = (exited[e] - exited[a]) / std::max(ts[e] - ts[a], 1e-9);
+  if (qWindow.size() == ts.size()) {
+    const std::vector<double> w1(qWindow.begin() + a, qWindow.begin() + m), w2(qWindow.begin() + m, qWindow.end());
+    h.dq = stats::summarize(w2).mean - stats::summarize(w1).mean;
+  }
+  return h;
+}
+
+std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx) {
+  std::map<std::string, ClaimMeasurement> out;
+  const auto sweep = [&](const char* stem) { return ctx.sweeps.count(stem) ? &ctx.sweeps.at(stem) : nullptr; };
+  if (sweep("fig2_horizontal") && sweep("fig2_vertical")) measureDrives(*sweep("fig2_horizontal"), *sweep("fig2_vertical"), out);
+  if (sweep("fig5_kappa")) measureKappa(*sweep("fig5_kappa"), out);
+  if (sweep("fig7_plate_friction")) measurePlateFriction(*sweep("fig7_plate_friction"), out);
+  if (sweep("fig8_continuous")) measureContinuous(*sweep("fig8_continuous"), out);
+  return out;
+}
+
+std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured) {
+  std::vector<ClaimResult> out;
+  for (const PaperClaim& c : file.claims) {
+    ClaimResult r;
+    r.claim = &c;
+    if (const auto it = measured.find(c.id); it != measured.end()) {
+      r.measurement = it->second;
+      r.judgement = judgeClaim(c, r.measurement.quantities);
+      r.note = r.judgement.why;
+    } else {
+      r.note = c.figures.empty() ? "no figure measures it" : "its runs are not part of this report";
+      for (const std::string& s : c.scenes)
+        if (s.rfind("sensitivity:", 0) == 0) r.note = "measured by the sensitivity study (docs/SENSITIVITY.md)";
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace saw

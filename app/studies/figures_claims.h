@@ -1,0 +1,56 @@
+// The claims of scenes/claims.yaml measured from the figure runs: per run, the values each claim's
+// statistic needs (t90, growth, <Δx_cm>_t, <q>_t, the κ and μ lines, the exit flow's halves); over
+// seeds, the quantities the rules read (app/report/statistics). What a claim measures is data; its
+// verdict is judgeClaim's.
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/report/claims.h"
+#include "app/studies/figures_plan.h"
+
+namespace saw {
+
+// A claim's measurement: the quantities its rule reads and the others it shows, the per-seed values
+// behind each (a slope's are its points' <q>_t), and one line for people.
+struct ClaimMeasurement {
+  ClaimQuantities quantities;
+  std::vector<std::pair<std::string, std::vector<double>>> samples;
+  std::string measured;
+};
+
+// Every claim the context's sweeps measure, by claim id (a claim whose sweeps are absent is left out).
+std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx);
+
+// A claim as a report shows it: the paper's claim, what was measured and the rule's judgement.
+struct ClaimResult {
+  const PaperClaim* claim = nullptr;
+  ClaimMeasurement measurement;
+  ClaimJudgement judgement;
+  std::string note;  // why it is not measured, where it is not
+};
+
+// Every claim of the file, in its order, judged on the measurements (a claim measured elsewhere or not
+// at all: not_measured, with a note).
+std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured);
+
+// Per run of the closed-gate scenes: q near t = 0 (mean over [0, 0.2 s]) and t90, the time at which the
+// 0.5 s running mean of q first reaches 90 % of the way from there to qStat. NaN where not reached.
+struct Growth {
+  double q0 = kNotANumber, tSat = kNotANumber;
+};
+Growth growthOf(const std::vector<double>& t, const std::vector<double>& q, double qStat);
+
+// One continuous run's halves of [t0, end]: exit rates r1, r2, the rate over both, and the change of the
+// mean of q_exit_window from the first half to the second (NaN without that column).
+struct ExitHalves {
+  bool valid = false;
+  double r1 = kNotANumber, r2 = kNotANumber, rate = kNotANumber, dq = kNotANumber;
+};
+ExitHalves exitHalves(const std::vector<double>& t, const std::vector<double>& exited,
+                      const std::vector<double>& qWindow, double t0);
+
+}  // namespace saw
