@@ -1,13 +1,14 @@
 # The sensitivity study (`sawtooth sensitivity`): how each claim of REPRODUCTION.md depends on the choices
 # the paper leaves unstated. Every point is the figure runs the claims need, at scenes/paper_common.yaml
-# with one parameter changed (then the crossed pairs), decided by REPRODUCTION.md's rules. The report is
-# docs/SENSITIVITY.md.
+# with one parameter changed (then the crossed pairs), decided by the rules of scenes/claims.yaml. The report is
+# docs/SENSITIVITY.md, with its twin docs/SENSITIVITY.json.
 name: sensitivity
 
 setting_note: >-
   The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
-  docs/REPRODUCING.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same seven
-  verdicts and the same numbers within the spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
+  docs/REPRODUCING.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same
+  verdicts for six of the seven claims it compares (not Fig. 8's steady state) and the same numbers within the
+  spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
   allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Where a verdict differs from
   the baseline's, the study runs that point again at the production setting (confirm: below).
 
@@ -45,15 +46,18 @@ quick:
       vary: {plate_friction: {keys: ["species[*].plate_friction.static", "species[*].plate_friction.dynamic"], values: [0, 1.0]}}
     fig8_continuous: {seeds: 2, average_from: 0.3 s}
 
-# Each claim and the figures whose runs its rule reads.
+# Each claim (an id of scenes/claims.yaml, whose rule decides it) and the figures whose runs it reads.
+# wall_friction is not here: it compares two points of this study (wall_friction = 0.1 and 0.6).
 claims:
-  saturation: [fig3, fig4]                # disagrees at paper_common: t90 ~ 9 s, not "seconds"
-  kappa_trend: [fig5, fig6]               # disagrees: <q>_t falls with kappa up to 0.4
-  plate_friction: [fig7]                  # disagrees: q falls by a third from mu = 0 to 1
-  dx_sign: [fig3]                         # agrees at paper_common
-  horizontal_above_vertical: [fig4]       # agrees
-  symmetric_teeth: [fig5, fig6]           # agrees
-  steady_state: [fig8]                    # agrees
+  saturation: [fig3, fig4]
+  kappa_trend: [fig5, fig6]
+  plate_friction: [fig7]
+  dx_sign: [fig3]
+  growth_same: [fig4]
+  horizontal_above_vertical: [fig4]
+  symmetric_teeth: [fig5, fig6]
+  final_value_immediately: [fig8]
+  steady_state: [fig8]
 
 # One value of each parameter is paper_common's (no set:, or the baseline: value); it is the shared
 # baseline point and is run once.

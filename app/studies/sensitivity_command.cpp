@@ -9,6 +9,8 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
+#include "app/report/json_table.h"
+#include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/studies/sensitivity_estimate.h"
@@ -115,7 +117,7 @@ std::vector<PointResult> collectResults(const SensitivityOptions& o, const Sensi
     r.point = &points[i];
     if (!fromRecordsOnly) r = evaluateAndRecord(o, points[i], plan);
     const bool complete = !fromRecordsOnly && r.runsTotal > 0 && r.runsDone == r.runsTotal;
-    if (records[i] && !complete) r = resultFromRecord(points[i], *records[i]);
+    if (records[i] && !complete) r = resultFromRecord(points[i], *records[i], plan);
     results.push_back(std::move(r));
   }
   return results;
@@ -130,7 +132,10 @@ void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::
   fs::create_directories(report.parent_path());
   writeFileAtomic(report.string(), sensitivityReport(plan, results, displayedDir(o.outDir), displayedDir(o.recordDir),
                                                      plotDir, "sensitivity/"));
-  std::fprintf(stderr, "sensitivity: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
+  const std::string twin = twinPath(report.string());
+  writeFileAtomic(twin, jsonFileText(sensitivityJson(plan, results)));
+  std::fprintf(stderr, "sensitivity: wrote %s, %s and its plots in %s\n", o.reportPath.c_str(), twin.c_str(),
+               plotDir.c_str());
 }
 
 // With cross: {auto: N}, once the one-at-a-time pass is complete: choose the crossed pairs from its

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/scene/claims_reader.h"
 #include "app/scene/scene_input.h"
 #include "app/studies/figures_plan.h"
 
@@ -103,11 +104,11 @@ void readClaims(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
   if (!n.IsMap() || n.size() == 0) r.fail(n, "claims", "a map of claim id to the figures its runs need", r.found(n));
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string id = it->first.Scalar(), key = "claims." + id;
-    const SensitivityClaimInfo* info = findSensitivityClaim(id);
+    const PaperClaim* info = p.claimsFile.find(id);
     if (!info) {
       std::string ids;
-      for (const auto& c : sensitivityClaims()) ids += (ids.empty() ? "" : ", ") + std::string(c.id);
-      r.fail(it->first, key, "one of " + ids, "'" + id + "'");
+      for (const std::string& c : p.claimsFile.ids()) ids += (ids.empty() ? "" : ", ") + c;
+      r.fail(it->first, key, "a claim of " + p.claimsFile.path + " (" + ids + ")", "'" + id + "'");
     }
     if (!it->second.IsSequence() || it->second.size() == 0) r.fail(it->second, key, "a list of figures (fig2 ... fig8)", r.found(it->second));
     std::vector<std::string> figs;
@@ -121,7 +122,10 @@ void readClaims(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
         r.fail(f, key, "a figure name (fig2 ... fig8)", "'" + name + "'");
       }
     }
-    const std::vector<std::string> need = figureScenes(info->figure), have = [&] {
+    std::vector<std::string> need;
+    for (const std::string& g : info->figures)
+      for (const std::string& stem : figureScenes(g)) need.push_back(stem);
+    const std::vector<std::string> have = [&] {
       std::vector<std::string> s;
       for (const std::string& g : figs)
         for (const std::string& stem : figureScenes(g)) s.push_back(stem);
@@ -129,7 +133,8 @@ void readClaims(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
     }();
     for (const std::string& stem : need)
       if (std::find(have.begin(), have.end(), stem) == have.end())
-        r.fail(it->second, key, std::string("figures whose runs include ") + stem + " (e.g. " + info->figure + ")",
+        r.fail(it->second, key, std::string("figures whose runs include ") + stem + " (" + p.claimsFile.path + " names " +
+               info->figures.front() + (info->figures.size() > 1 ? " and more" : "") + ")",
                r.found(it->second));
     p.claims.push_back(id);
     p.claimFigures[id] = figs;
@@ -232,27 +237,6 @@ void readCrosses(const PlanReader& r, const YAML::Node& n, SensitivityPlan& p) {
 
 }  // namespace
 
-const std::vector<SensitivityClaimInfo>& sensitivityClaims() {
-  static const std::vector<SensitivityClaimInfo> claims = {
-      {"saturation", "q grows from", "fig3", "t90 (horizontal)", "t90 =", "s"},
-      {"dx_sign", "Δx_cm has opposite", "fig3", "<Δx_cm>_t (vertical)", "vertical", "mm"},
-      {"horizontal_above_vertical", "horizontal shaking gives", "fig4", "d = <q>_t(h) - <q>_t(v)", "d =", "points"},
-      {"kappa_trend", "<q>_t increases slightly", "fig6", "slope of <q>_t on κ ≤ 0.4", "slope (κ ≤ 0.4) =", "%/unit κ"},
-      {"symmetric_teeth", "separation vanishes", "fig5", "excess at κ = 0.5", "excess at κ = 0.5:", "points"},
-      {"plate_friction", "q is nearly independent", "fig7", "Δ<q>_t over μ_plate 0 … 1", "Δ over the range =", "points",
-       "mean <q>_t =", "Δ / mean <q>_t"},
-      // The change of the exit rate between the halves decides the verdict more often than the rate itself.
-      {"steady_state", "with the gates open", "fig8", "r2 - r1 (exit rate, second half - first)", "r2 - r1 =", "beads/s"},
-  };
-  return claims;
-}
-
-const SensitivityClaimInfo* findSensitivityClaim(const std::string& id) {
-  for (const SensitivityClaimInfo& c : sensitivityClaims())
-    if (id == c.id) return &c;
-  return nullptr;
-}
-
 SensitivityPlan readSensitivityPlan(const std::string& path, bool quick) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, 0, 0, "", "a readable sensitivity plan file", "no such file");
@@ -267,6 +251,7 @@ SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std
   r.keysOf(root, "", {"name", "setting_note", "setting", "quick", "claims", "parameters", "cross", "confirm"});
   SensitivityPlan p;
   p.path = displayName;
+  p.claimsFile = readClaimsFile(defaultClaimsPath());
   if (root["setting_note"]) p.settingNote = r.scalar(root["setting_note"], "setting_note", "one line");
   if (!root["setting"]) r.fail(root, "setting", "a setting: map {set: [...], scenes: {...}}", "nothing");
   p.setting = readSetting(r, root["setting"], "setting");

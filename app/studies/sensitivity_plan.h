@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/report/claims.h"
 #include "app/scene/scene_error.h"
 
 namespace saw {
@@ -50,7 +51,8 @@ struct SensitivityPlan {
   std::string path;
   std::string settingNote;        // why this setting (one line, for the report)
   SensitivitySetting setting;
-  std::vector<std::string> claims;                 // claim ids, in the plan's order
+  std::vector<std::string> claims;                 // claim ids of scenes/claims.yaml, in the plan's order
+  ClaimsFile claimsFile;                           // the claims and their rules (scenes/claims.yaml)
   std::map<std::string, std::vector<std::string>> claimFigures;  // id -> fig2 ... fig8
   std::vector<SensitivityParameter> parameters;
   std::vector<std::pair<std::string, std::string>> crosses;
@@ -65,25 +67,8 @@ struct SensitivityPlan {
   std::vector<std::string> confirmSets;
 };
 
-// The claims the study knows: id, the start of the claim's text in the reproduction report, the
-// figures its rule needs, the statistic shown in the tables (its label in the claim's measured text)
-// and its unit.
-struct SensitivityClaimInfo {
-  const char* id;
-  const char* claimPrefix;
-  const char* figure;        // the figure whose runs it needs (its scenes: figureScenes)
-  const char* statistic;     // what the table shows
-  const char* label;         // where it is in Claim::measured: the text just before "mean ± spread"
-  const char* unit;
-  // A rule that judges the statistic against another measured value (plate friction: |Δ| against 20 % of the
-  // mean <q>_t) names it: where it is in Claim::measured, and what the tables call the ratio. Null: none.
-  const char* scaleLabel = nullptr;
-  const char* scaleName = nullptr;
-};
-const std::vector<SensitivityClaimInfo>& sensitivityClaims();
-const SensitivityClaimInfo* findSensitivityClaim(const std::string& id);
-
-// Read and validate. quick: use the file's quick: setting instead of its setting. Throws SceneError.
+// Read and validate, with the claims of scenes/claims.yaml (app/scene/claims_reader.h). quick: use the
+// file's quick: setting instead of its setting. Throws SceneError.
 SensitivityPlan readSensitivityPlan(const std::string& path, bool quick);
 SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick);
 

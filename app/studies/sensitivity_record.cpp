@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/report/json_table.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
@@ -16,7 +17,8 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-constexpr const char* kFormat = "sawtooth sensitivity point record 1";
+constexpr const char* kFormat = "sawtooth sensitivity point record 2";
+constexpr const char* kFormat1 = "sawtooth sensitivity point record 1";
 
 }  // namespace
 
@@ -46,16 +48,20 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
   nlohmann::ordered_json claims = nlohmann::ordered_json::object();
   for (const auto& [id, c] : r.claims) {
     nlohmann::ordered_json cj;
+    // The verdict and the rule it was decided by; a later rule judges the quantities again.
     cj["verdict"] = c.verdict;
-    // JSON has no NaN: an unknown standard error is left out, and read back as NaN.
-    if (c.stat.ok && std::isfinite(c.stat.value)) {
-      // Which statistic: a record of another one (the tables' choice changed) keeps its verdict only.
-      if (const SensitivityClaimInfo* info = findSensitivityClaim(id)) cj["statistic_of"] = info->label;
-      cj["statistic"] = c.stat.value;
-      if (std::isfinite(c.stat.se)) cj["se"] = c.stat.se;
-    }
-    if (!c.measured.empty()) cj["measured"] = c.measured;
     if (r.rules.count(id)) cj["rule"] = r.rules.at(id);
+    nlohmann::ordered_json q = nlohmann::ordered_json::object();
+    for (const auto& [name, quantity] : c.quantities) q[name] = jsonQuantity(quantity);
+    cj["quantities"] = q;
+    nlohmann::ordered_json samples = nlohmann::ordered_json::object();
+    for (const auto& [name, values] : c.samples) {
+      nlohmann::ordered_json v = nlohmann::ordered_json::array();
+      for (double x : values) v.push_back(jsonNumberOrNull(x));
+      samples[name] = v;
+    }
+    if (!samples.empty()) cj["per_seed"] = samples;
+    if (!c.measured.empty()) cj["measured"] = c.measured;
     claims[id] = cj;
   }
   j["claims"] = claims;
@@ -78,7 +84,11 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
   PointRecord rec;
   try {
     const nlohmann::json j = nlohmann::json::parse(readFileOrEmpty(path));
-    if (j.at("format").get<std::string>() != kFormat) throw bad("format '" + j.at("format").get<std::string>() + "'");
+    const std::string format = j.at("format").get<std::string>();
+    if (format == kFormat1)
+      throw bad("a record of format 1, which keeps its numbers in text only (convert it with "
+                "docs/sensitivity/records_format2.py)");
+    if (format != kFormat) throw bad("format '" + format + "'");
     rec.folder = j.at("point").get<std::string>();
     rec.key = j.at("key").get<std::string>();
     rec.runs = j.at("runs").get<int>();
@@ -86,16 +96,17 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
     rec.runSeconds = j.value("run_seconds", 0.0);
     for (const auto& [id, cj] : j.at("claims").items()) {
       PointClaim c;
-      c.verdict = cj.at("verdict").get<std::string>();
-      const SensitivityClaimInfo* info = findSensitivityClaim(id);
-      const bool sameStatistic = info && cj.value("statistic_of", std::string()) == info->label;
-      if (cj.contains("statistic") && sameStatistic) {
-        c.stat.ok = true;
-        c.stat.value = cj.at("statistic").get<double>();
-        c.stat.se = cj.contains("se") && !cj.at("se").is_null() ? cj.at("se").get<double>() : std::nan("");
-      }
-      if (sameStatistic) c.measured = cj.value("measured", std::string());
-      if (cj.contains("rule")) rec.rules[id] = cj.at("rule").get<std::string>();
+      for (const auto& [name, q] : cj.at("quantities").items()) c.quantities.emplace_back(name, quantityFromJson(q));
+      if (cj.contains("per_seed"))
+        for (const auto& [name, v] : cj.at("per_seed").items()) {
+          std::vector<double> values;
+          for (const auto& x : v) values.push_back(x.is_null() ? kNotANumber : x.get<double>());
+          c.samples.emplace_back(name, values);
+        }
+      c.measured = cj.value("measured", std::string());
+      c.recordedVerdict = cj.value("verdict", std::string());
+      c.recordedRule = cj.value("rule", std::string());
+      if (!c.recordedRule.empty()) rec.rules[id] = c.recordedRule;
       rec.claims[id] = c;
     }
   } catch (const nlohmann::json::exception& e) {
@@ -109,12 +120,20 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
   return rec;
 }
 
-PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& record) {
+PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& record, const SensitivityPlan& plan) {
   PointResult r;
   r.point = &point;
   r.runsDone = r.runsTotal = record.runs;
-  r.claims = record.claims;
-  r.rules = record.rules;
+  for (const auto& [id, recorded] : record.claims) {
+    const PaperClaim* claim = plan.claimsFile.find(id);
+    if (!claim) continue;  // a claim the plan no longer has
+    PointClaim c = judgePointClaim(*claim, recorded.quantities, recorded.measured);
+    c.samples = recorded.samples;
+    c.recordedVerdict = recorded.recordedVerdict;
+    c.recordedRule = recorded.recordedRule;
+    r.claims[id] = c;
+    r.rules[id] = ruleText(*claim);
+  }
   r.commits = record.commits;
   r.runSeconds = record.runSeconds;
   r.fromRecord = true;

@@ -1,5 +1,6 @@
 // A finished point's result kept beside the report (docs/sensitivity/points/<point>.json): its claims'
-// verdicts and statistics, the rules that decided them, the commits that made its runs and a key of
+// quantities (value, SE, n, degrees of freedom, unit; per-seed values where known), the verdicts and the
+// rules that decided them when it was recorded, the commits that made its runs and a key of
 // those runs (their scene hashes). The run folders live in outputs/, which a fresh checkout does not
 // have; with the records a study continues in any checkout, and the report is rebuilt from them. A
 // record whose key differs from the point's planned runs (the plan, the setting or a scene changed) is
@@ -20,8 +21,8 @@ struct PointRecord {
   int runs = 0;
   std::map<std::string, int> commits;        // commit -> runs it made
   double runSeconds = 0;                     // the runs' own wall times [s]
-  std::map<std::string, PointClaim> claims;  // by claim id
-  std::map<std::string, std::string> rules;  // claim id -> rule text
+  std::map<std::string, PointClaim> claims;  // by claim id: quantities, measured text, recorded verdict and rule
+  std::map<std::string, std::string> rules;  // claim id -> the rule text it was recorded with
 };
 
 // The key of a planned point: a hash of every run's sweep, folder and expected scene hash, in plan order.
@@ -39,7 +40,7 @@ void writePointRecord(const std::string& recordDir, const PointResult& result);
 std::optional<PointRecord> readPointRecord(const std::string& recordDir, const SensitivityPoint& point,
                                            std::string& why);
 
-// The point's result as the report reads it, from its record.
-PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& record);
+// The point's result as the report reads it, from its record: its quantities judged by the plan's claims.
+PointResult resultFromRecord(const SensitivityPoint& point, const PointRecord& record, const SensitivityPlan& plan);
 
 }  // namespace saw

@@ -1,5 +1,4 @@
 #include "app/studies/sensitivity_report.h"
-#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/report/json_table.h"
+#include "app/report/number_format.h"
+#include "app/report/report_provenance.h"
+#include "app/scene/enum_names.h"
+#include "app/studies/figures_claims.h"
 #include "app/studies/sweep_plan.h"
 #include "render/plots.h"
 
@@ -16,7 +20,34 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-std::string num(double v) { return printfNumber("%.3g", v); }
+std::string num(double v) { return formatNumber(v, significantDigits(3)); }
+
+// The statistic the tables and plots show for a claim: its rule's first quantity, or the log ratio of a
+// ratio rule, so that it is the same quantity at every point.
+std::string statisticName(const PaperClaim& claim) {
+  if (claim.rule.kind == RuleKind::ratio_within)
+    return "ln(" + claim.quantities.at(0) + " / " + claim.quantities.at(1) + ")";
+  return claim.quantities.at(0);
+}
+
+std::string statisticHeading(const PaperClaim& claim) {
+  const bool unit = !claim.rule.unit.empty() && claim.rule.kind != RuleKind::ratio_within;
+  return statisticName(claim) + (unit ? " [" + claim.rule.unit + "]" : "");
+}
+
+const stats::Quantity* quantityNamed(const ClaimQuantities& qs, const std::string& name) {
+  for (const auto& [n, q] : qs)
+    if (n == name) return &q;
+  return nullptr;
+}
+
+stats::Quantity shownStatistic(const PaperClaim& claim, const ClaimQuantities& qs) {
+  const stats::Quantity* a = quantityNamed(qs, claim.quantities.at(0));
+  if (claim.rule.kind != RuleKind::ratio_within) return a ? *a : stats::Quantity{};
+  const stats::Quantity* b = quantityNamed(qs, claim.quantities.at(1));
+  return a && b ? stats::logRatio(*a, *b) : stats::Quantity{};
+}
+
 
 std::string statText(const PointClaim& c) {
   if (!c.stat.ok) return "–";
@@ -126,7 +157,7 @@ void writeWhatMoves(std::ostringstream& o, const SensitivityPlan& plan, const st
       continue;
     }
     for (std::size_t i = 0; i < ranked.size() && i < 3; ++i)
-      o << (i ? ", " : "") << ranked[i].first->name << " " << printfNumber("%.1f", ranked[i].second) << " SE";
+      o << (i ? ", " : "") << ranked[i].first->name << " " << formatNumber(ranked[i].second, fixedDigits(1)) << " SE";
     const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
     std::vector<std::string> flips;
     for (const PointResult& r : results) {
@@ -142,7 +173,7 @@ void writeWhatMoves(std::ostringstream& o, const SensitivityPlan& plan, const st
 
 // The claim's statistic against one parameter: against its values where they are all numbers, else
 // against their labels in the plan's order; "" on success.
-std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParameter& p,
+std::string plotClaim(const PaperClaim& claim, const SensitivityParameter& p,
                       const std::vector<PointResult>& results, const std::string& path, std::string& xNote) {
   bool numeric = true;
   std::vector<std::string> labels;
@@ -154,7 +185,7 @@ std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParamet
   }
   std::vector<SweepPoint> pts;
   for (const auto& [label, r] : parameterLine(p, results)) {
-    const auto it = r->claims.find(info.id);
+    const auto it = r->claims.find(claim.id);
     if (it == r->claims.end() || !it->second.stat.ok || !std::isfinite(it->second.stat.value)) continue;
     const double x = numeric ? std::strtod(label.c_str(), nullptr)
                              : static_cast<double>(std::find(labels.begin(), labels.end(), label) - labels.begin());
@@ -162,40 +193,75 @@ std::string plotClaim(const SensitivityClaimInfo& info, const SensitivityParamet
   }
   xNote = p.name;
   if (pts.size() < 2) return "fewer than two points of " + p.name + " measured";
-  const std::string y = std::string(info.statistic) + " [" + info.unit + "] ± SE";
+  const std::string y = statisticHeading(claim) + " ± SE";
   try {
-    if (numeric) plotSweep(pts, xNote, y, info.statistic, path);
-    else plotSweepCategories(pts, labels, xNote, y, info.statistic, path);
+    if (numeric) plotSweep(pts, xNote, y, statisticName(claim), path);
+    else plotSweepCategories(pts, labels, xNote, y, statisticName(claim), path);
   } catch (const std::exception& e) {
     return e.what();
   }
   return "";
 }
 
-// The statistic as a share of the value the rule judges it against ("-53 % of 39.8"), or "–".
-std::string scaleText(const SensitivityClaimInfo& info, const PointClaim& c) {
-  const ClaimStatistic scale = parseClaimStatistic(c.measured, info.scaleLabel);
-  if (!c.stat.ok || !scale.ok || !std::isfinite(c.stat.value) || !(std::fabs(scale.value) > 0)) return "–";
-  return printfNumber("%+.0f", 100 * c.stat.value / scale.value) + " % of " + printfNumber("%.3g", scale.value);
+// Where the records were made under another rule than the claim's in scenes/claims.yaml: that rule, and
+// the points whose verdict it decided otherwise.
+void writeRecordedRules(std::ostringstream& o, const PaperClaim& claim, const std::vector<PointResult>& results) {
+  const std::string now = ruleText(claim);
+  std::map<std::string, std::vector<std::string>> changed;  // recorded rule -> "point (old → new)"
+  std::map<std::string, int> under;                          // recorded rule -> points judged under it
+  for (const PointResult& r : results) {
+    const auto it = r.claims.find(claim.id);
+    if (it == r.claims.end() || it->second.recordedRule.empty() || it->second.recordedRule == now) continue;
+    const PointClaim& c = it->second;
+    ++under[c.recordedRule];
+    if (c.recordedVerdict != c.verdict)
+      changed[c.recordedRule].push_back(pointName(*r.point) + " (" + c.recordedVerdict + " → " + c.verdict + ")");
+  }
+  for (const auto& [rule, n] : under) {
+    const auto& list = changed[rule];
+    o << "The records of " << n << " points were judged by the rule \"" << rule << "\" when they were made; "
+      << "the rule above decides their quantities again, and changes the verdict at " << list.size() << " of them"
+      << (list.empty() ? "" : ": " + joined(list)) << ".\n\n";
+  }
 }
 
-void writeClaimTable(std::ostringstream& o, const SensitivityClaimInfo& info, const std::vector<PointResult>& results) {
-  const bool scaled = info.scaleLabel != nullptr;
-  o << "| parameter | value | " << info.statistic << " [" << info.unit << "] ± SE | change from baseline | "
-    << (scaled ? std::string(info.scaleName) + " | " : "") << "verdict | note |\n|---|---|---|---|---|---|"
-    << (scaled ? "---|" : "") << "\n";
+// A record made under another rule: its verdict there, where it differs from the rule's now.
+std::string recordedText(const PointClaim& c) {
+  if (c.recordedVerdict.empty() || c.recordedVerdict == c.verdict) return "";
+  return "the record's rule: " + c.recordedVerdict;
+}
+
+Table claimTable(const PaperClaim& claim, const std::vector<PointResult>& results) {
+  Table t;
+  t.columns = {{"parameter", "parameter", {}}, {"value", "value", {}},
+               {"statistic", statisticHeading(claim), significantDigits(3)}, {"se", "SE", significantDigits(2)},
+               {"interval", "interval", {}}, {"change", "change from baseline", {}}, {"verdict", "verdict", {}},
+               {"note", "note", {}}};
   const PointResult* base = baselineOf(results);
   for (const PointResult& r : results) {
     const auto [a, b] = pointColumns(*r.point);
-    const auto it = r.claims.find(info.id);
-    const PointClaim c = it == r.claims.end() ? PointClaim{"missing", "", {}, ""} : it->second;
-    if (c.verdict == "missing") continue;  // listed once, under "Missing points"
+    const auto it = r.claims.find(claim.id);
+    if (it == r.claims.end() || it->second.verdict == "missing") continue;  // listed once, under "Missing points"
+    const PointClaim& c = it->second;
     const bool decided = c.verdict == "agrees" || c.verdict == "disagrees";
-    const Effect e = &r == base ? Effect{} : effectOf(base, r, info.id);
-    const std::string change = e.ok ? printfNumber("%+.3g", e.change) + " (" + printfNumber("%.1f", e.z) + " SE)" : "–";
-    o << "| " << a << " | " << b << " | " << statText(c) << " | " << change << " | "
-      << (scaled ? scaleText(info, c) + " | " : "") << (decided ? "**" + c.verdict + "**" : c.verdict) << " | " << c.note << " |\n";
+    const Effect e = &r == base ? Effect{} : effectOf(base, r, claim.id);
+    const std::string change = e.ok ? formatNumber(e.change, withSign(significantDigits(3))) + " (" +
+                                          formatNumber(e.z, fixedDigits(1)) + " SE)"
+                                    : "–";
+    std::string note = c.note;
+    if (const std::string rec = recordedText(c); !rec.empty()) note += (note.empty() ? "" : "; ") + rec;
+    t.addRow({textCell(a), textCell(b), numberCell(c.stat.ok ? c.stat.value : kNotANumber),
+              numberCell(c.stat.ok ? c.stat.se : kNotANumber), textCell(formatInterval(c.interval, significantDigits(3))),
+              textCell(change), textCell(c.verdict, decided), textCell(note)});
   }
+  return t;
+}
+
+// What the study writes beside its report (records, plots, the report and its twin), which is no change of
+// the tree the report describes.
+std::vector<std::string> writtenByTheStudy(const std::string& recordDir, const std::string& plotDir) {
+  const fs::path docs = fs::path(plotDir).parent_path();
+  return {recordDir, plotDir, (docs / "SENSITIVITY.md").string(), (docs / "SENSITIVITY.json").string()};
 }
 
 std::vector<std::string> pointsWith(const std::vector<PointResult>& results, const std::string& id, const std::string& verdict) {
@@ -224,7 +290,6 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
        "claim reads are all finished.\n\n";
   const PointResult* base = baselineOf(results);
   for (const std::string& id : plan.claims) {
-    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
     const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
     const auto agrees = pointsWith(results, id, "agrees"), disagrees = pointsWith(results, id, "disagrees"),
                inconclusive = pointsWith(results, id, "inconclusive");
@@ -278,7 +343,6 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
       else
         o << " No setting of the study makes it hold, so the paper's result is not explained by these choices.";
     }
-    (void)info;
     o << "\n";
   }
   // A crossed point measures only some claims: where all it measured agree, it is listed apart, with the
@@ -299,6 +363,42 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
   o << "\nEvery claim agrees at: " << joined(all) << ".\n";
   if (!measuredAll.empty()) o << "Every claim measured agrees at: " << joined(measuredAll) << ".\n";
   o << "\n";
+}
+
+// A claim that compares two points of the study (scenes: ["sensitivity: a=x", "sensitivity: a=y"]): the
+// difference of <q>_t under horizontal shaking (Fig. 4's runs) between them, judged by the claim's rule.
+void writeBetweenPoints(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  for (const PaperClaim& claim : plan.claimsFile.claims) {
+    std::vector<const PointResult*> at;
+    for (const std::string& scene : claim.scenes) {
+      if (scene.rfind("sensitivity: ", 0) != 0) continue;
+      const std::string folder = scene.substr(std::string("sensitivity: ").size());
+      for (const PointResult& r : results)
+        if (r.point->folder == folder && !r.point->confirm) at.push_back(&r);
+    }
+    if (at.size() != 2 || claim.quantities.size() != 1) continue;
+    const auto horizontal = [](const PointResult* r) -> const stats::Quantity* {
+      const auto it = r->claims.find("horizontal_above_vertical");
+      return it == r->claims.end() ? nullptr : quantityNamed(it->second.quantities, "q_horizontal");
+    };
+    const stats::Quantity* a = horizontal(at[0]);
+    const stats::Quantity* b = horizontal(at[1]);
+    ClaimJudgement j;
+    if (a && b) j = judgeClaim(claim, {{claim.quantities[0], stats::difference(*b, *a)}});
+    o << "## Claim " << claim.id << " (between two points)\n\n\"" << claim.quote << "\" (§" << claim.section
+      << ")\n\nRule: " << ruleText(claim) << ". " << claim.rule.reason << ". The statistic: " << claim.statistic
+      << ".\n\n";
+    if (!a || !b) {
+      o << "**not_measured**: the points " << at[0]->point->folder << " and " << at[1]->point->folder
+        << " have no <q>_t of horizontal shaking yet.\n\n";
+      continue;
+    }
+    o << "<q>_t (horizontal) at " << pointName(*at[0]->point) << ": " << formatValueSe(*a, fixedDigits(1)) << " %; at "
+      << pointName(*at[1]->point) << ": " << formatValueSe(*b, fixedDigits(1)) << " %; " << claim.quantities[0] << " = "
+      << formatValueSe(j.statistic, fixedDigits(1)) << " " << claim.rule.unit << ", "
+      << formatNumber(100 * j.interval.level, fixedDigits(0)) << " % interval "
+      << formatInterval(j.interval, fixedDigits(1)) << ": **" << nameOf(j.verdict) << "**.\n\n";
+  }
 }
 
 void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
@@ -362,15 +462,10 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
     for (const std::string& id : plan.claims) {
       const auto it = c.claims.find(id);
       if (it == c.claims.end()) continue;
-      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : PointClaim{"missing", "", {}, ""};
+      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : pointClaimOf("missing", "");
       const bool both = it->second.verdict != "missing" && f.verdict != "missing";
-      const SensitivityClaimInfo* info = findSensitivityClaim(id);
-      const auto withScale = [&](const PointClaim& pc) {
-        const std::string s = info && info->scaleLabel ? scaleText(*info, pc) : "–";
-        return statText(pc) + (s == "–" ? "" : " (" + s + ")");
-      };
-      o << "| " << pointName(*c.point) << " | " << id << " | " << withScale(f) << " | " << f.verdict << " | "
-        << withScale(it->second) << " | " << it->second.verdict << " | "
+      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.verdict << " | "
+        << statText(it->second) << " | " << it->second.verdict << " | "
         << (both ? (it->second.verdict == f.verdict ? "yes" : "**no**") : "–") << " |\n";
     }
   }
@@ -426,33 +521,36 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
   return pairs;
 }
 
-ClaimStatistic parseClaimStatistic(const std::string& measured, const std::string& label) {
-  ClaimStatistic s;
-  const std::size_t at = measured.find(label);
-  if (at == std::string::npos) return s;
-  const char* p = measured.c_str() + at + label.size();
-  char* end = nullptr;
-  s.value = std::strtod(p, &end);
-  if (end == p) return s;
-  s.ok = true;
-  s.se = std::nan("");
-  const std::string rest(end);
-  const std::string pmSign = " ± ";
-  if (rest.compare(0, pmSign.size(), pmSign) != 0) return s;
-  const char* q = end + pmSign.size();
-  const double spread = std::strtod(q, &end);
-  if (end == q) return s;
-  const std::string tail(end);
-  if (tail.rfind(" (SE)", 0) == 0) s.se = spread;
-  else if (tail.rfind(" (std, n = ", 0) == 0) s.se = spread / std::sqrt(std::max(1.0, std::atof(end + 11)));
-  return s;
+PointClaim pointClaimOf(const std::string& verdict, const std::string& note, ClaimStatistic stat,
+                        const std::string& measured) {
+  PointClaim c;
+  c.verdict = verdict;
+  c.note = note;
+  c.stat = stat;
+  c.measured = measured;
+  return c;
+}
+
+PointClaim judgePointClaim(const PaperClaim& claim, const ClaimQuantities& quantities, const std::string& measured) {
+  PointClaim c;
+  const ClaimJudgement j = judgeClaim(claim, quantities);
+  c.verdict = nameOf(j.verdict);
+  c.note = j.why;
+  c.measured = measured;
+  c.quantities = quantities;
+  const stats::Quantity shown = shownStatistic(claim, quantities);
+  c.stat = {std::isfinite(shown.value), shown.value, shown.se};
+  c.interval = stats::confidenceInterval(shown, claim.rule.kind == RuleKind::within || claim.rule.kind == RuleKind::ratio_within
+                                                    ? stats::kEquivalenceLevel
+                                                    : stats::kTestLevel);
+  return c;
 }
 
 PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) {
   PointResult r;
   r.point = &point;
   if (!point.notRun.empty()) {
-    for (const std::string& id : plan.claims) r.claims[id] = {"not run", point.notRun, {}, ""};
+    for (const std::string& id : plan.claims) r.claims[id] = pointClaimOf("not run", point.notRun);
     return r;
   }
   std::map<std::string, std::pair<int, int>> doneByStem;
@@ -467,20 +565,21 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
     doneByStem[stem].second = static_cast<int>(s.rows.size());
     r.runsDone += doneByStem[stem].first, r.runsTotal += doneByStem[stem].second;
   }
-  const std::vector<Claim> claims = evaluateClaims(point.ctx);
+  const std::map<std::string, ClaimMeasurement> measured = measureClaims(point.ctx);
   for (const std::string& id : plan.claims) {
-    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
+    const PaperClaim& claim = *plan.claimsFile.find(id);
     int done = 0, total = 0;
-    for (const std::string& stem : figureScenes(info.figure)) done += doneByStem[stem].first, total += doneByStem[stem].second;
+    for (const std::string& f : claim.figures)
+      for (const std::string& stem : figureScenes(f)) done += doneByStem[stem].first, total += doneByStem[stem].second;
     if (done < total) {
-      r.claims[id] = {"missing", std::to_string(done) + " of " + std::to_string(total) + " runs", {}, ""};
+      r.claims[id] = pointClaimOf("missing", std::to_string(done) + " of " + std::to_string(total) + " runs");
       continue;
     }
-    for (const Claim& c : claims)
-      if (c.claim.rfind(info.claimPrefix, 0) == 0) {
-        r.claims[id] = {c.verdict, "", parseClaimStatistic(c.measured, info.label), c.measured};
-        r.rules[id] = c.rule;
-      }
+    const auto it = measured.find(id);
+    r.claims[id] = judgePointClaim(claim, it == measured.end() ? ClaimQuantities{} : it->second.quantities,
+                                   it == measured.end() ? "" : it->second.measured);
+    if (it != measured.end()) r.claims[id].samples = it->second.samples;
+    r.rules[id] = ruleText(claim);
   }
   return r;
 }
@@ -501,31 +600,31 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
     finished += r.point->notRun.empty() && r.runsTotal > 0 && r.runsDone == r.runsTotal;
     for (const auto& [c, n] : r.commits) commits[c] += n;
   }
-  std::string madeBy;
-  for (const auto& [c, n] : commits) madeBy += (madeBy.empty() ? "" : ", ") + ("commit " + c) + " (" + std::to_string(n) + " runs)";
   o << "# Sensitivity of the paper's claims to what it leaves unstated\n\nGenerated by `sawtooth sensitivity` "
        "from the runs in `" << outDir << "` and the point records in `" << recordDir << "` (plan `" << plan.path
     << "`); do not edit by hand. Each point is the figure runs the claims need, at paper_common with one choice "
-       "changed (or two, crossed); verdicts follow the rules of REPRODUCTION.md, applied to that point's runs. "
+       "changed (or two, crossed); verdicts follow the rules of `" << plan.claimsFile.path << "` (the margins and "
+       "their reasons are there), applied to each point's quantities. "
     << finished << " of " << all.size() << " points finished, " << recorded << " of them read from their "
-       "records (a record keeps a finished point's verdicts and statistics, so the study continues in a checkout "
-       "without its run folders).\n\n- runs made by: " << (madeBy.empty() ? "none yet" : madeBy) << "\n- run time of the "
-       "finished runs: " << printfNumber("%.2f", runSeconds / 3600) << " hours (each run on one thread, so about as "
+       "records (a record keeps a finished point's quantities, so the study continues in a checkout without its "
+       "run folders, and a changed rule judges them again without a rerun). The machine-readable twin of this "
+       "report, with every table, is SENSITIVITY.json beside it. " << marginsNote(plan.claimsFile.path) << "\n\n" << provenanceMarkdown(currentProvenance(commits, writtenByTheStudy(recordDir, plotDir))) << "- run time of the "
+       "finished runs: " << formatNumber(runSeconds / 3600, fixedDigits(2)) << " hours (each run on one thread, so about as "
        "many CPU-hours); `sawtooth sensitivity --dry-run` estimates what is still to run\n\n";
   writeHolds(o, plan, results, confirms);
   writeWhatMoves(o, plan, results);
   writeSetting(o, plan);
   fs::create_directories(plotDir);
   for (const std::string& id : plan.claims) {
-    const SensitivityClaimInfo& info = *findSensitivityClaim(id);
-    std::string rule;
-    for (const PointResult& r : results)
-      if (r.rules.count(id)) rule = r.rules.at(id);
-    o << "## Claim " << id << "\n\n" << (rule.empty() ? "" : "Rule: " + rule + "\n\n");
-    writeClaimTable(o, info, results);
+    const PaperClaim& claim = *plan.claimsFile.find(id);
+    o << "## Claim " << id << "\n\n\"" << claim.quote << "\" (§" << claim.section << ")\n\nRule: " << ruleText(claim)
+      << ". " << claim.rule.reason << ". The statistic shown: " << statisticName(claim) << " (" << claim.statistic
+      << ").\n\n";
+    writeRecordedRules(o, claim, results);
+    o << markdownTable(claimTable(claim, results));
     if (const SensitivityParameter* p = mostInfluential(plan, id, results)) {
       std::string xNote;
-      const std::string why = plotClaim(info, *p, results, plotDir + "/" + id + ".png", xNote);
+      const std::string why = plotClaim(claim, *p, results, plotDir + "/" + id + ".png", xNote);
       if (why.empty()) o << "\n![" << id << " against " << p->name << "](" << plotLink << id << ".png)\n\n"
                          << "The statistic against " << xNote << ", the parameter that moves it most.\n\n";
       else o << "\nNo plot against " << p->name << ": " << why << ".\n\n";
@@ -533,9 +632,42 @@ std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<Poi
       o << "\nNo plot: the baseline's statistic is not measured yet.\n\n";
     }
   }
+  writeBetweenPoints(o, plan, results);
   writeConfirmations(o, plan, results, confirms);
   writeMissing(o, all);
   return o.str();
+}
+
+std::vector<std::pair<std::string, Table>> sensitivityTables(const SensitivityPlan& plan,
+                                                              const std::vector<PointResult>& all) {
+  std::vector<PointResult> results;
+  for (const PointResult& r : all)
+    if (!r.point->confirm) results.push_back(r);
+  std::vector<std::pair<std::string, Table>> tables;
+  for (const std::string& id : plan.claims) tables.emplace_back(id, claimTable(*plan.claimsFile.find(id), results));
+  return tables;
+}
+
+nlohmann::ordered_json sensitivityJson(const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  nlohmann::ordered_json j;
+  j["format"] = "sawtooth sensitivity report 1";
+  j["plan"] = plan.path;
+  nlohmann::ordered_json claims = nlohmann::ordered_json::array();
+  for (const auto& [id, table] : sensitivityTables(plan, results)) {
+    const PaperClaim& c = *plan.claimsFile.find(id);
+    claims.push_back({{"id", id}, {"rule", ruleText(c)}, {"reason", c.rule.reason}, {"statistic", statisticName(c)},
+                      {"points", jsonTable(table)}});
+  }
+  j["claims"] = claims;
+  nlohmann::ordered_json confirms = nlohmann::ordered_json::array();
+  for (const PointResult& r : results) {
+    if (!r.point->confirm) continue;
+    nlohmann::ordered_json c = {{"point", r.point->folder}};
+    for (const auto& [id, pc] : r.claims) c[id] = pc.verdict;
+    confirms.push_back(c);
+  }
+  j["confirmations"] = confirms;
+  return j;
 }
 
 }  // namespace saw

@@ -1,8 +1,8 @@
 // The sensitivity report (docs/SENSITIVITY.md): per claim, parameter -> value -> statistic ± SE -> verdict
 // over every point of the study, one plot per claim of its statistic against the parameter that moves it
 // most, which points are missing and why, and, computed from the tables, under which settings each claim
-// holds. Verdicts are those of the reproduction report's rules (evaluateClaims on each point's runs);
-// the statistic is read from the claim's measured text, where those rules put it.
+// holds. Verdicts are those of the rules of scenes/claims.yaml, applied to each point's quantities (from its
+// runs, or from its record); the twin SENSITIVITY.json holds every table.
 #pragma once
 
 #include <map>
@@ -10,33 +10,46 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/figures_report.h"
+#include <nlohmann/json.hpp>
+
+#include "app/report/claims.h"
+#include "app/report/table.h"
 #include "app/studies/sensitivity_plan.h"
 #include "app/studies/sensitivity_points.h"
 
 namespace saw {
 
-// A number and its standard error as a claim's measured text states it after label: "X ± Y (SE)" or
-// "X ± S (std, n = N)" (SE = S/√N). ok = false when the label or the number is missing.
+// The statistic a claim's tables and plots show: its rule's first quantity (the log ratio for a ratio
+// rule), with its standard error. ok = false where not measured.
 struct ClaimStatistic {
   bool ok = false;
   double value = 0, se = 0;
 };
-ClaimStatistic parseClaimStatistic(const std::string& measured, const std::string& label);
 
 // One claim at one point.
 struct PointClaim {
-  std::string verdict;   // agrees / disagrees / inconclusive, or "not run" / "missing"
-  std::string note;      // why not run, or "k of n runs"
+  std::string verdict;   // the word of the rule's Verdict; "not run" / "missing" for a point without its runs
+  std::string note;      // why not run, or "k of n runs", or why not measured
   ClaimStatistic stat;
-  std::string measured;  // the rule's measurement (Claim::measured), where the claim was evaluated
+  std::string measured;  // what the runs measured, for people
+  ClaimQuantities quantities;  // what the rule reads (the record keeps them)
+  std::vector<std::pair<std::string, std::vector<double>>> samples;  // their per-seed values, where known
+  stats::Interval interval;    // of stat, at the rule's level
+  std::string recordedVerdict, recordedRule;  // a record's verdict under the rule it was made with
 };
+
+// A point's claim as given: "missing" or "not run" with why, or a verdict and statistic from elsewhere.
+PointClaim pointClaimOf(const std::string& verdict, const std::string& note, ClaimStatistic stat = {},
+                        const std::string& measured = "");
+
+// The claim judged by its rule on its quantities (the verdict, the statistic shown and its interval).
+PointClaim judgePointClaim(const PaperClaim& claim, const ClaimQuantities& quantities, const std::string& measured);
 
 struct PointResult {
   const SensitivityPoint* point = nullptr;
   int runsDone = 0, runsTotal = 0;
   std::map<std::string, PointClaim> claims;  // by claim id
-  std::map<std::string, std::string> rules;  // claim id -> rule text (from the claims evaluated)
+  std::map<std::string, std::string> rules;  // claim id -> rule text (ruleText of the claims file)
   std::map<std::string, int> commits;        // the commits that made its runs, with their run counts
   double runSeconds = 0;                     // the finished runs' own wall times (one thread each) [s]
   bool fromRecord = false;                   // read from its point record, not from run folders
@@ -62,5 +75,11 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
 std::string sensitivityReport(const SensitivityPlan& plan, const std::vector<PointResult>& results,
                               const std::string& outDir, const std::string& recordDir, const std::string& plotDir,
                               const std::string& plotLink);
+
+// Per claim of the plan, its table of points (what the report prints under "Claim <id>").
+std::vector<std::pair<std::string, Table>> sensitivityTables(const SensitivityPlan& plan,
+                                                              const std::vector<PointResult>& results);
+// The twin: the claims with their rules, and every claim's table (app/report/json_table.h).
+nlohmann::ordered_json sensitivityJson(const SensitivityPlan& plan, const std::vector<PointResult>& results);
 
 }  // namespace saw

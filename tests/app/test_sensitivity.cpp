@@ -11,6 +11,9 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
+#include "app/scene/claims_reader.h"
 #include "app/studies/sensitivity_plan.h"
 #include "app/studies/sensitivity_points.h"
 #include "app/studies/sensitivity_report.h"
@@ -65,7 +68,9 @@ TEST(SensitivityPlan, ErrorsNameFileKeyAndLine) {
 TEST(SensitivityPlan, ShippedPlanReadsAndExpands) {
   for (bool quick : {false, true}) {
     const SensitivityPlan p = readSensitivityPlan(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/sensitivity.yaml", quick);
-    EXPECT_EQ(p.claims.size(), sensitivityClaims().size());
+    // Every claim of scenes/claims.yaml that the figure runs measure (wall_friction compares two points).
+    EXPECT_EQ(p.claims.size(), p.claimsFile.claims.size() - 1);
+    for (const std::string& id : p.claims) EXPECT_NE(p.claimsFile.find(id), nullptr) << id;
     ASSERT_GE(p.parameters.size(), 8u);
     for (const SensitivityParameter& q : p.parameters) EXPECT_FALSE(q.reason.empty()) << q.name;
     for (const auto& [stem, s] : p.setting.scenes) EXPECT_GE(s.seeds, quick ? 2 : 3) << stem;
@@ -88,24 +93,26 @@ TEST(SensitivityPoints, BaselineThenOneAtATimeThenCrosses) {
   EXPECT_THROW(expandSensitivityPoints(p, {"gapp"}), std::invalid_argument);
 }
 
-TEST(SensitivityReport, ReadsTheStatisticOfAClaim) {
-  const std::string m = "horizontal: growth 73.3 ± 3.7 (std, n = 3) percentage points, t90 = 8.79 ± 0.31 (std, n = 3) s.";
-  const ClaimStatistic t = parseClaimStatistic(m, "t90 =");
-  ASSERT_TRUE(t.ok);
-  EXPECT_DOUBLE_EQ(t.value, 8.79);
-  EXPECT_NEAR(t.se, 0.31 / std::sqrt(3.0), 1e-12);
-  const ClaimStatistic d = parseClaimStatistic("μ = 0: 1; Δ over the range = -16.0 ± 2.8 (SE), mean", "Δ over the range =");
-  ASSERT_TRUE(d.ok);
-  EXPECT_DOUBLE_EQ(d.value, -16.0);
-  EXPECT_DOUBLE_EQ(d.se, 2.8);
-  // The kappa trend's slope carries the fit's standard error and a unit after it.
-  const ClaimStatistic k = parseClaimStatistic("κ = 0.5: 1.8 ± 1.0 (std, n = 3); slope (κ ≤ 0.4) = -127.4 ± 14.1 (SE) "
-                                               "%/unit κ", "slope (κ ≤ 0.4) =");
-  ASSERT_TRUE(k.ok);
-  EXPECT_DOUBLE_EQ(k.value, -127.4);
-  EXPECT_DOUBLE_EQ(k.se, 14.1);
-  EXPECT_FALSE(parseClaimStatistic(m, "slope").ok);
-  EXPECT_FALSE(parseClaimStatistic("exit rate n/a", "exit rate").ok);
+// A point's claim is judged on its quantities by the rule of scenes/claims.yaml; the statistic its table
+// shows is the rule's first quantity (the log ratio for a ratio rule), with the rule's interval.
+TEST(SensitivityReport, PointClaimsAreJudgedOnTheirQuantities) {
+  const ClaimsFile claims = readClaimsFile(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/claims.yaml");
+  const PaperClaim& plate = *claims.find("plate_friction");  // within ±5 points, 90 % interval
+  const stats::Quantity flat{0.5, 0.5, 12, "percentage points", 10}, steep{-20.5, 3.1, 12, "percentage points", 10};
+  const PointClaim a = judgePointClaim(plate, {{"plate_friction_change", flat}}, "");
+  EXPECT_EQ(a.verdict, "agrees");
+  EXPECT_TRUE(a.stat.ok);
+  EXPECT_DOUBLE_EQ(a.stat.value, 0.5);
+  EXPECT_NEAR(a.interval.hi - a.interval.lo, 2 * 1.812 * 0.5, 1e-3);  // t_{0.95, 10} = 1.812
+  EXPECT_EQ(judgePointClaim(plate, {{"plate_friction_change", steep}}, "").verdict, "disagrees");
+  const PointClaim none = judgePointClaim(plate, {}, "");
+  EXPECT_EQ(none.verdict, "not_measured");
+  EXPECT_FALSE(none.stat.ok);
+  const PaperClaim& growth = *claims.find("growth_same");
+  const stats::Quantity h{73, 2.5, 3, "percentage points", 2}, v{22, 1.4, 3, "percentage points", 2};
+  const PointClaim g = judgePointClaim(growth, {{"growth_horizontal", h}, {"growth_vertical", v}}, "");
+  EXPECT_EQ(g.verdict, "disagrees");
+  EXPECT_NEAR(g.stat.value, std::log(73.0 / 22.0), 1e-12);
 }
 
 // Two claims of two figures and two parameters a, b of one value each besides the baseline.
@@ -136,8 +143,8 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
     PointResult r;
     r.point = &pts[i];
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}, ""};
-    r.claims["dx_sign"] = {"agrees", "", {true, dx[i], 1}, ""};
+    r.claims["plate_friction"] = pointClaimOf(i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1});
+    r.claims["dx_sign"] = pointClaimOf("agrees", "", {true, dx[i], 1});
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(plan, results), (std::vector<std::pair<std::string, std::string>>{{"b", "c"}}));
@@ -182,12 +189,12 @@ TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCro
     PointResult r;
     r.point = &pts[i];
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = {i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1}, ""};
+    r.claims["plate_friction"] = pointClaimOf(i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1});
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(automatic, results), (std::vector<std::pair<std::string, std::string>>{{"a", "b"}}));
   // w does not run dx_sign's figure, so its point leaves no measurement of dx_sign outstanding.
-  for (std::size_t i = 0; i < 3; ++i) results[i].claims["dx_sign"] = {"disagrees", "", {true, 1, 1}, ""};
+  for (std::size_t i = 0; i < 3; ++i) results[i].claims["dx_sign"] = pointClaimOf("disagrees", "", {true, 1, 1});
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_figures_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(automatic, results, "out", "rec", plots.string(), "s/");
   fs::remove_all(plots);
@@ -223,8 +230,8 @@ TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
   for (std::size_t i = 0; i < 3; ++i) {
     results[i].point = &pts[i];
     results[i].runsDone = results[i].runsTotal = 4;
-    results[i].claims["plate_friction"] = {"agrees", "", {true, 10, 1}, ""};
-    if (i != 1) results[i].claims["dx_sign"] = {"agrees", "", {true, 5, 1}, ""};
+    results[i].claims["plate_friction"] = pointClaimOf("agrees", "", {true, 10, 1});
+    if (i != 1) results[i].claims["dx_sign"] = pointClaimOf("agrees", "", {true, 5, 1});
   }
   results[2].claims["dx_sign"].verdict = "disagrees";
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_partial_" + std::to_string(getpid()));
@@ -280,8 +287,8 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
     PointResult r;
     r.point = &p;
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = {verdict, "", {true, stat, 1}, "Δ over the range = " + std::to_string(stat) +
-                                                                   " ± 1.0 (SE), mean <q>_t = 40.0 %"};
+    r.claims["plate_friction"] = pointClaimOf(verdict, "", {true, stat, 1}, "Δ over the range = " + std::to_string(stat) +
+                                                                   " ± 1.0 (SE), mean <q>_t = 40.0 %");
     return r;
   };
   const std::vector<PointResult> results = {result(all[0], "disagrees", -30), result(all[1], "agrees", -2),
@@ -290,14 +297,12 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sensitivity_confirm_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(plan, results, "study", "records", plots.string(), "p/");
   fs::remove_all(plots);
-  // The rule judges Δ against 20 % of the mean <q>_t (40 here): the tables give Δ as a share of it.
-  EXPECT_NE(report.find("| a = x | plate_friction | -2 ± 1 (-5 % of 40) | agrees | -25 ± 1 (-62 % of 40) | disagrees | **no** |"),
-            std::string::npos) << report;
-  EXPECT_NE(report.find("| the baseline (paper_common) | plate_friction | -30 ± 1 (-75 % of 40) | disagrees | -31 ± 1 "
-                        "(-78 % of 40) | disagrees | yes |"),
-            std::string::npos) << report;
-  EXPECT_NE(report.find("| (baseline) | paper_common | -30 ± 1 | – | -75 % of 40 | **disagrees** |"), std::string::npos)
+  // The confirmations sit beside the study's verdicts; the claim's table gives the statistic and its SE.
+  EXPECT_NE(report.find("| a = x | plate_friction | -2 ± 1 | agrees | -25 ± 1 | disagrees | **no** |"), std::string::npos)
       << report;
+  EXPECT_NE(report.find("| the baseline (paper_common) | plate_friction | -30 ± 1 | disagrees | -31 ± 1 | disagrees | yes |"),
+            std::string::npos) << report;
+  EXPECT_NE(report.find("| (baseline) | paper_common | -30 | 1 | n/a | – | **disagrees** |"), std::string::npos) << report;
   // The tables of the claims hold the grid's points only.
   EXPECT_EQ(report.find("| (baseline) | paper_common | -31"), std::string::npos) << report;
   // "Where each claim holds" gives the production setting's verdicts, and an agreement they overturn makes no
@@ -430,16 +435,24 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   ASSERT_FALSE(claimRows(first).empty()) << first;
   EXPECT_EQ(claimRows(second), claimRows(first));
   EXPECT_NE(second.find("2 of them read from their records"), std::string::npos) << second;
-  // A record of another statistic (the tables' choice for a claim changed since) keeps only its verdict.
+  // A record keeps quantities, not verdicts: the rule of scenes/claims.yaml judges them again when the report
+  // is written, and a record made under another rule says so.
   {
-    std::string text = readAll(records / "gap=7.2_mm.json");
-    const std::size_t at = text.find("\"statistic_of\": \"");
-    ASSERT_NE(at, std::string::npos) << text;
-    text.insert(at + 17, "another ");
-    std::ofstream(records / "gap=7.2_mm.json") << text;
+    nlohmann::json rec = nlohmann::json::parse(readAll(records / "gap=7.2_mm.json"));
+    ASSERT_TRUE(rec["claims"]["plate_friction"]["quantities"].contains("plate_friction_change")) << rec.dump(2);
+    rec["claims"]["plate_friction"]["quantities"]["plate_friction_change"] =
+        {{"value", 40.0}, {"se", 0.5}, {"n", 4}, {"dof", 2}, {"unit", "percentage points"}};
+    rec["claims"]["plate_friction"]["rule"] = "an older rule";
+    rec["claims"]["plate_friction"]["verdict"] = "agrees";
+    std::ofstream(records / "gap=7.2_mm.json") << rec.dump(2);
     ASSERT_EQ(sawtooth(common(d, "elsewhere") + " --report-only", d / "other.txt"), 0) << readAll(d / "other.txt");
     const std::string report = readAll(d / "SENSITIVITY.md");
-    EXPECT_NE(report.find("| gap | 7.2 mm | – | – | – | **"), std::string::npos) << report;
+    EXPECT_NE(report.find("| gap | 7.2 mm | 40 | 0.5 | "), std::string::npos) << report;
+    EXPECT_NE(report.find("| **disagrees** | the record's rule: agrees |"), std::string::npos) << report;
+    EXPECT_NE(report.find("judged by the rule \"an older rule\""), std::string::npos) << report;
+    EXPECT_TRUE(fs::exists(d / "SENSITIVITY.json"));
+    const nlohmann::json twin = nlohmann::json::parse(readAll(d / "SENSITIVITY.json"));
+    EXPECT_EQ(twin["claims"][0]["id"], "plate_friction");
   }
   // A study whose runs were finished before records existed records them before it runs anything.
   fs::remove(records / "baseline.json");
@@ -481,13 +494,16 @@ TEST(SensitivityStudy, APointWhoseVerdictChangedIsConfirmedAtTheConfirmSetting) 
   // ... until a point's record says its verdict differs from the baseline's (the records decide in a study
   // folder without the runs): that point (its Fig. 7 runs) and the baseline run again at the confirm setting.
   const fs::path rec = d / "sensitivity/points/gap=7.2_mm.json";
-  std::string text = readAll(rec);
-  const std::size_t at = text.find("\"verdict\": \"");
-  ASSERT_NE(at, std::string::npos) << text;
-  const std::string was = text.substr(at + 12, text.find('"', at + 12) - (at + 12));
-  const std::string flipped = was == "agrees" ? "disagrees" : "agrees";
-  text.replace(at + 12, was.size(), flipped);
-  std::ofstream(rec) << text;
+  const nlohmann::json base = nlohmann::json::parse(readAll(d / "sensitivity/points/baseline.json"));
+  const std::string atBase = base["claims"]["plate_friction"]["verdict"];
+  ASSERT_TRUE(atBase == "agrees" || atBase == "disagrees" || atBase == "inconclusive") << atBase;
+  // A change of 40 ± 0.5 points lies outside ±5 points; none at all inside.
+  const std::string flipped = atBase == "disagrees" ? "agrees" : "disagrees";
+  nlohmann::json point = nlohmann::json::parse(readAll(rec));
+  point["claims"]["plate_friction"]["quantities"]["plate_friction_change"] =
+      {{"value", flipped == "agrees" ? 0.0 : 40.0}, {"se", flipped == "agrees" ? 0.0 : 0.5}, {"n", 4}, {"dof", 2},
+       {"unit", "percentage points"}};
+  std::ofstream(rec) << point.dump(2);
   ASSERT_EQ(sawtooth(common(d, "elsewhere"), d / "second.txt"), 0) << readAll(d / "second.txt");
   const std::string log = readAll(d / "second.txt");
   EXPECT_NE(log.find("to confirm at the confirm setting: confirm/baseline, confirm/gap=7.2_mm"), std::string::npos) << log;
