@@ -571,6 +571,7 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
     int done = 0, total = 0;
     for (const std::string& f : claim.figures)
       for (const std::string& stem : figureScenes(f)) done += doneByStem[stem].first, total += doneByStem[stem].second;
+    if (total == 0) continue;  // the point does not run this claim's figures (a crossed point)
     if (done < total) {
       r.claims[id] = pointClaimOf("missing", std::to_string(done) + " of " + std::to_string(total) + " runs");
       continue;
