@@ -367,7 +367,16 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
 
 // A claim that compares two points of the study (scenes: ["sensitivity: a=x", "sensitivity: a=y"]): the
 // difference of <q>_t under horizontal shaking (Fig. 4's runs) between them, judged by the claim's rule.
-void writeBetweenPoints(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+struct BetweenPoints {
+  const PaperClaim* claim = nullptr;
+  const PointResult* from = nullptr;
+  const PointResult* to = nullptr;
+  stats::Quantity qFrom, qTo;  // <q>_t (horizontal) at each; not measured where a point lacks it
+  ClaimJudgement judgement;
+};
+
+std::vector<BetweenPoints> betweenPoints(const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  std::vector<BetweenPoints> out;
   for (const PaperClaim& claim : plan.claimsFile.claims) {
     std::vector<const PointResult*> at;
     for (const std::string& scene : claim.scenes) {
@@ -377,25 +386,27 @@ void writeBetweenPoints(std::ostringstream& o, const SensitivityPlan& plan, cons
         if (r.point->folder == folder && !r.point->confirm) at.push_back(&r);
     }
     if (at.size() != 2 || claim.quantities.size() != 1) continue;
-    const auto horizontal = [](const PointResult* r) -> const stats::Quantity* {
+    const auto horizontal = [](const PointResult* r) {
       const auto it = r->claims.find("horizontal_above_vertical");
-      return it == r->claims.end() ? nullptr : quantityNamed(it->second.quantities, "q_horizontal");
+      const stats::Quantity* q = it == r->claims.end() ? nullptr : quantityNamed(it->second.quantities, "q_horizontal");
+      return q ? *q : stats::Quantity{};
     };
-    const stats::Quantity* a = horizontal(at[0]);
-    const stats::Quantity* b = horizontal(at[1]);
-    ClaimJudgement j;
-    if (a && b) j = judgeClaim(claim, {{claim.quantities[0], stats::difference(*b, *a)}});
+    BetweenPoints b{&claim, at[0], at[1], horizontal(at[0]), horizontal(at[1]), {}};
+    b.judgement = judgeClaim(claim, {{claim.quantities[0], stats::difference(b.qTo, b.qFrom)}});
+    out.push_back(b);
+  }
+  return out;
+}
+
+void writeBetweenPoints(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results) {
+  for (const BetweenPoints& b : betweenPoints(plan, results)) {
+    const PaperClaim& claim = *b.claim;
+    const ClaimJudgement& j = b.judgement;
     o << "## Claim " << claim.id << " (between two points)\n\n\"" << claim.quote << "\" (§" << claim.section
       << ")\n\nRule: " << ruleText(claim) << ". " << claim.rule.reason << ". The statistic: " << claim.statistic
-      << ".\n\n";
-    if (!a || !b) {
-      o << "**not_measured**: the points " << at[0]->point->folder << " and " << at[1]->point->folder
-        << " have no <q>_t of horizontal shaking yet.\n\n";
-      continue;
-    }
-    o << "<q>_t (horizontal) at " << pointName(*at[0]->point) << ": " << formatValueSe(*a, fixedDigits(1)) << " %; at "
-      << pointName(*at[1]->point) << ": " << formatValueSe(*b, fixedDigits(1)) << " %; " << claim.quantities[0] << " = "
-      << formatValueSe(j.statistic, fixedDigits(1)) << " " << claim.rule.unit << ", "
+      << ".\n\n<q>_t (horizontal) at " << pointName(*b.from->point) << ": " << formatValueSe(b.qFrom, fixedDigits(1))
+      << " %; at " << pointName(*b.to->point) << ": " << formatValueSe(b.qTo, fixedDigits(1)) << " %; "
+      << claim.quantities[0] << " = " << formatValueSe(j.statistic, fixedDigits(1)) << " " << claim.rule.unit << ", "
       << formatNumber(100 * j.interval.level, fixedDigits(0)) << " % interval "
       << formatInterval(j.interval, fixedDigits(1)) << ": **" << nameOf(j.verdict) << "**.\n\n";
   }
@@ -660,6 +671,13 @@ nlohmann::ordered_json sensitivityJson(const SensitivityPlan& plan, const std::v
                       {"points", jsonTable(table)}});
   }
   j["claims"] = claims;
+  nlohmann::ordered_json between = nlohmann::ordered_json::array();
+  for (const BetweenPoints& b : betweenPoints(plan, results))
+    between.push_back({{"id", b.claim->id}, {"rule", ruleText(*b.claim)}, {"from", b.from->point->folder},
+                       {"to", b.to->point->folder}, {"q_from", jsonQuantity(b.qFrom)}, {"q_to", jsonQuantity(b.qTo)},
+                       {"statistic", jsonQuantity(b.judgement.statistic)}, {"interval", jsonInterval(b.judgement.interval)},
+                       {"verdict", nameOf(b.judgement.verdict)}});
+  j["between_points"] = between;
   nlohmann::ordered_json confirms = nlohmann::ordered_json::array();
   for (const PointResult& r : results) {
     if (!r.point->confirm) continue;

@@ -115,6 +115,30 @@ TEST(SensitivityReport, PointClaimsAreJudgedOnTheirQuantities) {
   EXPECT_NEAR(g.stat.value, std::log(73.0 / 22.0), 1e-12);
 }
 
+// wall_friction compares two points of the study: <q>_t of horizontal shaking at wall friction 0.6 minus at
+// 0.1, within ±5 points. Equal values agree; 20 points apart disagree.
+TEST(SensitivityReport, WallFrictionIsJudgedBetweenTheTwoWallFrictionPoints) {
+  const SensitivityPlan plan = readSensitivityPlanFromString(kMinimalPlan, "plan.yaml", false);
+  std::vector<SensitivityPoint> points(2);
+  points[0].folder = "wall_friction=0.1";
+  points[1].folder = "wall_friction=0.6";
+  const auto verdictFor = [&](double q06) {
+    std::vector<PointResult> results(2);
+    for (int i = 0; i < 2; ++i) {
+      results[i].point = &points[i];
+      PointClaim c = pointClaimOf("agrees", "");
+      c.quantities = {{"q_horizontal", stats::meanOf({i ? q06 - 1 : 76.0, i ? q06 : 77.0, i ? q06 + 1 : 78.0}, "%")}};
+      results[i].claims["horizontal_above_vertical"] = c;
+    }
+    const nlohmann::ordered_json j = sensitivityJson(plan, results);
+    EXPECT_EQ(j["between_points"].size(), 1u);
+    return j["between_points"][0]["verdict"].get<std::string>();
+  };
+  EXPECT_EQ(verdictFor(77), "agrees");
+  EXPECT_EQ(verdictFor(97), "disagrees");
+  EXPECT_EQ(verdictFor(81), "inconclusive");  // 4 ± 1.15 points: the 90 % interval reaches past 5
+}
+
 // Two claims of two figures and two parameters a, b of one value each besides the baseline.
 const char* kTwoClaimsTwoParameters =
     "setting: {set: [\"solver.dt=1e-5 s\"]}\n"
