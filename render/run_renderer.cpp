@@ -16,6 +16,7 @@
 #include "render/plots.h"
 #include "render/png_io.h"
 #include "render/text_overlay.h"
+#include "sim/state_archive.h"
 
 namespace saw {
 
@@ -24,9 +25,6 @@ namespace {
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-
-constexpr const char* kProgressTag = "movie-progress";
-constexpr int kProgressVersion = 1;
 
 // The index NNNN of a finished segment file name "movie.part-NNNN.mp4", or -1.
 int segmentIndex(const std::string& name) {
@@ -232,8 +230,7 @@ void RunRenderer::checkpoint() {
 }
 
 std::string RunRenderer::progress() const {
-  return std::string(kProgressTag) + " " + std::to_string(kProgressVersion) + " " + std::to_string(fileSlot_) +
-         " " + std::to_string(segments_) + " " + std::to_string(fileFrames_) + " " + std::to_string(movieEnd_);
+  return toArchiveBytes(MovieProgress{fileSlot_, segments_, fileFrames_, movieEnd_});
 }
 
 // Delete segment files with index >= keep and the temporary files of unfinished movies or segments.
@@ -279,25 +276,18 @@ void RunRenderer::adoptFinishedMovie(const std::string& why) {
 }
 
 void RunRenderer::restore(std::string_view blob) {
-  // Parse "movie-progress <version> <nextSlot> <segments> <frames> <movieEnd>".
-  const std::string text(blob);
-  const std::string expected = std::string("'") + kProgressTag + " " + std::to_string(kProgressVersion) +
-                               " <nextSlot> <segments> <frames> <movieEnd>'";
-  std::istringstream in(text);
-  std::string tag, rest;
-  int version = 0;
-  long long slot = -1, segments = -1, frames = -1, movieEnd = -1;
-  if (!(in >> tag >> version) || tag != kProgressTag)
-    throw std::runtime_error("movie progress: expected " + expected + ", found '" + text + "'");
-  if (version != kProgressVersion)
-    throw std::runtime_error("movie progress: version " + std::to_string(version) + " is not supported (expected " +
-                             std::to_string(kProgressVersion) + "), found '" + text + "'");
-  const bool parsed = static_cast<bool>(in >> slot >> segments >> frames >> movieEnd) && !(in >> rest);
-  if (!parsed || slot < 0 || segments < 0 || segments > 999999999 || frames < 0 || movieEnd < 0 ||
-      movieEnd > slot || (movieEnd > 0 && segments < 1))
-    throw std::runtime_error("movie progress: expected " + expected +
-                             " with counts >= 0, movieEnd <= nextSlot and a segment when movieEnd > 0, found '" +
-                             text + "'");
+  MovieProgress m;
+  try {
+    m = fromArchiveBytes<MovieProgress>(blob);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("movie progress: not a record of four counts (") + e.what() + ")");
+  }
+  if (m.nextSlot < 0 || m.segments < 0 || m.segments > 999999999 || m.frames < 0 || m.movieEnd < 0 ||
+      m.movieEnd > m.nextSlot || (m.movieEnd > 0 && m.segments < 1))
+    throw std::runtime_error("movie progress: expected counts >= 0, movieEnd <= nextSlot and a segment when movieEnd > 0, "
+                             "found nextSlot " + std::to_string(m.nextSlot) + ", segments " + std::to_string(m.segments) +
+                             ", frames " + std::to_string(m.frames) + ", movieEnd " + std::to_string(m.movieEnd));
+  const std::int64_t slot = m.nextSlot, segments = m.segments, frames = m.frames, movieEnd = m.movieEnd;
   if (movie_ || timing_.frames > 0)
     throw std::runtime_error("movie progress: restore() after frames were rendered");
   nextSlot_ = fileSlot_ = slot;

@@ -48,6 +48,18 @@ struct MovieExtent;
 class TextOverlay;
 struct IoError;
 
+// What a checkpoint records of the movie: the slot after the last frame in a finished file, the finished
+// segments, the frames in them, and movieEnd > 0 when segment 0 is movie.mp4 holding the slots < movieEnd
+// (a finished or extended run), else 0.
+struct MovieProgress {
+  std::int64_t nextSlot = 0, segments = 0, frames = 0, movieEnd = 0;
+  template <class A>
+  void visit(A& a) {
+    a.value(nextSlot); a.value(segments); a.value(frames); a.value(movieEnd);
+  }
+  bool operator==(const MovieProgress&) const = default;
+};
+
 class RunRenderer {
  public:
   // sceneHash goes into every PNG's sawtooth:scene-hash chunk (e.g. fnv1a64Hex of the resolved scene).
@@ -71,13 +83,11 @@ class RunRenderer {
   // Close the current movie segment (if it has frames) as movie.part-NNNN.mp4; call it before
   // progress() when a checkpoint is written.
   void checkpoint();
-  // "movie-progress 1 <nextSlot> <segments> <frames> <movieEnd>": the slot after the last frame in a
-  // finished file, the finished segments, the frames in them, and movieEnd > 0 when segment 0 is
-  // movie.mp4 holding the slots < movieEnd (a finished or extended run), else 0.
+  // A MovieProgress record (below) as archive bytes (sim/state_archive.h).
   std::string progress() const;
   // Continue from progress(): call it before the first frame. Deletes segment files with index >=
   // the saved count and unfinished movie.mp4.tmp / movie.part-*.tmp. Throws std::runtime_error on a
-  // malformed blob or when frames were already rendered; missing segment files are reported through
+  // malformed record or when frames were already rendered; missing segment files are reported through
   // the log (their frames are missing from the movie).
   void restore(std::string_view progress);
 

@@ -33,15 +33,15 @@ Crossing Boundaries::crossing(const ContainerGeometry& g, Real x, Real y) const 
   return open && y > lower && y < upper ? Crossing::Exit : Crossing::ClosedWall;
 }
 
-void Boundaries::recordExit(int side, int sp, int heavy, int light, Real time) {
+void Boundaries::recordExit(ExitRecord& r, int side, int sp, int heavy, int light, Real time) {
   if (sp == heavy || sp == light) {
     const int kind = sp == heavy ? 0 : 1;
-    ++counts.exited[side][kind];
-    exitTimes[side][kind].push_back(time);
+    ++r.counts.exited[side][kind];
+    r.times[side][kind].push_back(time);
   } else {
-    ++counts.exitedOther;
+    ++r.counts.exitedOther;
   }
-  ++counts.pending;
+  ++r.counts.pending;
 }
 
 Boundaries::Insertion Boundaries::nextInsertion(const Scene& scene, const ContainerOutline& outline,
@@ -70,10 +70,10 @@ bool Boundaries::roomFor(const Particles& p, const Vec3& pos, Real r) {
   return true;
 }
 
-void Boundaries::exitsSince(Real since, int out[2][2]) const {
+void Boundaries::exitsSince(const ExitRecord& r, Real since, int out[2][2]) {
   for (int side = 0; side < 2; ++side)
     for (int kind = 0; kind < 2; ++kind) {
-      const auto& v = exitTimes[side][kind];
+      const auto& v = r.times[side][kind];
       out[side][kind] = static_cast<int>(v.end() - std::lower_bound(v.begin(), v.end(), since));
     }
 }

@@ -1,6 +1,7 @@
 // The cell's open boundaries (paper Sec. 2): the gates open at their times, a bead leaves through an open
 // gate and is counted with its exit time, and the inlet re-inserts one bead per bead that left. World
-// removes and adds the beads; this unit decides where and records what happened.
+// removes and adds the beads; this unit decides where and records what happened, in the state's
+// ExitRecord (sim/sim_state.h).
 #pragma once
 
 #include <random>
@@ -40,7 +41,7 @@ class Boundaries {
   // For a centre outside the cell: which way it went.
   Crossing crossing(const ContainerGeometry& g, Real x, Real y) const;
   // A bead of species sp left through side 0 (left) or 1 (right) at `time`; it waits for re-insertion.
-  void recordExit(int side, int sp, int heavy, int light, Real time);
+  static void recordExit(ExitRecord& r, int side, int sp, int heavy, int light, Real time);
 
   // The next inlet bead: its species and position, drawn from rng (species first, then the jitter).
   struct Insertion {
@@ -50,15 +51,12 @@ class Boundaries {
   Insertion nextInsertion(const Scene& scene, const ContainerOutline& outline, std::mt19937_64& rng) const;
   // No bead within 2 % of contact of a new bead of radius r at pos.
   static bool roomFor(const Particles& p, const Vec3& pos, Real r);
-  void recordInsertion() {
-    ++counts.inserted;
-    --counts.pending;
+  static void recordInsertion(ExitRecord& r) {
+    ++r.counts.inserted;
+    --r.counts.pending;
   }
   // Exits per [side][heavy/light] at times >= since (exit times are sorted).
-  void exitsSince(Real since, int out[2][2]) const;
-
-  BeadCounts counts;
-  std::vector<Real> exitTimes[2][2];  // [side][heavy/light], for the sliding-window q_exit
+  static void exitsSince(const ExitRecord& r, Real since, int out[2][2]);
 
  private:
   bool leftOpen_ = false, rightOpen_ = false;

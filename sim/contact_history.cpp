@@ -81,43 +81,6 @@ void ContactHistory::commit() {
   }
 }
 
-void ContactHistory::onAdd() {
-  if (!walls_) return;
-  for (auto* k : {&wallKey, &wallNextKey}) k->insert(k->end(), kWallSprings, kNoWall);
-  for (auto* s : {&wallSpring, &wallNext}) s->insert(s->end(), 3 * kWallSprings, 0);
-}
-
-void ContactHistory::onRemove(std::size_t i, std::size_t last) {
-  if (!walls_) return;
-  // The last bead's entries move into i's place, as Particles::removeSwap moves the bead.
-  for (auto* k : {&wallKey, &wallNextKey}) {
-    std::copy_n(k->begin() + static_cast<long>(last * kWallSprings), kWallSprings,
-                k->begin() + static_cast<long>(i * kWallSprings));
-    k->resize(last * kWallSprings);
-  }
-  for (auto* s : {&wallSpring, &wallNext}) {
-    std::copy_n(s->begin() + static_cast<long>(3 * last * kWallSprings), 3 * kWallSprings,
-                s->begin() + static_cast<long>(3 * i * kWallSprings));
-    s->resize(3 * last * kWallSprings);
-  }
-}
-
-void ContactHistory::permute(const std::vector<int>& order) {
-  if (!walls_) return;
-  // Only the committed entries matter: the next ones are rewritten by the following force pass.
-  scratchKey_.resize(wallKey.size());
-  scratchSpring_.resize(wallSpring.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::size_t from = static_cast<std::size_t>(order[k]);
-    std::copy_n(wallKey.begin() + static_cast<long>(from * kWallSprings), kWallSprings,
-                scratchKey_.begin() + static_cast<long>(k * kWallSprings));
-    std::copy_n(wallSpring.begin() + static_cast<long>(3 * from * kWallSprings), 3 * kWallSprings,
-                scratchSpring_.begin() + static_cast<long>(3 * k * kWallSprings));
-  }
-  std::copy(scratchKey_.begin(), scratchKey_.end(), wallKey.begin());
-  std::copy(scratchSpring_.begin(), scratchSpring_.end(), wallSpring.begin());
-}
-
 void ContactHistory::clearWallSprings() {
   std::fill(wallKey.begin(), wallKey.end(), kNoWall);
   std::fill(wallSpring.begin(), wallSpring.end(), 0);

@@ -46,10 +46,16 @@ class ContactHistory {
   // Swap the next springs in: once per step, after the last force evaluation.
   void commit();
 
-  // Wall springs follow the beads (the same moves as Particles).
-  void onAdd();
-  void onRemove(std::size_t i, std::size_t last);
-  void permute(const std::vector<int>& order);
+  // Wall springs follow the beads: their per-bead arrays (sim/bead_arrays.h), none when walls keep no
+  // spring. The next springs move too: the force pass rewrites every bead's entries before they are read.
+  template <class Fn>
+  void forEachBeadArray(Fn&& fn) {
+    if (!walls_) return;
+    fn(wallKey, kWallSprings, kNoWall);
+    fn(wallNextKey, kWallSprings, kNoWall);
+    fn(wallSpring, 3 * kWallSprings, Real(0));
+    fn(wallNext, 3 * kWallSprings, Real(0));
+  }
   void clearWallSprings();  // the wall's features changed (a gate opened): no spring refers to them
 
   // The canonical form for SimState (pairs sorted by id pair, walls by bead index and entry), and back.
@@ -69,8 +75,6 @@ class ContactHistory {
   bool attached_ = false;               // pairSpring matches the neighbour list's slots
   std::vector<PairSpring> keyed_;       // detached springs, one per id pair (in no particular order)
   std::vector<int> beadOfId_;           // attach's index of each bead id, -1 for ids not in the cell
-  std::vector<int> scratchKey_;
-  std::vector<Real> scratchSpring_;
 };
 
 }  // namespace saw

@@ -21,6 +21,11 @@ struct EnergyLedger {
   }
   // The relative residual at container-frame energy `energy`; the first call starts the ledger there.
   Real residual(Real energy);
+  template <class A>
+  void visit(A& a) {
+    a.flag(started);
+    a.value(energy0); a.value(work); a.value(dissipated); a.value(injected);
+  }
 };
 
 // One bead's kinetic + rotational + gravitational energy in the container frame [J].

@@ -46,33 +46,33 @@ void verletStage(Particles& p, const IntegratorConfig& cfg, BeadRange r) {
 
 }  // namespace
 
-void VelocityVerlet::predict(Particles& p, BeadRange r) { verletStage<true>(p, cfg_, r); }
+void VelocityVerlet::predict(Particles& p, IntegratorHistory&, BeadRange r) { verletStage<true>(p, cfg_, r); }
 
-void VelocityVerlet::correct(Particles& p, BeadRange r) { verletStage<false>(p, cfg_, r); }
+void VelocityVerlet::correct(Particles& p, IntegratorHistory&, BeadRange r) { verletStage<false>(p, cfg_, r); }
 
-void Gear5::start(Particles& p) {
+void Gear5::start(Particles& p, IntegratorHistory& h) {
   const std::size_t n = p.size();
   const Real dt = cfg_.dt;
-  for (auto& k : pos_)
+  for (auto& k : h.pos)
     for (auto& c : k) c.assign(n, 0);
-  for (auto& k : rot_)
+  for (auto& k : h.rot)
     for (auto& c : k) c.assign(n, 0);
   for (int c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < n; ++i) {
-      pos_[0][c][i] = 0.5 * dt * dt * p.force[c][i] * p.invMass[i];
-      rot_[0][c][i] = dt * p.torque[c][i] * p.invInertia[i];
+      h.pos[0][c][i] = 0.5 * dt * dt * p.force[c][i] * p.invMass[i];
+      h.rot[0][c][i] = dt * p.torque[c][i] * p.invInertia[i];
     }
 }
 
-void Gear5::predict(Particles& p, BeadRange range) {
+void Gear5::predict(Particles& p, IntegratorHistory& h, BeadRange range) {
   const Real dt = cfg_.dt;
   for (int c = 0; c < components(cfg_.slab); ++c) {
     Real* r0 = p.pos[c].data();
     Real* v = p.vel[c].data();
-    Real* r2 = pos_[0][c].data();
-    Real* r3 = pos_[1][c].data();
-    Real* r4 = pos_[2][c].data();
-    Real* r5 = pos_[3][c].data();
+    Real* r2 = h.pos[0][c].data();
+    Real* r3 = h.pos[1][c].data();
+    Real* r4 = h.pos[2][c].data();
+    Real* r5 = h.pos[3][c].data();
     for (long i = range.begin; i < range.end; ++i) {
       // Pascal-triangle predictor (Taylor series of the scaled derivatives).
       const Real r1 = dt * v[i];
@@ -86,11 +86,11 @@ void Gear5::predict(Particles& p, BeadRange range) {
   if (!cfg_.rotation) return;
   for (int c = cfg_.slab ? 0 : 2; c < 3; ++c) {
     Real* w0 = p.omega[c].data();
-    Real* w1 = rot_[0][c].data();
-    Real* w2 = rot_[1][c].data();
-    Real* w3 = rot_[2][c].data();
-    Real* w4 = rot_[3][c].data();
-    Real* w5 = rot_[4][c].data();
+    Real* w1 = h.rot[0][c].data();
+    Real* w2 = h.rot[1][c].data();
+    Real* w3 = h.rot[2][c].data();
+    Real* w4 = h.rot[3][c].data();
+    Real* w5 = h.rot[4][c].data();
     for (long i = range.begin; i < range.end; ++i) {
       w0[i] += w1[i] + w2[i] + w3[i] + w4[i] + w5[i];
       w1[i] += 2 * w2[i] + 3 * w3[i] + 4 * w4[i] + 5 * w5[i];
@@ -101,15 +101,15 @@ void Gear5::predict(Particles& p, BeadRange range) {
   }
 }
 
-void Gear5::correct(Particles& p, BeadRange range) {
+void Gear5::correct(Particles& p, IntegratorHistory& h, BeadRange range) {
   const Real dt = cfg_.dt, half = 0.5 * dt * dt;
   for (int c = 0; c < components(cfg_.slab); ++c) {
     Real* r0 = p.pos[c].data();
     Real* v = p.vel[c].data();
-    Real* r2 = pos_[0][c].data();
-    Real* r3 = pos_[1][c].data();
-    Real* r4 = pos_[2][c].data();
-    Real* r5 = pos_[3][c].data();
+    Real* r2 = h.pos[0][c].data();
+    Real* r3 = h.pos[1][c].data();
+    Real* r4 = h.pos[2][c].data();
+    Real* r5 = h.pos[3][c].data();
     const Real* f = p.force[c].data();
     const Real* im = p.invMass.data();
     for (long i = range.begin; i < range.end; ++i) {
@@ -125,11 +125,11 @@ void Gear5::correct(Particles& p, BeadRange range) {
   if (!cfg_.rotation) return;
   for (int c = cfg_.slab ? 0 : 2; c < 3; ++c) {
     Real* w0 = p.omega[c].data();
-    Real* w1 = rot_[0][c].data();
-    Real* w2 = rot_[1][c].data();
-    Real* w3 = rot_[2][c].data();
-    Real* w4 = rot_[3][c].data();
-    Real* w5 = rot_[4][c].data();
+    Real* w1 = h.rot[0][c].data();
+    Real* w2 = h.rot[1][c].data();
+    Real* w3 = h.rot[2][c].data();
+    Real* w4 = h.rot[3][c].data();
+    Real* w5 = h.rot[4][c].data();
     const Real* t = p.torque[c].data();
     const Real* ii = p.invInertia.data();
     for (long i = range.begin; i < range.end; ++i) {
@@ -142,33 +142,6 @@ void Gear5::correct(Particles& p, BeadRange range) {
       w5[i] += kC1[5] * delta;
     }
   }
-}
-
-void Gear5::onAdd(std::size_t) {
-  for (auto& k : pos_)
-    for (auto& c : k) c.push_back(0);
-  for (auto& k : rot_)
-    for (auto& c : k) c.push_back(0);
-}
-
-void Gear5::onRemove(std::size_t i, std::size_t last) {
-  for (auto& k : pos_)
-    for (auto& c : k) {
-      c[i] = c[last];
-      c.pop_back();
-    }
-  for (auto& k : rot_)
-    for (auto& c : k) {
-      c[i] = c[last];
-      c.pop_back();
-    }
-}
-
-void Gear5::permute(const std::vector<int>& order) {
-  for (auto& k : pos_)
-    for (auto& c : k) permuteArray(c, order, scratch_);
-  for (auto& k : rot_)
-    for (auto& c : k) permuteArray(c, order, scratch_);
 }
 
 }  // namespace saw

@@ -1,11 +1,10 @@
 // Time integrators on the structure-of-arrays state. Each has two stages around the force stage:
 // predict (Gear: Taylor predictor; Verlet: half kick + drift) and correct (Gear: corrector; Verlet:
 // second half kick). Both are exact for free flight under constant acceleration (test T6).
-// Both stages are per bead, over one thread's block of beads (sim/threading.h).
+// Both stages are per bead, over one thread's block of beads (sim/threading.h). The integrators keep no
+// per-bead data of their own: Gear's higher derivatives are the state's (SimState::integrator), which
+// World moves with the beads.
 #pragma once
-
-#include <array>
-#include <vector>
 
 #include "sim/particles.h"
 #include "sim/sim_state.h"
@@ -23,13 +22,11 @@ struct IntegratorConfig {
 
 class VelocityVerlet {
  public:
+  static constexpr bool kHistory = false;  // SimState::integrator stays empty
   explicit VelocityVerlet(const IntegratorConfig& c) : cfg_(c) {}
-  void start(Particles&) {}
-  void predict(Particles& p, BeadRange r);
-  void correct(Particles& p, BeadRange r);
-  void onAdd(std::size_t) {}
-  void onRemove(std::size_t, std::size_t) {}
-  void permute(const std::vector<int>&) {}
+  void start(Particles&, IntegratorHistory&) {}
+  void predict(Particles& p, IntegratorHistory&, BeadRange r);
+  void correct(Particles& p, IntegratorHistory&, BeadRange r);
 
  private:
   IntegratorConfig cfg_;
@@ -40,28 +37,15 @@ class VelocityVerlet {
 // angular velocity as a first-order equation.
 class Gear5 {
  public:
+  static constexpr bool kHistory = true;  // SimState::integrator holds one entry per bead
   explicit Gear5(const IntegratorConfig& c) : cfg_(c) {}
   // Initialise r2 from the current forces (call after a force evaluation), r3..r5 = 0.
-  void start(Particles& p);
-  void predict(Particles& p, BeadRange r);
-  void correct(Particles& p, BeadRange r);
-  void onAdd(std::size_t i);                    // a new bead at rest: zero history
-  void onRemove(std::size_t i, std::size_t last);
-  void permute(const std::vector<int>& order);  // follows Particles::permute
-  // The higher derivatives, for the simulation state (sim/sim_state.h).
-  IntegratorHistory history() const { return {pos_, rot_}; }
-  void setHistory(const IntegratorHistory& h) {
-    pos_ = h.pos;
-    rot_ = h.rot;
-  }
+  void start(Particles& p, IntegratorHistory& h);
+  void predict(Particles& p, IntegratorHistory& h, BeadRange r);
+  void correct(Particles& p, IntegratorHistory& h, BeadRange r);
 
  private:
   IntegratorConfig cfg_;
-  // pos_[k][c]: scaled derivative k = 2..5 of coordinate c (index k-2); vel stays in Particles.
-  std::array<std::array<AlignedVector<Real>, 3>, 4> pos_;
-  // rot_[k][c]: scaled derivative k = 1..5 of omega component c (index k-1).
-  std::array<std::array<AlignedVector<Real>, 3>, 5> rot_;
-  AlignedVector<Real> scratch_;  // permute buffer
 };
 
 }  // namespace saw

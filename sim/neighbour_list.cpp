@@ -115,6 +115,9 @@ NeighbourState NeighbourList::state() const {
 
 void NeighbourList::restore(const Particles& p, const NeighbourState& s) {
   valid_ = false;
+  x0_.assign(p.size(), 0);
+  y0_.assign(p.size(), 0);
+  z0_.assign(p.size(), 0);
   if (s.valid) {
     Particles atBuild = p;
     for (int c = 0; c < 3; ++c)

@@ -28,6 +28,14 @@ class NeighbourList {
   // same bead order gives the same slots as the build they were saved after.
   NeighbourState state() const;
   void restore(const Particles& p, const NeighbourState& s);
+  // The positions at the last build, one per bead (sim/bead_arrays.h). A changed bead set invalidates
+  // the list, so a moved entry is only ever overwritten; keeping them per bead keeps the sizes right.
+  template <class Fn>
+  void forEachBeadArray(Fn&& fn) {
+    fn(x0_, 1, Real(0));
+    fn(y0_, 1, Real(0));
+    fn(z0_, 1, Real(0));
+  }
   // The beads in cell order, columns left to right and each column bottom to top: order[k] is the bead
   // that should sit at index k. Applied before a build (World), beads that touch sit close in memory and
   // each thread's block of beads is a vertical strip of the cell, which it shares with the next thread

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
+#include "sim/bead_arrays.h"
 #include "sim/cache_aligned.h"
 #include "sim/real.h"
 
@@ -26,41 +28,42 @@ struct Particles {
 
   std::size_t size() const { return radius.size(); }
 
+  // Every array, once (sim/bead_arrays.h): fn(array, entries per bead, a new bead's value).
+  template <class Fn>
+  void forEachBeadArray(Fn&& fn) {
+    constexpr Real kNone = std::numeric_limits<Real>::infinity();  // no collision began yet
+    for (int c = 0; c < 3; ++c) {
+      fn(pos[c], 1, Real(0)); fn(vel[c], 1, Real(0)); fn(force[c], 1, Real(0));
+      fn(omega[c], 1, Real(0)); fn(torque[c], 1, Real(0));
+    }
+    fn(radius, 1, Real(0)); fn(mass, 1, Real(0)); fn(invMass, 1, Real(0)); fn(invInertia, 1, Real(0));
+    fn(species, 1, 0); fn(id, 1, 0);
+    fn(dissipation, 1, Real(0)); fn(elasticEnergy, 1, Real(0)); fn(maxOverlap, 1, Real(0));
+    fn(minStepsPerCollision, 1, kNone);
+  }
+  // The state's field list (sim/sim_state.h): the same arrays in the same order.
+  template <class A>
+  void visit(A& a) {
+    forEachBeadArray([&](auto& v, std::size_t, auto) { a.beadArray(v); });
+  }
+
   void reserve(std::size_t n);
-  // Append a bead at rest; returns its index.
+  // Append a bead at rest; returns its index. The other owners of per-bead arrays append theirs (World).
   std::size_t add(int speciesIndex, int beadId, Real r, Real m, const Vec3& p);
+  // Give the bead at index i (already appended) its identity and material, at rest at p.
+  void place(std::size_t i, int speciesIndex, int beadId, Real r, Real m, const Vec3& p);
   // Remove bead i by moving the last bead into its slot (extra arrays are permuted the same way).
   template <class ExtraFn>
-  void removeSwap(std::size_t i, ExtraFn&& extra);
+  void removeSwap(std::size_t i, ExtraFn&& extra) {
+    const std::size_t last = size() - 1;
+    forEachBeadArray(RemoveBeadBySwap{i, last});
+    extra(i, last);
+  }
   // Reorder every array: the bead at index order[k] moves to index k (order is a permutation).
-  void permute(const std::vector<int>& order);
+  void permute(const std::vector<int>& order) { forEachBeadArray(permute_.by(order)); }
 
  private:
-  AlignedVector<Real> scratchReal_;  // permute's buffers: grow once, so a re-sort allocates nothing
-  AlignedVector<int> scratchInt_;
+  PermuteBeads permute_;  // its buffers grow once, so a re-sort allocates nothing
 };
-
-// Applies new[k] = v[order[k]] through a scratch buffer of the same element type.
-template <class Vector>
-void permuteArray(Vector& v, const std::vector<int>& order, Vector& scratch) {
-  scratch.resize(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[static_cast<std::size_t>(order[k])];
-  v.swap(scratch);
-}
-
-template <class ExtraFn>
-void Particles::removeSwap(std::size_t i, ExtraFn&& extra) {
-  const std::size_t last = size() - 1;
-  auto mv = [&](auto& v) {
-    v[i] = v[last];
-    v.pop_back();
-  };
-  for (int c = 0; c < 3; ++c) {
-    mv(pos[c]); mv(vel[c]); mv(force[c]); mv(omega[c]); mv(torque[c]);
-  }
-  mv(radius); mv(mass); mv(invMass); mv(invInertia); mv(species); mv(id);
-  mv(dissipation); mv(elasticEnergy); mv(maxOverlap); mv(minStepsPerCollision);
-  extra(i, last);
-}
 
 }  // namespace saw

@@ -24,22 +24,23 @@ std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double 
 }  // namespace
 
 World::World(const Scene& scene, InitialFill fill, LogSink log)
-    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})), rng_(scene.solver.seed) {
+    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})) {
+  s_.rng.seed(scene.solver.seed);
   setUpModel();
   int total = 0;
   for (const Species& s : scene_.species) total += s.count;
   p_.reserve(static_cast<std::size_t>(total) + 16);
   if (fill == InitialFill::RandomLattice) {
     fillRandomLattice();
-    time_ = startTime_ = -scene_.solver.settleTime;
+    s_.time = s_.startTime = -scene_.solver.settleTime;
   }
-  boundaries_.counts.initial = static_cast<int>(p_.size());
+  s_.exits.counts.initial = static_cast<int>(p_.size());
   // A gate whose time has already come is open from the first force evaluation.
   updateGates();
 }
 
 World::World(const Scene& scene, const SimState& state, LogSink log)
-    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})), rng_(scene.solver.seed) {
+    : scene_(scene), log_(std::move(log)), integrator_(VelocityVerlet(IntegratorConfig{})) {
   setUpModel();
   restore(state);
   updateGates();
@@ -98,7 +99,7 @@ void World::setUpModel() {
   neighbours_.configure(-maxDiameter_, c.length() + maxDiameter_, -maxDiameter_, c.height + maxDiameter_,
                         maxDiameter_, 0.2 * maxDiameter_);
   // Runaway guard: far above any speed the drive or a fall through the cell can produce.
-  speedLimit_ = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
+  s_.speedLimit = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
                                                       std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
 
   boundaries_.configure(scene_);
@@ -106,9 +107,11 @@ void World::setUpModel() {
 
 int World::addBead(int species, const Vec3& position, const Vec3& velocity, const Vec3& omega, int id) {
   const Species& s = scene_.species.at(species);
-  if (id < 0) id = nextId_;
-  nextId_ = std::max(nextId_, id + 1);
-  const std::size_t i = p_.add(species, id, s.diameter / 2, speciesMass(s), position);
+  if (id < 0) id = s_.nextId;
+  s_.nextId = std::max(s_.nextId, id + 1);
+  forEachBeadArray(AppendBead{});
+  const std::size_t i = p_.size() - 1;
+  p_.place(i, species, id, s.diameter / 2, speciesMass(s), position);
   for (int c = 0; c < 3; ++c) {
     p_.vel[c][i] = velocity[c];
     p_.omega[c][i] = omega[c];
@@ -117,44 +120,23 @@ int World::addBead(int species, const Vec3& position, const Vec3& velocity, cons
     p_.pos[2][i] = scene_.container.gap / 2;
     p_.vel[2][i] = p_.omega[0][i] = p_.omega[1][i] = 0;
   }
-  std::visit([&](auto& in) { in.onAdd(i); }, integrator_);
-  history_.onAdd();
   neighbours_.invalidate();
   // The runaway guard must also stay far above the speeds beads are given (tests, inlet).
-  speedLimit_ = std::max(speedLimit_, 10 * velocity.norm() + 1);
+  s_.speedLimit = std::max(s_.speedLimit, 10 * velocity.norm() + 1);
   // Beads added after the start are counted by the inlet (counts().inserted), not as initial ones.
-  if (!primed_) boundaries_.counts.initial = static_cast<int>(p_.size());
+  if (!s_.primed) s_.exits.counts.initial = static_cast<int>(p_.size());
   return static_cast<int>(i);
 }
 
 void World::setStartTime(Real t) {
-  if (primed_) throw SimError("the start time can only be set before the first step");
-  time_ = startTime_ = t;
+  if (s_.primed) throw SimError("the start time can only be set before the first step");
+  s_.time = s_.startTime = t;
   updateGates();
 }
 
 SimState World::state() const {
-  SimState s;
-  s.beads = p_;
-  if (const auto* g = std::get_if<Gear5>(&integrator_)) s.integrator = g->history();
+  SimState s = s_;
   s.neighbours = neighbours_.state();
-  s.time = time_;
-  s.startTime = startTime_;
-  s.steps = steps_;
-  s.primed = primed_;
-  std::ostringstream rng;
-  rng << rng_;
-  s.rng = rng.str();
-  s.nextId = nextId_;
-  s.speedLimit = speedLimit_;
-  s.counts = boundaries_.counts;
-  std::copy(&boundaries_.exitTimes[0][0], &boundaries_.exitTimes[0][0] + 4, &s.exitTimes[0][0]);
-  s.diagnostics = diag_;
-  s.intervalMaxOverlap = intervalMaxOverlap_;
-  s.intervalMinSteps = intervalMinSteps_;
-  s.energyStarted = ledger_.started;
-  std::tie(s.energy0, s.work, s.dissipated, s.injected) =
-      std::tie(ledger_.energy0, ledger_.work, ledger_.dissipated, ledger_.injected);
   s.contacts = history_.state(p_, neighbours_);
   return s;
 }
@@ -163,29 +145,56 @@ void World::restore(const SimState& s) {
   for (const int sp : s.beads.species)
     if (sp < 0 || sp >= static_cast<int>(scene_.species.size()))
       throw SimError("the state holds a bead of species " + std::to_string(sp) + ", which the scene does not have");
-  p_ = s.beads;
-  if (auto* g = std::get_if<Gear5>(&integrator_)) g->setHistory(s.integrator);
+  const Real modelSpeedLimit = s_.speedLimit;  // from this scene (setUpModel)
+  s_ = s;
+  // A run's limit only grows from its scene's, so for the same scene this keeps the state's; a restart
+  // under a stronger drive gets the limit its scene needs.
+  s_.speedLimit = std::max(s.speedLimit, modelSpeedLimit);
+  // The neighbour list and the contact history hold their parts in their working form while running.
+  s_.neighbours = {};
+  s_.contacts = {};
+  if (!std::holds_alternative<Gear5>(integrator_)) {
+    s_.integrator = {};
+  } else if (s_.primed && s_.integrator.pos[0][0].size() != p_.size()) {
+    // A state written under another integrator: Gear starts its history from the saved forces.
+    std::get<Gear5>(integrator_).start(p_, s_.integrator);
+  }
   neighbours_.restore(p_, s.neighbours);
   if (s.neighbours.valid) pairScratch_.fit(neighbours_.slots(), p_.size());
   history_.restore(s.contacts, p_.size());
   if (s.neighbours.valid) history_.attach(p_, neighbours_);
-  time_ = s.time;
-  startTime_ = s.startTime;
-  steps_ = s.steps;
-  primed_ = s.primed;
-  std::istringstream rng(s.rng);
-  rng >> rng_;
-  if (rng.fail()) throw SimError("the state's random-number generator state is damaged");
-  nextId_ = s.nextId;
-  speedLimit_ = s.speedLimit;
-  boundaries_.counts = s.counts;
-  std::copy(&s.exitTimes[0][0], &s.exitTimes[0][0] + 4, &boundaries_.exitTimes[0][0]);
-  diag_ = s.diagnostics;
-  intervalMaxOverlap_ = s.intervalMaxOverlap;
-  intervalMinSteps_ = s.intervalMinSteps;
-  ledger_.started = s.energyStarted;
-  std::tie(ledger_.energy0, ledger_.work, ledger_.dissipated, ledger_.injected) =
-      std::tie(s.energy0, s.work, s.dissipated, s.injected);
+}
+
+void World::adoptChangedSettings(Real stateDt, bool modelChanged) {
+  const Real dt = scene_.solver.dt;
+  if (stateDt > 0 && stateDt != dt) {
+    // t = startTime + steps dt (World::beginStep): the same t under the new dt.
+    s_.startTime = s_.time - static_cast<Real>(s_.steps) * dt;
+    // Gear's r_k = dt^k x^(k) / k!: the same derivatives in the new step's scaling.
+    const Real ratio = dt / stateDt;
+    Real scale = ratio;  // rot[0] is w1 (k = 1), pos[0] is r2 (k = 2)
+    for (auto& k : s_.integrator.rot) {
+      for (auto& c : k)
+        for (Real& v : c) v *= scale;
+      scale *= ratio;
+    }
+    scale = ratio * ratio;
+    for (auto& k : s_.integrator.pos) {
+      for (auto& c : k)
+        for (Real& v : c) v *= scale;
+      scale *= ratio;
+    }
+  }
+  if (modelChanged) s_.ledger = EnergyLedger{};
+}
+
+template <class Fn>
+void World::forEachBeadArray(Fn&& fn) {
+  // Every owner of per-bead data, once: the beads, Gear's history, the wall springs, the build positions.
+  p_.forEachBeadArray(fn);
+  if (std::holds_alternative<Gear5>(integrator_)) s_.integrator.forEachBeadArray(fn);
+  history_.forEachBeadArray(fn);
+  neighbours_.forEachBeadArray(fn);
 }
 
 void World::fillRandomLattice() {
@@ -210,26 +219,26 @@ void World::fillRandomLattice() {
   std::vector<int> labels;
   for (int s = 0; s < static_cast<int>(scene_.species.size()); ++s)
     labels.insert(labels.end(), scene_.species[s].count, s);
-  std::shuffle(labels.begin(), labels.end(), rng_);
+  std::shuffle(labels.begin(), labels.end(), s_.rng);
   std::uniform_real_distribution<Real> jitter(-0.03 * d, 0.03 * d);
   const Real zRoom = 0.3 * std::max(Real(0), c.gap - d) / 2;
   std::uniform_real_distribution<Real> zJitter(-zRoom, zRoom);
   const bool slab = scene_.model.dimension == Dimension::Slab;
   for (int k = 0; k < total; ++k) {
-    Vec3 pos = sites[k] + Vec3(jitter(rng_), jitter(rng_), 0);
-    if (slab) pos.z() += zJitter(rng_);
+    Vec3 pos = sites[k] + Vec3(jitter(s_.rng), jitter(s_.rng), 0);
+    if (slab) pos.z() += zJitter(s_.rng);
     addBead(labels[k], pos);
   }
 }
 
 void World::primeIfNeeded() {
-  if (primed_) return;
-  primed_ = true;
+  if (s_.primed) return;
+  s_.primed = true;
   // Forces at the initial state start both integrators (Gear needs r2 = dt^2 F/2m). A run that starts
   // at t = 0 starts with the drive's A(0+).
   rebuildNeighbours();
-  evaluateForces(time_ == 0);
-  std::visit([&](auto& in) { in.start(p_); }, integrator_);
+  evaluateForces(s_.time == 0);
+  std::visit([&](auto& in) { in.start(p_, s_.integrator); }, integrator_);
 }
 
 void World::rebuildNeighbours() {
@@ -240,9 +249,7 @@ void World::rebuildNeighbours() {
   history_.detach(p_, neighbours_);
   if (static_cast<long>(p_.size()) >= kMinBeadsForSpatialOrder) {
     neighbours_.spatialOrder(p_, order_);
-    p_.permute(order_);
-    std::visit([&](auto& in) { in.permute(order_); }, integrator_);
-    history_.permute(order_);
+    forEachBeadArray(permute_.by(order_));
   }
   neighbours_.build(p_);
   history_.attach(p_, neighbours_);
@@ -250,7 +257,7 @@ void World::rebuildNeighbours() {
 }
 
 void World::setBodyAcceleration(bool driveStart) {
-  const Vec3 A = driveStart ? driveStartAcceleration(scene_.drive) : driveAt(scene_.drive, time_).acceleration;
+  const Vec3 A = driveStart ? driveStartAcceleration(scene_.drive) : driveAt(scene_.drive, s_.time).acceleration;
   forceCtx_.bodyAcceleration = Vec3(0, -scene_.model.gravity, 0) - A;
 }
 
@@ -298,7 +305,7 @@ void World::runSteps(long count, Real until) {
   runTeam(scene_.solver.threads, static_cast<long>(p_.size()), [&](const Team& team) {
     for (;;) {
       if (team.lead()) {
-        more = !failure && done < count && time_ < until - 0.5 * dt && !aborted();
+        more = !failure && done < count && s_.time < until - 0.5 * dt && !aborted();
         if (more) beginStep();
       }
       team.barrier();
@@ -321,14 +328,14 @@ void World::runSteps(long count, Real until) {
 void World::beginStep() {
   // Forces are evaluated at the end of the step (Gear: predicted state; Verlet: new positions).
   // Time from the step count, not by accumulation: t = 0 (drive start) is hit exactly after settling.
-  ++steps_;
-  const Real before = time_;
-  time_ = startTime_ + static_cast<Real>(steps_) * scene_.solver.dt;
+  ++s_.steps;
+  const Real before = s_.time;
+  s_.time = s_.startTime + static_cast<Real>(s_.steps) * scene_.solver.dt;
   // The step that ends at the drive start (t = 0 after settling, up to rounding) ends exactly there.
-  driveStarts_ = before < 0 && time_ > -0.5 * scene_.solver.dt;
-  if (driveStarts_) time_ = 0;
+  driveStarts_ = before < 0 && s_.time > -0.5 * scene_.solver.dt;
+  if (driveStarts_) s_.time = 0;
   setBodyAcceleration(false);
-  stepAcceleration_ = driveAt(scene_.drive, time_).acceleration;  // for the monitors' pseudo-force power
+  stepAcceleration_ = driveAt(scene_.drive, s_.time).acceleration;  // for the monitors' pseudo-force power
   monitors_.resize(static_cast<std::size_t>(chunksOf(static_cast<long>(p_.size()))));
 }
 
@@ -340,7 +347,7 @@ void World::stepOnTeam(const Team& team) {
   BusyClock busy(team.size() > 1);
   {
     StageTimer timer(profile_, Stage::Integration, lead);
-    std::visit([&](auto& in) { in.predict(p_, r); }, integrator_);
+    std::visit([&](auto& in) { in.predict(p_, s_.integrator, r); }, integrator_);
   }
   {
     StageTimer timer(profile_, Stage::Neighbours, lead);
@@ -358,7 +365,7 @@ void World::stepOnTeam(const Team& team) {
   forcesOnBlock(team, r, busy);
   {
     StageTimer timer(profile_, Stage::Integration, lead);
-    std::visit([&](auto& in) { in.correct(p_, r); }, integrator_);
+    std::visit([&](auto& in) { in.correct(p_, s_.integrator, r); }, integrator_);
   }
   {
     StageTimer timer(profile_, Stage::Observers, lead);
@@ -375,7 +382,7 @@ void World::stepOnTeam(const Team& team) {
     forcesOnTeam(team, true);
     team.barrier();
     if (lead) {
-      std::visit([&](auto& in) { in.start(p_); }, integrator_);
+      std::visit([&](auto& in) { in.start(p_, s_.integrator); }, integrator_);
       monitorBlock({0, n}, stepAcceleration_);
     }
   }
@@ -427,14 +434,14 @@ void World::boundaries() {
     if (!Boundaries::outsideCell(scene_.container, geometry_, x, y, p_.radius[k])) continue;
     switch (boundaries_.crossing(geometry_, x, y)) {
       case Crossing::Exit:
-        boundaries_.recordExit(x < 0 ? 0 : 1, p_.species[k], heavy_, light_, time_);
-        ledger_.injected -= beadEnergy(p_, k, scene_.model.gravity);
+        boundaries_.recordExit(s_.exits, x < 0 ? 0 : 1, p_.species[k], heavy_, light_, s_.time);
+        s_.ledger.injected -= beadEnergy(p_, k, scene_.model.gravity);
         removeBead(k);
         continue;
       case Crossing::ClosedWall:
         abort(fmt("bead %.0f left the cell through a closed wall at x = %.4g m, y = %.4g m (t = %.6g s): the "
                   "time step or stiffness let it tunnel; reduce solver.dt or raise the stiffness",
-                  p_.id[k], x, y, time_));
+                  p_.id[k], x, y, s_.time));
         return;
       case Crossing::BaseOrTop:
         abort(fmt("bead %.0f escaped through the base or the top at x = %.4g m, y = %.4g m: reduce solver.dt or "
@@ -443,41 +450,38 @@ void World::boundaries() {
         return;
     }
   }
-  if (scene_.inlet.enabled && boundaries_.counts.pending > 0 && steps_ % 100 == 0) tryInsert();
+  if (scene_.inlet.enabled && s_.exits.counts.pending > 0 && s_.steps % 100 == 0) tryInsert();
 }
 
 void World::updateGates() {
-  if (!boundaries_.updateGates(scene_.container, time_)) return;
+  if (!boundaries_.updateGates(scene_.container, s_.time)) return;
   // The end walls' faces are renumbered: wall springs would point at other features.
   history_.clearWallSprings();
   geometry_ = buildGeometry(scene_, boundaries_.leftOpen(), boundaries_.rightOpen(), maxDiameter_ / 2);
-  outline_ = buildOutline(scene_, time_);
+  outline_ = buildOutline(scene_, s_.time);
 }
 
 void World::removeBead(std::size_t i) {
   // Pair springs are keyed by id before the indices change; the leaving bead's are dropped.
   history_.detach(p_, neighbours_);
   history_.forgetBead(p_.id[i]);
-  p_.removeSwap(i, [&](std::size_t a, std::size_t last) {
-    std::visit([&](auto& in) { in.onRemove(a, last); }, integrator_);
-    history_.onRemove(a, last);
-  });
+  forEachBeadArray(RemoveBeadBySwap{i, p_.size() - 1});
   neighbours_.invalidate();
 }
 
 void World::tryInsert() {
   // One random-species bead at the inlet once the insertion sphere is free (Sec. 2: the inflow equals
   // the outflow, so N stays constant). No room: the bead stays pending and we retry in 100 steps.
-  const Boundaries::Insertion in = boundaries_.nextInsertion(scene_, outline_, rng_);
+  const Boundaries::Insertion in = boundaries_.nextInsertion(scene_, outline_, s_.rng);
   if (!Boundaries::roomFor(p_, in.position, scene_.species[in.species].diameter / 2)) {
-    ++diag_.insertFailures;
+    ++s_.diagnostics.insertFailures;
     return;
   }
   const int i = addBead(in.species, in.position, Vec3(0, -scene_.inlet.speed, 0));
   // A new bead starts with the body force only; its contacts appear at the next force evaluation.
   p_.force[1][i] = -p_.mass[i] * scene_.model.gravity;
-  ledger_.injected += beadEnergy(p_, static_cast<std::size_t>(i), scene_.model.gravity);
-  boundaries_.recordInsertion();
+  s_.ledger.injected += beadEnergy(p_, static_cast<std::size_t>(i), scene_.model.gravity);
+  boundaries_.recordInsertion(s_.exits);
 }
 
 void World::observe() {
@@ -493,29 +497,29 @@ void World::observe() {
     if (!(m.maxV2 <= maxV2)) maxV2 = m.maxV2;
   }
   const Real dt = scene_.solver.dt;
-  ledger_.addStep(power, diss, dt);
-  intervalMaxOverlap_ = std::max(intervalMaxOverlap_, maxOverlap);
-  intervalMinSteps_ = std::min(intervalMinSteps_, minSteps);
-  diag_.maxOverlapOverD = std::max(diag_.maxOverlapOverD, maxOverlap);
-  diag_.minStepsPerCollision = std::min(diag_.minStepsPerCollision, minSteps);
-  diag_.neighbourBuilds = neighbours_.builds();
+  s_.ledger.addStep(power, diss, dt);
+  s_.intervalMaxOverlap = std::max(s_.intervalMaxOverlap, maxOverlap);
+  s_.intervalMinSteps = std::min(s_.intervalMinSteps, minSteps);
+  s_.diagnostics.maxOverlapOverD = std::max(s_.diagnostics.maxOverlapOverD, maxOverlap);
+  s_.diagnostics.minStepsPerCollision = std::min(s_.diagnostics.minStepsPerCollision, minSteps);
+  s_.diagnostics.neighbourBuilds = neighbours_.builds();
   if (!std::isfinite(maxV2)) {
     abort(fmt("a bead velocity became NaN or infinite at t = %.6g s (step %.0f): the contacts are not "
               "resolved; reduce solver.dt or set solver.stiffness_cap",
-              time_, static_cast<double>(steps_)));
+              s_.time, static_cast<double>(s_.steps)));
     return;
   }
-  diag_.maxSpeed = std::max(diag_.maxSpeed, std::sqrt(maxV2));
-  if (maxV2 > speedLimit_ * speedLimit_) {
+  s_.diagnostics.maxSpeed = std::max(s_.diagnostics.maxSpeed, std::sqrt(maxV2));
+  if (maxV2 > s_.speedLimit * s_.speedLimit) {
     abort(fmt("energy blow-up: a bead reached %.3g m/s (limit %.3g m/s) at t = %.6g s; the contacts are not "
               "resolved (see `sawtooth check`): reduce solver.dt or set solver.stiffness_cap",
-              std::sqrt(maxV2), speedLimit_, time_));
+              std::sqrt(maxV2), s_.speedLimit, s_.time));
     return;
   }
   if (maxOverlap > scene_.solver.maxOverlapAbort) {
     abort(fmt("overlap of %.3g %% of a diameter at t = %.6g s exceeds solver.max_overlap_abort = %.3g %%: the "
               "beads are too soft or the step too large",
-              100 * maxOverlap, time_, 100 * scene_.solver.maxOverlapAbort));
+              100 * maxOverlap, s_.time, 100 * scene_.solver.maxOverlapAbort));
   }
 }
 
@@ -528,23 +532,23 @@ void World::abort(std::string reason) {
 
 Real World::containerFrameEnergy() const { return saw::containerFrameEnergy(p_, scene_.model.gravity); }
 
-Real World::labKineticEnergy() const { return saw::labKineticEnergy(p_, driveAt(scene_.drive, time_).velocity); }
+Real World::labKineticEnergy() const { return saw::labKineticEnergy(p_, driveAt(scene_.drive, s_.time).velocity); }
 
 Sample World::sample() {
   primeIfNeeded();
   Sample s;
-  s.t = time_;
+  s.t = s_.time;
   const std::span<const Real> x(p_.pos[0]);
   const std::span<const int> sp(p_.species);
   sampleBed(s, x, sp, heavy_, light_, geometry_.length / 2);
   if (light_ >= 0) {
-    s.qExit = separationFactor(boundaries_.counts.exited);
+    s.qExit = separationFactor(s_.exits.counts.exited);
     // Sliding window: exits within the last exitWindow seconds.
     int win[2][2];
-    boundaries_.exitsSince(time_ - scene_.output.exitWindow, win);
+    boundaries_.exitsSince(s_.exits, s_.time - scene_.output.exitWindow, win);
     s.qExitWindow = separationFactor(win);
   }
-  const BeadCounts& counts = boundaries_.counts;
+  const BeadCounts& counts = s_.exits.counts;
   s.exitedLeftHeavy = counts.exited[0][0];
   s.exitedLeftLight = counts.exited[0][1];
   s.exitedRightHeavy = counts.exited[1][0];
@@ -552,25 +556,25 @@ Sample World::sample() {
   s.inserted = counts.inserted;
   s.nBeads = static_cast<int>(p_.size());
   s.kineticEnergy = labKineticEnergy();
-  s.maxOverlapOverD = intervalMaxOverlap_;
-  s.minStepsPerCollision = std::isfinite(intervalMinSteps_) ? intervalMinSteps_ : Sample::kNaN;
-  s.energyResidual = ledger_.residual(containerFrameEnergy());
-  diag_.maxAbsEnergyResidual = std::max(diag_.maxAbsEnergyResidual, std::abs(s.energyResidual));
-  const DriveState ds = driveAt(scene_.drive, time_);
+  s.maxOverlapOverD = s_.intervalMaxOverlap;
+  s.minStepsPerCollision = std::isfinite(s_.intervalMinSteps) ? s_.intervalMinSteps : Sample::kNaN;
+  s.energyResidual = s_.ledger.residual(containerFrameEnergy());
+  s_.diagnostics.maxAbsEnergyResidual = std::max(s_.diagnostics.maxAbsEnergyResidual, std::abs(s.energyResidual));
+  const DriveState ds = driveAt(scene_.drive, s_.time);
   s.containerX = ds.displacement.x();
   s.containerY = ds.displacement.y();
-  intervalMaxOverlap_ = 0;
-  intervalMinSteps_ = std::numeric_limits<Real>::infinity();
+  s_.intervalMaxOverlap = 0;
+  s_.intervalMinSteps = std::numeric_limits<Real>::infinity();
   return s;
 }
 
 FrameView World::frame(std::span<const Sample> series) const {
   FrameView f;
-  f.time = time_;
+  f.time = s_.time;
   f.sceneName = scene_.name;
   f.look = lookOf(scene_);
   f.outline = &outline_;
-  const DriveState ds = driveAt(scene_.drive, time_);
+  const DriveState ds = driveAt(scene_.drive, s_.time);
   f.containerOffset = Vec2(ds.displacement.x(), ds.displacement.y());
   f.x = p_.pos[0];
   f.y = p_.pos[1];
@@ -586,7 +590,7 @@ FrameView World::frame(std::span<const Sample> series) const {
 
 std::uint64_t World::stateHash() const {
   // The hash of the serialized state: it covers everything that determines the future.
-  return fnv1a64(serializeState(state()));
+  return saw::stateHash(state());
 }
 
 }  // namespace saw

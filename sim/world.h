@@ -1,5 +1,6 @@
 // The simulation: immutable model (scene, contact table, geometry) plus the mutable state that
-// determines the future (beads, integrator history, time, RNG, counters). The step is a short recipe.
+// determines the future, kept in one SimState (beads, integrator history, time, RNG, counters) that the
+// step works on in place. The step is a short recipe.
 //
 // Frame: we integrate in the container frame. The walls are then static and the drive enters as the
 // pseudo-force -m A(t) on every bead (docs/MODEL.md §1.8). This makes the Kondic "same time level" pitfall
@@ -14,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "sim/bead_arrays.h"
 #include "sim/block_balancer.h"
 #include "sim/boundaries.h"
 #include "sim/contact_history.h"
@@ -47,9 +49,17 @@ class World {
   World(const Scene& scene, InitialFill fill = InitialFill::RandomLattice, LogSink log = {});
   // Continues from a state that World::state() returned for the same scene (a checkpoint), bit for bit.
   World(const Scene& scene, const SimState& state, LogSink log = {});
+  // The state and the pointers into it stay where they are built: a world is neither copied nor moved.
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
 
   // Everything that determines the future (sim/sim_state.h).
   SimState state() const;
+  // After World(scene, state) from another run whose scene differed in what the bead set does not depend
+  // on (a restart, app/run/restart_state.h), before the first step: the state was written with time step
+  // stateDt, so a new solver.dt keeps the time and rescales Gear's scaled derivatives; modelChanged
+  // starts the energy ledger again (the energy stored in the contacts depends on the laws).
+  void adoptChangedSettings(Real stateDt, bool modelChanged);
 
   // One time step: predict -> neighbours -> forces -> walls -> correct -> boundaries -> observers.
   void step();
@@ -59,8 +69,8 @@ class World {
   // `count` steps, fewer if the run aborts.
   void advanceSteps(long count);
 
-  Real time() const { return time_; }
-  long steps() const { return steps_; }
+  Real time() const { return s_.time; }
+  long steps() const { return s_.steps; }
   bool aborted() const { return !abortReason_.empty(); }
   const std::string& abortReason() const { return abortReason_; }
 
@@ -76,21 +86,21 @@ class World {
   void setStartTime(Real t);
 
   const Scene& scene() const { return scene_; }
-  const Particles& particles() const { return p_; }
+  const Particles& particles() const { return s_.beads; }
   const ContactTable& contacts() const { return table_; }
   const ContainerGeometry& geometry() const { return geometry_; }
   const StabilityReport& stability() const { return stability_; }
   const StageProfile& profile() const { return profile_; }
-  const RunDiagnostics& diagnostics() const { return diag_; }
-  const BeadCounts& counts() const { return boundaries_.counts; }
+  const RunDiagnostics& diagnostics() const { return s_.diagnostics; }
+  const BeadCounts& counts() const { return s_.exits.counts; }
   const ForceKernelChoice& kernel() const { return kernel_; }
   int heavySpecies() const { return heavy_; }
   int lightSpecies() const { return light_; }
   // Energy in the container frame: kinetic + rotational + gravitational + elastic [J].
   Real containerFrameEnergy() const;
   Real labKineticEnergy() const;
-  Real workDone() const { return ledger_.work; }
-  Real dissipated() const { return ledger_.dissipated; }
+  Real workDone() const { return s_.ledger.work; }
+  Real dissipated() const { return s_.ledger.dissipated; }
 
  private:
   void setUpModel();   // everything that follows from the scene alone
@@ -111,6 +121,10 @@ class World {
   void updateGates();
   void observe();
   void removeBead(std::size_t i);
+  // Runs fn over every per-bead array of every owner (sim/bead_arrays.h): adding, removing and re-sorting
+  // beads are each one such pass.
+  template <class Fn>
+  void forEachBeadArray(Fn&& fn);
   void rebuildNeighbours();
   void tryInsert();
   void abort(std::string reason);
@@ -123,11 +137,15 @@ class World {
   StabilityReport stability_;
   ForceKernelChoice kernel_;
   ForceContext forceCtx_;
-  Particles p_;
+  // Everything that determines the future (sim/sim_state.h), worked on in place. Its neighbour and
+  // contact parts stay empty: the list and the history keep theirs, and state() fills them in.
+  SimState s_;
+  Particles& p_ = s_.beads;  // the beads, the name the stages use
   NeighbourList neighbours_;
   PairScratch pairScratch_;
   ContactHistory history_;  // springs of the contact laws that keep one (sim/contact_history.h)
   std::vector<int> order_;  // spatial order of the beads, refilled at each neighbour build
+  PermuteBeads permute_;    // applies order_ to every per-bead array; its buffers grow once
   // Per-step partial sums of the monitors, per chunk of kBeadChunk beads (thread-count independent).
   struct ChunkMonitor {
     Real power = 0, dissipation = 0, maxOverlap = 0, minSteps = std::numeric_limits<Real>::infinity(), maxV2 = 0;
@@ -137,18 +155,11 @@ class World {
   std::vector<unsigned char> movedFlags_;  // per thread: a bead of its block moved beyond skin/2
   BlockBalancer balancer_;                 // which beads each thread handles
   std::variant<VelocityVerlet, Gear5> integrator_;
-  std::mt19937_64 rng_;
-  Real time_ = 0, startTime_ = 0;
-  long steps_ = 0;
   bool driveStarts_ = false;    // this step ends at the drive start, t = 0
   Vec3 stepAcceleration_{0, 0, 0};  // A(t) at the step's end, for the monitors' pseudo-force power
-  bool primed_ = false;
-  int heavy_ = 0, light_ = -1, nextId_ = 0;
-  Real maxDiameter_ = 0, speedLimit_ = 0;
+  int heavy_ = 0, light_ = -1;
+  Real maxDiameter_ = 0;
   Boundaries boundaries_;               // gates, exits and the inlet (sim/boundaries.h)
-  RunDiagnostics diag_;
-  Real intervalMaxOverlap_ = 0, intervalMinSteps_ = std::numeric_limits<Real>::infinity();
-  EnergyLedger ledger_;                 // docs/MODEL.md §2.5 (sim/energy_ledger.h)
   StageProfile profile_;
   std::string abortReason_;
 };

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "app/run/output_files.h"
-#include "sim/byte_stream.h"
+#include "sim/state_archive.h"
 #include "sim/hash.h"
 #include "sim/sim_error.h"
 
@@ -16,37 +16,6 @@ namespace {
 constexpr char kMagic[] = "SAWTOOTH-CHECKPOINT\n";
 constexpr std::size_t kMagicBytes = sizeof kMagic - 1;
 
-void putProgress(ByteWriter& w, const RunProgress& p) {
-  w.putVector(p.samples);
-  w.put(p.nextSample);
-  w.put(p.settleSteps);
-  w.put(p.wallSeconds);
-  w.put(p.settleWallSeconds);
-  w.put(p.resumes);
-  w.put(static_cast<std::uint64_t>(p.outputs.size()));
-  for (const auto& [name, blob] : p.outputs) {
-    w.putString(name);
-    w.putString(blob);
-  }
-}
-
-RunProgress getProgress(ByteReader& r) {
-  RunProgress p;
-  r.getVector(p.samples);
-  p.nextSample = r.get<long>();
-  p.settleSteps = r.get<long>();
-  p.wallSeconds = r.get<double>();
-  p.settleWallSeconds = r.get<double>();
-  p.resumes = r.get<int>();
-  const auto n = r.get<std::uint64_t>();
-  if (n > r.remaining()) r.fail("more outputs than bytes");
-  for (std::uint64_t k = 0; k < n; ++k) {
-    std::string name = r.getString();
-    p.outputs[name] = r.getString();
-  }
-  return p;
-}
-
 }  // namespace
 
 std::string programBuild() {
@@ -54,16 +23,11 @@ std::string programBuild() {
 }
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
-  ByteWriter w;
+  ArchiveWriter w;
   std::string out(kMagic, kMagicBytes);
-  w.put(kCheckpointFormat);
-  w.putString(c.build);
-  w.putString(c.sceneHash);
-  w.put(c.duration);
-  w.putString(c.status);
-  w.putString(c.state);
-  putProgress(w, c.progress);
-  out += w.bytes();
+  w.value(kCheckpointFormat);
+  visitConst(w, c);
+  out += w.take();
   const std::uint64_t sum = fnv1a64(out);
   out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   writeFileAtomic(path, out);
@@ -95,16 +59,7 @@ Checkpoint parseCheckpoint(std::string_view bytes, const std::string& path) {
   if (fnv1a64(body) != sum)
     throw CheckpointError(path + ": the checkpoint is damaged or truncated (checksum mismatch)" + redo);
   try {
-    ByteReader r(body.substr(kMagicBytes + sizeof format));
-    Checkpoint c;
-    c.build = r.getString();
-    c.sceneHash = r.getString();
-    c.duration = r.get<Real>();
-    c.status = r.getString();
-    c.state = r.getString();
-    c.progress = getProgress(r);
-    if (!r.atEnd()) r.fail("bytes after the end");
-    return c;
+    return fromArchiveBytes<Checkpoint>(body.substr(kMagicBytes + sizeof format));
   } catch (const SimError& e) {
     throw CheckpointError(path + ": " + e.what() + redo);
   }

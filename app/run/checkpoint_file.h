@@ -9,8 +9,13 @@
 //   f64 duration             solver.duration of the run that wrote it [s]
 //   string status            running | interrupted | aborted | completed
 //   string state             serializeState bytes
-//   progress                 samples, loop counters, wall times, one text blob per output
+//   progress                 samples, loop counters, wall times, one progress record per output
+//   string scene             the resolved scene (JSON) it ran, for a restart that changes settings
 //   u64 checksum             FNV-1a of every byte before it
+//
+// Everything after the format number is written, read and checked by the structs' visit() field lists
+// (sim/state_archive.h). Format 1 (before the scene was recorded and the outputs' progress used the
+// archive) is refused with a message that says so.
 //
 // Written as PATH.tmp and renamed, so a checkpoint on disk is always whole.
 #pragma once
@@ -27,7 +32,7 @@
 
 namespace saw {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 struct RunProgress {
   std::vector<Sample> samples;                 // every sample so far (series.csv rows, plots, inset)
@@ -36,6 +41,12 @@ struct RunProgress {
   double wallSeconds = 0, settleWallSeconds = 0;  // wall time spent by earlier processes
   int resumes = 0;                             // how many earlier processes continued the run
   std::map<std::string, std::string> outputs;  // RunObserver::name() -> progress()
+  template <class A>
+  void visit(A& a) {
+    a.list(samples);
+    a.value(nextSample); a.value(settleSteps); a.value(wallSeconds); a.value(settleWallSeconds); a.value(resumes);
+    a.textMap(outputs);
+  }
 };
 
 struct Checkpoint {
@@ -45,6 +56,13 @@ struct Checkpoint {
   std::string status;
   std::string state;       // serializeState bytes
   RunProgress progress;
+  std::string sceneJson;   // resolvedSceneJson() of the scene it ran
+  template <class A>
+  void visit(A& a) {
+    a.text(build); a.text(sceneHash); a.value(duration); a.text(status); a.text(state);
+    progress.visit(a);
+    a.text(sceneJson);
+  }
 };
 
 // The program build a checkpoint records: version and compiler.

@@ -163,6 +163,7 @@ void RunLoop::checkpoint(const char* status) {
   Checkpoint c;
   c.build = programBuild();
   c.sceneHash = settings_.sceneHash;
+  c.sceneJson = settings_.sceneJson;
   c.duration = settings_.duration;
   c.status = status;
   c.state = serializeState(world_.state());

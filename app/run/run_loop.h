@@ -27,6 +27,7 @@ struct RunLoopSettings {
   double checkpointInterval = 60;    // wall seconds between periodic checkpoints; 0: none
   std::string checkpointPath;        // empty: no checkpoints
   std::string sceneHash;             // recorded in every checkpoint
+  std::string sceneJson;             // the resolved scene, recorded in every checkpoint (for restarts)
   bool progressLines = true;         // a progress line every few seconds
   std::function<void(const std::string&)> progressSink;  // where they go; empty: stderr
   std::function<void()> onWriteFailure;  // called once, at the first write failure

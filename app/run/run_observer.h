@@ -4,8 +4,9 @@
 // are each one observer in their own file, so a new output format is one new file.
 //
 // Exactness across restarts: an observer's progress (which of its due times it has served) is a small
-// blob saved in every checkpoint and given back on resume, so a resumed run serves each due time once,
-// exactly as an uninterrupted run does.
+// record saved in every checkpoint and given back on resume, so a resumed run serves each due time once,
+// exactly as an uninterrupted run does. A record is a struct with a visit() field list, as the solver's
+// state is, written and read by the same archive (sim/state_archive.h: toArchiveBytes, fromArchiveBytes).
 #pragma once
 
 #include <limits>
@@ -43,6 +44,9 @@ class RunObserver {
   // Progress to continue from after a restart, and its restore (called before the first onTime).
   virtual std::string progress() const { return {}; }
   virtual void restore(std::string_view) {}
+  // The run starts from another run's checkpoint at time t (app/run/restart_state.h), in a new folder:
+  // the due times before t were that run's. Called before the first onTime.
+  virtual void startAt(Real) {}
 };
 
 constexpr Real kNeverDue = std::numeric_limits<Real>::infinity();

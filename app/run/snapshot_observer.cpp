@@ -1,13 +1,13 @@
 #include "app/run/snapshot_observer.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
+#include <cmath>
 #include <stdexcept>
 
 #include "app/run/output_files.h"
 #include "render/io_error.h"
 #include "render/run_renderer.h"
+#include "sim/state_archive.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -34,21 +34,20 @@ void SnapshotObserver::finish(const RunView& view) {
   writeFileAtomic(outDir_ + "/particles_final.csv", particlesCsv(view.world));
 }
 
-// The time served last, not an index: an extended run's list may differ from the first run's (a list
-// with `end`, or `every` up to a longer duration), and what matters is which times are still to come.
 std::string SnapshotObserver::progress() const {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%a", next_ > 0 ? times_[next_ - 1] : -kNeverDue);
-  return buf;
+  return toArchiveBytes(SnapshotProgress{next_ > 0 ? times_[next_ - 1] : -kNeverDue});
 }
 
 void SnapshotObserver::restore(std::string_view blob) {
-  const std::string text(blob);
-  char* end = nullptr;
-  const Real last = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw std::runtime_error("snapshot progress '" + text + "' is not a time");
+  const Real last = fromArchiveBytes<SnapshotProgress>(blob).lastServed;
+  if (std::isnan(last)) throw std::runtime_error("snapshot progress: the last time served is not a number");
   next_ = 0;
   while (next_ < times_.size() && times_[next_] <= last + 0.5 * dt_) ++next_;
+}
+
+void SnapshotObserver::startAt(Real t) {
+  next_ = 0;
+  while (next_ < times_.size() && times_[next_] < t - 0.5 * dt_) ++next_;
 }
 
 }  // namespace saw

@@ -11,6 +11,14 @@ namespace saw {
 
 class RunRenderer;
 
+// The time served last, not an index: an extended run's list may differ from the first run's (a list
+// with `end`, or `every` up to a longer duration), and what matters is which times are still to come.
+struct SnapshotProgress {
+  Real lastServed = -kNeverDue;  // -infinity: none yet
+  template <class A>
+  void visit(A& a) { a.value(lastServed); }
+};
+
 class SnapshotObserver : public RunObserver {
  public:
   // times: any order; renderer may be null (no PNGs).
@@ -21,6 +29,7 @@ class SnapshotObserver : public RunObserver {
   void finish(const RunView& view) override;
   std::string progress() const override;
   void restore(std::string_view blob) override;
+  void startAt(Real t) override;
 
  private:
   std::string outDir_;

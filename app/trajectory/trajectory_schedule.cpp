@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/run/run_observer.h"
+#include "sim/state_archive.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -39,18 +40,19 @@ void TrajectoryWriter::onTime(const RunView& view) {
   }
 }
 
-std::string TrajectorySchedule::progress() const { return "frame " + std::to_string(next_); }
+std::string TrajectorySchedule::progress() const { return toArchiveBytes(TrajectoryProgress{next_}); }
 
 void TrajectorySchedule::restore(std::string_view blob) {
-  const std::string_view word = "frame ";
-  long k = -1;
-  const bool prefixed = blob.substr(0, word.size()) == word;
-  const char* first = blob.data() + (prefixed ? word.size() : 0);
-  auto [end, ec] = std::from_chars(first, blob.data() + blob.size(), k);
-  if (!prefixed || ec != std::errc() || end != blob.data() + blob.size() || k < 0 || k > count_)
-    throw std::runtime_error("trajectory progress: expected 'frame K' with K in [0, " + std::to_string(count_) +
-                             "], found '" + std::string(blob) + "'");
+  const long k = fromArchiveBytes<TrajectoryProgress>(blob).next;
+  if (k < 0 || k > count_)
+    throw std::runtime_error("trajectory progress: expected a next frame in [0, " + std::to_string(count_) +
+                             "], found " + std::to_string(k));
   next_ = k;
+}
+
+void TrajectorySchedule::skipTo(Real t) {
+  next_ = 0;
+  while (next_ < count_ && timeOf(next_) < t - 0.5 * dt_) ++next_;
 }
 
 std::string frameFileName(const std::string& prefix, long k, const std::string& suffix) {

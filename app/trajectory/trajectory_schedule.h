@@ -16,6 +16,12 @@ namespace saw {
 
 class World;
 
+struct TrajectoryProgress {
+  long next = 0;  // the index of the next frame to write
+  template <class A>
+  void visit(A& a) { a.value(next); }
+};
+
 class TrajectorySchedule {
  public:
   explicit TrajectorySchedule(const Scene& scene);
@@ -26,9 +32,12 @@ class TrajectorySchedule {
   // Frame next() is due at simulated time t: t >= t_k - dt/2, the step nearest t_k.
   bool due(Real t) const { return next_ < count_ && t >= timeOf(next_) - 0.5 * dt_; }
   void advance() { ++next_; }
-  // "frame K": the next frame to write. restore() throws std::runtime_error on any other text.
+  // The next frame to write, as an archive record (sim/state_archive.h). restore() throws on a record
+  // that is not one, or whose frame is not in [0, count].
   std::string progress() const;
   void restore(std::string_view blob);
+  // The first frame at or after t (a run restarted from another run's checkpoint at t).
+  void skipTo(Real t);
 
  private:
   Real every_, dt_;
@@ -47,6 +56,7 @@ class TrajectoryWriter : public RunObserver {
   void finish(const RunView&) final { start(); }
   std::string progress() const final { return schedule_.progress(); }
   void restore(std::string_view blob) final { schedule_.restore(blob); }
+  void startAt(Real t) final { schedule_.skipTo(t); }
 
  protected:
   // Once, with the folder created: remove the frames >= schedule().next() of an earlier run.

@@ -19,10 +19,12 @@
 #include "app/run/run_observer.h"
 #include "app/trajectory/trajectory_dump.h"
 #include "app/trajectory/trajectory_observers.h"
+#include "app/trajectory/trajectory_schedule.h"
 #include "render/image.h"
 #include "render/png_io.h"
 #include "sim/drive.h"
 #include "sim/frame_view.h"
+#include "sim/state_archive.h"
 #include "sim/world.h"
 
 namespace saw {
@@ -93,11 +95,7 @@ Recorded record(const World& w) {
   return r;
 }
 
-long servedFrames(const RunObserver& o) {
-  long k = -1;
-  EXPECT_EQ(std::sscanf(o.progress().c_str(), "frame %ld", &k), 1) << o.progress();
-  return k;
-}
+long servedFrames(const RunObserver& o) { return fromArchiveBytes<TrajectoryProgress>(o.progress()).next; }
 
 // Drives the world as the run loop does (advance to the earliest due time, then let every observer
 // look) until `upto` frames are written, recording the state of each new frame into `frames`.
@@ -479,7 +477,7 @@ TEST(TrajectoryRestore, ContinuesNumberingFromTheProgress) {
     for (auto& o : obs) progress.push_back(o->progress());
     drive(*w, obs, 5, frames);  // frames 3 and 4, then the process dies (no finish)
   }
-  EXPECT_EQ(progress, (std::vector<std::string>{"frame 3", "frame 3"}));
+  for (const std::string& p : progress) EXPECT_EQ(fromArchiveBytes<TrajectoryProgress>(p).next, 3);
   const std::string frame3 = slurp(dir.str() + "/trajectory/beads_000003.vtp");
   const std::string dump3 = slurp(dumpPath(dir.str(), 3));
   ASSERT_FALSE(frame3.empty());
@@ -529,10 +527,10 @@ TEST(TrajectoryRestore, ContinuesNumberingFromTheProgress) {
 TEST(TrajectoryRestore, RejectsAMalformedProgress) {
   const Scene s = trajectoryScene(true);
   auto obs = makeTrajectoryObservers(s, "unused");
-  EXPECT_THROW(obs[0]->restore("frame x"), std::runtime_error);
-  EXPECT_THROW(obs[0]->restore("frame 99"), std::runtime_error);  // beyond the last frame (5)
-  EXPECT_THROW(obs[1]->restore(""), std::runtime_error);
-  EXPECT_NO_THROW(obs[1]->restore("frame 5"));
+  EXPECT_THROW(obs[0]->restore("frame x"), std::exception);  // not a record
+  EXPECT_THROW(obs[0]->restore(toArchiveBytes(TrajectoryProgress{99})), std::runtime_error);  // beyond the last (5)
+  EXPECT_THROW(obs[1]->restore(""), std::exception);
+  EXPECT_NO_THROW(obs[1]->restore(toArchiveBytes(TrajectoryProgress{5})));
   EXPECT_EQ(obs[1]->nextDueTime(), kNeverDue);
 }
 

@@ -20,6 +20,7 @@ extern "C" {
 #include "render/movie_concat.h"
 #include "render/movie_encoder.h"
 #include "render/run_renderer.h"
+#include "sim/state_archive.h"
 #include "render_fixtures.h"
 
 namespace saw {
@@ -224,7 +225,7 @@ TEST(RunRendererRestart, CheckpointAfterSevenFramesThenANewRendererFinishesTwent
     f.frames(*r, 0, 7);
     r->checkpoint();
     progress = r->progress();
-    EXPECT_EQ(progress, "movie-progress 1 7 1 7 0");
+    EXPECT_EQ(fromArchiveBytes<MovieProgress>(progress), (MovieProgress{7, 1, 7, 0}));
     EXPECT_EQ(movieFiles(dir), std::vector<std::string>{"movie.part-0000.mp4"});
     expectFrames(decodeMovie(dir + "/movie.part-0000.mp4", f.rate()), 7);
     f.frames(*r, 7, 11);  // lost with the kill: only in movie.part-0001.mp4.tmp
@@ -240,7 +241,7 @@ TEST(RunRendererRestart, CheckpointAfterSevenFramesThenANewRendererFinishesTwent
   EXPECT_EQ(d.codec, "h264");
   expectFrames(d, 20);
   EXPECT_NEAR(d.durationSeconds, 20 / f.rate(), 1 / f.rate());
-  EXPECT_EQ(r->progress(), "movie-progress 1 20 1 20 20");
+  EXPECT_EQ(fromArchiveBytes<MovieProgress>(r->progress()), (MovieProgress{20, 1, 20, 20}));
 }
 
 TEST(RunRendererRestart, RestoreDeletesWhatTheKilledProcessWroteAfterTheCheckpoint) {
@@ -282,12 +283,12 @@ TEST(RunRendererRestart, ExtendingAFinishedRunAppendsToItsMovie) {
     r->finish({});
     finished = r->progress();
   }
-  EXPECT_EQ(finished, "movie-progress 1 10 1 10 10");
+  EXPECT_EQ(fromArchiveBytes<MovieProgress>(finished), (MovieProgress{10, 1, 10, 10}));
   auto r = f.renderer(dir);
   r->restore(finished);
   f.frames(*r, 10, 14);
   r->checkpoint();
-  EXPECT_EQ(r->progress(), "movie-progress 1 14 2 14 10");
+  EXPECT_EQ(fromArchiveBytes<MovieProgress>(r->progress()), (MovieProgress{14, 2, 14, 10}));
   EXPECT_EQ(movieFiles(dir), (std::vector<std::string>{"movie.mp4", "movie.part-0001.mp4"}));
   expectFrames(decodeMovie(dir + "/movie.mp4", f.rate()), 10);
   f.frames(*r, 14, 20);
@@ -319,21 +320,26 @@ TEST(RunRendererRestart, MovieFinishedAfterTheCheckpointIsContinuedNotDuplicated
   expectFrames(decodeMovie(dir + "/movie.mp4", f.rate()), 16);
 }
 
-TEST(RunRendererRestart, MalformedProgressIsAnErrorQuotingIt) {
+TEST(RunRendererRestart, MalformedProgressIsAnErrorSayingWhatIsWrong) {
   const std::string dir = tempDir("malformed");
   RunFixture f;
-  for (const std::string bad :
-       {"", "movie-progress", "series 1 0 0 0 0", "movie-progress 2 7 1 7 0", "movie-progress 1 7 x 7 0",
-        "movie-progress 1 7 1 7", "movie-progress 1 7 1 7 0 extra", "movie-progress 1 -1 0 0 0",
-        "movie-progress 1 7 0 7 5", "movie-progress 1 7 1 7 9"}) {
+  const std::string whole = toArchiveBytes(MovieProgress{7, 1, 7, 0});
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "not a record"},                                      // nothing
+      {whole.substr(0, whole.size() - 1), "not a record"},      // one byte short
+      {whole + "x", "not a record"},                             // one byte too many
+      {toArchiveBytes(MovieProgress{-1, 0, 0, 0}), "found nextSlot -1"},
+      {toArchiveBytes(MovieProgress{7, 0, 7, 5}), "a segment when movieEnd > 0"},
+      {toArchiveBytes(MovieProgress{7, 1, 7, 9}), "movieEnd <= nextSlot"}};
+  for (const auto& [bad, says] : cases) {
     auto r = f.renderer(dir);
     try {
       r->restore(bad);
-      ADD_FAILURE() << "no error for '" << bad << "'";
+      ADD_FAILURE() << "no error for a record of " << bad.size() << " bytes";
     } catch (const std::runtime_error& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find("movie progress"), std::string::npos) << what;
-      EXPECT_NE(what.find("'" + bad + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
     }
   }
 }

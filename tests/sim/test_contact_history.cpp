@@ -83,7 +83,7 @@ TEST(MindlinHistory, StateRestoresTheSpringsExactly) {
   ContactHistory h;
   h.configure(true, true);
   h.attach(r.p, r.nl);
-  for (int k = 0; k < 4; ++k) h.onAdd();
+  for (int k = 0; k < 4; ++k) h.forEachBeadArray(AppendBead{});
   fill(h, r);
   h.wallKey[kWallSprings * 2] = kPlateLowKey;
   h.wallSpring[3 * kWallSprings * 2 + 1] = 1.5e-7;

@@ -63,14 +63,15 @@ std::map<int, PhasePoint> integrate(const Oscillator& o, int stepsPerPeriod, std
   const IntegratorConfig cfg{1.0 / stepsPerPeriod, true, false};
   Scheme integ(cfg);
   const BeadRange all{0, 1};
+  IntegratorHistory h;  // Gear's higher derivatives (the state's, sim/sim_state.h)
   setForce(p, o);
-  integ.start(p);
+  integ.start(p, h);
   std::map<int, PhasePoint> out;
   const int last = *std::max_element(periods.begin(), periods.end());
   for (long n = 1; n <= static_cast<long>(last) * stepsPerPeriod; ++n) {
-    integ.predict(p, all);
+    integ.predict(p, h, all);
     setForce(p, o);
-    integ.correct(p, all);
+    integ.correct(p, h, all);
     if (n % stepsPerPeriod == 0 && std::count(periods.begin(), periods.end(), n / stepsPerPeriod))
       out[static_cast<int>(n / stepsPerPeriod)] = {p.pos[0][0], p.vel[0][0]};
   }
@@ -167,13 +168,14 @@ TEST(Integrators, VerletEnergyStaysInItsBandOverManyPeriods) {
     return 0.5 * kMass * (std::pow(p.vel[0][0], 2) + std::pow(kOmega * p.pos[0][0], 2));
   };
   const Real e0 = energy();
+  IntegratorHistory h;
   setForce(p, o);
-  integ.start(p);
+  integ.start(p, h);
   Real lo = 1, hi = 1;
   for (long n = 0; n < static_cast<long>(periods) * stepsPerPeriod; ++n) {
-    integ.predict(p, all);
+    integ.predict(p, h, all);
     setForce(p, o);
-    integ.correct(p, all);
+    integ.correct(p, h, all);
     lo = std::min(lo, energy() / e0);
     hi = std::max(hi, energy() / e0);
   }

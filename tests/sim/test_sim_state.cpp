@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "sim/hash.h"
 #include "sim/sim_error.h"
 #include "sim/sim_state.h"
 #include "sim/world.h"
@@ -135,6 +136,62 @@ TEST(StateBytes, DamagedBytesAreRefused) {
   std::string otherLayout = bytes;
   otherLayout[0] ^= 0x7f;
   EXPECT_THROW(deserializeState(otherLayout), SimError);
+}
+
+// The state hash is defined as the FNV-1a of the state's bytes (sim/sim_state.h); the hasher walks the same
+// field list without building them, and must give exactly that value.
+TEST(StateBytes, TheHashIsTheHashOfTheBytes) {
+  Scene s = gatedScene(Integrator::Gear5, 1);
+  s.model.tangential = TangentialLaw::Mindlin;
+  s.model.wallTangential = WallTangentialLaw::Mindlin;
+  World w(s, InitialFill::RandomLattice);
+  w.advanceSteps(800);
+  const SimState st = w.state();
+  EXPECT_GT(st.contacts.pairs.size(), 0u);
+  EXPECT_EQ(w.stateHash(), fnv1a64(serializeState(st)));
+  EXPECT_EQ(stateHash(st), fnv1a64(serializeState(st)));
+}
+
+// Every per-bead array must hold one entry per bead (the optional ones: none, or one per bead); a state
+// with one entry missing in any of them is refused rather than read past its end.
+TEST(StateBytes, ABeadArrayOfAnotherLengthIsRefused) {
+  World w(gatedScene(Integrator::Gear5, 1), InitialFill::RandomLattice);
+  w.advanceSteps(10);
+  const SimState good = w.state();
+  ASSERT_TRUE(good.neighbours.valid);
+  EXPECT_NO_THROW(deserializeState(serializeState(good)));
+  std::vector<SimState> bad(4, good);
+  bad[0].beads.minStepsPerCollision.pop_back();
+  bad[1].beads.id.pop_back();
+  bad[2].integrator.rot[4][2].pop_back();
+  bad[3].neighbours.positionsAtBuild[1].pop_back();
+  for (const SimState& b : bad) EXPECT_THROW(deserializeState(serializeState(b)), SimError);
+}
+
+// A restart under a new time step (World::adoptChangedSettings) keeps the time and rescales Gear's scaled
+// derivatives r_k = dt^k x^(k) / k!. Gear is exact in free fall, so a bead falling from rest follows
+// y0 - g t^2 / 2 across the change only if the rescaling is right (unscaled, r2 = g dt^2 / 2 of the old
+// step gives a velocity error of ~0.7 g (dt_old^2 - dt^2) / (2 dt), here ~5e-5 m/s).
+TEST(StateRestart, ANewTimeStepKeepsTheTimeAndGearsFreeFall) {
+  Scene s = test::flatFloorScene();
+  s.solver.integrator = Integrator::Gear5;
+  s.solver.dt = 1e-5;
+  const Real y0 = 0.15, g = s.model.gravity;
+  World first(s, InitialFill::Empty);
+  first.addBead(0, Vec3(0.1, y0, s.container.gap / 2));
+  first.setStartTime(0);
+  first.advanceSteps(1000);
+  Scene finer = s;
+  finer.solver.dt = 0.5e-5;
+  World second(finer, first.state());
+  second.adoptChangedSettings(s.solver.dt, true);
+  EXPECT_EQ(second.time(), first.time());
+  second.advanceSteps(2000);
+  const Real t = second.time();
+  EXPECT_NEAR(t, 0.02, 1e-15);
+  // Rounding of ~3000 steps of positions ~0.15 m: far below 1e-11 m; the unscaled error is ~5e-7 m.
+  EXPECT_NEAR(second.particles().pos[1][0], y0 - 0.5 * g * t * t, 1e-11);
+  EXPECT_NEAR(second.particles().vel[1][0], -g * t, 1e-9);
 }
 
 }  // namespace
