@@ -41,6 +41,7 @@ initial_state:                # where the beads start: empty file = the seeded r
   skip_settling: false       # true: start shaking at t = 0 without settling
   types: []                  # LAMMPS atom type k -> species name types[k-1]
   max_overlap: 0.05          # largest bead-bead or bead-wall overlap accepted in the file [d]
+  checkpoint: ""             # a run folder to restart from (its beads, time, contacts, RNG) under this scene's settings
 
 species:                     # Table 1; 500 beads in all, the monolayer estimate of docs/MODEL.md §1.10
   - name: steel              # heavy species

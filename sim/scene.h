@@ -198,6 +198,9 @@ struct InitialState {
   std::vector<std::string> types;      // LAMMPS atom type k (1-based) is the species named types[k-1]
   Real maxOverlap = 0.05;              // largest overlap accepted between beads / with walls [d]
   std::string fileHash;                // the file's FNV-1a hash in a frozen scene: the file must still match
+  // A run folder (or its checkpoint.bin) to restart from: its beads, time, drive phase, contact history
+  // and RNG, under this scene's settings (app/run/restart_state.h). Empty: none.
+  std::string checkpoint;
 };
 
 struct Scene {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/run/particle_csv.h"
+#include "app/run/restart_state.h"
 #include "app/scene/scene_error.h"
 #include "sim/container_geometry.h"
 #include "sim/hash.h"
@@ -231,6 +232,10 @@ std::vector<InitialBead> readInitialState(const Scene& scene) {
 }
 
 std::unique_ptr<World> makeInitialWorld(const Scene& scene, LogSink log) {
+  if (!scene.initialState.checkpoint.empty()) {
+    Restart restart;
+    return restartWorld(scene, std::move(log), restart);
+  }
   if (scene.initialState.file.empty()) return std::make_unique<World>(scene, InitialFill::RandomLattice, std::move(log));
   const std::vector<InitialBead> beads = readInitialState(scene);
   auto world = std::make_unique<World>(scene, InitialFill::Empty, std::move(log));

@@ -32,7 +32,8 @@ struct InitialBead {
 // Reads and checks scene.initialState.file. Throws SceneError (or ParticleCsvError) on bad input.
 std::vector<InitialBead> readInitialState(const Scene& scene);
 
-// The world a fresh run starts from: the seeded random lattice, or the scene's initial-state file.
+// The world a fresh run starts from: the seeded random lattice, the scene's initial-state file, or the
+// checkpoint it restarts from (app/run/restart_state.h).
 std::unique_ptr<World> makeInitialWorld(const Scene& scene, LogSink log);
 
 }  // namespace saw

@@ -12,6 +12,7 @@
 #include "app/run/initial_state.h"
 #include "app/run/movie_observer.h"
 #include "app/run/output_files.h"
+#include "app/run/restart_state.h"
 #include "app/run/json_file.h"
 #include "app/run/run_folder.h"
 #include "app/run/run_log.h"
@@ -213,11 +214,16 @@ int exitCodeOf(const RunOutcome& o, bool aborted) {
 // Stage 1: the scene and the world it starts from (fresh, or the folder's checkpoint). Everything is
 // validated before anything is written: bad input leaves no output folder behind. Throws on bad input.
 std::optional<Checkpoint> prepareWorld(RunRequest& req, const LogSink& log, Scene& scene,
-                                       std::unique_ptr<World>& world) {
+                                       std::unique_ptr<World>& world, std::optional<Restart>& restart) {
   scene = readScene(req.scenePath, req.sets);
   if (req.noRender) scene.output.render = false;
   if (req.continueIfPossible) chooseContinuation(req, scene, log);
   if (req.finishedAlready) return std::nullopt;
+  if (req.mode == Mode::Fresh && !scene.initialState.checkpoint.empty()) {
+    restart.emplace();
+    world = restartWorld(scene, log, *restart);
+    return std::nullopt;
+  }
   if (req.mode == Mode::Fresh) {
     world = makeInitialWorld(scene, log);
     return std::nullopt;
@@ -245,6 +251,7 @@ RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, RunL
   settings.checkpointInterval = scene.output.checkpointInterval;
   settings.checkpointPath = outDir + "/checkpoint.bin";
   settings.sceneHash = checkpointSceneHash(scene);
+  settings.sceneJson = resolvedSceneJson(scene);
   settings.progressSink = [&runLog](const std::string& line) { runLog.line(line, true); };
   return settings;
 }
@@ -298,8 +305,9 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   Scene scene;
   std::unique_ptr<World> world;
   std::optional<Checkpoint> resumed;
+  std::optional<Restart> restart;
   try {
-    resumed = prepareWorld(req, log, scene, world);
+    resumed = prepareWorld(req, log, scene, world, restart);
   } catch (const SceneError& e) {
     runLog.line(kRunError + e.what(), false);
     return 2;
@@ -356,6 +364,12 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
       return 2;
     }
   }
+  if (restart) {
+    // The samples so far carry over; every output starts at the restart time.
+    progress = restart->progress;
+    for (RunObserver* o : observers) o->startAt(restart->time);
+    runLog.line(describeRestart(*restart), true);
+  }
 
   // Stage 4: the run, then its report.
   RunLoopSettings settings = loopSettings(scene, outDir, runLog);
@@ -365,7 +379,8 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const int code = exitCodeOf(out, world->aborted());
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
-                            out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError};
+                            out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError,
+                            restart ? &*restart : nullptr};
   lock->releaseReserve();
   return reportRun(rep, req, outDir, runLog, out.signal);
 }

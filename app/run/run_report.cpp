@@ -9,6 +9,7 @@
 #include "app/scene/enum_names.h"
 #include "app/run/json_file.h"
 #include "app/run/provenance.h"
+#include "app/run/restart_state.h"
 #include "sim/hash.h"
 #include "render/run_renderer.h"
 #include "sim/drive.h"
@@ -68,6 +69,16 @@ std::string runReportJson(const RunReportInputs& r) {
   o["abort_reason"] = r.abortReason.empty() ? Json(nullptr) : Json(r.abortReason);
   o["status_detail"] = runStatusDetail(r, r.exitCode > 128 ? r.exitCode - 128 : 0);
   o["write_error"] = r.writeError.empty() ? Json(nullptr) : Json(r.writeError);
+  // The checkpoint it started from and every key it changed (app/run/restart_state.h).
+  o["restart"] = nullptr;
+  if (r.restart) {
+    Json changed = Json::array();
+    for (const ChangedKey& k : r.restart->changed)
+      changed.push_back({{"key", k.key},
+                         {"from", k.from.empty() ? Json(nullptr) : Json::parse(k.from)},
+                         {"to", k.to.empty() ? Json(nullptr) : Json::parse(k.to)}});
+    o["restart"] = {{"checkpoint", r.restart->checkpointPath}, {"time", r.restart->time}, {"changed", changed}};
+  }
   // Where the run stopped: settling (t < 0, drive off) or driving.
   o["stopped_during"] = r.duringSettling ? "settling" : "drive";
   o["model"] = {{"frame", "container (pseudo-force -m A(t))"},

@@ -10,6 +10,7 @@
 namespace saw {
 
 class RunRenderer;
+struct Restart;
 
 struct RunReportInputs {
   const Scene* scene = nullptr;
@@ -24,6 +25,7 @@ struct RunReportInputs {
   int resumes = 0;                 // earlier processes this run continues (--resume, --extend)
   bool duringSettling = false;     // it stopped before the drive started
   std::string writeError;          // the first output that could not be written, and why; empty if none
+  const Restart* restart = nullptr;  // the checkpoint the run started from (initial_state.checkpoint), if any
 };
 
 // One line for people: "completed", "interrupted during settling (SIGINT)", "aborted at t = ... s: ...",

@@ -127,7 +127,7 @@ SceneKey inletKeys() {
 SceneKey initialStateKeys() {
   return mapKey<Scene, InitialState>(
       "initial_state", [](Scene& s) -> InitialState& { return s.initialState; },
-      "where the beads start: a file of beads instead of the seeded random lattice",
+      "where the beads start: a file of beads or another run's checkpoint instead of the seeded random lattice",
       {customKey<InitialState>(
            "file", "InitialState::file", "text",
            "a particles_*.csv of a run or a LAMMPS data file, relative to the scene file; empty: the lattice",
@@ -155,7 +155,15 @@ SceneKey initialStateKeys() {
            }),
        quantityKey<InitialState>("max_overlap", MEMBER(InitialState, maxOverlap), Quantity::Dimensionless,
                                  Range::between(0, 1, false, true),
-                                 "largest bead-bead or bead-wall overlap accepted in the file, in diameters")});
+                                 "largest bead-bead or bead-wall overlap accepted in the file, in diameters"),
+       customKey<InitialState>(
+           "checkpoint", "InitialState::checkpoint", "text",
+           "a run folder (or its checkpoint.bin), relative to the scene file, to restart from: its beads, time, "
+           "drive phase, contact history and RNG under this scene's materials, friction, drive, model, "
+           "solver.dt and outputs (docs/RESTART.md); the bead set and the container must be the checkpoint's; "
+           "empty: none",
+           [](MapReader& m, InitialState& st, SceneBuilder& b) { b.applyInitialCheckpoint(m, st); },
+           [](std::string& out, int, const InitialState& st, const Scene&) { out += json::quoted(st.checkpoint); })});
 }
 
 SceneKey frictionPairKeys(const char* name, Real Species::*mus, const char* musName, Real Species::*mud,

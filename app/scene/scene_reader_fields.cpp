@@ -67,6 +67,16 @@ void SceneBuilder::applyInitialFile(MapReader& m, InitialState& st) {
   }
 }
 
+void SceneBuilder::applyInitialCheckpoint(MapReader& m, InitialState& st) {
+  if (m.text("checkpoint", st.checkpoint) && !st.checkpoint.empty() &&
+      std::filesystem::path(st.checkpoint).is_relative()) {
+    // Relative to the scene file, as initial_state.file; with --set, to the working folder.
+    const Loc at = m.locOf("checkpoint");
+    if (at.file.rfind("--set", 0) != 0)
+      st.checkpoint = (std::filesystem::path(at.file).parent_path() / st.checkpoint).string();
+  }
+}
+
 void SceneBuilder::applyInitialTypes(MapReader& m, InitialState& st) {
   if (!m.has("types")) return;
   m.markRead("types");

@@ -134,6 +134,7 @@ class SceneBuilder {
   void applySceneName(MapReader& m, Scene& s);
   void applyGateOpenTime(MapReader& m, Gate& g);
   void applyInitialFile(MapReader& m, InitialState& st);
+  void applyInitialCheckpoint(MapReader& m, InitialState& st);
   void applyInitialTypes(MapReader& m, InitialState& st);
   void applySpeciesList(MapReader& root);
   void applySpeciesName(MapReader& m, Species& s);

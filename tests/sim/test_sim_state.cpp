@@ -144,10 +144,11 @@ TEST(StateBytes, TheHashIsTheHashOfTheBytes) {
   Scene s = gatedScene(Integrator::Gear5, 1);
   s.model.tangential = TangentialLaw::Mindlin;
   s.model.wallTangential = WallTangentialLaw::Mindlin;
+  s.model.damping = DampingMode::Liggghts;
   World w(s, InitialFill::RandomLattice);
-  w.advanceSteps(800);
+  w.advanceSteps(1400);  // past the lattice's first contacts (StateRoundTrip.MindlinSpringsAcrossTheSplit)
   const SimState st = w.state();
-  EXPECT_GT(st.contacts.pairs.size(), 0u);
+  EXPECT_GT(st.contacts.pairs.size() + st.contacts.walls.size(), 0u) << "the hash must cover springs";
   EXPECT_EQ(w.stateHash(), fnv1a64(serializeState(st)));
   EXPECT_EQ(stateHash(st), fnv1a64(serializeState(st)));
 }
