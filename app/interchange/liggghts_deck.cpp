@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 
 #include "app/interchange/liggghts_inlet.h"
 #include "app/interchange/liggghts_materials.h"
@@ -164,8 +165,17 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   // Meshes: the walls one file each, so that a gate panel can leave the run on its own.
   const ContainerMeshes cm = containerMeshes(scene);
   std::vector<Mesh> fixed;
+  MeshQuality quality;
   auto addMesh = [&](const char* id, const TriangleMesh& tris, int type) {
     if (tris.empty()) return;
+    const MeshQuality q = meshQuality(tris);
+    if (q.minAngleDeg < kLiggghtsSkewedAngleDeg)
+      throw std::runtime_error("the mesh " + std::string(id) + " has a triangle with an angle of " +
+                               fmt("%.3g", q.minAngleDeg) + " degrees, below LIGGGHTS' " +
+                               fmt("%g", kLiggghtsSkewedAngleDeg) + " degrees");
+    quality.triangles += q.triangles;
+    quality.minAngleDeg = std::min(quality.minAngleDeg, q.minAngleDeg);
+    quality.maxEdgeRatio = std::max(quality.maxEdgeRatio, q.maxEdgeRatio);
     const std::string file = std::string(id) + ".stl";
     out.meshes.emplace_back(file, stlAsciiText(id, tris));
     fixed.push_back({id, file, type});
@@ -184,6 +194,10 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   };
   addGate("gate_left", cm.gateLeft, c.left);
   addGate("gate_right", cm.gateRight, c.right);
+  out.meshSummary = std::to_string(quality.triangles) + " triangles in " + std::to_string(out.meshes.size()) +
+                    " meshes, each rectangle cut into cells with sides in a ratio below 2: smallest angle " +
+                    fmt("%.1f", quality.minAngleDeg) + " degrees (LIGGGHTS refuses below 0.256, warns below 0.5), "
+                    "largest edge ratio " + fmt("%.2f", quality.maxEdgeRatio);
 
   // The box: the container's whole travel, and room for a bead beyond each wall; a bead that leaves it
   // (through a gate, then falling) is dropped by LIGGGHTS (thermo_modify lost ignore).
@@ -211,6 +225,7 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "# Shorter: liggghts -in in.sawtooth -var nsteps 300; -var ndump N: a dump every N steps. Dumps: dump.<step>.liggghts (sawtooth import liggghts).\n";
   d += "# Initial state: " + initialSource + ".\n";
   d += "# Frame: the container frame at t = 0; the walls move by x0 (1 - cos wt) along the drive axis.\n";
+  d += "# Meshes: " + out.meshSummary + ".\n";
   d += "# Atom types: ";
   for (std::size_t i = 0; i < scene.species.size(); ++i) d += std::to_string(i + 1) + " " + scene.species[i].name + ", ";
   d += std::to_string(mat.wallType) + " walls, " + std::to_string(mat.plateType) + " plates.\n";

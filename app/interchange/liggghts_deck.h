@@ -32,12 +32,16 @@ struct LiggghtsFiles {
   // What the deck expresses differently from the scene, one line each ("model.tangential: haff_werner ->
   // tangential history (...)"); also at the top of the deck.
   std::vector<std::string> notes;
+  // The meshes' quality, checked against LIGGGHTS' limits (app/interchange/stl_mesh.h), one line: the
+  // triangle count, the smallest angle and the largest edge ratio.
+  std::string meshSummary;
   long steps = 0;      // time steps of the whole run (variable nsteps)
   long dumpEvery = 0;  // steps between dumps
   long thermoEvery = 0;  // steps between LIGGGHTS' thermo lines: one simulated second (a tenth of a shorter run)
 };
 
 // The deck and the files it reads. initialSource says where the beads came from (for the deck's header).
+// Throws std::runtime_error, naming the mesh, where a mesh has a triangle LIGGGHTS would refuse or warn of.
 LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>& beads,
                             const std::string& initialSource);
 

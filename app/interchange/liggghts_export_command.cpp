@@ -105,6 +105,7 @@ int runExportCommand(const std::vector<std::string>& raw) {
               dir.c_str(), kLiggghtsDeck, kLiggghtsData, files.meshes.size(), kLiggghtsExportJson, beads.size(),
               files.steps, scene.solver.dt, files.dumpEvery);
   std::printf("initial state: %s\n", source.c_str());
+  std::printf("meshes: %s\n", files.meshSummary.c_str());
   if (files.notes.empty()) std::printf("every setting maps exactly\n");
   else {
     std::printf("mapped to the nearest LIGGGHTS law:\n");

@@ -4,7 +4,10 @@
 // drive of the deck (app/interchange/liggghts_deck.h): the walls move by X(t) - X(0) of sim/drive.h.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "app/interchange/liggghts_deck.h"
@@ -82,6 +85,73 @@ TEST(LiggghtsMesh, NormalsFollowTheWindingAndPointIntoTheCell) {
       }
     }
     EXPECT_GT(n, 20);
+  }
+}
+
+// The paper's cell (gates enabled, so the end walls have openings and there are panels) with n teeth.
+Scene paperCell(int teeth) {
+  Scene s = paperDefaultScene();
+  s.container.teeth = teeth;
+  s.container.height = 0.12;
+  return s;
+}
+
+// Long cells: a 6.6 mm lid over 0.43 m (10 teeth) to 8.6 m (200 teeth) used to be one rectangle cut into
+// two slivers (0.18 degrees at 50 teeth, below LIGGGHTS' 0.256). Cut into cells with sides in a ratio
+// below 2, every triangle is a right triangle with legs in a ratio below 2: smallest angle above
+// atan(1/2) = 26.57 degrees, longest/shortest edge below sqrt(5). The cells tile each rectangle, so the
+// areas stay the closed forms, to the rounding of a few thousand triangle areas (relative 1e-12).
+TEST(LiggghtsMesh, LongCellsHaveNoSliversAndCoverTheSameWalls) {
+  for (int teeth : {10, 50, 200}) {
+    SCOPED_TRACE(teeth);
+    const Scene s = paperCell(teeth);
+    const Container& c = s.container;
+    const ContainerMeshes m = containerMeshes(s);
+    const MeshQuality q = meshQuality(m);
+    EXPECT_GT(q.minAngleDeg, std::atan(0.5) * 180 / kPi - 1e-9);
+    EXPECT_GT(q.minAngleDeg, kLiggghtsSkewedAngleDeg);
+    EXPECT_LT(q.maxEdgeRatio, std::sqrt(5.0) + 1e-9);
+    for (const TriangleMesh* mesh : {&m.base, &m.endWalls, &m.gateLeft, &m.gateRight, &m.plates, &m.lid}) {
+      EXPECT_FALSE(mesh->empty());
+      EXPECT_GE(meshQuality(*mesh).minAngleDeg, q.minAngleDeg);
+    }
+    // At least one cell per gap width along the lid: L / G cells, two triangles each.
+    EXPECT_GE(m.lid.size(), 2 * static_cast<std::size_t>(c.length() / c.gap));
+    auto near = [](Real got, Real want) { EXPECT_NEAR(got, want, 1e-12 * want); };
+    near(meshArea(m.lid), c.length() * c.gap);
+    near(meshArea(m.plates), 2 * c.length() * c.height);
+    // kappa = 0 (the paper's right-triangle teeth): each tooth a vertical face h and a slope hypot(L, h),
+    // less the vertical face on the right end wall; the walls H and H - h high, less the openings.
+    ASSERT_EQ(c.asymmetry, 0);
+    ASSERT_TRUE(c.left.enabled && c.right.enabled);
+    near(meshArea(m.base), (teeth * (c.toothHeight + std::hypot(c.period, c.toothHeight)) - c.toothHeight) * c.gap);
+    near(meshArea(m.endWalls), (2 * c.height - c.toothHeight - c.left.opening - c.right.opening) * c.gap);
+    near(meshArea(m.gateLeft), c.left.opening * c.gap);
+    near(meshArea(m.gateRight), c.right.opening * c.gap);
+  }
+}
+
+// The base's faces meet vertex to vertex: every edge inside the strip is shared by exactly two
+// triangles, and an edge of one triangle only lies on the border (z = 0, z = gap, or the two ends).
+TEST(LiggghtsMesh, TheBaseIsOneConformingSurface) {
+  const Scene s = paperCell(10);
+  const Container& c = s.container;
+  const TriangleMesh base = containerMeshes(s).base;
+  std::map<std::array<Real, 6>, int> edges;
+  for (const StlTriangle& t : base)
+    for (int k = 0; k < 3; ++k) {
+      Vec3 a = t.v[k], b = t.v[(k + 1) % 3];
+      if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
+      ++edges[{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()}];
+    }
+  const Real L = c.length();
+  for (const auto& [e, n] : edges) {
+    EXPECT_LE(n, 2);
+    if (n == 1) {
+      const bool onBorder = (e[2] == 0 && e[5] == 0) || (e[2] == c.gap && e[5] == c.gap) ||
+                            (e[0] == 0 && e[3] == 0) || (e[0] == L && e[3] == L);
+      EXPECT_TRUE(onBorder) << e[0] << " " << e[1] << " " << e[2] << " -> " << e[3] << " " << e[4] << " " << e[5];
+    }
   }
 }
 

@@ -163,5 +163,48 @@ TEST(LiggghtsRun, TheSameDeckRunsOnTwoMpiRanks) {
   fs::remove_all(dir);
 }
 
+// Cells of 10, 50 and 200 teeth (0.43 m to 8.6 m; the quickstart's 300 beads, gates closed): LIGGGHTS
+// refused the 50- and 200-tooth lids (two slivers of 0.18 and 0.04 degrees, below its 0.256). Each
+// export runs 200 steps on two ranks without a mesh error or a skew warning, and imports with every bead.
+TEST(LiggghtsRun, LongCellsRunOnTwoRanksAndImport) {
+  if (!onPath("liggghts") || !onPath("mpirun"))
+    GTEST_SKIP() << "liggghts or mpirun is not on PATH (Debian: apt-get install liggghts openmpi-bin)";
+  for (int teeth : {10, 50, 200}) {
+    SCOPED_TRACE(teeth);
+    const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_teeth" + std::to_string(teeth) + "_" +
+                                                      std::to_string(getpid()));
+    fs::remove_all(dir);
+    const std::string sets = " --set container.teeth=" + std::to_string(teeth) +
+                             " --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms'";
+    ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + quickstart() + "' --out '" +
+                    dir.string() + "'" + sets + " >'" + dir.string() + ".export.txt' 2>&1"),
+              0)
+        << slurp(dir.string() + ".export.txt");
+    EXPECT_NE(slurp(dir.string() + ".export.txt").find("meshes: "), std::string::npos);
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = shell("cd '" + dir.string() +
+                         "' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.sawtooth -var nsteps 200 "
+                         ">screen.txt 2>&1");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string screen = slurp(dir / "screen.txt");
+    ASSERT_EQ(rc, 0) << screen;
+    std::printf("liggghts, %d teeth: 200 steps of 300 beads on 2 ranks in %.2f s wall\n", teeth, wall);
+    EXPECT_EQ(screen.find("Bad mesh"), std::string::npos) << screen;
+    EXPECT_EQ(screen.find("highly skewed"), std::string::npos) << screen;
+    EXPECT_EQ(screen.find("WARNING: Lost"), std::string::npos) << screen;
+
+    const fs::path out = dir / "imported";
+    ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' import liggghts '" + dir.string() + "' --scene '" +
+                    quickstart() + "'" + sets + " --out '" + out.string() + "' >/dev/null"),
+              0);
+    const SeriesTable s = readCsvTable((out / "series.csv").string());
+    ASSERT_EQ(s.rows(), 3u);  // steps 0, 100, 200
+    const int n = s.column("n_beads");
+    for (std::size_t r = 0; r < s.rows(); ++r) EXPECT_EQ(s.values[n][r], 300) << "row " << r;
+    fs::remove_all(dir);
+    fs::remove(dir.string() + ".export.txt");
+  }
+}
+
 }  // namespace
 }  // namespace saw
