@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "sim/container_geometry.h"
 
@@ -80,11 +82,7 @@ std::vector<WallFace> facesOf(const ContainerGeometry& g, WallKind kind) {
 
 // The vertical panel at x filling the opening [lower, upper]; the cell lies at +x for the left wall.
 void addGatePanel(TriangleMesh& m, Real x, Real lower, Real upper, Real gap, bool isLeft) {
-  WallFace f;
-  f.a = Vec2(x, lower);
-  f.b = Vec2(x, upper);
-  f.normal = Vec2(isLeft ? 1 : -1, 0);
-  addExtruded(m, {f}, gap);
+  addStrip(m, {{Vec3(x, lower, 0), Vec3(x, upper, 0)}}, {Vec3(isLeft ? 1 : -1, 0, 0)}, Vec3(0, 0, gap));
 }
 
 }  // namespace
