@@ -1,5 +1,8 @@
-// Per-contact memory of the contact laws that keep one (Mindlin's tangential spring, sim/tangential_laws.h):
-// a 3-vector per bead pair and per bead-wall contact. Pair springs live per neighbour-list slot while the
+// Per-contact memory of the contact laws that keep one: each law of a scene declares kHistory reals per
+// contact (sim/contact_law_table.h) and reads its own slice of them at its offset (the tangential law's
+// first, then the rolling law's: HistoryLayout, sim/contact_law_table.h). Every law's history is a vector of the first body
+// relative to the second, so it changes sign when a pair is seen from its other bead. Pair history
+// lives per neighbour-list slot while the
 // list is current; whenever bead indices change (a rebuild, a spatial re-sort, a removal) they are
 // detached into a list keyed by the two bead ids and attached to the new slots by id, as LAMMPS'
 // fix_neigh_history keys history by the partner's tag. Wall springs live per bead (kWallSprings entries,
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "sim/cache_aligned.h"
+#include "sim/contact_law_table.h"
 #include "sim/neighbour_list.h"
 #include "sim/particles.h"
 #include "sim/real.h"
@@ -29,20 +33,23 @@ constexpr int kNoWall = 0;
 constexpr int kPlateLowKey = 0x7ffffff0, kPlateHighKey = 0x7ffffff1;
 constexpr int kWallSprings = 8;  // entries per bead, as many as a bead's wall contacts (wall_forces.cpp)
 
+// In SimState (sim/sim_state.h) a contact's history is written as records of three reals, as many as it
+// needs (zeros fill the last one), each carrying the contact's key.
+constexpr int kRealsPerRecord = 3;
+constexpr int recordsPerContact(int reals) { return (reals + kRealsPerRecord - 1) / kRealsPerRecord; }
+
 class ContactHistory {
  public:
-  void configure(bool pairs, bool walls) {
-    pairs_ = pairs;
-    walls_ = walls;
-  }
-  bool pairs() const { return pairs_; }
-  bool walls() const { return walls_; }
+  void configure(const HistoryLayout& layout) { layout_ = layout; }
+  const HistoryLayout& layout() const { return layout_; }
+  bool pairs() const { return layout_.pairReals > 0; }
+  bool walls() const { return layout_.wallReals > 0; }
 
   // Pair springs. detach: before bead indices change or the list is rebuilt (no-op when already detached).
   // attach: after a build, the springs of the new slots from the keyed list.
   void detach(const Particles& p, const NeighbourList& nl);
   void attach(const Particles& p, const NeighbourList& nl);
-  void forgetBead(int id);  // a removed bead's springs (detached) are dropped
+  void forgetBead(int id);  // a removed bead's history (detached) is dropped
   // Swap the next springs in: once per step, after the last force evaluation.
   void commit();
 
@@ -50,11 +57,12 @@ class ContactHistory {
   // spring. The next springs move too: the force pass rewrites every bead's entries before they are read.
   template <class Fn>
   void forEachBeadArray(Fn&& fn) {
-    if (!walls_) return;
+    if (!walls()) return;
+    const std::size_t reals = static_cast<std::size_t>(layout_.wallReals);
     fn(wallKey, kWallSprings, kNoWall);
     fn(wallNextKey, kWallSprings, kNoWall);
-    fn(wallSpring, 3 * kWallSprings, Real(0));
-    fn(wallNext, 3 * kWallSprings, Real(0));
+    fn(wallHistory, reals * kWallSprings, Real(0));
+    fn(wallNext, reals * kWallSprings, Real(0));
   }
   void clearWallSprings();  // the wall's features changed (a gate opened): no spring refers to them
 
@@ -62,18 +70,19 @@ class ContactHistory {
   ContactHistoryState state(const Particles& p, const NeighbourList& nl) const;
   void restore(const ContactHistoryState& s, std::size_t beads);
 
-  // Per slot: committed springs (read by the force pass) and next ones (written), x/y/z arrays. The spring
-  // of slot k is the displacement of its first bead relative to its second, in the contact plane [m].
-  std::array<AlignedVector<Real>, 3> pairSpring, pairNext;
-  // Per bead b and entry e, at b * kWallSprings + e: wall key and spring (x, y, z interleaved).
+  // Per real r of layout().pairReals and slot k, at [r][k]: committed history (read by the force pass) and
+  // the next one (written). Slot k's history is its first bead's, relative to its second.
+  std::vector<AlignedVector<Real>> pairHistory, pairNext;
+  // Per bead b and entry e, at b * kWallSprings + e: wall key, and its layout().wallReals reals interleaved
+  // (entry x at wallReals * x).
   AlignedVector<int> wallKey, wallNextKey;
-  AlignedVector<Real> wallSpring, wallNext;
+  AlignedVector<Real> wallHistory, wallNext;
 
  private:
   void keyedFromSlots(const Particles& p, const NeighbourList& nl, std::vector<PairSpring>& out) const;
-  bool pairs_ = false, walls_ = false;
-  bool attached_ = false;               // pairSpring matches the neighbour list's slots
-  std::vector<PairSpring> keyed_;       // detached springs, one per id pair (in no particular order)
+  HistoryLayout layout_;
+  bool attached_ = false;               // pairHistory matches the neighbour list's slots
+  std::vector<PairSpring> keyed_;       // detached records, recordsPerContact of each id pair in a row
   std::vector<int> beadOfId_;           // attach's index of each bead id, -1 for ids not in the cell
 };
 

@@ -27,6 +27,21 @@ Real mixRestitution(RestitutionMixing m, Real a, Real b) {
   return std::sqrt(a * b);
 }
 
+// LIGGGHTS' `model hooke`: the linear stiffness whose peak overlap at the characteristic speed V is Hertz's,
+// k_n = 16/15 sqrt(R*) E* (15 m* V^2 / (16 sqrt(R*) E*))^(1/5), and the dashpot that gives e at every speed,
+// gamma_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2)) (damping ratio -ln e / sqrt(ln^2 e + pi^2)). Its contact
+// lasts t_c = pi / sqrt(k_n / m* - (gamma_n / 2 m*)^2) whatever the impact speed.
+void finishHooke(ContactParams& p, Real speed) {
+  const Real m = p.effMass, rootR = std::sqrt(p.effRadius), E = p.effModulus;
+  const Real kn = 16.0 / 15.0 * rootR * E * std::pow(15 * m * speed * speed / (16 * rootR * E), 0.2);
+  const Real l = p.restitution < 1 ? std::log(p.restitution) : 0;
+  const Real gamma = l < 0 ? std::sqrt(4 * m * kn / (1 + (kPi / l) * (kPi / l))) : 0;
+  p.linearStiffness = kn;
+  p.linearDamping = gamma;
+  p.contactTimeCoef = kPi / std::sqrt(kn / m - (gamma / (2 * m)) * (gamma / (2 * m)));
+  p.contactTimeExponent = 0;
+}
+
 // Fill K, the damping constant, t_c and the Mindlin and rolling constants for one contact type
 // (docs/MODEL.md §1.3, §1.4 and "Contact laws"). p.shearModulus holds the uncapped G* on entry.
 void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessCap) {
@@ -70,11 +85,12 @@ void finish(ContactParams& p, Real diameter, const Model& model, Real stiffnessC
   p.tangentialDampingCoef = -2 * std::sqrt(5.0 / 6.0) * liggghtsBeta(e) * std::sqrt(p.tangentialStiffness * m);
   p.rollingResistance = model.rollingFriction * p.effRadius;
   p.contactTimeCoef = kHertzUnitContactTime * std::pow(m / K, 0.4);
+  if (model.normal == NormalLaw::Hooke) finishHooke(p, model.calibrationSpeed);
 }
 
 }  // namespace
 
-Real ContactParams::contactTime(Real speed) const { return contactTimeCoef * std::pow(speed, -0.2); }
+Real ContactParams::contactTime(Real speed) const { return contactTimeCoef * std::pow(speed, contactTimeExponent); }
 
 Real speciesMass(const Species& s) { return s.density * kPi * s.diameter * s.diameter * s.diameter / 6; }
 
@@ -125,8 +141,8 @@ ContactTable buildContactTable(const Scene& scene) {
     friction = friction || a.wallDynamic > 0 || a.wallStatic > 0;
     if (scene.model.dimension == Dimension::Slab) friction = friction || a.plateDynamic > 0 || a.plateStatic > 0;
   }
-  // Mindlin between beads acts through the pair mu alone; rolling resistance needs the spins too.
-  if (scene.model.tangential == TangentialLaw::Mindlin)
+  // A tangential spring between beads (Mindlin, Cundall-Strack) acts through the pair mu alone; rolling resistance needs the spins too.
+  if (scene.model.tangential != TangentialLaw::HaffWerner)
     for (const ContactParams& p : t.pair) friction = friction || p.muDynamic > 0;
   if (scene.model.rolling != RollingLaw::None) friction = friction || scene.model.rollingFriction > 0;
   t.anyFriction = friction;

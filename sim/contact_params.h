@@ -20,7 +20,12 @@ struct ContactParams {
   Real effModulus = 0;     // E' after the stiffness cap [Pa]
   Real trueModulus = 0;    // E' before the cap [Pa]
   Real restitution = 1;    // target e
-  Real contactTimeCoef = 0;  // elastic Hertz t_c = contactTimeCoef * v^(-1/5)
+  Real contactTimeCoef = 0;  // t_c = contactTimeCoef * v^contactTimeExponent [s]
+  Real contactTimeExponent = -0.2;  // Hertz (elastic): -1/5; Hooke: 0, its t_c does not depend on v
+  // Hooke (sim/contact_law.h, LIGGGHTS `model hooke`): F = linearStiffness delta + linearDamping ddelta;
+  // Cundall-Strack's tangential spring uses the same two constants (k_t = k_n, gamma_t = gamma_n).
+  Real linearStiffness = 0;  // k_n [N/m]
+  Real linearDamping = 0;    // gamma_n [kg/s]
   // Mindlin (sim/tangential_laws.h): k_t = tangentialStiffness sqrt(delta), tangentialStiffness = 8 G* sqrt(R*)
   // [N/m^1.5]; gamma_t = tangentialDampingCoef delta^(1/4) [kg/(s m^0.25)]. G* is capped like E'.
   Real shearModulus = 0;     // G* after the stiffness cap [Pa]

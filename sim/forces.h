@@ -25,7 +25,7 @@ struct ForceContext {
   Real dt = 0, invDt = 0;
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
   Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
-  ContactHistory* history = nullptr;  // springs of the laws that keep one (read committed, write next)
+  ContactHistory* history = nullptr;  // history of the laws that keep one (read committed, write next)
 };
 
 // A bead's own side of its contacts, summed while the owner walks its slots: forces, the sum of n x F_t
@@ -66,11 +66,13 @@ struct PairScratch {
   void fit(std::size_t slots, std::size_t beads);
 };
 
-// Which kernel a scene needs, fixed at load ("model only what a scene requires"; sim/force_kernels.h).
+// Which kernel a scene needs, fixed at load ("model only what a scene requires"; the rows of
+// sim/contact_law_table.h, dispatched in sim/force_kernels.h).
 struct ForceKernelChoice {
   bool slab = true;        // plates and 3D motion
   bool friction = true;    // tangential forces and rotation
-  bool tsuji = false;      // damping profile delta^0.25 instead of delta^0.5 (Tsuji, LIGGGHTS)
+  NormalLaw normal = NormalLaw::Hertz;
+  DampingMode damping = DampingMode::PaperCalibrated;  // of the Hertz law
   TangentialLaw tangential = TangentialLaw::HaffWerner;
   WallTangentialLaw wallTangential = WallTangentialLaw::Kondic;
   RollingLaw rolling = RollingLaw::None;

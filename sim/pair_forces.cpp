@@ -20,11 +20,13 @@ using namespace force_detail;
 // ...), and branches are selects, so the results are bitwise those of one contact at a time.
 // Inlined by force, as the passes below: with several laws per file GCC otherwise stops inlining them into
 // the dispatched kernel, which costs ~15 % of the bench.
-template <bool kSlab, class Damping, class Tangential, class Rolling>
+template <bool kSlab, class Normal, class Tangential, class Rolling>
 [[gnu::always_inline]] inline void contactLaws(const Particles& p, const ForceContext& ctx, PairScratch& sc, const int* owner, const int* nb,
                  int e0, int e1) {
   constexpr bool kFriction = Tangential::kNeedsRotation;
   constexpr bool kSpring = Tangential::kHistory > 0;
+  // The contact's history: the tangential law's reals, then the rolling law's (sim/contact_history.h).
+  constexpr int kTangentialReals = Tangential::kHistory, kReals = Tangential::kHistory + Rolling::kHistory;
   const Real* x = p.pos[0].data();
   const Real* y = p.pos[1].data();
   const Real* z = p.pos[2].data();
@@ -56,14 +58,14 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
   Real* rollX = out.rolling[0].data();
   Real* rollY = out.rolling[1].data();
   Real* rollZ = out.rolling[2].data();
-  // Per slot: the committed springs (read) and the next ones (written); sim/contact_history.h.
+  // Per slot: the committed history (read) and the next one (written); sim/contact_history.h.
   ContactHistory* h = ctx.history;
-  const Real* springX = kSpring ? h->pairSpring[0].data() : nullptr;
-  const Real* springY = kSpring ? h->pairSpring[1].data() : nullptr;
-  const Real* springZ = kSpring ? h->pairSpring[2].data() : nullptr;
-  Real* nextX = kSpring ? h->pairNext[0].data() : nullptr;
-  Real* nextY = kSpring ? h->pairNext[1].data() : nullptr;
-  Real* nextZ = kSpring ? h->pairNext[2].data() : nullptr;
+  const Real* committed[kReals > 0 ? kReals : 1] = {};
+  Real* next[kReals > 0 ? kReals : 1] = {};
+  for (int r = 0; r < kReals; ++r) {
+    committed[r] = h->pairHistory[static_cast<std::size_t>(r)].data();
+    next[r] = h->pairNext[static_cast<std::size_t>(r)].data();
+  }
 #pragma omp simd
   for (int e = e0; e < e1; ++e) {
     const int k = contacts[e], i = owner[k], j = nb[k];
@@ -76,7 +78,7 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
     const Real ux = vx[i] - vx[j], uy = vy[i] - vy[j], uz = kSlab ? vz[i] - vz[j] : Real(0);
     const Real approach = -(ux * nx + uy * ny + uz * nz);
     const ContactParams* cp = params + (species[i] * nSpecies + species[j]);
-    const NormalContact nc = normalContact<Damping>(overlap, approach, cp->hertz, cp->damping, clampFloor);
+    const NormalContact nc = Normal::evaluate(overlap, approach, *cp, clampFloor);
     Real fx = nc.force * nx, fy = nc.force * ny, fz = nc.force * nz;
     Real cx = 0, cy = 0, cz = 0, dissT = 0, elasticT = 0;
     if constexpr (kFriction) {
@@ -87,15 +89,11 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
       const Real un = sx * nx + sy * ny + sz * nz;
       const Real tx = sx - un * nx, ty = sy - un * ny, tz = sz - un * nz;
       const Real vt2 = tx * tx + ty * ty + tz * tz;
-      Spring s;
-      if constexpr (kSpring) s = {springX[k], springY[k], springZ[k]};
-      const TangentialForce t = Tangential::evaluate({nx, ny, nz, tx, ty, tz, vt2, overlap, nc.force}, *cp, gammaT, dt, s);
-      if constexpr (kSpring) {
-        nextX[k] = s.x;
-        nextY[k] = s.y;
-        nextZ[k] = s.z;
-        elasticT = t.elastic;
-      }
+      Real history[kReals > 0 ? kReals : 1];
+      forEachReal<kReals>([&](auto r) __attribute__((always_inline)) { history[r] = committed[r][k]; });
+      const TangentialForce t =
+          Tangential::evaluate({nx, ny, nz, tx, ty, tz, vt2, overlap, nc.force}, *cp, gammaT, dt, history);
+      if constexpr (kSpring) elasticT = t.elastic;
       const bool on = t.active;
       fx = on ? fx + t.fx : fx;
       fy = on ? fy + t.fy : fy;
@@ -107,12 +105,16 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
       if constexpr (Rolling::kActive) {
         // The relative spin w_i - w_j (planar: about z only).
         const Real rx = kSlab ? wx[i] - wx[j] : Real(0), ry = kSlab ? wy[i] - wy[j] : Real(0);
-        const RollingTorque m = Rolling::evaluate(nx, ny, nz, rx, ry, wz[i] - wz[j], nc.force, *cp);
+        const Real kt = Normal::tangentialStiffness(overlap, *cp);
+        const RollingTorque m = Rolling::evaluate({nx, ny, nz, rx, ry, wz[i] - wz[j], nc.force, kt, dt}, *cp,
+                                                  history + kTangentialReals);
         rollX[e] = m.mx;
         rollY[e] = m.my;
         rollZ[e] = m.mz;
         dissT += m.dissipation;
+        if constexpr (Rolling::kHistory > 0) elasticT += m.elastic;
       }
+      forEachReal<kReals>([&](auto r) __attribute__((always_inline)) { next[r][k] = history[r]; });
     }
     forceX[e] = fx;
     forceY[e] = fy;
@@ -122,7 +124,7 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
     crossZ[e] = cz;
     dissNormal[e] = nc.dissipation;
     dissTangential[e] = dissT;
-    elastic[e] = kSpring ? nc.elasticEnergy + elasticT : nc.elasticEnergy;
+    elastic[e] = kReals > 0 ? nc.elasticEnergy + elasticT : nc.elasticEnergy;
     overlapRatio[e] = overlap / sumR;
     approachSpeed[e] = approach;
     fresh[e] = overlap < approach * dt;  // began within this step
@@ -171,7 +173,7 @@ template <class Rolling>
 // slots touch, so a branch on each slot's distance is mispredicted often. Instead: (1) every slot's
 // touching flag, branch-free, (2) the touching slots compacted into a list, (3) the contact laws on that
 // list, (4) the owners' totals, which still add their contacts in slot order.
-template <bool kSlab, class Damping, class Tangential, class Rolling>
+template <bool kSlab, class Normal, class Tangential, class Rolling>
 [[gnu::always_inline]] inline void pairPass(const Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc,
               BeadRange r) {
   const int k0 = nl.start(static_cast<std::size_t>(r.begin)), k1 = nl.start(static_cast<std::size_t>(r.end));
@@ -202,10 +204,10 @@ template <bool kSlab, class Damping, class Tangential, class Rolling>
     contacts[m] = k;
     m += touching[k];
   }
-  // A law with a spring: every slot of the block starts the step with none; touching ones get theirs.
-  if constexpr (Tangential::kHistory > 0)
+  // Laws with history: every slot of the block starts the step with none; touching ones get theirs.
+  if constexpr (Tangential::kHistory + Rolling::kHistory > 0)
     for (auto& next : ctx.history->pairNext) std::fill(next.begin() + k0, next.begin() + k1, Real(0));
-  contactLaws<kSlab, Damping, Tangential, Rolling>(p, ctx, sc, owner, nb, k0, m);
+  contactLaws<kSlab, Normal, Tangential, Rolling>(p, ctx, sc, owner, nb, k0, m);
   for (long i = r.begin; i < r.end; ++i) sc.owner[static_cast<std::size_t>(i)] = BeadTotals{};
   ownerSums<Rolling>(p, ctx, sc, owner, nb, k0, m);
 }
@@ -227,8 +229,8 @@ void PairScratch::fit(std::size_t slots, std::size_t beads) {
 
 void computePairForces(const ForceKernelChoice& c, const Particles& p, const NeighbourList& nl,
                        const ForceContext& ctx, PairScratch& sc, BeadRange r) {
-  dispatch<false>(c, [&]<bool kSlab, class Damping, class Tangential, class Rolling>() {
-    pairPass<kSlab, Damping, Tangential, Rolling>(p, nl, ctx, sc, r);
+  dispatch<false>(c, [&]<bool kSlab, class Normal, class Tangential, class Rolling>() {
+    pairPass<kSlab, Normal, Tangential, Rolling>(p, nl, ctx, sc, r);
   });
 }
 

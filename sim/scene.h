@@ -32,22 +32,31 @@ enum class KnReading {
   LiteralOcr,   // reading B: k_n = 4/3 E' R_eff, the literal OCR product (0.5x / 0.707x Hertz)
 };
 
-// Tangential force between beads (docs/MODEL.md): the paper's eq. (2), or Hertz-Mindlin with a tangential
-// spring kept per contact, as LIGGGHTS' `tangential history`.
+// The laws behind these enums, their words and what each needs are rows of one table
+// (sim/contact_law_table.h); the enumerators only name the rows.
+// Normal force law (beads and walls): the paper's eq. (1), or a linear spring-dashpot.
+enum class NormalLaw {
+  Hertz,  // model.normal: hertz (default, the paper's eq. 1 with model.damping)
+  Hooke,  // model.normal: hooke, LIGGGHTS' `model hooke`: F = k_n delta + gamma_n ddelta, fixed contact time
+};
+// Tangential force between beads (docs/MODEL.md): the paper's eq. (2), or a tangential spring kept per
+// contact with Coulomb's limit, as LIGGGHTS' `tangential history`.
 enum class TangentialLaw {
-  HaffWerner,  // model.tangential: haff_werner (default, the paper)
-  Mindlin,     // model.tangential: mindlin
+  HaffWerner,     // model.tangential: haff_werner (default, the paper)
+  Mindlin,        // model.tangential: mindlin (Hertz normal law: k_t = 8 G* sqrt(R* delta))
+  CundallStrack,  // model.tangential: cundall_strack (Hooke normal law: k_t = k_n, Cundall & Strack 1979)
 };
 // Tangential force at the base, end walls, lid and plates.
 enum class WallTangentialLaw {
-  Kondic,   // model.wall_tangential: kondic (default, the paper's Kondic rolling/sliding law)
-  Mindlin,  // model.wall_tangential: mindlin
+  Kondic,         // model.wall_tangential: kondic (default, the paper's Kondic rolling/sliding law)
+  Mindlin,        // model.wall_tangential: mindlin
+  CundallStrack,  // model.wall_tangential: cundall_strack
 };
 // Rolling resistance torque (beads and walls), as LIGGGHTS' `rolling_friction`.
 enum class RollingLaw {
   None,            // model.rolling: none (default, the paper)
   ConstantTorque,  // model.rolling: cdt, constant directional torque mu_r R* |F_n|
-  Epsd2,           // model.rolling: epsd2, elastic-plastic spring-dashpot limited by mu_r R* |F_n|
+  Epsd2,           // model.rolling: epsd2, elastic-plastic rolling spring k_t R*^2 limited by mu_r R* |F_n|
 };
 
 enum class Dimension {
@@ -123,9 +132,10 @@ struct Drive {
 
 struct Model {
   Dimension dimension = Dimension::Slab;
-  DampingMode damping = DampingMode::PaperCalibrated;
+  NormalLaw normal = NormalLaw::Hertz;
+  DampingMode damping = DampingMode::PaperCalibrated;  // of the Hertz law; Hooke's dashpot follows from e
   KnReading knReading = KnReading::Hertz;
-  Real calibrationSpeed = 0.5;    // v_ref for PaperCalibrated [m/s]
+  Real calibrationSpeed = 0.5;    // v_ref for PaperCalibrated, and Hooke's characteristic speed [m/s]
   bool clampAttractive = true;    // F_n = max(F_n, 0) (docs/MODEL.md §1.4)
   Real gravity = 9.81;            // [m/s^2], along -y
   TangentialLaw tangential = TangentialLaw::HaffWerner;

@@ -26,12 +26,15 @@ StabilityReport assessStability(const Scene& scene, const ContactTable& table) {
     s.label = p.label;
     s.contactTime = p.contactTime(v);
     s.stepsPerCollision = s.contactTime / dt;
-    // delta_max = (15 m v^2 / (16 E' sqrt(R)))^(2/5) = (5/4 m v^2 / K)^(2/5) with K = 4/3 E' sqrt(R).
-    s.maxOverlapOverD = std::pow(1.25 * p.effMass * v * v / p.hertz, 0.4) / diameter;
+    // Peak overlap of an elastic impact at v: Hertz delta_max = (15 m v^2 / (16 E' sqrt(R)))^(2/5) =
+    // (5/4 m v^2 / K)^(2/5) with K = 4/3 E' sqrt(R); Hooke v sqrt(m / k_n).
+    s.maxOverlapOverD = (p.linearStiffness > 0 ? v * std::sqrt(p.effMass / p.linearStiffness)
+                                               : std::pow(1.25 * p.effMass * v * v / p.hertz, 0.4)) /
+                        diameter;
     s.effModulus = p.effModulus;
     s.trueModulus = p.trueModulus;
     s.dtFor20 = s.contactTime / kWarnStepsPerCollision;
-    // t_c scales as E'^(-2/5): the modulus giving 20 steps at this dt.
+    // t_c scales as E'^(-2/5) (Hooke too: k_n ~ E'^(4/5)): the modulus giving 20 steps at this dt.
     s.capFor20 = p.effModulus * std::pow(s.stepsPerCollision / kWarnStepsPerCollision, 2.5);
     r.pairs.push_back(s);
   };

@@ -1,32 +1,23 @@
 // Stage 2 of the force evaluation, per bead of a block: the gather of the pair forces, then wall, corner and
-// plate contacts, rolling resistance and the wall tangential law (Kondic or Mindlin) for the beads near a wall.
+// plate contacts, rolling resistance and the wall tangential law (sim/wall_laws.h) for the beads near a wall.
 #include "sim/forces.h"
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
-#include "sim/force_kernels.h"
+#include "sim/wall_laws.h"
 
 namespace saw {
 namespace {
 
 using namespace force_detail;
 
-struct WallContact {
-  Vec3 normal;          // into the bead
-  Real normalForce;
-  Real overlap;
-  int key;              // the wall feature, for its spring (sim/contact_history.h)
-  const ContactParams* params;
-};
-constexpr int kMaxWallContacts = 8;
-
 // Gather, per bead of r: body forces plus the bead's own side plus, by Newton's third law, the opposite of
 // every force it receives as a second bead (and the same n x F_t), in slot order. Writes the bead's force,
 // torque and diagnostics, and lists the beads that may touch a wall or plate (wallCandidates, from r.begin):
 // in the shaken bed most beads touch none, and they need nothing more.
-// (kWallHistory: the wall law keeps springs. Not named kWallSprings: that is the entries per bead.)
+// (kWallHistory: the wall laws keep history. Not named kWallSprings: that is the entries per bead.)
 template <bool kSlab, bool kFriction, bool kWallHistory>
 long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, PairScratch& sc, BeadRange r) {
   const ContainerGeometry& g = *ctx.geometry;
@@ -65,97 +56,19 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
     if constexpr (kSlab) near = near | int(p.pos[2][i] < ri) | int(p.pos[2][i] > g.gap - ri);
     candidates[m] = static_cast<int>(b);
     m += near;
-    // Wall springs: a bead starts the step with none; the wall contacts it has get theirs.
+    // Wall history: a bead starts the step with none; the wall contacts it has get theirs.
     if constexpr (kWallHistory)
       std::fill_n(ctx.history->wallNextKey.begin() + static_cast<long>(i * kWallSprings), kWallSprings, kNoWall);
   }
   return m;
 }
 
-// The bead-wall Mindlin contacts of a run of candidate beads, in components, so that the law runs in one
-// vectorized loop as the pair pass's does: one contact at a time, its square roots and divisions were a
-// quarter of the whole step of the matched validation scene (perf, 500 beads). Rows keep each bead's
-// contacts in order and a bead's rows never straddle two flushes, so every sum is formed in the order of
-// the one-contact-at-a-time code and the results are bitwise the same (-ffp-contract=off on sim/).
-struct WallSpringBatch {
-  static constexpr int kRows = 128;
-  int n = 0;
-  alignas(64) Real nx[kRows], ny[kRows], nz[kRows], tx[kRows], ty[kRows], tz[kRows], vt2[kRows];
-  alignas(64) Real overlap[kRows], normalForce[kRows], sx[kRows], sy[kRows], sz[kRows];
-  alignas(64) Real fx[kRows], fy[kRows], fz[kRows], dissipation[kRows], elastic[kRows];
-  const ContactParams* params[kRows];
-  int bead[kRows], key[kRows], entry[kRows];
-  bool roomForABead() const { return n <= kRows - kMaxWallContacts; }
-};
-
-// Bead i's wall contacts as rows, the wall at rest: the contact-point slip and the committed spring of
-// the same wall feature, if any; the spring goes to the bead's next entry k (contact order).
-void addWallSprings(const ContactHistory& h, std::size_t i, const WallContact* walls, int nWalls, Real ri,
-                    const Vec3& vi, const Vec3& wi, WallSpringBatch& b) {
-  const std::size_t base = i * kWallSprings;
-  for (int k = 0; k < nWalls; ++k) {
-    const WallContact& wc = walls[k];
-    const Vec3& n = wc.normal;
-    const Vec3 slipFull = vi - ri * wi.cross(n);
-    const Vec3 slip = slipFull - slipFull.dot(n) * n;
-    Spring s;
-    for (int e = 0; e < kWallSprings; ++e)
-      if (h.wallKey[base + e] == wc.key) {
-        const Real* old = &h.wallSpring[3 * (base + e)];
-        s = {old[0], old[1], old[2]};
-      }
-    const int r = b.n++;
-    b.nx[r] = n.x(), b.ny[r] = n.y(), b.nz[r] = n.z();
-    b.tx[r] = slip.x(), b.ty[r] = slip.y(), b.tz[r] = slip.z(), b.vt2[r] = slip.squaredNorm();
-    b.overlap[r] = wc.overlap, b.normalForce[r] = wc.normalForce;
-    b.sx[r] = s.x, b.sy[r] = s.y, b.sz[r] = s.z;
-    b.params[r] = wc.params;
-    b.bead[r] = static_cast<int>(i), b.key[r] = wc.key, b.entry[r] = static_cast<int>(base) + k;
-  }
-}
-
-// The Mindlin law on every row (sim/tangential_laws.h), then each row's force, torque, energies and next
-// spring onto its bead, on top of what wallForcesOnBead stored.
-template <bool kSlab>
-void flushWallSprings(Particles& p, const ForceContext& ctx, WallSpringBatch& b) {
-  const Real dt = ctx.dt;
-#pragma omp simd
-  for (int r = 0; r < b.n; ++r) {
-    Spring s{b.sx[r], b.sy[r], b.sz[r]};
-    const TangentialForce t = MindlinLaw::evaluate(
-        {b.nx[r], b.ny[r], b.nz[r], b.tx[r], b.ty[r], b.tz[r], b.vt2[r], b.overlap[r], b.normalForce[r]},
-        *b.params[r], 0, dt, s);
-    b.sx[r] = s.x, b.sy[r] = s.y, b.sz[r] = s.z;
-    b.fx[r] = t.fx, b.fy[r] = t.fy, b.fz[r] = t.fz;
-    b.dissipation[r] = t.dissipation, b.elastic[r] = t.elastic;
-  }
-  ContactHistory& h = *ctx.history;
-  for (int r = 0; r < b.n; ++r) {
-    const std::size_t i = static_cast<std::size_t>(b.bead[r]);
-    const Real ri = p.radius[i];
-    const Vec3 n(b.nx[r], b.ny[r], b.nz[r]), ft(b.fx[r], b.fy[r], b.fz[r]);
-    Vec3 f = load<kSlab>(p.force, i);
-    Vec3 torque = kSlab ? load<true>(p.torque, i) : Vec3(0, 0, p.torque[2][i]);
-    f += ft;
-    torque += (-ri * n).cross(ft);
-    store<kSlab, true>(p, i, f, torque);
-    p.dissipation[i] += b.dissipation[r];
-    p.elasticEnergy[i] += b.elastic[r];
-    const std::size_t e = static_cast<std::size_t>(b.entry[r]);
-    h.wallNextKey[e] = b.key[r];
-    Real* next = &h.wallNext[3 * e];
-    next[0] = b.sx[r];
-    next[1] = b.sy[r];
-    next[2] = b.sz[r];
-  }
-  b.n = 0;
-}
-
 // Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then rolling
 // resistance and the wall tangential law.
-template <bool kSlab, class Damping, class WallLaw, class Rolling>
-void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, [[maybe_unused]] WallSpringBatch* springs) {
+template <bool kSlab, class Normal, class WallLaw, class Rolling>
+void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, WallSpringBatch* springs) {
   constexpr bool kFriction = WallLaw::kNeedsRotation;
+  constexpr int kHistory = WallLaw::kHistory + Rolling::kHistory;
   const ContactTable& table = *ctx.table;
   const Real ri = p.radius[i], mi = p.mass[i];
   const int si = p.species[i];
@@ -174,13 +87,13 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, [[ma
   // Inlined by force: with several laws per file GCC otherwise keeps this lambda a call (~5 % of the bench).
   auto addWall = [&](const Vec3& n, Real overlap, const ContactParams& cp, int key) __attribute__((always_inline)) {
     const Real approach = -vi.dot(n);
-    const NormalContact nc = normalContact<Damping>(overlap, approach, cp, ctx.clampFloor);
+    const NormalContact nc = Normal::evaluate(overlap, approach, cp, ctx.clampFloor);
     f += nc.force * n;
     dissipation += nc.dissipation;
     elastic += nc.elasticEnergy;
     maxOverlap = std::max(maxOverlap, overlap / (2 * ri));
     if (overlap < approach * ctx.dt) minSteps = std::min(minSteps, cp.contactTime(approach) * invDt);
-    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, overlap, key, &cp};
+    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, overlap, key, -1, &cp};
   };
   const ContainerGeometry& g = *ctx.geometry;
   const ContactParams& wallParams = table.wall[si];
@@ -222,39 +135,45 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, [[ma
     if (xi.z() < ri) addWall(Vec3(0, 0, 1), ri - xi.z(), plateParams, kPlateLowKey);
     if (xi.z() > g.gap - ri) addWall(Vec3(0, 0, -1), xi.z() + ri - g.gap, plateParams, kPlateHighKey);
   }
+  // Each contact's committed history: the bead's entry of the same wall feature.
+  ContactHistory& h = *ctx.history;
+  const std::size_t base = i * kWallSprings, stride = static_cast<std::size_t>(h.layout().wallReals);
+  if constexpr (kHistory > 0)
+    for (int k = 0; k < nWalls; ++k)
+      for (int e = 0; e < kWallSprings; ++e)
+        if (h.wallKey[base + static_cast<std::size_t>(e)] == walls[k].key) walls[k].committed = static_cast<int>(base) + e;
 
   // Rolling resistance against the wall at rest (before Kondic, whose rolling force includes this torque).
   if constexpr (Rolling::kActive) {
-    for (int k = 0; k < nWalls; ++k) {
-      const Vec3& n = walls[k].normal;
-      const RollingTorque m =
-          Rolling::evaluate(n.x(), n.y(), n.z(), wi.x(), wi.y(), wi.z(), walls[k].normalForce, *walls[k].params);
-      torque += Vec3(m.mx, m.my, m.mz);
-      dissipation += m.dissipation;
-    }
-  }
-  // Mindlin at the walls: the contacts become rows of the batch, evaluated after the bead is stored.
-  if constexpr (std::is_same_v<WallLaw, MindlinWallLaw>)
-    addWallSprings(*ctx.history, i, walls, nWalls, ri, vi, wi, *springs);
-  // Kondic wall friction last: the rolling force needs every other force and torque on the bead.
-  // Several wall contacts are treated one after another (docs/MODEL.md §1.7, item 5).
-  if constexpr (std::is_same_v<WallLaw, KondicWallLaw>) {
+    const std::size_t offset = static_cast<std::size_t>(h.layout().wallRollingOffset);
     for (int k = 0; k < nWalls; ++k) {
       const WallContact& wc = walls[k];
       const Vec3& n = wc.normal;
-      const Vec3 slipFull = vi - ri * wi.cross(n);
-      const Vec3 slip = slipFull - slipFull.dot(n) * n;
-      const Vec3 fo = f - f.dot(n) * n;
-      const Vec3 ft = kondicFriction(fo, torque.cross(n), slip, mi, ri, wc.normalForce, wc.params->muStatic,
-                                     wc.params->muDynamic, ctx.slipRelaxation);
-      f += ft;
-      torque += (-ri * n).cross(ft);
-      dissipation += -ft.dot(slip);
+      Real history[Rolling::kHistory > 0 ? Rolling::kHistory : 1] = {};
+      if constexpr (Rolling::kHistory > 0)
+        if (wc.committed >= 0)
+          for (int r = 0; r < Rolling::kHistory; ++r)
+            history[r] = h.wallHistory[stride * static_cast<std::size_t>(wc.committed) + offset + static_cast<std::size_t>(r)];
+      const RollingTorque m = Rolling::evaluate({n.x(), n.y(), n.z(), wi.x(), wi.y(), wi.z(), wc.normalForce,
+                                                 Normal::tangentialStiffness(wc.overlap, *wc.params), ctx.dt},
+                                                *wc.params, history);
+      torque += Vec3(m.mx, m.my, m.mz);
+      dissipation += m.dissipation;
+      if constexpr (Rolling::kHistory > 0) {
+        elastic += m.elastic;
+        const std::size_t e = base + static_cast<std::size_t>(k);
+        h.wallNextKey[e] = wc.key;
+        for (int r = 0; r < Rolling::kHistory; ++r) h.wallNext[stride * e + offset + static_cast<std::size_t>(r)] = history[r];
+      }
     }
   }
+  // The wall tangential law, last: Kondic's rolling force needs every other force and torque on the bead;
+  // the spring laws queue their contacts in the batch, evaluated after the bead is stored.
+  WallBead bead{i, ri, mi, vi, wi, f, torque, dissipation};
+  WallLaw::evaluate(bead, walls, nWalls, ctx, springs);
 
-  store<kSlab, kFriction>(p, i, f, torque);
-  p.dissipation[i] = dissipation;
+  store<kSlab, kFriction>(p, i, bead.force, bead.torque);
+  p.dissipation[i] = bead.dissipation;
   p.elasticEnergy[i] = elastic;
   p.maxOverlap[i] = maxOverlap;
   p.minStepsPerCollision[i] = minSteps;
@@ -264,19 +183,19 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, [[ma
 
 void computeWallForces(const ForceKernelChoice& c, Particles& p, const NeighbourList& nl, const ForceContext& ctx,
                        PairScratch& sc, BeadRange r) {
-  dispatch<true>(c, [&]<bool kSlab, class Damping, class WallLaw, class Rolling>() {
-    const long candidates = gatherPass<kSlab, WallLaw::kNeedsRotation, WallLaw::kHistory>(p, nl, ctx, sc, r);
-    constexpr bool kBatch = std::is_same_v<WallLaw, MindlinWallLaw>;
-    [[maybe_unused]] std::conditional_t<kBatch, WallSpringBatch, char> springs;
-    WallSpringBatch* batch = nullptr;
-    if constexpr (kBatch) batch = &springs;
+  dispatch<true>(c, [&]<bool kSlab, class Normal, class WallLaw, class Rolling>() {
+    constexpr bool kHistory = WallLaw::kHistory + Rolling::kHistory > 0;
+    const long candidates = gatherPass<kSlab, WallLaw::kNeedsRotation, kHistory>(p, nl, ctx, sc, r);
+    WallSpringBatch* springs = nullptr;
+    [[maybe_unused]] std::conditional_t<WallLaw::kBatched, WallSpringBatch, char> batch;
+    if constexpr (WallLaw::kBatched) springs = &batch;
     for (long e = 0; e < candidates; ++e) {
       const std::size_t i = static_cast<std::size_t>(sc.wallCandidates[static_cast<std::size_t>(r.begin + e)]);
-      if constexpr (kBatch)
-        if (!springs.roomForABead()) flushWallSprings<kSlab>(p, ctx, springs);
-      wallForcesOnBead<kSlab, Damping, WallLaw, Rolling>(p, ctx, i, batch);
+      if constexpr (WallLaw::kBatched)
+        if (!batch.roomForABead()) WallLaw::template flush<kSlab>(p, ctx, batch);
+      wallForcesOnBead<kSlab, Normal, WallLaw, Rolling>(p, ctx, i, springs);
     }
-    if constexpr (kBatch) flushWallSprings<kSlab>(p, ctx, springs);
+    if constexpr (WallLaw::kBatched) WallLaw::template flush<kSlab>(p, ctx, batch);
   });
 }
 

@@ -63,16 +63,10 @@ void World::setUpModel() {
 
   const bool slab = scene_.model.dimension == Dimension::Slab;
   const Model& model = scene_.model;
-  if (model.rolling == RollingLaw::Epsd2)
-    throw SimError("model.rolling: epsd2 is not implemented in this build; use none or cdt");
-  kernel_ = {slab,
-             table_.anyFriction,
-             model.damping == DampingMode::Tsuji || model.damping == DampingMode::Liggghts,
-             model.tangential,
-             model.wallTangential,
-             model.rolling};
-  history_.configure(table_.anyFriction && model.tangential == TangentialLaw::Mindlin,
-                     table_.anyFriction && model.wallTangential == WallTangentialLaw::Mindlin);
+  if (const LawConflict c = lawConflict(model); !c.key.empty())
+    throw SimError(c.key + ": " + c.found + " does not fit the normal law; expected " + c.expected);
+  kernel_ = {slab, table_.anyFriction, model.normal, model.damping, model.tangential, model.wallTangential, model.rolling};
+  history_.configure(historyLayout(model, table_.anyFriction));
   const IntegratorConfig ic{scene_.solver.dt, slab, table_.anyFriction};
   if (scene_.solver.integrator == Integrator::Gear5)
     integrator_ = Gear5(ic);

@@ -52,7 +52,7 @@ std::vector<std::string> mappingNotes(const Scene& scene, const LiggghtsMaterial
     n.push_back("model.wall_tangential: kondic -> tangential history at walls and plates with mu = the "
                 "species' dynamic wall/plate friction; the static coefficient and Kondic's rolling limit are unused");
   const std::string damping = nameOf(m.damping);
-  if (damping != "liggghts")
+  if (m.normal == NormalLaw::Hertz && damping != "liggghts")
     n.push_back("model.damping: " + damping + " -> LIGGGHTS' Hertz damping from the same restitution "
                 "(gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*), beta = ln e / sqrt(ln^2 e + pi^2), S_n = 2 E* sqrt(R* delta)); "
                 "it gives e at every impact speed, " + damping + " does not reproduce that exactly");
@@ -102,11 +102,13 @@ std::string liggghtsDataFile(const Scene& scene, const LiggghtsMaterials& mat, c
   return s;
 }
 
+// The law table's LIGGGHTS words (sim/contact_law_table.h): the normal law's model, `tangential history`
+// (LIGGGHTS' spring; the laws it has no word for are approximated by it, mappingNotes), the rolling law's.
 std::string liggghtsContactModel(const Scene& scene) {
-  return "model hertz tangential history" +
-         std::string(scene.model.rolling == RollingLaw::ConstantTorque ? " rolling_friction cdt"
-                     : scene.model.rolling == RollingLaw::Epsd2        ? " rolling_friction epsd2"
-                                                                       : "");
+  const Model& m = scene.model;
+  std::string s = std::string(lawRow(m.normal).liggghts) + " tangential history";
+  if (const char* rolling = lawRow(m.rolling).liggghts; *rolling) s += std::string(" ") + rolling;
+  return s;
 }
 
 std::string liggghtsMaterialFixes(const Scene& scene, const LiggghtsMaterials& mat) {
@@ -118,6 +120,9 @@ std::string liggghtsMaterialFixes(const Scene& scene, const LiggghtsMaterials& m
   if (scene.model.rolling != RollingLaw::None)
     d += "fix m5 all property/global coefficientRollingFriction peratomtypepair " + pairTable(mat, mat.rollingFriction) +
          "\n";
+  // Hooke's k_n is Hertz's peak overlap at this speed (contact_params.cpp).
+  if (scene.model.normal == NormalLaw::Hooke)
+    d += "fix m6 all property/global characteristicVelocity scalar " + num(scene.model.calibrationSpeed) + "\n";
   return d;
 }
 

@@ -12,6 +12,7 @@
 
 #include "app/report/claims.h"
 #include "app/report/verdict.h"
+#include "sim/contact_law_table.h"
 #include "sim/scene.h"
 
 namespace saw {
@@ -50,30 +51,35 @@ struct EnumNames<Dimension> {
   static constexpr std::array<EnumWord<Dimension>, 2> table{{{Dimension::Slab, "slab"}, {Dimension::Planar, "planar"}}};
 };
 
+// The contact laws' words are their rows in the law table (sim/contact_law_table.h).
+template <class E, class... Laws>
+constexpr std::array<EnumWord<E>, sizeof...(Laws)> lawWords(LawList<Laws...>) {
+  return {{{Laws::kId, Laws::kWord}...}};
+}
+
+template <>
+struct EnumNames<NormalLaw> {
+  static constexpr auto table = lawWords<NormalLaw>(NormalLaws{});
+};
+
 template <>
 struct EnumNames<DampingMode> {
-  static constexpr std::array<EnumWord<DampingMode>, 4> table{{{DampingMode::PaperCalibrated, "paper_calibrated"},
-                                                               {DampingMode::PaperLiteral, "paper_literal"},
-                                                               {DampingMode::Tsuji, "tsuji"},
-                                                               {DampingMode::Liggghts, "liggghts"}}};
+  static constexpr auto table = lawWords<DampingMode>(DampingReadings{});
 };
 
 template <>
 struct EnumNames<TangentialLaw> {
-  static constexpr std::array<EnumWord<TangentialLaw>, 2> table{
-      {{TangentialLaw::HaffWerner, "haff_werner"}, {TangentialLaw::Mindlin, "mindlin"}}};
+  static constexpr auto table = lawWords<TangentialLaw>(TangentialLaws{});
 };
 
 template <>
 struct EnumNames<WallTangentialLaw> {
-  static constexpr std::array<EnumWord<WallTangentialLaw>, 2> table{
-      {{WallTangentialLaw::Kondic, "kondic"}, {WallTangentialLaw::Mindlin, "mindlin"}}};
+  static constexpr auto table = lawWords<WallTangentialLaw>(WallLaws{});
 };
 
 template <>
 struct EnumNames<RollingLaw> {
-  static constexpr std::array<EnumWord<RollingLaw>, 3> table{
-      {{RollingLaw::None, "none"}, {RollingLaw::ConstantTorque, "cdt"}, {RollingLaw::Epsd2, "epsd2"}}};
+  static constexpr auto table = lawWords<RollingLaw>(RollingLaws{});
 };
 
 template <>

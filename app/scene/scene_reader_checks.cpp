@@ -195,13 +195,20 @@ void checkTrajectory(const SceneBuilder& b) {
   }
 }
 
-// Every contact law the key table names is integrated by the force loop except epsd2 rolling: a scene
-// asking for it is refused, never run with another law in its place.
-void checkLawsAreIntegrated(const SceneBuilder& b) {
-  if (b.scene.model.rolling == RollingLaw::Epsd2) {
-    auto [path, at] = b.blame({"model.rolling"});
-    b.fail(at, path, "none or cdt", "'epsd2'", "this build does not integrate the epsd2 rolling law");
+// A tangential law that needs another normal law than the scene's (the law table's rows say which), and a
+// Hertz damping reading other than the default given to the Hooke law (its dashpot follows from e alone;
+// the default, which scenes/defaults.yaml spells out, is the Hertz law's and is not used).
+void checkLawsFit(const SceneBuilder& b) {
+  if (b.scene.model.normal == NormalLaw::Hooke && b.scene.model.damping != Model{}.damping) {
+    auto [path, at] = b.blame({"model.damping", "model.normal"});
+    b.fail(at, path, std::string("model.damping: ") + nameOf(Model{}.damping) + " (unused) with model.normal: hooke",
+           std::string("'") + nameOf(b.scene.model.damping) + "'",
+           "the damping readings are the Hertz law's; hooke's dashpot gamma_n follows from the restitution");
   }
+  const LawConflict c = lawConflict(b.scene.model);
+  if (c.key.empty()) return;
+  auto [path, at] = b.blame({c.key, "model.normal"});
+  b.fail(at, path, c.expected, "'" + c.found + "'");
 }
 
 }  // namespace
@@ -217,7 +224,7 @@ void SceneBuilder::checkFinal() {
   checkSeriesRows(*this);
   checkSnapshotTimes(*this);
   checkTrajectory(*this);
-  checkLawsAreIntegrated(*this);
+  checkLawsFit(*this);
 }
 
 }  // namespace saw::detail

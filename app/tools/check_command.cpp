@@ -15,6 +15,7 @@
 #include "app/scene/scene_reader.h"
 #include "app/scene/scene_warnings.h"
 #include "app/cli/usage_error.h"
+#include "sim/contact_law_table.h"
 #include "sim/sim_error.h"
 #include "sim/threading.h"
 #include "sim/world.h"
@@ -74,6 +75,7 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   }
   World& world = *built;
   std::printf("%s", describeDerived(scene, world).c_str());
+  std::printf("contact laws: %s\n", describeLaws(scene.model).c_str());
   for (const std::string& w : sceneWarnings(scene)) std::printf("warning: %s\n", w.c_str());
   printRunEstimate(scene, world);
   const StabilityReport& st = world.stability();

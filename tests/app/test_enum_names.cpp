@@ -56,13 +56,18 @@ TEST(EnumNames, EveryTableIsCompleteAndMatchesTheReader) {
   expectWords<DampingMode>({DampingMode::PaperLiteral, DampingMode::PaperCalibrated, DampingMode::Tsuji,
                             DampingMode::Liggghts},
                            "model", "damping", [](const Scene& s) { return s.model.damping; });
-  expectWords<TangentialLaw>({TangentialLaw::HaffWerner, TangentialLaw::Mindlin}, "model", "tangential",
-                             [](const Scene& s) { return s.model.tangential; });
-  expectWords<WallTangentialLaw>({WallTangentialLaw::Kondic, WallTangentialLaw::Mindlin}, "model", "wall_tangential",
-                                 [](const Scene& s) { return s.model.wallTangential; });
-  // epsd2 is read (parse) but refused by the final check (test_scene_keys.cpp), so no scene holds it.
+  expectWords<NormalLaw>({NormalLaw::Hertz, NormalLaw::Hooke}, "model", "normal",
+                         [](const Scene& s) { return s.model.normal; });
+  // cundall_strack is the Hooke law's spring: alone (normal: hertz) the final check refuses it
+  // (test_scene_keys.cpp).
+  expectWords<TangentialLaw>({TangentialLaw::HaffWerner, TangentialLaw::Mindlin, TangentialLaw::CundallStrack}, "model",
+                             "tangential", [](const Scene& s) { return s.model.tangential; },
+                             {TangentialLaw::CundallStrack});
+  expectWords<WallTangentialLaw>({WallTangentialLaw::Kondic, WallTangentialLaw::Mindlin, WallTangentialLaw::CundallStrack},
+                                 "model", "wall_tangential", [](const Scene& s) { return s.model.wallTangential; },
+                                 {WallTangentialLaw::CundallStrack});
   expectWords<RollingLaw>({RollingLaw::None, RollingLaw::ConstantTorque, RollingLaw::Epsd2}, "model", "rolling",
-                          [](const Scene& s) { return s.model.rolling; }, {RollingLaw::Epsd2});
+                          [](const Scene& s) { return s.model.rolling; });
   expectWords<KnReading>({KnReading::Hertz, KnReading::LiteralOcr}, "model", "kn_reading",
                          [](const Scene& s) { return s.model.knReading; });
   expectWords<Integrator>({Integrator::Gear5, Integrator::Verlet}, "solver", "integrator",

@@ -198,5 +198,29 @@ TEST(LiggghtsExport, MindlinAndRollingMapToTheirLiggghtsModels) {
   EXPECT_EQ(liggghtsFiles(s, {}, "test").deck.find("rolling"), std::string::npos);
 }
 
+// The linear law with its Coulomb spring is LIGGGHTS' `model hooke tangential history`, with the speed its
+// k_n is built at; the Hertz damping reading does not apply to it, so no damping line is listed.
+TEST(LiggghtsExport, HookeAndCundallStrackMapToModelHooke) {
+  Scene s = paperDefaultScene();
+  s.model.normal = NormalLaw::Hooke;
+  s.model.tangential = TangentialLaw::CundallStrack;
+  s.model.wallTangential = WallTangentialLaw::CundallStrack;
+  s.model.rolling = RollingLaw::Epsd2;
+  s.model.rollingFriction = 0.05;
+  s.model.calibrationSpeed = 0.75;
+  const LiggghtsFiles f = liggghtsFiles(s, {}, "test");
+  EXPECT_NE(f.deck.find("pair_style gran model hooke tangential history rolling_friction epsd2 limitForce on"),
+            std::string::npos);
+  EXPECT_NE(f.deck.find("fix walls all wall/gran model hooke tangential history rolling_friction epsd2 mesh "),
+            std::string::npos);
+  EXPECT_NE(f.deck.find("fix m6 all property/global characteristicVelocity scalar 0.75\n"), std::string::npos);
+  for (const std::string& n : f.notes) {
+    EXPECT_EQ(n.find("tangential"), std::string::npos) << n;
+    EXPECT_EQ(n.find("model.damping"), std::string::npos) << n;
+  }
+  s.model.normal = NormalLaw::Hertz;
+  EXPECT_EQ(liggghtsFiles(s, {}, "test").deck.find("characteristicVelocity"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace saw

@@ -143,16 +143,31 @@ TEST(SceneKeys, ContactLawKeysReadTheirMembers) {
             std::string::npos);
 }
 
-// Every law word reads into its member, except epsd2 rolling, which the force loop does not integrate: it
-// is refused at its line, never run with another law.
-TEST(SceneKeys, ALawTheSolverDoesNotIntegrateIsRefused) {
-  const std::string what = errorOf("name: t\nmodel:\n  rolling: epsd2\n");
+// Every law word reads into its member; a tangential law that needs the other normal law (the law table's
+// rows) is refused at its line, naming the words that fit; a Hertz damping reading given to hooke is refused.
+TEST(SceneKeys, ALawThatDoesNotFitTheNormalLawIsRefused) {
+  const std::string what = errorOf("name: t\nmodel:\n  tangential: cundall_strack\n");
   EXPECT_NE(what.find("t.yaml:3:"), std::string::npos) << what;
-  EXPECT_NE(what.find("model.rolling: expected none or cdt, found 'epsd2'"), std::string::npos) << what;
+  EXPECT_NE(what.find("model.tangential: expected haff_werner or mindlin (model.normal: hertz; cundall_strack needs hooke), "
+                      "found 'cundall_strack'"),
+            std::string::npos)
+      << what;
+  const std::string wall = errorOf("name: t\nmodel: {normal: hooke, wall_tangential: mindlin}\n");
+  EXPECT_NE(wall.find("model.wall_tangential: expected kondic or cundall_strack (model.normal: hooke; mindlin needs hertz)"),
+            std::string::npos)
+      << wall;
+  const std::string damping = errorOf("name: t\nmodel: {normal: hooke, damping: tsuji}\n");
+  EXPECT_NE(damping.find("expected model.damping: paper_calibrated (unused) with model.normal: hooke, found 'tsuji'"),
+            std::string::npos)
+      << damping;
   EXPECT_EQ(errorOf("name: t\nmodel: {wall_tangential: mindlin}\nsolver: {threads: 2}\n"), "no error")
       << "bead-wall Mindlin runs on any thread count (tests/sim/test_determinism.cpp)";
-  for (const char* law : {"tangential: mindlin", "wall_tangential: mindlin", "rolling: cdt", "damping: liggghts"})
+  for (const char* law : {"tangential: mindlin", "wall_tangential: mindlin", "rolling: cdt", "rolling: epsd2",
+                          "damping: liggghts", "normal: hooke"})
     EXPECT_EQ(errorOf(std::string("name: t\nmodel:\n  ") + law + "\n"), "no error") << law;
+  EXPECT_EQ(errorOf("name: t\nmodel: {normal: hooke, tangential: cundall_strack, wall_tangential: cundall_strack, "
+                    "rolling: epsd2}\n"),
+            "no error");
 }
 
 TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {

@@ -121,5 +121,35 @@ TEST(Determinism, WallMindlinThreadCountDoesNotChangeTheHash) {
   EXPECT_EQ(one, mindlinRun(3));
 }
 
+// The epsd2 rolling spring keeps 3 more reals per contact after the tangential spring's (6 per bead pair and
+// per bead-wall contact, with Hertz-Mindlin or with Hooke-Cundall-Strack everywhere), kept per slot and per
+// wall entry like the springs: 1, 2 and 3 threads give the same hash, and the state holds
+// both kinds of history (two records of three reals per contact).
+TEST(Determinism, RollingSpringHistoryThreadCountDoesNotChangeTheHash) {
+  const long steps = 1500;  // as above: the first bead-bead contacts come after ~1300 steps
+  for (const NormalLaw normal : {NormalLaw::Hertz, NormalLaw::Hooke}) {
+    SCOPED_TRACE(normal == NormalLaw::Hertz ? "hertz, mindlin" : "hooke, cundall_strack");
+    auto epsd2Run = [&](int threads) {
+      Scene s = latticeScene(threads, 320);
+      s.model.normal = normal;
+      s.model.tangential = normal == NormalLaw::Hertz ? TangentialLaw::Mindlin : TangentialLaw::CundallStrack;
+      s.model.wallTangential = normal == NormalLaw::Hertz ? WallTangentialLaw::Mindlin : WallTangentialLaw::CundallStrack;
+      s.model.rolling = RollingLaw::Epsd2;
+      s.model.rollingFriction = 0.05;
+      World w(s, InitialFill::RandomLattice);
+      w.advanceSteps(steps);
+      EXPECT_FALSE(w.aborted()) << w.abortReason();
+      const ContactHistoryState& h = w.state().contacts;
+      EXPECT_GT(h.pairs.size(), 0u);
+      EXPECT_GT(h.walls.size(), 0u);
+      EXPECT_EQ(h.pairs.size() % 2, 0u) << "two records per contact";
+      return w.stateHash();
+    };
+    const std::uint64_t one = epsd2Run(1);
+    EXPECT_EQ(one, epsd2Run(2));
+    EXPECT_EQ(one, epsd2Run(3));
+  }
+}
+
 }  // namespace
 }  // namespace saw

@@ -49,7 +49,7 @@ LoopResult tangentialLoop(const ContactParams& cp, Real overlap, Real amplitude,
   const Real period = 1e-3, dt = period / steps;
   const Real kt = cp.tangentialStiffness * std::sqrt(overlap);
   LoopResult r;
-  Spring s;
+  Real s[3] = {0, 0, 0};
   Real u = 0, previousForce = 0;
   bool slipped = false;
   for (int k = 0; k < cycles * steps; ++k) {
@@ -124,17 +124,17 @@ TEST(MindlinSpring, ClosedLoopsNeverCreateEnergy) {
 TEST(MindlinSpring, RotatesWithTheContactPlane) {
   const ContactParams cp = steelPair(0.7, 0.4);
   const Real overlap = 2e-6, normalForce = cp.hertz * std::pow(overlap, 1.5);
-  Spring s{1e-7, 0, 0};  // along x, in the first plane (n = y)
+  Real s[3] = {1e-7, 0, 0};  // along x, in the first plane (n = y)
   const Real length = 1e-7;
   for (int k = 1; k <= 1000; ++k) {
     const Real a = 0.5 * kPi * k / 1000;
     const Real nx = -std::sin(a), ny = std::cos(a);
     MindlinLaw::evaluate({nx, ny, 0, 0, 0, 0, 0, overlap, normalForce}, cp, 0, 1e-7, s);
-    ASSERT_LT(std::abs(s.x * nx + s.y * ny), 1e-12 * length);
-    ASSERT_NEAR(std::hypot(s.x, s.y, s.z), length, 1e-12 * length);
+    ASSERT_LT(std::abs(s[0] * nx + s[1] * ny), 1e-12 * length);
+    ASSERT_NEAR(std::hypot(s[0], s[1], s[2]), length, 1e-12 * length);
   }
   // Turned with the plane: now along +y, where the tangent (cos a, sin a) that started as +x points.
-  EXPECT_NEAR(s.y, length, 1e-9 * length);
+  EXPECT_NEAR(s[1], length, 1e-9 * length);
 }
 
 // --- Through World ---------------------------------------------------------------------------------
