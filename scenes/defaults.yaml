@@ -80,6 +80,7 @@ drive:
 
 model:
   dimension: slab            # 3D beads between the plates; 'planar' drops the plate contacts
+  normal: hertz              # eq. (1); 'hooke' is LIGGGHTS' linear spring-dashpot (docs/MODEL.md §1.11)
   damping: paper_calibrated  # eq. (1) with gamma_n set so that e_eff(calibration_speed) = e (docs/MODEL.md §1.4)
   kn_reading: hertz          # reading C of the garbled k_n: eq. (1) is exactly Hertz (docs/MODEL.md §1.3)
   calibration_speed: 0.5 m/s # v_ref for paper_calibrated, a typical impact speed (docs/MODEL.md §1.4)
