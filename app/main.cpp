@@ -17,7 +17,9 @@
 #include "app/interchange/liggghts_import.h"
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
+#include "app/tools/field_command.h"
 #include "app/tools/keys_command.h"
+#include "app/tools/observer_bench.h"
 #include "app/tools/regress_command.h"
 #include "app/tools/render_commands.h"
 #include "app/run/run_command.h"
@@ -51,6 +53,8 @@ const Command kCommands[] = {
     {"regress", saw::runRegressCommand},
     {"sensitivity", saw::runSensitivityCommand},
     {"validate", saw::runValidateCommand},
+    {"field", saw::runFieldCommand},
+    {"bench-observers", saw::runObserverBenchCommand},
 };
 
 // Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1

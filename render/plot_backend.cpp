@@ -1,4 +1,5 @@
 #include "render/plot_backend.h"
+#include "render/plot_stream.h"
 
 #include <plplot/plstream.h>
 #include <sys/statvfs.h>
@@ -22,10 +23,6 @@ namespace saw {
 
 namespace {
 
-std::mutex& plplotMutex() {
-  static std::mutex m;
-  return m;
-}
 
 // Curve colours (cmap0 indices 2..): colour-blind-safe Okabe-Ito order.
 constexpr std::array<std::array<int, 3>, 8> kPalette = {{{0, 114, 178},
@@ -90,24 +87,6 @@ std::string cutShortCause(const std::string& file) {
       static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < 1024.0 * 1024.0)
     return "the file was cut short: " + describeErrno(ENOSPC);
   return "the file was cut short (the plotting library could not write all of it)";
-}
-
-// Device, page and colours: white background, black ink, the palette from index 2.
-void openStream(plstream& pls, const std::string& device, const std::string& file, int pageW, int pageH) {
-  pls.sdev(device.c_str());
-  pls.sfnam(file.c_str());
-  pls.spage(0, 0, pageW, pageH, 0, 0);
-  pls.scolbg(255, 255, 255);
-  pls.scol0(1, 0, 0, 0);
-  pls.scol0(15, 200, 200, 200);
-  for (std::size_t i = 0; i < kPalette.size(); ++i)
-    pls.scol0(static_cast<PLINT>(2 + i), kPalette[i][0], kPalette[i][1], kPalette[i][2]);
-  pls.setopt("drvopt", "text_anti_aliasing=2,graphics_anti_aliasing=2");
-  pls.init();
-  pls.schr(0, kTextScale);
-  pls.adv(0);
-  pls.vpor(0, 1, 0, 1);  // pllegend saves and restores the viewport, which must be valid
-  pls.wind(0, 1, 0, 1);
 }
 
 // The legend entries in the arrays pllegend takes.
@@ -226,6 +205,49 @@ bool coversData(const std::vector<PlotCurve>& curves, const Rect& box, const Rec
 
 }  // namespace
 
+std::mutex& plplotMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Device, page and colours: white background, black ink, the palette from index 2.
+void openPlotStream(plstream& pls, const std::string& device, const std::string& file, int pageW, int pageH) {
+  pls.sdev(device.c_str());
+  pls.sfnam(file.c_str());
+  pls.spage(0, 0, pageW, pageH, 0, 0);
+  pls.scolbg(255, 255, 255);
+  pls.scol0(1, 0, 0, 0);
+  pls.scol0(15, 200, 200, 200);
+  for (std::size_t i = 0; i < kPalette.size(); ++i)
+    pls.scol0(static_cast<PLINT>(2 + i), kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  pls.setopt("drvopt", "text_anti_aliasing=2,graphics_anti_aliasing=2");
+  pls.init();
+  pls.schr(0, kTextScale);
+  pls.adv(0);
+  pls.vpor(0, 1, 0, 1);  // pllegend saves and restores the viewport, which must be valid
+  pls.wind(0, 1, 0, 1);
+}
+
+// The finished file at tmp moved to path. PLplot does not report failed writes: a file that does not end
+// as its format ends was cut short (a full disk).
+void publishPlotFile(const std::string& tmp, const std::string& path, const std::string& device) {
+  std::error_code ec;
+  if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
+  }
+  const bool whole = endsAsItsFormat(tmp, device);
+  if (!whole || writeFailureInjected(path)) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot write " + path + ": " + (whole ? describeErrno(ENOSPC) : cutShortCause(tmp)));
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw IoError("cannot rename " + tmp + " to " + path + ": " + describeErrno(ec.value()));
+  }
+}
+
 std::string labelWithPower(const std::string& label, int p) {
   if (p == 0) return label;
   const std::string power = "10#u" + std::string(p < 0 ? "−" : "") + std::to_string(std::abs(p)) + "#d";
@@ -316,7 +338,7 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   double chY = 0, titleLine = 0;
   {
     plstream m;
-    openStream(m, device, "/dev/null", pageW, pageH);
+    openPlotStream(m, device, "/dev/null", pageW, pageH);
     PLFLT def = 0, ht = 0, sx0 = 0, sx1 = 1, sy0 = 0, sy1 = 1;
     m.gchr(def, ht);
     m.gspa(sx0, sx1, sy0, sy1);
@@ -371,7 +393,7 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   else throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
   {
     plstream pls;  // a new PLplot stream, ended (and its file closed) when it goes out of scope
-    openStream(pls, device, tmp, pageW, pageH);
+    openPlotStream(pls, device, tmp, pageW, pageH);
 
     // Title lines, centred, in subpage coordinates.
     pls.vpor(0, 1, 0, 1);
@@ -436,23 +458,7 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     if (legend.size() > 0) legendAt(pls, legend, legendBox.x0, 1 - legendBox.y1, true);
   }
 
-  // Publish the finished file. PLplot does not report failed writes: a file that does not end as its
-  // format ends was cut short (a full disk).
-  std::error_code ec;
-  if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot plot to " + path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
-  }
-  const bool whole = endsAsItsFormat(tmp, device);
-  if (!whole || writeFailureInjected(path)) {
-    std::filesystem::remove(tmp, ec);
-    throw IoError("cannot write " + path + ": " + (whole ? describeErrno(ENOSPC) : cutShortCause(tmp)));
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw IoError("cannot rename " + tmp + " to " + path + ": " + describeErrno(ec.value()));
-  }
+  publishPlotFile(tmp, path, device);
   return L;
 }
 

@@ -106,7 +106,8 @@ solver:
 output:
   dir: ""                    # empty: outputs/<name>
   sample_interval: 0.01 s    # one series.csv row per 10 ms
-  exit_window: 2 s           # sliding window for q from exit counts (docs/MODEL.md §1.9)
+  exit_window: 2 s           # sliding window for q from exit counts and the exit rates (docs/MODEL.md §1.9)
+  mixing_cell: 4             # Lacey's cells for lacey_m: 4 mean bead diameters a side (docs/OBSERVABLES.md)
   checkpoint_interval: 60 s  # wall-clock time between checkpoints (checkpoint.bin); 0: only at a stop and the end
   snapshots: [0, end]        # particle dumps and PNGs at these times ('end' = solver.duration), or "every 0.5 s"
   render: true
@@ -127,3 +128,9 @@ output:
     every: 0.01 s            # frame interval from t = 0 (none while settling)
     formats: []              # none by default; e.g. [vtk, lammps_dump]
     compress: true           # zlib-compressed VTK binary data (docs/TRAJECTORIES.md)
+  fields:                    # coarse-grained fields, per frame and time-averaged (docs/OBSERVABLES.md)
+    every: 0 s               # frame interval from t = 0; 0: no fields (the default), e.g. 0.05 s
+    cell: 1 d                # grid spacing in mean bead diameters
+    width: 0.5 d             # standard deviation of the Gaussian kernel (cut at 3 widths)
+    average: [0 s, end]      # window of the time average (fields_mean.vti / .csv)
+    quantities: [packing_fraction, concentration, velocity, granular_temperature, stress]

@@ -79,12 +79,16 @@ struct FrameView {
   const ContainerOutline* outline = nullptr;
   Vec2 containerOffset{0, 0};       // lab = container-frame position + containerOffset [m]
   std::span<const Real> x, y, z;    // bead centres, container frame [m]
+  std::span<const Real> vx, vy, vz;  // bead velocities, container frame [m/s]
+  std::span<const Real> wx, wy, wz;  // angular velocities [rad/s]
   std::span<const Real> radius;     // [m]
+  std::span<const Real> mass;       // [kg]
   std::span<const int> species;     // index into look.species
   std::span<const int> id;          // stable bead identity
   std::span<const Sample> series;   // observables so far (for the live q(t) inset)
   int heavySpecies = 0;             // the denser species, drawn green by default
   int lightSpecies = 1;
+  bool planar = false;              // model.dimension planar: 2 translational, 1 rotational degree of freedom
 };
 
 }  // namespace saw

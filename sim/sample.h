@@ -24,6 +24,19 @@ struct Sample {
   Real energyResidual = kNaN;  // [E(t)-E(0)] - W + D, relative to |W| + D (docs/MODEL.md §2.5)
   Real containerX = 0;         // container displacement in the lab frame [m]
   Real containerY = 0;
+  // The bed's state (sim/bed_observables.h, docs/OBSERVABLES.md), container frame.
+  Real dyCm = kNaN;            // y_cm,light - y_cm,heavy [m]
+  Real qSigned = kNaN;         // eq. (4) without absolute values: > 0 with the light beads on the right [%]
+  Real laceyM = kNaN;          // Lacey's mixing index over cells of output.mixing_cell
+  Real laceyBeadsPerCell = kNaN;  // its n: beads per occupied cell
+  Real yCmHeavy = kNaN, yCmLight = kNaN;  // [m]
+  Real vxHeavy = kNaN, vyHeavy = kNaN, vxLight = kNaN, vyLight = kNaN;  // species mean velocity [m/s]
+  Real temperatureHeavy = kNaN, temperatureLight = kNaN;        // translational [m^2/s^2]
+  Real rotTemperatureHeavy = kNaN, rotTemperatureLight = kNaN;  // rotational [m^2/s^2]
+  Real bedHeight = kNaN;       // [m]
+  Real packingFractionBed = kNaN, packingFractionHeavy = kNaN, packingFractionLight = kNaN;
+  // Beads per second through each gate over the last output.exit_window (shorter before t = exit_window).
+  Real exitRateLeftHeavy = kNaN, exitRateLeftLight = kNaN, exitRateRightHeavy = kNaN, exitRateRightLight = kNaN;
 };
 
 }  // namespace saw

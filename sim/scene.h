@@ -172,10 +172,27 @@ struct Trajectory {
   bool compress = true;                   // zlib-compress the VTK binary data (the dump is plain text)
 };
 
+// The coarse-grained fields a run writes (sim/coarse_grain.h, app/run/field_observer.h).
+enum class FieldQuantity { PackingFraction, Concentration, Velocity, GranularTemperature, Stress };
+
+// Frames at t_k = k every (k = 0, 1, ... while t_k <= duration), and their time average over
+// [averageFrom, averageTo].
+struct FieldOutput {
+  Real every = 0;                  // frame interval [s]; 0: no fields (the default)
+  Real cell = 1;                   // grid spacing [mean bead diameters]
+  Real width = 0.5;                // standard deviation of the Gaussian kernel [mean bead diameters]
+  Real averageFrom = 0;            // time-average window [s]
+  Real averageTo = -1;             // < 0: the end of the run
+  std::vector<FieldQuantity> quantities{FieldQuantity::PackingFraction, FieldQuantity::Concentration,
+                                        FieldQuantity::Velocity, FieldQuantity::GranularTemperature,
+                                        FieldQuantity::Stress};
+};
+
 struct Output {
   std::string dir;                // empty: outputs/<scene name>
   Real sampleInterval = 0.01;     // series.csv row interval [s]
-  Real exitWindow = 2;            // sliding window for q_exit_window [s]
+  Real exitWindow = 2;            // sliding window for q_exit_window and the exit rates [s]
+  Real mixingCell = 4;            // side of Lacey's cells for lacey_m [mean bead diameters]
   // Wall-clock seconds between checkpoints (checkpoint.bin); 0: only when the run stops or ends.
   Real checkpointInterval = 60;
   std::vector<Real> snapshots;    // times for particles_<t>.csv and snapshot PNGs [s]
@@ -195,6 +212,7 @@ struct Output {
   Rgb background{1, 1, 1};
   Rgb wallColour{0.55f, 0.55f, 0.6f};
   Trajectory trajectory;
+  FieldOutput fields;
 };
 
 // A run that starts from given beads instead of the seeded random lattice (app/run/initial_state.h reads

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "sim/bed_observables.h"
 #include "sim/drive.h"
 #include "sim/hash.h"
 #include "sim/observables.h"
@@ -541,6 +542,14 @@ Sample World::sample() {
     int win[2][2];
     boundaries_.exitsSince(s_.exits, s_.time - scene_.output.exitWindow, win);
     s.qExitWindow = separationFactor(win);
+    // Rates over the window, or over the drive so far while it is shorter than the window.
+    const Real span = std::min(scene_.output.exitWindow, time_);
+    if (span > 0) {
+      s.exitRateLeftHeavy = win[0][0] / span;
+      s.exitRateLeftLight = win[0][1] / span;
+      s.exitRateRightHeavy = win[1][0] / span;
+      s.exitRateRightLight = win[1][1] / span;
+    }
   }
   const BeadCounts& counts = s_.exits.counts;
   s.exitedLeftHeavy = counts.exited[0][0];
@@ -557,6 +566,8 @@ Sample World::sample() {
   const DriveState ds = driveAt(scene_.drive, s_.time);
   s.containerX = ds.displacement.x();
   s.containerY = ds.displacement.y();
+  const FrameView f = frame({});
+  sampleBedState(s, f, scene_.output.mixingCell * meanDiameter(f));
   s_.intervalMaxOverlap = 0;
   s_.intervalMinSteps = std::numeric_limits<Real>::infinity();
   return s;
@@ -573,12 +584,20 @@ FrameView World::frame(std::span<const Sample> series) const {
   f.x = p_.pos[0];
   f.y = p_.pos[1];
   f.z = p_.pos[2];
+  f.vx = p_.vel[0];
+  f.vy = p_.vel[1];
+  f.vz = p_.vel[2];
+  f.wx = p_.omega[0];
+  f.wy = p_.omega[1];
+  f.wz = p_.omega[2];
   f.radius = p_.radius;
+  f.mass = p_.mass;
   f.species = p_.species;
   f.id = p_.id;
   f.series = series;
   f.heavySpecies = heavy_;
   f.lightSpecies = light_;
+  f.planar = scene_.model.dimension == Dimension::Planar;
   return f;
 }
 

@@ -146,6 +146,12 @@ const std::vector<CommandUsage> kCommands = {
      "  --integrator NAME      verlet (default) or gear5\n"
      "  --planar               the planar model (no plate contacts, no z integration)\n"
      "  --sizes LIST           bead counts, comma-separated (default 500,1000,2000,4000)\n"},
+    {"bench-observers", "sawtooth bench-observers [--sizes 500,2000] [--rounds R]",
+     "  Microseconds per call of a time step, a series sample, its bed-state columns, a coarse-grained field\n"
+     "  frame and its files on the bench scene, medians of R interleaved rounds (default 15), and each\n"
+     "  observer's share of the steps between its calls.\n"
+     "  --sizes LIST           bead counts, comma-separated (default 500,2000)\n"
+     "  --rounds R             interleaved rounds (default 15)\n"},
     {"bench-render", "sawtooth bench-render [--json]",
      "  Frames per second of rendering alone and of rendering + H.264 encoding at 1280 x 720 for 500,\n"
      "  2000 and 8000 beads, and the cost of each supersampling factor.\n"
@@ -175,6 +181,21 @@ const std::vector<CommandUsage> kCommands = {
      "  --err COLUMN           +- error bar sizes from this column (sweep tables)\n"
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
+    {"field",
+     "sawtooth field RUN_DIR [MORE_DIR]... --out FILE.png|.svg|.pdf [--quantity Q] [--file NAME]\n"
+     "    [--labels a,b,...] [--title T] [--min-packing F] [--arrow-key MM_PER_S]",
+     "  Maps of the coarse-grained fields of runs with output.fields (docs/OBSERVABLES.md): a colour map\n"
+     "  with its colour bar, the container outline and velocity arrows, one panel per run folder.\n"
+     "  --out FILE             the map; PNG, SVG or PDF by extension (required)\n"
+     "  --quantity Q           speed (default; with arrows), vx, vy, packing_fraction, concentration,\n"
+     "                         granular_temperature, density, species (heavy and light packing fractions\n"
+     "                         side by side), or any column of the field file\n"
+     "  --file NAME            the field file in RUN_DIR/fields (default fields_mean.csv, the time average)\n"
+     "  --labels a,b,...       one panel title per run folder (default: the folder names)\n"
+     "  --title T              the map's title\n"
+     "  --min-packing F        velocity and temperature only where the packing fraction >= F (default 0.1)\n"
+     "  --arrow-key V          the speed of the key arrow in mm/s (default: a round value near half the\n"
+     "                         fastest arrow)\n"},
     {"panel",
      "sawtooth panel A.png B.png ... --out FILE.png [--cols N] [--letters] [--gap PIXELS]\n"
      "    [--labels \"a;b;...\" | --label A --label B ...]",

@@ -32,7 +32,7 @@
 
 namespace saw {
 
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline constexpr std::uint32_t kCheckpointFormat = 3;
 
 struct RunProgress {
   std::vector<Sample> samples;                 // every sample so far (series.csv rows, plots, inset)

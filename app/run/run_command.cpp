@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/run/checkpoint_file.h"
+#include "app/run/field_observer.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/command_usage.h"
 #include "app/run/initial_state.h"
@@ -352,6 +353,8 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const std::vector<std::unique_ptr<RunObserver>> trajectory = makeTrajectoryObservers(scene, outDir);
   std::vector<RunObserver*> observers{&series, &snapshots, &movie};
   for (const auto& o : trajectory) observers.push_back(o.get());
+  std::optional<FieldObserver> fields;
+  if (scene.output.fields.every > 0) observers.push_back(&fields.emplace(scene, outDir));
   RunProgress progress;
   if (resumed) {
     progress = resumed->progress;

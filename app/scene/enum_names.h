@@ -103,6 +103,16 @@ struct EnumNames<Output::Corner> {
 };
 
 template <>
+struct EnumNames<FieldQuantity> {
+  static constexpr std::array<EnumWord<FieldQuantity>, 5> table{
+      {{FieldQuantity::PackingFraction, "packing_fraction"},
+       {FieldQuantity::Concentration, "concentration"},
+       {FieldQuantity::Velocity, "velocity"},
+       {FieldQuantity::GranularTemperature, "granular_temperature"},
+       {FieldQuantity::Stress, "stress"}}};
+};
+
+template <>
 struct EnumNames<TrajectoryFormat> {
   static constexpr std::array<EnumWord<TrajectoryFormat>, 2> table{
       {{TrajectoryFormat::Vtk, "vtk"}, {TrajectoryFormat::LammpsDump, "lammps_dump"}}};

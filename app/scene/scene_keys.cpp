@@ -303,6 +303,44 @@ SceneKey frameSideKey(const char* name, int Output::*side, const char* member, c
   return k;
 }
 
+// A length in mean bead diameters ("1 d" or 1), written back as the number.
+SceneKey diameterMultipleKey(const char* name, Real FieldOutput::*field, const char* member, const char* meaning) {
+  SceneKey k = customKey<FieldOutput>(
+      name, member, "multiple of d", meaning,
+      [name, field](MapReader& m, FieldOutput& f, SceneBuilder& b) { b.applyDiameterMultiple(m, name, f.*field); },
+      [field](std::string& out, int, const FieldOutput& f, const Scene&) { out += json::number(f.*field); });
+  k.range = "> 0 (e.g. '1 d')";
+  return k;
+}
+
+SceneKey fieldKeys() {
+  SceneKey every = quantityKey<FieldOutput>("every", MEMBER(FieldOutput, every), Quantity::Time, kNonNegative,
+                                            "frame interval from t = 0; 0: no fields");
+  SceneKey quantities = customKey<FieldOutput>(
+      "quantities", "FieldOutput::quantities", "list of words", "the fields written",
+      [](MapReader& m, FieldOutput& f, SceneBuilder& b) { b.applyFieldQuantities(m, f); },
+      [](std::string& out, int, const FieldOutput& f, const Scene&) {
+        out += jsonList<FieldQuantity>(f.quantities, [](const FieldQuantity& q) { return json::quoted(nameOf(q)); });
+      });
+  quantities.words = wordsOf<FieldQuantity>();
+  SceneKey average = customKey<FieldOutput>(
+      "average", "FieldOutput::averageFrom, averageTo", "[time, time or 'end']",
+      "the window of the time-averaged field (fields_mean.vti)",
+      [](MapReader& m, FieldOutput& f, SceneBuilder& b) { b.applyFieldAverage(m, f); },
+      [](std::string& out, int, const FieldOutput& f, const Scene&) {
+        out += "[" + json::number(f.averageFrom) + ", " +
+               (f.averageTo < 0 ? json::quoted("end") : json::number(f.averageTo)) + "]";
+      });
+  return mapKey<Output, FieldOutput>(
+      "fields", [](Output& o) -> FieldOutput& { return o.fields; },
+      "coarse-grained fields on a grid (Gaussian kernel), per frame and time-averaged (docs/OBSERVABLES.md)",
+      {every,
+       diameterMultipleKey("cell", MEMBER(FieldOutput, cell), "grid spacing, in mean bead diameters"),
+       diameterMultipleKey("width", MEMBER(FieldOutput, width),
+                           "standard deviation of the Gaussian kernel (cut at 3 widths), in mean bead diameters"),
+       average, quantities});
+}
+
 SceneKey outputKeys() {
   return mapKey<Scene, Output>(
       "output", [](Scene& s) -> Output& { return s.output; }, "what a run writes",
@@ -310,7 +348,9 @@ SceneKey outputKeys() {
        quantityKey<Output>("sample_interval", MEMBER(Output, sampleInterval), Quantity::Time, kPositive,
                            "series.csv row interval"),
        quantityKey<Output>("exit_window", MEMBER(Output, exitWindow), Quantity::Time, kPositive,
-                           "sliding window for q from exit counts"),
+                           "sliding window for q from exit counts and for the exit rates"),
+       quantityKey<Output>("mixing_cell", MEMBER(Output, mixingCell), Quantity::Dimensionless, kPositive,
+                           "side of the cells of Lacey's mixing index (lacey_m), in mean bead diameters"),
        quantityKey<Output>("checkpoint_interval", MEMBER(Output, checkpointInterval), Quantity::Time,
                            kNonNegative, "wall-clock time between checkpoints; 0: only at a stop and the end"),
        customKey<Output>(
@@ -363,7 +403,8 @@ SceneKey outputKeys() {
               return formats;
             }(),
             booleanKey<Trajectory>("compress", MEMBER(Trajectory, compress),
-                                   "zlib-compressed VTK binary data")})});
+                                   "zlib-compressed VTK binary data")}),
+       fieldKeys()});
 }
 
 SceneKey buildTable() {

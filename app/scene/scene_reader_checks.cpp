@@ -195,6 +195,26 @@ void checkTrajectory(const SceneBuilder& b) {
   }
 }
 
+void checkFields(const SceneBuilder& b) {
+  const FieldOutput& f = b.scene.output.fields;
+  if (f.every <= 0) return;
+  const Solver& s = b.scene.solver;
+  if (f.every < s.dt) {
+    auto [path, at] = b.blame({"output.fields.every", "solver.dt"});
+    b.fail(at, path, "a field interval >= solver.dt = " + showSi(s.dt, "s"), "every = " + showSi(f.every, "s"));
+  }
+  const double frames = static_cast<double>(intervalTimesCount(s.duration, f.every));
+  if (frames > kMaxSnapshots) {
+    auto [path, at] = b.blame({"output.fields.every", "solver.duration"});
+    b.fail(at, path, "at most 1e5 field frames (duration / every + 1)", showSi(frames, "frames"));
+  }
+  if (f.averageFrom > s.duration) {
+    auto [path, at] = b.blame({"output.fields.average", "solver.duration"});
+    b.fail(at, path, "an average window starting in [0, duration = " + showSi(s.duration, "s") + "]",
+           "from = " + showSi(f.averageFrom, "s"));
+  }
+}
+
 // A tangential law that needs another normal law than the scene's (the law table's rows say which), and a
 // Hertz damping reading other than the default given to the Hooke law (its dashpot follows from e alone;
 // the default, which scenes/defaults.yaml spells out, is the Hertz law's and is not used).
@@ -224,6 +244,7 @@ void SceneBuilder::checkFinal() {
   checkSeriesRows(*this);
   checkSnapshotTimes(*this);
   checkTrajectory(*this);
+  checkFields(*this);
   checkLawsFit(*this);
 }
 

@@ -142,6 +142,9 @@ class SceneBuilder {
   void applySnapshots(MapReader& output);
   void applyFrameSide(MapReader& m, const std::string& key, int& side);
   void applyTrajectoryFormats(MapReader& m, Trajectory& t);
+  void applyDiameterMultiple(MapReader& m, const std::string& key, Real& out);
+  void applyFieldAverage(MapReader& m, FieldOutput& f);
+  void applyFieldQuantities(MapReader& m, FieldOutput& f);
 
   // Provenance.
   Loc locOf(const YAML::Node& node, const YAML::Node& fallback) const;

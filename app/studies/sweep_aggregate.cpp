@@ -45,9 +45,24 @@ double windowMean(const std::vector<double>& t, const std::vector<double>& y, do
   return n ? sum / n : kNaN;
 }
 
+const std::vector<std::string>& aggregatedBedColumns() {
+  // The real-valued series columns from dy_cm on: the bed's state, appended after the paper's.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    bool bed = false;
+    for (const SeriesColumn& c : seriesColumns()) {
+      bed = bed || std::string(c.name) == "dy_cm";
+      if (bed && c.real && std::string(c.name) != "lacey_beads_per_cell") n.push_back(c.name);
+    }
+    return n;
+  }();
+  return names;
+}
+
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
   s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = kNaN;
+  s.bedMeans.assign(aggregatedBedColumns().size(), kNaN);
   const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
   s.status = json.is_null() ? "incomplete" : jsonString(json, {"status"});
   s.runtime = jsonNumber(json, {"wall_time_s"});
@@ -76,6 +91,10 @@ RunSummary summarizeRun(const std::string& dir, double averageFrom) {
     s.dxFinal = lastFinite(tab.values[idx]);
   }
   if (iqe >= 0) s.qExitFinal = lastFinite(tab.values[iqe]);
+  for (std::size_t k = 0; k < s.bedMeans.size(); ++k) {
+    const int c = tab.column(aggregatedBedColumns()[k]);
+    if (c >= 0) s.bedMeans[k] = windowMean(t, tab.values[c], averageFrom);
+  }
   return s;
 }
 
@@ -91,7 +110,10 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
       const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
       if (!json.is_null() && jsonString(json, {"scene_hash"}) != expectedHashes[i]) s.status = "other_scene";
     }
-    if (s.status != "completed" && !includeIncomplete) s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = kNaN;
+    if (s.status != "completed" && !includeIncomplete) {
+      s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = kNaN;
+      s.bedMeans.assign(s.bedMeans.size(), kNaN);
+    }
     s.axisValues = r.axisValues;
     s.seed = r.seed;
     s.folder = r.folder;
@@ -160,7 +182,9 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
     o += cell(a.name) + "," + (si.empty() ? "" : cell(si) + ",");
     siColumn.push_back(!si.empty());
   }
-  o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status\n";
+  o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status";
+  for (const std::string& c : aggregatedBedColumns()) o += "," + c + "_mean";
+  o += "\n";
   for (const RunSummary& r : rows) {
     for (std::size_t k = 0; k < r.axisValues.size(); ++k) {
       o += cell(r.axisValues[k]) + ",";
@@ -171,7 +195,10 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
       }
     }
     o += std::to_string(r.seed) + "," + num(r.qMean) + "," + num(r.qFinal) + "," + num(r.dxFinal) + "," +
-         num(r.qExitFinal) + "," + num(r.runtime) + "," + r.status + "\n";
+         num(r.qExitFinal) + "," + num(r.runtime) + "," + r.status;
+    for (std::size_t k = 0; k < aggregatedBedColumns().size(); ++k)
+      o += "," + num(k < r.bedMeans.size() ? r.bedMeans[k] : kNaN);
+    o += "\n";
   }
   return o;
 }

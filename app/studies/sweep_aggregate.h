@@ -18,11 +18,16 @@ struct RunSummary {
   double qMean = 0, qFinal = 0, dxFinal = 0, qExitFinal = 0;  // NaN where unavailable; dx in m
   double dxMean = 0;             // dx_cm averaged over the same window [m]
   double runtime = 0;            // wall_time_s of run.json; NaN without one
+  std::vector<double> bedMeans;  // each of aggregatedBedColumns() averaged over the window; NaN if absent
   std::string commit;            // the commit of the program that made the run (run.json), or empty
   double tEnd = 0;               // last series time [s]
   std::string status;            // run.json status, "missing" (no series.csv), "incomplete" (no run.json),
                                  // "other_scene" (run.json of another scene hash than the plan's)
 };
+
+// The series.csv columns of the bed's state (docs/OBSERVABLES.md: dy_cm, q_signed, lacey_m, ...) that
+// aggregate.csv carries as <column>_mean, each averaged over [average_from, end] like q_mean.
+const std::vector<std::string>& aggregatedBedColumns();
 
 // Mean over rows with t >= averageFrom of a column, ignoring NaN; NaN when no row qualifies.
 double windowMean(const std::vector<double>& t, const std::vector<double>& y, double averageFrom);
@@ -44,7 +49,7 @@ std::vector<std::string> describeUnfinished(const std::vector<RunSummary>& rows,
 // aggregate.csv text: one column per axis with its values as written ("15 Hz"), followed, for an axis
 // whose values carry a unit, by the same values as SI numbers in a column named <axis>_<SI unit>
 // ("drive.frequency_Hz": 15; "container.tooth_length_m": 0.043); then seed, q_mean, q_final,
-// dx_cm_final, q_exit_final, runtime_s, status.
+// dx_cm_final, q_exit_final, runtime_s, status; then <column>_mean for each of aggregatedBedColumns().
 std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& rows);
 
 // A swept value as a number in SI, and its SI unit symbol ("" for a plain number): "15 Hz" gives

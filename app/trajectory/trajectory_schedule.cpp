@@ -20,6 +20,9 @@ TrajectorySchedule::TrajectorySchedule(const Scene& scene)
       dt_(scene.solver.dt),
       count_(intervalTimesCount(scene.solver.duration, scene.output.trajectory.every)) {}
 
+TrajectorySchedule::TrajectorySchedule(Real every, Real dt, Real duration)
+    : every_(every), dt_(dt), count_(every > 0 ? intervalTimesCount(duration, every) : 0) {}
+
 Real TrajectorySchedule::nextDueTime() const { return next_ < count_ ? timeOf(next_) : kNeverDue; }
 
 TrajectoryWriter::TrajectoryWriter(const Scene& scene, const std::string& outDir)

@@ -25,6 +25,8 @@ struct TrajectoryProgress {
 class TrajectorySchedule {
  public:
   explicit TrajectorySchedule(const Scene& scene);
+  // Frames every `every` seconds up to duration, served at the step within dt/2 (output.fields).
+  TrajectorySchedule(Real every, Real dt, Real duration);
   long next() const { return next_; }             // the index of the next frame to write
   long count() const { return count_; }           // frames in the whole run
   Real timeOf(long k) const { return static_cast<Real>(k) * every_; }

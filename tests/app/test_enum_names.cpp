@@ -136,6 +136,25 @@ TEST(EnumNames, VerdictTableIsCompleteAndOneToOne) {
   EXPECT_FALSE(parse<Verdict>("agree").has_value());
 }
 
+// output.fields.quantities is a list of words too.
+TEST(EnumNames, FieldQuantityTableIsCompleteAndMatchesTheReader) {
+  const std::vector<FieldQuantity> every = {FieldQuantity::PackingFraction, FieldQuantity::Concentration,
+                                            FieldQuantity::Velocity, FieldQuantity::GranularTemperature,
+                                            FieldQuantity::Stress};
+  EXPECT_EQ(EnumNames<FieldQuantity>::table.size(), every.size());
+  std::set<std::string> words;
+  for (FieldQuantity q : every) {
+    const std::string w = nameOf(q);
+    SCOPED_TRACE(w);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second);
+    const Scene s = readSceneFromString("name: t\noutput:\n  fields: {quantities: [" + w + "]}\n", "t.yaml");
+    ASSERT_EQ(s.output.fields.quantities.size(), 1u);
+    EXPECT_EQ(s.output.fields.quantities[0], q);
+    EXPECT_NE(resolvedSceneJson(s).find("\"quantities\": [\"" + w + "\"]"), std::string::npos);
+  }
+}
+
 TEST(EnumNames, WordListJoinsAsTheMessagesDo) {
   EXPECT_EQ(wordList({}), "");
   EXPECT_EQ(wordList({"a"}), "a");

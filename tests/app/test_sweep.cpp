@@ -2,6 +2,7 @@
 // resume, aggregation from hand-written run folders, and the Slurm / GNU parallel job files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -211,13 +212,30 @@ TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1].status, "missing");
   const std::string csv = aggregateCsv(spec, rows);
+  // The bed-state means follow the status: NaN here, the series holds none of those columns.
+  std::string bed, bedNan;
+  for (const std::string& c : aggregatedBedColumns()) bed += "," + c + "_mean", bedNan += ",nan";
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status");
-  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing\n"), std::string::npos) << csv;
+            "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status" + bed);
+  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed" + bedNan + "\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing" + bedNan + "\n"), std::string::npos) << csv;
 }
 
 // A swept value with a unit keeps its column as written and gains its SI number in <axis>_<unit>.
+// A bed-state column is aggregated like q: its mean over [average_from, end], NaN cells ignored.
+TEST(SweepAggregate, BedStateColumnsAreWindowMeans) {
+  const fs::path d = tempDir("aggregate_bed");
+  writeText(d / "run/series.csv", "t,q,dy_cm,lacey_m\n0,2,0.5,1\n0.5,20,0.01,0.5\n1.0,40,0.03,NaN\n");
+  writeText(d / "run/run.json", "{\"status\": \"completed\"}\n");
+  const RunSummary s = summarizeRun((d / "run").string(), 0.5);
+  const std::vector<std::string>& names = aggregatedBedColumns();
+  const auto at = [&](const std::string& c) { return std::find(names.begin(), names.end(), c) - names.begin(); };
+  ASSERT_LT(static_cast<std::size_t>(at("lacey_m")), names.size());
+  EXPECT_DOUBLE_EQ(s.bedMeans[static_cast<std::size_t>(at("dy_cm"))], 0.02);
+  EXPECT_DOUBLE_EQ(s.bedMeans[static_cast<std::size_t>(at("lacey_m"))], 0.5);
+  EXPECT_TRUE(std::isnan(s.bedMeans[static_cast<std::size_t>(at("vx_light"))])) << "a column the series lacks";
+}
+
 TEST(SweepAggregate, ValuesWithUnitsGetAnSiColumn) {
   const fs::path d = tempDir("aggregate_si");
   const SweepSpec spec = readSweepSpecFromString(
@@ -226,10 +244,11 @@ TEST(SweepAggregate, ValuesWithUnitsGetAnSiColumn) {
   writeText(d / runs[1].folder / "series.csv", "t,q\n0,10\n1,20\n");
   writeText(d / runs[1].folder / "run.json", "{\"status\": \"completed\", \"wall_time_s\": 2}\n");
   const std::string csv = aggregateCsv(spec, aggregateSweep(spec, runs, d.string()));
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.substr(0, header.find(",dy_cm_mean")),
             "drive.frequency,drive.frequency_Hz,container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,"
             "runtime_s,status");
-  EXPECT_NE(csv.find("\n15 Hz,15,0.2,1,15,20,nan,nan,2,completed\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n15 Hz,15,0.2,1,15,20,nan,nan,2,completed,"), std::string::npos) << csv;
   double si = 0;
   std::string unit;
   ASSERT_TRUE(sweptValueSi("6 mm", si, unit));

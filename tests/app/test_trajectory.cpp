@@ -26,6 +26,7 @@
 #include "sim/frame_view.h"
 #include "sim/state_archive.h"
 #include "sim/world.h"
+#include "tests/app/vtk_python.h"
 
 namespace saw {
 namespace {
@@ -146,14 +147,7 @@ std::string slurp(const std::string& path) {
 
 // ---- VTK read back -----------------------------------------------------------------------------
 
-// The Debian interpreter first: python3-paraview (or python3-vtk9) installs VTK for it, not for other pythons on PATH.
-std::string vtkPython() {
-  for (const char* py : {"/usr/bin/python3", "python3"}) {
-    const std::string cmd = std::string(py) + " -c 'import vtkmodules.vtkIOXML' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return py;
-  }
-  return {};
-}
+using test::vtkPython;
 
 // What read_vtk_trajectory.py printed, by kind and file.
 struct VtkReadBack {

@@ -32,15 +32,23 @@ Sample filledSample() {
 }
 
 TEST(SeriesCsv, HeaderAndRowBytesAreTheContract) {
-  EXPECT_EQ(seriesCsvHeader(),
-            "t,q,q_exit,dx_cm,n_left_heavy,n_left_light,n_right_heavy,n_right_light,"
-            "exited_left_heavy,exited_left_light,exited_right_heavy,exited_right_light,"
-            "n_beads,kinetic_energy,max_overlap_over_d,container_x,container_y,"
-            "q_exit_window,inserted,min_steps_per_collision,energy_residual");
-  EXPECT_EQ(formatSeriesRow(Sample{}), "0,NaN,NaN,NaN,0,0,0,0,0,0,0,0,0,0,0,0,0,NaN,0,NaN,NaN");
+  // The first 21 columns and their bytes are the contract; later columns are appended after them.
+  const std::string contract =
+      "t,q,q_exit,dx_cm,n_left_heavy,n_left_light,n_right_heavy,n_right_light,"
+      "exited_left_heavy,exited_left_light,exited_right_heavy,exited_right_light,"
+      "n_beads,kinetic_energy,max_overlap_over_d,container_x,container_y,"
+      "q_exit_window,inserted,min_steps_per_collision,energy_residual";
+  const std::string bedState =
+      "dy_cm,q_signed,lacey_m,lacey_beads_per_cell,y_cm_heavy,y_cm_light,vx_heavy,vy_heavy,vx_light,vy_light,"
+      "temperature_heavy,temperature_light,rot_temperature_heavy,rot_temperature_light,bed_height,"
+      "packing_fraction_bed,packing_fraction_heavy,packing_fraction_light,"
+      "exit_rate_left_heavy,exit_rate_left_light,exit_rate_right_heavy,exit_rate_right_light";
+  EXPECT_EQ(seriesCsvHeader(), contract + "," + bedState);
+  const std::string nans = ",NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN,NaN";
+  EXPECT_EQ(formatSeriesRow(Sample{}), "0,NaN,NaN,NaN,0,0,0,0,0,0,0,0,0,0,0,0,0,NaN,0,NaN,NaN" + nans);
   EXPECT_EQ(formatSeriesRow(filledSample()),
             "0.01,12.3456789,50,-1.2345e-05,1,2,3,4,5,6,7,8,300,3.14159e-07,0.0123456789,-0.0049999999,0,"
-            "NaN,9,25.5,0.3333333333");
+            "NaN,9,25.5,0.3333333333" + nans);
   const Sample two[2] = {Sample{}, filledSample()};
   EXPECT_EQ(seriesCsvText(two), seriesCsvHeader() + "\n" + formatSeriesRow(two[0]) + "\n" +
                                     formatSeriesRow(two[1]) + "\n");

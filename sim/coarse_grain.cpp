@@ -1,0 +1,171 @@
+#include "sim/coarse_grain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace saw {
+namespace {
+
+constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+constexpr Real kCutoff = 3;  // the kernel is cut at 3 standard deviations
+
+// The grid nodes within 3 w of (x, y) and their normalised weights (sum of weights = 1 / c^2, so
+// that sum of weight x c^2 = 1). Returns the count; nodes and weights are the caller's scratch.
+int kernelWeights(const FieldGrid& g, Real x, Real y, Real width, std::vector<int>& nodes, std::vector<Real>& weights) {
+  nodes.clear();
+  weights.clear();
+  const Real reach = kCutoff * width, inv2w2 = 1 / (2 * width * width);
+  const int i0 = std::max(0, static_cast<int>(std::floor((x - reach) / g.cell - 0.5)));
+  const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil((x + reach) / g.cell - 0.5)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((y - reach) / g.cell - 0.5)));
+  const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil((y + reach) / g.cell - 0.5)));
+  Real sum = 0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const Real dx = g.x(i) - x, dy = g.y(j) - y, r2 = dx * dx + dy * dy;
+      if (r2 > reach * reach) continue;
+      const Real wgt = std::exp(-r2 * inv2w2);
+      nodes.push_back(j * g.nx + i);
+      weights.push_back(wgt);
+      sum += wgt;
+    }
+  // A bead farther than 3 w outside the grid reaches no node: its mass is not in the field.
+  if (!(sum > 0)) return 0;
+  const Real norm = 1 / (sum * g.cell * g.cell);
+  for (Real& wgt : weights) wgt *= norm;
+  return static_cast<int>(nodes.size());
+}
+
+int groupOf(const FrameView& f, std::size_t i) {
+  return f.species[i] == f.heavySpecies ? kHeavyBeads : f.species[i] == f.lightSpecies ? kLightBeads : -1;
+}
+
+std::vector<Real> quotient(const std::vector<Real>& a, const std::vector<Real>& b, Real scale = 1) {
+  std::vector<Real> q(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) q[k] = b[k] > 0 ? scale * a[k] / b[k] : kNaN;
+  return q;
+}
+
+}  // namespace
+
+FieldGrid gridOver(Real length, Real height, Real cell) {
+  FieldGrid g;
+  g.cell = cell;
+  g.nx = std::max(1, static_cast<int>(std::ceil(length / cell - 1e-9)));
+  g.ny = std::max(1, static_cast<int>(std::ceil(height / cell - 1e-9)));
+  return g;
+}
+
+void FieldSums::reset(const FieldGrid& g, Real gapWidth, bool planarModel) {
+  grid = g;
+  gap = gapWidth;
+  planar = planarModel;
+  frames = 0;
+  const std::size_t n = g.nodes();
+  for (int k = 0; k < kFieldGroups; ++k) {
+    mass[k].assign(n, 0);
+    volume[k].assign(n, 0);
+    px[k].assign(n, 0);
+    py[k].assign(n, 0);
+  }
+  for (std::vector<Real>* v : {&kxx, &kxy, &kyy, &kzz}) v->assign(n, 0);
+}
+
+void FieldSums::add(const FieldSums& o) {
+  frames += o.frames;
+  auto addTo = [](std::vector<Real>& a, const std::vector<Real>& b) {
+    for (std::size_t k = 0; k < a.size(); ++k) a[k] += b[k];
+  };
+  for (int g = 0; g < kFieldGroups; ++g) {
+    addTo(mass[g], o.mass[g]);
+    addTo(volume[g], o.volume[g]);
+    addTo(px[g], o.px[g]);
+    addTo(py[g], o.py[g]);
+  }
+  addTo(kxx, o.kxx);
+  addTo(kxy, o.kxy);
+  addTo(kyy, o.kyy);
+  addTo(kzz, o.kzz);
+}
+
+void coarseGrain(const FrameView& f, Real width, FieldSums& out) {
+  out.reset(out.grid, out.gap, f.planar);
+  out.frames = 1;
+  const FieldGrid& g = out.grid;
+  std::vector<int> nodes;
+  std::vector<Real> weights;
+  const bool moving = f.vx.size() == f.x.size();
+  // Pass 1: mass, volume and momentum per group.
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    const int n = kernelWeights(g, f.x[i], f.y[i], width, nodes, weights);
+    const int group = groupOf(f, i);
+    const Real m = f.mass[i], v = 4.0 / 3.0 * std::numbers::pi * f.radius[i] * f.radius[i] * f.radius[i];
+    const Real vx = moving ? f.vx[i] : 0, vy = moving ? f.vy[i] : 0;
+    for (int k = 0; k < n; ++k) {
+      const std::size_t node = static_cast<std::size_t>(nodes[k]);
+      const Real w = weights[k];
+      for (int grp : {static_cast<int>(kAllBeads), group}) {
+        if (grp < 0) continue;
+        out.mass[grp][node] += m * w;
+        out.volume[grp][node] += v * w;
+        out.px[grp][node] += m * vx * w;
+        out.py[grp][node] += m * vy * w;
+      }
+    }
+  }
+  if (!moving) return;
+  // Pass 2: the fluctuations about the velocity field at each node (kinetic stress).
+  const std::vector<Real> vxField = quotient(out.px[kAllBeads], out.mass[kAllBeads]);
+  const std::vector<Real> vyField = quotient(out.py[kAllBeads], out.mass[kAllBeads]);
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    const int n = kernelWeights(g, f.x[i], f.y[i], width, nodes, weights);
+    const Real m = f.mass[i], vz = f.vz.size() == f.x.size() ? f.vz[i] : 0;
+    for (int k = 0; k < n; ++k) {
+      const std::size_t node = static_cast<std::size_t>(nodes[k]);
+      const Real w = m * weights[k];
+      const Real dx = f.vx[i] - vxField[node], dy = f.vy[i] - vyField[node];
+      out.kxx[node] += w * dx * dx;
+      out.kxy[node] += w * dx * dy;
+      out.kyy[node] += w * dy * dy;
+      out.kzz[node] += w * vz * vz;  // the mean z velocity is zero by the plates' symmetry
+    }
+  }
+}
+
+Fields deriveFields(const FieldSums& s) {
+  Fields f;
+  f.grid = s.grid;
+  const std::size_t n = s.grid.nodes();
+  const Real perFrame = s.frames > 0 ? 1.0 / s.frames : kNaN, toVolume = perFrame / s.gap;
+  auto scaled = [&](const std::vector<Real>& a) {
+    std::vector<Real> r(n);
+    for (std::size_t k = 0; k < n; ++k) r[k] = a[k] * toVolume;
+    return r;
+  };
+  f.density = scaled(s.mass[kAllBeads]);
+  for (int g = 0; g < kFieldGroups; ++g) {
+    f.packingFraction[g] = scaled(s.volume[g]);
+    f.vx[g] = quotient(s.px[g], s.mass[g]);
+    f.vy[g] = quotient(s.py[g], s.mass[g]);
+  }
+  std::vector<Real> solids(n);
+  for (std::size_t k = 0; k < n; ++k) solids[k] = s.volume[kHeavyBeads][k] + s.volume[kLightBeads][k];
+  f.concentration = quotient(s.volume[kLightBeads], solids);
+  std::vector<Real> trace(n);
+  for (std::size_t k = 0; k < n; ++k) trace[k] = s.kxx[k] + s.kyy[k] + s.kzz[k];
+  f.temperature = quotient(trace, s.mass[kAllBeads], 1.0 / (s.planar ? 2 : 3));
+  f.stressXx = scaled(s.kxx);
+  f.stressXy = scaled(s.kxy);
+  f.stressYy = scaled(s.kyy);
+  return f;
+}
+
+Real integratedMass(const FieldSums& s, FieldGroup g) {
+  Real m = 0;
+  for (Real v : s.mass[g]) m += v;
+  return m * s.grid.cell * s.grid.cell / std::max(1, s.frames);
+}
+
+}  // namespace saw
