@@ -80,7 +80,6 @@ std::string encodeArray(const std::string& bytes, bool compress) {
 }  // namespace
 
 std::string vtkAppendedArray(const std::string& bytes, bool compress) { return encodeArray(bytes, compress); }
-std::string xmlEscaped(const std::string& text) { return escaped(text); }
 
 VtpDocument::Array VtpDocument::makeArray(const std::string& name, const char* type, int components, long tuples,
                                           const void* data, std::size_t bytes) {

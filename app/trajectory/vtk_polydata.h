@@ -50,10 +50,9 @@ class VtpDocument {
   std::string activeScalars_;
 };
 
-// The appended-block form of one array's little-endian bytes (raw, or vtkZLibDataCompressor blocks),
-// and XML attribute text with &, <, >, " escaped: for the other VTK XML documents (vtk_image_data.h).
+// The appended-block form of one array's little-endian bytes (raw, or vtkZLibDataCompressor blocks), for
+// the other VTK XML documents (vtk_image_data.h).
 std::string vtkAppendedArray(const std::string& bytes, bool compress);
-std::string xmlEscaped(const std::string& text);
 
 // A .pvd collection: pvdCollection(entries) with entries the concatenated pvdEntry lines, one
 // DataSet per (time, file name relative to the .pvd).
