@@ -117,7 +117,9 @@ TEST(CoarseGrain, RigidTranslationIsUniformAndCold) {
     ++withMass;
     EXPECT_NEAR(f.vx[kAllBeads][k], 0.25, 1e-12);
     EXPECT_NEAR(f.vy[kAllBeads][k], -0.07, 1e-12);
-    if (f.packingFraction[kLightBeads][k] > 0) EXPECT_NEAR(f.vx[kLightBeads][k], 0.25, 1e-12);
+    if (f.packingFraction[kLightBeads][k] > 0) {
+      EXPECT_NEAR(f.vx[kLightBeads][k], 0.25, 1e-12);
+    }
     EXPECT_LT(f.temperature[k], 1e-24);
     EXPECT_LT(std::abs(f.stressXx[k]) + std::abs(f.stressXy[k]) + std::abs(f.stressYy[k]), 1e-18);
   }
@@ -161,7 +163,9 @@ TEST(CoarseGrain, SumsOfFramesAverage) {
   const Fields a = deriveFields(one), c = deriveFields(two);
   for (std::size_t k = 0; k < a.grid.nodes(); ++k) {
     EXPECT_NEAR(c.density[k], a.density[k], 1e-12 * (1 + a.density[k]));
-    if (a.density[k] > 0) EXPECT_NEAR(c.vx[kAllBeads][k], a.vx[kAllBeads][k], 1e-12);
+    if (a.density[k] > 0) {
+      EXPECT_NEAR(c.vx[kAllBeads][k], a.vx[kAllBeads][k], 1e-12);
+    }
   }
   EXPECT_NEAR(integratedMass(two), b.totalMass(), 1e-12 * b.totalMass());
 }
