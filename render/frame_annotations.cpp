@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace saw {
@@ -44,10 +45,27 @@ std::pair<Real, std::string> scaleBarLength(Real pixelsPerMetre, int maxPixels) 
   return {0, {}};
 }
 
+// The legend entry of the gate colour: empty when no gate opens in the run (they are drawn as wall).
+std::string gateLegendText(const ContainerOutline& o, const FrameStyle& style) {
+  Real next = std::numeric_limits<Real>::infinity();
+  bool any = false, anyOpen = false;
+  for (const GateView& g : o.gates) {
+    const int side = g.left ? 0 : 1;
+    if (style.gateIsWall[side]) continue;
+    any = true;
+    if (g.open) anyOpen = true;
+    else if (style.gateOpenTime[side] > 0) next = std::min(next, style.gateOpenTime[side]);
+  }
+  if (!any) return {};
+  if (std::isfinite(next)) return format("gate, opens at %g s", next);
+  return anyOpen ? "gate open" : "gate, closed";
+}
+
 }  // namespace
 
-void drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> series, Real timeSpan,
-                TextOverlay& text) {
+QInsetLayout drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> series, Real timeSpan,
+                        TextOverlay& text) {
+  QInsetLayout L;
   // Panel: translucent white with a frame.
   img.fillRect(x, y, x + w, y + h, {255, 255, 255}, 0.85f);
   img.fillRect(x, y, x + w, y + 1, kGrid);
@@ -58,38 +76,41 @@ void drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> 
   const int line = text.lineHeight(font);
   const int pad = std::max(2, font / 4);
 
-  // Ranges: t from 0 to the span (or the last time); q from 0 (eq. 4 is never negative) to the next
-  // multiple of 10 % above the largest value.
-  Real tMax = timeSpan, qMax = 0;
-  for (const Sample& s : series) {
-    if (s.t < 0) continue;
-    tMax = std::max(tMax, s.t);
-    if (std::isfinite(s.q)) qMax = std::max(qMax, s.q);
-  }
+  // Ranges: t from 0 to the span (or the last time); q over its whole range, 0 to 100 % (eq. 4), so
+  // the axis stays put for the whole movie and frames compare at a glance.
+  Real tMax = timeSpan;
+  for (const Sample& s : series)
+    if (s.t >= 0) tMax = std::max(tMax, s.t);
   if (tMax <= 0) tMax = 1;
-  const Real qTop = std::clamp(std::ceil(qMax / 10 - 1e-9) * 10, 10.0, 100.0);
+  constexpr Real qTop = 100;
+  L.qTop = qTop;
 
   // Title row, then the plot area between the tick labels (left) and the t labels (bottom row).
-  const std::string top = format("%.0f", qTop);
+  const std::string top = format("%.0f", qTop), mid = format("%.0f", qTop / 2);
   const int labelW = text.measure(top, font);
   const int left = x + pad + labelW + pad, right = x + w - pad - text.measure("0", font) / 2 - 1;
   const int py0 = y + pad + line + line / 2, py1 = y + h - pad - line - 1;
-  if (right - left < 10 || py1 - py0 < 10) return;
+  if (right - left < 10 || py1 - py0 < 10) return L;
+  L.plot = {left, py0, right + 1, py1 + 1};
   auto mapX = [&](Real t) { return static_cast<float>(left + (right - left) * t / tMax); };
   auto mapY = [&](Real q) { return static_cast<float>(py1 - (py1 - py0) * q / qTop); };
-  text.draw(img, x + pad, y + pad, "q [%]", font, kInk);
+  auto label = [&](int lx, int ly, const std::string& s) {
+    const int lw = text.draw(img, lx, ly, s, font, kInk);
+    L.labels.push_back({lx, ly, lx + lw, ly + line});
+  };
+  label(x + pad, y + pad, "q [%]");
 
-  // Axes: the half-way grid line, the frame and the tick labels.
+  // Axes: the 50 % grid line (labelled), the frame and the tick labels.
   drawLine(img, static_cast<float>(left), mapY(qTop / 2), static_cast<float>(right), mapY(qTop / 2), 1, kGrid);
   drawLine(img, static_cast<float>(left), static_cast<float>(py0), static_cast<float>(left), static_cast<float>(py1), 1, kInk);
   drawLine(img, static_cast<float>(left), static_cast<float>(py1), static_cast<float>(right), static_cast<float>(py1), 1, kInk);
-  text.draw(img, left - pad - labelW, static_cast<int>(mapY(qTop)) - line / 2, top, font, kInk);
-  text.draw(img, left - pad - text.measure("0", font), py1 - line / 2, "0", font, kInk);
+  label(left - pad - labelW, static_cast<int>(mapY(qTop)) - line / 2, top);
+  label(left - pad - text.measure(mid, font), static_cast<int>(mapY(qTop / 2)) - line / 2, mid);
+  label(left - pad - text.measure("0", font), py1 - line, "0");  // above the t labels, its foot on the axis
   const std::string tLabel = format("%g", tMax) + " s";
-  text.draw(img, std::min(right - text.measure(tLabel, font) / 2, x + w - pad - text.measure(tLabel, font)), py1 + 1,
-            tLabel, font, kInk);
-  text.draw(img, left - text.measure("0", font) / 2, py1 + 1, "0", font, kInk);
-  text.draw(img, (left + right) / 2 - text.measure("t", font) / 2, py1 + 1, "t", font, kInk);
+  label(std::min(right - text.measure(tLabel, font) / 2, x + w - pad - text.measure(tLabel, font)), py1 + 1, tLabel);
+  label(left - text.measure("0", font) / 2, py1 + 1, "0");
+  label((left + right) / 2 - text.measure("t [s]", font) / 2, py1 + 1, "t [s]");
 
   // Curve: consecutive finite samples joined; long series are thinned to about two points per column.
   const std::size_t stride = std::max<std::size_t>(1, series.size() / (2 * static_cast<std::size_t>(right - left)));
@@ -107,6 +128,7 @@ void drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> 
     prevY = cy;
     havePrev = true;
   }
+  return L;
 }
 
 AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& text, const AnnotationOptions& options) {
@@ -131,7 +153,7 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   } else {
     L.cell = {0, static_cast<int>(img.height * style.topBand), img.width, img.height};
   }
-  if (!L.inset.empty()) drawQInset(img, L.inset.x0, L.inset.y0, L.inset.x1 - L.inset.x0, L.inset.y1 - L.inset.y0,
+  if (!L.inset.empty()) L.insetLayout = drawQInset(img, L.inset.x0, L.inset.y0, L.inset.x1 - L.inset.x0, L.inset.y1 - L.inset.y0,
                                    view.series, options.insetTimeSpan, text);
   if (!options.caption) return L;
 
@@ -148,6 +170,7 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   const std::string name(view.sceneName);
   const std::string status = "t = " + format("%.3f", view.time) + " s    q = " +
                              (std::isfinite(q) ? format("%.1f", q) + " %" : std::string("–"));
+  const std::string gate = view.outline ? gateLegendText(*view.outline, style) : std::string();
   const bool legend = view.look.legend && !view.look.species.empty();
   const bool scaleBar = view.look.scaleBar && view.outline;
   const int rows = 1 + (legend || scaleBar ? 1 : 0);
@@ -156,6 +179,7 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
   auto legendWidth = [&](int f) {
     int w = 0;
     for (const SpeciesLook& s : view.look.species) w += f + text.measure(std::string(s.name), f) + f;
+    if (!gate.empty()) w += f + text.measure(gate, f) + f;
     return w;
   };
   int font = std::max(9, img.height / 26);
@@ -184,6 +208,14 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
       disc(img, x + 0.4f * font, ry + 0.5f * lh, 0.36f * font, toRgb8(s.colour));
       x += font;
       x += text.draw(img, x, ry, std::string(s.name), font, kInk) + font;
+    }
+    // What the gate colour means: a bar of it, as a closed gate that opens later is drawn.
+    if (!gate.empty()) {
+      const int bw = std::max(3, font / 3), bh = std::max(6, lh * 3 / 4);
+      const int bx = x + font / 2 - bw / 2, by = ry + (lh - bh) / 2;
+      img.fillRect(bx, by, bx + bw, by + bh, toRgb8(style.gateColour));
+      x += font;
+      x += text.draw(img, x, ry, gate, font, kInk) + font;
     }
     L.legend = {fx0, ry, x - font, ry + lh};
     legendRight = x;

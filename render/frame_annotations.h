@@ -6,6 +6,8 @@
 // costs well under a millisecond per frame.
 #pragma once
 
+#include <vector>
+
 #include "render/frame_renderer.h"
 #include "render/image.h"
 #include "render/text_overlay.h"
@@ -23,19 +25,27 @@ struct AnnotationOptions {
   const FrameStyle* style = nullptr;
 };
 
+// Where drawQInset drew: the plot area, the y range and every text box.
+struct QInsetLayout {
+  PixelRect plot;
+  Real qTop = 0;                  // the top of the q axis [%]: always 100
+  std::vector<PixelRect> labels;  // title, tick labels, t label
+};
+
 // Where annotateFrame drew (empty rectangles for what it did not draw).
 struct AnnotationLayout {
   PixelRect cell;      // the cell's swept area, which nothing else covers
-  PixelRect inset, name, status, legend, scaleBar;
+  PixelRect inset, name, status, legend, scaleBar;  // legend: the species and the gate colour
+  QInsetLayout insetLayout;
   Real scaleBarMetres = 0;
 };
 
 // Draw the annotations for view.time (the series' last row gives q).
 AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& text, const AnnotationOptions& options);
 
-// The inset alone in the rectangle [x, x + w) x [y, y + h) of img: q [%] from 0 against t, every label
-// inside the rectangle.
-void drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> series, Real timeSpan,
+// The inset alone in the rectangle [x, x + w) x [y, y + h) of img: q [%] on a fixed 0-100 axis
+// against t [s], every label inside the rectangle.
+QInsetLayout drawQInset(Image& img, int x, int y, int w, int h, std::span<const Sample> series, Real timeSpan,
                 TextOverlay& text);
 
 }  // namespace saw

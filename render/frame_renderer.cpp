@@ -69,10 +69,11 @@ void arrow(Real x, Real y, Real dir, Real length, Real width) {
 }
 
 // The y intervals of one end wall between floor and top that are not gate openings.
-std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, bool left, Real bottom, Real top) {
+std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, const FrameStyle& style, bool left, Real bottom,
+                                              Real top) {
   std::vector<std::pair<Real, Real>> gaps;
   for (const GateView& g : o.gates)
-    if (g.left == left) gaps.emplace_back(g.lower, g.upper);
+    if (g.left == left && !style.gateIsWall[left ? 0 : 1]) gaps.emplace_back(g.lower, g.upper);
   std::sort(gaps.begin(), gaps.end());
   std::vector<std::pair<Real, Real>> pieces;
   Real y = bottom;
@@ -86,7 +87,21 @@ std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, bool le
 
 }  // namespace
 
-FrameStyle FrameStyle::fromScene(const Scene& scene) { return fromLook(lookOf(scene)); }
+FrameStyle FrameStyle::fromScene(const Scene& scene) {
+  FrameStyle s = fromLook(lookOf(scene));
+  for (const bool left : {true, false}) {
+    const Gate& g = left ? scene.container.left : scene.container.right;
+    s.gateIsWall[left ? 0 : 1] = !g.enabled || g.openTime > scene.solver.duration;
+    s.gateOpenTime[left ? 0 : 1] = g.openTime;
+  }
+  return s;
+}
+
+FrameStyle FrameStyle::forStill(const Scene& scene) {
+  FrameStyle s = fromScene(scene);
+  s.reserveInset = false;
+  return s;
+}
 
 FrameStyle FrameStyle::fromLook(const FrameLook& look) {
   FrameStyle s;
@@ -250,13 +265,14 @@ void FrameRenderer::drawContainer(const ContainerOutline& o) {
   // End walls with the gate openings cut out, and the top bar.
   for (bool left : {true, false}) {
     const Real x0 = left ? -c.wall : o.length, x1 = left ? 0 : o.length + c.wall;
-    for (const auto& [lo, hi] : wallPieces(o, left, -c.floor, top)) filledRect(x0, lo, x1, hi, wall);
+    for (const auto& [lo, hi] : wallPieces(o, style_, left, -c.floor, top)) filledRect(x0, lo, x1, hi, wall);
   }
   filledRect(0, o.height, o.length, top, wall);
 
   // Gates: closed, a bar of the gate colour across the opening; open, the opening stays empty and an
-  // arrow outside the wall points the way the beads leave.
+  // arrow outside the wall points the way the beads leave. A gate that never opens in the run is wall.
   for (const GateView& g : o.gates) {
+    if (style_.gateIsWall[g.left ? 0 : 1]) continue;
     const Real x0 = g.left ? -c.wall : o.length, x1 = g.left ? 0 : o.length + c.wall;
     if (!g.open) {
       filledRect(x0, g.lower, x1, g.upper, style_.gateColour);

@@ -5,6 +5,7 @@
 // of the bead's true radius, so they are smooth even at supersample 1.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -22,7 +23,12 @@ struct FrameStyle {
   bool labFrame = true;               // camera fixed in the lab: the container moves by containerOffset
   Rgb background{1, 1, 1};
   Rgb wallColour{0.55f, 0.55f, 0.6f};
-  Rgb gateColour{0.95f, 0.62f, 0.08f};  // closed-gate bars and open-gate arrows (contrasts with walls)
+  Rgb gateColour{0.95f, 0.62f, 0.08f};  // bars of closed gates that open later in the run, arrows of open
+                                        // gates (the caption legend says so); a gate that never opens is wall
+  // Per end wall (0: left, 1: right): its gate never opens in the run (disabled, or opening after
+  // solver.duration), so it is drawn as wall; and when it opens [s] (the legend says so).
+  std::array<bool, 2> gateIsWall{false, false};
+  std::array<Real, 2> gateOpenTime{0, 0};
   Real driveAmplitude = 0;            // [m]; the lab-frame view is padded by it along the drive
   bool driveHorizontal = true;
   float topBand = 0.09f;              // fraction of the height kept free above the cell for the captions
@@ -31,10 +37,14 @@ struct FrameStyle {
   Output::Corner insetCorner = Output::Corner::TopLeft;
   Real insetSize = 0.25;              // inset width over the output width; its height is 0.4 of its width
 
-  // The scene's size, frame, colours and drive; the inset is reserved when the scene draws one in a
-  // movie (snapshots share the movie's framing, so that both show the cell alike).
+  // A movie frame's style: the scene's size, frame, colours, drive and gates; the inset corner is
+  // reserved when the scene draws the inset in its movie. (fromLook knows no gates: all are drawn.)
   static FrameStyle fromScene(const Scene& scene);
   static FrameStyle fromLook(const FrameLook& look);
+  // A still's style (snapshot_<t>.png, `sawtooth render`): the same without a reserved corner, since a
+  // still draws no inset (render/still_frame.h). One picture reserves the corner exactly when it
+  // draws the inset there.
+  static FrameStyle forStill(const Scene& scene);
 };
 
 

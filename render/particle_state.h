@@ -3,6 +3,7 @@
 // app/run/particle_state_io.h; used by `sawtooth render`, the regression fixtures and the benchmark.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ namespace saw {
 struct ParticleState {
   std::vector<Real> x, y, z, radius;  // container frame [m]
   std::vector<int> species, id;
+  Real time = std::numeric_limits<Real>::quiet_NaN();  // simulated time of the state [s]; NaN: unknown
   std::size_t size() const { return x.size(); }
 };
 

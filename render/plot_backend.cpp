@@ -17,6 +17,8 @@
 #include <utility>
 
 #include "render/io_error.h"
+#include "render/plot_ticks.h"
+#include "render/png_io.h"
 #include "render/write_faults.h"
 
 namespace saw {
@@ -33,6 +35,10 @@ constexpr std::array<std::array<int, 3>, 8> kPalette = {{{0, 114, 178},
                                                          {86, 180, 233},
                                                          {0, 0, 0},
                                                          {240, 228, 66}}};
+
+// cmap0 indices: ink 1, grey 15, the palette from 2, its light tints for bands from kTintBase.
+constexpr int kTintBase = 16;
+constexpr double kBandAlpha = 0.22;
 
 // Character scales: labels, ticks and legend read at paper size; a long title may shrink to the minimum.
 constexpr double kTextScale = 1.35;
@@ -105,8 +111,8 @@ std::pair<double, double> legendAt(plstream& pls, const LegendEntries& e, double
   pls.width(1);
   pls.schr(0, kTextScale);
   pls.legend(&w, &h, framed ? PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX : 0,
-             PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP, x, y, 0.08, 0, 1, 1, 0,
-             0, e.size(), e.opt.data(), 1.0, 0.85, 2.0, 0.0, e.textColours.data(), e.labels.data(), nullptr, nullptr,
+             PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP, x, y, 0.06, 0, 1, 1, 0,
+             0, e.size(), e.opt.data(), 0.8, 0.85, 1.6, 0.0, e.textColours.data(), e.labels.data(), nullptr, nullptr,
              nullptr, nullptr, e.colours.data(), e.styles.data(), e.widths.data(), e.colours.data(),
              e.symbolScales.data(), e.symbolNumbers.data(), e.symbols.data());
   return {w, h};
@@ -176,7 +182,7 @@ bool segmentMeets(double ax, double ay, double bx, double by, const Rect& r) {
   return true;
 }
 
-// Whether any line, marker or error bar of the curves comes within the box (subpage coordinates).
+// Whether any line, marker, error bar or band of the curves comes within the box (subpage coordinates).
 bool coversData(const std::vector<PlotCurve>& curves, const Rect& box, const Rect& vp, const Range& xr,
                 const Range& yr, double xf, double yf, double markerRadius) {
   auto sx = [&](double x) { return vp.x0 + (x * xf - xr.lo) / (xr.hi - xr.lo) * (vp.x1 - vp.x0); };
@@ -197,6 +203,14 @@ bool coversData(const std::vector<PlotCurve>& curves, const Rect& box, const Rec
       if (i < c.yErr.size() && std::isfinite(c.yErr[i]) &&
           segmentMeets(x, sy(c.y[i] - c.yErr[i]), x, sy(c.y[i] + c.yErr[i]), r))
         return true;
+      // A band is data too: its extent at this point, and the stretch to the next point.
+      if (i < c.bandLo.size() && i < c.bandHi.size() && std::isfinite(c.bandLo[i]) && std::isfinite(c.bandHi[i])) {
+        const double lo = sy(c.bandLo[i]), hi = sy(c.bandHi[i]);
+        if (segmentMeets(x, lo, x, hi, r)) return true;
+        if (i + 1 < n && std::isfinite(c.x[i + 1]) && x <= r.x1 && sx(c.x[i + 1]) >= r.x0 &&
+            std::max(lo, hi) >= r.y0 && std::min(lo, hi) <= r.y1)
+          return true;
+      }
       px = x, py = y, havePrev = true;
     }
   }
@@ -215,11 +229,14 @@ void openPlotStream(plstream& pls, const std::string& device, const std::string&
   pls.sdev(device.c_str());
   pls.sfnam(file.c_str());
   pls.spage(0, 0, pageW, pageH, 0, 0);
+  pls.scmap0n(kTintBase + static_cast<PLINT>(kPalette.size()));
   pls.scolbg(255, 255, 255);
   pls.scol0(1, 0, 0, 0);
   pls.scol0(15, 200, 200, 200);
-  for (std::size_t i = 0; i < kPalette.size(); ++i)
+  for (std::size_t i = 0; i < kPalette.size(); ++i) {
     pls.scol0(static_cast<PLINT>(2 + i), kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+    pls.scol0a(static_cast<PLINT>(kTintBase + i), kPalette[i][0], kPalette[i][1], kPalette[i][2], kBandAlpha);
+  }
   pls.setopt("drvopt", "text_anti_aliasing=2,graphics_anti_aliasing=2");
   pls.init();
   pls.schr(0, kTextScale);
@@ -262,6 +279,11 @@ int axisPower(double lo, double hi) {
   return static_cast<int>(std::floor(std::log10(m)));
 }
 
+std::string PlotBackend::vectorTwin(const std::string& path) {
+  if (deviceFor(path) != "pngcairo") return {};
+  return std::filesystem::path(path).replace_extension(".svg").string();
+}
+
 std::string PlotBackend::deviceFor(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -272,10 +294,18 @@ std::string PlotBackend::deviceFor(const std::string& path) {
 }
 
 PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
+  const PlotLayout L = drawOne(spec, path);
+  if (const std::string twin = vectorTwin(path); !twin.empty()) drawOne(spec, twin);
+  return L;
+}
+
+PlotLayout PlotBackend::drawOne(const PlotSpec& spec, const std::string& path) {
   const std::string device = deviceFor(path);
   if (device.empty()) throw std::runtime_error("cannot plot to " + path + ": use a .png, .svg or .pdf name");
 
-  // Data ranges over every curve (error bars included), then the powers of ten moved into the labels.
+  // Data ranges over every curve (error bars and bands included, as far as the y window shows them),
+  // then the powers of ten moved into the labels.
+  const bool fixedLo = std::isfinite(spec.yMin), fixedHi = std::isfinite(spec.yMax);
   Range xr, yr;
   for (const PlotCurve& c : spec.curves)
     for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
@@ -284,6 +314,7 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
       const double e = i < c.yErr.size() && std::isfinite(c.yErr[i]) ? c.yErr[i] : 0;
       yr.add(c.y[i] - e);
       yr.add(c.y[i] + e);
+      if (i < c.bandLo.size() && i < c.bandHi.size()) yr.add(c.bandLo[i]), yr.add(c.bandHi[i]);
     }
   if (!xr.valid() || !yr.valid()) throw std::runtime_error("cannot plot to " + path + ": no finite data points");
   // Markers and error bars at the ends of the x range would sit on the frame: pad x for them too.
@@ -296,10 +327,17 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     xr.pad();
   }
   yr.pad();
+  if (fixedLo) yr.lo = spec.yMin;
+  if (fixedHi) yr.hi = spec.yMax;
+  if (!(yr.hi > yr.lo)) yr.hi = yr.lo + 1;
   for (const auto& [axis, r] : {std::pair{"x", xr}, std::pair{"y", yr}})
     if (!std::isfinite(r.hi - r.lo))
       throw std::runtime_error("cannot plot to " + path + ": the " + axis +
                                " values span more than a double can hold; no axis can show them");
+  // Error bars and bands stop at a fixed window's edges (a percentage's 0 and 100).
+  const double clipLo = fixedLo ? spec.yMin : -std::numeric_limits<double>::infinity();
+  const double clipHi = fixedHi ? spec.yMax : std::numeric_limits<double>::infinity();
+  auto clipped = [&](double v) { return std::clamp(v, clipLo, clipHi); };
   PlotLayout L;
   const int xp = spec.xCategories.empty() ? axisPower(xr.lo, xr.hi) : 0, yp = axisPower(yr.lo, yr.hi);
   L.xFactor = std::pow(10.0, -xp);
@@ -307,6 +345,8 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
   xr.lo *= L.xFactor, xr.hi *= L.xFactor, yr.lo *= L.yFactor, yr.hi *= L.yFactor;
   L.xLabel = labelWithPower(spec.xLabel, xp);
   L.yLabel = labelWithPower(spec.yLabel, yp);
+  const AxisTicks xt = spec.xCategories.empty() ? axisTicks(xr.lo, xr.hi) : AxisTicks{};
+  const AxisTicks yt = axisTicks(yr.lo, yr.hi);
 
   const bool raster = device == "pngcairo";
   const int pageW = raster ? spec.widthPx : 720, pageH = raster ? spec.heightPx : 480;
@@ -332,10 +372,13 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
 
   std::lock_guard<std::mutex> lock(plplotMutex());
 
-  // Layout, measured on a throwaway stream of the same device and page size.
+  // Layout, measured on a throwaway stream of the same device and page size, in subpage coordinates
+  // (0..1, y up). Text is placed by its centre line; a line of text is taken as 1.2 character
+  // heights tall (sub- and superscripts included).
   Rect vp{0.155, 0.14, 0.95, 0.90};
   Rect legendBox;
-  double chY = 0, titleLine = 0;
+  double chY = 0, chX = 0, titleLine = 0, yTickW = 0, yLabelScale = kTextScale, xLabelScale = kTextScale;
+  std::vector<double> xTickW;
   {
     plstream m;
     openPlotStream(m, device, "/dev/null", pageW, pageH);
@@ -343,8 +386,17 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
     m.gchr(def, ht);
     m.gspa(sx0, sx1, sy0, sy1);
     chY = ht / (sy1 - sy0);
+    chX = ht / (sx1 - sx0);
     TextMeasure measure(m);
     std::tie(L.titleLines, L.titleScale) = fitTitle(spec.title, 1 - 2 * kPageMargin, measure);
+    for (const std::string& t : yt.labels) yTickW = std::max(yTickW, measure.width(t, kTextScale));
+    for (const std::string& t : xt.labels) xTickW.push_back(measure.width(t, kTextScale));
+    // Left: the margin, the rotated y label, a gap, the tick labels, a gap, the frame. Bottom: the
+    // margin, the x label, the tick labels (or category names), the frame.
+    vp.x0 = kPageMargin + 1.2 * chX + 0.6 * chX + yTickW + 0.5 * chX;
+    vp.y0 = kPageMargin + 1.2 * chY + 0.3 * chY + 1.2 * chY + 0.55 * chY;
+    const double lastHalf = xTickW.empty() ? 0 : 0.5 * xTickW.back();
+    vp.x1 = std::min(0.97, 1 - kPageMargin - lastHalf - 0.2 * chX);
     // Title lines from the top margin down (spaced for sub- and superscripts), then the data area below
     // them with room for the top tick label.
     titleLine = 2.1 * chY * L.titleScale / kTextScale;
@@ -359,11 +411,23 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
                                {right, bottom, right + w, bottom + h},
                                {left, bottom, left + w, bottom + h}};
       bool placed = false;
+      auto freeAt = [&](const Rect& r) {
+        return r.x0 > vp.x0 && r.y0 > vp.y0 && !coversData(spec.curves, r, vp, xr, yr, L.xFactor, L.yFactor, markerRadius);
+      };
       for (const Rect& r : corners)
-        if (r.x0 > vp.x0 && r.y0 > vp.y0 && !coversData(spec.curves, r, vp, xr, yr, L.xFactor, L.yFactor, markerRadius)) {
+        if (freeAt(r)) {
           legendBox = r;
           placed = true;
           break;
+        }
+      // No free corner: the first free place inside the axes, scanning from the top right down and
+      // leftwards (between two curves, say), before giving up room outside the axes.
+      constexpr int kScan = 24;
+      for (int j = 0; j <= kScan && !placed; ++j)
+        for (int i = 0; i <= kScan && !placed; ++i) {
+          const double x = right + (left - right) * i / kScan, y = top + (bottom - top) * j / kScan;
+          const Rect r{x, y, x + w, y + h};
+          if (right >= left && top >= bottom && freeAt(r)) legendBox = r, placed = true;
         }
       if (!placed) {
         // Outside: right of the data area when that leaves it at least half the page, else below the
@@ -379,6 +443,41 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
         }
       }
     }
+    // An axis label longer than its axis shrinks to fit it (never clipped by the page).
+    const double xLen = measure.width(L.xLabel, kTextScale), yLen = measure.width(L.yLabel, kTextScale) * chY / chX;
+    if (xLen > vp.x1 - vp.x0) xLabelScale = kTextScale * (vp.x1 - vp.x0) / xLen * 0.98;
+    if (yLen > vp.y1 - vp.y0) yLabelScale = kTextScale * (vp.y1 - vp.y0) / yLen * 0.98;
+    // Where each text goes, as boxes for the layout.
+    auto box = [&](double cx, double cy, double w, double h) {
+      return PlotBox{(cx - 0.5 * w) * pageW, (1 - (cy + 0.5 * h)) * pageH, (cx + 0.5 * w) * pageW,
+                     (1 - (cy - 0.5 * h)) * pageH};
+    };
+    for (std::size_t i = 0; i < L.titleLines.size(); ++i) {
+      const double baseline = 1 - kPageMargin - titleLine * static_cast<double>(i) - 0.8 * chY * L.titleScale / kTextScale;
+      L.texts.push_back({box(0.5, baseline, measure.width(L.titleLines[i], L.titleScale), 1.2 * chY * L.titleScale / kTextScale),
+                         L.titleLines[i]});
+    }
+    // x tick labels start 0.55 character heights below the frame, clear of the lowest y tick label
+    // (1 character height tall, centred on its tick).
+    const double xTickY = vp.y0 - 0.55 * chY - 0.6 * chY, yTickX = vp.x0 - 0.5 * chX;
+    for (std::size_t i = 0; i < xt.values.size(); ++i)
+      L.texts.push_back({box(vp.x0 + (xt.values[i] - xr.lo) / (xr.hi - xr.lo) * (vp.x1 - vp.x0), xTickY, xTickW[i], 1.2 * chY),
+                         xt.labels[i]});
+    for (std::size_t i = 0; i < spec.xCategories.size(); ++i)
+      L.texts.push_back({box(vp.x0 + (static_cast<double>(i) - xr.lo) / (xr.hi - xr.lo) * (vp.x1 - vp.x0), xTickY,
+                             measure.width(spec.xCategories[i], kTextScale), 1.2 * chY),
+                         spec.xCategories[i]});
+    for (std::size_t i = 0; i < yt.values.size(); ++i) {
+      const double w = measure.width(yt.labels[i], kTextScale);
+      L.texts.push_back({box(yTickX - 0.5 * w, vp.y0 + (yt.values[i] - yr.lo) / (yr.hi - yr.lo) * (vp.y1 - vp.y0), w, 1.0 * chY),
+                         yt.labels[i]});
+    }
+    L.texts.push_back({box(0.5 * (vp.x0 + vp.x1), vp.y0 - (0.55 + 1.2 + 0.3 + 0.6) * chY,
+                           measure.width(L.xLabel, xLabelScale), 1.2 * chY * xLabelScale / kTextScale),
+                       L.xLabel});
+    L.texts.push_back({box(kPageMargin + 0.6 * chX * yLabelScale / kTextScale, 0.5 * (vp.y0 + vp.y1),
+                           1.2 * chX * yLabelScale / kTextScale, measure.width(L.yLabel, yLabelScale) * chY / chX),
+                       L.yLabel});
   }
   L.data = {vp.x0 * pageW, (1 - vp.y1) * pageH, vp.x1 * pageW, (1 - vp.y0) * pageH};
   L.xLo = xr.lo, L.xHi = xr.hi, L.yLo = yr.lo, L.yHi = yr.hi;
@@ -405,29 +504,43 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
       pls.ptex(0.5, baseline, 1, 0, 0.5, L.titleLines[i].c_str());
     }
 
-    // Axes and labels; PLplot's own exponent is never needed (the powers are in the labels).
+    // The frame and its ticks (our tick steps; the labels are drawn below, with the layout's boxes).
     pls.schr(0, kTextScale);
     pls.vpor(vp.x0, vp.x1, vp.y0, vp.y1);
     pls.wind(xr.lo, xr.hi, yr.lo, yr.hi);
-    pls.sxax(6, 0);
-    pls.syax(6, 0);
     pls.width(1.5);
-    if (spec.xCategories.empty()) {
-      pls.box("bcnst", 0, 0, "bcnstv", 0, 0);
-    } else {
-      pls.box("bcst", 1, 1, "bcnstv", 0, 0);  // a tick at every category, named below it
-      for (std::size_t i = 0; i < spec.xCategories.size(); ++i)
-        pls.mtex("b", 1.6, (static_cast<double>(i) - xr.lo) / (xr.hi - xr.lo), 0.5, spec.xCategories[i].c_str());
+    pls.col0(1);
+    if (spec.xCategories.empty()) pls.box("bcst", xt.step, 0, "bcst", yt.step, 0);
+    else pls.box("bcst", 1, 1, "bcst", yt.step, 0);  // a tick at every category, named below it
+
+    // Bands under everything else, in a light tint of their curve's colour.
+    for (std::size_t k = 0; k < spec.curves.size(); ++k) {
+      const PlotCurve& c = spec.curves[k];
+      const std::size_t n = std::min({c.x.size(), c.bandLo.size(), c.bandHi.size()});
+      std::vector<PLFLT> bx, by;
+      auto fillRun = [&](std::size_t from, std::size_t to) {  // [from, to) of finite points
+        if (to - from < 2) return;
+        bx.clear();
+        by.clear();
+        for (std::size_t i = from; i < to; ++i) bx.push_back(c.x[i] * L.xFactor), by.push_back(clipped(c.bandLo[i]) * L.yFactor);
+        for (std::size_t i = to; i-- > from;) bx.push_back(c.x[i] * L.xFactor), by.push_back(clipped(c.bandHi[i]) * L.yFactor);
+        pls.col0(static_cast<PLINT>(kTintBase + k % kPalette.size()));
+        pls.fill(static_cast<PLINT>(bx.size()), bx.data(), by.data());
+      };
+      std::size_t from = 0;
+      for (std::size_t i = 0; i <= n; ++i)
+        if (i == n || !std::isfinite(c.x[i]) || !std::isfinite(c.bandLo[i]) || !std::isfinite(c.bandHi[i])) {
+          fillRun(from, i);
+          from = i + 1;
+        }
     }
-    pls.mtex("b", 3.2, 0.5, 0.5, L.xLabel.c_str());
-    pls.mtex("l", 4.4, 0.5, 0.5, L.yLabel.c_str());
     if (spec.zeroLine && yr.lo < 0 && yr.hi > 0) {
       pls.col0(15);
       const PLFLT zx[2] = {xr.lo, xr.hi}, zy[2] = {0, 0};
       pls.line(2, zx, zy);
     }
 
-    // Curves: finite runs as lines, optional markers and error bars.
+    // Curves: finite runs as lines, optional markers and error bars (clipped to a fixed window).
     for (std::size_t k = 0; k < spec.curves.size(); ++k) {
       const PlotCurve& c = spec.curves[k];
       pls.col0(static_cast<PLINT>(2 + k % kPalette.size()));
@@ -448,17 +561,41 @@ PlotLayout PlotBackend::draw(const PlotSpec& spec, const std::string& path) {
         ys.push_back(c.y[i] * L.yFactor);
         if (c.markers) pls.poin(1, &xs.back(), &ys.back(), 17);
         if (i < c.yErr.size() && std::isfinite(c.yErr[i])) {
-          PLFLT ex = xs.back(), lo = (c.y[i] - c.yErr[i]) * L.yFactor, hi = (c.y[i] + c.yErr[i]) * L.yFactor;
+          PLFLT ex = xs.back(), lo = clipped(c.y[i] - c.yErr[i]) * L.yFactor, hi = clipped(c.y[i] + c.yErr[i]) * L.yFactor;
           pls.erry(1, &ex, &lo, &hi);
         }
       }
       flush();
     }
 
+    // Every text of the layout but the title (drawn above): tick labels, category names, axis labels,
+    // each centred in its box (the y label rotated).
+    pls.vpor(0, 1, 0, 1);
+    pls.wind(0, 1, 0, 1);
+    pls.col0(1);
+    for (std::size_t i = L.titleLines.size(); i < L.texts.size(); ++i) {
+      const PlotLayout::Text& t = L.texts[i];
+      const double cx = 0.5 * (t.box.x0 + t.box.x1) / pageW, cy = 1 - 0.5 * (t.box.y0 + t.box.y1) / pageH;
+      const bool yLabel = i + 1 == L.texts.size(), xLabel = i + 2 == L.texts.size();
+      pls.schr(0, yLabel ? yLabelScale : xLabel ? xLabelScale : kTextScale);
+      if (yLabel) pls.ptex(cx, cy, 0, 1, 0.5, t.text.c_str());
+      else pls.ptex(cx, cy, 1, 0, 0.5, t.text.c_str());
+    }
+    pls.schr(0, kTextScale);
+
     if (legend.size() > 0) legendAt(pls, legend, legendBox.x0, 1 - legendBox.y1, true);
   }
 
   publishPlotFile(tmp, path, device);
+  if (device == "pngcairo") {
+    // PLplot writes no text chunks: the published PNG is written again with its provenance (the white page
+    // makes the round trip through RGB lossless).
+    const Image page = readPng(path).image;
+    std::string title = spec.title.empty() ? "sawtooth plot" : spec.title;
+    for (const char* escape : {"#u", "#d"})
+      for (std::size_t at = title.find(escape); at != std::string::npos; at = title.find(escape)) title.erase(at, 2);
+    writePng(path, page, provenanceChunks(title, spec.sceneHash, std::numeric_limits<double>::quiet_NaN()));
+  }
   return L;
 }
 

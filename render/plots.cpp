@@ -57,6 +57,13 @@ std::string screenRows(const SeriesTable& t, const SeriesPlotRequest& r) {
          general(y[first]) + ")";
 }
 
+// A percentage's axis runs from 0 to 100 %, its error bars clipped there.
+void showWholeRange(PlotSpec& spec, const AxisUnit& y) {
+  if (!y.percentage) return;
+  spec.yMin = 0;
+  spec.yMax = 100;
+}
+
 }  // namespace
 
 SeriesPlot plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
@@ -66,9 +73,11 @@ SeriesPlot plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
   const AxisUnit xu = axisUnitFor(r.xColumn), yu = axisUnitFor(r.yColumn);
   PlotSpec spec;
   spec.title = r.title;
+  spec.sceneHash = r.sceneHash;
   spec.xLabel = xu.label;
   spec.yLabel = yu.label;
   spec.zeroLine = true;
+  showWholeRange(spec, yu);
   for (std::size_t i = 0; i < r.tables.size(); ++i) {
     const SeriesTable& t = r.tables[i];
     PlotCurve c;
@@ -92,18 +101,20 @@ SeriesPlot plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
 }
 
 PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-                     const std::string& title, const std::string& outPath) {
+                     const std::string& title, const std::string& outPath, const std::string& sceneHash) {
   const SweepCurve c{"", std::vector<SweepPoint>(points.begin(), points.end())};
-  return plotSweepCurves(std::span<const SweepCurve>(&c, 1), xColumn, yColumn, title, outPath);
+  return plotSweepCurves(std::span<const SweepCurve>(&c, 1), xColumn, yColumn, title, outPath, sceneHash);
 }
 
 PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
-                           const std::string& title, const std::string& outPath) {
+                           const std::string& title, const std::string& outPath, const std::string& sceneHash) {
   const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
   PlotSpec spec;
   spec.title = title;
+  spec.sceneHash = sceneHash;
   spec.xLabel = xu.label;
   spec.yLabel = yu.label;
+  showWholeRange(spec, yu);
   for (const SweepCurve& sc : curves) {
     PlotCurve c;
     c.markers = true;
@@ -120,12 +131,14 @@ PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string
 
 PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::vector<std::string>& categories,
                                const std::string& xLabel, const std::string& yColumn, const std::string& title,
-                               const std::string& outPath) {
+                               const std::string& outPath, const std::string& sceneHash) {
   const AxisUnit yu = axisUnitFor(yColumn);
   PlotSpec spec;
   spec.title = title;
+  spec.sceneHash = sceneHash;
   spec.xLabel = xLabel;
   spec.yLabel = yu.label;
+  showWholeRange(spec, yu);
   spec.xCategories = categories;
   PlotCurve c;
   c.markers = true;
@@ -138,20 +151,45 @@ PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::ve
   return PlotBackend::draw(spec, outPath);
 }
 
+PlotLayout plotMeanBands(std::span<const MeanBand> bands, const std::string& xColumn, const std::string& yColumn,
+                         const std::string& title, const std::string& outPath, const std::string& sceneHash) {
+  const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
+  PlotSpec spec;
+  spec.title = title;
+  spec.sceneHash = sceneHash;
+  spec.xLabel = xu.label;
+  spec.yLabel = yu.label;
+  spec.zeroLine = true;
+  showWholeRange(spec, yu);
+  for (const MeanBand& b : bands) {
+    PlotCurve c;
+    c.label = b.label;
+    c.x = scaled(b.x, xu.scale);
+    c.y = scaled(b.mean, yu.scale);
+    for (std::size_t i = 0; i < b.mean.size() && i < b.stdErr.size(); ++i) {
+      const double e = std::isfinite(b.stdErr[i]) ? b.stdErr[i] : 0;
+      c.bandLo.push_back((b.mean[i] - e) * yu.scale);
+      c.bandHi.push_back((b.mean[i] + e) * yu.scale);
+    }
+    spec.curves.push_back(std::move(c));
+  }
+  return PlotBackend::draw(spec, outPath);
+}
+
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,
-                                       const std::string& sceneName) {
+                                       const std::string& sceneName, const std::string& sceneHash) {
   SeriesPlotRequest r;
   r.tables.push_back(tableFromSamples(series));
+  r.title = sceneName;
+  r.sceneHash = sceneHash;
   std::vector<std::string> written;
   const std::filesystem::path dir(outDir);
   for (const char* column : {"q", "dx_cm"}) {
     r.yColumn = column;
-    r.title = sceneName;
-    for (const char* ext : {".png", ".svg"}) {
-      const std::string path = (dir / (std::string(column) + ext)).string();
-      plotSeries(r, path);
-      written.push_back(path);
-    }
+    const std::string png = (dir / (std::string(column) + ".png")).string();
+    plotSeries(r, png);  // and its .svg twin
+    written.push_back(png);
+    written.push_back(PlotBackend::vectorTwin(png));
   }
   return written;
 }

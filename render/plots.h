@@ -20,6 +20,7 @@ struct SeriesPlotRequest {
   std::string yColumn = "q";
   std::string errColumn;            // optional column of +- error bar sizes (sweep tables)
   std::string title;
+  std::string sceneHash;            // provenance of the PNG (PlotSpec::sceneHash); empty: unknown
 };
 
 // Values beyond +-kMaxPlotMagnitude (as stored in the table) are refused: a linear axis
@@ -42,22 +43,33 @@ SeriesPlot plotSeries(const SeriesPlotRequest& request, const std::string& outPa
 struct SweepPoint {
   double parameter = 0, mean = 0, stdDev = 0;
 };
+// sceneHash: provenance of the PNG (PlotSpec::sceneHash). Every plot writes a .png's .svg twin.
 PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
-                     const std::string& title, const std::string& outPath);
+                     const std::string& title, const std::string& outPath, const std::string& sceneHash = {});
 // The same against named values: point parameters are positions 0 … n-1 in categories.
 PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::vector<std::string>& categories,
                                const std::string& xLabel, const std::string& yColumn, const std::string& title,
-                               const std::string& outPath);
+                               const std::string& outPath, const std::string& sceneHash = {});
 // Several such curves, each with a legend entry (empty label: none).
 struct SweepCurve {
   std::string label;
   std::vector<SweepPoint> points;
 };
 PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
-                           const std::string& title, const std::string& outPath);
+                           const std::string& title, const std::string& outPath, const std::string& sceneHash = {});
 
-// q.png, q.svg, dx_cm.png, dx_cm.svg of a run into outDir; returns the paths written.
+// A mean over repeats against x with a shaded band of +- its standard error (Figs. 3, 4): one curve
+// and one band per entry, the label in the legend.
+struct MeanBand {
+  std::string label;
+  std::vector<double> x, mean, stdErr;  // SI units of the columns (scaled to the axis units here)
+};
+PlotLayout plotMeanBands(std::span<const MeanBand> bands, const std::string& xColumn, const std::string& yColumn,
+                         const std::string& title, const std::string& outPath, const std::string& sceneHash = {});
+
+// q.png, q.svg, dx_cm.png, dx_cm.svg of a run into outDir, the PNGs with the run's scene hash; returns
+// the paths written.
 std::vector<std::string> writeRunPlots(std::span<const Sample> series, const std::string& outDir,
-                                       const std::string& sceneName);
+                                       const std::string& sceneName, const std::string& sceneHash = {});
 
 }  // namespace saw

@@ -14,7 +14,10 @@
 #include "render/movie_concat.h"
 #include "render/movie_encoder.h"
 #include "render/plots.h"
+#include "render/particle_state.h"
 #include "render/png_io.h"
+#include "render/movie_sampling.h"
+#include "render/still_frame.h"
 #include "render/text_overlay.h"
 #include "sim/state_archive.h"
 
@@ -95,12 +98,13 @@ bool RunRenderer::ensureRenderer() {
   return true;
 }
 
-Image RunRenderer::renderAnnotated(const FrameView& view, bool inset) {
+Image RunRenderer::renderMovieFrame(const FrameView& view) {
   Image img = renderer_->render(view);
   if (text_) {
     AnnotationOptions a;
-    a.qInset = inset && scene_.output.qInset;
+    a.qInset = scene_.output.qInset;
     a.insetTimeSpan = scene_.solver.duration;
+    a.style = &renderer_->style();
     annotateFrame(img, view, *text_, a);
   }
   return img;
@@ -108,23 +112,23 @@ Image RunRenderer::renderAnnotated(const FrameView& view, bool inset) {
 
 bool RunRenderer::wantsFrame(Real t) const {
   if (!active_ || finished_ || movieFailed_ || !scene_.output.movie || t < 0) return false;
-  return t * scene_.output.fps + 1e-6 >= static_cast<Real>(nextSlot_);
+  return t * movieFrameRate(scene_) + 1e-6 >= static_cast<Real>(nextSlot_);
 }
 
 Real RunRenderer::nextFrameTime() const {
   if (!active_ || finished_ || movieFailed_ || !scene_.output.movie)
     return std::numeric_limits<Real>::infinity();
-  return std::max<Real>(0, (static_cast<Real>(nextSlot_) - 1e-6) / scene_.output.fps);
+  return std::max<Real>(0, (static_cast<Real>(nextSlot_) - 1e-6) / movieFrameRate(scene_));
 }
 
 void RunRenderer::frame(const FrameView& view) {
   if (!wantsFrame(view.time) || !ensureRenderer()) return;
-  const std::int64_t slot = std::llround(view.time * scene_.output.fps);
+  const std::int64_t slot = std::llround(view.time * movieFrameRate(scene_));
   if (slot < nextSlot_) return;
   auto start = std::chrono::steady_clock::now();
   Image img;
   try {
-    img = renderAnnotated(view, true);
+    img = renderMovieFrame(view);
   } catch (const std::exception& e) {
     disable("frame at t = " + std::to_string(view.time) + " s", e);
     return;
@@ -137,7 +141,7 @@ void RunRenderer::frame(const FrameView& view) {
       MovieSettings m;
       m.width = img.width;
       m.height = img.height;
-      m.frameRate = scene_.output.fps / scene_.output.slowMotion;
+      m.frameRate = movieFrameRate(scene_) / movieSlowMotion(scene_);
       m.quality = scene_.output.quality;
       // The first segment of a run never checkpointed is the movie itself (see finishMovie).
       const std::string path = segments_ == 0 ? (std::filesystem::path(outDir_) / "movie.mp4").string()
@@ -160,14 +164,17 @@ void RunRenderer::frame(const FrameView& view) {
   nextSlot_ = slot + 1;
 }
 
-void RunRenderer::snapshot(const FrameView& view, Real t) {
+void RunRenderer::snapshot(const ParticleState& state, Real t) {
   if (!ensureRenderer()) return;
   const auto start = std::chrono::steady_clock::now();
   char name[64];
   std::snprintf(name, sizeof name, "snapshot_%.3f.png", t);
   const std::string path = (std::filesystem::path(outDir_) / name).string();
+  const Real time = std::isfinite(state.time) ? state.time : t;
   try {
-    writePng(path, renderAnnotated(view, false), provenanceChunks(scene_.name, sceneHash_, t));
+    if (!still_) still_ = std::make_unique<FrameRenderer>(FrameStyle::forStill(scene_));
+    const StillPicture still = renderStill(*still_, text_.get(), state, scene_, time);
+    writePng(path, still.image, provenanceChunks(scene_.name, sceneHash_, time));
   } catch (const IoError& e) {
     recordWriteFailure(e);
   } catch (const std::exception& e) {
@@ -187,7 +194,7 @@ void RunRenderer::finish(std::span<const Sample> series) {
   if (!series.empty()) {
     try {
       std::filesystem::create_directories(outDir_);
-      writeRunPlots(series, outDir_, scene_.name);
+      writeRunPlots(series, outDir_, scene_.name, sceneHash_);
     } catch (const IoError& e) {
       recordWriteFailure(e);
     } catch (const std::exception& e) {
@@ -251,7 +258,7 @@ void RunRenderer::removeLeftovers(int keep) const {
 // The slot after the last frame of a movie written at this run's frame rate.
 std::int64_t RunRenderer::movieEndSlot(const MovieExtent& e) const {
   if (e.frames == 0) return 0;
-  return std::llround(e.lastSeconds * scene_.output.fps / scene_.output.slowMotion) + 1;
+  return std::llround(e.lastSeconds * movieFrameRate(scene_) / movieSlowMotion(scene_)) + 1;
 }
 
 // movie.mp4 holds more than the saved progress knows (an earlier process joined its segments after

@@ -44,6 +44,7 @@ namespace saw {
 
 class FrameRenderer;
 class MovieEncoder;
+struct ParticleState;
 struct MovieExtent;
 class TextOverlay;
 struct IoError;
@@ -75,8 +76,10 @@ class RunRenderer {
   Real nextFrameTime() const;
   // Render view and encode it as the movie frame of slot k = round(view.time * fps).
   void frame(const FrameView& view);
-  // Write outDir/snapshot_<t>.png (t as %.3f) of view.
-  void snapshot(const FrameView& view, Real t);
+  // Write outDir/snapshot_<t>.png (t as %.3f) of the state as saved in particles_<t>.csv: the still
+  // of render/still_frame.h at the state's own time (state.time, else t), the same image that
+  // `sawtooth render` makes of that file.
+  void snapshot(const ParticleState& state, Real t);
   // Finalise the movie and write q.png, q.svg, dx_cm.png, dx_cm.svg. Idempotent.
   void finish(std::span<const Sample> series);
 
@@ -105,7 +108,7 @@ class RunRenderer {
 
  private:
   bool ensureRenderer();
-  Image renderAnnotated(const FrameView& view, bool inset);
+  Image renderMovieFrame(const FrameView& view);
   void disable(const std::string& what, const std::exception& e);
   void recordWriteFailure(const IoError& e);
   bool movieOn() const { return scene_.output.render && scene_.output.movie; }
@@ -125,6 +128,7 @@ class RunRenderer {
   int segments_ = 0;
   std::int64_t fileSlot_ = 0, fileFrames_ = 0, movieEnd_ = 0;
   std::unique_ptr<FrameRenderer> renderer_;
+  std::unique_ptr<FrameRenderer> still_;  // snapshots, framed without the inset corner
   std::unique_ptr<TextOverlay> text_;
   std::unique_ptr<MovieEncoder> movie_;
   Timing timing_;

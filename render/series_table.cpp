@@ -1,5 +1,7 @@
 #include "render/series_table.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -247,48 +249,56 @@ std::vector<Sample> samplesFromTable(const SeriesTable& table) {
 
 AxisUnit axisUnitFor(const std::string& column) {
   static const std::map<std::string, AxisUnit> known = {
-      {"t", {"t [s]", 1}},
-      {"q", {"q [%]", 1}},
-      {"q_exit", {"q#dexit#u [%]", 1}},
-      {"q_exit_window", {"q#dexit, window#u [%]", 1}},
-      {"dx_cm", {"Δx#dcm#u [mm]", 1000}},
-      {"dy_cm", {"Δy#dcm#u [mm]", 1000}},
-      {"q_signed", {"q#dsigned#u [%]", 1}},
-      {"lacey_m", {"Lacey M", 1}},
-      {"y_cm_heavy", {"y#dcm, heavy#u [mm]", 1000}},
-      {"y_cm_light", {"y#dcm, light#u [mm]", 1000}},
-      {"vx_heavy", {"v#dx, heavy#u [mm/s]", 1000}},
-      {"vy_heavy", {"v#dy, heavy#u [mm/s]", 1000}},
-      {"vx_light", {"v#dx, light#u [mm/s]", 1000}},
-      {"vy_light", {"v#dy, light#u [mm/s]", 1000}},
-      {"temperature_heavy", {"T#dheavy#u [m#u2#d/s#u2#d]", 1}},
-      {"temperature_light", {"T#dlight#u [m#u2#d/s#u2#d]", 1}},
-      {"rot_temperature_heavy", {"T#drot, heavy#u [m#u2#d/s#u2#d]", 1}},
-      {"rot_temperature_light", {"T#drot, light#u [m#u2#d/s#u2#d]", 1}},
+      {"t", {"time t [s]", 1}},
+      {"q", {"separation q [%]", 1, true}},
+      {"q_exit", {"separation of the exit flows q#dexit#u [%]", 1, true}},
+      {"q_exit_window", {"separation of the exit flows, last window [%]", 1, true}},
+      {"dx_cm", {"centre-of-mass distance Δx#dcm#u [mm]", 1000}},
+      {"dy_cm", {"vertical centre-of-mass distance Δy#dcm#u [mm]", 1000}},
+      {"q_signed", {"signed separation q#dsigned#u [%]", 1}},
+      {"lacey_m", {"Lacey mixing index M", 1}},
+      {"y_cm_heavy", {"height of the heavy centre of mass y#dcm#u [mm]", 1000}},
+      {"y_cm_light", {"height of the light centre of mass y#dcm#u [mm]", 1000}},
+      {"vx_heavy", {"heavy drift velocity v#dx#u [mm/s]", 1000}},
+      {"vy_heavy", {"heavy mean velocity v#dy#u [mm/s]", 1000}},
+      {"vx_light", {"light drift velocity v#dx#u [mm/s]", 1000}},
+      {"vy_light", {"light mean velocity v#dy#u [mm/s]", 1000}},
+      {"temperature_heavy", {"heavy granular temperature [m#u2#d/s#u2#d]", 1}},
+      {"temperature_light", {"light granular temperature [m#u2#d/s#u2#d]", 1}},
+      {"rot_temperature_heavy", {"heavy rotational temperature [m#u2#d/s#u2#d]", 1}},
+      {"rot_temperature_light", {"light rotational temperature [m#u2#d/s#u2#d]", 1}},
       {"bed_height", {"bed height [mm]", 1000}},
-      {"packing_fraction_bed", {"ν#dbed#u", 1}},
-      {"exit_rate_left_heavy", {"exit rate, left heavy [1/s]", 1}},
-      {"exit_rate_left_light", {"exit rate, left light [1/s]", 1}},
-      {"exit_rate_right_heavy", {"exit rate, right heavy [1/s]", 1}},
-      {"exit_rate_right_light", {"exit rate, right light [1/s]", 1}},
-      {"kinetic_energy", {"E#dkin#u [J]", 1}},
-      {"container_x", {"X [mm]", 1000}},
-      {"container_y", {"Y [mm]", 1000}},
-      {"kappa", {"κ", 1}},
-      {"friction", {"μ#dwall#u", 1}},
-      {"q_mean", {"⟨q⟩#dt#u [%]", 1}},
-      {"q_final", {"q#dfinal#u [%]", 1}},
-      {"q_exit_final", {"q#dexit, final#u [%]", 1}},
-      {"dx_cm_final", {"Δx#dcm, final#u [mm]", 1000}},
+      {"packing_fraction_bed", {"packing fraction of the bed ν", 1}},
+      {"exit_rate_left_heavy", {"exit rate, left gate, heavy [1/s]", 1}},
+      {"exit_rate_left_light", {"exit rate, left gate, light [1/s]", 1}},
+      {"exit_rate_right_heavy", {"exit rate, right gate, heavy [1/s]", 1}},
+      {"exit_rate_right_light", {"exit rate, right gate, light [1/s]", 1}},
+      {"kinetic_energy", {"kinetic energy E#dkin#u [J]", 1}},
+      {"container_x", {"container position X [mm]", 1000}},
+      {"container_y", {"container position Y [mm]", 1000}},
+      {"kappa", {"tooth asymmetry κ", 1}},
+      {"friction", {"wall friction coefficient μ#dwall#u", 1}},
+      {"q_mean", {"time-averaged separation ⟨q⟩#dt#u [%]", 1, true}},
+      {"q_final", {"final separation q#dfinal#u [%]", 1, true}},
+      {"q_exit_final", {"final separation of the exit flows [%]", 1, true}},
+      {"dx_cm_final", {"final centre-of-mass distance Δx#dcm#u [mm]", 1000}},
       {"runtime_s", {"run time [s]", 1}},
   };
   if (auto it = known.find(column); it != known.end()) return it->second;
+  // Anything else is named in words: a key path or column name with its dots and underscores as spaces
+  // ("drive.frequency_Hz" is "drive frequency [Hz]").
+  auto words = [](std::string name) {
+    if (name.find(' ') != std::string::npos) return name;  // a label already, not a column name
+    std::replace(name.begin(), name.end(), '_', ' ');
+    std::replace(name.begin(), name.end(), '.', ' ');
+    return name;
+  };
   for (const char* unit : {"Hz", "m", "s", "kg", "Pa", "kg/m^3", "m/s", "m/s^2", "kg/s"}) {
     const std::string suffix = std::string("_") + unit;
     if (column.size() > suffix.size() && column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return {column.substr(0, column.size() - suffix.size()) + " [" + unit + "]", 1};
+      return {words(column.substr(0, column.size() - suffix.size())) + " [" + unit + "]", 1, false};
   }
-  return {column, 1};
+  return {words(column), 1, false};
 }
 
 }  // namespace saw

@@ -71,6 +71,7 @@ std::vector<Sample> samplesFromTable(const SeriesTable& table);
 struct AxisUnit {
   std::string label;
   double scale = 1;
+  bool percentage = false;  // a q (paper eq. 4): its axis shows the whole range, 0 to 100 %
 };
 AxisUnit axisUnitFor(const std::string& column);
 

@@ -114,8 +114,8 @@ output:
   movie: true
   width: 1280
   height: 720
-  fps: 30                    # movie frames per simulated second
-  slow_motion: 1             # movie seconds per simulated second
+  fps: auto                  # movie frames per simulated second; auto: 8 per drive period, at least 30 Hz
+  slow_motion: auto          # movie seconds per simulated second; auto: played at 30 frames per second
   quality: 23                # H.264 CRF
   frame: lab                 # 'lab': the container visibly shakes; 'container': it stands still
   q_inset: true              # the q(t) plot in a corner of the movie

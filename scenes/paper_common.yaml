@@ -70,4 +70,4 @@ output:
   snapshots: [0, end]
   width: 1280
   height: 720
-  fps: 30
+  fps: auto                  # 8 frames per drive period, played at 30 frames per second (docs/figures.md)

@@ -30,4 +30,4 @@ solver:
 
 output:
   snapshots: [0, end]
-  fps: 30
+  fps: auto                  # 8 frames per drive period, played at 30 frames per second (docs/figures.md)

@@ -27,6 +27,8 @@ Scene paperDefaultScene() {
   s.species = {steel, plastic};
   // Bead-bead mu_d: ss 0.30, pp 0.40, sp 0.30 (docs/MODEL.md §1.10).
   s.friction.pairDynamic = {{0.30, 0.30}, {0.30, 0.40}};
+  s.output.fps = 0;         // auto: 8 frames per drive period, at least 30 Hz (render/movie_sampling.h)
+  s.output.slowMotion = 0;  // auto: played back at 30 frames per second
   return s;
 }
 

@@ -101,7 +101,7 @@ std::string particlesCsv(const World& w) {
   }
   // In id order: the solver keeps large scenes in spatial order, which changes from build to build.
   std::sort(rows.begin(), rows.end(), [](const ParticleRow& a, const ParticleRow& b) { return a.id < b.id; });
-  return particleCsvText(rows);
+  return particleCsvText(rows, w.time());
 }
 
 std::string snapshotName(const char* prefix, Real t, const char* ext) {

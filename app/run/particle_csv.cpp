@@ -11,8 +11,8 @@
 
 namespace saw {
 
-const std::array<const char*, 13> kParticleCsvColumns = {"id", "species", "x",  "y",  "z",      "vx",        "vy",
-                                                         "vz", "wx",      "wy", "wz", "radius", "species_id"};
+const std::array<const char*, 14> kParticleCsvColumns = {"id", "species", "x",  "y",  "z",      "vx",         "vy",
+                                                         "vz", "wx",      "wy", "wz", "radius", "species_id", "t"};
 
 ParticleCsvError::ParticleCsvError(std::string file_, int line_, int column_, std::string field_,
                                    std::string expected_, std::string found_)
@@ -143,6 +143,7 @@ ParticleCsv parseParticleCsv(std::string_view text, const std::string& file,
            "a truncated line " + quoted(text.substr(lastStart)));
   }
   std::map<int, int> lineOfId;
+  std::string firstTime;  // the t field of the first row, as written
   std::size_t from = 0;
   int line = 0;
   while (from < text.size()) {
@@ -159,16 +160,17 @@ ParticleCsv parseParticleCsv(std::string_view text, const std::string& file,
       for (std::string_view c : f) out.columns.emplace_back(c);
       for (std::size_t k = 0; k < kParticleCsvColumns.size() && k < f.size(); ++k) {
         if (f[k] == kParticleCsvColumns[k]) continue;
-        if (k < kParticleCsvBaseColumns || f[k] == "radius" || f[k] == "species_id")
-          P.fail(line, k, "header", "the header " + joinColumns(kParticleCsvColumns.size()) + " (radius and "
-                 "species_id optional)", "column " + quoted(f[k]) + " where " + kParticleCsvColumns[k] + " belongs");
+        if (k < kParticleCsvBaseColumns || f[k] == "radius" || f[k] == "species_id" || f[k] == "t")
+          P.fail(line, k, "header", "the header " + joinColumns(kParticleCsvColumns.size()) + " (radius, "
+                 "species_id and t optional)", "column " + quoted(f[k]) + " where " + kParticleCsvColumns[k] + " belongs");
         break;
       }
       if (f.size() < kParticleCsvBaseColumns)
         P.fail(line, std::string::npos, "header",
-               "the header " + joinColumns(kParticleCsvBaseColumns) + "[,radius,species_id]", quoted(l));
+               "the header " + joinColumns(kParticleCsvBaseColumns) + "[,radius,species_id[,t]]", quoted(l));
       out.hasRadius = f.size() > 11 && f[11] == "radius";
       out.hasSpeciesId = out.hasRadius && f.size() > 12 && f[12] == "species_id";
+      out.hasTime = out.hasSpeciesId && f.size() > 13 && f[13] == "t";
       continue;
     }
 
@@ -192,6 +194,14 @@ ParticleCsv parseParticleCsv(std::string_view text, const std::string& file,
     if (out.hasSpeciesId) {
       r.speciesId = P.integer(f[12], line, 12, "species_id");
       if (r.speciesId < 0) P.fail(line, 12, "species_id", "an index >= 0", quoted(f[12]));
+    }
+    if (out.hasTime) {
+      const Real t = P.real(f[13], line, 13, "t");
+      // One state, one time: a file whose rows disagree was pieced together from several states.
+      if (out.rows.empty()) out.time = t, firstTime = std::string(f[13]);
+      else if (t != out.time)
+        P.fail(line, 13, "t", "the same time on every row (" + quoted(firstTime) + " on line " +
+               std::to_string(out.rows.front().line) + ")", quoted(f[13]));
     }
     if (!speciesNames.empty()) {
       const int k = P.speciesIndex(f[1], line);
@@ -218,14 +228,17 @@ ParticleCsv readParticleCsv(const std::string& path, const std::vector<std::stri
   return parseParticleCsv(text.str(), path, speciesNames);
 }
 
-std::string particleCsvText(const std::vector<ParticleRow>& rows) {
-  std::string out = joinColumns(kParticleCsvColumns.size()) + "\n";
-  out.reserve(out.size() + rows.size() * 260);
+std::string particleCsvText(const std::vector<ParticleRow>& rows, Real time) {
+  const bool withTime = std::isfinite(time);
+  std::string out = joinColumns(kParticleCsvColumns.size() - (withTime ? 0 : 1)) + "\n";
+  char timeField[40] = "";
+  if (withTime) std::snprintf(timeField, sizeof timeField, ",%.17g", time);
+  out.reserve(out.size() + rows.size() * 280);
   char buf[640];
   for (const ParticleRow& r : rows) {
-    std::snprintf(buf, sizeof buf, "%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", r.id,
+    std::snprintf(buf, sizeof buf, "%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d%s\n", r.id,
                   r.species.c_str(), r.pos[0], r.pos[1], r.pos[2], r.vel[0], r.vel[1], r.vel[2], r.omega[0], r.omega[1],
-                  r.omega[2], r.radius, r.speciesId);
+                  r.omega[2], r.radius, r.speciesId, timeField);
     out += buf;
   }
   return out;

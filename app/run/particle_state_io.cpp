@@ -5,11 +5,17 @@
 
 namespace saw {
 
-ParticleState readParticleState(const std::string& path, const Scene& scene) {
+namespace {
+
+std::vector<std::string> speciesNames(const Scene& scene) {
   std::vector<std::string> names;
   for (const Species& s : scene.species) names.push_back(s.name);
-  const ParticleCsv csv = readParticleCsv(path, names);
+  return names;
+}
+
+ParticleState stateOf(const ParticleCsv& csv, const Scene& scene) {
   ParticleState s;
+  s.time = csv.time;
   for (const ParticleRow& r : csv.rows) {
     s.id.push_back(r.id);
     s.species.push_back(r.speciesId);
@@ -21,6 +27,16 @@ ParticleState readParticleState(const std::string& path, const Scene& scene) {
   return s;
 }
 
+}  // namespace
+
+ParticleState readParticleState(const std::string& path, const Scene& scene) {
+  return stateOf(readParticleCsv(path, speciesNames(scene)), scene);
+}
+
+ParticleState parseParticleState(std::string_view text, const std::string& name, const Scene& scene) {
+  return stateOf(parseParticleCsv(text, name, speciesNames(scene)), scene);
+}
+
 void writeParticleState(const std::string& path, const ParticleState& s, const Scene& scene) {
   std::vector<ParticleRow> rows(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -30,7 +46,7 @@ void writeParticleState(const std::string& path, const ParticleState& s, const S
     rows[i].pos = {s.x[i], s.y[i], s.z[i]};
     rows[i].radius = s.radius[i];
   }
-  writeFileAtomic(path, particleCsvText(rows));
+  writeFileAtomic(path, particleCsvText(rows, s.time));
 }
 
 }  // namespace saw

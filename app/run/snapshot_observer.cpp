@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/run/output_files.h"
+#include "app/run/particle_state_io.h"
 #include "render/io_error.h"
 #include "render/run_renderer.h"
 #include "sim/state_archive.h"
@@ -22,9 +23,12 @@ Real SnapshotObserver::nextDueTime() const { return next_ < times_.size() ? time
 void SnapshotObserver::onTime(const RunView& view) {
   const Real t = view.world.time();
   for (; next_ < times_.size() && t >= times_[next_] - 0.5 * dt_; ++next_) {
-    writeFileAtomic(outDir_ + "/" + snapshotName("particles", times_[next_], ".csv"), particlesCsv(view.world));
+    const std::string name = snapshotName("particles", times_[next_], ".csv");
+    const std::string csv = particlesCsv(view.world);
+    writeFileAtomic(outDir_ + "/" + name, csv);
     if (renderer_) {
-      renderer_->snapshot(view.world.frame(view.series), times_[next_]);
+      // The picture of the file as written, so that `sawtooth render` of it gives the same image.
+      renderer_->snapshot(parseParticleState(csv, name, view.world.scene()), times_[next_]);
       if (std::string f = renderer_->takeWriteFailure(); !f.empty()) throw IoError(f);
     }
   }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/scene/scene_reader_internal.h"
+#include "render/movie_sampling.h"
 
 namespace saw {
 
@@ -55,11 +56,11 @@ void checkSceneLimits(const SceneBuilder& b) {
 
   // Movie frames and their size, when a movie is made.
   if (s.output.render && s.output.movie) {
-    const double frames = s.solver.duration * s.output.fps;
+    const double frames = s.solver.duration * movieFrameRate(s);
     if (!(frames <= kMaxMovieFrames))
       refuse({"output.fps", "solver.duration"},
              "at most " + general(kMaxMovieFrames) + " movie frames (duration x fps)",
-             general(frames) + " frames (fps = " + general(s.output.fps) + ")",
+             general(frames) + " frames (fps = " + general(movieFrameRate(s)) + ")",
              "set output.movie: false to run without a movie; see docs/LIMITS.md");
   }
   if (s.output.render) {

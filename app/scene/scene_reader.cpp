@@ -11,6 +11,7 @@
 #include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader_internal.h"
+#include "render/movie_sampling.h"
 
 namespace saw {
 
@@ -95,6 +96,10 @@ void SceneBuilder::finalize() {
       if (auto it = pairs.find(orderedPair(scene.species[i].name, scene.species[j].name));
           it != pairs.end())
         mu[i][j] = it->second;
+  // The movie's 'auto' sampling as numbers, so that the resolved scene says what the run does.
+  const Real fps = movieFrameRate(scene), slowMotion = movieSlowMotion(scene);
+  scene.output.fps = fps;
+  scene.output.slowMotion = slowMotion;
   expandSnapshotInterval();
   scene.output.snapshots.clear();
   for (const Snapshot& s : snapshots)

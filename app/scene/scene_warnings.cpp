@@ -1,9 +1,11 @@
 #include "app/scene/scene_warnings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
+#include "render/movie_sampling.h"
 #include "sim/observables.h"
 
 namespace saw {
@@ -42,8 +44,34 @@ std::vector<std::string> sceneWarnings(const Scene& scene) {
   return sceneWarnings(scene, std::thread::hardware_concurrency());
 }
 
+int sampledDrivePhases(Real fps, Real driveFrequency) {
+  if (!(driveFrequency > 0) || !(fps > 0)) return 1;
+  const Real periodsPerFrame = driveFrequency / fps;
+  for (int n = 1; n < kManyPhases; ++n) {
+    const Real p = n * periodsPerFrame;
+    if (std::abs(p - std::round(p)) <= 1e-9 * std::max<Real>(1, p)) return n;
+  }
+  return kManyPhases;
+}
+
 std::vector<std::string> sceneWarnings(const Scene& scene, unsigned cores) {
   std::vector<std::string> out;
+  // A movie that sees the drive at fewer than 4 phases shows the cell jumping between a few positions
+  // (fps dividing 2 f: every frame at phase 0 or pi) instead of shaking.
+  if (scene.output.render && scene.output.movie && scene.drive.amplitude > 0) {
+    const Real fps = movieFrameRate(scene), f = scene.drive.frequency;
+    if (const int n = sampledDrivePhases(fps, f); n < 4) {
+      char b[480];
+      std::snprintf(b, sizeof b,
+                    "output.fps = %g Hz samples the %g Hz drive at %d phase%s per period (output.slow_motion = %g "
+                    "plays them at %g frames per second): the movie shows the cell jumping between a few "
+                    "positions instead of shaking; use output.fps: auto (%g frames per drive period, slowed "
+                    "down to %g frames per second) or output.fps of at least %g Hz with a matching output.slow_motion",
+                    fps, f, n, n == 1 ? "" : "s", movieSlowMotion(scene), fps / movieSlowMotion(scene),
+                    kMovieFramesPerDrivePeriod, kMoviePlaybackFps, kMovieFramesPerDrivePeriod * f);
+      out.push_back(b);
+    }
+  }
   // More threads than cores: the team's threads take turns on the cores, so the run is slower than
   // with one thread per core (results are the same for every thread count).
   if (cores > 0 && scene.solver.threads > static_cast<int>(cores))

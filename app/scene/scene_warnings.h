@@ -16,4 +16,10 @@ std::vector<std::string> sceneWarnings(const Scene& scene);
 // The same check with the core count given (0: unknown, no warning), for tests.
 std::vector<std::string> sceneWarnings(const Scene& scene, unsigned cores);
 
+// How many distinct drive phases the movie's frames t_k = k / fps see: the smallest n >= 1 with
+// n f / fps a whole number (to 1e-9), counted up to kManyPhases (returned when none is found, as
+// for an fps incommensurate with f). 1 without a drive.
+inline constexpr int kManyPhases = 64;
+int sampledDrivePhases(Real fps, Real driveFrequency);
+
 }  // namespace saw

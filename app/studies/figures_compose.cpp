@@ -104,28 +104,34 @@ void copyMovie(const FiguresContext& ctx, FigureOutput& out, const std::string& 
   else out.files.push_back(name);
 }
 
-// Time series of every completed run of the given sweeps, one curve each.
-void seriesFigure(const FiguresContext& ctx, FigureOutput& out, const std::vector<std::string>& stems,
-                  const std::vector<std::string>& names, const std::string& column, const std::string& file,
-                  const std::string& title) {
-  SeriesPlotRequest req;
-  req.yColumn = column;
-  req.title = title;
+// The mean over the seeds of each sweep (one drive each) of a series column, with a band of +- its
+// standard error at every sample time the runs share (Figs. 3, 4).
+void meanBandFigure(const FiguresContext& ctx, FigureOutput& out, const std::vector<std::string>& stems,
+                    const std::vector<std::string>& names, const std::string& column, const std::string& file,
+                    const std::string& title) {
+  std::vector<MeanBand> bands;
   for (std::size_t k = 0; k < stems.size(); ++k) {
     const FigureSweep* s = sweepOf(ctx, stems[k], out);
     if (!s) continue;
+    std::vector<SeriesTable> tables;
     for (std::size_t i = 0; i < s->plan.runs.size(); ++i) {
       SeriesTable t = loadSeries(*s, i);
-      if (t.rows() == 0 || t.column(column) < 0) continue;
-      req.tables.push_back(std::move(t));
-      req.labels.push_back(names[k] + ", seed " + std::to_string(s->plan.runs[i].seed));
+      if (t.rows() > 0 && t.column(column) >= 0 && t.column("t") >= 0) tables.push_back(std::move(t));
     }
+    if (tables.empty()) continue;
+    const SeriesTable m = meanOverRuns(tables, column, 1, stems[k], true);
+    MeanBand b;
+    b.label = names[k] + " (" + std::to_string(tables.size()) + (tables.size() == 1 ? " seed)" : " seeds)");
+    b.x = m.values[0];
+    b.mean = m.values[1];
+    b.stdErr = m.values[2];
+    bands.push_back(std::move(b));
   }
-  if (req.tables.empty()) {
+  if (bands.empty()) {
     out.problems.push_back(file + ": no series");
     return;
   }
-  plotSeries(req, ctx.outDir + "/" + file);
+  out.layouts.push_back(plotMeanBands(bands, "t", column, title, ctx.outDir + "/" + file, hashOf(ctx, stems)));
   out.files.push_back(file);
 }
 
@@ -149,12 +155,12 @@ void sweepFigure(const FiguresContext& ctx, FigureOutput& out, const std::string
     out.problems.push_back(file + ": no completed runs");
     return;
   }
-  plotSweep(pts, xName, "q_mean", title, ctx.outDir + "/" + file);
+  out.layouts.push_back(plotSweep(pts, xName, "q_mean", title, ctx.outDir + "/" + file, hashOf(ctx, {stem})));
   out.files.push_back(file);
 }
 
 FigureOutput fig2(const FiguresContext& ctx) {
-  FigureOutput out{"fig2", {}, {}};
+  FigureOutput out{"fig2", {}, {}, {}};
   const FigureSweep* h = sweepOf(ctx, "fig2_horizontal", out);
   const FigureSweep* v = sweepOf(ctx, "fig2_vertical", out);
   if (!h || !v) return out;
@@ -176,7 +182,7 @@ FigureOutput fig2(const FiguresContext& ctx) {
 }
 
 FigureOutput fig5(const FiguresContext& ctx) {
-  FigureOutput out{"fig5", {}, {}};
+  FigureOutput out{"fig5", {}, {}, {}};
   const FigureSweep* s = sweepOf(ctx, "fig5_kappa", out);
   if (!s) return out;
   std::vector<std::string> pngs, labels;
@@ -195,7 +201,7 @@ FigureOutput fig5(const FiguresContext& ctx) {
 }
 
 FigureOutput fig6(const FiguresContext& ctx) {
-  FigureOutput out{"fig6", {}, {}};
+  FigureOutput out{"fig6", {}, {}, {}};
   sweepFigure(ctx, out, "fig5_kappa", "kappa", "fig6a.png",
               "Fig. 6(a): ⟨q⟩#dt#u against κ (mean ± std over seeds)");
   const FigureSweep* s = sweepOf(ctx, "fig5_kappa", out);
@@ -210,7 +216,8 @@ FigureOutput fig6(const FiguresContext& ctx) {
       req.labels.push_back(sweptLabel(*s, i));
     }
     if (!req.tables.empty()) {
-      plotSeries(req, ctx.outDir + "/fig6b.png");
+      req.sceneHash = hashOf(ctx, {"fig5_kappa"});
+      out.layouts.push_back(plotSeries(req, ctx.outDir + "/fig6b.png").layout);
       out.files.push_back("fig6b.png");
     }
   }
@@ -225,7 +232,7 @@ double gateOpenTime(const FigureSweep& s) {
 }
 
 FigureOutput fig8(const FiguresContext& ctx) {
-  FigureOutput out{"fig8", {}, {}};
+  FigureOutput out{"fig8", {}, {}, {}};
   const FigureSweep* s = sweepOf(ctx, "fig8_continuous", out);
   if (!s) return out;
   // Completed runs only; when fewer than two completed, stopped runs join, truncated to the shortest.
@@ -259,12 +266,13 @@ FigureOutput fig8(const FiguresContext& ctx) {
     SeriesPlotRequest req;
     req.tables = {cum, win};
     req.labels = {"exit flows, all so far (mean ± std, " + std::to_string(tabs.size()) + " runs)",
-                  "exit flows, last 2 s (mean ± std)"};
+                  "exit flows, last 2 s (mean ± std; bars end at 100 %)"};
     req.yColumn = "q_exit";
     req.errColumn = "q_exit_err";
     req.title = "Fig. 8: q of the exit flows; 5.7 Hz, 1 cm, gates open at " +
                 std::to_string(static_cast<int>(std::lround(gateOpenTime(*s)))) + " s";
-    plotSeries(req, ctx.outDir + "/fig8.png");
+    req.sceneHash = hashOf(ctx, {"fig8_continuous"});
+    out.layouts.push_back(plotSeries(req, ctx.outDir + "/fig8.png").layout);
     out.files.push_back("fig8.png");
   }
   copyMovie(ctx, out, runFolder(*s, movieRun), "fig8.mp4");
@@ -306,7 +314,7 @@ SeriesTable loadSeries(const FigureSweep& s, std::size_t i) {
 }
 
 SeriesTable meanOverRuns(const std::vector<SeriesTable>& tables, const std::string& column, int every,
-                         const std::string& source) {
+                         const std::string& source, bool standardError) {
   SeriesTable out;
   out.source = source;
   out.columns = {"t", column, column + "_err"};
@@ -324,7 +332,7 @@ SeriesTable meanOverRuns(const std::vector<SeriesTable>& tables, const std::stri
     const Spread sp = spreadOf(v);
     out.values[0].push_back(tables[0].values[it][r]);
     out.values[1].push_back(sp.mean);
-    out.values[2].push_back(sp.n > 0 ? sp.stdDev : kNaN);
+    out.values[2].push_back(sp.n > 0 ? (standardError ? sp.stdErr : sp.stdDev) : kNaN);
   }
   return out;
 }
@@ -332,15 +340,16 @@ SeriesTable meanOverRuns(const std::vector<SeriesTable>& tables, const std::stri
 std::vector<FigureOutput> composeFigures(const FiguresContext& ctx) {
   std::vector<FigureOutput> all;
   for (const std::string& f : ctx.figures) {
-    FigureOutput o{f, {}, {}};
+    FigureOutput o{f, {}, {}, {}};
     try {
       if (f == "fig2") o = fig2(ctx);
       else if (f == "fig3")
-        seriesFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "dx_cm", "fig3.png",
-                     "Fig. 3: Δx#dcm#u(t), horizontal vs vertical; f = 15 Hz, x#d0#u = 0.5 cm, κ = 0");
+        meanBandFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "dx_cm", "fig3.png",
+                       "Fig. 3: Δx#dcm#u(t), horizontal vs vertical (mean ± SE over seeds); f = 15 Hz, "
+                       "x#d0#u = 0.5 cm, κ = 0");
       else if (f == "fig4")
-        seriesFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "q", "fig4.png",
-                     "Fig. 4: q(t), horizontal vs vertical; f = 15 Hz, x#d0#u = 0.5 cm, κ = 0");
+        meanBandFigure(ctx, o, {"fig2_horizontal", "fig2_vertical"}, {"horizontal", "vertical"}, "q", "fig4.png",
+                       "Fig. 4: q(t), horizontal vs vertical (mean ± SE over seeds); f = 15 Hz, x#d0#u = 0.5 cm, κ = 0");
       else if (f == "fig5") o = fig5(ctx);
       else if (f == "fig6") o = fig6(ctx);
       else if (f == "fig7")

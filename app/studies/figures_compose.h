@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/studies/figures_plan.h"
+#include "render/plot_backend.h"
 #include "render/series_table.h"
 
 namespace saw {
@@ -15,6 +16,9 @@ struct FigureOutput {
   std::string figure;               // "fig5"
   std::vector<std::string> files;   // written, relative to ctx.outDir
   std::vector<std::string> problems;  // what could not be drawn and why
+  // The layout of each plot drawn (PlotBackend's: every text box, the legend, the axis windows), in
+  // the order of files; the figure tests check them.
+  std::vector<PlotLayout> layouts;
 };
 
 // Compose the figures in ctx.figures; never throws for missing data (each gap is a problem entry).
@@ -28,8 +32,9 @@ std::vector<std::size_t> firstSeedRuns(const FigureSweep& s);
 std::vector<std::vector<std::size_t>> runsByPoint(const FigureSweep& s);
 // The run's series.csv, or an empty table.
 SeriesTable loadSeries(const FigureSweep& s, std::size_t i);
-// Mean and standard deviation over runs of a column at common times, subsampled every `every` rows.
+// Mean and standard deviation (standardError: the standard error of the mean) over runs of a column at
+// common times, subsampled every `every` rows.
 SeriesTable meanOverRuns(const std::vector<SeriesTable>& tables, const std::string& column, int every,
-                         const std::string& source);
+                         const std::string& source, bool standardError = false);
 
 }  // namespace saw

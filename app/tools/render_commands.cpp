@@ -1,31 +1,33 @@
 #include "app/tools/render_commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
 
 #include "app/cli/cli_args.h"
+#include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/particle_state_io.h"
 #include "app/scene/scene_limits.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_aggregate.h"
 #include "app/cli/usage_error.h"
-#include "render/frame_annotations.h"
 #include "render/frame_renderer.h"
 #include "render/image_compare.h"
 #include "render/panel.h"
 #include "render/particle_state.h"
 #include "render/plots.h"
 #include "render/png_io.h"
+#include "render/still_frame.h"
 #include "render/text_overlay.h"
-#include "sim/container_geometry.h"
 
 namespace saw {
 
@@ -85,6 +87,28 @@ void warnIfStateDoesNotFit(const std::string& statePath, const ParticleState& st
                  where(fit.firstOutside).c_str());
 }
 
+// The scene hash recorded for provenance: the one hash all the given ones share, else the hash of
+// their sorted list (several scenes), else empty (none known).
+std::string commonSceneHash(std::vector<std::string> hashes) {
+  std::erase(hashes, std::string());
+  std::sort(hashes.begin(), hashes.end());
+  hashes.erase(std::unique(hashes.begin(), hashes.end()), hashes.end());
+  if (hashes.size() <= 1) return hashes.empty() ? std::string() : hashes.front();
+  std::string all;
+  for (const std::string& h : hashes) all += h + ",";
+  return fnv1a64Hex(all);
+}
+
+// The scene hashes of the runs whose files these are: run.json beside each (a run folder's series.csv
+// or a sweep's aggregate.csv with its sweep_scene.json has none of its own).
+std::string sceneHashOfRunFiles(const std::vector<std::string>& files) {
+  std::vector<std::string> hashes;
+  for (const std::string& f : files)
+    hashes.push_back(jsonString(readJsonFileOrNull((std::filesystem::path(f).parent_path() / "run.json").string()),
+                                {"scene_hash"}));
+  return commonSceneHash(hashes);
+}
+
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
@@ -104,7 +128,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     throw UsageError("--frame expects lab or container, found '" + frame + "'");
   // Scene (overrides from --set), then the picture size and frame from the options.
   Scene scene = readScene(p.value("--scene", ""), p.all("--set"));
-  FrameStyle style = FrameStyle::fromScene(scene);
+  FrameStyle style = FrameStyle::forStill(scene);
   try {
     for (const char* key : {"--width", "--height", "--supersample"}) {
       if (!p.options.count(key)) continue;
@@ -120,38 +144,31 @@ int runRenderCommand(const std::vector<std::string>& args) {
     throw UsageError("expected " + why + " (docs/LIMITS.md), found " + std::to_string(style.width) + " x " +
                      std::to_string(style.height));
   style.labFrame = frame == "lab";
-  style.reserveInset = false;  // a still has no q(t) inset, so the cell may use its corner
 
-  // Time: --time, else the t in particles_<t>.csv, else 0.
+  // Time: --time, else the file's t column, else the t in the name particles_<t>.csv (files written
+  // before the t column), else 0.
+  const ParticleState state = readParticleState(statePath, scene);
   Real t = 0;
   if (p.options.count("--time")) {
     const auto v = toReal(p.value("--time", ""));
     if (!v) throw UsageError("--time expects a number of seconds, found '" + p.value("--time", "") + "'");
     t = *v;
+  } else if (std::isfinite(state.time)) {
+    t = state.time;
   } else {
     std::smatch m;
     const std::string name = std::filesystem::path(statePath).filename().string();
     if (std::regex_match(name, m, std::regex(R"(particles_([-+0-9.eE]+)\.csv)"))) t = std::strtod(m[1].str().c_str(), nullptr);
   }
 
-  // Draw the state and write it with its provenance.
-  const ParticleState state = readParticleState(statePath, scene);
+  // Draw the state as a run's snapshot is drawn, and write it with its provenance.
   warnIfStateDoesNotFit(statePath, state, scene);
-  const ContainerOutline outline = buildOutline(scene, t);
-  FrameView view = frameViewOf(state, scene, outline, t, driveOffset(scene, t));
-  // The caption's q is the state's own (eq. 4), as the run's series row at that time has it.
-  const Sample sample = sampleOfState(state, scene, t);
-  view.series = std::span<const Sample>(&sample, 1);
   FrameRenderer renderer(style);
-  Image img = renderer.render(view);
-  if (!p.has("--no-caption")) {
-    TextOverlay text;
-    AnnotationOptions a;
-    a.qInset = false;
-    a.style = &style;
-    annotateFrame(img, view, text, a);
-  }
-  writePng(outPath, img, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
+  std::optional<TextOverlay> text;
+  if (!p.has("--no-caption")) text.emplace();
+  const StillPicture still = renderStill(renderer, text ? &*text : nullptr, state, scene, t);
+  const Sample& sample = still.sample;
+  writePng(outPath, still.image, provenanceChunks(scene.name, sceneHashHex(resolvedSceneJson(scene)), t));
   char qText[32] = "q = -";
   if (std::isfinite(sample.q)) std::snprintf(qText, sizeof qText, "q = %.1f %%", sample.q);
   std::printf("wrote %s (%zu beads, t = %.3f s, %s, %s frame)\n", outPath.c_str(), state.size(), t, qText,
@@ -180,6 +197,7 @@ int runPlotCommand(const std::vector<std::string>& args) {
                                     std::to_string(p.positional.size()) + " files");
   }
   const std::string out = p.value("--out", "");
+  r.sceneHash = sceneHashOfRunFiles(p.positional);
   // Series files overlay as curves against t; aggregate files become mean +- std over seeds.
   std::vector<std::string> aggregateFiles;
   std::vector<SeriesTable> aggregates;
@@ -201,9 +219,12 @@ int runPlotCommand(const std::vector<std::string>& args) {
       throw UsageError("--err is for series files; an aggregate's error bars are the spread over seeds");
     std::string sweepX = p.value("--x", "");
     const std::vector<SweepCurve> curves = aggregateCurves(aggregateFiles, aggregates, r.labels, r.yColumn, sweepX);
-    plotSweepCurves(curves, sweepX, r.yColumn, r.title, out);
+    plotSweepCurves(curves, sweepX, r.yColumn, r.title, out, r.sceneHash);
   }
-  std::printf("wrote %s\n", out.c_str());
+  if (const std::string twin = PlotBackend::vectorTwin(out); !twin.empty())
+    std::printf("wrote %s and %s\n", out.c_str(), twin.c_str());
+  else
+    std::printf("wrote %s\n", out.c_str());
   return 0;
 }
 
@@ -236,9 +257,17 @@ int runPanelCommand(const std::vector<std::string>& args) {
                      " images");
   const std::string out = p.value("--out", "");
   std::vector<Image> images;
-  for (const std::string& f : p.positional) images.push_back(readPng(f).image);
+  std::vector<std::string> hashes;
+  for (const std::string& f : p.positional) {
+    PngFile png = readPng(f);
+    for (const auto& [k, v] : png.text)
+      if (k == "sawtooth:scene-hash") hashes.push_back(v);
+    images.push_back(std::move(png.image));
+  }
   TextOverlay text;
-  writePng(out, composePanel(images, o, text), {{"Title", "sawtooth panel"}});
+  // Provenance: this build, and the scene hash the images carry (combined when they differ).
+  writePng(out, composePanel(images, o, text),
+           provenanceChunks("sawtooth panel", commonSceneHash(hashes), std::numeric_limits<double>::quiet_NaN()));
   std::printf("wrote %s (%zu panels)\n", out.c_str(), images.size());
   return 0;
 }

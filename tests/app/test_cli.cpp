@@ -224,6 +224,31 @@ TEST(RunOutputs, HeavyAndLightUndefinedWriteNaNWithAWarning) {
   std::filesystem::remove_all(dir);
 }
 
+// 30 fps sees a 15 Hz drive at phases 0 and pi only; check says so, naming output.fps. 'auto' and
+// an fps incommensurate with the drive do not warn.
+TEST(SceneWarnings, MovieSamplingTheDriveAtFewPhasesIsAWarning) {
+  EXPECT_EQ(sampledDrivePhases(30, 15), 2);
+  EXPECT_EQ(sampledDrivePhases(60, 15), 4);
+  EXPECT_EQ(sampledDrivePhases(120, 15), 8);
+  EXPECT_EQ(sampledDrivePhases(30, 10), 3);
+  EXPECT_EQ(sampledDrivePhases(10, 5.7), kManyPhases);  // 57/100: 100 phases
+  Scene s = paperDefaultScene();
+  s.drive.frequency = 15;
+  s.output.fps = 30;
+  s.output.slowMotion = 1;
+  const auto w = sceneWarnings(s, 0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(contains(w[0], "output.fps = 30 Hz samples the 15 Hz drive at 2 phases")) << w[0];
+  s.output.fps = 0;  // auto
+  s.output.slowMotion = 0;
+  EXPECT_TRUE(sceneWarnings(s, 0).empty());
+  s.output.fps = 31;
+  EXPECT_TRUE(sceneWarnings(s, 0).empty());
+  s.output.fps = 30;
+  s.output.movie = false;  // no movie, nothing to warn about
+  EXPECT_TRUE(sceneWarnings(s, 0).empty());
+}
+
 TEST(SceneWarnings, MoreThreadsThanCoresIsAWarningNamingTheKey) {
   Scene s = paperDefaultScene();
   s.solver.threads = 4;

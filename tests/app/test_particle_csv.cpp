@@ -3,6 +3,7 @@
 // particlesCsv of a real World read back.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,30 @@ TEST(ParticleCsv, AcceptsFilesWithoutTheAppendedColumns) {
   EXPECT_NO_THROW(parseParticleCsv(kHeader + "0,steel,1e3,-5,0,0,0,0,0,0,0,0.003,0\n", "far.csv", kSpecies));
 }
 
+// The state's time is the t column: written when known, read back bit for bit, NaN in files without
+// it; rows that disagree on it are refused, naming the line.
+TEST(ParticleCsv, CarriesTheStatesTime) {
+  std::vector<ParticleRow> rows(2);
+  rows[0].species = "steel", rows[0].speciesId = 0, rows[0].radius = 3e-3;
+  rows[1] = rows[0];
+  rows[1].id = 1;
+  const Real t = 4.000000000123;
+  const std::string text = particleCsvText(rows, t);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,species_id,t");
+  const ParticleCsv c = parseParticleCsv(text, "timed.csv", kSpecies);
+  EXPECT_TRUE(c.hasTime);
+  EXPECT_TRUE(sameBits(c.time, t));
+  const ParticleCsv old = parseParticleCsv(particleCsvText(rows), "untimed.csv", kSpecies);
+  EXPECT_FALSE(old.hasTime);
+  EXPECT_TRUE(std::isnan(old.time));
+  EXPECT_EQ(old.columns.size(), 13u);
+  const ParticleCsvError e = errorOf(kHeader.substr(0, kHeader.size() - 1) + ",t\n" +
+                                     "0,steel,0,0,0,0,0,0,0,0,0,0.003,0,4\n1,steel,0,0,0,0,0,0,0,0,0,0.003,0,2\n");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.field, "t");
+  EXPECT_EQ(e.found, "'2'");
+}
+
 TEST(ParticleCsv, RejectsMalformedContentNamingFileLineExpectedFound) {
   const std::string row0 = "0,steel,0.01,0.02,0.003,0,0,0,0,0,0,0.003,0\n";
   {
@@ -171,8 +196,9 @@ TEST(ParticleCsv, WorldStateReadsBackExactly) {
   World w(s, InitialFill::RandomLattice);
   w.advanceSteps(20);
   const std::string text = particlesCsv(w);
-  EXPECT_EQ(text.rfind(kHeader, 0), 0u);
+  EXPECT_EQ(text.rfind(kHeader.substr(0, kHeader.size() - 1) + ",t\n", 0), 0u);
   const ParticleCsv c = parseParticleCsv(text, "world.csv", {s.species[0].name, s.species[1].name});
+  EXPECT_TRUE(sameBits(c.time, w.time()));  // the state's time, bit for bit
   const Particles& p = w.particles();
   ASSERT_EQ(c.rows.size(), p.size());
   for (const ParticleRow& r : c.rows) {

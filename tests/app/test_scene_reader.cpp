@@ -2,12 +2,15 @@
 // --set overrides, includes, the shipped scenes, and the resolved JSON.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "app/scene/scene_reader.h"
+#include "render/movie_sampling.h"
 
 namespace saw {
 namespace {
@@ -39,9 +42,18 @@ void expectMessage(const std::string& yaml, const std::vector<std::string>& part
 
 // ---- reading and overlaying ------------------------------------------------------------------
 
+// A default scene as the reader resolves it: output.fps and output.slow_motion 'auto' as numbers.
+Scene resolvedDefault() {
+  Scene d = paperDefaultScene();
+  const Real fps = movieFrameRate(d), slowMotion = movieSlowMotion(d);
+  d.output.fps = fps;
+  d.output.slowMotion = slowMotion;
+  return d;
+}
+
 TEST(SceneReader, MinimalSceneIsThePaperDefault) {
   Scene s = read("name: t\n");
-  Scene d = paperDefaultScene();
+  Scene d = resolvedDefault();
   d.name = "t";
   d.sourcePath = "t.yaml";
   EXPECT_EQ(resolvedSceneJson(s), resolvedSceneJson(d));
@@ -506,7 +518,7 @@ TEST_F(SceneFiles, IncludeCycleAndMissingFile) {
 
 TEST(SceneShipped, DefaultsYamlIsThePaperDefault) {
   Scene s = readScene(kScenes + "defaults.yaml");
-  Scene d = paperDefaultScene();
+  Scene d = resolvedDefault();
   d.name = "defaults";
   d.output.snapshots = {0, d.solver.duration};
   EXPECT_EQ(resolvedSceneJson(s), resolvedSceneJson(d));
@@ -528,8 +540,28 @@ TEST(SceneShipped, QuickstartReads) {
   EXPECT_DOUBLE_EQ(s.solver.stiffnessCap, 1.2e9);
   EXPECT_DOUBLE_EQ(s.solver.duration, 4);
   EXPECT_EQ(s.output.snapshots, (std::vector<Real>{0, 4}));
-  EXPECT_DOUBLE_EQ(s.output.fps, 30);
   EXPECT_EQ(readScene(kScenes + "quickstart.yaml", {"species.steel.count=10"}).species[0].count, 10);
+}
+
+// The quickstart's movie shows the shaking: its frames t_k = k / fps (render/run_renderer.h) see the
+// 15 Hz drive at at least 8 distinct phases of its cycle (at 30 fps they saw only 0 and pi: the cell
+// jumped between two positions), and the movie plays at 30 frames per second.
+TEST(SceneShipped, QuickstartMovieSamplesTheDriveOverItsWholeCycle) {
+  const Scene s = readScene(kScenes + "quickstart.yaml");
+  const Real f = s.drive.frequency, fps = s.output.fps;
+  std::set<long long> phases;  // the phase f t_k mod 1 in millionths of a period
+  for (long long k = 0; k <= static_cast<long long>(s.solver.duration * fps); ++k) {
+    const Real cycles = f * static_cast<Real>(k) / fps;
+    phases.insert(std::llround((cycles - std::floor(cycles)) * 1e6) % 1000000);
+  }
+  EXPECT_GE(phases.size(), 8u) << "fps = " << fps << " at f = " << f;
+  EXPECT_DOUBLE_EQ(fps / s.output.slowMotion, 30);
+  // 'auto' resolved: 8 frames per period at 15 Hz, slowed down 4 times.
+  EXPECT_DOUBLE_EQ(fps, 120);
+  EXPECT_DOUBLE_EQ(s.output.slowMotion, 4);
+  // An explicit fps keeps real-time playback.
+  const Scene explicitFps = readScene(kScenes + "quickstart.yaml", {"output.fps=60"});
+  EXPECT_DOUBLE_EQ(explicitFps.output.slowMotion, 1);
 }
 
 // ---- resolved JSON ----------------------------------------------------------------------------

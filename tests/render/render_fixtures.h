@@ -48,6 +48,11 @@ inline Scene fixtureScene(Real kappa) {
   s.output.width = 640;
   s.output.height = 360;
   s.output.labFrame = false;
+  s.output.fps = 30;  // the movie tests count frames of 1/30 s played in real time
+  s.output.slowMotion = 1;
+  // The gates open during the run (at 1 s of the default 5 s), so they are drawn as gates, open or
+  // closed as the fixture outline says; a gate that never opens would be drawn as wall.
+  s.container.left.openTime = s.container.right.openTime = 1;
   return s;
 }
 

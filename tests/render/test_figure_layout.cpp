@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "app/studies/figures_compose.h"
 #include "render/frame_annotations.h"
@@ -57,6 +58,39 @@ void expectLegendOffData(const PlotSpec& spec, const PlotLayout& L) {
   EXPECT_LE(L.legend.y1, L.pageHeight);
 }
 
+// The layout rules every plot keeps: each text (title lines, tick labels, axis labels) inside the
+// page and clear of every other text and of the legend; the legend on the page and, when it is
+// inside the axes, within the data frame; the y tick labels left of the frame, the x ones below it.
+void expectTextsClear(const PlotLayout& L) {
+  ASSERT_FALSE(L.texts.empty());
+  for (std::size_t i = 0; i < L.texts.size(); ++i) {
+    const PlotBox& b = L.texts[i].box;
+    SCOPED_TRACE("text '" + L.texts[i].text + "'");
+    EXPECT_GT(b.x1, b.x0);
+    EXPECT_GE(b.x0, 0);
+    EXPECT_GE(b.y0, 0);
+    EXPECT_LE(b.x1, L.pageWidth);
+    EXPECT_LE(b.y1, L.pageHeight);
+    for (std::size_t j = i + 1; j < L.texts.size(); ++j)
+      EXPECT_FALSE(b.overlaps(L.texts[j].box)) << "overlaps '" << L.texts[j].text << "'";
+    if (L.hasLegend) {
+      EXPECT_FALSE(b.overlaps(L.legend)) << "overlaps the legend";
+    }
+    EXPECT_FALSE(b.overlaps(L.data)) << "inside the axes";
+  }
+  if (!L.hasLegend) return;
+  EXPECT_GE(L.legend.x0, 0);
+  EXPECT_GE(L.legend.y0, 0);
+  EXPECT_LE(L.legend.x1, L.pageWidth);
+  EXPECT_LE(L.legend.y1, L.pageHeight);
+  if (!L.legendOutside) {
+    EXPECT_GE(L.legend.x0, L.data.x0);
+    EXPECT_LE(L.legend.x1, L.data.x1);
+    EXPECT_GE(L.legend.y0, L.data.y0);
+    EXPECT_LE(L.legend.y1, L.data.y1);
+  }
+}
+
 // Fig. 3's shape: six runs of dx_cm rising from 0 with noise, a long title.
 PlotSpec figure3Like() {
   PlotSpec spec;
@@ -84,6 +118,7 @@ TEST(PlotLayout, LongTitleWrapsInsideThePageAndTheLegendAvoidsTheCurves) {
   const PlotLayout L = PlotBackend::draw(spec, dir + "/fig3.png");
   EXPECT_EQ(L.titleLines.size(), 2u);
   expectLegendOffData(spec, L);
+  expectTextsClear(L);
   const Image img = readPng(dir + "/fig3.png").image;
   EXPECT_EQ(test::inkOnBorder(img), 0) << "ink on the outermost two rows or columns";
   // Vector formats get the same layout decisions on their own page.
@@ -92,7 +127,7 @@ TEST(PlotLayout, LongTitleWrapsInsideThePageAndTheLegendAvoidsTheCurves) {
   expectLegendOffData(spec, V);
 }
 
-TEST(PlotLayout, LegendGoesOutsideWhenEveryCornerHoldsData) {
+TEST(PlotLayout, LegendGoesOutsideWhenNoPlaceInsideIsFree) {
   const std::string dir = tempDir("outside");
   PlotSpec spec;
   spec.title = "corners";
@@ -100,9 +135,10 @@ TEST(PlotLayout, LegendGoesOutsideWhenEveryCornerHoldsData) {
   spec.yLabel = "q [%]";
   for (int k = 0; k < 2; ++k) {
     PlotCurve c;
-    for (int i = 0; i <= 400; ++i) {
-      c.x.push_back(0.01 * i);
-      c.y.push_back(k == 0 ? 50 + 50 * std::cos(3.14159 * 0.01 * i * 6) : 50 - 50 * std::cos(3.14159 * 0.01 * i * 6));
+    // Fast oscillations between 0 and 100: no free place for the legend anywhere inside the axes.
+    for (int i = 0; i <= 2000; ++i) {
+      c.x.push_back(0.002 * i);
+      c.y.push_back(k == 0 ? 50 + 50 * std::cos(3.14159 * 0.002 * i * 40) : 50 - 50 * std::cos(3.14159 * 0.002 * i * 40));
     }
     c.label = k == 0 ? "a curve through the upper corners" : "and one through the lower";
     spec.curves.push_back(c);
@@ -111,6 +147,7 @@ TEST(PlotLayout, LegendGoesOutsideWhenEveryCornerHoldsData) {
   EXPECT_TRUE(L.legendOutside);
   EXPECT_FALSE(L.legend.overlaps(L.data));
   expectLegendOffData(spec, L);
+  expectTextsClear(L);
   EXPECT_EQ(test::inkOnBorder(readPng(dir + "/out.png").image), 0);
 }
 
@@ -121,7 +158,7 @@ TEST(PlotLayout, SmallValuesCarryTheirPowerOfTenInTheLabel) {
   r.tables = {readSeriesCsv(dir + "/series.csv")};
   r.yColumn = "kinetic_energy";
   const PlotLayout L = plotSeries(r, dir + "/ke.png").layout;
-  EXPECT_EQ(L.yLabel, "E#dkin#u [10#u−2#d J]");
+  EXPECT_EQ(L.yLabel, "kinetic energy E#dkin#u [10#u−2#d J]");
   EXPECT_DOUBLE_EQ(L.yFactor, 100);
   EXPECT_EQ(test::inkOnBorder(readPng(dir + "/ke.png").image), 0);
   EXPECT_EQ(axisPower(0, 0.5), 0);
@@ -143,6 +180,7 @@ TEST(FigureRegression, SweepPlotWithLegendMatchesReference) {
   const PlotLayout L = plotSweepCurves(curves, "kappa", "q_mean",
                                        "⟨q⟩#dt#u against κ (mean ± std over 3 seeds); horizontal, 1 cm", dir + "/s.png");
   EXPECT_FALSE(L.legendOutside);
+  expectTextsClear(L);
   test::expectMatchesReference(readPng(dir + "/s.png").image, "plot_sweep_legend.png");
 }
 
@@ -197,6 +235,141 @@ TEST(FigureRegression, PanelOfFramesMatchesReference) {
   test::expectMatchesReference(composePanel(fixtureFrames(), o, text), "panel_frames_letters.png");
 }
 
+// A sweep of run folders as a sweep leaves them: for each value of one axis (none: one point) and each
+// seed, a series.csv of the columns that row(t, point, seed) gives, and a completed summary row.
+using SeriesRow = std::function<std::vector<double>(double t, int point, int seed)>;
+void addFixtureSweep(FiguresContext& ctx, const std::string& stem, const std::string& axis,
+                     const std::vector<std::string>& values, int seeds, const std::string& header, int rows,
+                     double dt, const SeriesRow& row) {
+  FigureSweep& s = ctx.sweeps[stem];
+  s.stem = stem;
+  s.plan.outDir = ctx.outDir + "/runs/" + stem;
+  s.plan.frozenText = "name: " + stem + "\n";
+  s.plan.frozenPath = stem + ".yaml";
+  if (!axis.empty()) s.plan.spec.axes = {{axis, {axis}, values, 1}};
+  for (int seed = 1; seed <= seeds; ++seed) s.plan.spec.seeds.push_back(static_cast<std::uint64_t>(seed));
+  const std::size_t points = axis.empty() ? 1 : values.size();
+  for (std::size_t k = 0; k < points; ++k)
+    for (int seed = 1; seed <= seeds; ++seed) {
+      SweepRun run;
+      if (!axis.empty()) run.axisValues = {values[k]};
+      run.seed = static_cast<std::uint64_t>(seed);
+      run.folder = (axis.empty() ? std::string("run") : axis + "=" + values[k]) + "_seed" + std::to_string(seed);
+      std::filesystem::create_directories(s.plan.outDir + "/" + run.folder);
+      std::ofstream(s.plan.outDir + "/" + run.folder + "/movie.mp4") << "a movie";  // copied, not read
+      std::ofstream f(s.plan.outDir + "/" + run.folder + "/series.csv");
+      f << header << "\n";
+      double last = 0;
+      for (int i = 0; i <= rows; ++i) {
+        const std::vector<double> v = row(dt * i, static_cast<int>(k), seed);
+        f << dt * i;
+        for (double x : v) f << "," << x;
+        f << "\n";
+        last = v.front();
+      }
+      RunSummary summary;
+      summary.axisValues = run.axisValues;
+      summary.seed = run.seed;
+      summary.status = "completed";
+      summary.qMean = last;
+      s.rows.push_back(summary);
+      s.plan.runs.push_back(run);
+    }
+}
+
+// Figs. 3 and 4 from the same two sweeps: three seeds per drive.
+void addFig2Sweeps(FiguresContext& ctx) {
+  addFixtureSweep(ctx, "fig2_horizontal", "", {}, 3, "t,q,dx_cm", 200, 0.1, [](double t, int, int seed) {
+    const double g = 1 - std::exp(-t / 3);
+    return std::vector<double>{75 * g + 2 * std::sin(t + seed), -0.19 * g + 0.004 * std::sin(2 * t + seed)};
+  });
+  addFixtureSweep(ctx, "fig2_vertical", "", {}, 3, "t,q,dx_cm", 200, 0.1, [](double t, int, int seed) {
+    const double g = 1 - std::exp(-t / 5);
+    return std::vector<double>{26 * g + 3 * std::sin(t + 2 * seed), 0.075 * g + 0.006 * std::sin(t + seed)};
+  });
+}
+
+FigureOutput composeOne(const FiguresContext& ctx) {
+  const std::vector<FigureOutput> out = composeFigures(ctx);
+  EXPECT_EQ(out.size(), 1u);
+  if (out.empty()) return {};
+  EXPECT_TRUE(out[0].problems.empty()) << out[0].problems.front();
+  return out[0];
+}
+
+// Figs. 3 and 4: the mean over the seeds with a standard-error band per drive, two legend entries
+// inside the axes and off the data, and q on its whole range, 0 to 100 %.
+TEST(FigureLayout, Figures3And4ShowTheMeanOverSeedsWithABand) {
+  const std::string dir = tempDir("fig34");
+  FiguresContext ctx;
+  ctx.outDir = dir;
+  addFig2Sweeps(ctx);
+  for (const char* fig : {"fig3", "fig4"}) {
+    SCOPED_TRACE(fig);
+    ctx.figures = {fig};
+    const FigureOutput o = composeOne(ctx);
+    ASSERT_EQ(o.layouts.size(), 1u);
+    const PlotLayout& L = o.layouts[0];
+    expectTextsClear(L);
+    EXPECT_TRUE(L.hasLegend);
+    EXPECT_FALSE(L.legendOutside) << "the legend left the axes";
+    // A compact legend: two entries, a small part of the data area.
+    EXPECT_LT((L.legend.x1 - L.legend.x0) * (L.legend.y1 - L.legend.y0),
+              0.2 * (L.data.x1 - L.data.x0) * (L.data.y1 - L.data.y0));
+    // The data frame keeps most of the page.
+    EXPECT_GT((L.data.x1 - L.data.x0) * (L.data.y1 - L.data.y0), 0.5 * L.pageWidth * L.pageHeight);
+    const PngFile png = readPng(dir + "/" + fig + ".png");
+    EXPECT_EQ(test::inkOnBorder(png.image), 0);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + fig + ".svg"));
+    bool commit = false;
+    for (const auto& [k, v] : png.text) commit |= k == "sawtooth:commit" && !v.empty();
+    EXPECT_TRUE(commit) << "no provenance";
+    if (std::string(fig) == "fig4") {
+      EXPECT_DOUBLE_EQ(L.yLo, 0);
+      EXPECT_DOUBLE_EQ(L.yHi, 100);
+    }
+  }
+}
+
+// Fig. 7: q from 0 (no axis starting at 23 %) to 100 %; words with units on both axes.
+TEST(FigureLayout, Figure7StartsItsQAxisAtZero) {
+  const std::string dir = tempDir("fig7");
+  FiguresContext ctx;
+  ctx.outDir = dir;
+  ctx.figures = {"fig7"};
+  addFixtureSweep(ctx, "fig7_plate_friction", "species.plate_friction", {"0", "0.2", "0.4", "0.8"}, 2, "t,q", 10,
+                  0.1, [](double, int k, int seed) { return std::vector<double>{45.0 - 5 * k + seed}; });
+  const FigureOutput o = composeOne(ctx);
+  ASSERT_EQ(o.layouts.size(), 1u);
+  const PlotLayout& L = o.layouts[0];
+  expectTextsClear(L);
+  EXPECT_DOUBLE_EQ(L.yLo, 0);
+  EXPECT_DOUBLE_EQ(L.yHi, 100);
+  for (const std::string& label : {L.xLabel, L.yLabel}) {
+    EXPECT_EQ(label.find('_'), std::string::npos) << label;
+    EXPECT_NE(label.find(' '), std::string::npos) << label;
+  }
+}
+
+// Fig. 8: q of the exit flows near 100 % with error bars, which end at 100 %: the axis stops there.
+TEST(FigureLayout, Figure8StopsItsQAxisAt100) {
+  const std::string dir = tempDir("fig8");
+  FiguresContext ctx;
+  ctx.outDir = dir;
+  ctx.figures = {"fig8"};
+  addFixtureSweep(ctx, "fig8_continuous", "", {}, 3, "t,q_exit,q_exit_window", 400, 0.01,
+                  [](double t, int, int seed) {
+                    const double q = std::min(100.0, 90 + 10 * t + seed);
+                    return std::vector<double>{q, std::min(100.0, q - 2.0 * seed + 3)};
+                  });
+  const FigureOutput o = composeOne(ctx);
+  ASSERT_EQ(o.layouts.size(), 1u);
+  const PlotLayout& L = o.layouts[0];
+  expectTextsClear(L);
+  EXPECT_DOUBLE_EQ(L.yHi, 100);
+  EXPECT_DOUBLE_EQ(L.yLo, 0);
+}
+
 // Fig. 6 composed by the figures code from a fixed sweep: runs of q(t) for three kappa values and two
 // seeds, written as the run folders a sweep leaves.
 TEST(FigureRegression, ComposedFigure6MatchesReference) {
@@ -204,33 +377,14 @@ TEST(FigureRegression, ComposedFigure6MatchesReference) {
   FiguresContext ctx;
   ctx.outDir = dir;
   ctx.figures = {"fig6"};
-  FigureSweep& s = ctx.sweeps["fig5_kappa"];
-  s.stem = "fig5_kappa";
-  s.plan.outDir = dir + "/runs";
-  s.plan.spec.axes = {{"container.asymmetry", {"container.asymmetry"}, {"0", "0.2", "0.4"}, 1}};
-  s.plan.spec.seeds = {1, 2};
-  for (int k = 0; k < 3; ++k)
-    for (int seed = 1; seed <= 2; ++seed) {
-      SweepRun run;
-      run.axisValues = {s.plan.spec.axes[0].values[k]};
-      run.seed = static_cast<std::uint64_t>(seed);
-      run.folder = "container.asymmetry=" + run.axisValues[0] + "_seed" + std::to_string(seed);
-      std::filesystem::create_directories(s.plan.outDir + "/" + run.folder);
-      std::ofstream f(s.plan.outDir + "/" + run.folder + "/series.csv");
-      f << "t,q\n";
-      const double qMax = 75 - 60 * k * 0.4 + 2 * seed;
-      for (int i = 0; i <= 80; ++i) f << 0.1 * i << "," << qMax * (1 - std::exp(-0.1 * i / 1.5)) << "\n";
-      RunSummary row;
-      row.axisValues = run.axisValues;
-      row.seed = run.seed;
-      row.status = "completed";
-      row.qMean = qMax * 0.95;
-      s.rows.push_back(row);
-      s.plan.runs.push_back(run);
-    }
-  const std::vector<FigureOutput> out = composeFigures(ctx);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_TRUE(out[0].problems.empty()) << out[0].problems.front();
+  addFixtureSweep(ctx, "fig5_kappa", "container.asymmetry", {"0", "0.2", "0.4"}, 2, "t,q", 80, 0.1,
+                  [](double t, int k, int seed) {
+                    const double qMax = 75 - 60 * k * 0.4 + 2 * seed;
+                    return std::vector<double>{qMax * (1 - std::exp(-t / 1.5))};
+                  });
+  const FigureOutput o = composeOne(ctx);
+  ASSERT_EQ(o.layouts.size(), 2u);
+  for (const PlotLayout& L : o.layouts) expectTextsClear(L);
   ASSERT_TRUE(std::filesystem::exists(dir + "/fig6.png"));
   const Image fig = readPng(dir + "/fig6.png").image;
   EXPECT_EQ(test::inkOnBorder(fig), 0);

@@ -9,6 +9,7 @@
 
 #include "render/frame_annotations.h"
 #include "render/text_overlay.h"
+#include "sim/container_geometry.h"
 #include "render_fixtures.h"
 
 namespace saw {
@@ -237,6 +238,90 @@ TEST(FrameRenderer, PictureDoesNotDependOnBeadOrder) {
   long differing = 0;
   for (std::size_t k = 0; k < ia.rgb.size(); ++k) differing += ia.rgb[k] != ib.rgb[k];
   EXPECT_EQ(differing, 0) << "bytes that differ between the two bead orders";
+}
+
+
+// The rows of the inset's curve colour (30, 70, 180) in one pixel column.
+std::vector<int> curveRows(const Image& img, int x) {
+  std::vector<int> rows;
+  for (int y = 0; y < img.height; ++y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    if (p[2] > 150 && p[0] < 90 && p[1] < 120) rows.push_back(y);
+  }
+  return rows;
+}
+
+// q is a percentage: the inset's axis is 0-100 % for the whole movie, so a q of 10 % sits at the same
+// height whether the series later climbs to 50 % or not (an axis fitted to the data so far moved it).
+TEST(FrameAnnotations, InsetAxisIsFixedAtZeroToHundredPercent) {
+  std::vector<Sample> low, high;
+  for (int i = 0; i <= 100; ++i) {
+    Sample s;
+    s.t = 0.01 * i;
+    s.q = 10;
+    low.push_back(s);
+    s.q = i <= 50 ? 10 : 50;
+    high.push_back(s);
+  }
+  TextOverlay text;
+  Image a(400, 160), b(400, 160);
+  const QInsetLayout La = drawQInset(a, 0, 0, 400, 160, low, 1, text);
+  const QInsetLayout Lb = drawQInset(b, 0, 0, 400, 160, high, 1, text);
+  EXPECT_EQ(La.qTop, 100);
+  EXPECT_EQ(Lb.qTop, 100);
+  const int x = La.plot.x0 + (La.plot.x1 - La.plot.x0) / 4;  // t = 0.25 s, q = 10 in both
+  const std::vector<int> ra = curveRows(a, x), rb = curveRows(b, x);
+  ASSERT_FALSE(ra.empty());
+  EXPECT_EQ(ra, rb);
+  // q = 10 % lies a tenth of the way up the plot area.
+  const Real expected = La.plot.y1 - 1 - 0.1 * (La.plot.y1 - 1 - La.plot.y0);
+  EXPECT_NEAR(0.5 * (ra.front() + ra.back()), expected, 2.0);
+  // Every label inside the inset, none on another.
+  for (std::size_t i = 0; i < La.labels.size(); ++i) {
+    const PixelRect& r = La.labels[i];
+    EXPECT_TRUE(r.x0 >= 0 && r.y0 >= 0 && r.x1 <= 400 && r.y1 <= 160) << "label " << i;
+    for (std::size_t j = i + 1; j < La.labels.size(); ++j)
+      EXPECT_FALSE(r.overlaps(La.labels[j])) << "labels " << i << " and " << j;
+  }
+}
+
+// A gate that never opens in the run (disabled, or opening after the run's end) is drawn as wall, not
+// as an orange bar; one that opens during the run keeps its colour, which the legend explains.
+TEST(FrameRenderer, GateThatNeverOpensIsDrawnAsWall) {
+  Scene scene = fixtureScene(0);
+  scene.solver.duration = 4;
+  scene.container.left.openTime = scene.container.right.openTime = 30;  // after the run's end
+  const ContainerOutline outline = buildOutline(scene, 0);
+  ASSERT_EQ(outline.gates.size(), 2u);
+  ContainerOutline plain = outline;
+  plain.gates.clear();
+  const ParticleState none;
+  const FrameStyle never = FrameStyle::forStill(scene);
+  EXPECT_TRUE(never.gateIsWall[0] && never.gateIsWall[1]);
+  FrameRenderer renderer(never);
+  const Image a = renderer.render(frameViewOf(none, scene, outline, 0)), b = renderer.render(frameViewOf(none, scene, plain, 0));
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  EXPECT_TRUE(a.rgb == b.rgb) << "a gate closed for the whole run differs from a plain wall";
+  scene.container.left.enabled = scene.container.right.enabled = false;  // open_time: never
+  scene.container.left.openTime = scene.container.right.openTime = 1;
+  EXPECT_TRUE(FrameStyle::forStill(scene).gateIsWall[0]);
+
+  // Opening at 1 s: closed at t = 0, drawn in the gate colour, and the legend names the colour.
+  scene.container.left.enabled = scene.container.right.enabled = true;
+  const FrameStyle later = FrameStyle::forStill(scene);
+  EXPECT_FALSE(later.gateIsWall[0] || later.gateIsWall[1]);
+  FrameRenderer laterRenderer(later);
+  EXPECT_FALSE(compareImages(b, laterRenderer.render(frameViewOf(none, scene, outline, 0))).match);
+  TextOverlay text;
+  AnnotationOptions opt;
+  opt.qInset = false;
+  Image ia = a, ib = b;
+  opt.style = &later;
+  const AnnotationLayout withGate = annotateFrame(ia, frameViewOf(none, scene, outline, 0), text, opt);
+  opt.style = &never;
+  const AnnotationLayout without = annotateFrame(ib, frameViewOf(none, scene, outline, 0), text, opt);
+  EXPECT_GT(withGate.legend.x1 - withGate.legend.x0, without.legend.x1 - without.legend.x0 + 20)
+      << "no gate entry in the legend";
 }
 
 }  // namespace

@@ -153,7 +153,7 @@ TEST(RunRenderer, FinishWritesMoviePlotsAndSlowMotionStretchesTime) {
     r.frame(v);
     EXPECT_FALSE(r.wantsFrame(s.t));
   }
-  r.snapshot(frameViewOf(state, scene, outline, 0), 0);
+  r.snapshot(state, 0);
   r.finish(series);
   r.finish(series);  // idempotent
   // 15 frames of 1/30 simulated second each, played at 15 fps: 1 s of movie for 0.5 s simulated.

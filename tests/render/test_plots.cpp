@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 
 #include "render/panel.h"
@@ -109,9 +110,17 @@ TEST(Plots, RunPlotsFromSamples) {
     series[i].q = i;
     series[i].dxCm = 2e-4 * i;
   }
-  const auto files = writeRunPlots(series, dir, "quickstart");
+  const auto files = writeRunPlots(series, dir, "quickstart", "0123456789abcdef");
   EXPECT_EQ(files.size(), 4u);
   for (const std::string& f : files) EXPECT_GT(std::filesystem::file_size(f), 1000u) << f;
+  // Every PNG carries its provenance: the build, the version and the run's scene hash.
+  for (const char* png : {"q.png", "dx_cm.png"}) {
+    std::map<std::string, std::string> text;
+    for (const auto& [k, v] : readPng(dir + "/" + png).text) text[k] = v;
+    EXPECT_EQ(text["sawtooth:scene-hash"], "0123456789abcdef") << png;
+    EXPECT_FALSE(text["sawtooth:commit"].empty()) << png;
+    EXPECT_EQ(text["sawtooth:version"], SAWTOOTH_VERSION) << png;
+  }
 }
 
 // The q(t) plot against its reference (same metric and tolerance as the frames).

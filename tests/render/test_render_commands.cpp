@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "app/run/particle_csv.h"
 #include "app/run/particle_state_io.h"
@@ -143,6 +144,16 @@ TEST(PlotCommand, WritesAndRejects) {
   EXPECT_THROW(runPlotCommand({dir + "/series.csv", "--out", dir + "/q.png"}), UsageError);
   EXPECT_THROW(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/q.png", "--labels", "a,b"}),
                UsageError);
+  // A PNG plot carries the provenance chunks, the scene hash from the run.json beside the series, and
+  // comes with its SVG.
+  std::ofstream(dir + "/run.json") << R"({"scene_hash": "00000000deadbeef"})";
+  EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/p.png"}), 0);
+  std::map<std::string, std::string> text;
+  for (const auto& [k, v] : readPng(dir + "/p.png").text) text[k] = v;
+  EXPECT_EQ(text["sawtooth:scene-hash"], "00000000deadbeef");
+  EXPECT_FALSE(text["sawtooth:commit"].empty());
+  EXPECT_FALSE(text["sawtooth:version"].empty());
+  EXPECT_GT(std::filesystem::file_size(dir + "/p.svg"), 1000u);
 }
 
 // A sweep's aggregate.csv: any column against the swept parameter, mean +- std over the completed seeds.
@@ -171,6 +182,14 @@ TEST(PanelCommand, WritesAGrid) {
                              dir + "/panel.png"}),
             0);
   EXPECT_EQ(readPng(dir + "/panel.png").image.width, 3 * 80 + 4 * 8);
+  // The panel carries the provenance chunks, with the scene hash its images share.
+  for (const char* n : {"d", "e"})
+    writePng(dir + "/" + n + ".png", Image(80, 45), provenanceChunks("still", "00000000cafef00d", 1.0));
+  EXPECT_EQ(runPanelCommand({dir + "/d.png", dir + "/e.png", "--out", dir + "/de.png"}), 0);
+  std::map<std::string, std::string> text;
+  for (const auto& [k, v] : readPng(dir + "/de.png").text) text[k] = v;
+  EXPECT_EQ(text["sawtooth:scene-hash"], "00000000cafef00d");
+  EXPECT_FALSE(text["sawtooth:commit"].empty());
   // One label per image, either form; a wrong count or both forms are errors (thrown for main: exit 2).
   EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", "--labels", "κ = 0;κ = 0.2", "--out", dir + "/l.png"}), 0);
   EXPECT_EQ(runPanelCommand({dir + "/a.png", dir + "/b.png", "--label", "x", "--label", "y", "--out", dir + "/m.png"}), 0);
