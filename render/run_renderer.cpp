@@ -183,7 +183,7 @@ void RunRenderer::snapshot(const ParticleState& state, Real t) {
   timing_.outputSeconds += secondsSince(start);
 }
 
-void RunRenderer::finish(std::span<const Sample> series) {
+void RunRenderer::finish(std::span<const Sample> series, bool plots) {
   if (finished_) return;
   finished_ = true;
   if (!scene_.output.render) return;
@@ -191,7 +191,7 @@ void RunRenderer::finish(std::span<const Sample> series) {
   // The movie first: it is the output most likely to be lost by a later failure.
   finishMovie();
   // Plots of the series.
-  if (!series.empty()) {
+  if (plots && !series.empty()) {
     try {
       std::filesystem::create_directories(outDir_);
       writeRunPlots(series, outDir_, scene_.name, sceneHash_);

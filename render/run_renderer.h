@@ -80,8 +80,8 @@ class RunRenderer {
   // of render/still_frame.h at the state's own time (state.time, else t), the same image that
   // `sawtooth render` makes of that file.
   void snapshot(const ParticleState& state, Real t);
-  // Finalise the movie and write q.png, q.svg, dx_cm.png, dx_cm.svg. Idempotent.
-  void finish(std::span<const Sample> series);
+  // Finalise the movie and (with plots) write q.png, q.svg, dx_cm.png, dx_cm.svg. Idempotent.
+  void finish(std::span<const Sample> series, bool plots = true);
 
   // Close the current movie segment (if it has frames) as movie.part-NNNN.mp4; call it before
   // progress() when a checkpoint is written.

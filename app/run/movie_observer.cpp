@@ -28,7 +28,7 @@ void MovieObserver::onCheckpoint(const RunView&) {
 }
 
 void MovieObserver::finish(const RunView& view) {
-  renderer_.finish(view.series);
+  renderer_.finish(view.series, !view.outputFailed);
   throwWriteFailure(renderer_);
 }
 

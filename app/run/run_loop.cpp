@@ -75,7 +75,7 @@ RunOutcome RunLoop::run() {
   // The outputs describe the last state reached: an interrupted run gets a last row there.
   if (!world_.aborted() && !progress_.samples.empty() && progress_.samples.back().t < world_.time() - 0.5 * dt)
     progress_.samples.push_back(world_.sample());
-  const RunView view{world_, progress_.samples};
+  const RunView view{world_, progress_.samples, !outcome_.writeError.empty()};
   // Each observer finishes its files even when another cannot.
   for (RunObserver* o : observers_) {
     try {

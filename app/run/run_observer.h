@@ -25,6 +25,9 @@ class World;
 struct RunView {
   const World& world;
   std::span<const Sample> series;
+  // At finish: an output of this run could not be written (a full disk). What can be remade from the
+  // complete files (the plots, from series.csv) is then left out, so the room left goes to run.json.
+  bool outputFailed = false;
 };
 
 class RunObserver {
