@@ -543,7 +543,7 @@ Sample World::sample() {
     boundaries_.exitsSince(s_.exits, s_.time - scene_.output.exitWindow, win);
     s.qExitWindow = separationFactor(win);
     // Rates over the window, or over the drive so far while it is shorter than the window.
-    const Real span = std::min(scene_.output.exitWindow, time_);
+    const Real span = std::min(scene_.output.exitWindow, s_.time);
     if (span > 0) {
       s.exitRateLeftHeavy = win[0][0] / span;
       s.exitRateLeftLight = win[0][1] / span;
