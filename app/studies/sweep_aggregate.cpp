@@ -183,7 +183,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
     siColumn.push_back(!si.empty());
   }
   o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status";
-  for (const std::string& c : aggregatedBedColumns()) o += "," + c + "_mean";
+  for (const std::string& c : aggregatedBedColumns()) o.append(",").append(c).append("_mean");
   o += "\n";
   for (const RunSummary& r : rows) {
     for (std::size_t k = 0; k < r.axisValues.size(); ++k) {
@@ -197,7 +197,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
     o += std::to_string(r.seed) + "," + num(r.qMean) + "," + num(r.qFinal) + "," + num(r.dxFinal) + "," +
          num(r.qExitFinal) + "," + num(r.runtime) + "," + r.status;
     for (std::size_t k = 0; k < aggregatedBedColumns().size(); ++k)
-      o += "," + num(k < r.bedMeans.size() ? r.bedMeans[k] : kNaN);
+      o.append(",").append(num(k < r.bedMeans.size() ? r.bedMeans[k] : kNaN));  // append: GCC 12 warns falsely on "," + string
     o += "\n";
   }
   return o;
