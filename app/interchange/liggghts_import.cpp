@@ -73,8 +73,11 @@ std::vector<SceneMismatch> checkSceneAgainstExport(const nlohmann::json& record,
                                                    const Scene& scene, const std::string& scenePath,
                                                    bool mismatchOk) {
   if (!record.is_object() || !record.contains("scene")) return {};
-  const std::vector<SceneMismatch> diff =
+  std::vector<SceneMismatch> diff =
       sceneMismatches(record["scene"], nlohmann::json::parse(resolvedSceneJson(scene)));
+  // The movie's frame rate and playback speed (resolved from the drive when `auto`) shape no output of
+  // an import, which writes no movie: another drive is named by its own key.
+  std::erase_if(diff, [](const SceneMismatch& d) { return d.key == "output.fps" || d.key == "output.slow_motion"; });
   if (diff.empty() || mismatchOk) return diff;
   std::string found;
   for (const SceneMismatch& d : diff)

@@ -41,8 +41,8 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   const auto j = nlohmann::ordered_json::parse(text);
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{
                            "program", "version", "scene_name", "scene_file", "scene_hash", "seed", "state_hash",
-                           "commit", "status", "exit_code", "abort_reason", "status_detail", "write_error",
-                           "stopped_during", "model", "time_simulated_s", "settle_time_simulated_s", "steps",
+                           "commit", "status", "exit_code", "abort_reason", "status_detail", "write_error",  // restart: null unless the run starts from another run's checkpoint
+                           "restart", "stopped_during", "model", "time_simulated_s", "settle_time_simulated_s", "steps",
                            "settle_steps", "wall_time_s", "checkpoints", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
                            "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
   EXPECT_EQ(j["status_detail"], "completed");

@@ -225,14 +225,15 @@ TEST(SweepFrozenPlan, UnfinishedRunsFailTheAggregationAndStayOutOfTheMeans) {
   for (std::size_t i = 1; i < 4; ++i) EXPECT_NE(out.find(plan.runs[i].folder), std::string::npos) << out;
   EXPECT_EQ(out.find(plan.runs[0].folder + " ("), std::string::npos) << out;
   EXPECT_NE(out.find("interrupted at t = 1 s"), std::string::npos) << out;
+  // Each row ends with the bed-state columns' means after its status.
   const std::string csv = slurp(d / "sw/aggregate.csv");
-  EXPECT_NE(csv.find("\n1,25,30,0.002,nan,1,completed\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n2,nan,nan,nan,nan,1,interrupted\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n3,nan,nan,nan,nan,1,other_scene\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n4,nan,nan,nan,nan,nan,missing\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,25,30,0.002,nan,1,completed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,nan,nan,nan,nan,1,interrupted,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n3,nan,nan,nan,nan,1,other_scene,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n4,nan,nan,nan,nan,nan,missing,"), std::string::npos) << csv;
   // Asked for, the truncated means are kept; still exit 3, since the sweep is not finished.
   EXPECT_EQ(runBinary({"sweep", "--aggregate-only", "--include-incomplete", "--out", (d / "sw").string()}, out), 3);
-  EXPECT_NE(slurp(d / "sw/aggregate.csv").find("\n2,25,30,0.002,nan,1,interrupted\n"), std::string::npos);
+  EXPECT_NE(slurp(d / "sw/aggregate.csv").find("\n2,25,30,0.002,nan,1,interrupted,"), std::string::npos);
 }
 
 // What every sweep child and job file runs: a finished run is left alone (not one file touched), and
