@@ -79,11 +79,13 @@ TEST(Regress, ARecolouredSpeciesFailsItsCaseNamingTheImage) {
   removeUnlessFailed(d);
 }
 
-// The gate opens at the run's end (0.1 s), so it is drawn as a gate (one that never opens in the run
+// The gate opens at the run's end (0.1 s; 0.05 s under the sanitizers), so it is drawn as a gate (one that never opens in the run
 // is drawn as wall, and moving it would change no picture), closed in the first snapshot.
 TEST(Regress, AMovedGateFailsItsCaseNamingTheImage) {
   const fs::path d = recorded("gate");
-  const Outcome o = checkChanged(d, ", \"gates.left.lower=20 mm\", \"gates.left.open_time=0.1 s\"");
+  const bool san = std::getenv("SAWTOOTH_SANITIZER_BUILD") != nullptr;  // the tiny scene's duration
+  const Outcome o = checkChanged(d, std::string(", \"gates.left.lower=20 mm\", \"gates.left.open_time=") +
+                                        (san ? "0.05" : "0.1") + " s\"");
   EXPECT_EQ(o.code, 1) << o.out << o.err;
   EXPECT_TRUE(contains(caseLine(o.out, "b"), "FAIL b: snapshot_0.000.png: ")) << o.out;
   EXPECT_TRUE(contains(caseLine(o.out, "a"), "ok   a:")) << o.out;

@@ -190,7 +190,10 @@ TEST(RollingEpsd2, HoldsABeadOnAnInclineBelowTheRollingFrictionAngle) {
   const InclineRest free = onIncline(h, RollingLaw::None, 0);
   const Real a = 5.0 / 7.0 * kG * sinT;
   EXPECT_NEAR(free.accel, a, 1e-3 * a);
-  EXPECT_GT(free.maxDisplacement, 1e-2);
+  // At least half the analytic rolling distance a t^2 / 2 over the followed time (shorter under the
+  // sanitizers), far above the held bead's 1e-6 m.
+  const Real followed = test::slowBuild() ? 0.05 : 0.12;
+  EXPECT_GT(free.maxDisplacement, 0.25 * a * followed * followed);
   const InclineRest plastic = onIncline(h, RollingLaw::Epsd2, 0.2);
   const Real ap = 5.0 / 7.0 * kG * (sinT - 0.2 * cosT);
   test::record("Epsd2_incline_plastic_a_over_expected", plastic.accel / ap);
