@@ -100,6 +100,17 @@ SeriesPlot plotSeries(const SeriesPlotRequest& r, const std::string& outPath) {
   return out;
 }
 
+// The page every sweep and band plot starts from: title, provenance, axis labels, the y column's range.
+static PlotSpec specFor(const std::string& title, const std::string& sceneHash, const std::string& xLabel, const AxisUnit& yu) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.sceneHash = sceneHash;
+  spec.xLabel = xLabel;
+  spec.yLabel = yu.label;
+  showWholeRange(spec, yu);
+  return spec;
+}
+
 PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xColumn, const std::string& yColumn,
                      const std::string& title, const std::string& outPath, const std::string& sceneHash) {
   const SweepCurve c{"", std::vector<SweepPoint>(points.begin(), points.end())};
@@ -109,12 +120,7 @@ PlotLayout plotSweep(std::span<const SweepPoint> points, const std::string& xCol
 PlotLayout plotSweepCurves(std::span<const SweepCurve> curves, const std::string& xColumn, const std::string& yColumn,
                            const std::string& title, const std::string& outPath, const std::string& sceneHash) {
   const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
-  PlotSpec spec;
-  spec.title = title;
-  spec.sceneHash = sceneHash;
-  spec.xLabel = xu.label;
-  spec.yLabel = yu.label;
-  showWholeRange(spec, yu);
+  PlotSpec spec = specFor(title, sceneHash, xu.label, yu);
   for (const SweepCurve& sc : curves) {
     PlotCurve c;
     c.markers = true;
@@ -133,12 +139,7 @@ PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::ve
                                const std::string& xLabel, const std::string& yColumn, const std::string& title,
                                const std::string& outPath, const std::string& sceneHash) {
   const AxisUnit yu = axisUnitFor(yColumn);
-  PlotSpec spec;
-  spec.title = title;
-  spec.sceneHash = sceneHash;
-  spec.xLabel = xLabel;
-  spec.yLabel = yu.label;
-  showWholeRange(spec, yu);
+  PlotSpec spec = specFor(title, sceneHash, xLabel, yu);
   spec.xCategories = categories;
   PlotCurve c;
   c.markers = true;
@@ -154,13 +155,8 @@ PlotLayout plotSweepCategories(std::span<const SweepPoint> points, const std::ve
 PlotLayout plotMeanBands(std::span<const MeanBand> bands, const std::string& xColumn, const std::string& yColumn,
                          const std::string& title, const std::string& outPath, const std::string& sceneHash) {
   const AxisUnit xu = axisUnitFor(xColumn), yu = axisUnitFor(yColumn);
-  PlotSpec spec;
-  spec.title = title;
-  spec.sceneHash = sceneHash;
-  spec.xLabel = xu.label;
-  spec.yLabel = yu.label;
+  PlotSpec spec = specFor(title, sceneHash, xu.label, yu);
   spec.zeroLine = true;
-  showWholeRange(spec, yu);
   for (const MeanBand& b : bands) {
     PlotCurve c;
     c.label = b.label;
