@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/exit_codes.h"
 #include "app/tools/bench_command.h"
 #include "app/cli/command_usage.h"
 #include "app/studies/figures_command.h"
@@ -57,40 +58,20 @@ const Command kCommands[] = {
     {"bench-observers", saw::runObserverBenchCommand},
 };
 
-// Exit codes: this table, docs/EXIT_CODES.md and the help text say the same. Commands return 0, 1
-// (compare: images differ; regress: regressed), 2 (check: REFUSED), 3 (numerical abort), 4, 5 (regress:
-// stale baseline) or 129/130/143 themselves and throw
-// every error; the mapping from error to code is in runCommand() below.
-//
-//   code  meaning                                   raised as
-//   0     success
-//   1     compare: the images differ                 returned by compare
-//         regress check: a case regressed            returned by regress
-//   2     bad input                                   UsageError (bad command line: the reason, then the
-//                                                     command's usage), SceneError (scene file or --set),
-//                                                     ParticleCsvError (a particle state file), SimError (a
-//                                                     scene the solver cannot set up), std::invalid_argument /
-//                                                     std::out_of_range, and any other std::runtime_error
-//                                                     (an input file that cannot be read or used: the
-//                                                     message names it); check's REFUSED verdict
-//   3     numerical abort (run; sweep: a run of it)   returned by the command
-//   4     an output cannot be written                 IoError, std::filesystem::filesystem_error; returned
-//                                                     by run when an output failed during the run (its
-//                                                     run.json says write_failed), by sweep for such a run
-//   5     regress check: the baseline is stale       returned by regress (another compiler, flags or
-//                                                     thread count recorded it)
-//   70    internal error (a bug: please report it)    any other std::exception (std::bad_alloc,
-//                                                     std::logic_error), or an exception of no known type
-//   129   stopped by SIGHUP, outputs valid            returned by run / sweep
-//   130   stopped by SIGINT, outputs valid            returned by run / sweep (sweep also when one of its
-//                                                     runs was interrupted or killed by a signal)
-//   143   stopped by SIGTERM, outputs valid           returned by run / sweep
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitBadInput = 2,
-  kExitOutput = 4,
-  kExitInternal = 70,
-};
+// The codes are app/cli/exit_codes.h (docs/EXIT_CODES.md is written from it). Commands return 0, 1, 3, 4,
+// 5 or 128 + a signal themselves and throw every error; the mapping from error to code is in
+// runCommand() below: bad input 2, an output that cannot be written 4, anything else 70.
+
+// `sawtooth help exit-codes [--markdown]`: the table as the help line, or the text of docs/EXIT_CODES.md.
+int printExitCodes(const std::vector<std::string>& args) {
+  if (args.size() > 2 || (args.size() == 2 && args[1] != "--markdown")) {
+    std::fprintf(stderr, "sawtooth help exit-codes: expected nothing or --markdown, found '%s'\n", args.back().c_str());
+    return saw::kExitBadInput;
+  }
+  const std::string text = args.size() == 2 ? saw::exitCodesMarkdown() : saw::exitCodesHelp();
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  return saw::kExitOk;
+}
 
 bool isHelp(const std::string& a) { return a == "--help" || a == "-h"; }
 
@@ -108,27 +89,27 @@ int runCommand(const Command& c, const std::vector<std::string>& args) {
   } catch (const saw::UsageError& e) {
     return saw::usageError(cmd, e.what());
   } catch (const saw::SceneError& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const saw::ParticleCsvError& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const saw::SimError& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const saw::IoError& e) {
-    return report(cmd, e.what(), kExitOutput);
+    return report(cmd, e.what(), saw::kExitOutputFailed);
   } catch (const std::filesystem::filesystem_error& e) {
-    return report(cmd, e.what(), kExitOutput);
+    return report(cmd, e.what(), saw::kExitOutputFailed);
   } catch (const std::invalid_argument& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const std::out_of_range& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const std::runtime_error& e) {
-    return report(cmd, e.what(), kExitBadInput);
+    return report(cmd, e.what(), saw::kExitBadInput);
   } catch (const std::bad_alloc&) {
-    return report(cmd, "internal error: out of memory", kExitInternal);
+    return report(cmd, "internal error: out of memory", saw::kExitInternal);
   } catch (const std::exception& e) {
-    return report(cmd, (std::string("internal error: ") + e.what()).c_str(), kExitInternal);
+    return report(cmd, (std::string("internal error: ") + e.what()).c_str(), saw::kExitInternal);
   } catch (...) {
-    return report(cmd, "internal error: an exception of unknown type", kExitInternal);
+    return report(cmd, "internal error: an exception of unknown type", saw::kExitInternal);
   }
 }
 
@@ -138,26 +119,27 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::fprintf(stderr, "%sno command given\n\n%s", saw::errorPrefix("").c_str(), saw::topLevelHelp().c_str());
-    return kExitBadInput;
+    return saw::kExitBadInput;
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
   if (isHelp(cmd)) {
     std::printf("%s", saw::topLevelHelp().c_str());
-    return kExitOk;
+    return saw::kExitOk;
   }
   if (cmd == "--version") {
     std::printf("%s\n", saw::versionLine().c_str());
-    return kExitOk;
+    return saw::kExitOk;
   }
   if (cmd == "help") {
     if (args.empty()) {
       std::printf("%s", saw::topLevelHelp().c_str());
-      return kExitOk;
+      return saw::kExitOk;
     }
+    if (args[0] == "exit-codes") return printExitCodes(args);
     if (saw::findCommandUsage(args[0])) return saw::printUsage(args[0]);
     std::fprintf(stderr, "%s", saw::unknownCommandText("help", args[0]).c_str());
-    return kExitBadInput;
+    return saw::kExitBadInput;
   }
   for (const Command& c : kCommands) {
     if (cmd != c.name) continue;
@@ -165,5 +147,5 @@ int main(int argc, char** argv) {
     return runCommand(c, args);
   }
   std::fprintf(stderr, "%s", saw::unknownCommandText("", cmd).c_str());
-  return kExitBadInput;
+  return saw::kExitBadInput;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/cli/exit_codes.h"
 #include "app/scene/nearest_word.h"
 
 namespace saw {
@@ -281,7 +282,7 @@ std::string usageText(const std::string& command) {
 
 int printUsage(const std::string& command) {
   std::printf("%s", usageText(command).c_str());
-  return 0;
+  return kExitOk;
 }
 
 std::string errorPrefix(const std::string& command) {
@@ -290,7 +291,7 @@ std::string errorPrefix(const std::string& command) {
 
 int usageError(const std::string& command, const std::string& why) {
   std::fprintf(stderr, "%s%s\n\n%s", errorPrefix(command).c_str(), why.c_str(), usageText(command).c_str());
-  return 2;
+  return kExitBadInput;
 }
 
 std::string topLevelHelp() {
@@ -303,12 +304,11 @@ std::string topLevelHelp() {
     s += "\n";
   }
   s += "  sawtooth COMMAND --help | sawtooth help COMMAND   the full usage of one command\n"
+       "  sawtooth help exit-codes [--markdown]              what each exit code means (docs/EXIT_CODES.md)\n"
        "  sawtooth --help | --version\n"
-       "\n"
-       "exit codes: 0 ok, 1 images differ (compare) or a case regressed (regress), 2 bad input, 3 numerical\n"
-       "abort, 4 an output cannot be written, 5 stale baseline (regress), 70 internal error, 129/130/143\n"
-       "interrupted (docs/EXIT_CODES.md)\n"
-       "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
+       "\n";
+  s += exitCodesHelp();
+  s += "outputs of run (default outputs/<scene name>/): run.json, series.csv, particles_final.csv,\n"
        "particles_<t>.csv, movie.mp4, q.png/.svg, dx_cm.png/.svg, snapshot_<t>.png\n"
        "model reference: docs/MODEL.md\n";
   return s;

@@ -11,6 +11,7 @@
 
 #include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_inlet.h"
@@ -61,7 +62,7 @@ int runExportCommand(const std::vector<std::string>& raw) {
   }
   if (world->aborted()) {
     std::fprintf(stderr, "%sthe settling aborted: %s\n", errorPrefix("export").c_str(), world->abortReason().c_str());
-    return 3;
+    return kExitNumericalAbort;
   }
   const Particles& p = world->particles();
   std::vector<LiggghtsBead> beads(p.size());
@@ -116,7 +117,7 @@ int runExportCommand(const std::vector<std::string>& raw) {
   std::printf("run: cd %s && %s   (or, on 2 ranks: %s)\n", outDir.c_str(),
               liggghtsRunCommand(files.steps, 1, root).c_str(), liggghtsRunCommand(files.steps, 2, root).c_str());
   std::printf("then: sawtooth import liggghts %s --scene %s --out DIR\n", outDir.c_str(), args.positional[1].c_str());
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace saw

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_export_command.h"
@@ -17,6 +18,7 @@
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/scene/scene_error.h"
+#include "app/run/run_record.h"
 #include "app/scene/scene_reader.h"
 #include "sim/contact_params.h"
 #include "sim/drive.h"
@@ -228,42 +230,43 @@ int runImportCommand(const std::vector<std::string>& raw) {
   for (const Sample& s : im.series) series.write(s);
   series.finish();
   const std::string resolved = resolvedSceneJson(scene);
-  nlohmann::ordered_json j;
-  j["version"] = SAWTOOTH_VERSION;
-  j["commit"] = buildCommitLabel();
-  j["status"] = "completed";
-  j["source"] = {{"code", "LIGGGHTS"},
-                 {"dumps", source},
-                 {"files", files.size()},
-                 {"frames", frames.size()},
-                 {"first_step", frames.front().step},
-                 {"last_step", frames.back().step},
-                 {"export_notes", record.is_object() ? record.value("notes", nlohmann::json::array()) : nlohmann::json()}};
-  j["scene_hash"] = sceneHashHex(resolved);
-  j["seed"] = scene.solver.seed;
-  j["dt"] = scene.solver.dt;
-  j["simulated_time_s"] = im.series.back().t;
-  j["beads"] = {{"initial", im.initialBeads},
-                {"final", im.series.back().nBeads},
-                {"exited", im.exited},
-                {"exited_between_dumps", im.vanished},
-                {"inserted", im.series.back().inserted}};
-  j["scene"] = nlohmann::ordered_json::parse(resolved);
+  RunRecord rec;
+  rec.version = SAWTOOTH_VERSION;
+  rec.sceneName = scene.name;
+  rec.sceneFile = scene.sourcePath;
+  rec.sceneHash = sceneHashHex(resolved);
+  rec.seed = scene.solver.seed;
+  rec.commit = buildCommitLabel();
+  rec.status = RunStatus::Completed;
+  ImportedRunRecord& src = rec.imported.emplace();
+  src.dumps = source;
+  src.files = static_cast<long>(files.size());
+  src.frames = static_cast<long>(frames.size());
+  src.firstStep = frames.front().step;
+  src.lastStep = frames.back().step;
+  if (record.is_object()) src.exportNotes = record.value("notes", nlohmann::json::array());
+  src.dt = scene.solver.dt;
+  src.simulatedTime = im.series.back().t;
+  src.beadsInitial = im.initialBeads;
+  src.beadsFinal = im.series.back().nBeads;
+  src.exited = im.exited;
+  src.exitedBetweenDumps = im.vanished;
+  src.inserted = im.series.back().inserted;
+  rec.scene = nlohmann::ordered_json::parse(resolved);
   if (!mismatch.empty()) {
     // --scene-mismatch-ok: the keys in which this scene is not the one the deck ran.
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    src.sceneMismatch = nlohmann::ordered_json::array();
     for (const SceneMismatch& d : mismatch)
-      list.push_back({{"key", d.key},
-                      {"export", nlohmann::ordered_json::parse(d.exported == "absent" ? "null" : d.exported)},
-                      {"import", nlohmann::ordered_json::parse(d.imported == "absent" ? "null" : d.imported)}});
-    j["scene_mismatch"] = list;
+      src.sceneMismatch.push_back({{"key", d.key},
+                                   {"export", nlohmann::ordered_json::parse(d.exported == "absent" ? "null" : d.exported)},
+                                   {"import", nlohmann::ordered_json::parse(d.imported == "absent" ? "null" : d.imported)}});
   }
-  writeFileAtomic(outDir + "/run.json", jsonFileText(j));
+  writeRunRecord(outDir, rec);
   std::printf("wrote %s/series.csv (%zu rows, t = %g .. %g s) and run.json from %zu dump files; beads %d at the "
               "start, %d at the end, %d left through the gates\n",
               outDir.c_str(), im.series.size(), im.series.front().t, im.series.back().t, files.size(), im.initialBeads,
               im.series.back().nBeads, im.exited);
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace saw

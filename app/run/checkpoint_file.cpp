@@ -59,7 +59,10 @@ Checkpoint parseCheckpoint(std::string_view bytes, const std::string& path) {
   if (fnv1a64(body) != sum)
     throw CheckpointError(path + ": the checkpoint is damaged or truncated (checksum mismatch)" + redo);
   try {
-    return fromArchiveBytes<Checkpoint>(body.substr(kMagicBytes + sizeof format));
+    Checkpoint c = fromArchiveBytes<Checkpoint>(body.substr(kMagicBytes + sizeof format));
+    if (static_cast<unsigned>(c.status) > static_cast<unsigned>(RunStatus::WriteFailed))
+      throw CheckpointError(path + ": an unknown run status (" + std::to_string(static_cast<int>(c.status)) + ")" + redo);
+    return c;
   } catch (const SimError& e) {
     throw CheckpointError(path + ": " + e.what() + redo);
   }

@@ -9,13 +9,14 @@
 //   f64 duration             solver.duration of the run that wrote it [s]
 //   string status            running | interrupted | aborted | completed
 //   string state             serializeState bytes
-//   progress                 samples, loop counters, wall times, one progress record per output
+//   progress                 samples, loop counters, wall times, one progress record per output, the
+//                            steps and times of each process so far
 //   string scene             the resolved scene (JSON) it ran, for a restart that changes settings
 //   u64 checksum             FNV-1a of every byte before it
 //
 // Everything after the format number is written, read and checked by the structs' visit() field lists
-// (sim/state_archive.h). Format 1 (before the scene was recorded and the outputs' progress used the
-// archive) is refused with a message that says so.
+// (sim/state_archive.h). Formats before 4 (without the processes' timings, the scene, or the outputs'
+// progress in the archive) are refused with a message that says so.
 //
 // Written as PATH.tmp and renamed, so a checkpoint on disk is always whole.
 #pragma once
@@ -27,12 +28,13 @@
 #include <string_view>
 #include <vector>
 
+#include "app/run/run_status.h"
 #include "sim/real.h"
 #include "sim/sample.h"
 
 namespace saw {
 
-inline constexpr std::uint32_t kCheckpointFormat = 3;
+inline constexpr std::uint32_t kCheckpointFormat = 4;
 
 struct RunProgress {
   std::vector<Sample> samples;                 // every sample so far (series.csv rows, plots, inset)
@@ -41,11 +43,13 @@ struct RunProgress {
   double wallSeconds = 0, settleWallSeconds = 0;  // wall time spent by earlier processes
   int resumes = 0;                             // how many earlier processes continued the run
   std::map<std::string, std::string> outputs;  // RunObserver::name() -> progress()
+  std::vector<RunProcessRecord> processes;     // every process so far; the writer's own up to this point
   template <class A>
   void visit(A& a) {
     a.list(samples);
     a.value(nextSample); a.value(settleSteps); a.value(wallSeconds); a.value(settleWallSeconds); a.value(resumes);
     a.textMap(outputs);
+    a.list(processes);
   }
 };
 
@@ -53,13 +57,13 @@ struct Checkpoint {
   std::string build;       // programBuild() of the writer
   std::string sceneHash;   // checkpointSceneHash() of the scene it ran
   Real duration = 0;
-  std::string status;
+  RunStatus status = RunStatus::Running;
   std::string state;       // serializeState bytes
   RunProgress progress;
   std::string sceneJson;   // resolvedSceneJson() of the scene it ran
   template <class A>
   void visit(A& a) {
-    a.text(build); a.text(sceneHash); a.value(duration); a.text(status); a.text(state);
+    a.text(build); a.text(sceneHash); a.value(duration); a.value(status); a.text(state);
     progress.visit(a);
     a.text(sceneJson);
   }

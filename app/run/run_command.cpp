@@ -10,6 +10,7 @@
 #include "app/run/field_observer.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/command_usage.h"
+#include "app/cli/exit_codes.h"
 #include "app/run/initial_state.h"
 #include "app/run/movie_observer.h"
 #include "app/run/output_files.h"
@@ -18,7 +19,9 @@
 #include "app/run/run_folder.h"
 #include "app/run/run_log.h"
 #include "app/run/run_loop.h"
+#include "app/run/run_record.h"
 #include "app/run/run_report.h"
+#include "app/scene/enum_names.h"
 #include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "app/scene/scene_warnings.h"
@@ -123,14 +126,14 @@ Checkpoint continuation(const RunRequest& req, Scene& scene) {
     throw CheckpointError(path + " is the checkpoint of another scene or other settings (scene hash " + c.sceneHash +
                           ", this scene and its --set options give " + checkpointSceneHash(scene) +
                           "): continue it with the scene file and --set options it was started with");
-  if (c.status == "aborted")
+  if (c.status == RunStatus::Aborted)
     throw CheckpointError(path + " holds the state at a numerical abort (kept for a post-mortem), which would only "
                           "abort again: change the settings the abort message names and start again with --force");
-  if (req.mode == Mode::Resume && c.status == "completed")
+  if (req.mode == Mode::Resume && c.status == RunStatus::Completed)
     throw CheckpointError(req.outDir + " holds a completed run: continue it for longer with --extend DURATION " +
                           req.outDir);
-  if (req.mode == Mode::Extend && c.status != "completed")
-    throw CheckpointError(req.outDir + " holds an unfinished run (" + c.status + "): finish it first with --resume " +
+  if (req.mode == Mode::Extend && c.status != RunStatus::Completed)
+    throw CheckpointError(req.outDir + " holds an unfinished run (" + nameOf(c.status) + "): finish it first with --resume " +
                           req.outDir);
   scene.solver.duration = req.mode == Mode::Extend ? c.duration + req.extendBy : c.duration;
   return c;
@@ -140,9 +143,9 @@ Checkpoint continuation(const RunRequest& req, Scene& scene) {
 // this scene's hash); resume the folder's checkpoint when it is an unfinished run of this scene;
 // otherwise (none, another scene or settings, an aborted run) start afresh, replacing the run files.
 void chooseContinuation(RunRequest& req, const Scene& scene, const LogSink& log) {
-  const nlohmann::json report = readJsonFileOrNull(req.outDir + "/run.json");
+  const std::optional<RunRecord> record = readRunRecord(req.outDir);
   const std::string hash = sceneHashHex(resolvedSceneJson(scene));
-  if (jsonString(report, {"status"}) == "completed" && jsonString(report, {"scene_hash"}) == hash) {
+  if (record && record->completed() && record->sceneHash == hash) {
     req.finishedAlready = true;
     log(LogLevel::Info, req.outDir + " holds this run completed (scene hash " + hash + "): nothing to do");
     return;
@@ -172,14 +175,13 @@ void claimFolder(const RunRequest& req, const std::string& outDir, const Scene& 
     clearRunFiles(outDir);
     return;
   }
-  const nlohmann::json report = readJsonFileOrNull(outDir + "/run.json");
-  if (jsonString(report, {"scene_hash"}) == sceneHashHex(resolvedSceneJson(scene))) {
-    const std::string status = jsonString(report, {"status"});
-    if (status == "completed")
+  const std::optional<RunRecord> record = readRunRecord(outDir);
+  if (record && record->sceneHash == sceneHashHex(resolvedSceneJson(scene))) {
+    if (record->completed())
       throw RunFolderError(outDir + " holds this run, completed (the same scene and --set options): run it for "
                            "longer with --extend DURATION " + outDir + ", or run it again with --force");
-    throw RunFolderError(outDir + " holds this run, " + (status.empty() ? std::string("unfinished") : status) +
-                         ": continue it with --resume " + outDir + ", or start it again with --force");
+    throw RunFolderError(outDir + " holds this run, " + nameOf(record->status) + ": continue it with --resume " +
+                         outDir + ", or start it again with --force");
   }
   std::string list;
   for (std::size_t k = 0; k < files.size() && k < 4; ++k) list += (k ? ", " : "") + files[k];
@@ -200,15 +202,15 @@ int refuseUnresolved(const std::string& scenePath, const Scene& scene, const Wor
                   ". Below " + below + " steps per collision both integrators create energy (docs/MODEL.md §2.3); "
                   "set solver.allow_unresolved: true to run anyway.",
               false);
-  return 2;
+  return kExitBadInput;
 }
 
 // docs/EXIT_CODES.md: a numerical abort first (the outputs up to it are valid, the settings are not),
 // then an output that could not be written, then the signal that stopped the run.
 int exitCodeOf(const RunOutcome& o, bool aborted) {
-  if (aborted) return 3;
-  if (!o.writeError.empty()) return 4;
-  return o.signal ? 128 + o.signal : 0;
+  if (aborted) return kExitNumericalAbort;
+  if (!o.writeError.empty()) return kExitOutputFailed;
+  return o.signal ? exitForSignal(o.signal) : kExitOk;
 }
 
 
@@ -257,13 +259,27 @@ RunLoopSettings loopSettings(const Scene& scene, const std::string& outDir, RunL
   return settings;
 }
 
+// "12.3 s wall (38.21 M particle-steps/s)"; a continued run names this process's wall time and rate and
+// the whole run's wall time: "4.1 s wall, 12.3 s in all over 2 processes (38.21 M particle-steps/s)".
+std::string processTimingText(const RunReportInputs& rep) {
+  const RunProcessRecord now = rep.processes.empty() ? RunProcessRecord{} : rep.processes.back();
+  char b[160];
+  if (rep.processes.size() <= 1)
+    std::snprintf(b, sizeof b, "%.1f s wall (%.2f M particle-steps/s)", rep.wallSeconds,
+                  now.particleStepsPerSecond / 1e6);
+  else
+    std::snprintf(b, sizeof b, "%.1f s wall, %.1f s in all over %zu processes (%.2f M particle-steps/s)",
+                  now.wallSeconds, rep.wallSeconds, rep.processes.size(), now.particleStepsPerSecond / 1e6);
+  return b;
+}
+
 // The last stage: run.json and the one-line verdict (stderr and the --log file). Returns the exit code:
 // rep's, or 4 when run.json itself cannot be written.
 int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::string& outDir, RunLog& runLog,
               int signal) {
   std::string reportError;
   try {
-    writeFileAtomic(outDir + "/run.json", runReportJson(rep));
+    writeRunRecord(outDir, runRecordOf(rep));
   } catch (const IoError& e) {
     reportError = e.what();
   }
@@ -279,14 +295,13 @@ int reportRun(const RunReportInputs& rep, const RunRequest& req, const std::stri
                   reportError.empty() ? " and run.json records the failure" : "");
     runLog.line(b, false);
   } else {
-    std::snprintf(b, sizeof b, "%s: %s in %.1f s wall (%.2f M particle-steps/s); outputs in %s",
-                  rep.scene->name.c_str(), runStatusDetail(rep, signal).c_str(), rep.wallSeconds,
-                  runParticleStepsPerSecond(rep) / 1e6, outDir.c_str());
+    std::snprintf(b, sizeof b, "%s: %s in %s; outputs in %s", rep.scene->name.c_str(),
+                  runStatusDetail(rep, signal).c_str(), processTimingText(rep).c_str(), outDir.c_str());
     runLog.line(b, /*quietable=*/signal == 0);  // a stopped run says so even under --quiet
   }
   if (reportError.empty()) return rep.exitCode;
   std::fprintf(stderr, "%s%s (the run's report)\n", kRunError.c_str(), reportError.c_str());
-  return 4;
+  return kExitOutputFailed;
 }
 
 }  // namespace
@@ -311,15 +326,15 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     resumed = prepareWorld(req, log, scene, world, restart);
   } catch (const SceneError& e) {
     runLog.line(kRunError + e.what(), false);
-    return 2;
+    return kExitBadInput;
   } catch (const CheckpointError& e) {
     runLog.line(kRunError + e.what(), false);
-    return 2;
+    return kExitBadInput;
   } catch (const SimError& e) {
     runLog.line(kRunError + req.scenePath + ": " + e.what(), false);
-    return 2;
+    return kExitBadInput;
   }
-  if (req.finishedAlready) return 0;
+  if (req.finishedAlready) return kExitOk;
   if (world->stability().refuse() && !scene.solver.allowUnresolved)
     return refuseUnresolved(req.scenePath, scene, *world, runLog);
   if (world->stability().warn()) log(LogLevel::Warning, world->stability().describeWorst(scene.solver.dt));
@@ -334,7 +349,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     if (req.mode == Mode::Fresh) claimFolder(req, outDir, scene);
   } catch (const RunFolderError& e) {
     runLog.line(kRunError + e.what(), false);
-    return 2;
+    return kExitBadInput;
   }
   runLog.open();
   const std::string resolved = resolvedSceneJson(scene);
@@ -364,7 +379,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
     } catch (const std::exception& e) {
       runLog.line(kRunError + outDir + "/checkpoint.bin: the outputs' progress does not fit this scene: " + e.what(),
                   false);
-      return 2;
+      return kExitBadInput;
     }
   }
   if (restart) {
@@ -383,7 +398,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
                             out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError,
-                            restart ? &*restart : nullptr};
+                            restart ? &*restart : nullptr, out.processes};
   lock->releaseReserve();
   return reportRun(rep, req, outDir, runLog, out.signal);
 }

@@ -56,8 +56,21 @@ void RunLoop::noteWriteFailure(const std::string& what) {
   if (settings_.onWriteFailure) settings_.onWriteFailure();
 }
 
+// This process's steps, wall and solver time so far. The rate counts the beads present now, as a fresh
+// run's always has, over this process's steps only: a resumed run's earlier steps took no time here.
+RunProcessRecord RunLoop::thisProcess() const {
+  RunProcessRecord p;
+  p.steps = world_.steps() - startSteps_;
+  p.wallSeconds = nowSeconds() - startWall_;
+  p.solverSeconds = world_.profile().total();
+  p.particleStepsPerSecond =
+      p.solverSeconds > 0 ? static_cast<double>(world_.particles().size()) * p.steps / p.solverSeconds : 0;
+  return p;
+}
+
 RunOutcome RunLoop::run() {
   startWall_ = lastCheckpointWall_ = lastProgressWall_ = nowSeconds();
+  startSteps_ = world_.steps();
   try {
     settle();
     drive();
@@ -71,7 +84,7 @@ RunOutcome RunLoop::run() {
   outcome_.signal = sig;
   outcome_.duringSettling = world_.time() < -0.5 * dt;
   const bool stoppedEarly = sig != 0 || !outcome_.writeError.empty();
-  checkpoint(world_.aborted() ? "aborted" : stoppedEarly ? "interrupted" : "completed");
+  checkpoint(world_.aborted() ? RunStatus::Aborted : stoppedEarly ? RunStatus::Interrupted : RunStatus::Completed);
   // The outputs describe the last state reached: an interrupted run gets a last row there.
   if (!world_.aborted() && !progress_.samples.empty() && progress_.samples.back().t < world_.time() - 0.5 * dt)
     progress_.samples.push_back(world_.sample());
@@ -84,11 +97,13 @@ RunOutcome RunLoop::run() {
       noteWriteFailure(e.what());
     }
   }
-  outcome_.status = world_.aborted()                 ? "aborted"
-                    : !outcome_.writeError.empty()   ? "write_failed"
-                    : sig                            ? "interrupted"
-                                                     : "completed";
+  outcome_.status = world_.aborted()                 ? RunStatus::Aborted
+                    : !outcome_.writeError.empty()   ? RunStatus::WriteFailed
+                    : sig                            ? RunStatus::Interrupted
+                                                     : RunStatus::Completed;
   outcome_.wallSeconds = wallSoFar();
+  outcome_.processes = progress_.processes;
+  outcome_.processes.push_back(thisProcess());
   outcome_.settleWallSeconds = progress_.settleWallSeconds;
   outcome_.settleSteps = std::max(0L, progress_.settleSteps);
   return outcome_;
@@ -146,10 +161,10 @@ void RunLoop::drive() {
 
 void RunLoop::maybeCheckpoint() {
   if (settings_.checkpointInterval <= 0) return;
-  if (nowSeconds() - lastCheckpointWall_ >= settings_.checkpointInterval) checkpoint("running");
+  if (nowSeconds() - lastCheckpointWall_ >= settings_.checkpointInterval) checkpoint(RunStatus::Running);
 }
 
-void RunLoop::checkpoint(const char* status) {
+void RunLoop::checkpoint(RunStatus status) {
   if (settings_.checkpointPath.empty()) return;
   const double start = nowSeconds();
   const RunView view{world_, progress_.samples};
@@ -169,6 +184,7 @@ void RunLoop::checkpoint(const char* status) {
   c.state = serializeState(world_.state());
   c.progress = progress_;
   c.progress.wallSeconds = wallSoFar();
+  c.progress.processes.push_back(thisProcess());
   for (const RunObserver* o : observers_) c.progress.outputs[std::string(o->name())] = o->progress();
   try {
     writeCheckpoint(settings_.checkpointPath, c);

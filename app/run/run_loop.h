@@ -34,12 +34,13 @@ struct RunLoopSettings {
 };
 
 struct RunOutcome {
-  std::string status;                // completed | interrupted | aborted | write_failed
+  RunStatus status = RunStatus::Completed;  // completed | interrupted | aborted | write_failed
   int signal = 0;                    // the signal that stopped the run, 0 if none
   bool duringSettling = false;       // it stopped before the drive started (t < 0)
   std::string writeError;            // the first write failure ("cannot write FILE: CAUSE"), if any
   double wallSeconds = 0, settleWallSeconds = 0;  // including earlier processes of a resumed run
   long settleSteps = 0;
+  std::vector<RunProcessRecord> processes;  // the earlier processes of a resumed run, then this one
   int checkpoints = 0;               // written by this process
   double checkpointSeconds = 0;      // wall time they took
 };
@@ -57,7 +58,8 @@ class RunLoop {
   void drive();
   Real nextTarget() const;
   void serveObservers();
-  void checkpoint(const char* status);
+  void checkpoint(RunStatus status);
+  RunProcessRecord thisProcess() const;
   void maybeCheckpoint();
   void printProgress();
   double wallSoFar() const;
@@ -71,6 +73,7 @@ class RunLoop {
   LogSink log_;
   RunOutcome outcome_;
   double startWall_ = 0, lastCheckpointWall_ = 0, lastProgressWall_ = 0, settledWall_ = 0;
+  long startSteps_ = 0;    // the world's steps when this process began (a resumed run's are the checkpoint's)
   long settledSteps_ = 0;
   Real settledTime_ = 0;   // simulated time at which this process began driving
 };

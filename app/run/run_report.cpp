@@ -3,137 +3,102 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 
-#include "app/scene/enum_names.h"
-#include "app/run/json_file.h"
+#include "app/cli/exit_codes.h"
 #include "app/run/provenance.h"
 #include "app/run/restart_state.h"
+#include "app/scene/enum_names.h"
 #include "sim/hash.h"
 #include "render/run_renderer.h"
 #include "sim/drive.h"
 
 namespace saw {
-namespace {
-
-using Json = nlohmann::ordered_json;
-
-// run.json's numbers carry 10 significant digits (the precision of series.csv), and a value that %.10g
-// writes without a point or exponent stays a JSON integer (1200000000, not 1200000000.0); NaN and inf
-// are null.
-Json jnum(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  if (std::strpbrk(b, ".e") == nullptr) return std::strtoll(b, nullptr, 10);
-  return std::strtod(b, nullptr);
-}
-
-}  // namespace
 
 std::string runStatusDetail(const RunReportInputs& r, int signal) {
   char t[64];
   std::snprintf(t, sizeof t, "%.6g", r.world ? r.world->time() : 0.0);
   const std::string phase = r.duringSettling ? " during settling" : "";
-  if (r.status == "aborted") return "aborted" + phase + " at t = " + t + " s: " + r.abortReason;
-  if (r.status == "write_failed") return "write failed" + phase + " at t = " + t + " s: " + r.writeError;
-  if (r.status == "interrupted") {
+  if (r.status == RunStatus::Aborted) return "aborted" + phase + " at t = " + t + " s: " + r.abortReason;
+  if (r.status == RunStatus::WriteFailed) return "write failed" + phase + " at t = " + t + " s: " + r.writeError;
+  if (r.status == RunStatus::Interrupted) {
     const char* name = signal > 0 ? sigabbrev_np(signal) : nullptr;
     return "interrupted" + phase + " at t = " + t + " s" + (name ? std::string(" (SIG") + name + ")" : std::string());
   }
-  return r.status;
+  return nameOf(r.status);
 }
 
 double runParticleStepsPerSecond(const RunReportInputs& r) {
-  const double solver = r.world->profile().total();
-  return solver > 0 ? static_cast<double>(r.world->particles().size()) * r.world->steps() / solver : 0;
+  return r.processes.empty() ? 0 : r.processes.back().particleStepsPerSecond;
 }
 
-std::string runReportJson(const RunReportInputs& r) {
+RunRecord runRecordOf(const RunReportInputs& r) {
   const Scene& s = *r.scene;
   const World& w = *r.world;
-  const RunDiagnostics& d = w.diagnostics();
-  const BeadCounts& c = w.counts();
-  Json o;
-  o["program"] = "sawtooth";
-  o["version"] = SAWTOOTH_VERSION;
-  o["scene_name"] = s.name;
-  o["scene_file"] = s.sourcePath;
-  o["scene_hash"] = r.sceneHash;
-  o["seed"] = s.solver.seed;
-  o["state_hash"] = hashHex(w.stateHash());  // of everything that decides the future (sim/sim_state.h)
-  o["commit"] = buildCommitLabel();
-  o["status"] = r.status;
-  o["exit_code"] = r.exitCode;
-  o["abort_reason"] = r.abortReason.empty() ? Json(nullptr) : Json(r.abortReason);
-  o["status_detail"] = runStatusDetail(r, r.exitCode > 128 ? r.exitCode - 128 : 0);
-  o["write_error"] = r.writeError.empty() ? Json(nullptr) : Json(r.writeError);
+  RunRecord rec;
+  rec.version = SAWTOOTH_VERSION;
+  rec.sceneName = s.name;
+  rec.sceneFile = s.sourcePath;
+  rec.sceneHash = r.sceneHash;
+  rec.seed = s.solver.seed;
+  rec.commit = buildCommitLabel();
+  rec.status = r.status;
+  SolverRunRecord& o = rec.solver.emplace();
+  o.stateHash = hashHex(w.stateHash());  // of everything that decides the future (sim/sim_state.h)
+  o.exitCode = r.exitCode;
+  o.abortReason = r.abortReason;
+  o.statusDetail = runStatusDetail(r, signalOfExit(r.exitCode));
+  o.writeError = r.writeError;
   // The checkpoint it started from and every key it changed (app/run/restart_state.h).
-  o["restart"] = nullptr;
   if (r.restart) {
+    using Json = nlohmann::ordered_json;
     Json changed = Json::array();
     for (const ChangedKey& k : r.restart->changed)
       changed.push_back({{"key", k.key},
                          {"from", k.from.empty() ? Json(nullptr) : Json::parse(k.from)},
                          {"to", k.to.empty() ? Json(nullptr) : Json::parse(k.to)}});
-    o["restart"] = {{"checkpoint", r.restart->checkpointPath}, {"time", r.restart->time}, {"changed", changed}};
+    o.restart = {{"checkpoint", r.restart->checkpointPath}, {"time", r.restart->time}, {"changed", changed}};
   }
-  // Where the run stopped: settling (t < 0, drive off) or driving.
-  o["stopped_during"] = r.duringSettling ? "settling" : "drive";
-  o["model"] = {{"frame", "container (pseudo-force -m A(t))"},
-                {"dimension", nameOf(s.model.dimension)},
-                {"integrator", nameOf(s.solver.integrator)},
-                {"damping", nameOf(s.model.damping)},
-                {"kn_reading", nameOf(s.model.knReading)},
-                {"clamp_attractive", s.model.clampAttractive},
-                {"gear_c0", "3/20"},
-                {"friction_kernel", w.kernel().friction}};
+  o.stoppedDuringSettling = r.duringSettling;
+  o.model = {"container (pseudo-force -m A(t))", nameOf(s.model.dimension), nameOf(s.solver.integrator),
+             nameOf(s.model.damping), nameOf(s.model.knReading), "3/20", w.kernel().friction,
+             s.model.clampAttractive};
   // Simulated time since the drive started; a run stopped while settling has driven for none of it,
   // and settle_time_simulated_s says how far settling got.
-  o["time_simulated_s"] = jnum(std::max<Real>(0, w.time()));
-  o["settle_time_simulated_s"] = jnum(std::clamp<Real>(s.solver.settleTime + std::min<Real>(0, w.time()), 0, s.solver.settleTime));
-  o["steps"] = w.steps();
-  o["settle_steps"] = r.settleSteps;
-  o["wall_time_s"] = jnum(r.wallSeconds);
-  o["checkpoints"] = {{"written", r.checkpoints}, {"seconds", jnum(r.checkpointSeconds)}, {"continues", r.resumes}};
-  o["settle_wall_time_s"] = jnum(r.settleWallSeconds);
-  o["solver_time_s"] = jnum(w.profile().total());
-  o["particle_steps_per_s"] = jnum(runParticleStepsPerSecond(r));
-  Json& stages = o["stage_seconds"] = Json::object();
-  for (int k = 0; k < static_cast<int>(Stage::Count); ++k) stages[kStageNames[k]] = jnum(w.profile().seconds[k]);
+  o.timeSimulated = std::max<Real>(0, w.time());
+  o.settleTimeSimulated = std::clamp<Real>(s.solver.settleTime + std::min<Real>(0, w.time()), 0, s.solver.settleTime);
+  o.steps = w.steps();
+  o.settleSteps = r.settleSteps;
+  o.wallSeconds = r.wallSeconds;
+  o.checkpointsWritten = r.checkpoints;
+  o.checkpointSeconds = r.checkpointSeconds;
+  o.continues = r.resumes;
+  o.settleWallSeconds = r.settleWallSeconds;
+  o.solverSeconds = w.profile().total();
+  o.particleStepsPerSecond = runParticleStepsPerSecond(r);
+  o.processes = r.processes;
+  for (int k = 0; k < static_cast<int>(Stage::Count); ++k) o.stageSeconds.emplace_back(kStageNames[k], w.profile().seconds[k]);
   if (r.renderer) {
     const auto& t = r.renderer->timing();
-    o["render"] = {{"frames", t.frames}, {"render_s", jnum(t.renderSeconds)}, {"encode_s", jnum(t.encodeSeconds)},
-                   {"output_s", jnum(t.outputSeconds)}};
+    o.render = RunRenderRecord{t.frames, t.renderSeconds, t.encodeSeconds, t.outputSeconds};
   }
-  o["diagnostics"] = {{"max_overlap_over_d", jnum(d.maxOverlapOverD)},
-                      {"min_steps_per_collision", jnum(d.minStepsPerCollision)},
-                      {"max_speed", jnum(d.maxSpeed)},
-                      {"max_abs_energy_residual", jnum(d.maxAbsEnergyResidual)},
-                      {"neighbour_builds", d.neighbourBuilds},
-                      {"inlet_insert_failures", d.insertFailures}};
-  o["counts"] = {{"initial", c.initial},
-                 {"inside", w.particles().size()},
-                 {"inserted", c.inserted},
-                 {"pending", c.pending},
-                 {"exited_left_heavy", c.exited[0][0]},
-                 {"exited_left_light", c.exited[0][1]},
-                 {"exited_right_heavy", c.exited[1][0]},
-                 {"exited_right_light", c.exited[1][1]}};
+  const RunDiagnostics& d = w.diagnostics();
+  o.diagnostics = {d.maxOverlapOverD, d.minStepsPerCollision, d.maxSpeed, d.maxAbsEnergyResidual, d.neighbourBuilds,
+                   d.insertFailures};
+  const BeadCounts& c = w.counts();
+  o.counts.initial = c.initial;
+  o.counts.inside = static_cast<long>(w.particles().size());
+  o.counts.inserted = c.inserted;
+  o.counts.pending = c.pending;
+  for (int side = 0; side < 2; ++side)
+    for (int kind = 0; kind < 2; ++kind) o.counts.exited[side][kind] = c.exited[side][kind];
   const StabilityReport& st = w.stability();
-  Json contacts = Json::array();
+  o.impactSpeed = st.impactSpeed;
   for (const PairStability& p : st.pairs)
-    contacts.push_back({{"pair", p.label},
-                        {"contact_time_s", jnum(p.contactTime)},
-                        {"steps_per_collision", jnum(p.stepsPerCollision)},
-                        {"E_eff", jnum(p.effModulus)},
-                        {"E_eff_true", jnum(p.trueModulus)}});
-  o["stability"] = {{"impact_speed", jnum(st.impactSpeed)}, {"contacts", std::move(contacts)}};
+    o.contacts.push_back({p.label, p.contactTime, p.stepsPerCollision, p.effModulus, p.trueModulus});
   // The resolved scene as resolvedSceneJson wrote it (the text scene_hash is taken of).
-  Json scene = Json::parse(r.resolvedJson, nullptr, /*allow_exceptions=*/false);
-  o["scene"] = scene.is_discarded() ? Json(r.resolvedJson) : std::move(scene);
-  return jsonFileText(o);
+  nlohmann::ordered_json scene = nlohmann::ordered_json::parse(r.resolvedJson, nullptr, /*allow_exceptions=*/false);
+  rec.scene = scene.is_discarded() ? nlohmann::ordered_json(r.resolvedJson) : std::move(scene);
+  return rec;
 }
 
 std::string describeDerived(const Scene& s, const World& w) {

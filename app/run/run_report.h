@@ -1,8 +1,12 @@
-// run.json (resolved scene, version, seed, switches, steps, wall time, particle-steps per second,
-// diagnostics maxima, exit status) and the human-readable derived quantities of `check` and `run`.
+// The run record of a finished `run` (app/run/run_record.h: resolved scene, version, seed, switches,
+// steps, wall time, particle-steps per second, diagnostics maxima, exit status) and the human-readable
+// derived quantities of `check` and `run`.
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "app/run/run_record.h"
 
 #include "sim/scene.h"
 #include "sim/world.h"
@@ -15,7 +19,9 @@ struct Restart;
 struct RunReportInputs {
   const Scene* scene = nullptr;
   const World* world = nullptr;
-  std::string resolvedJson, sceneHash, status, abortReason;
+  std::string resolvedJson, sceneHash;
+  RunStatus status = RunStatus::Completed;
+  std::string abortReason;
   int exitCode = 0;
   double wallSeconds = 0, settleWallSeconds = 0;
   long settleSteps = 0;
@@ -26,13 +32,15 @@ struct RunReportInputs {
   bool duringSettling = false;     // it stopped before the drive started
   std::string writeError;          // the first output that could not be written, and why; empty if none
   const Restart* restart = nullptr;  // the checkpoint the run started from (initial_state.checkpoint), if any
+  std::vector<RunProcessRecord> processes;  // every process of the run, this one last
 };
 
 // One line for people: "completed", "interrupted during settling (SIGINT)", "aborted at t = ... s: ...",
 // "write failed: cannot write ...". run.json's status_detail and the run's last line on stderr.
 std::string runStatusDetail(const RunReportInputs& r, int signal);
 
-std::string runReportJson(const RunReportInputs& r);
+RunRecord runRecordOf(const RunReportInputs& r);
+// This process's rate (the last of r.processes): beads x its steps / its solver time.
 double runParticleStepsPerSecond(const RunReportInputs& r);
 std::string describeDerived(const Scene& scene, const World& world);
 

@@ -1,5 +1,6 @@
 // The word of every scene enum, one table per enum: the YAML reader parses with it, and the resolved
 // scene, run.json, the trade-off files and `bench` print with it, so a word is spelled in one place.
+// RunStatus (app/run/run_status.h), the status of run.json and of a checkpoint, is here too.
 // Each table lists its words in the order the reader's "one of ..." message gives them.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include "app/report/claims.h"
 #include "app/report/verdict.h"
 #include "sim/contact_law_table.h"
+#include "app/run/run_status.h"
 #include "sim/scene.h"
 
 namespace saw {
@@ -142,6 +144,16 @@ struct EnumNames<RuleKind> {
                                                           {RuleKind::within, "within"},
                                                           {RuleKind::ratio_within, "ratio_within"},
                                                           {RuleKind::opposite_signs, "opposite_signs"}}};
+};
+
+// How a run ended (run.json) or stands (a checkpoint).
+template <>
+struct EnumNames<RunStatus> {
+  static constexpr std::array<EnumWord<RunStatus>, 5> table{{{RunStatus::Running, "running"},
+                                                             {RunStatus::Completed, "completed"},
+                                                             {RunStatus::Interrupted, "interrupted"},
+                                                             {RunStatus::Aborted, "aborted"},
+                                                             {RunStatus::WriteFailed, "write_failed"}}};
 };
 
 // The word of e. Every enumerator has one (tests/app/test_enum_names.cpp checks each table is complete).

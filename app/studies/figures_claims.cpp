@@ -13,7 +13,7 @@ namespace {
 std::vector<std::size_t> completedRuns(const FigureSweep& s, const std::vector<std::size_t>& idx) {
   std::vector<std::size_t> out;
   for (std::size_t i : idx)
-    if (i < s.rows.size() && s.rows[i].status == "completed") out.push_back(i);
+    if (i < s.rows.size() && s.rows[i].completed()) out.push_back(i);
   return out;
 }
 

@@ -143,7 +143,7 @@ void sweepFigure(const FiguresContext& ctx, FigureOutput& out, const std::string
   for (const auto& group : runsByPoint(*s)) {
     std::vector<double> q;
     for (std::size_t i : group)
-      if (s->rows[i].status == "completed") q.push_back(s->rows[i].qMean);
+      if (s->rows[i].completed()) q.push_back(s->rows[i].qMean);
     const Spread sp = spreadOf(q);
     if (sp.n == 0) continue;
     double x = 0;
@@ -240,7 +240,7 @@ FigureOutput fig8(const FiguresContext& ctx) {
   std::size_t movieRun = firstSeedRuns(*s)[0];
   bool haveMovieRun = false;
   for (std::size_t i = 0; i < s->plan.runs.size(); ++i) {
-    if (i >= s->rows.size() || s->rows[i].status != "completed") continue;
+    if (i >= s->rows.size() || !s->rows[i].completed()) continue;
     SeriesTable t = loadSeries(*s, i);
     if (t.rows() > 0) tabs.push_back(std::move(t));
     if (!haveMovieRun) movieRun = i, haveMovieRun = true;
@@ -254,7 +254,7 @@ FigureOutput fig8(const FiguresContext& ctx) {
     out.problems.push_back("fewer than 2 completed runs: Fig. 8 averages the stopped runs up to the earliest stop");
   }
   for (std::size_t i = 0; i < s->rows.size(); ++i)
-    if (s->rows[i].status != "completed")
+    if (!s->rows[i].completed())
       out.problems.push_back(s->plan.runs[i].folder + " is " + s->rows[i].status + " (see its log.txt)");
   if (tabs.empty()) {
     out.problems.push_back("fig8: no series");

@@ -10,6 +10,7 @@
 #include "app/run/json_file.h"
 #include "app/run/provenance.h"
 #include "app/scene/enum_names.h"
+#include "app/run/run_record.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_runner.h"
 #include "sim/contact_params.h"
@@ -87,7 +88,7 @@ std::vector<TableCell> settingsRow(const std::string& stem, const FigureSweep& s
     text += "}";
   }
   int stopped = 0;
-  for (const RunSummary& r : s.rows) stopped += r.status != "completed";
+  for (const RunSummary& r : s.rows) stopped += !r.completed();
   const std::string runs = std::to_string(s.plan.runs.size()) +
                            (stopped ? " (**" + std::to_string(stopped) + " not completed**, excluded)" : std::string());
   return {textCell("`scenes/" + stem + ".yaml`"), textCell(runs), numberCell(static_cast<double>(s.plan.spec.seeds.size())),
@@ -120,9 +121,9 @@ NumericsAsRun numericsAsRun(const FiguresContext& ctx) {
   NumericsAsRun n;
   for (const auto& [stem, s] : ctx.sweeps) {
     for (const RunSummary& r : s.rows) {
-      const nlohmann::json j = readJsonFileOrNull(s.plan.outDir + "/" + r.folder + "/run.json");
-      const double ov = jsonNumber(j, {"diagnostics", "max_overlap_over_d"});
-      const double st = jsonNumber(j, {"diagnostics", "min_steps_per_collision"});
+      const std::optional<RunRecord> record = readRunRecord(s.plan.outDir + "/" + r.folder);
+      if (!record || !record->solver) continue;
+      const double ov = record->solver->diagnostics.maxOverlapOverD, st = record->solver->diagnostics.minStepsPerCollision;
       if (!std::isnan(ov)) n.worstOverlap = std::max(n.worstOverlap, ov);
       if (!std::isnan(st)) n.fewestSteps = std::min(n.fewestSteps, st);
     }

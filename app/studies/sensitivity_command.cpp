@@ -1,5 +1,6 @@
 #include "app/studies/sensitivity_command.h"
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -8,6 +9,7 @@
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/report/json_table.h"
 #include "app/run/json_file.h"
@@ -287,7 +289,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
                  formatDuration(r1.wallSeconds + r2.wallSeconds + r3.wallSeconds).c_str());
   }
   writeReport(o, plan, points, records);
-  if (r1.interrupted || r2.interrupted || r3.interrupted) return 130;
+  if (r1.interrupted || r2.interrupted || r3.interrupted) return exitForSignal(SIGINT);
   return (r1.failed + r2.failed + r3.failed) ? 3 : 0;
 }
 

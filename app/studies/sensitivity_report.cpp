@@ -568,8 +568,8 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
   for (auto& [stem, s] : point.ctx.sweeps) {
     s.rows = writeAggregate(s.plan);
     for (const RunSummary& row : s.rows) {
-      doneByStem[stem].first += row.status == "completed";
-      if (row.status != "completed") continue;
+      doneByStem[stem].first += row.completed();
+      if (!row.completed()) continue;
       ++r.commits[row.commit.empty() ? "unknown" : row.commit];
       if (std::isfinite(row.runtime)) r.runSeconds += row.runtime;
     }

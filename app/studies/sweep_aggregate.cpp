@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
-#include "app/run/json_file.h"
+#include "app/run/run_record.h"
+#include "app/scene/enum_names.h"
 #include "app/run/provenance.h"
 #include "app/studies/sweep_runner.h"
 #include "app/scene/units.h"
@@ -58,15 +60,18 @@ const std::vector<std::string>& aggregatedBedColumns() {
   }();
   return names;
 }
+bool RunSummary::completed() const { return status == nameOf(RunStatus::Completed); }
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
   s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = kNaN;
   s.bedMeans.assign(aggregatedBedColumns().size(), kNaN);
-  const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
-  s.status = json.is_null() ? "incomplete" : jsonString(json, {"status"});
-  s.runtime = jsonNumber(json, {"wall_time_s"});
-  s.commit = jsonString(json, {"commit"});
+  const std::optional<RunRecord> record = readRunRecord(dir);
+  s.status = record ? nameOf(record->status) : "incomplete";
+  if (record) {
+    s.runtime = record->wallSeconds();
+    s.commit = record->commit;
+  }
   if (!std::filesystem::exists(dir + "/series.csv")) {
     s.status = "missing";
     return s;
@@ -107,10 +112,10 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
     const std::string dir = sweepDir + "/" + r.folder;
     RunSummary s = summarizeRun(dir, spec.averageFrom);
     if (i < expectedHashes.size() && !expectedHashes[i].empty() && s.status != "missing") {
-      const nlohmann::json json = readJsonFileOrNull(dir + "/run.json");
-      if (!json.is_null() && jsonString(json, {"scene_hash"}) != expectedHashes[i]) s.status = "other_scene";
+      const std::optional<RunRecord> record = readRunRecord(dir);
+      if (record && record->sceneHash != expectedHashes[i]) s.status = "other_scene";
     }
-    if (s.status != "completed" && !includeIncomplete) {
+    if (!s.completed() && !includeIncomplete) {
       s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = kNaN;
       s.bedMeans.assign(s.bedMeans.size(), kNaN);
     }
@@ -125,7 +130,7 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
 std::vector<std::string> describeUnfinished(const std::vector<RunSummary>& rows, const std::string& sweepDir) {
   std::vector<std::string> out;
   for (const RunSummary& r : rows) {
-    if (r.status == "completed") continue;
+    if (r.completed()) continue;
     std::string d = sweepDir + "/" + r.folder + " (" + (r.status.empty() ? std::string("no status") : r.status);
     if (std::isfinite(r.tEnd) && r.status != "other_scene") d += " at t = " + num(r.tEnd) + " s";
     out.push_back(d + ")");
@@ -268,7 +273,7 @@ AggregatePlotData aggregateForPlot(const SeriesTable& t, const std::string& xCol
   std::vector<std::string> keys;
   std::vector<std::vector<std::pair<double, double>>> points;  // per curve: (x, y) of each completed run
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    if (t.text.empty() || t.text[statusCol][r] != "completed" || !std::isfinite(t.values[x][r])) continue;
+    if (t.text.empty() || t.text[statusCol][r] != nameOf(RunStatus::Completed) || !std::isfinite(t.values[x][r])) continue;
     std::string key;
     for (std::size_t c : others) key += (key.empty() ? "" : ", ") + t.columns[c] + " = " + t.text[c][r];
     auto it = std::find(keys.begin(), keys.end(), key);

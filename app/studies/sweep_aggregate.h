@@ -21,8 +21,11 @@ struct RunSummary {
   std::vector<double> bedMeans;  // each of aggregatedBedColumns() averaged over the window; NaN if absent
   std::string commit;            // the commit of the program that made the run (run.json), or empty
   double tEnd = 0;               // last series time [s]
-  std::string status;            // run.json status, "missing" (no series.csv), "incomplete" (no run.json),
+  std::string status;            // run.json status (RunStatus's word), "missing" (no series.csv), "incomplete"
+                                 // (no run.json), "unreadable" (a series.csv that cannot be read),
                                  // "other_scene" (run.json of another scene hash than the plan's)
+  // Its run.json says completed (and, where the plan's hash was checked, of this scene).
+  bool completed() const;
 };
 
 // The series.csv columns of the bed's state (docs/OBSERVABLES.md: dy_cm, q_signed, lacey_m, ...) that

@@ -17,7 +17,8 @@
 #include <sstream>
 #include <thread>
 
-#include "app/run/json_file.h"
+#include "app/cli/exit_codes.h"
+#include "app/run/run_record.h"
 
 extern char** environ;
 
@@ -53,14 +54,14 @@ pid_t spawnChild(const ChildRun& run, const std::string& exe) {
   signal(SIGTERM, SIG_DFL);
   signal(SIGHUP, SIG_DFL);
   signal(SIGPIPE, SIG_DFL);
-  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(128 + SIGTERM);
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(exitForSignal(SIGTERM));
   // Appended to: the log of a continued run keeps the attempts before it (the run's --log names it too).
   const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   const int in = open("/dev/null", O_RDONLY | O_CLOEXEC);
-  if (out < 0 || in < 0 || dup2(out, 1) < 0 || dup2(out, 2) < 0 || dup2(in, 0) < 0) _exit(127);
-  if (!run.workDir.empty() && chdir(run.workDir.c_str()) != 0) _exit(127);
+  if (out < 0 || in < 0 || dup2(out, 1) < 0 || dup2(out, 2) < 0 || dup2(in, 0) < 0) _exit(kExitCannotStart);
+  if (!run.workDir.empty() && chdir(run.workDir.c_str()) != 0) _exit(kExitCannotStart);
   execve(program.c_str(), argv.data(), environ);
-  _exit(127);
+  _exit(kExitCannotStart);
 }
 
 // The last line of a child's log that reports an error, or "".
@@ -98,6 +99,12 @@ double lastSeriesTime(const std::string& dir) {
   return std::atof(line.c_str());  // the header line gives 0
 }
 
+// Whether DIR/run.json says the run completed.
+bool completedRun(const std::string& dir) {
+  const std::optional<RunRecord> record = readRunRecord(dir);
+  return record && record->completed();
+}
+
 }  // namespace
 
 ChildExit classifyChildExit(int wstatus) {
@@ -108,31 +115,31 @@ ChildExit classifyChildExit(int wstatus) {
                                             " (signal " + std::to_string(sig) + ")"};
   }
   const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  const std::string exit = " (exit " + std::to_string(code) + ")";
   switch (code) {
-    case 0: return {ChildExitKind::Other, "exit 0 without a completed run.json"};
-    case 2: return {ChildExitKind::BadInput, "bad input (exit 2)"};
-    case 3: return {ChildExitKind::NumericalAbort, "numerical abort (exit 3)"};
-    case 4: return {ChildExitKind::Output, "an output could not be written (exit 4)"};
-    case 127: return {ChildExitKind::Other, "the program could not be started (exit 127)"};
+    case kExitOk: return {ChildExitKind::Other, "exit 0 without a completed run.json"};
+    case kExitBadInput: return {ChildExitKind::BadInput, exitCodeMeaning(code) + exit};
+    case kExitNumericalAbort: return {ChildExitKind::NumericalAbort, exitCodeMeaning(code) + exit};
+    case kExitOutputFailed: return {ChildExitKind::Output, exitCodeMeaning(code) + exit};
+    case kExitCannotStart: return {ChildExitKind::Other, exitCodeMeaning(code) + exit};
     default: break;
   }
-  if (code > 128 && code < 128 + 65) {
-    const char* name = sigabbrev_np(code - 128);
-    return {ChildExitKind::Interrupted, "interrupted by " + (name ? std::string("SIG") + name : std::string("a signal")) +
-                                            " (exit " + std::to_string(code) + ")"};
+  if (const int sig = signalOfExit(code)) {
+    const char* name = sigabbrev_np(sig);
+    return {ChildExitKind::Interrupted, "interrupted by " + (name ? std::string("SIG") + name : std::string("a signal")) + exit};
   }
   return {ChildExitKind::Other, "exit " + std::to_string(code)};
 }
 
 int runnerExitCode(const RunnerResult& r) {
-  if (r.interrupted) return 128 + (r.signal > 0 ? r.signal : SIGINT);
-  if (r.failed == 0) return 0;
+  if (r.interrupted) return exitForSignal(r.signal > 0 ? r.signal : SIGINT);
+  if (r.failed == 0) return kExitOk;
   const auto any = [&](ChildExitKind k) { return r.failedBy[static_cast<int>(k)] > 0; };
-  if (any(ChildExitKind::NumericalAbort)) return 3;
-  if (any(ChildExitKind::Output)) return 4;
-  if (any(ChildExitKind::BadInput)) return 2;
-  if (any(ChildExitKind::Interrupted)) return 130;
-  return 70;
+  if (any(ChildExitKind::NumericalAbort)) return kExitNumericalAbort;
+  if (any(ChildExitKind::Output)) return kExitOutputFailed;
+  if (any(ChildExitKind::BadInput)) return kExitBadInput;
+  if (any(ChildExitKind::Interrupted)) return exitForSignal(SIGINT);
+  return kExitInternal;
 }
 
 std::string formatDuration(double s) {
@@ -151,12 +158,9 @@ std::string selfExecutable() {
   return ec ? std::string("/proc/self/exe") : p.string();
 }
 
-std::string runStatus(const std::string& dir) { return jsonString(readJsonFileOrNull(dir + "/run.json"), {"status"}); }
-
 bool runIsDone(const ChildRun& run) {
-  const nlohmann::json j = readJsonFileOrNull(run.dir + "/run.json");
-  if (jsonString(j, {"status"}) != "completed") return false;
-  return run.expectedHash.empty() || jsonString(j, {"scene_hash"}) == run.expectedHash;
+  const std::optional<RunRecord> record = readRunRecord(run.dir);
+  return record && record->completed() && (run.expectedHash.empty() || record->sceneHash == run.expectedHash);
 }
 
 namespace {
@@ -220,7 +224,7 @@ class ChildPool {
     const std::size_t index = running_[pid];
     const ChildRun& r = runs_[index];
     const bool ok = WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 &&
-                    (!r.program.empty() || runStatus(r.dir) == "completed");
+                    (!r.program.empty() || completedRun(r.dir));
     if (ok) ++res_.completed;
     else if (!gStop.load()) {
       ++res_.failed;

@@ -34,9 +34,6 @@ struct ChildRun {
 // "/proc/self/exe" itself, which names the running image even if the file is rebuilt meanwhile.
 std::string selfExecutable();
 
-// status field of DIR/run.json ("completed", "aborted", ...); "" when there is none.
-std::string runStatus(const std::string& dir);
-
 // True when DIR/run.json says completed and (if expectedHash is set) carries that scene hash.
 bool runIsDone(const ChildRun& run);
 

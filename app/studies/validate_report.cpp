@@ -13,6 +13,7 @@
 
 #include "app/interchange/liggghts_export_command.h"
 #include "app/run/json_file.h"
+#include "app/scene/enum_names.h"
 #include "app/run/particle_csv.h"
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/tradeoff_measure.h"
@@ -109,14 +110,16 @@ const Tolerances& validationTolerances() {
   return t;
 }
 
+bool RunValues::completed() const { return status == nameOf(RunStatus::Completed); }
+
 RunValues sawtoothRunValues(const std::string& dir, const ValidationCase& c, double duration) {
   RunValues v;
   const RunSummary s = summarizeRun(dir, duration / 2);
   v.status = s.status;
-  if (v.status != "completed") return v;
+  if (!v.completed()) return v;
   v.seconds = s.runtime;
   v.series = dir + "/series.csv";
-  v.commit = jsonString(readJsonFileOrNull(dir + "/run.json"), {"commit"});
+  v.commit = s.commit;
   if (!c.bed) {
     v.q = s.qMean;
     v.dx = s.dxMean;
@@ -130,7 +133,7 @@ RunValues sawtoothRunValues(const std::string& dir, const ValidationCase& c, dou
 
 RunValues liggghtsRunValues(const std::string& dir, const ValidationCase& c, double duration) {
   RunValues v = sawtoothRunValues(dir, ValidationCase{c.name, c.label, c.sets, false}, duration);
-  if (v.status != "completed") return v;
+  if (!v.completed()) return v;
   const std::string log = readFileOrEmpty(dir + "/log.liggghts");
   double loop = NAN;
   for (std::size_t at = log.find("Loop time of "); at != std::string::npos; at = log.find("Loop time of ", at + 1)) {
@@ -282,7 +285,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
                        RunValues UnitResult::*code) {
     std::vector<double> v;
     for (const UnitResult* u : us)
-      if ((u->*code).status == "completed") v.push_back((u->*code).*field);
+      if ((u->*code).completed()) v.push_back((u->*code).*field);
     return estimateOf(v);
   };
   auto unitsOf = [&](const ValidationCase& c) {
@@ -297,7 +300,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper}) {
       if (v == &u.paper && u.unit->vcase->bed) continue;
       ++total;
-      if (v->status != "completed") ++missing;
+      if (!v->completed()) ++missing;
       else if (std::isfinite(v->seconds)) cpu += v->seconds;
     }
 
@@ -350,9 +353,9 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     // Plots: the mean over seeds of each code.
     std::vector<std::string> fs_, fl, fp;
     for (const UnitResult* u : us) {
-      if (u->sawtooth.status == "completed") fs_.push_back(u->sawtooth.series);
-      if (u->liggghts.status == "completed") fl.push_back(u->liggghts.series);
-      if (u->paper.status == "completed") fp.push_back(u->paper.series);
+      if (u->sawtooth.completed()) fs_.push_back(u->sawtooth.series);
+      if (u->liggghts.completed()) fl.push_back(u->liggghts.series);
+      if (u->paper.completed()) fp.push_back(u->paper.series);
     }
     for (const char* col : {"q", "dx_cm"}) {
       SeriesPlotRequest req;
@@ -448,7 +451,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     for (const auto& [v, code] : {std::pair{&u.sawtooth, "Sawtooth"}, std::pair{&u.liggghts, "LIGGGHTS"},
                                   std::pair{&u.paper, "paper's laws"}}) {
       if (v == &u.paper && u.unit->vcase->bed) continue;
-      if (v->status != "completed")
+      if (!v->completed())
         notDone += (notDone.empty() ? "" : ", ") + u.unit->vcase->name + " seed " + std::to_string(u.unit->seed) + " (" +
                    code + ": " + v->status + ")";
     }

@@ -28,6 +28,7 @@ struct RunValues {
   double seconds = NAN;            // the run's own time (Sawtooth wall time, LIGGGHTS loop time)
   std::string series;              // series.csv path ("" when missing)
   std::string commit;              // the build that made the run (run.json)
+  bool completed() const;
 };
 
 struct UnitResult {

@@ -9,6 +9,7 @@
 
 #include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
 #include "app/cli/usage_error.h"
@@ -163,12 +164,12 @@ int runBenchCommand(const std::vector<std::string>& args) {
     if (!rows.back().abortReason.empty()) {
       std::fprintf(stderr, "%sthe N = %d run stopped, so it has no rate: %s\n", errorPrefix("bench").c_str(), n,
                    rows.back().abortReason.c_str());
-      return 3;
+      return kExitNumericalAbort;
     }
   }
   if (o->json) printBenchJson(rows, o->threads);
   else printBenchTable(rows, *o);
-  return 0;
+  return kExitOk;
 }
 
 int runBenchRenderCommand(const std::vector<std::string>& rawArgs) {

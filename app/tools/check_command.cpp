@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/run/run_command.h"
 #include "app/run/run_estimate.h"
 #include "app/run/run_report.h"
@@ -65,7 +66,7 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   } catch (const SceneLimitError& e) {
     // Every value is valid on its own; the run they add up to is refused.
     std::printf("verdict: REFUSED: %s\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
   std::optional<World> built;
   try {
@@ -81,11 +82,11 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   const StabilityReport& st = world.stability();
   if (st.refuse() && !scene.solver.allowUnresolved) {
     std::printf("verdict: REFUSED: %s\n", st.describeWorst(scene.solver.dt).c_str());
-    return 2;  // a scene run would refuse is bad input
+    return kExitBadInput;  // a scene run would refuse is bad input
   }
   std::printf("verdict: %s\n", st.warn() ? ("runs, with a warning: " + st.describeWorst(scene.solver.dt)).c_str()
                                          : "ok (>= 20 steps per collision for every contact type)");
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace saw

@@ -10,6 +10,7 @@
 
 #include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
@@ -162,7 +163,7 @@ int check(const RegressRequest& req, const RegressSuite& suite, const std::vecto
   const std::string html = writeRegressReport(rep, out);
   std::printf("%s: %d of %zu cases regressed%s; report %s\n", suite.name.c_str(), failed, suite.cases.size(),
               rep.staleNotes.empty() ? "" : " (stale baseline)", html.c_str());
-  return failed ? kExitRegressed : 0;
+  return failed ? kExitDiffers : kExitOk;
 }
 
 }  // namespace

@@ -14,9 +14,6 @@
 
 namespace saw {
 
-inline constexpr int kExitRegressed = 1;
-inline constexpr int kExitStaleBaseline = 5;
-
 int runRegressCommand(const std::vector<std::string>& args);
 
 }  // namespace saw

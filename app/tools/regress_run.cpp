@@ -4,7 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "app/run/json_file.h"
+#include "app/run/run_record.h"
 #include "app/run/run_command.h"
 
 namespace saw {
@@ -29,9 +29,10 @@ CaseRun runCase(const RegressCase& c, const std::string& dir) {
   const auto t0 = std::chrono::steady_clock::now();
   r.exitCode = runRunCommand(args);
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json report = readJsonFileOrNull(dir + "/run.json");
-  r.sceneHash = jsonString(report, {"scene_hash"});
-  r.stateHash = jsonString(report, {"state_hash"});
+  if (const std::optional<RunRecord> record = readRunRecord(dir)) {
+    r.sceneHash = record->sceneHash;
+    r.stateHash = record->solver ? record->solver->stateHash : "";
+  }
   r.images = snapshotImages(dir);
   return r;
 }

@@ -14,6 +14,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/run/json_file.h"
+#include "app/cli/exit_codes.h"
 #include "app/run/output_files.h"
 #include "app/run/particle_state_io.h"
 #include "app/scene/scene_limits.h"
@@ -173,7 +174,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (std::isfinite(sample.q)) std::snprintf(qText, sizeof qText, "q = %.1f %%", sample.q);
   std::printf("wrote %s (%zu beads, t = %.3f s, %s, %s frame)\n", outPath.c_str(), state.size(), t, qText,
               frame.c_str());
-  return 0;
+  return kExitOk;
 }
 
 int runPlotCommand(const std::vector<std::string>& args) {
@@ -225,7 +226,7 @@ int runPlotCommand(const std::vector<std::string>& args) {
     std::printf("wrote %s and %s\n", out.c_str(), twin.c_str());
   else
     std::printf("wrote %s\n", out.c_str());
-  return 0;
+  return kExitOk;
 }
 
 int runPanelCommand(const std::vector<std::string>& args) {
@@ -269,7 +270,7 @@ int runPanelCommand(const std::vector<std::string>& args) {
   writePng(out, composePanel(images, o, text),
            provenanceChunks("sawtooth panel", commonSceneHash(hashes), std::numeric_limits<double>::quiet_NaN()));
   std::printf("wrote %s (%zu panels)\n", out.c_str(), images.size());
-  return 0;
+  return kExitOk;
 }
 
 int runCompareCommand(const std::vector<std::string>& args) {
@@ -295,7 +296,7 @@ int runCompareCommand(const std::vector<std::string>& args) {
       std::fprintf(stderr, "compare: no diff image written to %s: the sizes differ, so no pixel of %s "
                            "corresponds to one of %s\n",
                    p.value("--diff", "").c_str(), p.positional[0].c_str(), p.positional[1].c_str());
-    return 1;
+    return kExitDiffers;
   }
   const PngFile a = readPng(p.positional[0]), b = readPng(p.positional[1]);
   Image diff;

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "app/cli/exit_codes.h"
 #include "app/run/json_file.h"
 #include "render/png_io.h"
 
@@ -118,6 +121,45 @@ TEST(SceneHash, RunSnapshotAndRenderOfItsStateCarryTheSameHash) {
   EXPECT_EQ(a, b);
   // And it is the hash run.json records.
   EXPECT_EQ(jsonString(readJsonFileOrNull((out / "run.json").string()), {"scene_hash"}), a);
+}
+
+// docs/EXIT_CODES.md is the table's text, and `sawtooth help exit-codes --markdown` prints it.
+TEST(ExitCodes, TheDocIsWrittenFromTheTable) {
+  std::ifstream in(std::string(SAWTOOTH_TEST_DATA) + "/../docs/EXIT_CODES.md", std::ios::binary);
+  ASSERT_TRUE(in) << "docs/EXIT_CODES.md is missing; write it with: sawtooth help exit-codes --markdown > docs/EXIT_CODES.md";
+  std::ostringstream doc;
+  doc << in.rdbuf();
+  EXPECT_EQ(doc.str(), exitCodesMarkdown())
+      << "docs/EXIT_CODES.md differs from app/cli/exit_codes.cpp; regenerate it with: "
+         "sawtooth help exit-codes --markdown > docs/EXIT_CODES.md";
+  const fs::path d = tempDir("doc");
+  const Outcome md = runBinary(d, "help exit-codes --markdown");
+  EXPECT_EQ(md.code, 0);
+  EXPECT_EQ(md.output, exitCodesMarkdown());
+  EXPECT_EQ(runBinary(d, "help exit-codes --html").code, 2);
+}
+
+// Every code the table lists appears in the help line and the doc's table, once; the codes the program
+// returns are the table's.
+TEST(ExitCodes, TheHelpLineAndTheTableAgree) {
+  const fs::path d = tempDir("help");
+  const Outcome help = runBinary(d, "--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.output.find(exitCodesHelp()), std::string::npos) << help.output;
+  const std::string md = exitCodesMarkdown();
+  std::set<int> codes;
+  for (const ExitCodeRow& r : exitCodeTable()) {
+    EXPECT_TRUE(codes.insert(r.code).second) << r.code << " twice";
+    EXPECT_NE(md.find("| " + std::to_string(r.code) + " | " + r.meaning + " |"), std::string::npos) << r.code;
+    EXPECT_NE(exitCodesHelp(10000).find(std::to_string(r.code)), std::string::npos) << r.code;
+    EXPECT_EQ(exitCodeMeaning(r.code), r.meaning);
+  }
+  for (int c : {kExitOk, kExitDiffers, kExitBadInput, kExitNumericalAbort, kExitOutputFailed, kExitStaleBaseline,
+                kExitInternal, kExitCannotStart, exitForSignal(SIGHUP), exitForSignal(SIGINT), exitForSignal(SIGTERM)})
+    EXPECT_TRUE(codes.count(c)) << c << " is returned but not in the table";
+  EXPECT_EQ(signalOfExit(exitForSignal(SIGTERM)), SIGTERM);
+  EXPECT_EQ(signalOfExit(kExitInternal), 0);
+  EXPECT_EQ(exitCodeMeaning(99), "exit 99");
 }
 
 }  // namespace

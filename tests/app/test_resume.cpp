@@ -11,15 +11,20 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "app/run/run_record.h"
 
 extern char** environ;
 
@@ -183,6 +188,96 @@ TEST(Resume, ExtendEqualsTheLongerRun) {
   expectSameOutputs(longer, dir, "extend");
   // A completed run is extended, not resumed; an unfinished one is resumed, not extended.
   EXPECT_EQ(run(with({"run", kScene, "--resume", dir}, shortRun(0.25))), 2);
+}
+
+// The binary with args, its stderr (the run's last line) into errPath; the exit code.
+int runLogged(const std::vector<std::string>& args, const std::string& errPath) {
+  std::string cmd = std::string(SAWTOOTH_BINARY);
+  for (const std::string& a : args) cmd += " '" + a + "'";
+  const int status = std::system((cmd + " < /dev/null > /dev/null 2> " + errPath).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The rate the run's last line prints: "(38.21 M particle-steps/s)".
+double printedRate(const std::string& log) {
+  const std::size_t at = log.rfind(" M particle-steps/s)");
+  const std::size_t open = at == std::string::npos ? std::string::npos : log.rfind('(', at);
+  return open == std::string::npos ? NAN : std::atof(log.c_str() + open + 1) * 1e6;
+}
+
+std::vector<std::string> loud(std::vector<std::string> a) {
+  a.erase(std::remove(a.begin(), a.end(), "--quiet"), a.end());
+  return a;
+}
+
+// A continued run's speed is this process's: its beads x its own steps over its own solver time, not
+// the steps of the earlier processes over this one's time. run.json lists every process; the printed
+// rate is the last one's. The steps of this process are read independently of the list: the run's
+// total minus what the run.json of the first process said.
+void expectRatesOfThisProcess(const RunRecord& before, const RunRecord& after, const std::string& log,
+                              const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_TRUE(before.solver && after.solver);
+  const SolverRunRecord &a = *before.solver, &b = *after.solver;
+  const long ownSteps = b.steps - a.steps;
+  ASSERT_GT(ownSteps, 0);
+  // 10 significant digits in run.json: a relative 1e-8 is rounding.
+  const double expected = static_cast<double>(b.counts.inside) * ownSteps / b.solverSeconds;
+  EXPECT_NEAR(b.particleStepsPerSecond, expected, 1e-8 * expected);
+  // Printed with two decimals in millions.
+  EXPECT_NEAR(printedRate(log), b.particleStepsPerSecond, 0.0051e6) << log;
+  ASSERT_EQ(b.processes.size(), a.processes.size() + 1);
+  for (std::size_t k = 0; k < a.processes.size(); ++k) {
+    EXPECT_EQ(b.processes[k].steps, a.processes[k].steps);
+    // The earlier process as its last checkpoint saw it: the same steps and (to rounding) rate.
+    EXPECT_NEAR(b.processes[k].particleStepsPerSecond, a.processes[k].particleStepsPerSecond,
+                1e-6 * a.processes[k].particleStepsPerSecond);
+  }
+  EXPECT_EQ(b.processes.back().steps, ownSteps);
+  EXPECT_DOUBLE_EQ(b.processes.back().particleStepsPerSecond, b.particleStepsPerSecond);
+  EXPECT_DOUBLE_EQ(b.processes.back().solverSeconds, b.solverSeconds);
+  double wall = 0;
+  long steps = 0;
+  for (const RunProcessRecord& p : b.processes) {
+    wall += p.wallSeconds;
+    steps += p.steps;
+    EXPECT_LE(p.solverSeconds, p.wallSeconds);
+  }
+  EXPECT_EQ(steps, b.steps);
+  // The whole run's wall time is the sum of its processes' (each measured at its last checkpoint,
+  // microseconds before the end).
+  EXPECT_NEAR(wall, b.wallSeconds, 0.01);
+}
+
+TEST(Resume, RatesAfterExtendAndResumeAreThisProcesss) {
+  const std::string dir = tempDir("rates");
+  const std::string err = dir + ".log";
+  ASSERT_EQ(runLogged(with({"run", kScene, "--out", dir}, loud(shortRun(0.1))), err), 0);
+  const std::optional<RunRecord> first = readRunRecord(dir);
+  ASSERT_TRUE(first && first->solver);
+  ASSERT_EQ(first->solver->processes.size(), 1u);
+  EXPECT_EQ(first->solver->processes[0].steps, first->solver->steps);
+  EXPECT_NEAR(printedRate(slurp(err)), first->solver->particleStepsPerSecond, 0.0051e6);
+
+  ASSERT_EQ(runLogged(with({"run", kScene, "--extend", "0.1s", dir}, loud(shortRun(0.1))), err), 0);
+  const std::optional<RunRecord> extended = readRunRecord(dir);
+  ASSERT_TRUE(extended);
+  expectRatesOfThisProcess(*first, *extended, slurp(err), "--extend");
+  EXPECT_NE(slurp(err).find("over 2 processes"), std::string::npos) << slurp(err);
+
+  // Interrupted, then resumed: the resumed process's rate is over its own steps too.
+  const std::string cut = tempDir("rates_int");
+  const pid_t pid = spawn(with({"run", kScene, "--out", cut}, shortRun()));
+  for (int k = 0; k < 1000 && !fs::exists(cut + "/checkpoint.bin"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGINT);
+  if (waitExit(pid) == 0) GTEST_SKIP() << "the run finished before the signal (a very fast machine)";
+  const std::optional<RunRecord> stopped = readRunRecord(cut);
+  ASSERT_TRUE(stopped && stopped->status == RunStatus::Interrupted);
+  ASSERT_EQ(runLogged(with({"run", kScene, "--resume", cut}, loud(shortRun())), err), 0);
+  const std::optional<RunRecord> resumed = readRunRecord(cut);
+  ASSERT_TRUE(resumed && resumed->completed());
+  expectRatesOfThisProcess(*stopped, *resumed, slurp(err), "--resume");
 }
 
 TEST(Resume, BadCheckpointsAreRefusedAndNothingIsOverwritten) {

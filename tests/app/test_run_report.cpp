@@ -1,4 +1,4 @@
-// run.json (app/run/run_report.cpp, written through nlohmann-json): the contract keys at every level, in
+// run.json (app/run/run_report.cpp builds the record, app/run/run_record.cpp writes it): the contract keys at every level, in
 // their order, with the values of the world they describe; numbers at 10 significant digits, NaN as null.
 #include <gtest/gtest.h>
 
@@ -34,9 +34,9 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   in.world = &w;
   in.resolvedJson = resolvedSceneJson(s);
   in.sceneHash = sceneHashHex(in.resolvedJson);
-  in.status = "completed";
+  in.status = RunStatus::Completed;
   in.wallSeconds = 1.0 / 3.0;
-  const std::string text = runReportJson(in);
+  const std::string text = runRecordJson(runRecordOf(in));
   ASSERT_EQ(text.back(), '\n');
   const auto j = nlohmann::ordered_json::parse(text);
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{
@@ -44,7 +44,7 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
                            "commit", "status", "exit_code", "abort_reason", "status_detail", "write_error",  // restart: null unless the run starts from another run's checkpoint
                            "restart", "stopped_during", "model", "time_simulated_s", "settle_time_simulated_s", "steps",
                            "settle_steps", "wall_time_s", "checkpoints", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
-                           "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
+                           "processes", "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
   EXPECT_EQ(j["status_detail"], "completed");
   EXPECT_TRUE(j["write_error"].is_null());
   EXPECT_EQ(j["stopped_during"], "drive");
