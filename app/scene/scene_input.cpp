@@ -1,6 +1,7 @@
 #include "app/scene/scene_input.h"
 
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 

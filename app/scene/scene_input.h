@@ -9,7 +9,9 @@
 #include <cstddef>
 #include <string>
 
-#include <yaml-cpp/yaml.h>
+namespace YAML {
+class Node;  // yaml-cpp's: the callers of loadYamlDocument, all in app/scene, include <yaml-cpp/yaml.h>
+}
 
 namespace saw {
 

@@ -4,10 +4,13 @@
 // scenes/defaults.yaml writes every key with that value (tests/app/test_scene_keys.cpp checks both).
 #include "app/scene/scene_keys.h"
 
+#include "app/scene/sweep_block.h"
+
 #include <fstream>
 #include <sstream>
 
 #include "app/scene/scene_key_rows.h"
+#include "app/scene/sweep_block.h"
 #include "sim/hash.h"
 
 namespace saw {
@@ -429,7 +432,7 @@ SceneKey buildTable() {
       modelKeys(),
       solverKeys(),
       outputKeys(),
-      readElsewhere("sweep", "map", "the parameter study of `sawtooth sweep`; a single run ignores it"),
+      sweepBlockKeys(),
   };
   return root;
 }

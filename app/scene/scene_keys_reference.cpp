@@ -27,6 +27,7 @@ void walk(const SceneKey& map, const std::string& prefix, int depth, void* owner
     const std::string path = prefix.empty() ? k.name : prefix + "." + k.name;
     out.push_back({path, &k, depth, owner});
     if (k.child) walk(k, path, depth + 1, k.child(owner), out);
+    else if (!k.keys.empty() && !k.inResolvedScene) walk(k, path, depth + 1, nullptr, out);  // read elsewhere (sweep)
     else if (!k.keys.empty()) walk(k, path + "[]", depth + 1, &freshSpecies, out);  // a list of maps
   }
 }
@@ -129,7 +130,7 @@ std::string sceneKeysMarkdown() {
     const SceneKey& k = *w.key;
     if (w.depth == 0) {
       md += "\n## `" + w.path + "`\n\n" + sentence(k.meaning) + "\n";
-      if (k.keys.empty() || !k.inResolvedScene) {
+      if (k.keys.empty()) {
         md += "\n| type | default |\n|---|---|\n| " + cell(typeText(k)) + " | " +
               cell(defaultText(w)) + " |\n";
         continue;
@@ -141,6 +142,36 @@ std::string sceneKeysMarkdown() {
           " | " + cell(defaultText(w)) + " | " + cell(k.meaning) + " |\n";
   }
   return md;
+}
+
+namespace {
+
+// Every key of a table read elsewhere, depth first: a map's keys under "map.key", a list's under "list[].key".
+void walkInput(const SceneKey& map, const std::string& prefix, std::vector<std::pair<std::string, const SceneKey*>>& out) {
+  for (const SceneKey& k : map.keys) {
+    const std::string path = prefix.empty() ? k.name : prefix + "." + k.name;
+    out.emplace_back(path, &k);
+    if (!k.keys.empty()) walkInput(k, k.type == "list of maps" ? path + "[]" : path, out);
+  }
+}
+
+}  // namespace
+
+std::string inputKeysMarkdown(const SceneKey& root, const std::string& title, const std::string& intro) {
+  std::vector<std::pair<std::string, const SceneKey*>> keys;
+  walkInput(root, "", keys);
+  std::string md = "# " + title + "\n\n" + intro + "\n\n| key | type | allowed | meaning |\n|---|---|---|---|\n";
+  for (const auto& [path, k] : keys)
+    md += "| `" + path + "` | " + cell(typeText(*k)) + " | " + cell(allowedText(*k)) + " | " + cell(k->meaning) + " |\n";
+  return md;
+}
+
+std::string inputKeysText(const SceneKey& root) {
+  std::vector<std::pair<std::string, const SceneKey*>> keys;
+  walkInput(root, "", keys);
+  std::string s = "path\ttype\tallowed\n";
+  for (const auto& [path, k] : keys) s += path + "\t" + typeText(*k) + "\t" + allowedText(*k) + "\n";
+  return s;
 }
 
 std::string sceneKeysText() {

@@ -6,10 +6,18 @@
 
 namespace saw {
 
+struct SceneKey;
+
 // The reference as Markdown: a table per section with type, unit, allowed values, default and meaning.
 std::string sceneKeysMarkdown();
 // One line per key: path, Scene member, type, unit, allowed values, default (tab-separated, a header
 // line first), for scripts and for reading in a terminal.
 std::string sceneKeysText();
+
+// The reference of another input file read with the key machinery (a regression suite,
+// app/scene/regress_suite_reader.h): one table of every key with its path, type, allowed values and
+// meaning, under a title and an introduction; and the same as tab-separated lines.
+std::string inputKeysMarkdown(const SceneKey& root, const std::string& title, const std::string& intro);
+std::string inputKeysText(const SceneKey& root);
 
 }  // namespace saw

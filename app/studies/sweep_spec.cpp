@@ -1,8 +1,5 @@
 #include "app/studies/sweep_spec.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <charconv>
 #include <sstream>
 
 #include "app/scene/scene_input.h"
@@ -11,8 +8,6 @@
 
 namespace saw {
 namespace {
-
-const char* kSweepKeys = "one of vary, seeds, average_from, render, set, quick";
 
 std::string readText(const std::string& path) {
   std::string text;
@@ -36,127 +31,6 @@ std::string blankSweepBlock(const std::string& text) {
   return out;
 }
 
-std::string nodeText(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
-int lineOf(const YAML::Node& n) { return n.Mark().line + 1; }
-int columnOf(const YAML::Node& n) { return n.Mark().column + 1; }
-
-struct Ctx {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& expected,
-                         const std::string& found, const std::string& note = {}) const {
-    throw SceneError(file, at ? lineOf(at) : 0, at ? columnOf(at) : 0, key, expected, found, note);
-  }
-};
-
-std::vector<std::uint64_t> parseSeeds(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  std::vector<std::uint64_t> seeds;
-  auto asSeed = [&](const YAML::Node& s) -> std::uint64_t {
-    const std::string t = s.IsScalar() ? s.Scalar() : nodeText(s);
-    std::uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (!s.IsScalar() || t.empty() || t.find_first_not_of("0123456789") != std::string::npos ||
-        ec != std::errc() || end != t.data() + t.size())
-      c.fail(s, key, "a non-negative integer seed (at most 2^64 - 1)", "'" + t + "'");
-    return v;
-  };
-  if (n.IsSequence()) {
-    if (n.size() == 0) c.fail(n, key, "a non-empty list of seeds or a count N (seeds 1..N)", "an empty list");
-    for (const YAML::Node& s : n) seeds.push_back(asSeed(s));
-  } else {
-    const std::uint64_t count = asSeed(n);
-    if (count < 1 || count > 100000) c.fail(n, key, "a seed count N >= 1 (seeds 1..N)", "'" + n.Scalar() + "'");
-    for (std::uint64_t s = 1; s <= count; ++s) seeds.push_back(s);
-  }
-  return seeds;
-}
-
-double parseTime(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) c.fail(n, key, "a time >= 0 (e.g. '5 s')", nodeText(n));
-  try {
-    const double t = parseQuantity(n.Scalar(), Quantity::Time);
-    if (t < 0) c.fail(n, key, "a time >= 0", "'" + n.Scalar() + "'");
-    return t;
-  } catch (const QuantityError& e) {
-    c.fail(n, key, e.expected(), "'" + n.Scalar() + "'", e.detail());
-  }
-}
-
-std::vector<std::string> parseSetList(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  std::vector<std::string> out;
-  if (!n.IsSequence()) c.fail(n, key, "a list of 'key.path=value' overrides", nodeText(n));
-  for (const YAML::Node& s : n) {
-    if (!s.IsScalar() || s.Scalar().find('=') == std::string::npos)
-      c.fail(s, key, "an override 'key.path=value'", "'" + nodeText(s) + "'");
-    out.push_back(s.Scalar());
-  }
-  return out;
-}
-
-std::vector<SweepAxis> parseVary(const Ctx& c, const YAML::Node& n, const std::string& key) {
-  if (!n.IsMap()) c.fail(n, key, "a map from key path to a list of values", nodeText(n));
-  std::vector<SweepAxis> axes;
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    SweepAxis a;
-    a.name = it->first.Scalar();
-    a.line = lineOf(it->first);
-    const std::string k = key + "." + a.name;
-    YAML::Node values = it->second;
-    if (it->second.IsMap()) {
-      // Linked form: several keys take the same value.
-      for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
-        const std::string sub = jt->first.Scalar();
-        if (sub != "keys" && sub != "values")
-          c.fail(jt->first, k + "." + sub, "one of keys, values", "'" + sub + "'");
-      }
-      const YAML::Node keys = it->second["keys"];
-      values = it->second["values"];
-      if (!keys || !keys.IsSequence() || keys.size() == 0)
-        c.fail(keys ? keys : it->first, k + ".keys", "a non-empty list of key paths", keys ? nodeText(keys) : "nothing");
-      for (const YAML::Node& kk : keys) a.keys.push_back(kk.Scalar());
-      if (!values) c.fail(it->first, k + ".values", "a non-empty list of values", "nothing");
-    } else {
-      a.keys = {a.name};
-    }
-    if (!values.IsSequence()) c.fail(values, k, "a list of values", "'" + nodeText(values) + "'");
-    if (values.size() == 0) c.fail(values, k, "a non-empty list of values", "an empty list");
-    for (const YAML::Node& v : values) a.values.push_back(nodeText(v));
-    axes.push_back(std::move(a));
-  }
-  return axes;
-}
-
-// Apply one sweep (or sweep.quick) map onto spec.
-void parseBlock(const Ctx& c, const YAML::Node& block, const std::string& key, SweepSpec& spec,
-                std::vector<std::string>& sets, bool allowQuick, YAML::Node* quick) {
-  if (!block.IsMap()) c.fail(block, key, "a map (" + std::string(kSweepKeys) + ")", "'" + nodeText(block) + "'");
-  for (auto it = block.begin(); it != block.end(); ++it) {
-    const std::string k = it->first.Scalar();
-    const std::string path = key + "." + k;
-    if (k == "vary") spec.axes = parseVary(c, it->second, path);
-    else if (k == "seeds") spec.seeds = parseSeeds(c, it->second, path);
-    else if (k == "average_from") spec.averageFrom = parseTime(c, it->second, path);
-    else if (k == "set") {
-      const auto s = parseSetList(c, it->second, path);
-      sets.insert(sets.end(), s.begin(), s.end());
-    } else if (k == "render") {
-      if (!it->second.IsScalar() || (it->second.Scalar() != "true" && it->second.Scalar() != "false"))
-        c.fail(it->second, path, "true or false", "'" + nodeText(it->second) + "'");
-      spec.render = it->second.Scalar() == "true";
-    } else if (k == "quick" && allowQuick) {
-      *quick = it->second;
-    } else {
-      c.fail(it->first, path, allowQuick ? kSweepKeys : "one of vary, seeds, average_from, render, set",
-             "'" + k + "'");
-    }
-  }
-}
-
 }  // namespace
 
 std::string sweepFolderPart(const std::string& name, const std::string& value) {
@@ -175,46 +49,20 @@ SweepSpec readSweepSpec(const std::string& scenePath, const std::vector<std::str
 
 SweepSpec readSweepSpecFromString(const std::string& text, const std::string& displayName,
                                   const std::vector<std::string>& extraOverrides, bool quick) {
-  const Ctx c{displayName};
   SweepSpec spec;
   spec.scenePath = displayName;
   spec.sceneText = blankSweepBlock(text);
-  YAML::Node root = loadYamlDocument(text, displayName);
-  std::vector<std::string> sets;
-  if (root.IsMap() && root["sweep"]) {
-    spec.hasSweepBlock = true;
-    YAML::Node quickNode;
-    parseBlock(c, root["sweep"], "sweep", spec, sets, true, &quickNode);
-    if (quick && quickNode) parseBlock(c, quickNode, "sweep.quick", spec, sets, false, nullptr);
-  }
+  spec.applyQuick = quick;
+  spec.hasSweepBlock = readSweepBlock(text, displayName, spec);
   // The command line's sweep.* overrides change the sweep block, after it and its quick: block; every
-  // other override goes to the scene of every run.
+  // other override goes to the scene of every run (the scene reader names a malformed one).
   std::vector<std::string> sceneOverrides;
   for (const std::string& o : extraOverrides) {
-    const std::size_t eq = o.find('=');
-    const std::string key = eq == std::string::npos ? o : o.substr(0, eq);
-    if (eq == std::string::npos || key.rfind("sweep.", 0) != 0) {
-      sceneOverrides.push_back(o);  // the scene reader names a malformed one
-      continue;
-    }
-    const Ctx set{"--set '" + o + "'"};
-    YAML::Node value;
-    try {
-      value = YAML::Load(o.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      set.fail(YAML::Node(), key, "a YAML value", "'" + o.substr(eq + 1) + "'", e.msg);
-    }
-    const std::string sub = key.substr(std::string("sweep.").size());
-    if (sub != "seeds" && sub != "average_from" && sub != "render")
-      set.fail(YAML::Node(), key, "sweep.seeds, sweep.average_from or sweep.render (the axes and sets of a "
-                                  "sweep are edited in its scene file)", "'" + key + "'");
-    // The same reading as the file's block: one key of it, given on the command line.
-    YAML::Node block(YAML::NodeType::Map);
-    block[sub] = value;
-    parseBlock(set, block, "sweep", spec, sets, false, nullptr);
+    if (o.rfind("sweep.", 0) == 0) applySweepOverride(o, spec);
+    else sceneOverrides.push_back(o);
   }
   spec.overrides = sceneOverrides;
-  spec.overrides.insert(spec.overrides.end(), sets.begin(), sets.end());
+  spec.overrides.insert(spec.overrides.end(), spec.sets.begin(), spec.sets.end());
 
   // The scene itself, with the command line's and the sweep's overrides: its species name species[*].
   const Scene base = readSceneFromString(spec.sceneText, displayName, spec.overrides);

@@ -1,7 +1,7 @@
 // The `sweep:` block of a scene: which keys vary over which values, the seeds, and the averaging
-// window. The block is parsed here (yaml-cpp, like the scene reader) and validated before any run
-// starts: an unknown key under `sweep`, an empty value list or a value that the scene reader rejects
-// is a SceneError naming file:line. The scene without its sweep block is kept as text, so the runs
+// window. The block is read by the scene reader's key table (app/scene/sweep_block.h) and validated
+// before any run starts: an unknown key under `sweep`, an empty value list or a value that the scene
+// reader rejects is a SceneError naming file:line:column. The scene without its sweep block is kept as text, so the runs
 // can be read (and frozen into the sweep folder) even by a reader that does not know `sweep`.
 #pragma once
 
@@ -10,26 +10,14 @@
 #include <vector>
 
 #include "app/scene/scene_error.h"
+#include "app/scene/sweep_block.h"
 
 namespace saw {
 
-// One varied parameter. Plain form `container.asymmetry: [0, 0.1]`: name = key = the key path.
-// Linked form `mu: {keys: [species[*].plate_friction.static, ...], values: [...]}`: every key gets
-// the same value; `species[*]` stands for every species of the scene.
-struct SweepAxis {
-  std::string name;                 // column name in aggregate.csv and folder names
-  std::vector<std::string> keys;    // key paths, species[*] already expanded
-  std::vector<std::string> values;  // YAML scalars as written
-  int line = 0;                     // of the axis in the scene file
-};
-
-struct SweepSpec {
+// The block as read (axes with species[*] expanded, seeds, window, render), and what the runs need.
+struct SweepSpec : SweepBlock {
   std::string scenePath;            // the scene file as given
   std::string sceneText;            // the file with its sweep block blanked (line numbers kept)
-  std::vector<SweepAxis> axes;      // empty: a seed ensemble of one parameter point
-  std::vector<std::uint64_t> seeds{1};
-  double averageFrom = 0;           // [s] start of the <q>_t window; the window ends at the run's end
-  bool render = false;              // children render (snapshots, movie) instead of --no-render
   bool hasSweepBlock = false;
   std::vector<std::string> overrides;  // the command line's --set, then sweep.set: applied to every run
 };

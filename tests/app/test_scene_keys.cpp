@@ -15,6 +15,7 @@
 
 #include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_keys.h"
+#include "app/scene/regress_suite_reader.h"
 #include "app/scene/scene_keys_reference.h"
 #include "app/scene/scene_reader.h"
 
@@ -177,6 +178,31 @@ TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {
   committed << in.rdbuf();
   EXPECT_EQ(committed.str(), sceneKeysMarkdown())
       << "docs/SCENES.md differs from the key table; regenerate it with: sawtooth keys --markdown > docs/SCENES.md";
+}
+
+// The sweep block's keys are rows of the same table: the reference lists them, with their quick: copies.
+TEST(SceneKeys, TheReferenceListsTheSweepBlocksKeys) {
+  const std::string text = sceneKeysText();
+  for (const char* path : {"sweep.vary\t", "sweep.seeds\t", "sweep.average_from\t", "sweep.render\t", "sweep.set\t",
+                           "sweep.quick\t", "sweep.quick.seeds\t", "sweep.quick.average_from\t"})
+    EXPECT_NE(text.find(std::string("\n") + path), std::string::npos) << path << " not in\n" << text;
+  EXPECT_EQ(text.find("sweep.quick.quick"), std::string::npos);
+  EXPECT_NE(sceneKeysMarkdown().find("| `sweep.average_from` | time | s | >= 0 |"), std::string::npos);
+}
+
+// A regression suite's keys have their generated reference too.
+TEST(SceneKeys, DocsRegressSuiteMdIsTheGeneratedReference) {
+  std::ifstream in(kRepo + "/docs/REGRESS_SUITE.md", std::ios::binary);
+  ASSERT_TRUE(in) << "write it with: sawtooth keys --regress --markdown > docs/REGRESS_SUITE.md";
+  std::ostringstream committed;
+  committed << in.rdbuf();
+  const std::string generated = inputKeysText(regressSuiteKeys());
+  for (const char* path : {"cases[].tolerances.image.bad_pixels\t", "tolerances.state_hash\t", "cases[].scene\t"})
+    EXPECT_NE(generated.find(path), std::string::npos) << path << " not in\n" << generated;
+  EXPECT_NE(committed.str().find("| `cases[].tolerances.series` |"), std::string::npos);
+  EXPECT_EQ(committed.str(), regressSuiteKeysMarkdown())
+      << "docs/REGRESS_SUITE.md differs from the key table; regenerate it with: "
+         "sawtooth keys --regress --markdown > docs/REGRESS_SUITE.md";
 }
 
 }  // namespace
