@@ -145,11 +145,11 @@ TEST(Regress, BadSuiteInputIsExit2NamingTheKey) {
   const std::string head = "name: tiny\ncases:\n  - name: a\n    scene: tiny.yaml\n";
   const Bad cases[] = {
       {head + "    tolerances: {series: {kinetic_enrgy: 1}}\n",
-       "bad.yaml:5:27: cases[0].tolerances.series.kinetic_enrgy: expected one of q, "},
+       "bad.yaml:5:27: cases[0].tolerances.series.kinetic_enrgy: expected one of the keys of 'cases[0].tolerances.series'"},
       {head + "    tolerances: {image: {bad_pixels: -3}}\n",
-       "bad.yaml:5:38: cases[0].tolerances.image.bad_pixels: expected a whole number of pixels"},
+       "bad.yaml:5:38: cases[0].tolerances.image.bad_pixels: expected an integer in [0, 1000000000]"},
       {head + "    snapshots: [0, soon]\n", "bad.yaml:5:20: cases[0].snapshots[1]: expected a time >= 0 or 'end'"},
-      {head + "    sceen: x.yaml\n", "bad.yaml:5:5: cases[0].sceen: expected one of name, scene"},
+      {head + "    sceen: x.yaml\n", "bad.yaml:5:5: cases[0].sceen: expected one of the keys of 'cases[0]', found 'sceen'; did you mean 'scene'?"},
       {"cases:\n  - {name: a, scene: nowhere.yaml}\n", "bad.yaml:2:22: cases[0].scene: expected a scene file"},
       {"cases:\n  - {name: a, scene: tiny.yaml}\n  - {name: a, scene: tiny.yaml}\n",
        "bad.yaml:3:12: cases[1].name: expected a name no other case has"},
