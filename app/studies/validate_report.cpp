@@ -155,9 +155,26 @@ RunValues liggghtsRunValues(const std::string& dir, const ValidationCase& c, dou
   return v;
 }
 
-std::string validationReport(const ValidationData& d, const std::string& plotDir, const std::string& plotPrefix) {
-  const Tolerances& tol = validationTolerances();
-  fs::create_directories(plotDir);
+namespace {
+
+// The validation units of a case (one per seed).
+std::vector<const UnitResult*> unitsOf(const ValidationData& d, const ValidationCase& c) {
+  std::vector<const UnitResult*> us;
+  for (const UnitResult& u : d.units)
+    if (u.unit->vcase->name == c.name) us.push_back(&u);
+  return us;
+}
+
+// Mean and SE over the completed seeds of one code's value.
+Estimate estimates(const std::vector<const UnitResult*>& us, double RunValues::*field, RunValues UnitResult::*code) {
+  std::vector<double> v;
+  for (const UnitResult* u : us)
+    if ((u->*code).completed()) v.push_back((u->*code).*field);
+  return estimateOf(v);
+}
+
+// The title and where the numbers come from.
+std::string headerText(const ValidationData& d) {
   std::string r;
   r += "# Sawtooth against LIGGGHTS on matched physics\n\n";
   std::set<std::string> commits;
@@ -171,9 +188,12 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        (runCommits.empty() ? std::string("–") : runCommits) +
        " (their run.json) on the same machine, the speed table says its own. Runs are in `" + d.outDisplay +
        "` (not committed); rerunning the command reuses every finished run and measures only what is missing.\n\n";
+  return r;
+}
 
-  const std::size_t summaryAt = r.size();
-  VerdictTally tally;
+// What both codes run, and what still differs by construction.
+std::string matchedPhysicsText(const ValidationData& d) {
+  std::string r;
   r += "## Matched physics\n\n";
   r += "Both codes run `" + d.scenePath + "`: the paper's cell (10 teeth, 43 cm, gap 6.6 mm, 250 steel + 250 plastic "
        "beads of 6 mm, Table 1 densities and restitutions, 15 Hz, 5 mm) with the laws both codes have: Hertz normal "
@@ -198,7 +218,13 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "it moves the walls with their velocity each step (off by ~x0 ω dt from x0(1 − cos ωt), docs/LIGGGHTS.md); "
        "its dumps carry 10 significant digits. Shaken beds are chaotic: two codes, or one code on two builds, "
        "diverge bead by bead within a fraction of a second, so shaking is compared statistically, over seeds.\n\n";
+  return r;
+}
 
+// The rule and its tolerances, each with its reason.
+std::string agreementRuleText(const ValidationData& d) {
+  std::string r;
+  const Tolerances& tol = validationTolerances();
   r += "## The agreement rule (fixed before the results)\n\n";
   r += "A quantity agrees when |m_Sawtooth − m_LIGGGHTS| ≤ 2 √(SE_S² + SE_L²) + tol, with mean ± standard error over "
        "seeds (SE 0 for one deterministic impact). The tolerances are the sizes of the differences the two "
@@ -215,7 +241,14 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        f("%.1f", 100 * tol.dxPerHalfLength * d.cellLength / 2) + " cm | L/2 is complete separation: the same 5 % |\n";
   r += "| bed height | " + f("%.1f", tol.bedPerD) + " d = " + f("%.1f", 1e3 * tol.bedPerD * d.diameter) +
        " mm | a tenth of a bead in ~7 layers, ~1.5 % of packing fraction |\n\n";
+  return r;
+}
 
+// The head-on and oblique impacts, with their plots.
+std::string impactsText(const ValidationData& d, VerdictTally& tally, const std::string& plotDir,
+                        const std::string& plotPrefix) {
+  std::string r;
+  const Tolerances& tol = validationTolerances();
   // Impacts.
   r += "## Head-on impacts: restitution\n\n";
   if (!d.impactNote.empty()) r += d.impactNote + "\n\n";
@@ -279,38 +312,20 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
          plotPrefix + "oblique_spin.png)\n";
   }
   r += "\n";
+  return r;
+}
 
-  // The bed and the shaking runs.
-  auto estimates = [&](const std::vector<const UnitResult*>& us, double RunValues::*field,
-                       RunValues UnitResult::*code) {
-    std::vector<double> v;
-    for (const UnitResult* u : us)
-      if ((u->*code).completed()) v.push_back((u->*code).*field);
-    return estimateOf(v);
-  };
-  auto unitsOf = [&](const ValidationCase& c) {
-    std::vector<const UnitResult*> us;
-    for (const UnitResult& u : d.units)
-      if (u.unit->vcase->name == c.name) us.push_back(&u);
-    return us;
-  };
-  int missing = 0, total = 0;
-  double cpu = 0;
-  for (const UnitResult& u : d.units)
-    for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper}) {
-      if (v == &u.paper && u.unit->vcase->bed) continue;
-      ++total;
-      if (!v->completed()) ++missing;
-      else if (std::isfinite(v->seconds)) cpu += v->seconds;
-    }
-
+// The settled bed's heights.
+std::string bedText(const ValidationData& d, VerdictTally& tally) {
+  std::string r;
+  const Tolerances& tol = validationTolerances();
   r += "## Settled bed\n\n";
   r += "The seeded lattice, unsettled, in both codes, 1 s with the drive off; heights in the container frame (from "
        "the lowest point of the base), mean ± SE over seeds.\n\n";
   r += "| height | Sawtooth | LIGGGHTS | difference | bound | verdict |\n|---|---|---|---|---|---|\n";
   for (const ValidationCase& c : d.cases) {
     if (!c.bed) continue;
-    const auto us = unitsOf(c);
+    const auto us = unitsOf(d, c);
     for (int k = 0; k < 2; ++k) {
       double RunValues::*field = k == 0 ? &RunValues::yMean : &RunValues::top;
       const Estimate s = estimates(us, field, &UnitResult::sawtooth), l = estimates(us, field, &UnitResult::liggghts);
@@ -320,7 +335,14 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     }
   }
   r += "\n";
+  return r;
+}
 
+// The shaking runs of both codes, with their plots, and what the paper's laws change.
+std::string shakingText(const ValidationData& d, VerdictTally& tally, const std::string& plotDir,
+                        const std::string& plotPrefix) {
+  std::string r;
+  const Tolerances& tol = validationTolerances();
   r += "## Shaking: q(t) and Δx_cm(t)\n\n";
   r += "Time averages over [T/2, T] of T = " + f("%g", d.duration) + " s of shaking, " + std::to_string(d.seeds) +
        (d.seeds == 1 ? " seed" : " seeds") + ", mean ± SE (seeds completed in brackets).\n\n";
@@ -332,7 +354,7 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
   std::string plots;
   for (const ValidationCase& c : d.cases) {
     if (c.bed) continue;
-    const auto us = unitsOf(c);
+    const auto us = unitsOf(d, c);
     const Estimate qs = estimates(us, &RunValues::q, &UnitResult::sawtooth),
                    ql = estimates(us, &RunValues::q, &UnitResult::liggghts),
                    qp = estimates(us, &RunValues::q, &UnitResult::paper);
@@ -387,8 +409,12 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
        "between beads (eq. 2), Kondic at the walls and plates, no rolling resistance (the paper has none); the damping "
        "stays LIGGGHTS'. \"Beyond the seeds\" applies the rule above with tol 0: |change| > 2 SE.\n\n";
   r += paperTable + "\n";
+  return r;
+}
 
-  std::pair<double, double> one{INFINITY, -INFINITY}, two{INFINITY, -INFINITY};  // speed ratio ranges
+// The speed table; one and two: the ranges of the ratios on one and two cores.
+std::string speedText(const ValidationData& d, std::pair<double, double>& one, std::pair<double, double>& two) {
+  std::string r;
   r += "## Speed on the matched scene\n\n";
   if (!d.speedNote.empty()) r += d.speedNote + "\n\n";
   if (!d.speed.empty()) {
@@ -427,18 +453,21 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
     }
     r += "\n";
   }
+  return r;
+}
 
-  std::string summary = "## Summary\n\n";
-  summary += "- " + std::to_string(tally.agrees + tally.differs + tally.inconclusive) + " comparisons of the two codes: " +
-             std::to_string(tally.agrees) + " agree, " + std::to_string(tally.differs) + " differ, " +
-             std::to_string(tally.inconclusive) + " inconclusive, by the rule below (T = " + f("%g", d.duration) +
-             " s of shaking, " + std::to_string(d.seeds) + (d.seeds == 1 ? " seed" : " seeds") + ").\n";
-  if (std::isfinite(one.first))
-    summary += "- Speed, Sawtooth over LIGGGHTS (medians over rounds, N = 500 … 4000): " + f("%.1f", one.first) + "–" +
-               f("%.1f", one.second) + "× on one core, " + f("%.1f", two.first) + "–" + f("%.1f", two.second) +
-               "× on two.\n";
-  summary += "- What the paper's Haff–Werner/Kondic laws change against Mindlin: the section of that name.\n\n";
-  r.insert(summaryAt, summary);
+// How many runs completed, how long they took, and which did not.
+std::string whatWasRunText(const ValidationData& d) {
+  std::string r;
+  int missing = 0, total = 0;
+  double cpu = 0;
+  for (const UnitResult& u : d.units)
+    for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper}) {
+      if (v == &u.paper && u.unit->vcase->bed) continue;
+      ++total;
+      if (!v->completed()) ++missing;
+      else if (std::isfinite(v->seconds)) cpu += v->seconds;
+    }
   r += "## What was run\n\n";
   r += "- Impacts: " + std::to_string(d.impacts.size()) + " cases in each code (one LIGGGHTS run of all of them).\n";
   r += "- Settled bed and shaking: " + std::to_string(total - missing) + " of " + std::to_string(total) +
@@ -461,6 +490,34 @@ std::string validationReport(const ValidationData& d, const std::string& plotDir
          "validate liggghts` runs it, reusing the settled bed, the impacts and every finished run of the same scene.\n";
   if (!d.liggghtsFound) r += "- `liggghts` was not found on PATH: no LIGGGHTS run was made.\n";
   r += "\n";
+  return r;
+}
+
+}  // namespace
+
+std::string validationReport(const ValidationData& d, const std::string& plotDir, const std::string& plotPrefix) {
+  fs::create_directories(plotDir);
+  std::string r = headerText(d);
+  const std::size_t summaryAt = r.size();
+  VerdictTally tally;
+  r += matchedPhysicsText(d) + agreementRuleText(d);
+  r += impactsText(d, tally, plotDir, plotPrefix);
+  r += bedText(d, tally);
+  r += shakingText(d, tally, plotDir, plotPrefix);
+  std::pair<double, double> one{INFINITY, -INFINITY}, two{INFINITY, -INFINITY};  // speed ratio ranges
+  r += speedText(d, one, two);
+  std::string summary = "## Summary\n\n";
+  summary += "- " + std::to_string(tally.agrees + tally.differs + tally.inconclusive) + " comparisons of the two codes: " +
+             std::to_string(tally.agrees) + " agree, " + std::to_string(tally.differs) + " differ, " +
+             std::to_string(tally.inconclusive) + " inconclusive, by the rule below (T = " + f("%g", d.duration) +
+             " s of shaking, " + std::to_string(d.seeds) + (d.seeds == 1 ? " seed" : " seeds") + ").\n";
+  if (std::isfinite(one.first))
+    summary += "- Speed, Sawtooth over LIGGGHTS (medians over rounds, N = 500 … 4000): " + f("%.1f", one.first) + "–" +
+               f("%.1f", one.second) + "× on one core, " + f("%.1f", two.first) + "–" + f("%.1f", two.second) +
+               "× on two.\n";
+  summary += "- What the paper's Haff–Werner/Kondic laws change against Mindlin: the section of that name.\n\n";
+  r.insert(summaryAt, summary);
+  r += whatWasRunText(d);
   return r;
 }
 
