@@ -5,9 +5,9 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
+#include "app/report/report_provenance.h"
 #include "render/io_error.h"
 
 namespace saw {
@@ -18,19 +18,10 @@ bool sameFile(std::FILE* a, std::FILE* b) {
   return fstat(fileno(a), &sa) == 0 && fstat(fileno(b), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return b;
-}
-
 }  // namespace
 
 RunLog::RunLog(std::string path, bool quiet) : path_(std::move(path)), quiet_(quiet) {
-  if (!path_.empty()) held_.push_back({"-- " + utcNow() + " process " + std::to_string(getpid()), false});
+  if (!path_.empty()) held_.push_back({"-- " + utcTimestampNow() + " process " + std::to_string(getpid()), false});
 }
 
 RunLog::~RunLog() {

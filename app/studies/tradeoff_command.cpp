@@ -1,10 +1,10 @@
 #include "app/run/provenance.h"
+#include "app/report/report_provenance.h"
 #include "app/studies/tradeoff_command.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -80,13 +80,6 @@ std::string machineDescription() {
   return cpuModel() + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
 }
 
-std::string nowText() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
-  return buf;
-}
-
 std::string shortSeconds(Real t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", t);
@@ -160,7 +153,7 @@ class Study {
     TradeoffResult r = measure(c, seedOffset, name);
     FlatJson j = resultToJson(r);
     j.set("study_key", studyKey_);
-    j.set("measured", nowText());
+    j.set("measured", utcTimestampNow());
     writeFileAtomic(series, seriesCsvText(series_[name], kExactDigits));
     writeFileAtomic(json, j.dump());
     log("  %-40s dt %.3g s, N %.3g%s: |de| %.2g, overlap %.2g, resid %.2g, rms dq %.3g, %.3g Mps/s, %.0f s",
@@ -310,7 +303,7 @@ StudyInfo studyInfo(const CliArgs& args, bool quick, const std::string& dir, con
   info.command += " --out " + dir;
   info.commit = sourceCommit();
   info.machine = machineDescription();
-  info.started = nowText();
+  info.started = utcTimestampNow();
   info.baseScene = baseText;
   info.duration = cfg.duration;
   info.spreadSetting = spreadCandidate().name();

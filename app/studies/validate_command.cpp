@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_dump.h"
+#include "app/report/report_provenance.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/scene/scene_reader.h"
@@ -168,13 +168,6 @@ SpeedSetup speedSetup(const ValidateOptions& o, const std::string& liggghts, con
   return su;
 }
 
-std::string dateLine() {
-  char when[64];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  return when;
-}
-
 }  // namespace
 
 int runValidateCommand(const std::vector<std::string>& raw) {
@@ -194,7 +187,7 @@ int runValidateCommand(const std::vector<std::string>& raw) {
   d.outDisplay = displayedDir(o.outDir);
   d.commit = buildCommitLabel();
   d.machine = machineLine();
-  d.date = dateLine();
+  d.date = utcTimestampNow();
   d.seeds = o.seeds;
   d.duration = o.duration;
   d.liggghtsFound = !liggghts.empty();

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/interchange/liggghts_deck.h"
+#include "app/report/report_provenance.h"
 #include "app/run/initial_state.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
@@ -148,9 +148,7 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
                    r.sawtooth2.back() / 1e6);
     }
   }
-  char when[64];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  const std::string when = utcTimestampNow();
   double load[3] = {NAN, NAN, NAN};
   if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
     if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = NAN;

@@ -12,6 +12,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
+#include "app/report/report_provenance.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/tools/regress_compare.h"
@@ -96,7 +97,7 @@ int record(const RegressRequest& req, const RegressSuite& suite, const std::vect
   m.build = thisBuild();
   m.cpu = cpuModel();
   m.cores = std::thread::hardware_concurrency();
-  m.recordedAt = utcTimestamp();
+  m.recordedAt = utcTimestampNow();
   // Every case runs first; the baseline changes only when all of them ran to the end.
   std::vector<CaseRun> runs;
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {

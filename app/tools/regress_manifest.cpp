@@ -1,6 +1,5 @@
 #include "app/tools/regress_manifest.h"
 
-#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 
@@ -124,15 +123,6 @@ std::vector<std::string> staleReasons(const RegressManifest& b, const BuildIdent
                     ", the suite now gives " + std::to_string(c.threads));
   }
   return why;
-}
-
-std::string utcTimestamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 }  // namespace saw

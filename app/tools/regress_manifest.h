@@ -51,7 +51,4 @@ struct CaseThreads {
 std::vector<std::string> staleReasons(const RegressManifest& baseline, const BuildIdentity& now,
                                       const std::vector<CaseThreads>& cases);
 
-// "2026-12-15T04:05:06Z".
-std::string utcTimestamp();
-
 }  // namespace saw
