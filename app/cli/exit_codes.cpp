@@ -119,21 +119,23 @@ std::span<const ExitCodeRow> exitCodeTable() { return kRows; }
 std::string exitCodeMeaning(int code) {
   for (const ExitCodeRow& r : kRows)
     if (r.code == code) return r.meaning;
-  return "exit " + std::to_string(code);
+  return std::string("exit ").append(std::to_string(code));
 }
 
 std::string exitCodesHelp(std::size_t width) {
-  // Items "0 ok", "1 images differ ...", "129/130/143 interrupted", then word-wrapped.
+  // Items "0 ok", "1 images differ ...", "129/130/143 interrupted", then word-wrapped. Appended piece by
+  // piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string temporaries.
   std::string items;
   for (std::size_t k = 0; k < kRows.size();) {
     std::string codes = std::to_string(kRows[k].code);
     std::size_t next = k + 1;
     while (next < kRows.size() && std::string_view(kRows[next].brief) == kRows[k].brief)
-      codes += "/" + std::to_string(kRows[next++].code);
-    items += (k ? ", " : "") + codes + " " + kRows[k].brief;
+      codes.append("/").append(std::to_string(kRows[next++].code));
+    items.append(k ? ", " : "").append(codes).append(" ").append(kRows[k].brief);
     k = next;
   }
-  const std::string text = "exit codes: " + items + " (docs/EXIT_CODES.md)";
+  std::string text = "exit codes: ";
+  text.append(items).append(" (docs/EXIT_CODES.md)");
   std::string out, line;
   std::size_t at = 0;
   while (at < text.size()) {
