@@ -161,7 +161,7 @@ BedProfile bedProfile(const FrameView& f, Real column) {
   const Real bedVolume = area * o.gap;
   if (!(bedVolume > 0)) return b;
   b.packingFraction = volume / bedVolume;
-  b.packingFractionHeavy = volumeHeavy / bedVolume;
+  if (f.heavySpecies >= 0) b.packingFractionHeavy = volumeHeavy / bedVolume;
   if (f.lightSpecies >= 0) b.packingFractionLight = volumeLight / bedVolume;
   return b;
 }

@@ -171,5 +171,23 @@ TEST(BedObservables, HexagonalBedPackingFraction) {
   EXPECT_NEAR(bed.packingFraction / bulk, 1, 0.03);
 }
 
+// Heavy and light undefined (one species, or two of equal density: World's heavy and light are -1):
+// the per-species packing fractions are NaN, not 0, while the bed's own stays defined.
+TEST(BedObservables, UndefinedHeavyAndLightGiveNaNPerSpeciesPacking) {
+  const Real d = 0.006, r = d / 2;
+  ContainerOutline o;
+  o.length = 10 * d;
+  o.gap = 0.0075;
+  o.base = {Vec2(0, 0), Vec2(o.length, 0)};
+  Beads b;
+  for (int i = 0; i < 10; ++i) b.add(0, r + i * d, r, r);
+  FrameView f = b.view(&o);
+  f.heavySpecies = -1, f.lightSpecies = -1;
+  const BedProfile bed = bedProfile(f, 2 * d);
+  EXPECT_GT(bed.packingFraction, 0);
+  EXPECT_TRUE(std::isnan(bed.packingFractionHeavy));
+  EXPECT_TRUE(std::isnan(bed.packingFractionLight));
+}
+
 }  // namespace
 }  // namespace saw
