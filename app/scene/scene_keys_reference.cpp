@@ -146,12 +146,16 @@ std::string sceneKeysMarkdown() {
 
 namespace {
 
-// Every key of a table read elsewhere, depth first: a map's keys under "map.key", a list's under "list[].key".
+// Every key of a table read elsewhere, depth first: a map's keys under "map.key", a list's under "list[].key",
+// those of each entry of a map by name under "map.<name>.key".
 void walkInput(const SceneKey& map, const std::string& prefix, std::vector<std::pair<std::string, const SceneKey*>>& out) {
   for (const SceneKey& k : map.keys) {
     const std::string path = prefix.empty() ? k.name : prefix + "." + k.name;
     out.emplace_back(path, &k);
-    if (!k.keys.empty()) walkInput(k, k.type == "list of maps" ? path + "[]" : path, out);
+    // A list's entries under "list[]"; a map by name (type "map by stem") under "map.<stem>".
+    const bool byName = k.type.rfind("map by ", 0) == 0;
+    if (!k.keys.empty())
+      walkInput(k, k.type.rfind("list", 0) == 0 ? path + "[]" : byName ? path + ".<" + k.type.substr(7) + ">" : path, out);
   }
 }
 

@@ -15,7 +15,7 @@ std::string sceneKeysMarkdown();
 std::string sceneKeysText();
 
 // The reference of another input file read with the key machinery (a regression suite,
-// app/scene/regress_suite_reader.h): one table of every key with its path, type, allowed values and
+// app/scene/regress_suite_reader.h; a sensitivity plan, app/scene/sensitivity_plan_reader.h): one table of every key with its path, type, allowed values and
 // meaning, under a title and an introduction; and the same as tab-separated lines.
 std::string inputKeysMarkdown(const SceneKey& root, const std::string& title, const std::string& intro);
 std::string inputKeysText(const SceneKey& root);

@@ -5,16 +5,27 @@
 
 namespace saw {
 
+const FigureScenes& figureSceneTable() {
+  static const FigureScenes table = {
+      {"fig2", {"fig2_horizontal", "fig2_vertical"}}, {"fig3", {"fig2_horizontal", "fig2_vertical"}},
+      {"fig4", {"fig2_horizontal", "fig2_vertical"}}, {"fig5", {"fig5_kappa"}},
+      {"fig6", {"fig5_kappa"}},                       {"fig7", {"fig7_plate_friction"}},
+      {"fig8", {"fig8_continuous"}}};
+  return table;
+}
+
 const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {"fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [f, stems] : figureSceneTable()) n.push_back(f);
+    return n;
+  }();
   return names;
 }
 
 std::vector<std::string> figureScenes(const std::string& f) {
-  if (f == "fig2" || f == "fig3" || f == "fig4") return {"fig2_horizontal", "fig2_vertical"};
-  if (f == "fig5" || f == "fig6") return {"fig5_kappa"};
-  if (f == "fig7") return {"fig7_plate_friction"};
-  if (f == "fig8") return {"fig8_continuous"};
+  for (const auto& [name, stems] : figureSceneTable())
+    if (name == f) return stems;
   throw std::invalid_argument("unknown figure '" + f + "' (figures: fig2, fig3, fig4, fig5, fig6, fig7, fig8)");
 }
 

@@ -7,11 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/sweep_plan.h"
 
 namespace saw {
 
+// fig2 ... fig8, in order, each with the scene stems it needs.
+const FigureScenes& figureSceneTable();
 // fig2 ... fig8, in order.
 const std::vector<std::string>& figureNames();
 // The scene stems (scenes/<stem>.yaml) a figure needs. Throws std::invalid_argument for an unknown figure.

@@ -16,7 +16,7 @@
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/studies/sensitivity_estimate.h"
-#include "app/studies/sensitivity_plan.h"
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sensitivity_points.h"
 #include "app/studies/sensitivity_record.h"
 #include "app/studies/sensitivity_report.h"
@@ -231,7 +231,7 @@ ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const Sensitivi
 
 int runSensitivityCommand(const std::vector<std::string>& raw) {
   const SensitivityOptions o = parseOptions(raw);
-  SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick);
+  SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick, figureSceneTable());
   std::vector<SensitivityPoint> points;
   try {
     points = expandSensitivityPoints(plan, o.only);

@@ -1,7 +1,5 @@
 #include "app/studies/sensitivity_points.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -46,19 +44,8 @@ SensitivityPoint pointOf(const std::vector<std::pair<const SensitivityParameter*
 // One figure scene with the plan's seeds, run length, averaging window and vary block, no --quick block
 // and no rendering (the claims read series.csv only).
 std::string studySceneText(const fs::path& source, const SensitivityScene* sc, const std::string& planPath) {
-  YAML::Node n = YAML::LoadFile(source.string());
-  YAML::Node sw = n["sweep"];
-  if (!sw || !sw.IsMap()) sw = n["sweep"] = YAML::Node(YAML::NodeType::Map);
-  sw.remove("quick");
-  sw["render"] = false;
-  if (sc && sc->seeds > 0) sw["seeds"] = sc->seeds;
-  if (sc && !sc->averageFrom.empty()) sw["average_from"] = sc->averageFrom;
-  if (sc && !sc->varyYaml.empty()) sw["vary"] = YAML::Load(sc->varyYaml);
-  if (sc && !sc->duration.empty()) n["solver"]["duration"] = sc->duration;
-  YAML::Emitter e;
-  e << n;
   return "# Written by `sawtooth sensitivity` from " + source.filename().string() + " and the setting of " + planPath +
-         "; rewritten on every invocation.\n" + e.c_str() + "\n";
+         "; rewritten on every invocation.\n" + studySceneYaml(source.string(), sc) + "\n";
 }
 
 }  // namespace

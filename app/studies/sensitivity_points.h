@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "app/studies/figures_plan.h"
-#include "app/studies/sensitivity_plan.h"
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sweep_runner.h"
 
 namespace saw {

@@ -14,7 +14,7 @@
 
 #include "app/report/claims.h"
 #include "app/report/table.h"
-#include "app/studies/sensitivity_plan.h"
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sensitivity_points.h"
 
 namespace saw {

@@ -7,6 +7,7 @@
 #include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/scene/regress_suite_reader.h"
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/scene/scene_keys_reference.h"
 
 namespace saw {
@@ -14,15 +15,18 @@ namespace saw {
 int runKeysCommand(const std::vector<std::string>& rawArgs) {
   CliArgs args;
   try {
-    args = parseCliArgs(rawArgs, {}, {"--markdown", "--regress"});
+    args = parseCliArgs(rawArgs, {}, {"--markdown", "--regress", "--sensitivity"});
     if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  if (args.has("--regress") && args.has("--sensitivity")) throw UsageError("--regress and --sensitivity exclude each other");
   const bool md = args.has("--markdown");
-  const std::string text = !args.has("--regress") ? (md ? sceneKeysMarkdown() : sceneKeysText())
-                           : md ? regressSuiteKeysMarkdown()
-                                : inputKeysText(regressSuiteKeys());
+  const std::string text = args.has("--regress")       ? (md ? regressSuiteKeysMarkdown() : inputKeysText(regressSuiteKeys()))
+                           : args.has("--sensitivity") ? (md ? sensitivityPlanKeysMarkdown()
+                                                             : inputKeysText(sensitivityPlanKeys()))
+                           : md                        ? sceneKeysMarkdown()
+                                                       : sceneKeysText();
   std::fwrite(text.data(), 1, text.size(), stdout);
   return kExitOk;
 }

@@ -18,6 +18,7 @@
 #include "app/scene/regress_suite_reader.h"
 #include "app/scene/scene_keys_reference.h"
 #include "app/scene/scene_reader.h"
+#include "app/scene/sensitivity_plan_reader.h"
 
 namespace saw {
 namespace {
@@ -203,6 +204,21 @@ TEST(SceneKeys, DocsRegressSuiteMdIsTheGeneratedReference) {
   EXPECT_EQ(committed.str(), regressSuiteKeysMarkdown())
       << "docs/REGRESS_SUITE.md differs from the key table; regenerate it with: "
          "sawtooth keys --regress --markdown > docs/REGRESS_SUITE.md";
+}
+
+// So have a sensitivity plan's, with the keys of each figure scene and of each parameter under their names.
+TEST(SceneKeys, DocsSensitivityPlanMdIsTheGeneratedReference) {
+  std::ifstream in(kRepo + "/docs/SENSITIVITY_PLAN.md", std::ios::binary);
+  ASSERT_TRUE(in) << "write it with: sawtooth keys --sensitivity --markdown > docs/SENSITIVITY_PLAN.md";
+  std::ostringstream committed;
+  committed << in.rdbuf();
+  const std::string generated = inputKeysText(sensitivityPlanKeys());
+  for (const char* path : {"setting.scenes.<stem>.average_from\t", "quick.set\t", "parameters.<parameter>.values[].quick\t",
+                           "cross.auto\t", "confirm.set\t"})
+    EXPECT_NE(generated.find(path), std::string::npos) << path << " not in\n" << generated;
+  EXPECT_EQ(committed.str(), sensitivityPlanKeysMarkdown())
+      << "docs/SENSITIVITY_PLAN.md differs from the key table; regenerate it with: "
+         "sawtooth keys --sensitivity --markdown > docs/SENSITIVITY_PLAN.md";
 }
 
 }  // namespace

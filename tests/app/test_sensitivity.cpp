@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene/claims_reader.h"
-#include "app/studies/sensitivity_plan.h"
+#include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sensitivity_points.h"
 #include "app/studies/sensitivity_report.h"
 
@@ -32,7 +32,7 @@ const char* kMinimalPlan =
 // The SceneError of a plan text, or a failure when it is accepted.
 SceneError planError(const std::string& text) {
   try {
-    readSensitivityPlanFromString(text, "plan.yaml", false);
+    readSensitivityPlanFromString(text, "plan.yaml", false, figureSceneTable());
   } catch (const SceneError& e) {
     return e;
   }
@@ -65,9 +65,37 @@ TEST(SensitivityPlan, ErrorsNameFileKeyAndLine) {
   EXPECT_EQ(e.line, 1);
 }
 
+// The plan is read with the scene key table: a misspelt key, at any depth, is named with its file, line and
+// column and the nearest key of its map; a bad value in the quick: setting is refused without --quick too.
+TEST(SensitivityPlan, AMisspeltKeyNamesItsPositionAndTheNearestKey) {
+  SceneError e = planError("setting: {set: []}\nclaims: {plate_friction: [fig7]}\nparameters:\n"
+                           "  gap:\n    reasn: r\n    keys: [container.gap]\n    baseline: 1\n    values: [1, 2]\n");
+  EXPECT_EQ(e.file, "plan.yaml");
+  EXPECT_EQ(e.line, 5);
+  EXPECT_EQ(e.column, 5);
+  EXPECT_EQ(e.keyPath, "parameters.gap.reasn");
+  EXPECT_EQ(e.note, "did you mean 'reason'?");
+  e = planError("setting:\n  scenes:\n    fig5_kappa: {seeds: 3, averge_from: 4 s}\nclaims: {plate_friction: [fig7]}\n"
+                "parameters: {}\n");
+  EXPECT_EQ(e.line, 3);
+  EXPECT_EQ(e.column, 28);
+  EXPECT_EQ(e.keyPath, "setting.scenes.fig5_kappa.averge_from");
+  EXPECT_EQ(e.note, "did you mean 'average_from'?");
+  e = planError(std::string(kMinimalPlan) + "confirm: {sett: []}\n");
+  EXPECT_EQ(e.line, 5);
+  EXPECT_EQ(e.keyPath, "confirm.sett");
+  EXPECT_EQ(e.note, "did you mean 'set'?");
+  e = planError("setting: {}\nclaims: {plate_frictoin: [fig7]}\nparameters: {}\n");
+  EXPECT_EQ(e.keyPath, "claims.plate_frictoin");
+  EXPECT_EQ(e.note, "did you mean 'plate_friction'?");
+  e = planError(std::string(kMinimalPlan) + "quick: {scenes: {fig8_continuous: {seeds: 0}}}\n");
+  EXPECT_EQ(e.keyPath, "quick.scenes.fig8_continuous.seeds");
+  EXPECT_EQ(e.line, 5);
+}
+
 TEST(SensitivityPlan, ShippedPlanReadsAndExpands) {
   for (bool quick : {false, true}) {
-    const SensitivityPlan p = readSensitivityPlan(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/sensitivity.yaml", quick);
+    const SensitivityPlan p = readSensitivityPlan(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/sensitivity.yaml", quick, figureSceneTable());
     // Every claim of scenes/claims.yaml that the figure runs measure (wall_friction compares two points).
     EXPECT_EQ(p.claims.size(), p.claimsFile.claims.size() - 1);
     for (const std::string& id : p.claims) EXPECT_NE(p.claimsFile.find(id), nullptr) << id;
@@ -81,7 +109,7 @@ TEST(SensitivityPoints, BaselineThenOneAtATimeThenCrosses) {
   const SensitivityPlan p = readSensitivityPlanFromString(
       std::string(kMinimalPlan) + "  law: {reason: r, values: [{value: a}, {value: b, set: [x=1]}, {value: c, set: [x=2]}]}\n"
                                   "cross: [[gap, law]]\n",
-      "plan.yaml", false);
+      "plan.yaml", false, figureSceneTable());
   const std::vector<SensitivityPoint> pts = expandSensitivityPoints(p, {});
   std::vector<std::string> folders;
   for (const SensitivityPoint& s : pts) folders.push_back(s.folder);
@@ -118,7 +146,7 @@ TEST(SensitivityReport, PointClaimsAreJudgedOnTheirQuantities) {
 // wall_friction compares two points of the study: <q>_t of horizontal shaking at wall friction 0.6 minus at
 // 0.1, within ±5 points. Equal values agree; 20 points apart disagree.
 TEST(SensitivityReport, WallFrictionIsJudgedBetweenTheTwoWallFrictionPoints) {
-  const SensitivityPlan plan = readSensitivityPlanFromString(kMinimalPlan, "plan.yaml", false);
+  const SensitivityPlan plan = readSensitivityPlanFromString(kMinimalPlan, "plan.yaml", false, figureSceneTable());
   std::vector<SensitivityPoint> points(2);
   points[0].folder = "wall_friction=0.1";
   points[1].folder = "wall_friction=0.6";
@@ -154,7 +182,7 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
       std::string(kTwoClaimsTwoParameters) +
       "  c: {reason: r, values: [{value: base}, {value: x, set: [k=3]}]}\n"
       "cross: {auto: 2}\n",
-      "plan.yaml", false);
+      "plan.yaml", false, figureSceneTable());
   EXPECT_EQ(plan.autoCross, 2);
   EXPECT_TRUE(plan.crosses.empty());
   const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
@@ -193,7 +221,7 @@ TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCro
       std::string(kTwoClaimsTwoParameters) +
       "  w: {reason: r, figures: [fig7], cross: false, values: [{value: base}, {value: long, set: [k=3]}]}\n"
       "cross: [[a, w]]\n",
-      "plan.yaml", false);
+      "plan.yaml", false, figureSceneTable());
   EXPECT_EQ(plan.parameters[2].figures, (std::vector<std::string>{"fig7"}));
   EXPECT_FALSE(plan.parameters[2].autoCross);
   EXPECT_TRUE(plan.parameters[0].autoCross);
@@ -228,9 +256,9 @@ TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCro
   // quick: replaces a value's set: under --quick (a 30 s window would dwarf a smoke run).
   const std::string withQuick = "setting: {set: []}\nquick: {set: []}\nclaims: {plate_friction: [fig7]}\nparameters:\n"
                                 "  w: {reason: r, values: [{value: base}, {value: long, set: [k=30], quick: [k=1]}]}\n";
-  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", false).parameters[0].values[1].sets,
+  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", false, figureSceneTable()).parameters[0].values[1].sets,
             (std::vector<std::string>{"k=30"}));
-  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", true).parameters[0].values[1].sets,
+  EXPECT_EQ(readSensitivityPlanFromString(withQuick, "plan.yaml", true, figureSceneTable()).parameters[0].values[1].sets,
             (std::vector<std::string>{"k=1"}));
   for (const char* bad : {"figures: [fig9]", "figures: []", "cross: maybe"}) {
     const SceneError e = planError(std::string(kMinimalPlan).substr(0, std::string(kMinimalPlan).find("values")) + bad +
@@ -247,7 +275,7 @@ TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
       "claims: {plate_friction: [fig7], dx_sign: [fig3]}\n"
       "parameters:\n"
       "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}, {value: y, set: [k=2]}]}\n",
-      "plan.yaml", false);
+      "plan.yaml", false, figureSceneTable());
   const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
   ASSERT_EQ(pts.size(), 3u);
   std::vector<PointResult> results(3);
@@ -281,7 +309,7 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
       "parameters:\n"
       "  a: {reason: r, values: [{value: base}, {value: x, set: [k=1]}, {value: y, set: [k=2]}]}\n"
       "confirm: {set: [\"solver.dt=2e-6 s\"]}\n",
-      "plan.yaml", false);
+      "plan.yaml", false, figureSceneTable());
   ASSERT_TRUE(plan.confirm);
   EXPECT_EQ(plan.confirmSets, (std::vector<std::string>{"solver.dt=2e-6 s"}));
   const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});

@@ -1,18 +1,24 @@
 // The plan of the sensitivity study (scenes/sensitivity.yaml): which of the paper's unstated choices are
 // varied, over which values and why; the setting every run uses; seeds, run lengths and averaging windows
 // per figure scene; which claims are evaluated (and so which figure runs each point needs); the pairs of
-// parameters crossed after the one-at-a-time pass. Read with yaml-cpp and validated before anything runs:
-// any problem is a SceneError naming the file, line, key, what was expected and what was found.
+// parameters crossed after the one-at-a-time pass. Read with the scene reader's key machinery: its keys are
+// one table (sensitivityPlanKeys; `sawtooth keys --sensitivity` lists them and docs/SENSITIVITY_PLAN.md is
+// their reference), so a misspelled or misplaced key, a wrong value or a key nobody reads is a SceneError
+// naming the plan file, line, column and key path (`parameters.gap.values[1].set`), with "did you mean" for
+// a key, before anything runs.
 #pragma once
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/report/claims.h"
 #include "app/scene/scene_error.h"
 
 namespace saw {
+
+struct SceneKey;
 
 // One value of a parameter: its label (table, folder name) and the scene overrides it applies. No
 // overrides: the paper_common baseline.
@@ -49,6 +55,7 @@ struct SensitivitySetting {
 
 struct SensitivityPlan {
   std::string path;
+  std::string name;               // name: (the file's stem when it has none)
   std::string settingNote;        // why this setting (one line, for the report)
   SensitivitySetting setting;
   std::vector<std::string> claims;                 // claim ids of scenes/claims.yaml, in the plan's order
@@ -67,9 +74,25 @@ struct SensitivityPlan {
   std::vector<std::string> confirmSets;
 };
 
+// The paper's figures in order, each with the scene stems (scenes/<stem>.yaml) its runs draw on: the
+// figures a plan may name (app/studies/figures_plan.h's figureSceneTable()).
+using FigureScenes = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
+// The plan file's keys: name, setting_note, setting (set, scenes), quick, claims, parameters (reason, keys,
+// baseline, values, figures, cross), cross, confirm.
+const SceneKey& sensitivityPlanKeys();
+// The text of docs/SENSITIVITY_PLAN.md: the table's reference (`sawtooth keys --sensitivity --markdown`).
+std::string sensitivityPlanKeysMarkdown();
+
 // Read and validate, with the claims of scenes/claims.yaml (app/scene/claims_reader.h). quick: use the
-// file's quick: setting instead of its setting. Throws SceneError.
-SensitivityPlan readSensitivityPlan(const std::string& path, bool quick);
-SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick);
+// file's quick: setting instead of its setting (the quick: setting is checked in any case). Throws SceneError.
+SensitivityPlan readSensitivityPlan(const std::string& path, bool quick, const FigureScenes& figures);
+SensitivityPlan readSensitivityPlanFromString(const std::string& text, const std::string& displayName, bool quick,
+                                              const FigureScenes& figures);
+
+// The text of the figure scene file at sourcePath with the plan's seeds, run length, averaging window and
+// vary block (sc; nullptr: the scene's own), its sweep's quick: block removed and rendering off (the
+// claims read series.csv only). Throws SceneError for a scene file that is not YAML.
+std::string studySceneYaml(const std::string& sourcePath, const SensitivityScene* sc);
 
 }  // namespace saw
