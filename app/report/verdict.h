@@ -11,4 +11,8 @@ enum class Verdict {
   not_measured,  // no interval: the runs are missing or too few
 };
 
+// Whether a claim at a point of a study could be judged: its runs are all finished, some are missing, or
+// the point cannot run (the scene reader refuses its overrides). Only complete runs have a Verdict.
+enum class ClaimRuns { complete, missing, not_run };
+
 }  // namespace saw

@@ -136,6 +136,13 @@ struct EnumNames<Verdict> {
                                                          {Verdict::not_measured, "not_measured"}}};
 };
 
+// Whether a study's point has a claim's runs: a report writes "missing" or "not run" in place of a verdict.
+template <>
+struct EnumNames<ClaimRuns> {
+  static constexpr std::array<EnumWord<ClaimRuns>, 3> table{
+      {{ClaimRuns::complete, "complete"}, {ClaimRuns::missing, "missing"}, {ClaimRuns::not_run, "not run"}}};
+};
+
 // The rule kinds of scenes/claims.yaml.
 template <>
 struct EnumNames<RuleKind> {

@@ -180,10 +180,11 @@ bool addConfirmations(const SensitivityOptions& o, const SensitivityPlan& plan, 
   if (!plan.confirm) return false;
   for (const SensitivityPoint& p : points)
     if (p.confirm) return false;
-  std::vector<std::map<std::string, std::string>> verdicts;
+  std::vector<std::map<std::string, Verdict>> verdicts;
   for (const PointResult& r : collectResults(o, plan, points, records, fromRecordsOnly)) {
     verdicts.emplace_back();
-    for (const auto& [id, c] : r.claims) verdicts.back()[id] = c.verdict;
+    for (const auto& [id, c] : r.claims)
+      if (c.runs == ClaimRuns::complete) verdicts.back()[id] = c.verdict;
   }
   std::vector<SensitivityPoint> added = confirmationPoints(plan, points, verdicts);
   if (added.empty()) return false;

@@ -147,8 +147,8 @@ std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points,
 }
 
 std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, const std::vector<SensitivityPoint>& points,
-                                                 const std::vector<std::map<std::string, std::string>>& verdicts) {
-  const auto decided = [](const std::string& v) { return v == "agrees" || v == "disagrees" || v == "inconclusive"; };
+                                                 const std::vector<std::map<std::string, Verdict>>& verdicts) {
+  const auto decided = [](Verdict v) { return v != Verdict::not_measured; };
   std::vector<SensitivityPoint> out;
   std::size_t base = points.size();
   for (std::size_t i = 0; i < points.size(); ++i)

@@ -60,9 +60,10 @@ std::vector<ChildRun> sensitivityChildren(std::vector<SensitivityPoint>& points,
 
 // The confirmation points: for every finished point (one at a time or crossed) where a claim's verdict
 // differs from the baseline's, the same point at the confirm setting with the figures of those claims, and
-// the baseline with the figures of all those claims. verdicts: (point index, claim id) -> verdict.
+// the baseline with the figures of all those claims. verdicts: (point index, claim id) -> verdict, for
+// the claims whose runs are complete.
 // Folders "confirm/<point>". Empty without confirm: in the plan or without a finished baseline.
 std::vector<SensitivityPoint> confirmationPoints(const SensitivityPlan& plan, const std::vector<SensitivityPoint>& points,
-                                                 const std::vector<std::map<std::string, std::string>>& verdicts);
+                                                 const std::vector<std::map<std::string, Verdict>>& verdicts);
 
 }  // namespace saw

@@ -10,6 +10,7 @@
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
+#include "app/scene/enum_names.h"
 #include "sim/hash.h"
 
 namespace fs = std::filesystem;
@@ -49,7 +50,7 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
   for (const auto& [id, c] : r.claims) {
     nlohmann::ordered_json cj;
     // The verdict and the rule it was decided by; a later rule judges the quantities again.
-    cj["verdict"] = c.verdict;
+    cj["verdict"] = nameOf(c.verdict);
     if (r.rules.count(id)) cj["rule"] = r.rules.at(id);
     nlohmann::ordered_json q = nlohmann::ordered_json::object();
     for (const auto& [name, quantity] : c.quantities) q[name] = jsonQuantity(quantity);
@@ -104,7 +105,11 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
           c.samples.emplace_back(name, values);
         }
       c.measured = cj.value("measured", std::string());
-      c.recordedVerdict = cj.value("verdict", std::string());
+      if (cj.contains("verdict")) {
+        const std::string word = cj.at("verdict").get<std::string>();
+        c.recordedVerdict = parse<Verdict>(word);
+        if (!c.recordedVerdict) throw bad("the verdict '" + word + "' (expected " + wordList(wordsOf<Verdict>()) + ")");
+      }
       c.recordedRule = cj.value("rule", std::string());
       if (!c.recordedRule.empty()) rec.rules[id] = c.recordedRule;
       rec.claims[id] = c;

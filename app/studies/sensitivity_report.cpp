@@ -85,6 +85,13 @@ const PointResult* baselineOf(const std::vector<PointResult>& results) {
   return nullptr;
 }
 
+// The claim at a point; a point without it (or no point) has its runs missing.
+PointClaim claimAt(const PointResult* r, const std::string& id) {
+  return r && r->claims.count(id) ? r->claims.at(id) : claimWithoutRuns(ClaimRuns::missing, "");
+}
+
+bool verdictIs(const PointClaim& c, Verdict v) { return c.runs == ClaimRuns::complete && c.verdict == v; }
+
 // The one-at-a-time points of a parameter, with the baseline at its own value: (label, result).
 std::vector<std::pair<std::string, const PointResult*>> parameterLine(const SensitivityParameter& p,
                                                                       const std::vector<PointResult>& results) {
@@ -158,15 +165,14 @@ void writeWhatMoves(std::ostringstream& o, const SensitivityPlan& plan, const st
     }
     for (std::size_t i = 0; i < ranked.size() && i < 3; ++i)
       o << (i ? ", " : "") << ranked[i].first->name << " " << formatNumber(ranked[i].second, fixedDigits(1)) << " SE";
-    const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
+    const PointClaim atBase = claimAt(base, id);
     std::vector<std::string> flips;
     for (const PointResult& r : results) {
       if (&r == base || !r.claims.count(id)) continue;
-      const std::string v = r.claims.at(id).verdict;
-      if ((v == "agrees" || v == "disagrees" || v == "inconclusive") && v != atBase)
-        flips.push_back(pointName(*r.point) + " (" + v + ")");
+      const PointClaim& c = r.claims.at(id);
+      if (c.decided() && !c.sameOutcome(atBase)) flips.push_back(pointName(*r.point) + " (" + c.word() + ")");
     }
-    o << ". Verdict differs from the baseline's (" << atBase << ") at: " << joined(flips) << ".\n";
+    o << ". Verdict differs from the baseline's (" << atBase.word() << ") at: " << joined(flips) << ".\n";
   }
   o << "\n";
 }
@@ -203,6 +209,8 @@ std::string plotClaim(const PaperClaim& claim, const SensitivityParameter& p,
   return "";
 }
 
+std::string recordedWord(const PointClaim& c) { return c.recordedVerdict ? nameOf(*c.recordedVerdict) : ""; }
+
 // Where the records were made under another rule than the claim's in scenes/claims.yaml: that rule, and
 // the points whose verdict it decided otherwise.
 void writeRecordedRules(std::ostringstream& o, const PaperClaim& claim, const std::vector<PointResult>& results) {
@@ -215,7 +223,7 @@ void writeRecordedRules(std::ostringstream& o, const PaperClaim& claim, const st
     const PointClaim& c = it->second;
     ++under[c.recordedRule];
     if (c.recordedVerdict != c.verdict)
-      changed[c.recordedRule].push_back(pointName(*r.point) + " (" + c.recordedVerdict + " → " + c.verdict + ")");
+      changed[c.recordedRule].push_back(pointName(*r.point) + " (" + recordedWord(c) + " → " + c.word() + ")");
   }
   for (const auto& [rule, n] : under) {
     const auto& list = changed[rule];
@@ -227,8 +235,8 @@ void writeRecordedRules(std::ostringstream& o, const PaperClaim& claim, const st
 
 // A record made under another rule: its verdict there, where it differs from the rule's now.
 std::string recordedText(const PointClaim& c) {
-  if (c.recordedVerdict.empty() || c.recordedVerdict == c.verdict) return "";
-  return "the record's rule: " + c.recordedVerdict;
+  if (!c.recordedVerdict || *c.recordedVerdict == c.verdict) return "";
+  return "the record's rule: " + recordedWord(c);
 }
 
 Table claimTable(const PaperClaim& claim, const std::vector<PointResult>& results) {
@@ -241,9 +249,9 @@ Table claimTable(const PaperClaim& claim, const std::vector<PointResult>& result
   for (const PointResult& r : results) {
     const auto [a, b] = pointColumns(*r.point);
     const auto it = r.claims.find(claim.id);
-    if (it == r.claims.end() || it->second.verdict == "missing") continue;  // listed once, under "Missing points"
+    if (it == r.claims.end() || it->second.runs == ClaimRuns::missing) continue;  // listed once, under "Missing points"
     const PointClaim& c = it->second;
-    const bool decided = c.verdict == "agrees" || c.verdict == "disagrees";
+    const bool decided = verdictIs(c, Verdict::agrees) || verdictIs(c, Verdict::disagrees);
     const Effect e = &r == base ? Effect{} : effectOf(base, r, claim.id);
     const std::string change = e.ok ? formatNumber(e.change, withSign(significantDigits(3))) + " (" +
                                           formatNumber(e.z, fixedDigits(1)) + " SE)"
@@ -252,7 +260,7 @@ Table claimTable(const PaperClaim& claim, const std::vector<PointResult>& result
     if (const std::string rec = recordedText(c); !rec.empty()) note += (note.empty() ? "" : "; ") + rec;
     t.addRow({textCell(a), textCell(b), numberCell(c.stat.ok ? c.stat.value : kNotANumber),
               numberCell(c.stat.ok ? c.stat.se : kNotANumber), textCell(formatInterval(c.interval, significantDigits(3))),
-              textCell(change), textCell(c.verdict, decided), textCell(note)});
+              textCell(change), textCell(c.word(), decided), textCell(note)});
   }
   return t;
 }
@@ -264,10 +272,10 @@ std::vector<std::string> writtenByTheStudy(const std::string& recordDir, const s
   return {recordDir, plotDir, (docs / "SENSITIVITY.md").string(), (docs / "SENSITIVITY.json").string()};
 }
 
-std::vector<std::string> pointsWith(const std::vector<PointResult>& results, const std::string& id, const std::string& verdict) {
+std::vector<std::string> pointsWith(const std::vector<PointResult>& results, const std::string& id, Verdict verdict) {
   std::vector<std::string> out;
   for (const PointResult& r : results)
-    if (r.claims.count(id) && r.claims.at(id).verdict == verdict) out.push_back(pointName(*r.point));
+    if (verdictIs(claimAt(&r, id), verdict)) out.push_back(pointName(*r.point));
   return out;
 }
 
@@ -280,21 +288,17 @@ const PointResult* studyPointOf(const PointResult& confirm, const std::vector<Po
   return nullptr;
 }
 
-std::string verdictOf(const PointResult* r, const std::string& claim) {
-  return r && r->claims.count(claim) ? r->claims.at(claim).verdict : "missing";
-}
-
 void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::vector<PointResult>& results,
                 const std::vector<PointResult>& confirms) {
   o << "## Where each claim holds\n\nComputed from the tables below: a point counts for a claim once the runs that "
        "claim reads are all finished.\n\n";
   const PointResult* base = baselineOf(results);
   for (const std::string& id : plan.claims) {
-    const std::string atBase = base && base->claims.count(id) ? base->claims.at(id).verdict : "missing";
-    const auto agrees = pointsWith(results, id, "agrees"), disagrees = pointsWith(results, id, "disagrees"),
-               inconclusive = pointsWith(results, id, "inconclusive");
+    const PointClaim atBase = claimAt(base, id);
+    const auto agrees = pointsWith(results, id, Verdict::agrees), disagrees = pointsWith(results, id, Verdict::disagrees),
+               inconclusive = pointsWith(results, id, Verdict::inconclusive);
     const std::size_t measured = agrees.size() + disagrees.size() + inconclusive.size();
-    o << "- **" << id << "** (baseline: " << atBase << "). ";
+    o << "- **" << id << "** (baseline: " << atBase.word() << "). ";
     if (measured > 1 && (agrees.size() == measured || disagrees.size() == measured)) {
       o << (agrees.empty() ? "Disagrees" : "Agrees") << " at every one of the " << measured << " points measured.";
     } else {
@@ -318,23 +322,24 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
       if (!runsClaim) continue;
       ++planned;
       const auto it = r.claims.find(id);
-      decided += it != r.claims.end() && it->second.verdict != "missing";
+      decided += it != r.claims.end() && it->second.runs != ClaimRuns::missing;
     }
     // The confirmations' verdicts, which the production setting decides: a verdict they change is named.
     // A point agrees in the end where its confirmation agrees, or where it agrees unconfirmed.
     std::vector<std::string> confirmed;
     std::set<std::string> agreesInTheEnd, overturned;
     for (const PointResult& c : confirms) {
-      const std::string v = verdictOf(&c, id);
-      if (v == "missing") continue;
-      const std::string study = verdictOf(studyPointOf(c, results), id);
-      confirmed.push_back(pointName(*c.point) + " " + v + (study != v ? " (" + study + " at the study's setting)" : ""));
-      (v == "agrees" ? agreesInTheEnd : overturned).insert(pointName(*c.point));
+      const PointClaim v = claimAt(&c, id);
+      if (v.runs == ClaimRuns::missing) continue;
+      const PointClaim study = claimAt(studyPointOf(c, results), id);
+      confirmed.push_back(pointName(*c.point) + " " + v.word() +
+                          (study.sameOutcome(v) ? "" : " (" + std::string(study.word()) + " at the study's setting)"));
+      (verdictIs(v, Verdict::agrees) ? agreesInTheEnd : overturned).insert(pointName(*c.point));
     }
     for (const std::string& a : agrees)
       if (!overturned.count(a)) agreesInTheEnd.insert(a);
     if (!confirmed.empty()) o << " At the production setting (\"Confirmation\" below): " << joined(confirmed) << ".";
-    if (atBase == "disagrees") {
+    if (verdictIs(atBase, Verdict::disagrees)) {
       const std::set<std::string>& fix = agreesInTheEnd;
       if (!fix.empty())
         o << " If the paper's runs satisfied it, they differed from paper_common as at one of the agreeing points.";
@@ -353,9 +358,9 @@ void writeHolds(std::ostringstream& o, const SensitivityPlan& plan, const std::v
     std::string open;
     for (const std::string& id : plan.claims) {
       const auto it = r.claims.find(id);
-      const bool absent = it == r.claims.end() || it->second.verdict == "missing";
+      const bool absent = it == r.claims.end() || it->second.runs == ClaimRuns::missing;
       if (absent && r.runsTotal > 0 && r.runsDone == r.runsTotal) open += (open.empty() ? "" : ", ") + id;
-      else every = every && !absent && it->second.verdict == "agrees";
+      else every = every && !absent && verdictIs(it->second, Verdict::agrees);
     }
     if (every && open.empty()) all.push_back(pointName(*r.point));
     else if (every) measuredAll.push_back(pointName(*r.point) + " (not measured there: " + open + ")");
@@ -464,7 +469,7 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
   }
   bool anyMissing = false;
   for (const PointResult& c : confirms)
-    for (const auto& [id, pc] : c.claims) anyMissing = anyMissing || pc.verdict == "missing";
+    for (const auto& [id, pc] : c.claims) anyMissing = anyMissing || pc.runs == ClaimRuns::missing;
   if (anyMissing) o << "Rows whose confirm-setting verdict is missing are planned: they run once the grid is complete.\n\n";
   o << "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
        "|---|---|---|---|---|---|---|\n";
@@ -473,11 +478,11 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
     for (const std::string& id : plan.claims) {
       const auto it = c.claims.find(id);
       if (it == c.claims.end()) continue;
-      const PointClaim f = fast && fast->claims.count(id) ? fast->claims.at(id) : pointClaimOf("missing", "");
-      const bool both = it->second.verdict != "missing" && f.verdict != "missing";
-      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.verdict << " | "
-        << statText(it->second) << " | " << it->second.verdict << " | "
-        << (both ? (it->second.verdict == f.verdict ? "yes" : "**no**") : "–") << " |\n";
+      const PointClaim f = claimAt(fast, id);
+      const bool both = it->second.runs != ClaimRuns::missing && f.runs != ClaimRuns::missing;
+      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.word() << " | "
+        << statText(it->second) << " | " << it->second.word() << " | "
+        << (both ? (it->second.sameOutcome(f) ? "yes" : "**no**") : "–") << " |\n";
     }
   }
   o << "\n";
@@ -501,7 +506,7 @@ std::set<std::string> crossedClaims(const SensitivityPlan& plan, const std::vect
   const PointResult* base = baselineOf(results);
   std::set<std::string> claims;
   for (const std::string& id : plan.claims)
-    if (base && base->claims.count(id) && base->claims.at(id).verdict == "disagrees") claims.insert(id);
+    if (verdictIs(claimAt(base, id), Verdict::disagrees)) claims.insert(id);
   if (claims.empty()) claims.insert(plan.claims.begin(), plan.claims.end());
   return claims;
 }
@@ -532,8 +537,16 @@ std::vector<std::pair<std::string, std::string>> chooseCrosses(const Sensitivity
   return pairs;
 }
 
-PointClaim pointClaimOf(const std::string& verdict, const std::string& note, ClaimStatistic stat,
-                        const std::string& measured) {
+const char* PointClaim::word() const { return runs == ClaimRuns::complete ? nameOf(verdict) : nameOf(runs); }
+
+PointClaim claimWithoutRuns(ClaimRuns runs, const std::string& note) {
+  PointClaim c;
+  c.runs = runs;
+  c.note = note;
+  return c;
+}
+
+PointClaim pointClaimOf(Verdict verdict, const std::string& note, ClaimStatistic stat, const std::string& measured) {
   PointClaim c;
   c.verdict = verdict;
   c.note = note;
@@ -545,7 +558,7 @@ PointClaim pointClaimOf(const std::string& verdict, const std::string& note, Cla
 PointClaim judgePointClaim(const PaperClaim& claim, const ClaimQuantities& quantities, const std::string& measured) {
   PointClaim c;
   const ClaimJudgement j = judgeClaim(claim, quantities);
-  c.verdict = nameOf(j.verdict);
+  c.verdict = j.verdict;
   c.note = j.why;
   c.measured = measured;
   c.quantities = quantities;
@@ -561,7 +574,7 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
   PointResult r;
   r.point = &point;
   if (!point.notRun.empty()) {
-    for (const std::string& id : plan.claims) r.claims[id] = pointClaimOf("not run", point.notRun);
+    for (const std::string& id : plan.claims) r.claims[id] = claimWithoutRuns(ClaimRuns::not_run, point.notRun);
     return r;
   }
   std::map<std::string, std::pair<int, int>> doneByStem;
@@ -584,7 +597,7 @@ PointResult evaluatePoint(SensitivityPoint& point, const SensitivityPlan& plan) 
       for (const std::string& stem : figureScenes(f)) done += doneByStem[stem].first, total += doneByStem[stem].second;
     if (total == 0) continue;  // the point does not run this claim's figures (a crossed point)
     if (done < total) {
-      r.claims[id] = pointClaimOf("missing", std::to_string(done) + " of " + std::to_string(total) + " runs");
+      r.claims[id] = claimWithoutRuns(ClaimRuns::missing, std::to_string(done) + " of " + std::to_string(total) + " runs");
       continue;
     }
     const auto it = measured.find(id);
@@ -682,7 +695,7 @@ nlohmann::ordered_json sensitivityJson(const SensitivityPlan& plan, const std::v
   for (const PointResult& r : results) {
     if (!r.point->confirm) continue;
     nlohmann::ordered_json c = {{"point", r.point->folder}};
-    for (const auto& [id, pc] : r.claims) c[id] = pc.verdict;
+    for (const auto& [id, pc] : r.claims) c[id] = pc.word();
     confirms.push_back(c);
   }
   j["confirmations"] = confirms;

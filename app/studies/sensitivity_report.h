@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "app/report/claims.h"
 #include "app/report/table.h"
+#include "app/report/verdict.h"
 #include "app/scene/sensitivity_plan_reader.h"
 #include "app/studies/sensitivity_points.h"
 
@@ -28,19 +30,28 @@ struct ClaimStatistic {
 
 // One claim at one point.
 struct PointClaim {
-  std::string verdict;   // the word of the rule's Verdict; "not run" / "missing" for a point without its runs
+  ClaimRuns runs = ClaimRuns::complete;    // missing / not_run: the point lacks its runs, and no verdict
+  Verdict verdict = Verdict::not_measured;  // the rule's, on complete runs
   std::string note;      // why not run, or "k of n runs", or why not measured
   ClaimStatistic stat;
   std::string measured;  // what the runs measured, for people
   ClaimQuantities quantities;  // what the rule reads (the record keeps them)
   std::vector<std::pair<std::string, std::vector<double>>> samples;  // their per-seed values, where known
   stats::Interval interval;    // of stat, at the rule's level
-  std::string recordedVerdict, recordedRule;  // a record's verdict under the rule it was made with
+  std::optional<Verdict> recordedVerdict;     // a record's verdict under the rule it was made with
+  std::string recordedRule;
+
+  // Complete runs whose rule decides: agrees, disagrees or inconclusive.
+  bool decided() const { return runs == ClaimRuns::complete && verdict != Verdict::not_measured; }
+  // The word the report writes: the verdict's, or "missing" / "not run".
+  const char* word() const;
+  bool sameOutcome(const PointClaim& o) const { return runs == o.runs && (runs != ClaimRuns::complete || verdict == o.verdict); }
 };
 
-// A point's claim as given: "missing" or "not run" with why, or a verdict and statistic from elsewhere.
-PointClaim pointClaimOf(const std::string& verdict, const std::string& note, ClaimStatistic stat = {},
-                        const std::string& measured = "");
+// A point's claim without its runs (missing, not_run), with why.
+PointClaim claimWithoutRuns(ClaimRuns runs, const std::string& note);
+// A point's claim as judged elsewhere: its verdict and statistic.
+PointClaim pointClaimOf(Verdict verdict, const std::string& note, ClaimStatistic stat = {}, const std::string& measured = "");
 
 // The claim judged by its rule on its quantities (the verdict, the statistic shown and its interval).
 PointClaim judgePointClaim(const PaperClaim& claim, const ClaimQuantities& quantities, const std::string& measured);

@@ -136,6 +136,21 @@ TEST(EnumNames, VerdictTableIsCompleteAndOneToOne) {
   EXPECT_FALSE(parse<Verdict>("agree").has_value());
 }
 
+// A study's point without a claim's runs: the report writes the word in place of a verdict, one no verdict has.
+TEST(EnumNames, ClaimRunsTableIsCompleteAndApartFromTheVerdicts) {
+  const std::vector<ClaimRuns> every = {ClaimRuns::complete, ClaimRuns::missing, ClaimRuns::not_run};
+  EXPECT_EQ(EnumNames<ClaimRuns>::table.size(), every.size());
+  std::set<std::string> words;
+  for (ClaimRuns r : every) {
+    const std::string w = nameOf(r);
+    EXPECT_NE(w, "?");
+    EXPECT_TRUE(words.insert(w).second) << w;
+    EXPECT_EQ(parse<ClaimRuns>(w), r) << w;
+    EXPECT_FALSE(parse<Verdict>(w).has_value()) << w;
+  }
+  EXPECT_EQ(std::string(nameOf(ClaimRuns::not_run)), "not run");
+}
+
 // output.fields.quantities is a list of words too.
 TEST(EnumNames, FieldQuantityTableIsCompleteAndMatchesTheReader) {
   const std::vector<FieldQuantity> every = {FieldQuantity::PackingFraction, FieldQuantity::Concentration,

@@ -128,18 +128,18 @@ TEST(SensitivityReport, PointClaimsAreJudgedOnTheirQuantities) {
   const PaperClaim& plate = *claims.find("plate_friction");  // within ±5 points, 90 % interval
   const stats::Quantity flat{0.5, 0.5, 12, "percentage points", 10}, steep{-20.5, 3.1, 12, "percentage points", 10};
   const PointClaim a = judgePointClaim(plate, {{"plate_friction_change", flat}}, "");
-  EXPECT_EQ(a.verdict, "agrees");
+  EXPECT_EQ(a.verdict, Verdict::agrees);
   EXPECT_TRUE(a.stat.ok);
   EXPECT_DOUBLE_EQ(a.stat.value, 0.5);
   EXPECT_NEAR(a.interval.hi - a.interval.lo, 2 * 1.812 * 0.5, 1e-3);  // t_{0.95, 10} = 1.812
-  EXPECT_EQ(judgePointClaim(plate, {{"plate_friction_change", steep}}, "").verdict, "disagrees");
+  EXPECT_EQ(judgePointClaim(plate, {{"plate_friction_change", steep}}, "").verdict, Verdict::disagrees);
   const PointClaim none = judgePointClaim(plate, {}, "");
-  EXPECT_EQ(none.verdict, "not_measured");
+  EXPECT_EQ(none.verdict, Verdict::not_measured);
   EXPECT_FALSE(none.stat.ok);
   const PaperClaim& growth = *claims.find("growth_same");
   const stats::Quantity h{73, 2.5, 3, "percentage points", 2}, v{22, 1.4, 3, "percentage points", 2};
   const PointClaim g = judgePointClaim(growth, {{"growth_horizontal", h}, {"growth_vertical", v}}, "");
-  EXPECT_EQ(g.verdict, "disagrees");
+  EXPECT_EQ(g.verdict, Verdict::disagrees);
   EXPECT_NEAR(g.stat.value, std::log(73.0 / 22.0), 1e-12);
 }
 
@@ -154,7 +154,7 @@ TEST(SensitivityReport, WallFrictionIsJudgedBetweenTheTwoWallFrictionPoints) {
     std::vector<PointResult> results(2);
     for (int i = 0; i < 2; ++i) {
       results[i].point = &points[i];
-      PointClaim c = pointClaimOf("agrees", "");
+      PointClaim c = pointClaimOf(Verdict::agrees, "");
       c.quantities = {{"q_horizontal", stats::meanOf({i ? q06 - 1 : 76.0, i ? q06 : 77.0, i ? q06 + 1 : 78.0}, "%")}};
       results[i].claims["horizontal_above_vertical"] = c;
     }
@@ -195,17 +195,17 @@ TEST(SensitivityPoints, AutomaticCrossesPairTheParametersThatMoveTheDisagreeingC
     PointResult r;
     r.point = &pts[i];
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = pointClaimOf(i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1});
-    r.claims["dx_sign"] = pointClaimOf("agrees", "", {true, dx[i], 1});
+    r.claims["plate_friction"] = pointClaimOf(i == 0 ? Verdict::disagrees : Verdict::inconclusive, "", {true, plate[i], 1});
+    r.claims["dx_sign"] = pointClaimOf(Verdict::agrees, "", {true, dx[i], 1});
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(plan, results), (std::vector<std::pair<std::string, std::string>>{{"b", "c"}}));
   // The crossed points run the disagreeing claim's figure only; with no claim disagreeing, every claim's.
   EXPECT_EQ(crossedClaims(plan, results), (std::set<std::string>{"plate_friction"}));
   EXPECT_EQ(figuresOfClaims(plan, crossedClaims(plan, results)), (std::vector<std::string>{"fig7"}));
-  results[0].claims["plate_friction"].verdict = "agrees";
+  results[0].claims["plate_friction"].verdict = Verdict::agrees;
   EXPECT_EQ(figuresOfClaims(plan, crossedClaims(plan, results)), (std::vector<std::string>{"fig3", "fig7"}));
-  results[0].claims["plate_friction"].verdict = "disagrees";
+  results[0].claims["plate_friction"].verdict = Verdict::disagrees;
   results[2].runsDone = 3;  // b's point unfinished: no choice yet
   EXPECT_TRUE(chooseCrosses(plan, results).empty());
   const SceneError e = planError(std::string(kMinimalPlan) + "cross: {auto: 5}\n");
@@ -241,12 +241,12 @@ TEST(SensitivityPoints, AParameterOfSomeFiguresRunsThemOnlyAndCanStayOutOfTheCro
     PointResult r;
     r.point = &pts[i];
     r.runsDone = r.runsTotal = 4;
-    r.claims["plate_friction"] = pointClaimOf(i == 0 ? "disagrees" : "inconclusive", "", {true, plate[i], 1});
+    r.claims["plate_friction"] = pointClaimOf(i == 0 ? Verdict::disagrees : Verdict::inconclusive, "", {true, plate[i], 1});
     results.push_back(r);
   }
   EXPECT_EQ(chooseCrosses(automatic, results), (std::vector<std::pair<std::string, std::string>>{{"a", "b"}}));
   // w does not run dx_sign's figure, so its point leaves no measurement of dx_sign outstanding.
-  for (std::size_t i = 0; i < 3; ++i) results[i].claims["dx_sign"] = pointClaimOf("disagrees", "", {true, 1, 1});
+  for (std::size_t i = 0; i < 3; ++i) results[i].claims["dx_sign"] = pointClaimOf(Verdict::disagrees, "", {true, 1, 1});
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_figures_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(automatic, results, "out", "rec", plots.string(), "s/");
   fs::remove_all(plots);
@@ -282,10 +282,10 @@ TEST(SensitivityReport, PointMeasuringSomeClaimsIsListedApart) {
   for (std::size_t i = 0; i < 3; ++i) {
     results[i].point = &pts[i];
     results[i].runsDone = results[i].runsTotal = 4;
-    results[i].claims["plate_friction"] = pointClaimOf("agrees", "", {true, 10, 1});
-    if (i != 1) results[i].claims["dx_sign"] = pointClaimOf("agrees", "", {true, 5, 1});
+    results[i].claims["plate_friction"] = pointClaimOf(Verdict::agrees, "", {true, 10, 1});
+    if (i != 1) results[i].claims["dx_sign"] = pointClaimOf(Verdict::agrees, "", {true, 5, 1});
   }
-  results[2].claims["dx_sign"].verdict = "disagrees";
+  results[2].claims["dx_sign"].verdict = Verdict::disagrees;
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sens_partial_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(plan, results, "out", "rec", plots.string(), "s/");
   fs::remove_all(plots);
@@ -314,10 +314,10 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
   EXPECT_EQ(plan.confirmSets, (std::vector<std::string>{"solver.dt=2e-6 s"}));
   const std::vector<SensitivityPoint> pts = expandSensitivityPoints(plan, {});
   ASSERT_EQ(pts.size(), 3u);
-  std::vector<std::map<std::string, std::string>> verdicts = {
-      {{"plate_friction", "disagrees"}, {"kappa_trend", "disagrees"}},
-      {{"plate_friction", "agrees"}, {"kappa_trend", "missing"}},      // a = x: plate friction changed
-      {{"plate_friction", "disagrees"}, {"kappa_trend", "disagrees"}}};  // a = y: nothing changed
+  std::vector<std::map<std::string, Verdict>> verdicts = {
+      {{"plate_friction", Verdict::disagrees}, {"kappa_trend", Verdict::disagrees}},
+      {{"plate_friction", Verdict::agrees}},                                       // a = x: plate friction changed; kappa_trend missing
+      {{"plate_friction", Verdict::disagrees}, {"kappa_trend", Verdict::disagrees}}};  // a = y: nothing changed
   const std::vector<SensitivityPoint> c = confirmationPoints(plan, pts, verdicts);
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].folder, "confirm/baseline");
@@ -326,16 +326,16 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
   EXPECT_EQ(c[1].figures, (std::vector<std::string>{"fig7"}));
   EXPECT_EQ(c[1].sets, (std::vector<std::string>{"k=1"}));
   EXPECT_TRUE(c[1].confirm);
-  verdicts[1]["plate_friction"] = "disagrees";
+  verdicts[1]["plate_friction"] = Verdict::disagrees;
   EXPECT_TRUE(confirmationPoints(plan, pts, verdicts).empty());  // nothing changed: not even the baseline
   SensitivityPlan without = plan;
   without.confirm = false;
-  verdicts[1]["plate_friction"] = "agrees";
+  verdicts[1]["plate_friction"] = Verdict::agrees;
   EXPECT_TRUE(confirmationPoints(without, pts, verdicts).empty());
   // The report puts a confirmation beside the study's verdict and says when they differ.
   std::vector<SensitivityPoint> all = pts;
   all.insert(all.end(), c.begin(), c.end());
-  const auto result = [](const SensitivityPoint& p, const std::string& verdict, double stat) {
+  const auto result = [](const SensitivityPoint& p, Verdict verdict, double stat) {
     PointResult r;
     r.point = &p;
     r.runsDone = r.runsTotal = 4;
@@ -343,9 +343,9 @@ TEST(SensitivityPoints, ConfirmationsAreTheBaselineAndThePointsWhereAVerdictChan
                                                                    " ± 1.0 (SE), mean <q>_t = 40.0 %");
     return r;
   };
-  const std::vector<PointResult> results = {result(all[0], "disagrees", -30), result(all[1], "agrees", -2),
-                                            result(all[2], "disagrees", -29), result(all[3], "disagrees", -31),
-                                            result(all[4], "disagrees", -25)};
+  const std::vector<PointResult> results = {
+      result(all[0], Verdict::disagrees, -30), result(all[1], Verdict::agrees, -2), result(all[2], Verdict::disagrees, -29),
+      result(all[3], Verdict::disagrees, -31), result(all[4], Verdict::disagrees, -25)};
   const fs::path plots = fs::temp_directory_path() / ("sawtooth_sensitivity_confirm_" + std::to_string(getpid()));
   const std::string report = sensitivityReport(plan, results, "study", "records", plots.string(), "p/");
   fs::remove_all(plots);
