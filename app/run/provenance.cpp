@@ -1,6 +1,7 @@
 #include "app/run/provenance.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +35,11 @@ std::string sourceCommit() {
   if (!shellOutput("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
     head += " (with uncommitted changes)";
   return head;
+}
+
+std::string sourceTreeFile(const std::string& rel) {
+  if (std::filesystem::exists(rel)) return rel;
+  return std::string(SAWTOOTH_SOURCE_DIR) + "/" + rel;
 }
 
 std::string cpuModel() {

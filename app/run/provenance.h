@@ -12,6 +12,9 @@ std::string readFileOrEmpty(const std::string& path);
 std::string shellOutput(const std::string& cmd);
 // git HEAD of the source tree, with " (with uncommitted changes)" when tracked files differ; "unknown".
 std::string sourceCommit();
+// rel (a path inside the repository, "scenes/sensitivity.yaml") in the working directory when it is there,
+// else in the source tree this binary was built from.
+std::string sourceTreeFile(const std::string& rel);
 // /proc/cpuinfo's model name, or "unknown".
 std::string cpuModel();
 

@@ -59,26 +59,24 @@ DriveRuns driveRuns(const FigureSweep& s) {
   return d;
 }
 
+// One quantity of both drives: NAME_horizontal and NAME_vertical, and "WHAT horizontal a SHOWN, vertical b SHOWN".
+ClaimMeasurement& bothDrives(ClaimMeasurement& m, const std::string& name, const std::vector<double>& h,
+                             const std::vector<double>& v, const std::string& unit, const std::string& what,
+                             int decimals, const std::string& shown) {
+  add(m, name + "_horizontal", h, unit);
+  add(m, name + "_vertical", v, unit);
+  m.measured = what + " horizontal " + spreadText(h, decimals) + " " + shown + ", vertical " + spreadText(v, decimals) + " " + shown;
+  return m;
+}
+
 void measureDrives(const FigureSweep& hs, const FigureSweep& vs, std::map<std::string, ClaimMeasurement>& out) {
   const DriveRuns h = driveRuns(hs), v = driveRuns(vs);
-  ClaimMeasurement& sat = out["saturation"];
-  add(sat, "t90_horizontal", h.t90, "s");
-  add(sat, "t90_vertical", v.t90, "s");
-  sat.measured = "t90 horizontal " + spreadText(h.t90, 2) + " s, vertical " + spreadText(v.t90, 2) + " s";
-  ClaimMeasurement& sign = out["dx_sign"];
-  add(sign, "dx_horizontal", h.dx, "mm");
-  add(sign, "dx_vertical", v.dx, "mm");
-  sign.measured = "<Δx_cm>_t horizontal " + spreadText(h.dx, 1) + " mm, vertical " + spreadText(v.dx, 1) + " mm";
-  ClaimMeasurement& growth = out["growth_same"];
-  add(growth, "growth_horizontal", h.growth, "percentage points");
-  add(growth, "growth_vertical", v.growth, "percentage points");
-  growth.measured = "growth horizontal " + spreadText(h.growth, 1) + " points, vertical " + spreadText(v.growth, 1) + " points";
-  ClaimMeasurement& above = out["horizontal_above_vertical"];
-  add(above, "q_horizontal", h.q, "%");
-  add(above, "q_vertical", v.q, "%");
+  bothDrives(out["saturation"], "t90", h.t90, v.t90, "s", "t90", 2, "s");
+  bothDrives(out["dx_sign"], "dx", h.dx, v.dx, "mm", "<Δx_cm>_t", 1, "mm");
+  bothDrives(out["growth_same"], "growth", h.growth, v.growth, "percentage points", "growth", 1, "points");
+  ClaimMeasurement& above = bothDrives(out["horizontal_above_vertical"], "q", h.q, v.q, "%", "<q>_t", 1, "%");
   const stats::Quantity d = stats::difference(above.quantities[0].second, above.quantities[1].second);
   above.quantities.emplace(above.quantities.begin(), "q_difference", stats::Quantity{d.value, d.se, d.n, "percentage points", d.dof});
-  above.measured = "<q>_t horizontal " + spreadText(h.q, 1) + " %, vertical " + spreadText(v.q, 1) + " %";
 }
 
 // A swept axis's runs: x per run (the axis value), <q>_t and q near t = 0, and one "x: mean ± SD" per point.

@@ -24,10 +24,7 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-std::string defaultScenesDir() {
-  if (fs::exists("scenes/paper_common.yaml")) return "scenes";
-  return std::string(SAWTOOTH_SOURCE_DIR) + "/scenes";
-}
+std::string defaultScenesDir() { return fs::path(sourceTreeFile("scenes/paper_common.yaml")).parent_path().string(); }
 
 // The command line into args and ctx (quick, figures, jobs). Throws UsageError.
 void parseFiguresArgs(const std::vector<std::string>& rawArgs, CliArgs& args, FiguresContext& ctx) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 
+#include "app/report/number_format.h"
 #include "app/scene/scene_reader.h"
 #include "render/panel.h"
 #include "render/plots.h"
@@ -60,12 +60,8 @@ std::string sweptLabel(const FigureSweep& s, std::size_t i) {
   return label;
 }
 
-// "%g" of a time or parameter, for panel labels.
-std::string shortNumber(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
+// A snapshot's time in a panel label ("%g").
+std::string snapshotTime(double t) { return formatNumber(t, significantDigits(6)); }
 
 // labels: what tells each panel apart (empty: letters only).
 void writePanel(const FiguresContext& ctx, FigureOutput& out, const std::vector<std::string>& pngs, int cols,
@@ -172,9 +168,9 @@ FigureOutput fig2(const FiguresContext& ctx) {
     writePanel(ctx, out, {hs.front().second, hs.back().second, vs.back().second}, 3, "fig2.png",
                "Fig. 2: (a) initial mixture, (b) horizontal, (c) vertical shaking; f = 15 Hz, x0 = 0.5 cm, kappa = 0",
                {"fig2_horizontal", "fig2_vertical"},
-               {"initial mixture, t = " + shortNumber(hs.front().first) + " s",
-                "horizontal shaking, t = " + shortNumber(hs.back().first) + " s",
-                "vertical shaking, t = " + shortNumber(vs.back().first) + " s"});
+               {"initial mixture, t = " + snapshotTime(hs.front().first) + " s",
+                "horizontal shaking, t = " + snapshotTime(hs.back().first) + " s",
+                "vertical shaking, t = " + snapshotTime(vs.back().first) + " s"});
   }
   copyMovie(ctx, out, hd, "fig2b.mp4");
   copyMovie(ctx, out, vd, "fig2c.mp4");
@@ -193,7 +189,7 @@ FigureOutput fig5(const FiguresContext& ctx) {
       return out;
     }
     pngs.push_back(snaps.back().second);
-    labels.push_back(sweptLabel(*s, i) + ", t = " + shortNumber(snaps.back().first) + " s");
+    labels.push_back(sweptLabel(*s, i) + ", t = " + snapshotTime(snaps.back().first) + " s");
   }
   writePanel(ctx, out, pngs, 3, "fig5.png",
              "Fig. 5: final state for kappa = 0 ... 0.5 (a-f); horizontal, 10 Hz, 1 cm", {"fig5_kappa"}, labels);

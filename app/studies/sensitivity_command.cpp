@@ -34,11 +34,6 @@ struct SensitivityOptions {
   bool quick = false, resume = false, dryRun = false, reportOnly = false;
 };
 
-std::string sourceFile(const std::string& rel) {
-  if (fs::exists(rel)) return rel;
-  return std::string(SAWTOOTH_SOURCE_DIR) + "/" + rel;
-}
-
 SensitivityOptions parseOptions(const std::vector<std::string>& raw) {
   SensitivityOptions o;
   CliArgs a;
@@ -53,11 +48,11 @@ SensitivityOptions parseOptions(const std::vector<std::string>& raw) {
   }
   o.quick = a.has("--quick"), o.resume = a.has("--resume"), o.dryRun = a.has("--dry-run");
   o.reportOnly = a.has("--report-only");
-  o.planPath = a.positional.empty() ? sourceFile("scenes/sensitivity.yaml") : a.positional[0];
+  o.planPath = a.positional.empty() ? sourceTreeFile("scenes/sensitivity.yaml") : a.positional[0];
   o.outDir = a.value("--out", o.quick ? "outputs/sensitivity-quick" : "outputs/sensitivity");
   o.reportPath = a.value("--report", o.quick ? o.outDir + "/SENSITIVITY.md" : std::string("docs/SENSITIVITY.md"));
   o.recordDir = a.value("--records", (fs::path(o.reportPath).parent_path() / "sensitivity" / "points").string());
-  o.scenesDir = a.value("--scenes", fs::path(sourceFile("scenes/paper_common.yaml")).parent_path().string());
+  o.scenesDir = a.value("--scenes", fs::path(sourceTreeFile("scenes/paper_common.yaml")).parent_path().string());
   o.only = splitCommaList(a.value("--only", ""));
   return o;
 }
@@ -140,6 +135,21 @@ void writeReport(const SensitivityOptions& o, const SensitivityPlan& plan, std::
                plotDir.c_str());
 }
 
+// Plan added points, load their records and append both; returns their folders, comma-separated.
+std::string appendPoints(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& added,
+                         std::vector<SensitivityPoint>& points, std::vector<std::optional<PointRecord>>& records,
+                         const std::string& scenes) {
+  planSensitivityPoints(added, plan, scenes, o.outDir);
+  std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
+  std::string list;
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    list += (list.empty() ? "" : ", ") + added[i].folder;
+    points.push_back(std::move(added[i]));
+    records.push_back(std::move(addedRecords[i]));
+  }
+  return list;
+}
+
 // With cross: {auto: N}, once the one-at-a-time pass is complete: choose the crossed pairs from its
 // results, plan their points (appended to points) and load their records. Returns whether it did.
 bool addChosenCrosses(const SensitivityOptions& o, SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
@@ -159,12 +169,7 @@ bool addChosenCrosses(const SensitivityOptions& o, SensitivityPlan& plan, std::v
       p.figures = figures;
       added.push_back(std::move(p));
     }
-  planSensitivityPoints(added, plan, scenes, o.outDir);
-  std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
-  for (std::size_t i = 0; i < added.size(); ++i) {
-    points.push_back(std::move(added[i]));
-    records.push_back(std::move(addedRecords[i]));
-  }
+  appendPoints(o, plan, added, points, records, scenes);
   std::string list;
   for (const auto& [a, b] : pairs) list += (list.empty() ? "" : ", ") + a + " × " + b;
   std::fprintf(stderr, "sensitivity: crossed pairs chosen from the one-at-a-time results: %s (%zu points)\n",
@@ -188,14 +193,7 @@ bool addConfirmations(const SensitivityOptions& o, const SensitivityPlan& plan, 
   }
   std::vector<SensitivityPoint> added = confirmationPoints(plan, points, verdicts);
   if (added.empty()) return false;
-  planSensitivityPoints(added, plan, scenes, o.outDir);
-  std::vector<std::optional<PointRecord>> addedRecords = loadRecords(o, added);
-  std::string list;
-  for (std::size_t i = 0; i < added.size(); ++i) {
-    list += (list.empty() ? "" : ", ") + added[i].folder;
-    points.push_back(std::move(added[i]));
-    records.push_back(std::move(addedRecords[i]));
-  }
+  const std::string list = appendPoints(o, plan, added, points, records, scenes);
   std::fprintf(stderr, "sensitivity: to confirm at the confirm setting: %s\n", list.c_str());
   return true;
 }
@@ -227,6 +225,12 @@ ChildCompleted recordFinishedPoints(const SensitivityOptions& o, const Sensitivi
   };
 }
 
+// One pass's runs; each point is recorded as soon as its last run completes. what: the pass in the log.
+RunnerResult runPass(const SensitivityOptions& o, const SensitivityPlan& plan, std::vector<SensitivityPoint>& points,
+                     const std::vector<ChildRun>& children, const std::string& what) {
+  return runChildren(children, o.jobs, "/proc/self/exe", stderr, "sensitivity (" + what + ")",
+                     recordFinishedPoints(o, plan, points, children));
+}
 
 }  // namespace
 
@@ -267,22 +271,19 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
     const std::vector<ChildRun> oneAtATime = sensitivityChildren(points, PointPass::OneAtATime, true);
     std::fprintf(stderr, "sensitivity: %zu points; %zu one-at-a-time runs, then the crossed ones, %d at once, into %s\n",
                  points.size(), oneAtATime.size(), o.jobs, o.outDir.c_str());
-    r1 = runChildren(oneAtATime, o.jobs, "/proc/self/exe", stderr, "sensitivity (one at a time)",
-                     recordFinishedPoints(o, plan, points, oneAtATime));
+    r1 = runPass(o, plan, points, oneAtATime, "one at a time");
     if (!r1.interrupted) {
       addChosenCrosses(o, plan, points, records, scenes, false);
       const std::vector<ChildRun> crossed = sensitivityChildren(points, PointPass::Crossed, true);
       std::fprintf(stderr, "sensitivity: %zu crossed runs\n", crossed.size());
-      r2 = runChildren(crossed, o.jobs, "/proc/self/exe", stderr, "sensitivity (crossed)",
-                       recordFinishedPoints(o, plan, points, crossed));
+      r2 = runPass(o, plan, points, crossed, "crossed");
     }
     // The confirmations, once the grid is complete: where a verdict changed, at the confirm setting.
     if (!r1.interrupted && !r2.interrupted && !r1.failed && !r2.failed) {
       addConfirmations(o, plan, points, records, scenes, false);
       const std::vector<ChildRun> confirm = sensitivityChildren(points, PointPass::Confirm, true);
       std::fprintf(stderr, "sensitivity: %zu confirmation runs\n", confirm.size());
-      r3 = runChildren(confirm, o.jobs, "/proc/self/exe", stderr, "sensitivity (confirm)",
-                       recordFinishedPoints(o, plan, points, confirm));
+      r3 = runPass(o, plan, points, confirm, "confirm");
     }
     std::fprintf(stderr, "sensitivity: runs %d completed, %d reused, %d failed in %s\n",
                  r1.completed + r2.completed + r3.completed, r1.reused + r2.reused + r3.reused,

@@ -420,17 +420,20 @@ void writeBetweenPoints(std::ostringstream& o, const SensitivityPlan& plan, cons
 void writeSetting(std::ostringstream& o, const SensitivityPlan& plan) {
   o << "## Setting\n\n" << (plan.settingNote.empty() ? "" : plan.settingNote + "\n\n") << "Every run:";
   for (const std::string& s : plan.setting.sets) o << " `" << s << "`";
-  o << ".\n\n| scene | seeds | duration | average from |\n|---|---|---|---|\n";
+  const auto own = [](const std::string& s) { return textCell(s.empty() ? "scene's" : s); };
+  Table scenes;
+  scenes.columns = {{"scene", "scene", {}}, {"seeds", "seeds", {}}, {"duration", "duration", {}}, {"average_from", "average from", {}}};
+  scenes.emptyNote = "every scene's own";
   for (const auto& [stem, s] : plan.setting.scenes)
-    o << "| `" << stem << "` | " << (s.seeds ? std::to_string(s.seeds) : "scene's") << " | "
-      << (s.duration.empty() ? "scene's" : s.duration) << " | " << (s.averageFrom.empty() ? "scene's" : s.averageFrom)
-      << " |\n";
-  o << "\n## Parameters\n\n| parameter | values | why this range |\n|---|---|---|\n";
+    scenes.addRow({textCell("`" + stem + "`"), own(s.seeds ? std::to_string(s.seeds) : ""), own(s.duration), own(s.averageFrom)});
+  Table parameters;
+  parameters.columns = {{"parameter", "parameter", {}}, {"values", "values", {}}, {"reason", "why this range", {}}};
   for (const SensitivityParameter& p : plan.parameters) {
     std::string vs;
     for (const SensitivityValue& v : p.values) vs += (vs.empty() ? "" : ", ") + (v.baseline() ? "**" + v.label + "**" : v.label);
-    o << "| " << p.name << " | " << vs << " | " << p.reason << " |\n";
+    parameters.addRow({textCell(p.name), textCell(vs), textCell(p.reason)});
   }
+  o << ".\n\n" << markdownTable(scenes) << "\n## Parameters\n\n" << markdownTable(parameters);
   o << "\nBold: the paper_common value (the baseline point).";
   if (plan.autoCross)
     o << " Crossed after the one-at-a-time pass: every pair of the " << plan.autoCross << " parameters that move the "
@@ -471,8 +474,12 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
   for (const PointResult& c : confirms)
     for (const auto& [id, pc] : c.claims) anyMissing = anyMissing || pc.runs == ClaimRuns::missing;
   if (anyMissing) o << "Rows whose confirm-setting verdict is missing are planned: they run once the grid is complete.\n\n";
-  o << "| point | claim | study setting | verdict | confirm setting | verdict | same verdict |\n"
-       "|---|---|---|---|---|---|---|\n";
+  Table t;
+  t.columns = {{"point", "point", {}},         {"claim", "claim", {}},
+               {"study_setting", "study setting", {}}, {"study_verdict", "verdict", {}},
+               {"confirm_setting", "confirm setting", {}}, {"confirm_verdict", "verdict", {}},
+               {"same_verdict", "same verdict", {}}};
+  t.emptyNote = "no claim of the plan at these points";
   for (const PointResult& c : confirms) {
     const PointResult* fast = studyPointOf(c, results);
     for (const std::string& id : plan.claims) {
@@ -480,12 +487,12 @@ void writeConfirmations(std::ostringstream& o, const SensitivityPlan& plan, cons
       if (it == c.claims.end()) continue;
       const PointClaim f = claimAt(fast, id);
       const bool both = it->second.runs != ClaimRuns::missing && f.runs != ClaimRuns::missing;
-      o << "| " << pointName(*c.point) << " | " << id << " | " << statText(f) << " | " << f.word() << " | "
-        << statText(it->second) << " | " << it->second.word() << " | "
-        << (both ? (it->second.sameOutcome(f) ? "yes" : "**no**") : "–") << " |\n";
+      const bool same = it->second.sameOutcome(f);
+      t.addRow({textCell(pointName(*c.point)), textCell(id), textCell(statText(f)), textCell(f.word()),
+                textCell(statText(it->second)), textCell(it->second.word()), textCell(both ? (same ? "yes" : "no") : "–", both && !same)});
     }
   }
-  o << "\n";
+  o << markdownTable(t) << "\n";
 }
 
 void writeMissing(std::ostringstream& o, const std::vector<PointResult>& results) {

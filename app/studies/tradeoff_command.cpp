@@ -1,4 +1,5 @@
 #include "app/run/provenance.h"
+#include "app/report/number_format.h"
 #include "app/report/report_provenance.h"
 #include "app/studies/tradeoff_command.h"
 
@@ -78,12 +79,6 @@ TradeoffCandidate settleCandidate(Dimension dim) {
 
 std::string machineDescription() {
   return cpuModel() + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
-}
-
-std::string shortSeconds(Real t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", t);
-  return buf;
 }
 
 class Study {
@@ -309,7 +304,7 @@ StudyInfo studyInfo(const CliArgs& args, bool quick, const std::string& dir, con
   info.spreadSetting = spreadCandidate().name();
   info.initialState =
       "one state per seed and model, made by filling the cell from the seed and settling it for " +
-      shortSeconds(base.solver.settleTime) + " s with Verlet at 20 steps per collision and the real moduli (the stiffest setting, so no candidate "
+      formatNumber(base.solver.settleTime, significantDigits(3)) + " s with Verlet at 20 steps per collision and the real moduli (the stiffest setting, so no candidate "
       "starts beyond its own equilibrium overlap); every candidate starts from a copy of it "
       "(InitialFill::Empty + addBead). Planar candidates start from the planar state of the same seed "
       "(same lattice sites and species, settled in the planar model) and are compared with the slab "
