@@ -138,7 +138,8 @@ const std::vector<CommandUsage> kCommands = {
      "                         report docs/TRADEOFF.md links docs/figures/pareto.png)\n"},
     {"bench",
      "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar]\n"
-     "    [--sizes 500,1000,2000,4000]",
+     "    [--sizes 500,1000,2000,4000]\n"
+     "sawtooth bench --against liggghts [--sizes LIST] [--steps S] [--rounds R] [--out DIR] [--set key.path=value]...",
      "  Particle-steps per second (per wall second and per CPU second) and the share of each stage on\n"
      "  the LIGGGHTS peer scene (10 teeth, 43 cm, 6.6 mm gap, half steel / half plastic, dt = 1e-5 s).\n"
      "  --json                 one JSON object per size instead of the table\n"
@@ -146,7 +147,15 @@ const std::vector<CommandUsage> kCommands = {
      "  --steps S              measured steps per size (default 10000)\n"
      "  --integrator NAME      verlet (default) or gear5\n"
      "  --planar               the planar model (no plate contacts, no z integration)\n"
-     "  --sizes LIST           bead counts, comma-separated (default 500,1000,2000,4000)\n"},
+     "  --sizes LIST           bead counts, comma-separated (default 500,1000,2000,4000)\n"
+     "  --against liggghts     the same scene exported to LIGGGHTS (Debian liggghts, openmpi-bin) and both\n"
+     "                         codes stepped from the same settled beads, interleaved round by round: LIGGGHTS\n"
+     "                         on 1 and 2 ranks, Sawtooth on 1 and 2 threads; every round, the medians and\n"
+     "                         the ratios (docs/PERFORMANCE.md)\n"
+     "  --rounds R             with --against: interleaved rounds (default 3)\n"
+     "  --out DIR              with --against: the exports and logs (default outputs/bench-liggghts)\n"
+     "  --set key.path=value   with --against: a scene key on top of the bench scene, for both codes\n"
+     "                         (e.g. model.tangential=mindlin; repeatable)\n"},
     {"bench-observers", "sawtooth bench-observers [--sizes 500,2000] [--rounds R]",
      "  Microseconds per call of a time step, a series sample, its bed-state columns, a coarse-grained field\n"
      "  frame and its files on the bench scene, medians of R interleaved rounds (default 15), and each\n"

@@ -99,7 +99,7 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
       rows.push_back({r["n"].get<int>(), numbers(r["sawtooth_1"]), numbers(r["sawtooth_2"]), numbers(r["liggghts_1"]),
                       numbers(r["liggghts_2"]), r["sawtooth_2_wall_law"].get<std::string>()});
     measuredOn = cached.value("measured", "");
-    std::fprintf(stderr, "validate: speed: reusing %s/speed.json (%s)\n", dir.c_str(), measuredOn.c_str());
+    std::fprintf(stderr, "%s: speed: reusing %s/speed.json (%s)\n", su.command.c_str(), dir.c_str(), measuredOn.c_str());
     return rows;
   }
   if (su.cacheOnly) return {};
@@ -116,7 +116,7 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
     for (const std::string& s : sizeSets(su, n)) c.args.insert(c.args.end(), {"--set", s});
     exports.push_back(c);
   }
-  const RunnerResult ex = runChildren(exports, 1, "/proc/self/exe", stderr, "validate (speed exports)");
+  const RunnerResult ex = runChildren(exports, 1, "/proc/self/exe", stderr, su.command + " (speed exports)");
   if (ex.failed || ex.interrupted)
     throw std::runtime_error("speed: an export failed (" + dir + "/N*/log.txt)");
   for (int n : su.sizes) {
@@ -143,8 +143,8 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
       r.liggghts2.push_back(ranks2.empty() ? NAN : liggghtsRate(d, ranks2, su.steps, "log.speed2." + tag));
       r.sawtooth1.push_back(sawtoothRate(one[k], su.steps));
       r.sawtooth2.push_back(sawtoothRate(two[k], su.steps));
-      std::fprintf(stderr, "validate: speed round %d, N = %d: LIGGGHTS %.2f / %.2f M, Sawtooth %.2f / %.2f M p-steps/s\n",
-                   round, r.n, r.liggghts1.back() / 1e6, r.liggghts2.back() / 1e6, r.sawtooth1.back() / 1e6,
+      std::fprintf(stderr, "%s: speed round %d, N = %d: LIGGGHTS %.2f / %.2f M, Sawtooth %.2f / %.2f M p-steps/s\n",
+                   su.command.c_str(), round, r.n, r.liggghts1.back() / 1e6, r.liggghts2.back() / 1e6, r.sawtooth1.back() / 1e6,
                    r.sawtooth2.back() / 1e6);
     }
   }

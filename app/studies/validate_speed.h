@@ -26,6 +26,7 @@ struct SpeedSetup {
   int rounds = 3;
   std::string liggghts, mpirun;           // absolute paths; empty: that column is not measured
   bool cacheOnly = false;                 // read the cache, measure nothing (no cache: no rows)
+  std::string command = "validate";      // the command its progress lines on stderr are labelled with
 };
 
 // Measures (or reads the cache). Progress lines go to stderr.

@@ -12,6 +12,7 @@
 #include "app/cli/exit_codes.h"
 #include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
+#include "app/tools/bench_against.h"
 #include "app/cli/usage_error.h"
 #include "render/render_bench.h"
 #include "sim/sim_error.h"
@@ -88,15 +89,37 @@ struct BenchOptions {
   Integrator integ = Integrator::Verlet;
   Dimension dim = Dimension::Slab;
   std::vector<int> sizes = {500, 1000, 2000, 4000};
+  // --against liggghts: the comparison with LIGGGHTS (app/tools/bench_against.h).
+  bool againstLiggghts = false;
+  int rounds = 3;
+  std::string outDir = "outputs/bench-liggghts";
+  std::vector<std::string> sets;
 };
 
 // The options of `sawtooth bench`. Throws std::invalid_argument naming the bad argument.
 BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
   BenchOptions o;
-  const CliArgs args =
-      parseCliArgs(rawArgs, {"--threads", "--steps", "--integrator", "--sizes"}, {"--json", "--planar"});
+  const CliArgs args = parseCliArgs(
+      rawArgs, {"--threads", "--steps", "--integrator", "--sizes", "--against", "--rounds", "--out", "--set"},
+      {"--json", "--planar"});
   if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
   o.json = args.has("--json");
+  if (args.options.count("--against")) {
+    const std::string peer = args.value("--against", "");
+    if (peer != "liggghts") throw std::invalid_argument("--against expects liggghts, found '" + peer + "'");
+    o.againstLiggghts = true;
+    // Both codes run 2 ranks / threads besides 1; the integrator and model are the scene's (--set them).
+    for (const char* own : {"--threads", "--integrator", "--planar"})
+      if (args.options.count(own) || args.has(own))
+        throw std::invalid_argument(std::string(own) + " is not an option of --against liggghts, which measures 1 and 2 "
+                                                       "threads and takes the model from the scene (use --set)");
+  } else {
+    for (const char* only : {"--rounds", "--out", "--set"})
+      if (args.options.count(only)) throw std::invalid_argument(std::string(only) + " needs --against liggghts");
+  }
+  o.rounds = static_cast<int>(integerOption("--rounds", args.value("--rounds", "3"), 1, 1000));
+  o.outDir = args.value("--out", o.outDir);
+  o.sets = args.all("--set");
   o.dim = args.has("--planar") ? Dimension::Planar : Dimension::Slab;
   o.threads = static_cast<int>(integerOption("--threads", args.value("--threads", "1"), 1, 1024));
   o.steps = integerOption("--steps", args.value("--steps", "10000"), 1, 1000000000);
@@ -152,6 +175,16 @@ int runBenchCommand(const std::vector<std::string>& args) {
     o = parseBenchArgs(args);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
+  }
+  if (o->againstLiggghts) {
+    BenchAgainstOptions a;
+    a.sizes = o->sizes;
+    a.steps = o->steps;
+    a.rounds = o->rounds;
+    a.outDir = o->outDir;
+    a.sets = o->sets;
+    a.json = o->json;
+    return runBenchAgainstLiggghts(a);
   }
   std::vector<BenchRow> rows;
   for (int n : o->sizes) {
