@@ -106,12 +106,17 @@ std::string describeDerived(const Scene& s, const World& w) {
   char b[512];
   int total = 0;
   for (const Species& sp : s.species) total += sp.count;
-  std::snprintf(b, sizeof b,
-                "scene %s: %d beads, %s model, %s, dt = %.3g s, %s damping, k_n reading %s, %.3g s settle + %.3g s\n",
-                s.name.c_str(), total, nameOf(s.model.dimension),
-                nameOf(s.solver.integrator), s.solver.dt, nameOf(s.model.damping),
-                s.model.knReading == KnReading::Hertz ? "C (Hertz)" : "B (literal OCR)", s.solver.settleTime,
-                s.solver.duration);
+  // The normal law actually used: model.damping and the k_n reading belong to the Hertz law; Hooke's
+  // dashpot follows from each pair's restitution and its spring from calibration_speed.
+  std::string normal = std::string(nameOf(s.model.normal)) + " normal law, ";
+  if (s.model.normal == NormalLaw::Hertz)
+    normal += std::string(nameOf(s.model.damping)) + " damping, k_n reading " +
+              (s.model.knReading == KnReading::Hertz ? "C (Hertz)" : "B (literal OCR)");
+  else
+    normal += "dashpot from each pair's restitution";
+  std::snprintf(b, sizeof b, "scene %s: %d beads, %s model, %s, dt = %.3g s, %s, %.3g s settle + %.3g s\n",
+                s.name.c_str(), total, nameOf(s.model.dimension), nameOf(s.solver.integrator), s.solver.dt,
+                normal.c_str(), s.solver.settleTime, s.solver.duration);
   o += b;
   std::snprintf(b, sizeof b,
                 "drive %s f = %.4g Hz, x0 = %.4g m: omega = %.4g rad/s, a0 = %.4g m/s^2, Gamma = %.4g, V_max = %.4g m/s\n",

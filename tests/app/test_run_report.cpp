@@ -75,5 +75,28 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   EXPECT_EQ(j["scene"], nlohmann::ordered_json::parse(in.resolvedJson));
 }
 
+// The summary line `sawtooth check` and `run` print names the normal law used: the Hertz law with its
+// damping mode and k_n reading; the Hooke law without them (its dashpot follows from the restitution, so
+// "paper_calibrated damping", the scene's unused default, would be a false statement about the run).
+TEST(RunReport, TheSummaryLineNamesTheNormalLawUsed) {
+  Scene s = paperDefaultScene();
+  s.name = "summary";
+  s.container.teeth = 2;
+  s.species[0].count = 2;
+  s.species[1].count = 2;
+  const auto firstLine = [](const Scene& scene) {
+    World w(scene, InitialFill::Empty);
+    const std::string d = describeDerived(scene, w);
+    return d.substr(0, d.find('\n'));
+  };
+  const std::string hertz = firstLine(s);
+  EXPECT_NE(hertz.find("hertz normal law, paper_calibrated damping, k_n reading C (Hertz)"), std::string::npos) << hertz;
+  s.model.normal = NormalLaw::Hooke;
+  const std::string hooke = firstLine(s);
+  EXPECT_NE(hooke.find("hooke normal law, dashpot from each pair's restitution"), std::string::npos) << hooke;
+  EXPECT_EQ(hooke.find("damping,"), std::string::npos) << hooke;
+  EXPECT_EQ(hooke.find("k_n reading"), std::string::npos) << hooke;
+}
+
 }  // namespace
 }  // namespace saw
