@@ -87,6 +87,17 @@ ImpactResult sawtoothImpact(const Scene& scene, const ImpactCase& c) {
   return wallResult(c, s.species.at(c.a).diameter / 2, v, om);
 }
 
+std::string liggghtsDeckPreamble(const Scene& scene, const LiggghtsMaterials& mat, const std::string& dataFile) {
+  const std::string limit = scene.model.clampAttractive ? "limitForce on" : "limitForce off";
+  std::string t = "units si\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+                  "communicate single vel yes\nhard_particles yes\nread_data " + dataFile + "\n";
+  t += "neighbor 0.001 bin\nneigh_modify delay 0\n";
+  t += liggghtsMaterialFixes(scene, mat);
+  t += "pair_style gran " + liggghtsContactModel(scene) + " " + limit + "\npair_coeff * *\n";
+  t += "timestep " + liggghtsNumber(scene.solver.dt) + "\n";
+  return t;
+}
+
 ImpactDeck liggghtsImpactDeck(const Scene& scene, const std::vector<ImpactCase>& cases) {
   const LiggghtsMaterials mat = liggghtsMaterials(scene);
   std::vector<LiggghtsBead> beads;
@@ -103,19 +114,12 @@ ImpactDeck liggghtsImpactDeck(const Scene& scene, const std::vector<ImpactCase>&
   d.data = liggghtsDataFile(scene, mat, beads, "the impact cases of sawtooth validate liggghts", lo, hi);
   const std::string model = liggghtsContactModel(scene);
   const std::string limit = scene.model.clampAttractive ? "limitForce on" : "limitForce off";
-  char dt[64];
-  std::snprintf(dt, sizeof dt, "%.17g", scene.solver.dt);
   std::string t;
   t += "# LIGGGHTS 3.8 deck of the impact cases of `sawtooth validate liggghts` (scene '" + scene.name + "').\n";
   t += "# One case every 5 cm along y; no gravity; the wall is the plane x = 0 of atom type " +
        std::to_string(mat.wallType) + ".\n";
   for (std::size_t k = 0; k < cases.size(); ++k) t += "#   case " + std::to_string(k) + ": " + cases[k].label + "\n";
-  t += "units si\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
-       "communicate single vel yes\nhard_particles yes\nread_data impacts.data\n";
-  t += "neighbor 0.001 bin\nneigh_modify delay 0\n";
-  t += liggghtsMaterialFixes(scene, mat);
-  t += "pair_style gran " + model + " " + limit + "\npair_coeff * *\n";
-  t += std::string("timestep ") + dt + "\n";
+  t += liggghtsDeckPreamble(scene, mat, "impacts.data");
   t += "fix wall all wall/gran " + model + " primitive type " + std::to_string(mat.wallType) + " xplane 0.0 " + limit +
        "\n";
   t += "fix integrate all nve/sphere\n";

@@ -43,6 +43,10 @@ struct ImpactDeck {
   std::string deck, data;
 };
 inline constexpr long kImpactSteps = 2000;
+struct LiggghtsMaterials;
+// The lines every small deck of the validation starts with: units, atom style, the data file, the
+// neighbour settings, the material fixes, the pair style of the scene's laws and the time step.
+std::string liggghtsDeckPreamble(const Scene& scene, const LiggghtsMaterials& mat, const std::string& dataFile);
 ImpactDeck liggghtsImpactDeck(const Scene& scene, const std::vector<ImpactCase>& cases);
 
 // The results from the deck's last dump (atoms in id order: the deck's numbering).
