@@ -104,14 +104,17 @@ const std::vector<CommandUsage> kCommands = {
     {"validate",
      "sawtooth validate liggghts [--quick] [--jobs N] [--out DIR] [--report FILE] [--seeds K] [--duration T]\n"
      "    [--scene FILE] [--sizes 500,1000,2000,4000] [--speed-steps S] [--no-speed] [--speed-only]\n"
-     "    [--report-only] [--set key.path=value]...",
+     "    [--report-only] [--from-records] [--set key.path=value]...",
      "  Cross-validates Sawtooth against LIGGGHTS on matched physics (scenes/validation/matched.yaml: Hertz-\n"
      "  Mindlin, LIGGGHTS damping, the same moduli, dt, friction and settled beads in both codes): head-on\n"
-     "  restitution of every pair and bead-wall pair, the oblique rebound on a flat wall, the settled bed,\n"
+     "  restitution of every pair and bead-wall pair, the oblique rebound on a flat wall, a bead rolling\n"
+     "  with the epsd2 rolling spring, the settled bed,\n"
      "  q(t) and dx_cm(t) of horizontal and vertical shaking at kappa = 0 and 0.5 over seeds, the paper's\n"
      "  Haff-Werner/Kondic laws against Mindlin (Sawtooth), and the speed of both codes on 1 and 2 cores.\n"
-     "  Each quantity gets a verdict by a rule fixed in advance; the report is docs/VALIDATION.md. Finished\n"
-     "  runs in both codes are reused by their scene hash: rerunning continues the study.\n"
+     "  Each quantity gets a verdict by a rule fixed in advance (a margin: the smallest difference that\n"
+     "  matters); the report is docs/VALIDATION.md with its twin VALIDATION.json, every value it uses seed by\n"
+     "  seed in docs/validation/records/validation.json. Finished runs in both codes are reused by their\n"
+     "  scene hash: rerunning continues the study.\n"
      "  --quick                3 seeds of 5 s and 3000 speed steps: a reduced study, not the full one\n"
      "  --jobs N               runs at once (default: the number of cores)\n"
      "  --out DIR              study folder (default outputs/validation; quick and full runs share it)\n"
@@ -125,7 +128,10 @@ const std::vector<CommandUsage> kCommands = {
      "  --no-speed             skip the speed comparison\n"
      "  --speed-only           only the impacts and the speed comparison (e.g. at normal priority, before\n"
      "                         the long runs at low priority); the report from the runs that exist\n"
-     "  --report-only          run nothing; write the report from the runs that exist\n"
+     "  --report-only          run nothing; write the report from the runs that exist (importing the\n"
+     "                         LIGGGHTS runs that finished after the study stopped)\n"
+     "  --from-records         run nothing, read no run: judge the records beside the report again and\n"
+     "                         rewrite the report and its twin (the plots stay as they are)\n"
      "  --set key.path=value   override a key of the matched scene in every run of both codes (repeatable)\n"},
     {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume] [--docs-figures DIR]",
      "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"

@@ -6,19 +6,25 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_dump.h"
+#include "app/report/json_table.h"
 #include "app/report/report_provenance.h"
+#include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/scene/scene_reader.h"
 #include "app/scene/units.h"
 #include "app/studies/sweep_runner.h"
+#include "app/studies/validate_records.h"
 #include "app/studies/validate_report.h"
+#include "app/studies/validate_tables.h"
 #include "sim/contact_params.h"
 
 namespace fs = std::filesystem;
@@ -33,7 +39,7 @@ struct ValidateOptions {
   int jobs = 1, seeds = 3;
   double duration = 20;
   long speedSteps = 5000;
-  bool quick = false, noSpeed = false, reportOnly = false, speedOnly = false;
+  bool quick = false, noSpeed = false, reportOnly = false, speedOnly = false, fromRecords = false;
 };
 
 std::string sourceFile(const std::string& rel) {
@@ -46,14 +52,16 @@ ValidateOptions parseOptions(const std::vector<std::string>& raw) {
   try {
     const CliArgs a = parseCliArgs(raw, {"--out", "--jobs", "--report", "--seeds", "--duration", "--scene", "--sizes",
                                          "--speed-steps", "--set"},
-                                   {"--quick", "--no-speed", "--report-only", "--speed-only"});
+                                   {"--quick", "--no-speed", "--report-only", "--speed-only", "--from-records"});
     if (a.positional.empty() || a.positional[0] != "liggghts")
       throw std::invalid_argument("expected the code to validate against: 'liggghts' (sawtooth validate liggghts ...)");
     if (a.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + a.positional[1] + "'");
     o.quick = a.has("--quick"), o.noSpeed = a.has("--no-speed"), o.reportOnly = a.has("--report-only");
-    o.speedOnly = a.has("--speed-only");
+    o.speedOnly = a.has("--speed-only"), o.fromRecords = a.has("--from-records");
     if (o.speedOnly && (o.noSpeed || o.reportOnly))
       throw std::invalid_argument("--speed-only cannot be combined with --no-speed or --report-only");
+    if (o.fromRecords && (o.speedOnly || o.reportOnly || o.quick))
+      throw std::invalid_argument("--from-records cannot be combined with --speed-only, --report-only or --quick");
     // --quick: 3 seeds of 5 s and shorter speed runs, a smoke version whose shaking verdicts are not the
     // study's; the full size is the default.
     if (o.quick) o.duration = 5, o.speedSteps = 3000;
@@ -133,21 +141,12 @@ std::vector<ImpactRow> impacts(const ValidateOptions& o, const std::string& ligg
     return rows;
   }
   const std::string dir = fs::absolute(o.outDir).string() + "/impacts";
-  fs::create_directories(dir);
   const ImpactDeck deck = liggghtsImpactDeck(scene, cases);
-  const std::string dump = dir + "/dump." + std::to_string(kImpactSteps) + ".impacts";
-  std::ifstream old(dir + "/in.impacts");
-  std::ostringstream oldText;
-  oldText << old.rdbuf();
-  if (oldText.str() != deck.deck || !fs::exists(dump)) {
-    fs::remove(dump);
-    writeFileAtomic(dir + "/impacts.data", deck.data);
-    writeFileAtomic(dir + "/in.impacts", deck.deck);
-    const std::string cmd = "cd '" + dir + "' && '" + liggghts + "' -in in.impacts -log log.impacts -echo none > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(dump)) {
-      note = "The LIGGGHTS impact run failed (" + displayedDir(dir) + "/log.impacts).";
-      return rows;
-    }
+  const std::string dumpName = "dump." + std::to_string(kImpactSteps) + ".impacts", dump = dir + "/" + dumpName;
+  const std::string error = runLiggghtsDeckOnce(liggghts, dir, "in.impacts", deck.deck, "impacts.data", deck.data, dumpName);
+  if (!error.empty()) {
+    note = "The impacts: " + error + ".";
+    return rows;
   }
   const std::vector<DumpFrame> frames = readDumpFrames({dump});
   const std::vector<ImpactResult> lig = liggghtsImpactResults(scene, cases, frames.back());
@@ -170,15 +169,32 @@ SpeedSetup speedSetup(const ValidateOptions& o, const std::string& liggghts, con
 
 }  // namespace
 
+namespace {
+
+// The report, its twin and (from measurements) the records, each written atomically; the plots beside.
+void writeReportFiles(const ValidateOptions& o, ValidationData& d) {
+  const fs::path report = fs::absolute(o.reportPath);
+  const std::string plotDir = (report.parent_path() / "validation").string();
+  const std::string twin = twinPath(report.string()), records = validationRecordsPath(report.string());
+  std::map<std::string, int> commits;
+  for (const UnitResult& u : d.units)
+    for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper})
+      if (v->completed() && !v->commit.empty()) ++commits[v->commit];
+  d.provenance = currentProvenance(commits, {report.string(), twin, plotDir});
+  fs::create_directories(fs::path(records).parent_path());
+  if (!d.fromRecords) writeFileAtomic(records, jsonFileText(validationRecords(d)));
+  const ValidationTables tables = validationTables(d);
+  writeFileAtomic(report.string(), validationReport(d, tables, plotDir, "validation/"));
+  writeFileAtomic(twin, jsonFileText(validationJson(d, tables)));
+  std::fprintf(stderr, "validate: wrote %s, %s%s and the plots in %s\n", o.reportPath.c_str(), twin.c_str(),
+               d.fromRecords ? "" : (", " + records).c_str(), plotDir.c_str());
+}
+
+}  // namespace
+
 int runValidateCommand(const std::vector<std::string>& raw) {
   const ValidateOptions o = parseOptions(raw);
   const Scene scene = readScene(o.scenePath, o.sets);  // a bad scene or --set: exit 2 before anything runs
-  const std::string liggghts = findOnPath("liggghts"), mpirun = findOnPath("mpirun");
-  if (liggghts.empty()) std::fprintf(stderr, "validate: liggghts not found on PATH: Sawtooth's side only\n");
-  const std::vector<ValidationCase> cases = validationCases(o.duration);
-  const std::vector<ValidationUnit> units = validationUnits(cases, o.seeds, o.outDir, o.sets);
-  fs::create_directories(o.outDir);
-
   ValidationData d;
   d.command = "sawtooth validate liggghts";
   for (const std::string& a : raw)
@@ -188,6 +204,26 @@ int runValidateCommand(const std::vector<std::string>& raw) {
   d.commit = buildCommitLabel();
   d.machine = machineLine();
   d.date = utcTimestampNow();
+  if (o.fromRecords) {
+    std::vector<ValidationUnit> recorded;
+    const std::string path = validationRecordsPath(fs::absolute(o.reportPath).string());
+    try {
+      readValidationRecords(path, d, recorded);
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "validate: %s\n", e.what());
+      return kExitBadInput;
+    }
+    d.fromRecords = true;
+    d.liggghtsFound = true;
+    d.speedNote = "Not measured (--from-records: speed is not recorded).";
+    writeReportFiles(o, d);
+    return 0;
+  }
+  const std::string liggghts = findOnPath("liggghts"), mpirun = findOnPath("mpirun");
+  if (liggghts.empty()) std::fprintf(stderr, "validate: liggghts not found on PATH: Sawtooth's side only\n");
+  const std::vector<ValidationCase> cases = validationCases(o.duration);
+  const std::vector<ValidationUnit> units = validationUnits(cases, o.seeds, o.outDir, o.sets);
+  fs::create_directories(o.outDir);
   d.seeds = o.seeds;
   d.duration = o.duration;
   d.liggghtsFound = !liggghts.empty();
@@ -197,9 +233,10 @@ int runValidateCommand(const std::vector<std::string>& raw) {
   d.speedSteps = o.speedSteps;
 
   RunnerResult r1, r2;
+  std::fprintf(stderr, "validate: impacts and the rolling bead in both codes\n");
+  d.impacts = impacts(o, liggghts, d.impactNote);  // a LIGGGHTS run of the impacts is reused when there
+  d.rolling = rollingComparison(scene, liggghts, o.outDir, d.rollingNote);
   if (!o.reportOnly) {
-    std::fprintf(stderr, "validate: impacts in both codes\n");
-    d.impacts = impacts(o, liggghts, d.impactNote);
     // Speed before the long runs: short timed runs, one at a time, on a machine this study leaves idle.
     if (!o.noSpeed) {
       if (liggghts.empty()) d.speedNote = "`liggghts` was not found: no speed comparison.";
@@ -218,7 +255,7 @@ int runValidateCommand(const std::vector<std::string>& raw) {
       importFinishedLiggghts(o.scenePath, units);
     }
   } else {
-    d.impacts = impacts(o, liggghts, d.impactNote);  // the LIGGGHTS run of the impacts is reused when there
+    importFinishedLiggghts(o.scenePath, units);  // a LIGGGHTS run that finished after its study stopped
     if (!o.noSpeed) d.speed = measureSpeed(speedSetup(o, liggghts, mpirun, true), d.speedMeasured);
   }
   if (d.speed.empty() && d.speedNote.empty()) d.speedNote = "Not measured (--no-speed, or --report-only without a measurement).";
@@ -230,11 +267,7 @@ int runValidateCommand(const std::vector<std::string>& raw) {
     if (!u.vcase->bed) ur.paper = sawtoothRunValues(u.paperDir(), *u.vcase, o.duration);
     d.units.push_back(ur);
   }
-  const fs::path report = fs::absolute(o.reportPath);
-  const std::string plotDir = (report.parent_path() / "validation").string();
-  fs::create_directories(report.parent_path());
-  writeFileAtomic(report.string(), validationReport(d, plotDir, "validation/"));
-  std::fprintf(stderr, "validate: wrote %s and its plots in %s\n", o.reportPath.c_str(), plotDir.c_str());
+  writeReportFiles(o, d);
   if (r1.interrupted || r2.interrupted) return runnerExitCode(r1.interrupted ? r1 : r2);
   if (r1.failed || r2.failed) return runnerExitCode(r1.failed ? r1 : r2);
   return 0;

@@ -1,24 +1,24 @@
 #include "app/studies/validate_report.h"
-#include "app/cli/text_format.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/text_format.h"
 #include "app/interchange/liggghts_export_command.h"
+#include "app/report/json_table.h"
 #include "app/run/json_file.h"
-#include "app/scene/enum_names.h"
 #include "app/run/particle_csv.h"
-#include "app/studies/sweep_aggregate.h"
-#include "app/studies/tradeoff_measure.h"
-#include "app/studies/validate_agreement.h"
 #include "app/run/provenance.h"
+#include "app/scene/enum_names.h"
+#include "app/studies/sweep_aggregate.h"
+#include "app/studies/validate_tables.h"
 #include "render/plots.h"
 #include "render/series_table.h"
 #include "sim/threading.h"
@@ -34,24 +34,6 @@ std::string f(const char* fmt, double v) {
   // A value that rounds to zero is written without a sign.
   if (t[0] == '-' && t.find_first_not_of("-0.", 0) == std::string::npos) t.erase(0, 1);
   return t;
-}
-
-// "0.701 ± 0.004 (3)"
-std::string est(const Estimate& e, const char* fmt, double scale = 1) {
-  if (e.n == 0) return "–";
-  if (e.deterministic) return f(fmt, e.mean * scale);
-  if (e.n == 1) return f(fmt, e.mean * scale) + " (1)";
-  return f(fmt, e.mean * scale) + " ± " + f(fmt, e.se * scale) + " (" + std::to_string(e.n) + ")";
-}
-
-// The verdicts of one report, counted for its summary.
-struct VerdictTally {
-  int agrees = 0, differs = 0, inconclusive = 0;
-};
-
-std::string verdictCell(const Agreement& g, const char* fmt, VerdictTally& tally, double scale = 1) {
-  (g.verdict == "agrees" ? tally.agrees : g.verdict == "differs" ? tally.differs : tally.inconclusive) += 1;
-  return f(fmt, g.difference * scale) + " | " + f(fmt, g.bound * scale) + " | **" + g.verdict + "**";
 }
 
 void bedHeights(std::vector<std::pair<double, double>> yr, RunValues& v) {
@@ -87,28 +69,6 @@ SeriesTable meanCurve(const std::vector<std::string>& files, const std::string& 
 }
 
 }  // namespace
-
-// The tolerances, each the size of a difference the two implementations are known to have on matched
-// physics (never fitted to the results):
-//  - restitution 0.005: both codes integrate the same law with velocity Verlet and half-step damping at
-//    >= 26 steps per collision at the impacts' 0.5 m/s (>= 21 at 1.71 m/s, `sawtooth check`), where the
-//    time-step error of e is ~0.5 % (docs/MODEL.md §2.4, 20 steps);
-//    contact onset and the clamp can fall one step apart.
-//  - oblique impact: LIGGGHTS applies Coulomb's limit to the spring alone and adds the tangential damping
-//    on top while sticking (docs/MODEL.md §1.11); that damping is ~10 % of the tangential force at these
-//    restitutions (damping ratio |beta| ~ 0.1), so the tangential impulse may differ by 0.1 mu dv_n, and
-//    R omega by 2.5 times that (a solid sphere): tolerances 0.1 mu (1 + e) and 0.25 mu (1 + e) in units of
-//    the incoming normal speed.
-//  - <q>_t 5 percentage points: a change of integrator details of this size (the fast against the stiff
-//    numerical setting, docs/REPRODUCING.md) moves <q>_t by up to 4 points in the same cell.
-//  - <dx_cm>_t 5 % of half the cell length: dx_cm = L/2 is complete separation, so this is the same 5 %
-//    as for q.
-//  - bed height 0.1 d: a tenth of a bead in a bed of ~7 layers, the height change of a ~1.5 % change of
-//    packing fraction, e.g. from friction applied a little differently while the beads come to rest.
-const Tolerances& validationTolerances() {
-  static const Tolerances t{0.005, 0.1, 0.25, 5.0, 0.05, 0.1};
-  return t;
-}
 
 bool RunValues::completed() const { return status == nameOf(RunStatus::Completed); }
 
@@ -155,40 +115,192 @@ RunValues liggghtsRunValues(const std::string& dir, const ValidationCase& c, dou
   return v;
 }
 
+
 namespace {
-
-// The validation units of a case (one per seed).
-std::vector<const UnitResult*> unitsOf(const ValidationData& d, const ValidationCase& c) {
-  std::vector<const UnitResult*> us;
-  for (const UnitResult& u : d.units)
-    if (u.unit->vcase->name == c.name) us.push_back(&u);
-  return us;
-}
-
-// Mean and SE over the completed seeds of one code's value.
-Estimate estimates(const std::vector<const UnitResult*>& us, double RunValues::*field, RunValues UnitResult::*code) {
-  std::vector<double> v;
-  for (const UnitResult* u : us)
-    if ((u->*code).completed()) v.push_back((u->*code).*field);
-  return estimateOf(v);
-}
 
 // The title and where the numbers come from.
 std::string headerText(const ValidationData& d) {
-  std::string r;
-  r += "# Sawtooth against LIGGGHTS on matched physics\n\n";
-  std::set<std::string> commits;
-  for (const UnitResult& u : d.units)
-    for (const RunValues* v : {&u.sawtooth, &u.liggghts, &u.paper})
-      if (!v->commit.empty()) commits.insert(v->commit);
-  std::string runCommits;
-  for (const std::string& c : commits) runCommits += (runCommits.empty() ? "" : ", ") + c;
-  r += "Written by `" + d.command + "` (commit " + d.commit + ", " + d.date + ") on " + d.machine +
-       ". The impacts are measured by that build; the bed and shaking runs were made by commit " +
-       (runCommits.empty() ? std::string("–") : runCommits) +
-       " (their run.json) on the same machine, the speed table says its own. Runs are in `" + d.outDisplay +
-       "` (not committed); rerunning the command reuses every finished run and measures only what is missing.\n\n";
+  std::string r = "# Sawtooth against LIGGGHTS on matched physics\n\n";
+  r += "Written by `" + d.command + "`" +
+       (d.fromRecords ? " from the committed records, without rerunning" : "") +
+       ". The impacts and the rolling bead are measured by the composing build; the bed and shaking runs by the "
+       "commits below (their run.json), on the same machine; the speed table says its own. Runs are in `" +
+       d.outDisplay + "` (not committed); every value the verdicts use, seed by seed, is in "
+       "`validation/records/validation.json` beside this report (committed), so that it can be judged again, "
+       "under these rules or changed ones, with `--from-records`.\n\n";
+  r += provenanceMarkdown(d.provenance) + "\n";
   return r;
+}
+
+std::string summaryText(const ValidationData& d, const ValidationTables& t) {
+  const ComparisonTally& c = t.tally;
+  std::string r = "## Summary\n\n";
+  r += "- " + std::to_string(c.agrees + c.disagrees + c.inconclusive + c.notMeasured) +
+       " comparisons that discriminate, by the rules below (T = " + f("%g", d.duration) + " s of shaking, " +
+       std::to_string(d.seeds) + (d.seeds == 1 ? " seed" : " seeds") + "): " + std::to_string(c.agrees) + " agree, " +
+       std::to_string(c.disagrees) + " disagree, " + std::to_string(c.inconclusive) + " inconclusive, " +
+       std::to_string(c.notMeasured) + " not measured.\n";
+  r += "- " + std::to_string(c.identities) + " identity checks (one closed-form result compared with itself), " +
+       std::to_string(c.identitiesHeld) + " of them identical; they are not counted as agreements.\n";
+  r += "- " + std::to_string(c.marginAboveSignal) +
+       " comparisons whose margin is not smaller than their signal (the values are within the margin of zero), "
+       "not counted as agreements.\n";
+  if (t.spreadNotes.empty())
+    r += "- Seed-to-seed spreads: no case where the two codes' spreads differ by the F test (5 %).\n";
+  else {
+    r += "- Seed-to-seed spreads that differ between the codes (F test, 5 %): ";
+    for (std::size_t i = 0; i < t.spreadNotes.size(); ++i) r += (i ? "; " : "") + t.spreadNotes[i];
+    r += ".\n";
+  }
+  r += "- What the paper's Haff–Werner/Kondic laws change against Mindlin: the section of that name.\n\n";
+  return r;
+}
+
+// The rules, each margin with its reason.
+std::string rulesText(const ValidationTables& t) {
+  std::string r = "## The rules (fixed before the results)\n\n";
+  r += "Every margin is the smallest difference between the two codes that would matter for its observable, stated "
+       "with its reason below (`app/studies/validate_rules.cpp`), never the size of a difference the codes are known "
+       "to have and never fitted to the results. Over seeds, a comparison **agrees** when the 90 % Student-t interval "
+       "of the Welch difference Sawtooth − LIGGGHTS lies inside (−margin, margin) (equivalence by two one-sided tests "
+       "at 5 %), **disagrees** when it lies wholly outside, and is **inconclusive** when it straddles a bound "
+       "(`app/report/statistics.h`); with one seed in a code it is not measured. A deterministic value (one impact, "
+       "the rolling bead) is its own interval. An **identity check** compares one closed-form result with itself: "
+       "it can expose a coding slip, not a modelling difference, so it is reported and not counted as an agreement "
+       "(a failed one would count as a disagreement). A comparison whose margin is not smaller than its signal (the "
+       "smaller of the two codes' |value|) cannot tell a code that gets the observable from one that gives zero: its "
+       "agreement is not counted either. The seed-to-seed spreads are compared by the two-sided F test of equal "
+       "variances at 5 %.\n\n";
+  return r + markdownTable(t.rules) + "\n";
+}
+
+// A plot's Markdown link when the file exists.
+std::string plotLink(const std::string& alt, const std::string& plotDir, const std::string& plotPrefix,
+                     const std::string& name) {
+  return fs::exists(plotDir + "/" + name) ? "![" + alt + "](" + plotPrefix + name + ")\n" : "";
+}
+
+void obliquePlots(const ValidationData& d, const std::string& plotDir) {
+  std::vector<SweepCurve> curves(3), spins(3);
+  curves[0].label = spins[0].label = "Sawtooth (Mindlin)";
+  curves[1].label = spins[1].label = "LIGGGHTS";
+  curves[2].label = spins[2].label = "Sawtooth (Kondic)";
+  for (const ImpactRow& row : d.impacts) {
+    if (row.c.angleDeg == 0) continue;
+    const ImpactResult* codes[3] = {&row.sawtooth, &row.liggghts, &row.kondic};
+    for (int k = 0; k < 3; ++k) {
+      curves[k].points.push_back({row.c.angleDeg, codes[k]->reboundDeg, 0});
+      spins[k].points.push_back({row.c.angleDeg, codes[k]->spin, 0});
+    }
+  }
+  const auto noValue = [](const SweepCurve& c) {
+    return std::none_of(c.points.begin(), c.points.end(), [](const SweepPoint& p) { return std::isfinite(p.mean); });
+  };
+  std::erase_if(curves, noValue);
+  std::erase_if(spins, noValue);
+  if (curves.empty() || curves.front().points.empty()) return;
+  plotSweepCurves(curves, "incidence angle [deg]", "rebound angle [deg]", "Oblique impact: rebound angle",
+                  plotDir + "/oblique_rebound.png");
+  plotSweepCurves(spins, "incidence angle [deg]", "R omega' / v_n", "Oblique impact: spin after the rebound",
+                  plotDir + "/oblique_spin.png");
+}
+
+std::string impactsText(const ValidationData& d, const ValidationTables& t, const std::string& plotDir,
+                        const std::string& plotPrefix) {
+  std::string r = "## Head-on impacts: restitution (identity checks)\n\n";
+  if (!d.impactNote.empty()) r += d.impactNote + "\n\n";
+  r += "Normal speed 0.5 m/s (the peak wall speed at 15 Hz is 0.47 m/s); pairs in their centre-of-mass frame, walls "
+       "the plane x = 0; no gravity. Both codes integrate one law, Hertz with LIGGGHTS' damping, whose coefficient "
+       "each builds from the same e, with the same velocity Verlet step, nothing else acting: the comparison is an "
+       "identity. (\"table e\" is the scene's restitution; with the force clamp both codes give a slightly higher e.)\n\n";
+  r += markdownTable(t.restitution) + "\n";
+  r += "## Oblique impact on a flat wall\n\n";
+  r += "A bead hits the wall at 0.5 m/s normal speed with a tangential speed v_n tan θ and no spin. v_t' and Rω' after "
+       "the rebound in units of v_n; the rebound angle from the normal. \"Kondic\" is Sawtooth with the paper's wall "
+       "law (`model.wall_tangential: kondic`), for comparison only. Margins: 5 % of the mean of the two codes' "
+       "values.\n\n";
+  r += markdownTable(t.oblique) + "\n";
+  if (!d.fromRecords) obliquePlots(d, plotDir);
+  r += plotLink("rebound angle against incidence", plotDir, plotPrefix, "oblique_rebound.png");
+  r += plotLink("spin against incidence", plotDir, plotPrefix, "oblique_spin.png");
+  return r + "\n";
+}
+
+std::string rollingText(const ValidationData& d, const ValidationTables& t) {
+  const RollingRow& w = d.rolling;
+  std::string r = "## Rolling resistance: the elastic–plastic rolling spring (epsd2)\n\n";
+  if (!d.rollingNote.empty()) r += d.rollingNote + "\n\n";
+  r += "One steel bead on a flat floor under gravity, with `model.rolling: epsd2` (LIGGGHTS "
+       "`rolling_friction epsd2`: the spring torque M ← M + k_t R² ω_r dt, limited by μ_r R |F_n|, no rolling dashpot), "
+       "the matched scene's moduli, friction, μ_r = " + f("%g", w.muR) + " and dt; it starts at its equilibrium overlap "
+       "rolling without slip at v0 = " + f("%g", w.c.speed) + " m/s, and both codes record x and v_x every step. At the "
+       "plastic limit the torque is the constant μ_r R m g, so the stop distance is 7 v0² / (10 μ_r g) in both codes "
+       "(an identity check); the rock-back, how far the loaded spring swings the stopped bead back within 10 ms, is "
+       "what the elastic part adds, and depends on k_r = k_t R² and on the tangential spring each code builds. "
+       "\"cdt\" is Sawtooth with the constant-torque law, for comparison only: it stops at the same distance and "
+       "swings back less, as only its tangential spring unloads. Margin of the rock-back: 5 % of the mean of the two codes' values.\n\n";
+  return r + markdownTable(t.rolling) + "\n";
+}
+
+std::string bedText(const ValidationTables& t) {
+  std::string r = "## Settled bed\n\n";
+  r += "The seeded lattice, unsettled, in both codes, 1 s with the drive off; heights in the container frame (from "
+       "the lowest point of the base), mean ± SE over seeds (seeds in brackets).\n\n";
+  return r + markdownTable(t.bed) + "\n";
+}
+
+void shakingPlots(const ValidationData& d, const ValidationCase& c, const std::string& plotDir) {
+  std::vector<std::string> fs_, fl, fp;
+  for (const UnitResult& u : d.units) {
+    if (u.unit->vcase->name != c.name) continue;
+    if (u.sawtooth.completed()) fs_.push_back(u.sawtooth.series);
+    if (u.liggghts.completed()) fl.push_back(u.liggghts.series);
+    if (u.paper.completed()) fp.push_back(u.paper.series);
+  }
+  for (const char* col : {"q", "dx_cm"}) {
+    SeriesPlotRequest req;
+    const double scale = std::string(col) == "q" ? 1 : 100;
+    const std::string yname = std::string(col) == "q" ? "q" : "dx_cm [cm]";
+    for (const auto& [files, label] : {std::pair{fs_, std::string("Sawtooth, Mindlin")},
+                                       std::pair{fl, std::string("LIGGGHTS")},
+                                       std::pair{fp, std::string("Sawtooth, paper's laws")}}) {
+      if (files.empty()) continue;
+      SeriesTable t = meanCurve(files, col, scale, label);
+      t.columns[1] = yname;
+      req.tables.push_back(t);
+      req.labels.push_back(label + " (" + std::to_string(files.size()) + (files.size() == 1 ? " seed)" : " seeds)"));
+    }
+    if (req.tables.empty()) continue;
+    req.yColumn = yname;
+    req.title = c.label + ": mean over seeds";
+    plotSeries(req, plotDir + "/" + col + "_" + c.name.substr(0, c.name.rfind('_')) + ".png");
+  }
+}
+
+std::string shakingText(const ValidationData& d, const ValidationTables& t, const std::string& plotDir,
+                        const std::string& plotPrefix) {
+  std::string r = "## Shaking: q(t) and Δx_cm(t)\n\n";
+  r += "Time averages over [T/2, T] of T = " + f("%g", d.duration) + " s of shaking, " + std::to_string(d.seeds) +
+       (d.seeds == 1 ? " seed" : " seeds") + ", mean ± SE (seeds completed in brackets).\n\n";
+  r += markdownTable(t.shaking) + "\n";
+  r += "### Seed-to-seed spreads\n\nThe standard deviations over seeds of each code, their ratio and the ratio beyond "
+       "which the two-sided F test (5 %) rejects equal variances. Spreads that differ mean one code's runs scatter "
+       "more than the other's: their means can then agree while the codes do not behave alike.\n\n";
+  r += markdownTable(t.spreads) + "\n";
+  std::string plots;
+  for (const ValidationCase& c : d.cases) {
+    if (c.bed) continue;
+    if (!d.fromRecords) shakingPlots(d, c, plotDir);
+    const std::string stem = c.name.substr(0, c.name.rfind('_'));
+    plots += plotLink("q, " + c.label, plotDir, plotPrefix, "q_" + stem + ".png");
+    plots += plotLink("dx_cm, " + c.label, plotDir, plotPrefix, "dx_cm_" + stem + ".png");
+  }
+  r += plots + "\n";
+  r += "## What the paper's laws change (Sawtooth only)\n\n";
+  r += "The same scenes, seeds and initial states with the paper's tangential laws in place of Mindlin: Haff–Werner "
+       "between beads (eq. 2), Kondic at the walls and plates, no rolling resistance (the paper has none); the damping "
+       "stays LIGGGHTS'. \"Beyond the seeds\": the 95 % interval of the change (Welch) excludes 0.\n\n";
+  return r + markdownTable(t.paperLaws) + "\n";
 }
 
 // What both codes run, and what still differs by construction.
@@ -222,195 +334,6 @@ std::string matchedPhysicsText(const ValidationData& d) {
 }
 
 // The rule and its tolerances, each with its reason.
-std::string agreementRuleText(const ValidationData& d) {
-  std::string r;
-  const Tolerances& tol = validationTolerances();
-  r += "## The agreement rule (fixed before the results)\n\n";
-  r += "A quantity agrees when |m_Sawtooth − m_LIGGGHTS| ≤ 2 √(SE_S² + SE_L²) + tol, with mean ± standard error over "
-       "seeds (SE 0 for one deterministic impact). The tolerances are the sizes of the differences the two "
-       "implementations are known to have, not fitted to the results (`app/studies/validate_report.cpp`):\n\n";
-  r += "| quantity | tol | why |\n|---|---|---|\n";
-  r += "| restitution e | " + f("%.3f", tol.restitution) + " | same law, same integrator, ≥ 26 steps per collision: "
-       "the time-step error of e is ~0.5 %; contact onset and the force clamp can fall one step apart |\n";
-  r += "| tangential rebound v_t'/v_n | " + f("%.2f", tol.tangentialPerMu) + " μ(1 + e) | LIGGGHTS' Coulomb limit "
-       "leaves out the tangential damping, ~10 % of the tangential force (damping ratio −β ≈ 0.1) |\n";
-  r += "| spin Rω'/v_n | " + f("%.2f", tol.spinPerMu) + " μ(1 + e) | the same impulse, × 5/2 for a solid sphere |\n";
-  r += "| ⟨q⟩_t | " + f("%.0f", tol.q) + " percentage points | changing integrator details (fast against stiff "
-       "setting, docs/REPRODUCING.md) moves ⟨q⟩_t by up to 4 points |\n";
-  r += "| ⟨Δx_cm⟩_t | " + f("%.0f", 100 * tol.dxPerHalfLength) + " % of L/2 = " +
-       f("%.1f", 100 * tol.dxPerHalfLength * d.cellLength / 2) + " cm | L/2 is complete separation: the same 5 % |\n";
-  r += "| bed height | " + f("%.1f", tol.bedPerD) + " d = " + f("%.1f", 1e3 * tol.bedPerD * d.diameter) +
-       " mm | a tenth of a bead in ~7 layers, ~1.5 % of packing fraction |\n\n";
-  return r;
-}
-
-// The head-on and oblique impacts, with their plots.
-std::string impactsText(const ValidationData& d, VerdictTally& tally, const std::string& plotDir,
-                        const std::string& plotPrefix) {
-  std::string r;
-  const Tolerances& tol = validationTolerances();
-  // Impacts.
-  r += "## Head-on impacts: restitution\n\n";
-  if (!d.impactNote.empty()) r += d.impactNote + "\n\n";
-  r += "Normal speed 0.5 m/s (the peak wall speed at 15 Hz is 0.47 m/s); pairs in their centre-of-mass frame, walls "
-       "the plane x = 0; no gravity.\n\n";
-  r += "| pair | table e | Sawtooth | LIGGGHTS | difference | bound | verdict |\n|---|---|---|---|---|---|---|\n";
-  for (const ImpactRow& row : d.impacts) {
-    if (row.c.angleDeg != 0) continue;
-    const Agreement g = agreementOf(exactValue(row.sawtooth.restitution), exactValue(row.liggghts.restitution),
-                                    tol.restitution);
-    r += "| " + row.c.label + " | " + f("%.4f", row.tableE) + " | " + f("%.4f", row.sawtooth.restitution) + " | " +
-         f("%.4f", row.liggghts.restitution) + " | " + verdictCell(g, "%.4f", tally) + " |\n";
-  }
-  r += "\n(\"table e\" is the scene's restitution of the pair, which LIGGGHTS' damping formula is built from; with the "
-       "force clamp both codes give a slightly higher e, the same in both.)\n\n";
-
-  r += "## Oblique impact on a flat wall\n\n";
-  r += "A bead hits the wall at 0.5 m/s normal speed with a tangential speed v_n tan θ and no spin. v_t' and Rω' after "
-       "the rebound in units of v_n; the rebound angle from the normal. \"Kondic\" is Sawtooth with the paper's wall "
-       "law (`model.wall_tangential: kondic`), for comparison only.\n\n";
-  r += "| incidence θ | rebound: Sawtooth / LIGGGHTS / Kondic | v_t'/v_n: Sawtooth | LIGGGHTS | diff | bound | verdict "
-       "| Rω'/v_n: Sawtooth | LIGGGHTS | diff | bound | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::vector<SweepCurve> curves(3), spins(3);
-  curves[0].label = spins[0].label = "Sawtooth (Mindlin)";
-  curves[1].label = spins[1].label = "LIGGGHTS";
-  curves[2].label = spins[2].label = "Sawtooth (Kondic)";
-  // e of the oblique species on the wall, head-on, for the tolerances' (1 + e).
-  double eWall = NAN;
-  for (const ImpactRow& row : d.impacts)
-    if (row.c.angleDeg == 0 && row.c.b < 0 && row.c.a == d.impacts.back().c.a) eWall = row.sawtooth.restitution;
-  for (const ImpactRow& row : d.impacts) {
-    if (row.c.angleDeg == 0) continue;
-    const double scale = row.mu * (1 + (std::isfinite(eWall) ? eWall : 0.7));
-    const Agreement gt = agreementOf(exactValue(row.sawtooth.tangential), exactValue(row.liggghts.tangential),
-                                     tol.tangentialPerMu * scale);
-    const Agreement gs =
-        agreementOf(exactValue(row.sawtooth.spin), exactValue(row.liggghts.spin), tol.spinPerMu * scale);
-    r += "| " + f("%g°", row.c.angleDeg) + " | " + f("%.1f°", row.sawtooth.reboundDeg) + " / " +
-         f("%.1f°", row.liggghts.reboundDeg) + " / " + f("%.1f°", row.kondic.reboundDeg) + " | " +
-         f("%.3f", row.sawtooth.tangential) + " | " + f("%.3f", row.liggghts.tangential) + " | " +
-         verdictCell(gt, "%.3f", tally) + " | " + f("%.3f", row.sawtooth.spin) + " | " + f("%.3f", row.liggghts.spin) +
-         " | " + verdictCell(gs, "%.3f", tally) + " |\n";
-    curves[0].points.push_back({row.c.angleDeg, row.sawtooth.reboundDeg, 0});
-    curves[1].points.push_back({row.c.angleDeg, row.liggghts.reboundDeg, 0});
-    curves[2].points.push_back({row.c.angleDeg, row.kondic.reboundDeg, 0});
-    spins[0].points.push_back({row.c.angleDeg, row.sawtooth.spin, 0});
-    spins[1].points.push_back({row.c.angleDeg, row.liggghts.spin, 0});
-    spins[2].points.push_back({row.c.angleDeg, row.kondic.spin, 0});
-  }
-  const auto noValue = [](const SweepCurve& c) {
-    return std::none_of(c.points.begin(), c.points.end(), [](const SweepPoint& p) { return std::isfinite(p.mean); });
-  };
-  std::erase_if(curves, noValue);
-  std::erase_if(spins, noValue);
-  if (!curves.empty() && !curves.front().points.empty()) {
-    plotSweepCurves(curves, "incidence angle [deg]", "rebound angle [deg]", "Oblique impact: rebound angle",
-                    plotDir + "/oblique_rebound.png");
-    plotSweepCurves(spins, "incidence angle [deg]", "R omega' / v_n", "Oblique impact: spin after the rebound",
-                    plotDir + "/oblique_spin.png");
-    r += "\n![rebound angle against incidence](" + plotPrefix + "oblique_rebound.png)\n![spin against incidence](" +
-         plotPrefix + "oblique_spin.png)\n";
-  }
-  r += "\n";
-  return r;
-}
-
-// The settled bed's heights.
-std::string bedText(const ValidationData& d, VerdictTally& tally) {
-  std::string r;
-  const Tolerances& tol = validationTolerances();
-  r += "## Settled bed\n\n";
-  r += "The seeded lattice, unsettled, in both codes, 1 s with the drive off; heights in the container frame (from "
-       "the lowest point of the base), mean ± SE over seeds.\n\n";
-  r += "| height | Sawtooth | LIGGGHTS | difference | bound | verdict |\n|---|---|---|---|---|---|\n";
-  for (const ValidationCase& c : d.cases) {
-    if (!c.bed) continue;
-    const auto us = unitsOf(d, c);
-    for (int k = 0; k < 2; ++k) {
-      double RunValues::*field = k == 0 ? &RunValues::yMean : &RunValues::top;
-      const Estimate s = estimates(us, field, &UnitResult::sawtooth), l = estimates(us, field, &UnitResult::liggghts);
-      const Agreement g = agreementOf(s, l, tol.bedPerD * d.diameter);
-      r += std::string("| ") + (k == 0 ? "mean centre height [mm]" : "95th percentile of the bead tops [mm]") + " | " +
-           est(s, "%.2f", 1e3) + " | " + est(l, "%.2f", 1e3) + " | " + verdictCell(g, "%.2f", tally, 1e3) + " |\n";
-    }
-  }
-  r += "\n";
-  return r;
-}
-
-// The shaking runs of both codes, with their plots, and what the paper's laws change.
-std::string shakingText(const ValidationData& d, VerdictTally& tally, const std::string& plotDir,
-                        const std::string& plotPrefix) {
-  std::string r;
-  const Tolerances& tol = validationTolerances();
-  r += "## Shaking: q(t) and Δx_cm(t)\n\n";
-  r += "Time averages over [T/2, T] of T = " + f("%g", d.duration) + " s of shaking, " + std::to_string(d.seeds) +
-       (d.seeds == 1 ? " seed" : " seeds") + ", mean ± SE (seeds completed in brackets).\n\n";
-  r += "| case | ⟨q⟩_t Sawtooth [%] | LIGGGHTS [%] | diff | bound | verdict | ⟨Δx_cm⟩_t Sawtooth [cm] | LIGGGHTS [cm] "
-       "| diff | bound | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::string paperTable = "| case | ⟨q⟩_t Mindlin [%] | paper's laws [%] | change | 2 SE | beyond the seeds? | "
-                           "⟨Δx_cm⟩_t Mindlin [cm] | paper's laws [cm] | change | 2 SE | beyond the seeds? |\n"
-                           "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::string plots;
-  for (const ValidationCase& c : d.cases) {
-    if (c.bed) continue;
-    const auto us = unitsOf(d, c);
-    const Estimate qs = estimates(us, &RunValues::q, &UnitResult::sawtooth),
-                   ql = estimates(us, &RunValues::q, &UnitResult::liggghts),
-                   qp = estimates(us, &RunValues::q, &UnitResult::paper);
-    const Estimate xs = estimates(us, &RunValues::dx, &UnitResult::sawtooth),
-                   xl = estimates(us, &RunValues::dx, &UnitResult::liggghts),
-                   xp = estimates(us, &RunValues::dx, &UnitResult::paper);
-    const Agreement gq = agreementOf(qs, ql, tol.q), gx = agreementOf(xs, xl, tol.dxPerHalfLength * d.cellLength / 2);
-    r += "| " + c.label + " | " + est(qs, "%.1f") + " | " + est(ql, "%.1f") + " | " + verdictCell(gq, "%.1f", tally) + " | " +
-         est(xs, "%.2f", 100) + " | " + est(xl, "%.2f", 100) + " | " + verdictCell(gx, "%.2f", tally, 100) + " |\n";
-    const Agreement pq = agreementOf(qp, qs, 0), px = agreementOf(xp, xs, 0);
-    auto beyond = [](const Agreement& g) {
-      return g.verdict == "inconclusive" ? std::string("inconclusive") : g.verdict == "differs" ? "yes" : "no";
-    };
-    paperTable += "| " + c.label + " | " + est(qs, "%.1f") + " | " + est(qp, "%.1f") + " | " + f("%+.1f", pq.difference) +
-                  " | " + f("%.1f", pq.bound) + " | " + beyond(pq) + " | " + est(xs, "%.2f", 100) + " | " +
-                  est(xp, "%.2f", 100) + " | " + f("%+.2f", 100 * px.difference) + " | " + f("%.2f", 100 * px.bound) +
-                  " | " + beyond(px) + " |\n";
-    // Plots: the mean over seeds of each code.
-    std::vector<std::string> fs_, fl, fp;
-    for (const UnitResult* u : us) {
-      if (u->sawtooth.completed()) fs_.push_back(u->sawtooth.series);
-      if (u->liggghts.completed()) fl.push_back(u->liggghts.series);
-      if (u->paper.completed()) fp.push_back(u->paper.series);
-    }
-    for (const char* col : {"q", "dx_cm"}) {
-      SeriesPlotRequest req;
-      const double scale = std::string(col) == "q" ? 1 : 100;
-      const std::string yname = std::string(col) == "q" ? "q" : "dx_cm [cm]";
-      for (const auto& [files, label] : {std::pair{fs_, std::string("Sawtooth, Mindlin")},
-                                         std::pair{fl, std::string("LIGGGHTS")},
-                                         std::pair{fp, std::string("Sawtooth, paper's laws")}}) {
-        if (files.empty()) continue;
-        SeriesTable t = meanCurve(files, col, scale, label);
-        t.columns[1] = yname;
-        req.tables.push_back(t);
-        req.labels.push_back(label + " (" + std::to_string(files.size()) + (files.size() == 1 ? " seed)" : " seeds)"));
-      }
-      if (req.tables.empty()) continue;
-      req.yColumn = yname;
-      req.title = c.label + ": mean over seeds";
-      // Named without the duration, so that the full study's plots replace the reduced one's.
-      const std::string stem = c.name.substr(0, c.name.rfind('_'));
-      const std::string name = std::string(col) + "_" + stem + ".png";
-      plotSeries(req, plotDir + "/" + name);
-      plots += "![" + std::string(col) + ", " + c.label + "](" + plotPrefix + name + ")\n";
-    }
-  }
-  r += "\n" + plots + "\n";
-
-  r += "## What the paper's laws change (Sawtooth only)\n\n";
-  r += "The same scenes, seeds and initial states with the paper's tangential laws in place of Mindlin: Haff–Werner "
-       "between beads (eq. 2), Kondic at the walls and plates, no rolling resistance (the paper has none); the damping "
-       "stays LIGGGHTS'. \"Beyond the seeds\" applies the rule above with tol 0: |change| > 2 SE.\n\n";
-  r += paperTable + "\n";
-  return r;
-}
 
 // The speed table; one and two: the ranges of the ratios on one and two cores.
 std::string speedText(const ValidationData& d, std::pair<double, double>& one, std::pair<double, double>& two) {
@@ -438,7 +361,7 @@ std::string speedText(const ValidationData& d, std::pair<double, double>& one, s
     };
     auto med = [](std::vector<double> v) -> double {
       std::erase_if(v, [](double x) { return !std::isfinite(x); });
-      return v.empty() ? NAN : median(v);
+      return v.empty() ? NAN : stats::median(v);
     };
     for (const SpeedRow& s : d.speed) {
       const auto [q1, s1] = rounds(s.sawtooth1, s.liggghts1);
@@ -470,6 +393,7 @@ std::string whatWasRunText(const ValidationData& d) {
     }
   r += "## What was run\n\n";
   r += "- Impacts: " + std::to_string(d.impacts.size()) + " cases in each code (one LIGGGHTS run of all of them).\n";
+  r += "- Rolling (epsd2): one bead in each code (one LIGGGHTS run), and Sawtooth with cdt.\n";
   r += "- Settled bed and shaking: " + std::to_string(total - missing) + " of " + std::to_string(total) +
        " runs completed (Sawtooth with Mindlin, LIGGGHTS, Sawtooth with the paper's laws; " + std::to_string(d.seeds) +
        (d.seeds == 1 ? " seed" : " seeds") + ", T = " + f("%g", d.duration) + " s); " + f("%.1f", cpu / 60) +
@@ -495,30 +419,43 @@ std::string whatWasRunText(const ValidationData& d) {
 
 }  // namespace
 
-std::string validationReport(const ValidationData& d, const std::string& plotDir, const std::string& plotPrefix) {
+std::string validationReport(const ValidationData& d, const ValidationTables& t, const std::string& plotDir,
+                             const std::string& plotPrefix) {
   fs::create_directories(plotDir);
-  std::string r = headerText(d);
-  const std::size_t summaryAt = r.size();
-  VerdictTally tally;
-  r += matchedPhysicsText(d) + agreementRuleText(d);
-  r += impactsText(d, tally, plotDir, plotPrefix);
-  r += bedText(d, tally);
-  r += shakingText(d, tally, plotDir, plotPrefix);
+  std::string r = headerText(d) + summaryText(d, t) + matchedPhysicsText(d) + rulesText(t);
+  r += impactsText(d, t, plotDir, plotPrefix) + rollingText(d, t) + bedText(t) + shakingText(d, t, plotDir, plotPrefix);
   std::pair<double, double> one{INFINITY, -INFINITY}, two{INFINITY, -INFINITY};  // speed ratio ranges
   r += speedText(d, one, two);
-  std::string summary = "## Summary\n\n";
-  summary += "- " + std::to_string(tally.agrees + tally.differs + tally.inconclusive) + " comparisons of the two codes: " +
-             std::to_string(tally.agrees) + " agree, " + std::to_string(tally.differs) + " differ, " +
-             std::to_string(tally.inconclusive) + " inconclusive, by the rule below (T = " + f("%g", d.duration) +
-             " s of shaking, " + std::to_string(d.seeds) + (d.seeds == 1 ? " seed" : " seeds") + ").\n";
-  if (std::isfinite(one.first))
-    summary += "- Speed, Sawtooth over LIGGGHTS (medians over rounds, N = 500 … 4000): " + f("%.1f", one.first) + "–" +
-               f("%.1f", one.second) + "× on one core, " + f("%.1f", two.first) + "–" + f("%.1f", two.second) +
-               "× on two.\n";
-  summary += "- What the paper's Haff–Werner/Kondic laws change against Mindlin: the section of that name.\n\n";
-  r.insert(summaryAt, summary);
-  r += whatWasRunText(d);
-  return r;
+  if (std::isfinite(one.first)) {
+    const std::string line = "- Speed, Sawtooth over LIGGGHTS (medians over rounds, N = 500 … 4000): " +
+                             f("%.1f", one.first) + "–" + f("%.1f", one.second) + "× on one core, " +
+                             f("%.1f", two.first) + "–" + f("%.1f", two.second) + "× on two.\n";
+    r.insert(r.find("- What the paper's Haff"), line);
+  }
+  return r + whatWasRunText(d);
+}
+
+nlohmann::ordered_json validationJson(const ValidationData& d, const ValidationTables& t) {
+  nlohmann::ordered_json j;
+  j["command"] = d.command;
+  j["provenance"] = provenanceJson(d.provenance);
+  j["duration_s"] = d.duration;
+  j["seeds"] = d.seeds;
+  const ComparisonTally& c = t.tally;
+  j["summary"] = {{"agrees", c.agrees}, {"disagrees", c.disagrees}, {"inconclusive", c.inconclusive},
+                  {"not_measured", c.notMeasured}, {"identity_checks", c.identities},
+                  {"identity_checks_identical", c.identitiesHeld}, {"margin_not_below_signal", c.marginAboveSignal},
+                  {"spreads_differ", t.spreadNotes}};
+  j["rules"] = jsonTable(t.rules);
+  j["comparisons"] = t.comparisons;
+  j["restitution"] = jsonTable(t.restitution);
+  j["oblique"] = jsonTable(t.oblique);
+  j["rolling"] = jsonTable(t.rolling);
+  j["bed"] = jsonTable(t.bed);
+  j["shaking"] = jsonTable(t.shaking);
+  j["spreads"] = jsonTable(t.spreads);
+  j["paper_laws"] = jsonTable(t.paperLaws);
+  return j;
 }
 
 }  // namespace saw

@@ -1,13 +1,18 @@
-// docs/VALIDATION.md from the measurements of `sawtooth validate liggghts`: the matched physics, the
-// agreement rule and its tolerances (fixed in validate_report.cpp before any result was seen), one table
-// per measurement with mean +- SE over seeds and the verdict, the paper's laws against Mindlin, the speed
-// table, what was run and what was not; plots of q(t), dx_cm(t) and the oblique rebound into plotDir.
+// docs/VALIDATION.md and its twin docs/VALIDATION.json from the measurements of `sawtooth validate
+// liggghts`: the matched physics, the rules (app/studies/validate_rules.h) with each margin's reason, the
+// comparison tables (app/studies/validate_tables.h), the seed-to-seed spreads, the paper's laws against
+// Mindlin, the speed table, what was run and what was not; plots of q(t), dx_cm(t) and the oblique rebound
+// into plotDir.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "app/report/report_provenance.h"
 #include "app/studies/validate_impacts.h"
+#include "app/studies/validate_rolling.h"
 #include "app/studies/validate_runs.h"
 #include "app/studies/validate_speed.h"
 
@@ -43,22 +48,26 @@ struct ValidationData {
   bool liggghtsFound = false;
   std::vector<ImpactRow> impacts;
   std::string impactNote;               // why the LIGGGHTS impacts are missing
+  RollingRow rolling;                   // the epsd2 case
+  std::string rollingNote;              // why its LIGGGHTS side is missing
   std::vector<ValidationCase> cases;
   std::vector<UnitResult> units;
   std::vector<SpeedRow> speed;
   std::string speedNote, speedMeasured;
   long speedSteps = 0;
   double cellLength = 0, diameter = 0;  // [m]
+  ReportProvenance provenance;
+  bool fromRecords = false;             // the values come from the committed records, not from runs
 };
 
-// The tolerances of the agreement rule (validate_report.cpp says why each).
-struct Tolerances {
-  double restitution, tangentialPerMu, spinPerMu, q, dxPerHalfLength, bedPerD;
-};
-const Tolerances& validationTolerances();
+struct ValidationTables;
 
-// The report's Markdown; the plots are written into plotDir and linked as plotPrefix + name.
-std::string validationReport(const ValidationData& d, const std::string& plotDir, const std::string& plotPrefix);
+// The report's Markdown; the plots are written into plotDir (unless d.fromRecords) and linked as
+// plotPrefix + name where they exist.
+std::string validationReport(const ValidationData& d, const ValidationTables& tables, const std::string& plotDir,
+                             const std::string& plotPrefix);
+// Its machine-readable twin (docs/VALIDATION.json): the summary, the rules and every table and comparison.
+nlohmann::ordered_json validationJson(const ValidationData& d, const ValidationTables& tables);
 
 // A run's values from its folder (series.csv, run.json; bed: the final state).
 RunValues sawtoothRunValues(const std::string& dir, const ValidationCase& c, double duration);

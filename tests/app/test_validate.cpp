@@ -1,4 +1,4 @@
-// `sawtooth validate liggghts`: the agreement rule on synthetic numbers, the restitution measurement on
+// `sawtooth validate liggghts`: the restitution measurement on
 // the analytic case of Hertz with LIGGGHTS' damping (Sawtooth alone), the options, and a tiny study run
 // twice in both codes (the second invocation reuses every run). The LIGGGHTS tests are in the suite
 // LiggghtsRun (which CI's sanitizer pass leaves out) and skip, saying why, without liggghts.
@@ -14,10 +14,15 @@
 #include <sstream>
 #include <string>
 
+#include "app/run/json_file.h"
+#include "app/run/output_files.h"
+#include "app/scene/enum_names.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_runner.h"
 #include "app/studies/tradeoff_measure.h"
-#include "app/studies/validate_agreement.h"
+#include "app/studies/validate_records.h"
+#include "app/studies/validate_rolling.h"
+#include "app/studies/validate_tables.h"
 #include "app/studies/validate_speed.h"
 
 namespace saw {
@@ -38,34 +43,6 @@ std::string slurp(const fs::path& p) {
 int sawtooth(const std::string& args, const fs::path& log) {
   const int st = std::system((std::string("'") + SAWTOOTH_BINARY + "' " + args + " >'" + log.string() + "' 2>&1").c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-TEST(ValidateAgreement, ADifferenceWithinTwoStandardErrorsPlusTheToleranceAgrees) {
-  const Estimate a{0.70, 0.01, 3}, b{0.72, 0.01, 3};
-  const Agreement g = agreementOf(a, b, 0.005);  // bound 2 sqrt(2) 0.01 + 0.005 = 0.0333 > 0.02
-  EXPECT_EQ(g.verdict, "agrees");
-  EXPECT_NEAR(g.difference, -0.02, 1e-15);
-  EXPECT_NEAR(g.bound, 2 * std::sqrt(2e-4) + 0.005, 1e-15);
-  // Exactly at the bound still agrees; deterministic values have SE 0 and only the tolerance.
-  EXPECT_EQ(agreementOf(exactValue(1.0), exactValue(1.25), 0.25).verdict, "agrees");
-}
-
-TEST(ValidateAgreement, ADifferenceBeyondTheBoundDiffers) {
-  const Estimate a{0.70, 0.001, 3}, b{0.72, 0.001, 3};
-  EXPECT_EQ(agreementOf(a, b, 0.005).verdict, "differs");  // bound 0.0078 < 0.02
-  EXPECT_EQ(agreementOf(exactValue(0.70), exactValue(0.71), 0.005).verdict, "differs");
-}
-
-TEST(ValidateAgreement, OneSeedOrNoValueIsInconclusive) {
-  const Estimate one = estimateOf({0.5});  // one seed: no standard error
-  EXPECT_EQ(one.n, 1);
-  EXPECT_TRUE(std::isnan(one.se));
-  EXPECT_EQ(agreementOf(one, estimateOf({0.5, 0.6}), 1.0).verdict, "inconclusive");
-  EXPECT_EQ(agreementOf(estimateOf({}), exactValue(1), 1.0).verdict, "inconclusive");
-  const Estimate three = estimateOf({1, 2, 3, NAN});  // NaN (a failed run) is left out
-  EXPECT_EQ(three.n, 3);
-  EXPECT_DOUBLE_EQ(three.mean, 2);
-  EXPECT_DOUBLE_EQ(three.se, 1 / std::sqrt(3.0));
 }
 
 // Hertz with LIGGGHTS' damping, F = K d^(3/2) + alpha sqrt(m K) d^(1/4) d', alpha = sqrt(5) |beta|,
@@ -161,6 +138,70 @@ TEST(ValidateRunner, AnotherProgramRunsInItsWorkFolder) {
   fs::remove_all(dir);
 }
 
+// Synthetic values in, records out and back: the tables judged from the records are the tables judged
+// from the values; a record of the wrong shape is refused naming the file and the member.
+TEST(ValidateRecords, TheRecordsReadBackToTheSameVerdicts) {
+  ValidationData d;
+  d.duration = 20;
+  d.seeds = 3;
+  d.cellLength = 0.43;
+  d.diameter = 0.006;
+  d.cases = validationCases(d.duration);
+  const std::vector<ValidationUnit> units = validationUnits(d.cases, d.seeds, "/nonexistent", {});
+  int k = 0;
+  for (const ValidationUnit& u : units) {
+    UnitResult r;
+    r.unit = &u;
+    for (RunValues* v : {&r.sawtooth, &r.liggghts, &r.paper}) {
+      v->status = nameOf(RunStatus::Completed);
+      v->q = 40 + (k++ % 7);
+      v->dx = -0.13 + 0.001 * (k % 5);
+      v->yMean = 0.027 + 1e-5 * (k % 3);
+      v->top = 0.049;
+      v->seconds = 100;
+      v->commit = "abc1234";
+    }
+    if (u.vcase->bed) r.paper = RunValues{};
+    d.units.push_back(r);
+  }
+  ImpactRow row;
+  row.c = {"steel-wall 30 deg", 0, -1, 0.5, 30};
+  row.sawtooth = {0.72, 0.377, 0.415, 27.7, ""};
+  row.liggghts = {0.72, 0.383, 0.395, 28.1, ""};
+  row.kondic = {0.72, 0.40, 0.45, 28.4, ""};
+  d.impacts.push_back(row);
+  d.rolling.muR = 0.02;
+  d.rolling.analyticStop = 8.9195e-3;
+  d.rolling.sawtooth = {0.3568, 8.9195e-3, 1.734e-7, ""};
+  d.rolling.liggghts = {0.3566, 8.9146e-3, 1.733e-7, ""};
+  const fs::path file = fs::temp_directory_path() / ("sawtooth_records_" + std::to_string(getpid()) + ".json");
+  writeFileAtomic(file.string(), jsonFileText(validationRecords(d)));
+  ValidationData back;
+  std::vector<ValidationUnit> backUnits;
+  readValidationRecords(file.string(), back, backUnits);
+  const ValidationTables a = validationTables(d), b = validationTables(back);
+  EXPECT_EQ(b.comparisons, a.comparisons);
+  EXPECT_EQ(markdownTable(b.shaking), markdownTable(a.shaking));
+  EXPECT_EQ(markdownTable(b.spreads), markdownTable(a.spreads));
+  EXPECT_EQ(markdownTable(b.paperLaws), markdownTable(a.paperLaws));
+  EXPECT_EQ(markdownTable(b.rolling), markdownTable(a.rolling));
+  EXPECT_EQ(a.tally.agrees + a.tally.disagrees + a.tally.inconclusive, b.tally.agrees + b.tally.disagrees + b.tally.inconclusive);
+  // A member of the wrong type.
+  std::string text = slurp(file);
+  const std::size_t at = text.find("\"q_mean\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("\"q_mean\": ").size(), "\"q_mean\": \"many\", \"x\": ");
+  writeFileAtomic(file.string(), text);
+  try {
+    readValidationRecords(file.string(), back, backUnits);
+    ADD_FAILURE() << "a text where a number belongs was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("runs[0].sawtooth.q_mean is not a number"), std::string::npos) << e.what();
+  }
+  fs::remove(file);
+}
+
 bool onPath(const char* program) {
   return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
 }
@@ -188,12 +229,43 @@ TEST(LiggghtsRun, ValidateRunsBothCodesAndReusesFinishedRuns) {
   EXPECT_EQ(fs::last_write_time(sawSeries), t1);
   EXPECT_EQ(fs::last_write_time(ligSeries), t2);
   const std::string report = slurp(dir / "V.md");
-  for (const char* part : {"## Head-on impacts", "| steel-wall |", "## Oblique impact", "## Settled bed",
-                           "| horizontal, κ = 0.5 |", "## What the paper's laws change", "14 of 14 runs completed"})
+  for (const char* part : {"## Head-on impacts", "| steel-wall |", "## Oblique impact", "## Rolling resistance",
+                           "| rock-back within 10 ms of the stop |", "## Settled bed", "| horizontal, κ = 0.5 |",
+                           "### Seed-to-seed spreads", "## What the paper's laws change", "14 of 14 runs completed"})
     EXPECT_NE(report.find(part), std::string::npos) << part;
+  ASSERT_TRUE(fs::exists(dir / "V.json"));
+  ASSERT_TRUE(fs::exists(dir / "validation/records/validation.json"));
+  // Judged again from the records alone: the same rules, tables and verdicts.
+  fs::rename(dir / "horizontal_k0_0.02s", dir / "moved");  // no run is read
+  ASSERT_EQ(sawtooth("validate liggghts --from-records --report '" + (dir / "V.md").string() + "'", dir.string() + ".log3"), 0)
+      << slurp(dir.string() + ".log3");
+  const std::string again = slurp(dir / "V.md");
+  const auto tables = [](const std::string& r) { return r.substr(r.find("## Summary"), r.find("## Speed") - r.find("## Summary")); };
+  EXPECT_EQ(tables(again), tables(report));
+  fs::remove(dir.string() + ".log3");
   fs::remove_all(dir);
   fs::remove(dir.string() + ".log1");
   fs::remove(dir.string() + ".log2");
+}
+
+// LIGGGHTS' epsd2 bead stops at the closed-form distance 7 v0² / (10 μ_r g), within the 1e-3 of the Sawtooth
+// test (tests/app/test_validate_rolling.cpp: the stop's detection, the wall spring's compliance, δ/R);
+// the second call reuses the run.
+TEST(LiggghtsRun, TheEpsd2BeadStopsWhereTheConstantTorqueSays) {
+  if (!onPath("liggghts")) GTEST_SKIP() << "liggghts is not on PATH (Debian: apt-get install liggghts)";
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_rolling_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const Scene base = readScene(matchedScene(), {});
+  std::string note;
+  const RollingRow row = rollingComparison(base, "liggghts", dir.string(), note);
+  ASSERT_TRUE(note.empty()) << note;
+  ASSERT_TRUE(row.liggghts.error.empty()) << row.liggghts.error;
+  EXPECT_NEAR(row.liggghts.stopDistance, row.analyticStop, 1e-3 * row.analyticStop);
+  EXPECT_GT(row.liggghts.rockBack, 0);
+  const auto written = fs::last_write_time(dir / "rolling" / kRollingTrace);
+  rollingComparison(base, "liggghts", dir.string(), note);
+  EXPECT_EQ(fs::last_write_time(dir / "rolling" / kRollingTrace), written);
+  fs::remove_all(dir);
 }
 
 }  // namespace
