@@ -13,6 +13,7 @@
 #include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
 #include "app/tools/bench_against.h"
+#include "app/tools/bench_scale.h"
 #include "app/cli/usage_error.h"
 #include "render/render_bench.h"
 #include "sim/sim_error.h"
@@ -91,6 +92,7 @@ struct BenchOptions {
   std::vector<int> sizes = {500, 1000, 2000, 4000};
   // --against liggghts: the comparison with LIGGGHTS (app/tools/bench_against.h).
   bool againstLiggghts = false;
+  bool scale = false;  // --scale: N = 10^3 ... 10^6 in a widened cell (app/tools/bench_scale.h)
   int rounds = 3;
   std::string outDir = "outputs/bench-liggghts";
   std::vector<std::string> sets;
@@ -101,9 +103,11 @@ BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
   BenchOptions o;
   const CliArgs args = parseCliArgs(
       rawArgs, {"--threads", "--steps", "--integrator", "--sizes", "--against", "--rounds", "--out", "--set"},
-      {"--json", "--planar"});
+      {"--json", "--planar", "--scale"});
   if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
   o.json = args.has("--json");
+  if (args.options.count("--against") && args.has("--scale"))
+    throw std::invalid_argument("--against and --scale are two benchmarks: give one");
   if (args.options.count("--against")) {
     const std::string peer = args.value("--against", "");
     if (peer != "liggghts") throw std::invalid_argument("--against expects liggghts, found '" + peer + "'");
@@ -113,7 +117,15 @@ BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
       if (args.options.count(own) || args.has(own))
         throw std::invalid_argument(std::string(own) + " is not an option of --against liggghts, which measures 1 and 2 "
                                                        "threads and takes the model from the scene (use --set)");
-  } else {
+  } else if (args.has("--scale")) {
+    o.scale = true;
+    for (const char* own : {"--integrator", "--planar"})
+      if (args.options.count(own) || args.has(own))
+        throw std::invalid_argument(std::string(own) + " is not an option of --scale, which measures the bench scene's "
+                                                       "slab with velocity Verlet");
+    if (!args.options.count("--sizes")) o.sizes = {1000, 10000, 100000, 1000000};
+  }
+  if (!o.againstLiggghts) {
     for (const char* only : {"--rounds", "--out", "--set"})
       if (args.options.count(only)) throw std::invalid_argument(std::string(only) + " needs --against liggghts");
   }
@@ -122,7 +134,7 @@ BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
   o.sets = args.all("--set");
   o.dim = args.has("--planar") ? Dimension::Planar : Dimension::Slab;
   o.threads = static_cast<int>(integerOption("--threads", args.value("--threads", "1"), 1, 1024));
-  o.steps = integerOption("--steps", args.value("--steps", "10000"), 1, 1000000000);
+  o.steps = integerOption("--steps", args.value("--steps", o.scale ? "200" : "10000"), 1, 1000000000);
   const std::string integrator = args.value("--integrator", nameOf(Integrator::Verlet));
   const std::optional<Integrator> integ = parse<Integrator>(integrator);
   if (!integ)
@@ -175,6 +187,14 @@ int runBenchCommand(const std::vector<std::string>& args) {
     o = parseBenchArgs(args);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
+  }
+  if (o->scale) {
+    BenchScaleOptions sc;
+    sc.sizes = o->sizes;
+    sc.steps = o->steps;
+    sc.threads = o->threads;
+    sc.json = o->json;
+    return runBenchScale(sc);
   }
   if (o->againstLiggghts) {
     BenchAgainstOptions a;
