@@ -5,12 +5,11 @@
 name: sensitivity
 
 setting_note: >-
-  The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d):
-  docs/REPRODUCING.md's comparison with the production setting (dt = 2e-6 s, cap 1.2e9 Pa) gives the same
-  verdicts for six of the seven claims it compares (not Fig. 8's steady state) and the same numbers within the
-  spread over seeds, at a fifth of the steps; docs/TRADEOFF.md
-  allows dt = 1e-5 s only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Where a verdict differs from
-  the baseline's, the study runs that point again at the production setting (confirm: below).
+  The fast setting (velocity Verlet, dt = 1e-5 s, every pair's E' capped at 2e7 Pa, overlaps 4-5 % of d), at a
+  fifth of the production setting's steps (dt = 2e-6 s, cap 1.2e9 Pa); docs/TRADEOFF.md allows dt = 1e-5 s
+  only with a cap of at most 1.2e8 Pa, which 2e7 Pa is. Where a verdict differs from the baseline's, the study
+  runs that point again at the production setting (confirm: below), so no change of verdict rests on the fast
+  setting alone.
 
 # Applied to every run of every point, before the point's own values.
 setting:
@@ -142,6 +141,56 @@ parameters:
     keys: [container.height]
     baseline: 20 cm
     values: [15 cm, 20 cm, 30 cm]
+  # The damping as printed and the other common reading (docs/MODEL.md §1.4): restitution sets the granular
+  # temperature, so this is the unstated choice most likely to matter.
+  damping:
+    reason: >-
+      Eq. (1)'s damping term is garbled in the paper: paper_calibrated (the baseline) calibrates it to Table 1's
+      restitution at the calibration speed; paper_literal takes the printed coefficients as they stand
+      (effective restitution 0.93-0.99, far above Table 1's), tsuji is the Hertz dashpot of Tsuji et al.
+      calibrated to the same restitution at every speed
+    keys: [model.damping]
+    baseline: paper_calibrated
+    values: [paper_calibrated, paper_literal, tsuji]
+  kn_reading:
+    reason: >-
+      Eq. (1)'s stiffness reads either as Hertz's k_n = (4/3) E' sqrt(R_eff d) (the baseline) or, literally from
+      the OCR copy, as (4/3) E' R_eff, 0.5-0.7 x softer (docs/MODEL.md §1.3)
+    keys: [model.kn_reading]
+    baseline: hertz
+    values: [hertz, literal_ocr]
+  # Fig. 8 only: the other reading of the gates' heights h1, h2 (docs/MODEL.md §1.1), and the gates open
+  # from the start (the caption's "q starts from zero at the beginning").
+  gate_heights:
+    reason: >-
+      h1 = 29 mm and h2 = 38 mm read as the lower and upper edges of both 9 mm openings (the baseline), or as
+      the left gate's and the right gate's lower edges; it decides which beads reach each gate in Fig. 8
+    figures: [fig8]
+    cross: false
+    values:
+      - {value: edges of both}
+      - {value: left 29 mm right 38 mm, set: ["gates.left.lower=29 mm", "gates.right.lower=38 mm"]}
+  gates_open_from:
+    reason: >-
+      Fig. 8's caption says q starts from zero at the beginning, which reads as gates open from t = 0 rather
+      than after about 30 s of separation with closed gates (the baseline, Sec. 3.4's text)
+    figures: [fig8]
+    cross: false
+    values:
+      - {value: 30 s}
+      - {value: 0 s, set: ["gates.left.open_time=0 s", "gates.right.open_time=0 s"], quick: ["gates.left.open_time=0 s", "gates.right.open_time=0 s"]}
+  # The drive of Figs. 5-7: Fig. 5's caption gives 10 Hz at 1 cm, Fig. 7's drive is not stated (its scene uses
+  # Figs. 2-4's 15 Hz at 0.5 cm); each figure at both drives.
+  figs5_7_drive:
+    reason: >-
+      The paper states the drive of Fig. 5 (10 Hz, 1 cm) but not of Fig. 7 (the scene uses Figs. 2-4's 15 Hz,
+      0.5 cm); running both figures at both drives asks whether the kappa and plate-friction verdicts depend on it
+    figures: [fig5, fig6, fig7]
+    cross: false
+    values:
+      - {value: scenes}
+      - {value: 15 Hz 0.5 cm, set: ["drive.frequency=15 Hz", "drive.amplitude=0.5 cm"]}
+      - {value: 10 Hz 1 cm, set: ["drive.frequency=10 Hz", "drive.amplitude=1 cm"]}
   # A choice of how Figs. 5-7 were measured rather than of the model: the paper gives neither their run
   # length nor their averaging window. Its points run those figures only, and the automatic crosses, which
   # combine the model's choices, leave it out.
