@@ -139,6 +139,93 @@ struct Mesh {
   int type = 0;
 };
 
+// The walls as STL meshes (out.meshes, out.meshSummary), one file each so that a gate panel can leave the run
+// on its own; fixed: each mesh with its atom type; openings: the step at which each gate's panel leaves.
+void addMeshes(const Scene& scene, const LiggghtsMaterials& mat, LiggghtsFiles& out, std::vector<Mesh>& fixed,
+               std::map<long, std::vector<std::string>>& openings) {
+  const ContainerMeshes cm = containerMeshes(scene);
+  const Container& c = scene.container;
+  const Real dt = scene.solver.dt;
+  MeshQuality quality;
+  auto addMesh = [&](const char* id, const TriangleMesh& tris, int type) {
+    if (tris.empty()) return;
+    const MeshQuality q = meshQuality(tris);
+    if (q.minAngleDeg < kLiggghtsSkewedAngleDeg)
+      throw std::runtime_error("the mesh " + std::string(id) + " has a triangle with an angle of " +
+                               fmt("%.3g", q.minAngleDeg) + " degrees, below LIGGGHTS' " +
+                               fmt("%g", kLiggghtsSkewedAngleDeg) + " degrees");
+    quality.triangles += q.triangles;
+    quality.minAngleDeg = std::min(quality.minAngleDeg, q.minAngleDeg);
+    quality.maxEdgeRatio = std::max(quality.maxEdgeRatio, q.maxEdgeRatio);
+    const std::string file = std::string(id) + ".stl";
+    out.meshes.emplace_back(file, stlAsciiText(id, tris));
+    fixed.push_back({id, file, type});
+  };
+  addMesh("base", cm.base, mat.wallType);
+  addMesh("end_walls", cm.endWalls, mat.wallType);
+  addMesh("lid", cm.lid, mat.wallType);
+  if (scene.model.dimension != Dimension::Planar) addMesh("plates", cm.plates, mat.plateType);
+  // Gate panels: present while the gate is closed; a gate open from the start has none. Events are the
+  // steps at which panels leave, in time order.
+  auto addGate = [&](const char* id, const TriangleMesh& tris, const Gate& g) {
+    if (tris.empty() || g.openTime <= 0) return;
+    addMesh(id, tris, mat.wallType);
+    if (g.openTime < scene.solver.duration) openings[std::lround(g.openTime / dt)].push_back(id);
+  };
+  addGate("gate_left", cm.gateLeft, c.left);
+  addGate("gate_right", cm.gateRight, c.right);
+  out.meshSummary = std::to_string(quality.triangles) + " triangles in " + std::to_string(out.meshes.size()) +
+                    " meshes, each rectangle cut into cells with sides in a ratio below 2: smallest angle " +
+                    fmt("%.1f", quality.minAngleDeg) + " degrees (LIGGGHTS refuses below 0.256, warns below 0.5), "
+                    "largest edge ratio " + fmt("%.2f", quality.maxEdgeRatio);
+}
+
+std::string wallFix(const std::string& model, const std::string& limit, const std::vector<Mesh>& meshes) {
+  std::string s = "fix walls all wall/gran " + model + " mesh n_meshes " + std::to_string(meshes.size()) + " meshes";
+  for (const Mesh& m : meshes) s += " " + m.id;
+  return s + " " + limit;
+}
+
+// The deck's run commands (out.inlet with an inlet).
+std::string runCommands(const Scene& scene, const std::vector<LiggghtsBead>& beads, const std::vector<Mesh>& fixed,
+                        const std::map<long, std::vector<std::string>>& openings, const std::string& model,
+                        const std::string& limit, LiggghtsFiles& out) {
+  const Real dt = scene.solver.dt;
+  std::string d;
+  // The run: up to each gate opening, then without its panel. until<k> = min(step_k, nsteps), so a
+  // shorter run (-var nsteps) stops in time; LIGGGHTS refuses `run 0`, hence the guards.
+  std::vector<Mesh> remaining = fixed;
+  std::string previous = "0";
+  int k = 0;
+  for (const auto& event : openings) {
+    const long step = event.first;
+    const std::vector<std::string>& ids = event.second;
+    const std::string until = "until" + std::to_string(++k), part = "part" + std::to_string(k);
+    d += "variable " + until + " equal " + stepsUpTo(step) + "\n";
+    d += "variable " + part + " equal v_" + until + "-" + previous + "\n";
+    d += "if \"${" + part + "} > 0\" then \"run ${" + part + "}\"\n";
+    std::erase_if(remaining, [&](const Mesh& m) { return std::find(ids.begin(), ids.end(), m.id) != ids.end(); });
+    std::string cmds = "\"unfix walls\"";
+    for (const std::string& id : ids) cmds += " \"unfix move_" + id + "\" \"unfix " + id + "\"";
+    cmds += " \"" + wallFix(model, limit, remaining) + "\"";
+    d += "# gate opening at t = " + num(step * dt) + " s\n";
+    d += "if \"${nsteps} > " + std::to_string(step) + "\" then " + cmds + "\n";
+    previous = "v_" + until;
+  }
+  if (scene.inlet.enabled) {
+    // Beads leave only through open gates, so insertion starts with the last part of the run.
+    const LiggghtsInlet inlet = liggghtsInlet(scene, static_cast<long>(beads.size()));
+    d += inlet.run;
+    out.inlet = inlet.attempt;
+  } else if (k == 0) {
+    d += "run ${nsteps}\n";
+  } else {
+    d += "variable last equal ${nsteps}-" + previous + "\n";
+    d += "if \"${last} > 0\" then \"run ${last}\"\n";
+  }
+  return d;
+}
+
 }  // namespace
 
 std::string liggghtsRunCommand(long steps, int ranks, bool asRoot) {
@@ -167,42 +254,9 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   const long second = std::max(1L, std::lround(1.0 / dt));
   out.thermoEvery = out.steps >= second ? second : std::max(1L, out.steps / 10);
 
-  // Meshes: the walls one file each, so that a gate panel can leave the run on its own.
-  const ContainerMeshes cm = containerMeshes(scene);
   std::vector<Mesh> fixed;
-  MeshQuality quality;
-  auto addMesh = [&](const char* id, const TriangleMesh& tris, int type) {
-    if (tris.empty()) return;
-    const MeshQuality q = meshQuality(tris);
-    if (q.minAngleDeg < kLiggghtsSkewedAngleDeg)
-      throw std::runtime_error("the mesh " + std::string(id) + " has a triangle with an angle of " +
-                               fmt("%.3g", q.minAngleDeg) + " degrees, below LIGGGHTS' " +
-                               fmt("%g", kLiggghtsSkewedAngleDeg) + " degrees");
-    quality.triangles += q.triangles;
-    quality.minAngleDeg = std::min(quality.minAngleDeg, q.minAngleDeg);
-    quality.maxEdgeRatio = std::max(quality.maxEdgeRatio, q.maxEdgeRatio);
-    const std::string file = std::string(id) + ".stl";
-    out.meshes.emplace_back(file, stlAsciiText(id, tris));
-    fixed.push_back({id, file, type});
-  };
-  addMesh("base", cm.base, mat.wallType);
-  addMesh("end_walls", cm.endWalls, mat.wallType);
-  addMesh("lid", cm.lid, mat.wallType);
-  if (!planar) addMesh("plates", cm.plates, mat.plateType);
-  // Gate panels: present while the gate is closed; a gate open from the start has none. Events are the
-  // steps at which panels leave, in time order.
   std::map<long, std::vector<std::string>> openings;
-  auto addGate = [&](const char* id, const TriangleMesh& tris, const Gate& g) {
-    if (tris.empty() || g.openTime <= 0) return;
-    addMesh(id, tris, mat.wallType);
-    if (g.openTime < scene.solver.duration) openings[std::lround(g.openTime / dt)].push_back(id);
-  };
-  addGate("gate_left", cm.gateLeft, c.left);
-  addGate("gate_right", cm.gateRight, c.right);
-  out.meshSummary = std::to_string(quality.triangles) + " triangles in " + std::to_string(out.meshes.size()) +
-                    " meshes, each rectangle cut into cells with sides in a ratio below 2: smallest angle " +
-                    fmt("%.1f", quality.minAngleDeg) + " degrees (LIGGGHTS refuses below 0.256, warns below 0.5), "
-                    "largest edge ratio " + fmt("%.2f", quality.maxEdgeRatio);
+  addMeshes(scene, mat, out, fixed, openings);
 
   // The box: the container's whole travel, and room for a bead beyond each wall; a bead that leaves it
   // (through a gate, then falling) is dropped by LIGGGHTS (thermo_modify lost ignore).
@@ -217,11 +271,6 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   const std::string axisVec = axis == 0 ? "1 0 0" : "0 1 0";
   const std::string model = liggghtsContactModel(scene);
   const std::string limit = scene.model.clampAttractive ? "limitForce on" : "limitForce off";
-  auto wallFix = [&](const std::vector<Mesh>& meshes) {
-    std::string s = "fix walls all wall/gran " + model + " mesh n_meshes " + std::to_string(meshes.size()) + " meshes";
-    for (const Mesh& m : meshes) s += " " + m.id;
-    return s + " " + limit;
-  };
 
   std::string d;
   d += "# LIGGGHTS 3.8 deck of the Sawtooth scene '" + scene.name + "', written by sawtooth export liggghts.\n";
@@ -254,7 +303,7 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "timestep " + num(dt) + "\n";
   d += "fix gravity all gravity " + num(scene.model.gravity) + " vector 0 -1 0\n\n";
   for (const Mesh& m : fixed) d += "fix " + m.id + " all mesh/surface file " + m.file + " type " + std::to_string(m.type) + "\n";
-  d += wallFix(fixed) + "\n";
+  d += wallFix(model, limit, fixed) + "\n";
   // X(t) - X(0) = x0 (1 - cos wt) = x0 [cos(wt + pi) - cos(pi)].
   d += "# LIGGGHTS 3.8 warns that viblin wants 10 + 2 order arguments; it reads 10 + 3 order, the period too.\n";
   for (const Mesh& m : fixed)
@@ -270,37 +319,7 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "if \"${meshdump} > 0\" then \"dump walls all mesh/stl ${meshdump} mesh_base_*.stl base\"\n";
   d += "dump_modify beads format \"%d %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g\"\n\n";
 
-  // The run: up to each gate opening, then without its panel. until<k> = min(step_k, nsteps), so a
-  // shorter run (-var nsteps) stops in time; LIGGGHTS refuses `run 0`, hence the guards.
-  std::vector<Mesh> remaining = fixed;
-  std::string previous = "0";
-  int k = 0;
-  for (const auto& event : openings) {
-    const long step = event.first;
-    const std::vector<std::string>& ids = event.second;
-    const std::string until = "until" + std::to_string(++k), part = "part" + std::to_string(k);
-    d += "variable " + until + " equal " + stepsUpTo(step) + "\n";
-    d += "variable " + part + " equal v_" + until + "-" + previous + "\n";
-    d += "if \"${" + part + "} > 0\" then \"run ${" + part + "}\"\n";
-    std::erase_if(remaining, [&](const Mesh& m) { return std::find(ids.begin(), ids.end(), m.id) != ids.end(); });
-    std::string cmds = "\"unfix walls\"";
-    for (const std::string& id : ids) cmds += " \"unfix move_" + id + "\" \"unfix " + id + "\"";
-    cmds += " \"" + wallFix(remaining) + "\"";
-    d += "# gate opening at t = " + num(step * dt) + " s\n";
-    d += "if \"${nsteps} > " + std::to_string(step) + "\" then " + cmds + "\n";
-    previous = "v_" + until;
-  }
-  if (scene.inlet.enabled) {
-    // Beads leave only through open gates, so insertion starts with the last part of the run.
-    const LiggghtsInlet inlet = liggghtsInlet(scene, static_cast<long>(beads.size()));
-    d += inlet.run;
-    out.inlet = inlet.attempt;
-  } else if (k == 0) {
-    d += "run ${nsteps}\n";
-  } else {
-    d += "variable last equal ${nsteps}-" + previous + "\n";
-    d += "if \"${last} > 0\" then \"run ${last}\"\n";
-  }
+  d += runCommands(scene, beads, fixed, openings, model, limit, out);
   out.deck = d;
   return out;
 }
