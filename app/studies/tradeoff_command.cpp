@@ -77,6 +77,14 @@ TradeoffCandidate settleCandidate(Dimension dim) {
   return c;
 }
 
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::string machineDescription() {
   return cpuModel() + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
 }
@@ -132,8 +140,8 @@ class Study {
     const std::string json = cells_ + "/" + name + ".json", series = cells_ + "/" + name + "_series.csv";
     if (resume_ && fs::exists(json) && fs::exists(series)) {
       try {
-        const FlatJson j = FlatJson::parse(readTextFile(json));
-        if (j.str("study_key") == studyKey_) {
+        const nlohmann::json j = nlohmann::json::parse(readTextFile(json));
+        if (j.value("study_key", std::string()) == studyKey_) {
           TradeoffResult r = resultFromJson(j);
           series_[name] = samplesFromTable(readSeriesCsv(series));
           log("  %-40s cached", name.c_str());
@@ -146,11 +154,11 @@ class Study {
     }
     const auto t0 = Clock::now();
     TradeoffResult r = measure(c, seedOffset, name);
-    FlatJson j = resultToJson(r);
-    j.set("study_key", studyKey_);
-    j.set("measured", utcTimestampNow());
+    nlohmann::ordered_json j = resultToJson(r);
+    j["study_key"] = studyKey_;
+    j["measured"] = utcTimestampNow();
     writeFileAtomic(series, seriesCsvText(series_[name], kExactDigits));
-    writeFileAtomic(json, j.dump());
+    writeFileAtomic(json, j.dump(2) + "\n");
     log("  %-40s dt %.3g s, N %.3g%s: |de| %.2g, overlap %.2g, resid %.2g, rms dq %.3g, %.3g Mps/s, %.0f s",
         name.c_str(), r.dt, r.stepsApriori, r.aborted ? " ABORTED" : "", r.restitutionErrorMax,
         r.cellMaxOverlapOverD, r.energyResidual, r.rmsQ, r.particleStepsPerSecond / 1e6, since(t0));

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "app/report/json_table.h"
 #include "app/scene/enum_names.h"
 #include "render/plot_backend.h"
 
@@ -31,10 +32,18 @@ E enumFrom(const std::string& w, const char* what) {
   throw std::runtime_error("unknown " + std::string(what) + " '" + w + "'");
 }
 
-double need(const FlatJson& j, const std::string& key) {
-  if (!j.has(key)) throw std::runtime_error("missing key \"" + key + "\"");
-  return j.num(key, Sample::kNaN);
+// A cached number: null (a NaN written) or an absent key reads as fallback.
+double num(const nlohmann::json& j, const std::string& key, double fallback) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? fallback : it->get<double>();
 }
+
+double need(const nlohmann::json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key)) throw std::runtime_error("missing key \"" + key + "\"");
+  return num(j, key, Sample::kNaN);
+}
+
+std::string str(const nlohmann::json& j, const std::string& key) { return j.value(key, std::string()); }
 
 std::string status(const TradeoffResult& r) {
   std::vector<std::string> parts;
@@ -50,93 +59,95 @@ std::string nText(const TradeoffResult& r) { return fmt("%.3g", r.stepsApriori);
 
 }  // namespace
 
-FlatJson resultToJson(const TradeoffResult& r) {
-  FlatJson j;
+nlohmann::ordered_json resultToJson(const TradeoffResult& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  // Every number as a double, as the cache files have always been written.
+  const auto set = [&j](const std::string& key, double v) { j[key] = jsonNumberOrNull(v); };
   const TradeoffCandidate& c = r.candidate;
-  j.set("name", r.name);
-  j.set("reference", c.reference ? 1.0 : 0.0);
-  j.set("integrator", nameOf(c.integrator));
-  j.set("steps_per_collision_nominal", c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision);
-  j.set("fixed_dt", c.fixedDt);
-  j.set("stiffness_cap", c.stiffnessCap);
-  j.set("dimension", nameOf(c.dimension));
-  j.set("damping", nameOf(c.damping));
-  j.set("dt", r.dt);
-  j.set("steps_apriori", r.stepsApriori);
-  j.set("unresolved", r.unresolved ? 1.0 : 0.0);
-  j.set("n_pairs", static_cast<double>(r.pairLabels.size()));
+  j["name"] = r.name;
+  set("reference", c.reference ? 1.0 : 0.0);
+  j["integrator"] = nameOf(c.integrator);
+  set("steps_per_collision_nominal", c.fixedDt > 0 ? Sample::kNaN : c.stepsPerCollision);
+  set("fixed_dt", c.fixedDt);
+  set("stiffness_cap", c.stiffnessCap);
+  j["dimension"] = nameOf(c.dimension);
+  j["damping"] = nameOf(c.damping);
+  set("dt", r.dt);
+  set("steps_apriori", r.stepsApriori);
+  set("unresolved", r.unresolved ? 1.0 : 0.0);
+  set("n_pairs", static_cast<double>(r.pairLabels.size()));
   for (std::size_t k = 0; k < r.pairLabels.size(); ++k) {
     const std::string n = std::to_string(k);
-    j.set("pair_" + n + "_label", r.pairLabels[k]);
-    j.set("pair_" + n + "_e", r.restitution[k]);
-    j.set("pair_" + n + "_e_ref", r.restitutionRef[k]);
+    j["pair_" + n + "_label"] = r.pairLabels[k];
+    set("pair_" + n + "_e", r.restitution[k]);
+    set("pair_" + n + "_e_ref", r.restitutionRef[k]);
   }
-  j.set("e_err_max", r.restitutionErrorMax);
-  j.set("drop_max_overlap_over_d", r.dropMaxOverlapOverD);
-  j.set("drop_aborted", r.dropAborted ? 1.0 : 0.0);
-  j.set("aborted", r.aborted ? 1.0 : 0.0);
-  j.set("abort_reason", r.abortReason);
-  j.set("end_time", r.endTime);
-  j.set("cell_max_overlap_over_d", r.cellMaxOverlapOverD);
-  j.set("min_steps_measured", r.minStepsMeasured);
-  j.set("energy_residual", r.energyResidual);
-  j.set("energy_residual_max", r.energyResidualMax);
-  j.set("mean_q", r.meanQ);
-  j.set("rms_q", r.rmsQ);
-  j.set("rms_dx_cm", r.rmsDxCm);
-  j.set("mean_q_diff", r.meanQDiff);
-  j.set("beads", r.beads);
-  j.set("steps", static_cast<double>(r.steps));
-  j.set("wall_s", r.wallSeconds);
-  j.set("n_bursts", static_cast<double>(r.burstRates.size()));
-  for (std::size_t k = 0; k < r.burstRates.size(); ++k) j.set("burst_" + std::to_string(k), r.burstRates[k]);
-  j.set("particle_steps_per_s", r.particleStepsPerSecond);
-  j.set("cost_s_per_sim_s", r.costPerSimSecond);
+  set("e_err_max", r.restitutionErrorMax);
+  set("drop_max_overlap_over_d", r.dropMaxOverlapOverD);
+  set("drop_aborted", r.dropAborted ? 1.0 : 0.0);
+  set("aborted", r.aborted ? 1.0 : 0.0);
+  j["abort_reason"] = r.abortReason;
+  set("end_time", r.endTime);
+  set("cell_max_overlap_over_d", r.cellMaxOverlapOverD);
+  set("min_steps_measured", r.minStepsMeasured);
+  set("energy_residual", r.energyResidual);
+  set("energy_residual_max", r.energyResidualMax);
+  set("mean_q", r.meanQ);
+  set("rms_q", r.rmsQ);
+  set("rms_dx_cm", r.rmsDxCm);
+  set("mean_q_diff", r.meanQDiff);
+  set("beads", r.beads);
+  set("steps", static_cast<double>(r.steps));
+  set("wall_s", r.wallSeconds);
+  set("n_bursts", static_cast<double>(r.burstRates.size()));
+  for (std::size_t k = 0; k < r.burstRates.size(); ++k) set("burst_" + std::to_string(k), r.burstRates[k]);
+  set("particle_steps_per_s", r.particleStepsPerSecond);
+  set("cost_s_per_sim_s", r.costPerSimSecond);
   return j;
 }
 
-TradeoffResult resultFromJson(const FlatJson& j) {
+TradeoffResult resultFromJson(const nlohmann::json& j) {
   TradeoffResult r;
   TradeoffCandidate& c = r.candidate;
   c.reference = need(j, "reference") != 0;
-  c.integrator = enumFrom<Integrator>(j.str("integrator"), "integrator");
-  c.fixedDt = j.num("fixed_dt", 0);
-  c.stepsPerCollision = j.num("steps_per_collision_nominal", 0);
+  c.integrator = enumFrom<Integrator>(str(j, "integrator"), "integrator");
+  c.fixedDt = num(j, "fixed_dt", 0);
+  c.stepsPerCollision = num(j, "steps_per_collision_nominal", 0);
   c.stiffnessCap = need(j, "stiffness_cap");
-  c.dimension = enumFrom<Dimension>(j.str("dimension"), "dimension");
-  c.damping = enumFrom<DampingMode>(j.str("damping"), "damping");
-  r.name = j.str("name");
+  c.dimension = enumFrom<Dimension>(str(j, "dimension"), "dimension");
+  c.damping = enumFrom<DampingMode>(str(j, "damping"), "damping");
+  r.name = str(j, "name");
   r.dt = need(j, "dt");
   r.stepsApriori = need(j, "steps_apriori");
   r.unresolved = need(j, "unresolved") != 0;
   const int pairs = static_cast<int>(need(j, "n_pairs"));
   for (int k = 0; k < pairs; ++k) {
     const std::string n = std::to_string(k);
-    r.pairLabels.push_back(j.str("pair_" + n + "_label"));
-    r.restitution.push_back(j.num("pair_" + n + "_e", Sample::kNaN));
-    r.restitutionRef.push_back(j.num("pair_" + n + "_e_ref", Sample::kNaN));
+    r.pairLabels.push_back(str(j, "pair_" + n + "_label"));
+    r.restitution.push_back(num(j, "pair_" + n + "_e", Sample::kNaN));
+    r.restitutionRef.push_back(num(j, "pair_" + n + "_e_ref", Sample::kNaN));
   }
-  r.restitutionErrorMax = j.num("e_err_max", Sample::kNaN);
-  r.dropMaxOverlapOverD = j.num("drop_max_overlap_over_d", Sample::kNaN);
+  r.restitutionErrorMax = num(j, "e_err_max", Sample::kNaN);
+  r.dropMaxOverlapOverD = num(j, "drop_max_overlap_over_d", Sample::kNaN);
   r.dropAborted = need(j, "drop_aborted") != 0;
   r.aborted = need(j, "aborted") != 0;
-  r.abortReason = j.str("abort_reason");
-  r.endTime = j.num("end_time", 0);
-  r.cellMaxOverlapOverD = j.num("cell_max_overlap_over_d", Sample::kNaN);
-  r.minStepsMeasured = j.num("min_steps_measured", Sample::kNaN);
-  r.energyResidual = j.num("energy_residual", Sample::kNaN);
-  r.energyResidualMax = j.num("energy_residual_max", Sample::kNaN);
-  r.meanQ = j.num("mean_q", Sample::kNaN);
-  r.rmsQ = j.num("rms_q", Sample::kNaN);
-  r.rmsDxCm = j.num("rms_dx_cm", Sample::kNaN);
-  r.meanQDiff = j.num("mean_q_diff", Sample::kNaN);
+  r.abortReason = str(j, "abort_reason");
+  r.endTime = num(j, "end_time", 0);
+  r.cellMaxOverlapOverD = num(j, "cell_max_overlap_over_d", Sample::kNaN);
+  r.minStepsMeasured = num(j, "min_steps_measured", Sample::kNaN);
+  r.energyResidual = num(j, "energy_residual", Sample::kNaN);
+  r.energyResidualMax = num(j, "energy_residual_max", Sample::kNaN);
+  r.meanQ = num(j, "mean_q", Sample::kNaN);
+  r.rmsQ = num(j, "rms_q", Sample::kNaN);
+  r.rmsDxCm = num(j, "rms_dx_cm", Sample::kNaN);
+  r.meanQDiff = num(j, "mean_q_diff", Sample::kNaN);
   r.beads = static_cast<int>(need(j, "beads"));
   r.steps = static_cast<long>(need(j, "steps"));
   r.wallSeconds = need(j, "wall_s");
-  const int bursts = static_cast<int>(j.num("n_bursts", 0));
-  for (int k = 0; k < bursts; ++k) r.burstRates.push_back(j.num("burst_" + std::to_string(k), Sample::kNaN));
-  r.particleStepsPerSecond = j.num("particle_steps_per_s", Sample::kNaN);
-  r.costPerSimSecond = j.num("cost_s_per_sim_s", Sample::kNaN);
+  const int bursts = static_cast<int>(num(j, "n_bursts", 0));
+  for (int k = 0; k < bursts; ++k) r.burstRates.push_back(num(j, "burst_" + std::to_string(k), Sample::kNaN));
+  r.particleStepsPerSecond = num(j, "particle_steps_per_s", Sample::kNaN);
+  r.costPerSimSecond = num(j, "cost_s_per_sim_s", Sample::kNaN);
   return r;
 }
 

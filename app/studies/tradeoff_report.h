@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/studies/tradeoff_cache.h"
+#include <nlohmann/json.hpp>
+
 #include "app/studies/tradeoff_grid.h"
 #include "app/studies/tradeoff_measure.h"
 
@@ -54,8 +55,10 @@ struct TradeoffResult {
   bool onFront = false;
 };
 
-FlatJson resultToJson(const TradeoffResult& r);
-TradeoffResult resultFromJson(const FlatJson& j);  // throws std::runtime_error on a missing key
+// The candidate's cache file (DIR/cells/<name>.json): one flat object of numbers (NaN written as null) and
+// words; reading it back throws std::runtime_error on a missing key, nlohmann::json::exception on a wrong type.
+nlohmann::ordered_json resultToJson(const TradeoffResult& r);
+TradeoffResult resultFromJson(const nlohmann::json& j);
 
 // Worst normalised error: max of |Δe|/tol, overlap/tol, |residual|/tol, and the three cell-run
 // distances over the seed spread. Infinite for an aborted run or failed collision test. Fills score,

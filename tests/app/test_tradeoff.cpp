@@ -12,7 +12,7 @@
 #include <set>
 
 #include "app/scene/enum_names.h"
-#include "app/studies/tradeoff_cache.h"
+#include "app/run/provenance.h"
 #include "app/studies/tradeoff_command.h"
 #include "app/studies/tradeoff_grid.h"
 #include "app/studies/tradeoff_measure.h"
@@ -203,7 +203,7 @@ TEST(TradeoffCache, JsonAndStateRoundTrip) {
   r.aborted = true;
   r.abortReason = "overlap of 12 \"%\" at t = 0.1 s\n(§2.5)";
   r.burstRates = {1e6, 2e6, 3e6};
-  const TradeoffResult back = resultFromJson(FlatJson::parse(resultToJson(r).dump()));
+  const TradeoffResult back = resultFromJson(nlohmann::json::parse(resultToJson(r).dump()));
   EXPECT_EQ(back.name, r.name);
   EXPECT_EQ(back.candidate.name(), r.candidate.name());
   EXPECT_EQ(back.dt, r.dt);
@@ -213,7 +213,7 @@ TEST(TradeoffCache, JsonAndStateRoundTrip) {
   EXPECT_TRUE(back.aborted);
   EXPECT_EQ(back.abortReason, r.abortReason);
   EXPECT_EQ(back.burstRates, r.burstRates);
-  EXPECT_THROW(FlatJson::parse("{\"a\": [1]}"), std::runtime_error);
+  EXPECT_THROW(resultFromJson(nlohmann::json::parse("{\"a\": [1]}")), std::runtime_error);  // no "reference"
   std::vector<BeadState> beads(2);
   beads[1].species = 1;
   beads[1].position = Vec3(0.1, 1.0 / 3.0, 3.3e-3);
@@ -234,7 +234,7 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   fs::remove_all(dir);
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string()}), 0);
   for (const char* f : {"tradeoff.csv", "tradeoff.md", "pareto.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
-  const std::string csv = readTextFile((dir / "tradeoff.csv").string());
+  const std::string csv = readFileOrEmpty((dir / "tradeoff.csv").string());
   int rows = 0;
   for (char ch : csv) rows += ch == '\n';
   EXPECT_EQ(rows, 1 + 1 + 5);  // header, reference, five candidates
@@ -243,7 +243,7 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   EXPECT_TRUE(fs::exists(dir / "cells" / "verlet_dt1e-5_real_slab_cal.json"));
   // The resumed study also writes the compact plot for the docs: same text chunks, at most 1600 px wide.
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume", "--docs-figures", (dir / "docs").string()}), 0);
-  EXPECT_EQ(readTextFile((dir / "tradeoff.csv").string()), csv);
+  EXPECT_EQ(readFileOrEmpty((dir / "tradeoff.csv").string()), csv);
   const PngFile full = readPng((dir / "pareto.png").string()), compact = readPng((dir / "docs" / "pareto.png").string());
   EXPECT_LE(compact.image.width, 1600);
   EXPECT_EQ(compact.image.width, std::min(full.image.width, 1600));
