@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/scene/claims_reader.h"
 #include "app/scene/enum_names.h"
 #include "app/studies/figures_compose.h"
@@ -195,7 +196,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   for (const ClaimResult& c : claims)
     std::fprintf(stderr, "  %-13s %s\n", nameOf(c.judgement.verdict), c.claim->id.c_str());
   if (r.failed) return runnerExitCode(r);
-  return problems ? 3 : 0;
+  return problems ? kExitNumericalAbort : kExitOk;
 }
 
 }  // namespace saw

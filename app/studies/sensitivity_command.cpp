@@ -261,7 +261,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
     if (plan.autoCross && plan.crosses.empty())
       std::printf("crossed: every pair of the %d parameters that move the disagreeing claims most, chosen once the "
                   "one-at-a-time pass is complete (not counted above)\n", plan.autoCross);
-    return 0;
+    return kExitOk;
   }
   writeFileAtomic(o.outDir + "/plan.yaml", readFileOrEmpty(o.planPath));
   for (const SensitivityPoint& p : points)
@@ -292,7 +292,7 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
   }
   writeReport(o, plan, points, records);
   if (r1.interrupted || r2.interrupted || r3.interrupted) return exitForSignal(SIGINT);
-  return (r1.failed + r2.failed + r3.failed) ? 3 : 0;
+  return (r1.failed + r2.failed + r3.failed) ? kExitNumericalAbort : kExitOk;
 }
 
 }  // namespace saw

@@ -11,6 +11,7 @@
 
 #include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/usage_error.h"
 #include "app/run/output_files.h"
 #include "app/run/run_estimate.h"
@@ -121,7 +122,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                    errorPrefix("sweep").c_str(), unfinished.size(), rows.size(),
                    includeIncomplete ? "their truncated means are included (--include-incomplete)"
                                      : "their means are left out (nan; --include-incomplete keeps them)");
-    return unfinished.empty() ? 0 : 3;
+    return unfinished.empty() ? kExitOk : kExitNumericalAbort;
   }
 
   const SweepPlan plan = planSweep(scenePath, outDir, args.all("--set"), args.has("--quick"));
@@ -133,7 +134,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
   if (args.has("--dry-run")) {
     for (const ChildRun& c : plan.children)
       std::printf("%s%s\n", runIsDone(c) ? "# done: " : "", commandLine(exe, c).c_str());
-    return 0;
+    return kExitOk;
   }
   const bool slurm = args.options.count("--slurm") > 0, parallel = args.options.count("--parallel") > 0;
   if (slurm || parallel) {
@@ -158,7 +159,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                    shellQuote(std::filesystem::absolute(args.value("--parallel", "")).string()).c_str());
     std::fprintf(stderr, "\nresubmitting is safe (finished runs are skipped); afterwards aggregate with:\n  %s\n",
                  hint.c_str());
-    return 0;
+    return kExitOk;
   }
   writeFrozenScene(plan);
   const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
@@ -170,7 +171,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                unfinished.size());
   // A failed or interrupted run says why (runnerExitCode); a plan with runs left unfinished is exit 3.
   if (const int code = runnerExitCode(r)) return code;
-  return unfinished.empty() ? 0 : 3;
+  return unfinished.empty() ? kExitOk : kExitNumericalAbort;
 }
 
 }  // namespace saw

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
 #include "app/scene/enum_names.h"
 #include "app/run/output_files.h"
 #include "app/scene/scene_reader.h"
@@ -403,7 +404,7 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
     }
     std::fprintf(stderr, "sawtooth tradeoff: compact copy %s/pareto.png\n", docs.c_str());
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace saw
