@@ -38,6 +38,43 @@ int kernelWeights(const FieldGrid& g, Real x, Real y, Real width, std::vector<in
   return static_cast<int>(nodes.size());
 }
 
+// The grid nodes within 3 w of the segment from (ax, ay) to (ax - bx, ay - by) and their weights, the
+// Gaussian integrated along the segment, normalised as kernelWeights normalises a bead's. Along the
+// segment's direction u (length L), a node at distance t along u from the start and p across it has
+//   int_0^1 exp(-|r - a + s b|^2 / 2w^2) ds ~ exp(-p^2 / 2w^2) [erf(t / (sqrt2 w)) - erf((t - L) / (sqrt2 w))] / L
+// up to a factor the normalisation removes. A segment much shorter than w is the point kernel.
+int segmentWeights(const FieldGrid& g, Real ax, Real ay, Real bx, Real by, Real width, std::vector<int>& nodes,
+                   std::vector<Real>& weights) {
+  const Real length = std::hypot(bx, by);
+  if (length < 1e-6 * width) return kernelWeights(g, ax, ay, width, nodes, weights);
+  nodes.clear();
+  weights.clear();
+  const Real ux = -bx / length, uy = -by / length;
+  const Real reach = kCutoff * width, inv2w2 = 1 / (2 * width * width), invSqrt2w = 1 / (std::numbers::sqrt2 * width);
+  const Real lowX = std::min(ax, ax - bx) - reach, highX = std::max(ax, ax - bx) + reach;
+  const Real lowY = std::min(ay, ay - by) - reach, highY = std::max(ay, ay - by) + reach;
+  const int i0 = std::max(0, static_cast<int>(std::floor(lowX / g.cell - 0.5)));
+  const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil(highX / g.cell - 0.5)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(lowY / g.cell - 0.5)));
+  const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil(highY / g.cell - 0.5)));
+  Real sum = 0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const Real dx = g.x(i) - ax, dy = g.y(j) - ay;
+      const Real t = dx * ux + dy * uy, across2 = std::max<Real>(0, dx * dx + dy * dy - t * t);
+      const Real along = t < 0 ? -t : t > length ? t - length : 0;  // beyond an end of the segment
+      if (across2 + along * along > reach * reach) continue;
+      const Real wgt = std::exp(-across2 * inv2w2) * (std::erf(t * invSqrt2w) - std::erf((t - length) * invSqrt2w));
+      nodes.push_back(j * g.nx + i);
+      weights.push_back(wgt);
+      sum += wgt;
+    }
+  if (!(sum > 0)) return 0;
+  const Real norm = 1 / (sum * g.cell * g.cell);
+  for (Real& wgt : weights) wgt *= norm;
+  return static_cast<int>(nodes.size());
+}
+
 int groupOf(const FrameView& f, std::size_t i) {
   return f.species[i] == f.heavySpecies ? kHeavyBeads : f.species[i] == f.lightSpecies ? kLightBeads : -1;
 }
@@ -70,7 +107,8 @@ void FieldSums::reset(const FieldGrid& g, Real gapWidth, bool planarModel) {
     px[k].assign(n, 0);
     py[k].assign(n, 0);
   }
-  for (std::vector<Real>* v : {&kxx, &kxy, &kyy, &kzz}) v->assign(n, 0);
+  for (std::vector<Real>* v : {&kxx, &kxy, &kyy, &kzz, &cxx, &cxy, &cyx, &cyy}) v->assign(n, 0);
+  contactFrames = 0;
 }
 
 void FieldSums::add(const FieldSums& o) {
@@ -88,6 +126,11 @@ void FieldSums::add(const FieldSums& o) {
   addTo(kxy, o.kxy);
   addTo(kyy, o.kyy);
   addTo(kzz, o.kzz);
+  contactFrames += o.contactFrames;
+  addTo(cxx, o.cxx);
+  addTo(cxy, o.cxy);
+  addTo(cyx, o.cyx);
+  addTo(cyy, o.cyy);
 }
 
 void coarseGrain(const FrameView& f, Real width, FieldSums& out) {
@@ -97,6 +140,21 @@ void coarseGrain(const FrameView& f, Real width, FieldSums& out) {
   std::vector<int> nodes;
   std::vector<Real> weights;
   const bool moving = f.vx.size() == f.x.size();
+  // The contact stress, each contact once along its branch vector (in-plane components).
+  if (f.contactsRecorded) {
+    out.contactFrames = 1;
+    for (const ContactRecord& c : f.contacts) {
+      const int n = segmentWeights(g, c.centre.x(), c.centre.y(), c.branch.x(), c.branch.y(), width, nodes, weights);
+      for (int k = 0; k < n; ++k) {
+        const std::size_t node = static_cast<std::size_t>(nodes[k]);
+        const Real w = weights[k];
+        out.cxx[node] += c.force.x() * c.branch.x() * w;
+        out.cxy[node] += c.force.x() * c.branch.y() * w;
+        out.cyx[node] += c.force.y() * c.branch.x() * w;
+        out.cyy[node] += c.force.y() * c.branch.y() * w;
+      }
+    }
+  }
   // Pass 1: mass, volume and momentum per group.
   for (std::size_t i = 0; i < f.x.size(); ++i) {
     const int n = kernelWeights(g, f.x[i], f.y[i], width, nodes, weights);
@@ -159,6 +217,26 @@ Fields deriveFields(const FieldSums& s) {
   f.stressXx = scaled(s.kxx);
   f.stressXy = scaled(s.kxy);
   f.stressYy = scaled(s.kyy);
+  // The contact part over the frames that carried contacts; NaN where none did.
+  const Real perContactFrame = s.contactFrames > 0 ? 1.0 / (s.contactFrames * s.gap) : kNaN;
+  auto contact = [&](const std::vector<Real>& a) {
+    std::vector<Real> r(n);
+    for (std::size_t k = 0; k < n; ++k) r[k] = a[k] * perContactFrame;
+    return r;
+  };
+  f.contactXx = contact(s.cxx);
+  f.contactXy = contact(s.cxy);
+  f.contactYx = contact(s.cyx);
+  f.contactYy = contact(s.cyy);
+  auto total = [&](const std::vector<Real>& kinetic, const std::vector<Real>& c) {
+    std::vector<Real> r(n);
+    for (std::size_t k = 0; k < n; ++k) r[k] = kinetic[k] + c[k];
+    return r;
+  };
+  f.totalXx = total(f.stressXx, f.contactXx);
+  f.totalXy = total(f.stressXy, f.contactXy);
+  f.totalYx = total(f.stressXy, f.contactYx);
+  f.totalYy = total(f.stressYy, f.contactYy);
   return f;
 }
 

@@ -13,7 +13,14 @@
 //   p_g(r)   = sum m_i v_i phi / G        V_g(r) = p_g / rho_g
 //   sigma^k(r) = sum m_i v'_i (x) v'_i phi / G,  v'_i = v_i - V(r)   (all beads; positive in compression)
 //   T(r) = tr sigma^k / (D rho), D = 3 (slab) or 2 (planar)
-// The contact part of the stress needs the contact forces, which the frame view does not carry.
+//   sigma^c(r) = sum over contacts c of f_c (x) b_c psi_c / G            (positive in compression)
+//   sigma = sigma^k + sigma^c
+// The contact part (Weinhart et al. 2012, eq. 21; Goldhirsch 2010): each contact of the frame's contact
+// list (sim/contact_list.h) once, f_c the force on bead i, b_c its branch vector (r_i - r_j, or r_i minus
+// the contact point on a wall), psi_c the kernel integrated along the segment from r_i to r_i - b_c,
+// int_0^1 phi(r - r_i + s b_c) ds, in closed form (erf) and normalised over the nodes it reaches as a
+// bead's weights are, so the grid integral of sigma^c times G is sum f_c (x) b_c exactly. Only the
+// in-plane components xx, xy, yx, yy are kept; sigma^c_xy != sigma^c_yx where tangential forces act.
 #pragma once
 
 #include <span>
@@ -50,12 +57,15 @@ struct FieldSums {
   std::vector<Real> volume[kFieldGroups];        // sum V phi [m]
   std::vector<Real> px[kFieldGroups], py[kFieldGroups];  // sum m v phi [kg/(m s)]
   std::vector<Real> kxx, kxy, kyy, kzz;          // sum m v'_a v'_b phi [kg/s^2]
+  int contactFrames = 0;                         // frames added that carried their contact list
+  std::vector<Real> cxx, cxy, cyx, cyy;          // sum f_a b_b psi (per area) [N/m]
 
   void reset(const FieldGrid& g, Real gapWidth, bool planarModel);
   void add(const FieldSums& other);  // same grid
 };
 
-// The sums of one frame, with a kernel of standard deviation width (frames = 1).
+// The sums of one frame, with a kernel of standard deviation width (frames = 1; contactFrames = 1 where
+// the frame carries its contact list, f.contactsRecorded).
 void coarseGrain(const FrameView& f, Real width, FieldSums& out);
 
 // The fields derived from sums (divided by their frame count): each a per-node array, NaN where a
@@ -68,6 +78,9 @@ struct Fields {
   std::vector<Real> vx[kFieldGroups], vy[kFieldGroups]; // [m/s]
   std::vector<Real> temperature;                        // [m^2/s^2]
   std::vector<Real> stressXx, stressXy, stressYy;       // kinetic stress [Pa]
+  // Contact stress and the total (kinetic + contact) [Pa]; NaN everywhere when no frame carried contacts.
+  std::vector<Real> contactXx, contactXy, contactYx, contactYy;
+  std::vector<Real> totalXx, totalXy, totalYx, totalYy;
 };
 Fields deriveFields(const FieldSums& sums);
 

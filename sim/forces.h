@@ -9,6 +9,7 @@
 
 #include "sim/cache_aligned.h"
 #include "sim/contact_history.h"
+#include "sim/contact_list.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/neighbour_list.h"
@@ -26,6 +27,7 @@ struct ForceContext {
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
   Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
   ContactHistory* history = nullptr;  // history of the laws that keep one (read committed, write next)
+  ContactLog* contactLog = nullptr;   // non-null in a step whose wall contacts are recorded (sim/contact_list.h)
 };
 
 // A bead's own side of its contacts, summed while the owner walks its slots: forces, the sum of n x F_t

@@ -1,13 +1,15 @@
 // The read-only view of one output frame that the solver hands to renderers, encoders and plots.
 // Plain data only: positions in the container frame (x from the left wall, y up from the lowest point
-// of the base, z across the gap) plus the container's lab-frame offset. Nothing here touches contacts
-// or solver scratch; the spans stay valid only until the next step.
+// of the base, z across the gap) plus the container's lab-frame offset, and, in a step the world
+// recorded, the list of its contact forces (sim/contact_list.h; a copy, never the solver's scratch).
+// The spans stay valid only until the next step.
 #pragma once
 
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "sim/contact_list.h"
 #include "sim/real.h"
 #include "sim/sample.h"
 #include "sim/scene.h"
@@ -89,6 +91,11 @@ struct FrameView {
   int heavySpecies = 0;             // the denser species, drawn green by default
   int lightSpecies = 1;
   bool planar = false;              // model.dimension planar: 2 translational, 1 rotational degree of freedom
+  // The contact forces of the step that ended at `time`, where the world recorded it
+  // (World::recordsContacts); contactsRecorded false: none were recorded (an empty list is a bed
+  // without contacts).
+  std::span<const ContactRecord> contacts;
+  bool contactsRecorded = false;
 };
 
 }  // namespace saw

@@ -63,6 +63,18 @@ long gatherPass(Particles& p, const NeighbourList& nl, const ForceContext& ctx, 
   return m;
 }
 
+// A recorded step (sim/contact_list.h): bead i's wall contacts, each with the vector from its contact point
+// on the wall (R - overlap behind the centre, against the normal) to the centre and its force so far (a
+// batched wall law adds its tangential force in flush()).
+void recordWallContacts(ContactLog& log, std::size_t i, Real ri, const WallContact* walls, int nWalls) {
+  WallContactSlot* slot = &log.wall[i * kWallSlotsPerBead];
+  for (int k = 0; k < nWalls; ++k) {
+    const WallContact& wc = walls[k];
+    slot[k] = {(ri - wc.overlap) * wc.normal, wc.normalForce * wc.normal + wc.tangential};
+  }
+  log.wallCount[i] = static_cast<unsigned char>(nWalls);
+}
+
 // Per candidate bead, on top of what the gather wrote: wall, corner and plate contacts, then rolling
 // resistance and the wall tangential law.
 template <bool kSlab, class Normal, class WallLaw, class Rolling>
@@ -93,7 +105,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, Wall
     elastic += nc.elasticEnergy;
     maxOverlap = std::max(maxOverlap, overlap / (2 * ri));
     if (overlap < approach * ctx.dt) minSteps = std::min(minSteps, cp.contactTime(approach) * invDt);
-    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, overlap, key, -1, &cp};
+    if (nWalls < kMaxWallContacts) walls[nWalls++] = {n, nc.force, overlap, key, -1, &cp, Vec3::Zero()};
   };
   const ContainerGeometry& g = *ctx.geometry;
   const ContactParams& wallParams = table.wall[si];
@@ -171,6 +183,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, Wall
   // the spring laws queue their contacts in the batch, evaluated after the bead is stored.
   WallBead bead{i, ri, mi, vi, wi, f, torque, dissipation};
   WallLaw::evaluate(bead, walls, nWalls, ctx, springs);
+  if (ctx.contactLog) recordWallContacts(*ctx.contactLog, i, ri, walls, nWalls);
 
   store<kSlab, kFriction>(p, i, bead.force, bead.torque);
   p.dissipation[i] = bead.dissipation;

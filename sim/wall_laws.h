@@ -6,7 +6,9 @@
 //   its row    kId, kWord, kHistory, kNeedsRotation, kNormal, kLiggghts, kParams (inherited);
 //   kBatched   its contacts are queued as rows of a WallSpringBatch and evaluated in one vectorized loop
 //              after the bead is stored (the spring laws), or evaluated at once (Kondic);
-//   evaluate(bead, walls, n, ctx, batch)   the law on the bead's n wall contacts.
+//   evaluate(bead, walls, n, ctx, batch)   the law on the bead's n wall contacts; a law evaluated at once
+//              leaves each contact's tangential force in walls[k].tangential, a batched one writes it
+//              to ctx.contactLog in flush() when the step is recorded.
 #pragma once
 
 #include <cstddef>
@@ -23,8 +25,10 @@ struct WallContact {
   int key;              // the wall feature, for its history (sim/contact_history.h)
   int committed;        // the bead's history entry of the same feature, or -1 (laws with history only)
   const ContactParams* params;
+  Vec3 tangential;      // the wall law's force on the bead, from a law evaluated at once (for the contact log)
 };
 constexpr int kMaxWallContacts = 8;
+static_assert(kMaxWallContacts <= kWallSlotsPerBead, "the contact log keeps every wall contact of a bead");
 
 // What the wall laws of one bead work on: its state and the sums they add to.
 struct WallBead {
@@ -62,7 +66,7 @@ struct FrictionlessWallLaw {
   static constexpr int kHistory = 0;
   static constexpr bool kNeedsRotation = false;
   static constexpr bool kBatched = false;
-  static void evaluate(WallBead&, const WallContact*, int, const ForceContext&, WallSpringBatch*) {}
+  static void evaluate(WallBead&, WallContact*, int, const ForceContext&, WallSpringBatch*) {}
 };
 
 // Kondic (1999) wall friction with the general rolling force (docs/MODEL.md §1.7): last of the bead's
@@ -70,7 +74,7 @@ struct FrictionlessWallLaw {
 // are treated one after another (§1.7, item 5).
 struct KondicWallLaw : KondicWall {
   static constexpr bool kBatched = false;
-  static void evaluate(WallBead& b, const WallContact* walls, int nWalls, const ForceContext& ctx, WallSpringBatch*) {
+  static void evaluate(WallBead& b, WallContact* walls, int nWalls, const ForceContext& ctx, WallSpringBatch*) {
     for (int k = 0; k < nWalls; ++k) {
       const WallContact& wc = walls[k];
       const Vec3& n = wc.normal;
@@ -81,6 +85,7 @@ struct KondicWallLaw : KondicWall {
       b.force += ft;
       b.torque += (-b.radius * n).cross(ft);
       b.dissipation += -ft.dot(slip);
+      walls[k].tangential = ft;
     }
   }
 };
@@ -93,7 +98,7 @@ struct SpringWallLaw : SpringWall<Tangential> {
   static constexpr bool kBatched = true;
   static_assert(Tangential::kHistory == 3, "the batch holds a 3-vector spring per row");
 
-  static void evaluate(WallBead& b, const WallContact* walls, int nWalls, const ForceContext& ctx,
+  static void evaluate(WallBead& b, WallContact* walls, int nWalls, const ForceContext& ctx,
                        WallSpringBatch* batch) {
     const ContactHistory& h = *ctx.history;
     const std::size_t stride = static_cast<std::size_t>(h.layout().wallReals);
@@ -152,6 +157,8 @@ struct SpringWallLaw : SpringWall<Tangential> {
       next[0] = q.sx[r];
       next[1] = q.sy[r];
       next[2] = q.sz[r];
+      // A recorded step: the row's tangential force onto its contact's slot (entry = i kWallSprings + k).
+      if (ctx.contactLog) ctx.contactLog->wall[i * kWallSlotsPerBead + (e - i * static_cast<std::size_t>(kWallSprings))].force += ft;
     }
     q.n = 0;
   }

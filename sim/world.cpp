@@ -80,6 +80,9 @@ void World::setUpModel() {
   forceCtx_.invDt = 1 / scene_.solver.dt;
   forceCtx_.clampFloor = scene_.model.clampAttractive ? 0 : -std::numeric_limits<Real>::infinity();
   forceCtx_.history = &history_;
+  const FieldOutput& fields = scene_.output.fields;
+  recordContacts_ = fields.every > 0 && std::find(fields.quantities.begin(), fields.quantities.end(),
+                                                   FieldQuantity::Stress) != fields.quantities.end();
   // Kondic's deadbeat slip removal (docs/MODEL.md §1.7, item 2) is exact for Verlet, but with Gear's
   // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
@@ -301,7 +304,10 @@ void World::runSteps(long count, Real until) {
     for (;;) {
       if (team.lead()) {
         more = !failure && done < count && s_.time < until - 0.5 * dt && !aborted();
-        if (more) beginStep();
+        if (more) {
+          beginStep();
+          armContactLog(done + 1 >= count || s_.time >= until - 0.5 * dt);
+        }
       }
       team.barrier();
       if (!more) break;
@@ -385,6 +391,7 @@ void World::stepOnTeam(const Team& team) {
 
 void World::endStep(int teamSize) {
   history_.commit();  // the springs of this step's last force evaluation
+  if (forceCtx_.contactLog) collectContacts();  // before boundaries() moves beads
   if (teamSize > 1) balancer_.rebalance(teamSize, static_cast<long>(p_.size()));
   {
     StageTimer t(profile_, Stage::Boundaries);
@@ -454,6 +461,35 @@ void World::updateGates() {
   history_.clearWallSprings();
   geometry_ = buildGeometry(scene_, boundaries_.leftOpen(), boundaries_.rightOpen(), maxDiameter_ / 2);
   outline_ = buildOutline(scene_, s_.time);
+}
+
+void World::armContactLog(bool lastStep) {
+  forceCtx_.contactLog = recordContacts_ && lastStep ? &contactLog_ : nullptr;
+  if (forceCtx_.contactLog) contactLog_.arm(p_.size());
+}
+
+void World::collectContacts() {
+  // Pairs from the pair pass's slots (the force on the slot's first bead), then each bead's wall
+  // contacts from the wall pass; centres and branch vectors at the end of the step.
+  ContactLog& log = contactLog_;
+  log.records.clear();
+  const int* owner = neighbours_.slotOwners();
+  const int* nb = neighbours_.neighbours();
+  auto centre = [&](std::size_t i) { return Vec3(p_.pos[0][i], p_.pos[1][i], p_.pos[2][i]); };
+  const std::size_t slots = static_cast<std::size_t>(neighbours_.start(p_.size()));
+  for (std::size_t k = 0; k < slots; ++k) {
+    if (!pairScratch_.touching[k]) continue;
+    const std::size_t i = static_cast<std::size_t>(owner[k]), j = static_cast<std::size_t>(nb[k]);
+    const PartnerShare& f = pairScratch_.share[k];
+    log.records.push_back({p_.id[i], p_.id[j], centre(i), centre(i) - centre(j), Vec3(f.fx, f.fy, f.fz)});
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    for (int k = 0; k < log.wallCount[i]; ++k) {
+      const WallContactSlot& w = log.wall[i * kWallSlotsPerBead + static_cast<std::size_t>(k)];
+      log.records.push_back({p_.id[i], kWallPartner, centre(i), w.branch, w.force});
+    }
+  log.step = s_.steps;
+  forceCtx_.contactLog = nullptr;
 }
 
 void World::removeBead(std::size_t i) {
@@ -598,6 +634,8 @@ FrameView World::frame(std::span<const Sample> series) const {
   f.heavySpecies = heavy_;
   f.lightSpecies = light_;
   f.planar = scene_.model.dimension == Dimension::Planar;
+  f.contactsRecorded = contactLog_.step == s_.steps && s_.steps > 0;
+  if (f.contactsRecorded) f.contacts = contactLog_.records;
   return f;
 }
 

@@ -19,6 +19,7 @@
 #include "sim/block_balancer.h"
 #include "sim/boundaries.h"
 #include "sim/contact_history.h"
+#include "sim/contact_list.h"
 #include "sim/container_geometry.h"
 #include "sim/contact_params.h"
 #include "sim/energy_ledger.h"
@@ -76,7 +77,14 @@ class World {
 
   // Observables now; resets the interval maxima (max overlap, min steps per collision).
   Sample sample();
+  // The frame view; its contacts are those of the last step when that step was recorded.
   FrameView frame(std::span<const Sample> series) const;
+  // Contact recording (sim/contact_list.h): on, the last step of each advanceTo / advanceSteps / step
+  // lists its contact forces, which the frame view then carries. On by default where the scene's
+  // output.fields asks for the stress; it changes no result.
+  bool recordsContacts() const { return recordContacts_; }
+  void setContactRecording(bool on) { recordContacts_ = on; }
+  const ContactLog& contactLog() const { return contactLog_; }
   std::uint64_t stateHash() const;
 
   // Tests and initial-state files place beads by hand (container frame). id < 0: the next free id.
@@ -120,6 +128,8 @@ class World {
   void boundaries();
   void updateGates();
   void observe();
+  void armContactLog(bool lastStep);  // serial, after beginStep: record this step's contacts or not
+  void collectContacts();             // serial, after the forces: the recorded step's contact list
   void removeBead(std::size_t i);
   // Runs fn over every per-bead array of every owner (sim/bead_arrays.h): adding, removing and re-sorting
   // beads are each one such pass.
@@ -161,6 +171,8 @@ class World {
   Real maxDiameter_ = 0;
   Boundaries boundaries_;               // gates, exits and the inlet (sim/boundaries.h)
   StageProfile profile_;
+  bool recordContacts_ = false;
+  ContactLog contactLog_;               // the contacts of the last recorded step
   std::string abortReason_;
 };
 

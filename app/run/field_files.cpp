@@ -36,8 +36,26 @@ std::vector<FieldColumn> fieldColumns(const Fields& f, const std::vector<FieldQu
     c.push_back({"kinetic_stress_xx", &f.stressXx});
     c.push_back({"kinetic_stress_xy", &f.stressXy});
     c.push_back({"kinetic_stress_yy", &f.stressYy});
+    c.push_back({"contact_stress_xx", &f.contactXx});
+    c.push_back({"contact_stress_xy", &f.contactXy});
+    c.push_back({"contact_stress_yx", &f.contactYx});
+    c.push_back({"contact_stress_yy", &f.contactYy});
+    c.push_back({"stress_xx", &f.totalXx});
+    c.push_back({"stress_xy", &f.totalXy});
+    c.push_back({"stress_yx", &f.totalYx});
+    c.push_back({"stress_yy", &f.totalYy});
   }
   return c;
+}
+
+std::vector<std::string> fieldColumnNames() {
+  const Fields none;
+  std::vector<std::string> names;
+  for (const FieldColumn& c : fieldColumns(none, {FieldQuantity::PackingFraction, FieldQuantity::Concentration,
+                                                  FieldQuantity::Velocity, FieldQuantity::GranularTemperature,
+                                                  FieldQuantity::Stress}))
+    names.push_back(c.name);
+  return names;
 }
 
 std::string fieldCsvText(const Fields& f, const std::vector<FieldQuantity>& q, const std::string& comment) {

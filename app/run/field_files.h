@@ -21,8 +21,12 @@ struct FieldColumn {
 //   concentration         -> concentration_light
 //   velocity              -> vx, vy, vx_heavy, vy_heavy, vx_light, vy_light
 //   granular_temperature  -> granular_temperature
-//   stress                -> kinetic_stress_xx, kinetic_stress_xy, kinetic_stress_yy
+//   stress                -> kinetic_stress_xx, kinetic_stress_xy, kinetic_stress_yy,
+//                            contact_stress_xx, _xy, _yx, _yy, stress_xx, _xy, _yx, _yy (kinetic + contact;
+//                            sigma_ab = the a-force on a plane of normal b, positive in compression)
 std::vector<FieldColumn> fieldColumns(const Fields& f, const std::vector<FieldQuantity>& quantities);
+// The names of every column fieldColumns can give (all quantities chosen), in that order; the CSV adds x, y.
+std::vector<std::string> fieldColumnNames();
 
 // The CSV: a '#' comment line with the time (or window), kernel and grid, the header "x,y,<columns>",
 // one row per node (x fastest) with %.9g values and NaN where undefined.

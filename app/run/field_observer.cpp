@@ -117,14 +117,15 @@ void FieldObserver::finish(const RunView&) {
   writeFileAtomic(dir_ + "/fields_mean.csv", fieldCsvText(f, settings_.quantities, describe(when)));
 }
 
-// "frame K", a newline, then the averaged sums as raw doubles: frames, then every array in a fixed order.
+// "frame K", a newline, then the averaged sums as raw bytes: frames, contactFrames, then every array in a
+// fixed order.
 namespace {
 
 template <class Sums>
 auto sumArrays(Sums& s) {
   std::vector<decltype(&s.kxx)> a;
   for (int g = 0; g < kFieldGroups; ++g) a.insert(a.end(), {&s.mass[g], &s.volume[g], &s.px[g], &s.py[g]});
-  a.insert(a.end(), {&s.kxx, &s.kxy, &s.kyy, &s.kzz});
+  a.insert(a.end(), {&s.kxx, &s.kxy, &s.kyy, &s.kzz, &s.cxx, &s.cxy, &s.cyx, &s.cyy});
   return a;
 }
 
@@ -133,6 +134,7 @@ auto sumArrays(Sums& s) {
 std::string FieldObserver::progress() const {
   std::string blob = schedule_.progress() + "\n";
   blob.append(reinterpret_cast<const char*>(&mean_.frames), sizeof mean_.frames);
+  blob.append(reinterpret_cast<const char*>(&mean_.contactFrames), sizeof mean_.contactFrames);
   for (const std::vector<Real>* v : sumArrays(mean_))
     blob.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(Real));
   return blob;
@@ -144,13 +146,14 @@ void FieldObserver::restore(std::string_view blob) {
   schedule_.restore(blob.substr(0, eol));
   std::string_view rest = blob.substr(eol + 1);
   const std::vector<std::vector<Real>*> arrays = sumArrays(mean_);
-  std::size_t need = sizeof mean_.frames;
+  std::size_t need = sizeof mean_.frames + sizeof mean_.contactFrames;
   for (const std::vector<Real>* v : arrays) need += v->size() * sizeof(Real);
   if (rest.size() != need)
     throw std::runtime_error("field progress: " + std::to_string(rest.size()) + " bytes of sums, expected " +
-                             std::to_string(need) + " (another grid)");
+                             std::to_string(need) + " (another grid or another set of sums)");
   std::memcpy(&mean_.frames, rest.data(), sizeof mean_.frames);
-  std::size_t at = sizeof mean_.frames;
+  std::memcpy(&mean_.contactFrames, rest.data() + sizeof mean_.frames, sizeof mean_.contactFrames);
+  std::size_t at = sizeof mean_.frames + sizeof mean_.contactFrames;
   for (std::vector<Real>* v : arrays) {
     std::memcpy(v->data(), rest.data() + at, v->size() * sizeof(Real));
     at += v->size() * sizeof(Real);

@@ -35,6 +35,8 @@ double perCall(int calls, F&& f) {
 struct ObserverCosts {
   int n = 0;
   double step = 0, sample = 0, bed = 0, field = 0, files = 0;  // microseconds per call (medians)
+  double single = 0, recorded = 0;  // one step alone, without and with the contact list recorded
+  long contacts = 0;                // in the recorded list
 };
 
 ObserverCosts measure(int n, int rounds) {
@@ -45,10 +47,14 @@ ObserverCosts measure(int n, int rounds) {
   const Real d = sceneMeanDiameter(s);
   FieldSums sums;
   sums.reset(gridOver(s.container.length(), s.container.height, s.output.fields.cell * d), s.container.gap, false);
-  std::vector<double> step, sample, bed, field, files;
+  std::vector<double> step, sample, bed, field, files, single, recorded;
   // Interleaved: each round measures every item once, so a slow spell of the machine hits all alike.
   for (int r = 0; r < rounds; ++r) {
+    w.setContactRecording(false);  // a scene without the stress field
     step.push_back(perCall(1, [&] { w.advanceSteps(200); }) / 200);
+    single.push_back(perCall(20, [&] { w.advanceSteps(1); }));
+    w.setContactRecording(true);  // each call's one step is its last: recorded, so the frame has contacts
+    recorded.push_back(perCall(20, [&] { w.advanceSteps(1); }));
     sample.push_back(perCall(20, [&] { (void)w.sample(); }));
     bed.push_back(perCall(20, [&] {
       Sample x;
@@ -63,7 +69,8 @@ ObserverCosts measure(int n, int rounds) {
     }));
   }
   if (w.aborted()) throw SimError("the bench run stopped: " + w.abortReason());
-  return {static_cast<int>(w.particles().size()), median(step), median(sample), median(bed), median(field), median(files)};
+  return {static_cast<int>(w.particles().size()), median(step), median(sample), median(bed), median(field), median(files),
+          median(single), median(recorded), static_cast<long>(w.frame({}).contacts.size())};
 }
 
 }  // namespace
@@ -90,14 +97,20 @@ int runObserverBenchCommand(const std::vector<std::string>& args) {
               rounds);
   std::printf("%7s %10s %12s %12s %13s %13s %14s %14s\n", "N", "step [us]", "sample [us]", "bed [us]",
               "field [us]", "files [us]", "bed/0.01 s", "fields/0.05 s");
+  std::vector<ObserverCosts> costs;
   for (int n : sizes) {
-    const ObserverCosts c = measure(n, rounds);
+    const ObserverCosts& c = costs.emplace_back(measure(n, rounds));
     std::printf("%7d %10.1f %12.1f %12.1f %13.1f %13.1f %13.3f%% %13.3f%%\n", c.n, c.step, c.sample, c.bed, c.field,
                 c.files, 100 * c.bed / (kStepsPerSample * c.step), 100 * (c.field + c.files) / (kStepsPerFrame * c.step));
   }
+  std::printf("\n%7s %13s %15s %10s\n", "N", "1 step [us]", "recorded [us]", "contacts");
+  for (const ObserverCosts& c : costs) std::printf("%7d %13.1f %15.1f %10ld\n", c.n, c.single, c.recorded, c.contacts);
   std::printf("sample: World::sample (every series.csv column); bed: its bed-state part; field: one coarse-grained\n"
-              "frame (1 d grid, 0.5 d kernel); files: encoding its .vti and .csv (no disk write); shares: of the\n"
-              "steps between two calls at the default sample interval and at output.fields.every = 0.05 s.\n");
+              "frame (1 d grid, 0.5 d kernel) with its contact stress; files: encoding its .vti and .csv (no disk\n"
+              "write); shares: of the steps between two calls at the default sample interval and at\n"
+              "output.fields.every = 0.05 s. step: contacts not recorded (a scene without the stress field);\n"
+              "1 step / recorded: one step alone, without and with its contact list recorded (the step before\n"
+              "each field frame of a scene with the stress).\n");
   return 0;
 }
 

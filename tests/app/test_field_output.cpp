@@ -173,6 +173,70 @@ TEST(FieldOutput, RestoredObserverContinuesTheAverage) {
   EXPECT_EQ(text(a / "fields/fields.pvd"), text(b / "fields/fields.pvd"));
 }
 
+// The stress columns: a bed of 30 steel beads settling under gravity on a flat floor, fields of the stress only. The last
+// frame's contact stress integrates (x cell area x gap) to sum f_y b_y of the world's recorded contact
+// list, independently summed here (1e-7 relative: the CSV's 9 digits over ~100 nodes); the total is
+// kinetic + contact; VTK's reader gives the CSV's numbers; frame 0, before any step, has no contact
+// list and writes NaN.
+TEST(FieldOutput, StressColumnsHoldTheContactListAndReadBackWithVtk) {
+  Scene s = fieldScene();
+  s.model.gravity = 9.81;
+  s.container.toothHeight = 0;  // a flat floor (kappa 1/2: every base face on y = 0)
+  s.container.asymmetry = 0.5;
+  s.output.fields.quantities = {FieldQuantity::Stress};
+  auto w = std::make_unique<World>(s, InitialFill::Empty);
+  ASSERT_TRUE(w->recordsContacts());
+  // Three layers, each bead touching the one below (so the bed is in contact from the first step).
+  const Real d = s.species[0].diameter;
+  for (int i = 0; i < 30; ++i)
+    w->addBead(0, Vec3(0.004 + 1.03 * d * (i % 10), d / 2 + d * (i / 10), s.container.gap / 2));
+  const fs::path dir = freshDir("stress");
+  FieldObserver o(s, dir.string());
+  drive(*w, o, s.solver.duration);
+  o.finish({*w, {}});
+  Real expected = 0;
+  for (const ContactRecord& c : w->contactLog().records) expected += c.force.y() * c.branch.y();
+  ASSERT_GT(expected, 0);
+  const SeriesTable last = readSeriesCsv((dir / "fields" / "fields_000002.csv").string());
+  const SeriesTable first = readSeriesCsv((dir / "fields" / "fields_000000.csv").string());
+  for (const char* c : {"kinetic_stress_yy", "contact_stress_xx", "contact_stress_xy", "contact_stress_yx",
+                        "contact_stress_yy", "stress_xx", "stress_xy", "stress_yx", "stress_yy"})
+    ASSERT_GE(last.column(c), 0) << c;
+  EXPECT_LT(last.column("density"), 0) << "only the stress was asked for";
+  auto col = [](const SeriesTable& t, const char* name) { return t.values[static_cast<std::size_t>(t.column(name))]; };
+  Real integral = 0;
+  for (double v : col(last, "contact_stress_yy")) integral += v;
+  EXPECT_NEAR(integral * o.cell() * o.cell() * s.container.gap / expected, 1, 1e-7);
+  const std::vector<double> kinetic = col(last, "kinetic_stress_yy"), contact = col(last, "contact_stress_yy"),
+                            total = col(last, "stress_yy");
+  for (std::size_t k = 0; k < total.size(); ++k) EXPECT_NEAR(total[k], kinetic[k] + contact[k], 1e-8 * (1 + std::abs(total[k])));
+  EXPECT_TRUE(std::isnan(col(first, "contact_stress_yy")[0]));
+
+  const std::string python = test::vtkPython();
+  if (python.empty()) GTEST_SKIP() << "python3 with VTK (Debian python3-vtk9) is not importable: VTK read-back skipped";
+  const std::string out = (dir / "readback.txt").string();
+  const std::string cmd = python + " " SAWTOOTH_TEST_DATA "/app/data/read_vtk_field.py " +
+                          (dir / "fields/fields_000002.vti").string() + " > " + out;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  std::map<std::string, std::vector<double>> arrays;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::string kind, file, name;
+    int comps = 0;
+    ls >> kind >> file;
+    ASSERT_NE(kind, "error") << file << " did not read back";
+    if (kind != "pdata") continue;
+    ls >> name >> comps;
+    for (std::string v; ls >> v;) arrays[name].push_back(std::strtod(v.c_str(), nullptr));
+  }
+  for (const char* name : {"contact_stress_yy", "stress_xy"}) {
+    const std::vector<double> csv = col(last, name);
+    ASSERT_EQ(arrays[name].size(), csv.size()) << name;
+    for (std::size_t k = 0; k < csv.size(); ++k) EXPECT_NEAR(arrays[name][k], csv[k], 1e-8 * (1 + std::abs(csv[k]))) << name;
+  }
+}
+
 // The scene keys: '1 d' and plain numbers, the average window, the quantities, and clear errors.
 TEST(FieldOutput, SceneKeys) {
   const std::string base = "name: f\noutput:\n  fields: ";
