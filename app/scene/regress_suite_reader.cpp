@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app/run/field_files.h"
 #include "app/scene/scene_input.h"
 #include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_keys.h"
@@ -94,6 +95,41 @@ void readSeriesTolerance(MapReader& m, RegressTolerances& t, SceneBuilder&) {
   }
 }
 
+// A field file of a run's fields/ folder: fields_mean.csv or fields_NNNNNN.csv.
+bool fieldFileName(const std::string& f) {
+  if (f == "fields_mean.csv") return true;
+  if (f.size() != 17 || f.rfind("fields_", 0) != 0 || f.substr(13) != ".csv") return false;
+  return std::all_of(f.begin() + 7, f.begin() + 13, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+// fields: field file -> {column -> the largest deviation allowed}; replaces the list it overlays.
+void readFieldTolerance(MapReader& m, RegressTolerances& t, SceneBuilder&) {
+  if (!m.has("fields")) return;
+  const YAML::Node node = m.value("fields");
+  // The file names are the keys: those of the right form are accepted, any other is an unknown key
+  // (with "did you mean fields_mean.csv").
+  std::vector<std::string> files{"fields_mean.csv"};
+  if (node.IsMap())
+    for (auto it = node.begin(); it != node.end(); ++it)
+      if (it->first.IsScalar() && fieldFileName(it->first.Scalar()) && it->first.Scalar() != "fields_mean.csv")
+        files.push_back(it->first.Scalar());
+  MapReader byFile = m.sub("fields", files);
+  t.fields.clear();
+  for (auto it = byFile.node().begin(); it != byFile.node().end(); ++it) {
+    FieldTolerance ft;
+    ft.file = it->first.Scalar();
+    MapReader cols = byFile.sub(ft.file, fieldColumnNames());
+    for (auto c = cols.node().begin(); c != cols.node().end(); ++c) {
+      const std::string col = c->first.Scalar();
+      Real v = 0;
+      cols.quantity(col, Quantity::Dimensionless, v, detail::Range::nonNegative());
+      ft.columns.emplace_back(col, v);
+    }
+    if (ft.columns.empty()) byFile.fail(ft.file, "a map of field columns to tolerances", "an empty map");
+    t.fields.push_back(std::move(ft));
+  }
+}
+
 bool validName(const std::string& s) {
   if (s.empty() || s.size() > 100 || s[0] == '.') return false;
   for (char ch : s)
@@ -139,6 +175,12 @@ SceneKey tolerancesRow(RegressTolerances& (*of)(O&)) {
                                    "series.csv columns compared, each with its largest absolute deviation in the "
                                    "column's SI unit; a column not listed is not compared",
                                    readSeriesTolerance),
+       suiteRow<RegressTolerances>("fields", "map",
+                                   "coarse-grained field files of the run (fields_mean.csv, fields_NNNNNN.csv; the "
+                                   "case's scene or set must write output.fields), each a map of its columns to the "
+                                   "largest absolute deviation allowed over the grid's nodes; a file not listed is "
+                                   "not compared",
+                                   readFieldTolerance),
        wordKey<RegressTolerances, bool>("state_hash", &RegressTolerances::stateHashMustMatch, "",
                                         {{"report", false}, {"must_match", true}},
                                         "a differing final state hash: reported, or a failure")}));

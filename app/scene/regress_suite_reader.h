@@ -9,7 +9,7 @@
 //   set: ["solver.dt=1e-5 s"]
 //   snapshots: [0, end]
 //   tolerances: {image: {bad_pixels: 8, threshold: 48}, series: {q: 1.0, kinetic_energy: 1e-5},
-//                state_hash: report}
+//                fields: {fields_mean.csv: {packing_fraction: 0.02, vx: 0.005}}, state_hash: report}
 //   cases:
 //     - {name: gates, scene: ../fig8_continuous.yaml, set: ["solver.duration=0.3 s"]}
 #pragma once
@@ -24,6 +24,14 @@ namespace saw {
 
 struct SceneKey;
 
+// A coarse-grained field file of the case's run (OUT/fields/FILE: fields_mean.csv or fields_NNNNNN.csv,
+// docs/OBSERVABLES.md) and its columns compared, each with the largest absolute deviation allowed over the
+// grid's nodes (in the column's SI unit).
+struct FieldTolerance {
+  std::string file;
+  std::vector<std::pair<std::string, double>> columns;
+};
+
 // How a case's outputs may differ from the baseline and still pass.
 struct RegressTolerances {
   std::int64_t badPixels = 8;  // the compare metric's tolerance (render/image_compare.h)
@@ -31,6 +39,8 @@ struct RegressTolerances {
   // series.csv columns compared, with the largest absolute deviation allowed (in the column's SI unit).
   // Columns not listed are not compared.
   std::vector<std::pair<std::string, double>> series;
+  // Field files compared node by node; files not listed are not compared (and not kept in the baseline).
+  std::vector<FieldTolerance> fields;
   bool stateHashMustMatch = false;  // false: a differing final state hash is reported, not a failure
 };
 
@@ -54,7 +64,7 @@ struct RegressSuite {
   std::vector<RegressCase> cases;
 };
 
-// The suite file's keys: name, set, snapshots, tolerances (image, series, state_hash), cases[] (name,
+// The suite file's keys: name, set, snapshots, tolerances (image, series, fields, state_hash), cases[] (name,
 // scene, set, snapshots, tolerances).
 const SceneKey& regressSuiteKeys();
 // The text of docs/REGRESS_SUITE.md: the table's reference (`sawtooth keys --regress --markdown`).

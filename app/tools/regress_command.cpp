@@ -80,12 +80,24 @@ ManifestCase recordedCase(const RegressCase& c, const CaseRun& run, int threads)
   return m;
 }
 
-// The kept files of one run: series.csv and the snapshots, into a fresh DIR/<case>/.
-void keepCaseFiles(const CaseRun& run, const std::string& caseDir) {
+// The field files a case compares that its run did not write ("fields/fields_mean.csv, ...").
+std::string missingFieldFiles(const RegressCase& c, const CaseRun& run) {
+  std::string missing;
+  for (const FieldTolerance& ft : c.tolerances.fields)
+    if (!fs::is_regular_file(run.dir + "/fields/" + ft.file)) missing += (missing.empty() ? "fields/" : ", fields/") + ft.file;
+  return missing;
+}
+
+// The kept files of one run: series.csv, the snapshots and the field files the case compares, into a
+// fresh DIR/<case>/.
+void keepCaseFiles(const RegressCase& c, const CaseRun& run, const std::string& caseDir) {
   fs::remove_all(caseDir);
   fs::create_directories(caseDir);
   writeFileAtomic(caseDir + "/series.csv", readFileOrEmpty(run.dir + "/series.csv"));
   for (const std::string& img : run.images) writeFileAtomic(caseDir + "/" + img, readFileOrEmpty(run.dir + "/" + img));
+  if (!c.tolerances.fields.empty()) fs::create_directories(caseDir + "/fields");
+  for (const FieldTolerance& ft : c.tolerances.fields)
+    writeFileAtomic(caseDir + "/fields/" + ft.file, readFileOrEmpty(run.dir + "/fields/" + ft.file));
 }
 
 int record(const RegressRequest& req, const RegressSuite& suite, const std::vector<CaseThreads>& threads) {
@@ -108,13 +120,19 @@ int record(const RegressRequest& req, const RegressSuite& suite, const std::vect
                            "(its outputs are in %s)\n", errorPrefix("regress").c_str(), c.name.c_str(), run.exitCode, run.dir.c_str());
       return run.exitCode;
     }
+    if (const std::string missing = missingFieldFiles(c, run); !missing.empty()) {
+      std::fprintf(stderr, "%srecord: %s: case %s compares %s, which its run did not write (the case's scene "
+                           "or set must write output.fields with those frames); nothing recorded\n",
+                   errorPrefix("regress").c_str(), suite.path.c_str(), c.name.c_str(), missing.c_str());
+      return kExitBadInput;
+    }
     if (!req.quiet)
       std::printf("ran  %s: %zu snapshots, state hash %s (%.1f s)\n", c.name.c_str(), run.images.size(),
                   run.stateHash.c_str(), run.wallSeconds);
     m.cases.push_back(recordedCase(c, run, threads[i].threads));
     runs.push_back(run);
   }
-  for (std::size_t i = 0; i < runs.size(); ++i) keepCaseFiles(runs[i], req.baselineDir + "/" + suite.cases[i].name);
+  for (std::size_t i = 0; i < runs.size(); ++i) keepCaseFiles(suite.cases[i], runs[i], req.baselineDir + "/" + suite.cases[i].name);
   writeFileAtomic(req.baselineDir + "/manifest.json", manifestJson(m));
   fs::remove_all(work);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
@@ -77,6 +78,66 @@ ColumnCheck compareColumn(const std::string& column, double tolerance, const Ser
   return cc;
 }
 
+// One field column over the nodes of both grids, which must be the same grid (x, y columns equal).
+FieldCheck compareField(const std::string& file, const std::string& column, double tolerance, const SeriesTable* base,
+                        const SeriesTable* now) {
+  FieldCheck fc;
+  fc.file = file;
+  fc.column = column;
+  fc.tolerance = tolerance;
+  if (!base) fc.problem = "fields/" + file + " missing in the baseline";
+  else if (!now) fc.problem = "fields/" + file + " missing in the new run";
+  else if (base->column(column) < 0) fc.problem = "missing in the baseline";
+  else if (now->column(column) < 0) fc.problem = "missing in the new run";
+  if (!fc.problem.empty()) return fc;
+  const int bx = base->column("x"), by = base->column("y"), nx = now->column("x"), ny = now->column("y");
+  if (bx < 0 || by < 0 || nx < 0 || ny < 0 || base->rows() != now->rows()) {
+    fc.problem = "the grids differ: " + std::to_string(base->rows()) + " and " + std::to_string(now->rows()) + " nodes";
+    return fc;
+  }
+  const std::vector<double>&a = base->values[static_cast<std::size_t>(base->column(column))],
+                        &b = now->values[static_cast<std::size_t>(now->column(column))];
+  for (std::size_t r = 0; r < base->rows(); ++r) {
+    if (base->values[bx][r] != now->values[nx][r] || base->values[by][r] != now->values[ny][r]) {
+      fc.problem = "the grids differ (other node positions)";
+      return fc;
+    }
+    double d = std::fabs(b[r] - a[r]);
+    if (std::isnan(a[r]) && std::isnan(b[r])) d = 0;
+    else if (std::isnan(a[r]) || std::isnan(b[r])) d = std::numeric_limits<double>::infinity();
+    if (d > fc.maxDeviation) {
+      fc.maxDeviation = d;
+      fc.atX = base->values[bx][r];
+      fc.atY = base->values[by][r];
+    }
+  }
+  fc.pass = fc.maxDeviation <= tolerance;
+  return fc;
+}
+
+// The field checks of a case: each listed file read once from both folders.
+std::vector<FieldCheck> compareFields(const RegressTolerances& tol, const std::string& baseDir, const std::string& newDir) {
+  std::vector<FieldCheck> checks;
+  auto read = [](const std::string& path) -> std::optional<SeriesTable> {
+    if (!fs::is_regular_file(path)) return std::nullopt;
+    return readSeriesCsv(path);
+  };
+  for (const FieldTolerance& ft : tol.fields) {
+    const std::optional<SeriesTable> a = read(baseDir + "/fields/" + ft.file), b = read(newDir + "/fields/" + ft.file);
+    for (const auto& [column, tolerance] : ft.columns)
+      checks.push_back(compareField(ft.file, column, tolerance, a ? &*a : nullptr, b ? &*b : nullptr));
+  }
+  return checks;
+}
+
+std::string fieldFailure(const FieldCheck& f) {
+  if (!f.problem.empty()) return f.label() + ": " + f.problem;
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "%s off by %.3g at x = %.4f m, y = %.4f m (tolerance %.3g)", f.label().c_str(),
+                f.maxDeviation, f.atX, f.atY, f.tolerance);
+  return buf;
+}
+
 std::string imageFailure(const ImageCheck& i) {
   if (!i.problem.empty()) return i.name + ": " + i.problem;
   char buf[240];
@@ -102,6 +163,8 @@ bool CaseCheck::pass() const {
     if (!i.pass) return false;
   for (const ColumnCheck& c : columns)
     if (!c.pass) return false;
+  for (const FieldCheck& f : fields)
+    if (!f.pass) return false;
   return !stateHashMustMatch || stateHashMatches();
 }
 
@@ -113,11 +176,14 @@ std::string CaseCheck::summaryLine() const {
     if (!i.pass) add(imageFailure(i));
   for (const ColumnCheck& c : columns)
     if (!c.pass) add(columnFailure(c));
+  for (const FieldCheck& f : fields)
+    if (!f.pass) add(fieldFailure(f));
   if (stateHashMustMatch && !stateHashMatches()) add("state hash differs (must match)");
   const std::string hash = stateHashMatches() ? "state hash identical" : "state hash differs";
   if (!failures.empty()) return "FAIL " + name + ": " + failures + (stateHashMustMatch ? "" : "; " + hash);
   return "ok   " + name + ": " + std::to_string(images.size()) + " images match, " + std::to_string(columns.size()) +
-         " columns within tolerance, " + hash;
+         " columns within tolerance, " +
+         (fields.empty() ? "" : std::to_string(fields.size()) + " field columns within tolerance, ") + hash;
 }
 
 CaseCheck compareCase(const RegressCase& c, const ManifestCase& base, const std::string& baseDir, const CaseRun& now,
@@ -138,6 +204,7 @@ CaseCheck compareCase(const RegressCase& c, const ManifestCase& base, const std:
   for (const std::string& n : now.images)
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   for (const std::string& n : names) cc.images.push_back(compareImage(n, baseDir, now.dir, c.tolerances, imageDir));
+  cc.fields = compareFields(c.tolerances, baseDir, now.dir);
   cc.baselineSeries = baseDir + "/series.csv";
   cc.newSeries = now.dir + "/series.csv";
   if (c.tolerances.series.empty()) return cc;

@@ -115,6 +115,19 @@ std::string columnsHtml(const CaseCheck& c) {
   return h + "</table>\n";
 }
 
+std::string fieldsHtml(const CaseCheck& c) {
+  if (c.fields.empty()) return {};
+  std::string h = "<table class=\"columns\"><tr><th>field file</th><th>column</th><th>tolerance</th>"
+                  "<th>largest deviation</th><th>at x, y [m]</th><th>verdict</th></tr>";
+  for (const FieldCheck& k : c.fields) {
+    h += "<tr><td>" + esc(k.file) + "</td><td>" + esc(k.column) + "</td><td>" + num(k.tolerance) + "</td><td>" +
+         num(k.maxDeviation) + "</td><td>" + num(k.atX, "%.4f") + ", " + num(k.atY, "%.4f") + "</td><td class=\"" +
+         (k.pass ? "pass\">within" : "fail\">exceeded") + (k.problem.empty() ? "" : ": " + esc(k.problem)) +
+         "</td></tr>";
+  }
+  return h + "</table>\n";
+}
+
 std::string caseHtml(const CaseCheck& c, const std::string& outDir) {
   const char* v = c.pass() ? "pass" : "fail";
   std::string h = "<section class=\"case " + std::string(v) + "\" id=\"case-" + esc(c.name) + "\" data-verdict=\"" + v +
@@ -123,7 +136,7 @@ std::string caseHtml(const CaseCheck& c, const std::string& outDir) {
                   "</code></p>\n";
   if (c.exitCode != 0) h += "<p class=\"fail\">The run ended with exit code " + std::to_string(c.exitCode) + ".</p>\n";
   for (const ImageCheck& i : c.images) h += imageHtml(i, outDir);
-  h += columnsHtml(c) + curvesHtml(c, outDir);
+  h += columnsHtml(c) + curvesHtml(c, outDir) + fieldsHtml(c);
   h += "<p>Final state hash: baseline <code>" + esc(c.baselineStateHash) + "</code>, new <code>" +
        esc(c.newStateHash) + "</code> &mdash; " + (c.stateHashMatches() ? "identical" : "differs") +
        (c.stateHashMustMatch ? " (must match)" : "") + ". Scene hash: " +
@@ -141,10 +154,11 @@ std::string overviewHtml(const std::vector<const CaseCheck*>& order) {
     int badImages = 0, badColumns = 0;
     for (const ImageCheck& i : c->images) badImages += i.pass ? 0 : 1;
     for (const ColumnCheck& k : c->columns) badColumns += k.pass ? 0 : 1;
+    for (const FieldCheck& k : c->fields) badColumns += k.pass ? 0 : 1;
     h += "<tr><td><a href=\"#case-" + esc(c->name) + "\">" + esc(c->name) + "</a></td><td class=\"" +
          (c->pass() ? "pass\">ok" : "fail\">FAIL") + "</td><td>" + std::to_string(badImages) + " of " +
          std::to_string(c->images.size()) + " differ</td><td>" + std::to_string(badColumns) + " of " +
-         std::to_string(c->columns.size()) + " exceeded</td><td>" + (c->stateHashMatches() ? "identical" : "differs") +
+         std::to_string(c->columns.size() + c->fields.size()) + " exceeded</td><td>" + (c->stateHashMatches() ? "identical" : "differs") +
          "</td></tr>";
   }
   return h + "</table>\n";
