@@ -13,17 +13,33 @@ constexpr Real kCutoff = 3;  // the kernel is cut at 3 standard deviations
 
 // The grid nodes within 3 w of (x, y) and their normalised weights (sum of weights = 1 / c^2, so
 // that sum of weight x c^2 = 1). Returns the count; nodes and weights are the caller's scratch.
+// The nodes (i0..i1, j0..j1) of the grid inside the box [lowX, highX] x [lowY, highY].
+struct NodeBox {
+  int i0, i1, j0, j1;
+};
+NodeBox nodesIn(const FieldGrid& g, Real lowX, Real highX, Real lowY, Real highY) {
+  return {std::max(0, static_cast<int>(std::floor(lowX / g.cell - 0.5))),
+          std::min(g.nx - 1, static_cast<int>(std::ceil(highX / g.cell - 0.5))),
+          std::max(0, static_cast<int>(std::floor(lowY / g.cell - 0.5))),
+          std::min(g.ny - 1, static_cast<int>(std::ceil(highY / g.cell - 0.5)))};
+}
+
+// Scales weights of sum `sum` so that sum of weight x c^2 = 1; returns their count, 0 when none reached.
+int normalised(const FieldGrid& g, Real sum, std::vector<int>& nodes, std::vector<Real>& weights) {
+  if (!(sum > 0)) return 0;
+  const Real norm = 1 / (sum * g.cell * g.cell);
+  for (Real& wgt : weights) wgt *= norm;
+  return static_cast<int>(nodes.size());
+}
+
 int kernelWeights(const FieldGrid& g, Real x, Real y, Real width, std::vector<int>& nodes, std::vector<Real>& weights) {
   nodes.clear();
   weights.clear();
   const Real reach = kCutoff * width, inv2w2 = 1 / (2 * width * width);
-  const int i0 = std::max(0, static_cast<int>(std::floor((x - reach) / g.cell - 0.5)));
-  const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil((x + reach) / g.cell - 0.5)));
-  const int j0 = std::max(0, static_cast<int>(std::floor((y - reach) / g.cell - 0.5)));
-  const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil((y + reach) / g.cell - 0.5)));
+  const NodeBox b = nodesIn(g, x - reach, x + reach, y - reach, y + reach);
   Real sum = 0;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
+  for (int j = b.j0; j <= b.j1; ++j)
+    for (int i = b.i0; i <= b.i1; ++i) {
       const Real dx = g.x(i) - x, dy = g.y(j) - y, r2 = dx * dx + dy * dy;
       if (r2 > reach * reach) continue;
       const Real wgt = std::exp(-r2 * inv2w2);
@@ -32,10 +48,7 @@ int kernelWeights(const FieldGrid& g, Real x, Real y, Real width, std::vector<in
       sum += wgt;
     }
   // A bead farther than 3 w outside the grid reaches no node: its mass is not in the field.
-  if (!(sum > 0)) return 0;
-  const Real norm = 1 / (sum * g.cell * g.cell);
-  for (Real& wgt : weights) wgt *= norm;
-  return static_cast<int>(nodes.size());
+  return normalised(g, sum, nodes, weights);
 }
 
 // The grid nodes within 3 w of the segment from (ax, ay) to (ax - bx, ay - by) and their weights, the
@@ -51,15 +64,11 @@ int segmentWeights(const FieldGrid& g, Real ax, Real ay, Real bx, Real by, Real 
   weights.clear();
   const Real ux = -bx / length, uy = -by / length;
   const Real reach = kCutoff * width, inv2w2 = 1 / (2 * width * width), invSqrt2w = 1 / (std::numbers::sqrt2 * width);
-  const Real lowX = std::min(ax, ax - bx) - reach, highX = std::max(ax, ax - bx) + reach;
-  const Real lowY = std::min(ay, ay - by) - reach, highY = std::max(ay, ay - by) + reach;
-  const int i0 = std::max(0, static_cast<int>(std::floor(lowX / g.cell - 0.5)));
-  const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil(highX / g.cell - 0.5)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(lowY / g.cell - 0.5)));
-  const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil(highY / g.cell - 0.5)));
+  const NodeBox box = nodesIn(g, std::min(ax, ax - bx) - reach, std::max(ax, ax - bx) + reach,
+                              std::min(ay, ay - by) - reach, std::max(ay, ay - by) + reach);
   Real sum = 0;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
+  for (int j = box.j0; j <= box.j1; ++j)
+    for (int i = box.i0; i <= box.i1; ++i) {
       const Real dx = g.x(i) - ax, dy = g.y(j) - ay;
       const Real t = dx * ux + dy * uy, across2 = std::max<Real>(0, dx * dx + dy * dy - t * t);
       const Real along = t < 0 ? -t : t > length ? t - length : 0;  // beyond an end of the segment
@@ -69,10 +78,7 @@ int segmentWeights(const FieldGrid& g, Real ax, Real ay, Real bx, Real by, Real 
       weights.push_back(wgt);
       sum += wgt;
     }
-  if (!(sum > 0)) return 0;
-  const Real norm = 1 / (sum * g.cell * g.cell);
-  for (Real& wgt : weights) wgt *= norm;
-  return static_cast<int>(nodes.size());
+  return normalised(g, sum, nodes, weights);
 }
 
 int groupOf(const FrameView& f, std::size_t i) {

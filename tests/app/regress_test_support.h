@@ -98,4 +98,12 @@ inline void removeUnlessFailed(const fs::path& dir) {
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// The line `regress check` prints for a case ("ok   a: ..." / "FAIL b: ..."), or "".
+inline std::string caseLine(const std::string& out, const std::string& name) {
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("ok   " + name + ":", 0) == 0 || line.rfind("FAIL " + name + ":", 0) == 0) return line;
+  return "";
+}
+
 }  // namespace saw::regress_test

@@ -16,14 +16,6 @@ namespace {
 
 using namespace regress_test;
 
-// The line check prints for a case ("ok   a: ..." / "FAIL b: ...").
-std::string caseLine(const std::string& out, const std::string& name) {
-  std::istringstream in(out);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("ok   " + name + ":", 0) == 0 || line.rfind("FAIL " + name + ":", 0) == 0) return line;
-  return "";
-}
-
 // Records the tiny suite into dir/baseline; returns the folder.
 fs::path recorded(const std::string& name) {
   const fs::path d = tinySuiteDir(name);

@@ -35,14 +35,6 @@ std::string fieldSuite(const std::string& fieldTolerances, const std::string& ex
 
 const char* kTolerances = "{fields_mean.csv: {packing_fraction: 1e-9, stress_yy: 1e-6}, fields_000001.csv: {vx: 1e-9}}";
 
-// The line check prints for a case ("ok   a: ..." / "FAIL b: ...").
-std::string caseLine(const std::string& out, const std::string& name) {
-  std::istringstream in(out);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("ok   " + name + ":", 0) == 0 || line.rfind("FAIL " + name + ":", 0) == 0) return line;
-  return "";
-}
-
 fs::path recordedFields(const std::string& name) {
   const fs::path d = tempDir(name);
   writeText(d / "tiny.yaml", tinyScene());
