@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "app/report/json_table.h"
+#include "app/report/number_format.h"
+#include "app/report/table.h"
 #include "app/scene/enum_names.h"
 #include "render/plot_backend.h"
 
@@ -16,14 +17,14 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(const char* f, double v) {
+// A number as the report writes it: the report layer's formatter; not measured "–", infinite "inf".
+std::string fmt(double v, NumberFormat f) {
   if (!std::isfinite(v)) return std::isnan(v) ? "–" : (v > 0 ? "inf" : "-inf");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+  return formatNumber(v, f);
 }
+constexpr NumberFormat g2 = significantDigits(2), g3 = significantDigits(3);
 
-std::string capText(Real cap) { return cap > 0 ? fmt("%.2g", cap) : "real"; }
+std::string capText(Real cap) { return cap > 0 ? fmt(cap, g2) : "real"; }
 
 // A cached result's enum word; `what` names the field in the message.
 template <class E>
@@ -48,14 +49,14 @@ std::string str(const nlohmann::json& j, const std::string& key) { return j.valu
 std::string status(const TradeoffResult& r) {
   std::vector<std::string> parts;
   if (r.unresolved) parts.push_back("unresolved");
-  if (r.aborted) parts.push_back("aborted at t = " + fmt("%.3g", r.endTime) + " s");
+  if (r.aborted) parts.push_back("aborted at t = " + fmt(r.endTime, g3) + " s");
   else if (r.dropAborted) parts.push_back("collision test aborted");
   std::string s;
   for (const std::string& p : parts) s.append(s.empty() ? "" : ", ").append(p);
   return s.empty() ? "ok" : s;
 }
 
-std::string nText(const TradeoffResult& r) { return fmt("%.3g", r.stepsApriori); }
+std::string nText(const TradeoffResult& r) { return fmt(r.stepsApriori, g3); }
 
 }  // namespace
 
@@ -218,9 +219,7 @@ std::string resultsCsv(const std::vector<TradeoffResult>& results) {
        "on_front,abort_reason\n";
   auto num = [](double v) {
     if (!std::isfinite(v)) return std::string(std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return std::string(buf);
+    return formatNumber(v, significantDigits(6));
   };
   for (const TradeoffResult& r : results) {
     const TradeoffCandidate& c = r.candidate;
@@ -268,9 +267,9 @@ std::vector<std::size_t> reportOrder(const std::vector<TradeoffResult>& results)
 void appendSetup(std::string& s, const std::vector<TradeoffResult>& results, const StudyInfo& info) {
   s += "## Setup\n\n";
   s += "- Base scene: " + info.baseScene + "; " + std::to_string(info.beads) + " beads, cell runs of " +
-       fmt("%.3g", info.duration) + " s of shaking.\n";
+       fmt(info.duration, g3) + " s of shaking.\n";
   s += "- dt of each candidate = (shortest elastic Hertz contact time over all contact types, with the cap, at "
-       "the expected impact speed " + fmt("%.3g", info.impactSpeed) +
+       "the expected impact speed " + fmt(info.impactSpeed, g3) +
        " m/s) / N (docs/MODEL.md §2.4, §2.6). N < 5 is *unresolved*: `sawtooth run` refuses it unless "
        "`solver.allow_unresolved`; the study runs it anyway and records what the runtime monitor did.\n";
   s += "- Reference: gear5, N = 100, real moduli, slab model, paper_calibrated damping.\n";
@@ -280,17 +279,17 @@ void appendSetup(std::string& s, const std::vector<TradeoffResult>& results, con
        "|Δe| is against the reference numerics with the *same* damping mode (numerical error only; the "
        "damping modes agree at v_ref = 0.5 m/s and differ at other speeds by design).\n";
   s += "- Seed spread (" + info.spreadSetting + ", " + std::to_string(info.spread.seeds) +
-       " seeds, mean over pairs): RMS Δq = " + fmt("%.3g", info.spread.rmsQ) + " pp, RMS Δx_cm = " +
-       fmt("%.3g", 1e3 * info.spread.rmsDxCm) + " mm, RMS Δ⟨q⟩ = " + fmt("%.3g", info.spread.meanQ) + " pp";
+       " seeds, mean over pairs): RMS Δq = " + fmt(info.spread.rmsQ, g3) + " pp, RMS Δx_cm = " +
+       fmt(1e3 * info.spread.rmsDxCm, g3) + " mm, RMS Δ⟨q⟩ = " + fmt(info.spread.meanQ, g3) + " pp";
   if (!info.seedMeanQ.empty()) {
     s += " (⟨q⟩ per seed:";
-    for (Real q : info.seedMeanQ) s += " " + fmt("%.3g", q);
+    for (Real q : info.seedMeanQ) s += " " + fmt(q, g3);
     s += " %)";
   }
   s += ".\n";
-  s += "- Error score = the worst of |Δe|/" + fmt("%.2g", kRestitutionTolerance) + ", (max overlap/d)/" +
-       fmt("%.2g", kOverlapTolerance) + ", |energy residual at the end|/" +
-       fmt("%.2g", energyTolerance(results)) + " (" + fmt("%.2g", kEnergyTolerance) +
+  s += "- Error score = the worst of |Δe|/" + fmt(kRestitutionTolerance, g2) + ", (max overlap/d)/" +
+       fmt(kOverlapTolerance, g2) + ", |energy residual at the end|/" +
+       fmt(energyTolerance(results), g2) + " (" + fmt(kEnergyTolerance, g2) +
        " or twice the reference's own residual, whichever is larger)" +
        ", and the three cell-run distances over their seed spread. Score ≤ 1: no error a user can see. "
        "Aborted runs score ∞.\n";
@@ -311,16 +310,16 @@ void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& res
   if (rec >= 0) {
     const TradeoffResult& r = results[rec];
     s += "Cheapest resolved setting with every error below its tolerance or the seed spread: **" + r.name + "** (" +
-         nameOf(r.candidate.integrator) + ", dt = " + fmt("%.3g", r.dt) + " s, " + nText(r) +
+         nameOf(r.candidate.integrator) + ", dt = " + fmt(r.dt, g3) + " s, " + nText(r) +
          " steps per shortest collision, E'_cap = " + capText(r.candidate.stiffnessCap) + ", " +
          nameOf(r.candidate.dimension) + ", " + nameOf(r.candidate.damping) + "). Score " +
-         fmt("%.2f", r.score) + " (limited by " + r.limitedBy + "), max overlap " +
-         fmt("%.2g", 100 * r.cellMaxOverlapOverD) + " % of d in the cell and " +
-         fmt("%.2g", 100 * r.dropMaxOverlapOverD) + " % in the head-on impacts, |Δe| ≤ " + fmt("%.2g", r.restitutionErrorMax) +
-         "; cost " + fmt("%.3g", r.costPerSimSecond) + " s per simulated second for " + std::to_string(r.beads) +
-         " beads (" + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " M particle-steps/s)";
+         fmt(r.score, fixedDigits(2)) + " (limited by " + r.limitedBy + "), max overlap " +
+         fmt(100 * r.cellMaxOverlapOverD, g2) + " % of d in the cell and " +
+         fmt(100 * r.dropMaxOverlapOverD, g2) + " % in the head-on impacts, |Δe| ≤ " + fmt(r.restitutionErrorMax, g2) +
+         "; cost " + fmt(r.costPerSimSecond, g3) + " s per simulated second for " + std::to_string(r.beads) +
+         " beads (" + fmt(r.particleStepsPerSecond / 1e6, g3) + " M particle-steps/s)";
     if (ref && std::isfinite(ref->costPerSimSecond))
-      s += ", " + fmt("%.3g", ref->costPerSimSecond / r.costPerSimSecond) + "× cheaper than the reference";
+      s += ", " + fmt(ref->costPerSimSecond / r.costPerSimSecond, g3) + "× cheaper than the reference";
     s += ".\n\n";
   } else {
     s += "No resolved candidate kept every error below its tolerance.\n\n";
@@ -333,7 +332,7 @@ void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& res
   }
   if (realBest >= 0 && realBest != rec)
     s += "With the real moduli the cheapest acceptable setting is **" + results[realBest].name + "** (dt = " +
-         fmt("%.3g", results[realBest].dt) + " s, cost " + fmt("%.3g", results[realBest].costPerSimSecond) +
+         fmt(results[realBest].dt, g3) + " s, cost " + fmt(results[realBest].costPerSimSecond, g3) +
          " s per simulated second).\n\n";
   int aborted = 0, unresolved = 0;
   for (const TradeoffResult& r : results) {
@@ -344,31 +343,34 @@ void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& res
        std::to_string(aborted) + " before the end.\n\nPareto front (cost, score):";
   for (std::size_t i : order)
     if (results[i].onFront)
-      s += " " + results[i].name + " (" + fmt("%.3g", results[i].costPerSimSecond) + " s, " +
-           fmt("%.2g", results[i].score) + ");";
+      s += " " + results[i].name + " (" + fmt(results[i].costPerSimSecond, g3) + " s, " +
+           fmt(results[i].score, g2) + ");";
   s += "\n\n";
 }
 
 void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& results,
                         const std::vector<std::size_t>& order) {
   s += "## Results\n\n";
-  s += "| candidate | N | dt [s] | E'_cap [Pa] | model | damping | max \\|Δe\\| | max δ/d | energy resid. | "
-       "RMS Δq [pp] | Δ⟨q⟩ [pp] | RMS Δx_cm [mm] | M p-steps/s | cost [s/sim s] | score | limited by | front | "
-       "status |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  Table t;
+  t.columns = {{"candidate", "candidate", {}}, {"n", "N", {}}, {"dt", "dt [s]", {}}, {"cap", "E'_cap [Pa]", {}},
+               {"model", "model", {}}, {"damping", "damping", {}}, {"e_err_max", "max |Δe|", {}},
+               {"overlap_over_d", "max δ/d", {}}, {"energy_residual", "energy resid.", {}}, {"rms_q", "RMS Δq [pp]", {}},
+               {"mean_q_diff", "Δ⟨q⟩ [pp]", {}}, {"rms_dx_cm", "RMS Δx_cm [mm]", {}}, {"rate", "M p-steps/s", {}},
+               {"cost", "cost [s/sim s]", {}}, {"score", "score", {}}, {"limited_by", "limited by", {}},
+               {"front", "front", {}}, {"status", "status", {}}};
   for (std::size_t i : order) {
     const TradeoffResult& r = results[i];
     const TradeoffCandidate& c = r.candidate;
     // An aborted run's cell-run distances cover only its first moments: not shown.
-    auto cell = [&](const char* f, double v) { return r.aborted ? std::string("–") : fmt(f, v); };
-    s += "| " + r.name + " | " + nText(r) + " | " + fmt("%.3g", r.dt) + " | " + capText(c.stiffnessCap) + " | " +
-         nameOf(c.dimension) + " | " + nameOf(c.damping) + " | " + fmt("%.2g", r.restitutionErrorMax) +
-         " | " + fmt("%.2g", std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD)) + " | " +
-         cell("%.2g", r.energyResidual) + " | " + cell("%.3g", r.rmsQ) + " | " + cell("%+.3g", r.meanQDiff) + " | " +
-         cell("%.3g", 1e3 * r.rmsDxCm) + " | " + fmt("%.3g", r.particleStepsPerSecond / 1e6) + " | " +
-         fmt("%.3g", r.costPerSimSecond) + " | " + fmt("%.2g", r.score) + " | " + r.limitedBy + " | " +
-         (r.onFront ? "**yes**" : "") + " | " + status(r) + " |\n";
+    auto cell = [&](double v, NumberFormat f) { return textCell(r.aborted ? std::string("–") : fmt(v, f)); };
+    t.addRow({textCell(r.name), textCell(nText(r)), textCell(fmt(r.dt, g3)), textCell(capText(c.stiffnessCap)),
+              textCell(nameOf(c.dimension)), textCell(nameOf(c.damping)), textCell(fmt(r.restitutionErrorMax, g2)),
+              textCell(fmt(std::max(r.cellMaxOverlapOverD, r.dropMaxOverlapOverD), g2)), cell(r.energyResidual, g2),
+              cell(r.rmsQ, g3), cell(r.meanQDiff, withSign(g3)), cell(1e3 * r.rmsDxCm, g3),
+              textCell(fmt(r.particleStepsPerSecond / 1e6, g3)), textCell(fmt(r.costPerSimSecond, g3)),
+              textCell(fmt(r.score, g2)), textCell(r.limitedBy), textCell(r.onFront ? "yes" : "", true), textCell(status(r))});
   }
+  s += markdownTable(t);
   s += "\nN: a-priori steps per shortest collision at the expected impact speed. max δ/d: the larger of the "
        "cell run's and the collision tests' peak overlap over the diameter. Energy residual: "
        "|[E(t) − E(0)] − W + D| / (|W| + D) at the end of the cell run (the CSV also has the maximum over "
@@ -382,7 +384,7 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
   const std::vector<std::size_t> order = reportOrder(results);
   std::string s = "# Speed against accuracy: the trade-off study\n\n";
   s += "Measured on commit `" + info.commit + "`, " + info.machine + ", started " + info.started + "; the study took " +
-       fmt("%.0f", info.studyWallSeconds) + " s of wall time (the cells measured by this invocation; cells reused from the cache excluded).\n\n";
+       fmt(info.studyWallSeconds, fixedDigits(0)) + " s of wall time (the cells measured by this invocation; cells reused from the cache excluded).\n\n";
   s += "Regenerate: `" + info.command + "`\n\n";
   appendSetup(s, results, info);
   appendRecommendation(s, results, order);
