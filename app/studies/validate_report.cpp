@@ -303,6 +303,16 @@ std::string shakingText(const ValidationData& d, const ValidationTables& t, cons
   return r + markdownTable(t.paperLaws) + "\n";
 }
 
+// The comparisons whose verdict the earlier rule gave otherwise.
+std::string ruleChangesText(const ValidationTables& t) {
+  std::string r = "## What the margins change against the earlier rule\n\n";
+  r += "The earlier rule called a comparison an agreement when |difference| ≤ 2 √(SE_S² + SE_L²) + tol, tol the "
+       "size of a difference the two codes were known to have (restitution 0.005; v_t'/v_n 0.1 μ(1 + e); Rω'/v_n "
+       "0.25 μ(1 + e); ⟨q⟩_t 5 points; ⟨Δx_cm⟩_t 5 % of L/2; bed heights 0.1 d). Every comparison of these runs whose "
+       "verdict or standing differs under the margins above, and the rule that changed it:\n\n";
+  return r + markdownTable(t.ruleChanges) + "\n";
+}
+
 // What both codes run, and what still differs by construction.
 std::string matchedPhysicsText(const ValidationData& d) {
   std::string r;
@@ -424,6 +434,7 @@ std::string validationReport(const ValidationData& d, const ValidationTables& t,
   fs::create_directories(plotDir);
   std::string r = headerText(d) + summaryText(d, t) + matchedPhysicsText(d) + rulesText(t);
   r += impactsText(d, t, plotDir, plotPrefix) + rollingText(d, t) + bedText(t) + shakingText(d, t, plotDir, plotPrefix);
+  r += ruleChangesText(t);
   std::pair<double, double> one{INFINITY, -INFINITY}, two{INFINITY, -INFINITY};  // speed ratio ranges
   r += speedText(d, one, two);
   if (std::isfinite(one.first)) {
@@ -455,6 +466,7 @@ nlohmann::ordered_json validationJson(const ValidationData& d, const ValidationT
   j["shaking"] = jsonTable(t.shaking);
   j["spreads"] = jsonTable(t.spreads);
   j["paper_laws"] = jsonTable(t.paperLaws);
+  j["rule_changes"] = jsonTable(t.ruleChanges);
   return j;
 }
 

@@ -37,9 +37,32 @@ std::vector<TableColumn> judgedColumns(const std::string& prefix, bool interval)
   return cols;
 }
 
+// The rule these comparisons were judged by before the margins: |d| <= 2 SE_d + tol, tol the size of a
+// difference the codes were known to have; inconclusive without an SE. Its verdict beside the new one,
+// where they differ, with what changed it.
+void ruleChange(ValidationTables& t, const std::string& item, const Comparison& c, double oldTol, NumberFormat f) {
+  if (!std::isfinite(oldTol)) return;
+  const double d = c.difference.value, bound = 2 * c.difference.se + oldTol;
+  const std::string old = !std::isfinite(d) || !std::isfinite(bound) ? "inconclusive"
+                          : std::abs(d) <= bound                     ? "agrees"
+                                                                     : "differs";
+  std::string why;
+  if (c.standing == Standing::identity) why = "an identity check: not counted as an agreement";
+  else if (c.standing == Standing::margin_above_signal) why = "the margin is not below the signal: not counted";
+  else if (old == "agrees" && c.verdict != Verdict::agrees)
+    why = c.verdict == Verdict::not_measured ? "fewer than two seeds in a code"
+          : c.margin < oldTol                ? "the margin is smaller than the old tolerance"
+                                             : "the 90 % interval must lie inside the margin, not d within 2 SE + tol";
+  else if (old != "agrees" && c.verdict == Verdict::agrees) why = "the margin is wider than the old tolerance";
+  if (why.empty()) return;
+  t.ruleChanges.addRow({textCell(item), textCell(formatNumber(bound, f)), textCell(old), textCell(formatNumber(c.margin, f)),
+                        textCell(verdictWord(c)), textCell(why)});
+}
+
 void note(ValidationTables& t, const std::string& section, const std::string& item, const std::string& rule,
-          const Comparison& c) {
+          const Comparison& c, double oldTol = kNotANumber, NumberFormat f = fixedDigits(3)) {
   t.tally.add(c);
+  ruleChange(t, item, c, oldTol, f);
   t.comparisons.push_back({{"section", section}, {"case", item}, {"rule", rule},
                            {"sawtooth", jsonQuantity(c.sawtooth)}, {"liggghts", jsonQuantity(c.liggghts)},
                            {"difference", jsonQuantity(c.difference)}, {"interval", jsonInterval(c.interval)},
@@ -70,10 +93,18 @@ void impactTables(const ValidationData& d, ValidationTables& t) {
   t.oblique.columns.push_back({"spin_liggghts", "LIGGGHTS", kThree});
   for (const TableColumn& c : judgedColumns("spin_", false)) t.oblique.columns.push_back(c);
   t.oblique.emptyNote = "(no impacts)";
+  t.ruleChanges.columns = {{"comparison", "comparison"}, {"old_bound", "old bound (2 SE + tol)"}, {"old_verdict", "old verdict"},
+                           {"margin", "margin"}, {"verdict", "verdict"}, {"why", "what changed it"}};
+  t.ruleChanges.emptyNote = "(no verdict changes)";
+  double eWall = 0.7;  // the oblique species' head-on restitution on the wall (Sawtooth)
+  for (const ImpactRow& row : d.impacts)
+    if (row.c.angleDeg == 0 && row.c.b < 0 && !d.impacts.empty() && row.c.a == d.impacts.back().c.a &&
+        std::isfinite(row.sawtooth.restitution))
+      eWall = row.sawtooth.restitution;
   for (const ImpactRow& row : d.impacts) {
     if (row.c.angleDeg == 0) {
       const Comparison c = identityCheck(row.sawtooth.restitution, row.liggghts.restitution, m.restitutionIdentity, "");
-      note(t, "restitution", row.c.label, "restitution", c);
+      note(t, "restitution", row.c.label, "restitution", c, 0.005, significantDigits(2));
       std::vector<TableCell> cells = {textCell(row.c.label), numberCell(row.tableE), numberCell(row.sawtooth.restitution),
                                       numberCell(row.liggghts.restitution)};
       // Significant digits: an identity's difference is far below the values' fourth decimal.
@@ -86,8 +117,10 @@ void impactTables(const ValidationData& d, ValidationTables& t) {
     const Comparison vt = compareExact(row.sawtooth.tangential, row.liggghts.tangential,
                                        relative(row.sawtooth.tangential, row.liggghts.tangential), "v_n");
     const Comparison sp = compareExact(row.sawtooth.spin, row.liggghts.spin, relative(row.sawtooth.spin, row.liggghts.spin), "v_n");
-    note(t, "oblique", row.c.label, "tangential", vt);
-    note(t, "oblique", row.c.label, "spin", sp);
+    // The old tolerances: 0.1 μ (1 + e) and 0.25 μ (1 + e), e the bead's head-on restitution on the wall.
+    const double impulse = row.mu * (1 + eWall);
+    note(t, "oblique", row.c.label + ": v_t'/v_n", "tangential", vt, 0.1 * impulse);
+    note(t, "oblique", row.c.label + ": Rω'/v_n", "spin", sp, 0.25 * impulse);
     std::vector<TableCell> cells = {numberCell(row.c.angleDeg),
                                     textCell(formatNumber(row.sawtooth.reboundDeg, kOne) + "° / " +
                                              formatNumber(row.liggghts.reboundDeg, kOne) + "° / " +
@@ -177,17 +210,20 @@ void seedTables(const ValidationData& d, ValidationTables& t) {
     double RunValues::*field;
     double scale, margin;
     NumberFormat f;
+    double oldTol;
   };
-  const Obs bed[] = {{"bed", "mean centre height", &RunValues::yMean, 1e3, m.bedPerD * d.diameter * 1e3, kTwo},
-                     {"bed", "95th percentile of the bead tops", &RunValues::top, 1e3, m.bedPerD * d.diameter * 1e3, kTwo}};
-  const Obs shake[] = {{"q", "⟨q⟩_t [%]", &RunValues::q, 1, m.qPoints, kOne},
-                       {"dx", "⟨Δx_cm⟩_t [cm]", &RunValues::dx, 100, m.dxMetres * 100, kTwo}};
+  // The old tolerances: bed 0.1 d, q 5 points, Δx_cm 5 % of L/2.
+  const double bedMm = m.bedPerD * d.diameter * 1e3;
+  const Obs bed[] = {{"bed", "mean centre height", &RunValues::yMean, 1e3, bedMm, kTwo, bedMm},
+                     {"bed", "95th percentile of the bead tops", &RunValues::top, 1e3, bedMm, kTwo, bedMm}};
+  const Obs shake[] = {{"q", "⟨q⟩_t [%]", &RunValues::q, 1, m.qPoints, kOne, 5.0},
+                       {"dx", "⟨Δx_cm⟩_t [cm]", &RunValues::dx, 100, m.dxMetres * 100, kTwo, 0.05 * d.cellLength / 2 * 100}};
   for (const ValidationCase& c : d.cases)
     for (const Obs& o : c.bed ? std::vector<Obs>(std::begin(bed), std::end(bed)) : std::vector<Obs>(std::begin(shake), std::end(shake))) {
       const std::vector<double> s = scaledBy(seedValues(d, c, o.field, &UnitResult::sawtooth), o.scale);
       const std::vector<double> l = scaledBy(seedValues(d, c, o.field, &UnitResult::liggghts), o.scale);
       const Comparison cmp = compareSeeds(s, l, o.margin, o.rule);
-      note(t, c.bed ? "bed" : "shaking", c.label + ": " + o.label, o.rule, cmp);
+      note(t, c.bed ? "bed" : "shaking", c.label + ": " + o.label, o.rule, cmp, o.oldTol, o.f);
       std::vector<TableCell> cells;
       if (!c.bed) cells.push_back(textCell(c.label));
       cells.push_back(textCell(o.label));

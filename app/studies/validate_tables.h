@@ -23,6 +23,7 @@ struct ValidationTables {
   Table shaking;       // ⟨q⟩_t and ⟨Δx_cm⟩_t over seeds
   Table spreads;       // the seed-to-seed SDs of the two codes
   Table paperLaws;     // Sawtooth: the paper's laws against the matched ones
+  Table ruleChanges;   // the comparisons whose verdict the old rule (2 SE + tol) gave otherwise, and why
   ComparisonTally tally;
   nlohmann::ordered_json comparisons = nlohmann::ordered_json::array();  // every comparison, for programs
   std::vector<std::string> spreadNotes;  // "horizontal, κ = 0: ⟨q⟩_t (SD 6.4 against 0.35)"

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -138,16 +139,22 @@ TEST(ValidateRunner, AnotherProgramRunsInItsWorkFolder) {
   fs::remove_all(dir);
 }
 
-// Synthetic values in, records out and back: the tables judged from the records are the tables judged
-// from the values; a record of the wrong shape is refused naming the file and the member.
-TEST(ValidateRecords, TheRecordsReadBackToTheSameVerdicts) {
-  ValidationData d;
+// The full study's shape (3 seeds × 20 s in the matched cell) without runs: values are filled in by hand.
+void syntheticStudy(ValidationData& d, std::vector<ValidationUnit>& units) {
   d.duration = 20;
   d.seeds = 3;
   d.cellLength = 0.43;
   d.diameter = 0.006;
   d.cases = validationCases(d.duration);
-  const std::vector<ValidationUnit> units = validationUnits(d.cases, d.seeds, "/nonexistent", {});
+  units = validationUnits(d.cases, d.seeds, "/nonexistent", {});
+}
+
+// Synthetic values in, records out and back: the tables judged from the records are the tables judged
+// from the values; a record of the wrong shape is refused naming the file and the member.
+TEST(ValidateRecords, TheRecordsReadBackToTheSameVerdicts) {
+  ValidationData d;
+  std::vector<ValidationUnit> units;
+  syntheticStudy(d, units);
   int k = 0;
   for (const ValidationUnit& u : units) {
     UnitResult r;
@@ -200,6 +207,52 @@ TEST(ValidateRecords, TheRecordsReadBackToTheSameVerdicts) {
     EXPECT_NE(std::string(e.what()).find("runs[0].sawtooth.q_mean is not a number"), std::string::npos) << e.what();
   }
   fs::remove(file);
+}
+
+// The table of verdicts the margins change against the earlier rule (|d| <= 2 SE + tol): an identity,
+// a margin not below its signal, and an interval across the margin are listed with what changed them; a
+// comparison both rules agree on is not.
+TEST(ValidateTables, AVerdictTheMarginsChangeIsListedWithWhatChangedIt) {
+  ValidationData d;
+  std::vector<ValidationUnit> units;
+  syntheticStudy(d, units);
+  // Per case name: Sawtooth's and LIGGGHTS' <q>_t by seed (the SDs of the study's horizontal κ = 0 case).
+  const std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> q = {
+      {"horizontal_k0_20s", {{46.05, 46.4, 46.75}, {44.6, 51.0, 57.4}}},
+      {"horizontal_k0.5_20s", {{0.85, 1.2, 1.55}, {1.2, 1.9, 2.6}}},
+      {"vertical_k0_20s", {{30.0, 30.5, 31.0}, {30.2, 30.6, 31.1}}},
+      {"vertical_k0.5_20s", {{3.0, 4.0, 5.0}, {4.0, 5.0, 6.0}}}};
+  for (const ValidationUnit& u : units) {
+    UnitResult r;
+    r.unit = &u;
+    const int k = u.seed - 1;
+    for (RunValues* v : {&r.sawtooth, &r.liggghts}) {
+      v->status = nameOf(RunStatus::Completed);
+      v->dx = 0.10 + 0.001 * k;  // the same in both codes: no change
+      v->yMean = 0.0274 + 1e-5 * k;
+      v->top = 0.0490 + 1e-5 * k;
+      if (!u.vcase->bed) v->q = (v == &r.sawtooth ? q.at(u.vcase->name).first : q.at(u.vcase->name).second)[k];
+    }
+    d.units.push_back(r);
+  }
+  ImpactRow row;
+  row.c = {"steel-wall", 0, -1, 0.5, 0};
+  row.sawtooth.restitution = row.liggghts.restitution = 0.7179;
+  d.impacts.push_back(row);
+  const ValidationTables t = validationTables(d);
+  const std::string changes = markdownTable(t.ruleChanges);
+  EXPECT_NE(changes.find("| steel-wall | 0.005 | agrees | 0.0001 | identical | an identity check"), std::string::npos) << changes;
+  EXPECT_NE(changes.find("| horizontal, κ = 0: ⟨q⟩_t [%] | 12.4 | agrees | 5.0 | inconclusive | the 90 % interval must lie inside the margin"),
+            std::string::npos) << changes;
+  EXPECT_NE(changes.find("| horizontal, κ = 0.5: ⟨q⟩_t [%] |"), std::string::npos) << changes;
+  EXPECT_NE(changes.find("the margin is not below the signal"), std::string::npos) << changes;
+  EXPECT_EQ(changes.find("vertical, κ = 0: ⟨q⟩_t"), std::string::npos) << changes;  // agrees under both
+  EXPECT_EQ(changes.find("mean centre height"), std::string::npos) << changes;
+  // Counted agreements: vertical κ = 0's ⟨q⟩_t, the four ⟨Δx_cm⟩_t (10 cm in both codes) and the two heights.
+  EXPECT_EQ(t.tally.agrees, 7);
+  EXPECT_EQ(t.tally.inconclusive, 1);
+  EXPECT_EQ(t.tally.marginAboveSignal, 2);
+  EXPECT_EQ(t.tally.identities, 1);
 }
 
 bool onPath(const char* program) {
