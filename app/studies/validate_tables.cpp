@@ -41,7 +41,7 @@ std::vector<TableColumn> judgedColumns(const std::string& prefix, bool interval)
 // difference the codes were known to have; inconclusive without an SE. Its verdict beside the new one,
 // where they differ, with what changed it.
 void ruleChange(ValidationTables& t, const std::string& item, const Comparison& c, double oldTol, NumberFormat f) {
-  if (!std::isfinite(oldTol)) return;
+  if (!std::isfinite(oldTol) || c.verdict == Verdict::not_measured) return;  // nothing to judge yet
   const double d = c.difference.value, bound = 2 * c.difference.se + oldTol;
   const std::string old = !std::isfinite(d) || !std::isfinite(bound) ? "inconclusive"
                           : std::abs(d) <= bound                     ? "agrees"
@@ -50,9 +50,8 @@ void ruleChange(ValidationTables& t, const std::string& item, const Comparison& 
   if (c.standing == Standing::identity) why = "an identity check: not counted as an agreement";
   else if (c.standing == Standing::margin_above_signal) why = "the margin is not below the signal: not counted";
   else if (old == "agrees" && c.verdict != Verdict::agrees)
-    why = c.verdict == Verdict::not_measured ? "fewer than two seeds in a code"
-          : c.margin < oldTol                ? "the margin is smaller than the old tolerance"
-                                             : "the 90 % interval must lie inside the margin, not d within 2 SE + tol";
+    why = c.margin < oldTol ? "the margin is smaller than the old tolerance"
+                            : "the 90 % interval must lie inside the margin, not d within 2 SE + tol";
   else if (old != "agrees" && c.verdict == Verdict::agrees) why = "the margin is wider than the old tolerance";
   if (why.empty()) return;
   t.ruleChanges.addRow({textCell(item), textCell(formatNumber(bound, f)), textCell(old), textCell(formatNumber(c.margin, f)),
@@ -103,7 +102,7 @@ void impactTables(const ValidationData& d, ValidationTables& t) {
       eWall = row.sawtooth.restitution;
   for (const ImpactRow& row : d.impacts) {
     if (row.c.angleDeg == 0) {
-      const Comparison c = identityCheck(row.sawtooth.restitution, row.liggghts.restitution, m.restitutionIdentity, "");
+      const Comparison c = identityCheck(row.sawtooth.restitution, row.liggghts.restitution, m.restitutionIdentity, "1");
       note(t, "restitution", row.c.label, "restitution", c, 0.005, significantDigits(2));
       std::vector<TableCell> cells = {textCell(row.c.label), numberCell(row.tableE), numberCell(row.sawtooth.restitution),
                                       numberCell(row.liggghts.restitution)};
@@ -211,18 +210,19 @@ void seedTables(const ValidationData& d, ValidationTables& t) {
     double scale, margin;
     NumberFormat f;
     double oldTol;
+    const char* unit;
   };
   // The old tolerances: bed 0.1 d, q 5 points, Δx_cm 5 % of L/2.
   const double bedMm = m.bedPerD * d.diameter * 1e3;
-  const Obs bed[] = {{"bed", "mean centre height", &RunValues::yMean, 1e3, bedMm, kTwo, bedMm},
-                     {"bed", "95th percentile of the bead tops", &RunValues::top, 1e3, bedMm, kTwo, bedMm}};
-  const Obs shake[] = {{"q", "⟨q⟩_t [%]", &RunValues::q, 1, m.qPoints, kOne, 5.0},
-                       {"dx", "⟨Δx_cm⟩_t [cm]", &RunValues::dx, 100, m.dxMetres * 100, kTwo, 0.05 * d.cellLength / 2 * 100}};
+  const Obs bed[] = {{"bed", "mean centre height", &RunValues::yMean, 1e3, bedMm, kTwo, bedMm, "mm"},
+                     {"bed", "95th percentile of the bead tops", &RunValues::top, 1e3, bedMm, kTwo, bedMm, "mm"}};
+  const Obs shake[] = {{"q", "⟨q⟩_t [%]", &RunValues::q, 1, m.qPoints, kOne, 5.0, "%"},
+                       {"dx", "⟨Δx_cm⟩_t [cm]", &RunValues::dx, 100, m.dxMetres * 100, kTwo, 0.05 * d.cellLength / 2 * 100, "cm"}};
   for (const ValidationCase& c : d.cases)
     for (const Obs& o : c.bed ? std::vector<Obs>(std::begin(bed), std::end(bed)) : std::vector<Obs>(std::begin(shake), std::end(shake))) {
       const std::vector<double> s = scaledBy(seedValues(d, c, o.field, &UnitResult::sawtooth), o.scale);
       const std::vector<double> l = scaledBy(seedValues(d, c, o.field, &UnitResult::liggghts), o.scale);
-      const Comparison cmp = compareSeeds(s, l, o.margin, o.rule);
+      const Comparison cmp = compareSeeds(s, l, o.margin, o.unit);
       note(t, c.bed ? "bed" : "shaking", c.label + ": " + o.label, o.rule, cmp, o.oldTol, o.f);
       std::vector<TableCell> cells;
       if (!c.bed) cells.push_back(textCell(c.label));
@@ -234,10 +234,10 @@ void seedTables(const ValidationData& d, ValidationTables& t) {
       spreadRow(t, c.label, o.label, s, l);
       if (c.bed) continue;
       const std::vector<double> p = scaledBy(seedValues(d, c, o.field, &UnitResult::paper), o.scale);
-      const LawChange ch = lawChange(p, s, o.rule);
+      const LawChange ch = lawChange(p, s, o.unit);
       const char* beyond = ch.beyond == Verdict::agrees ? "yes" : ch.beyond == Verdict::disagrees ? "no" : "not measured";
       t.paperLaws.addRow({textCell(c.label), textCell(o.label), textCell(valueText(cmp.sawtooth, o.f)),
-                          textCell(valueText(stats::meanOf(p, o.rule), o.f)),
+                          textCell(valueText(stats::meanOf(p, o.unit), o.f)),
                           textCell(formatNumber(ch.change.value, withSign(o.f))), textCell(formatInterval(ch.interval, o.f)),
                           textCell(beyond, true)});
     }
