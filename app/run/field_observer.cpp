@@ -117,26 +117,41 @@ void FieldObserver::finish(const RunView&) {
   writeFileAtomic(dir_ + "/fields_mean.csv", fieldCsvText(f, settings_.quantities, describe(when)));
 }
 
-// "frame K", a newline, then the averaged sums as raw bytes: frames, contactFrames, then every array in a
-// fixed order.
+// "frame K", a newline, then the averaged sums as raw bytes: frames and the arrays of mass, volume,
+// momentum and kinetic products in a fixed order, then contactFrames and the contact sums. A blob that
+// ends before contactFrames (written by a build without the contact stress) restores with no contact
+// frames: the mean's contact part is then over the frames after the resume.
 namespace {
 
 template <class Sums>
 auto sumArrays(Sums& s) {
   std::vector<decltype(&s.kxx)> a;
   for (int g = 0; g < kFieldGroups; ++g) a.insert(a.end(), {&s.mass[g], &s.volume[g], &s.px[g], &s.py[g]});
-  a.insert(a.end(), {&s.kxx, &s.kxy, &s.kyy, &s.kzz, &s.cxx, &s.cxy, &s.cyx, &s.cyy});
+  a.insert(a.end(), {&s.kxx, &s.kxy, &s.kyy, &s.kzz});
   return a;
+}
+
+template <class Sums>
+auto contactArrays(Sums& s) {
+  return std::vector<decltype(&s.cxx)>{&s.cxx, &s.cxy, &s.cyx, &s.cyy};
+}
+
+template <class Arrays>
+std::size_t bytesOf(const Arrays& arrays) {
+  std::size_t n = 0;
+  for (const auto* v : arrays) n += v->size() * sizeof(Real);
+  return n;
 }
 
 }  // namespace
 
 std::string FieldObserver::progress() const {
   std::string blob = schedule_.progress() + "\n";
-  blob.append(reinterpret_cast<const char*>(&mean_.frames), sizeof mean_.frames);
-  blob.append(reinterpret_cast<const char*>(&mean_.contactFrames), sizeof mean_.contactFrames);
-  for (const std::vector<Real>* v : sumArrays(mean_))
-    blob.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(Real));
+  auto append = [&](const void* p, std::size_t n) { blob.append(static_cast<const char*>(p), n); };
+  append(&mean_.frames, sizeof mean_.frames);
+  for (const std::vector<Real>* v : sumArrays(mean_)) append(v->data(), v->size() * sizeof(Real));
+  append(&mean_.contactFrames, sizeof mean_.contactFrames);
+  for (const std::vector<Real>* v : contactArrays(mean_)) append(v->data(), v->size() * sizeof(Real));
   return blob;
 }
 
@@ -145,19 +160,23 @@ void FieldObserver::restore(std::string_view blob) {
   if (eol == std::string_view::npos) throw std::runtime_error("field progress: no frame line");
   schedule_.restore(blob.substr(0, eol));
   std::string_view rest = blob.substr(eol + 1);
-  const std::vector<std::vector<Real>*> arrays = sumArrays(mean_);
-  std::size_t need = sizeof mean_.frames + sizeof mean_.contactFrames;
-  for (const std::vector<Real>* v : arrays) need += v->size() * sizeof(Real);
-  if (rest.size() != need)
+  const auto arrays = sumArrays(mean_);
+  const auto contact = contactArrays(mean_);
+  const std::size_t kinetic = sizeof mean_.frames + bytesOf(arrays);
+  const std::size_t full = kinetic + sizeof mean_.contactFrames + bytesOf(contact);
+  if (rest.size() != full && rest.size() != kinetic)
     throw std::runtime_error("field progress: " + std::to_string(rest.size()) + " bytes of sums, expected " +
-                             std::to_string(need) + " (another grid or another set of sums)");
-  std::memcpy(&mean_.frames, rest.data(), sizeof mean_.frames);
-  std::memcpy(&mean_.contactFrames, rest.data() + sizeof mean_.frames, sizeof mean_.contactFrames);
-  std::size_t at = sizeof mean_.frames + sizeof mean_.contactFrames;
-  for (std::vector<Real>* v : arrays) {
-    std::memcpy(v->data(), rest.data() + at, v->size() * sizeof(Real));
-    at += v->size() * sizeof(Real);
-  }
+                             std::to_string(full) + " (another grid)");
+  std::size_t at = 0;
+  auto take = [&](void* p, std::size_t n) {
+    std::memcpy(p, rest.data() + at, n);
+    at += n;
+  };
+  take(&mean_.frames, sizeof mean_.frames);
+  for (std::vector<Real>* v : arrays) take(v->data(), v->size() * sizeof(Real));
+  if (rest.size() == kinetic) return;  // no contact sums: the mean keeps none
+  take(&mean_.contactFrames, sizeof mean_.contactFrames);
+  for (std::vector<Real>* v : contact) take(v->data(), v->size() * sizeof(Real));
 }
 
 }  // namespace saw

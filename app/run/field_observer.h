@@ -5,7 +5,8 @@
 // without output.fields (every = 0) gets no observer and pays nothing.
 //
 // The averaged sums travel in the checkpoint's progress blob, so a resumed run's mean equals an
-// uninterrupted run's bit for bit.
+// uninterrupted run's bit for bit. A blob without the contact sums (a checkpoint of a build without
+// the contact stress) restores with none: the mean's contact stress is then over the later frames.
 #pragma once
 
 #include <string>

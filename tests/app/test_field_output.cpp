@@ -173,6 +173,28 @@ TEST(FieldOutput, RestoredObserverContinuesTheAverage) {
   EXPECT_EQ(text(a / "fields/fields.pvd"), text(b / "fields/fields.pvd"));
 }
 
+// A progress blob that ends before the contact sums (a checkpoint of a build without the contact
+// stress) restores with no contact frames and zero contact sums; any other length is refused.
+TEST(FieldOutput, ProgressWithoutContactSumsRestoresWithNone) {
+  const Scene s = fieldScene();
+  auto w = makeWorld(s);
+  const fs::path dir = freshDir("old_blob");
+  FieldObserver first(s, dir.string());
+  drive(*w, first, 0.01);
+  const std::string blob = first.progress();
+  const FieldGrid g = gridOver(s.container.length(), s.container.height, first.cell());
+  const std::size_t contactBytes = sizeof(int) + 4 * g.nodes() * sizeof(Real);
+  ASSERT_GT(blob.size(), contactBytes);
+  const std::string kineticOnly = blob.substr(0, blob.size() - contactBytes);
+  FieldObserver second(s, dir.string());
+  second.restore(kineticOnly);
+  EXPECT_EQ(second.progress(), kineticOnly + std::string(contactBytes, '\0'));
+  FieldObserver third(s, dir.string());
+  EXPECT_THROW(third.restore(kineticOnly + "x"), std::runtime_error);
+  third.restore(blob);
+  EXPECT_EQ(third.progress(), blob);
+}
+
 // The stress columns: a bed of 30 steel beads settling under gravity on a flat floor, fields of the stress only. The last
 // frame's contact stress integrates (x cell area x gap) to sum f_y b_y of the world's recorded contact
 // list, independently summed here (1e-7 relative: the CSV's 9 digits over ~100 nodes); the total is
