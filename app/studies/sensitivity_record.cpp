@@ -1,5 +1,6 @@
 #include "app/studies/sensitivity_record.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "app/run/output_files.h"
 #include "app/run/provenance.h"
 #include "app/scene/enum_names.h"
+#include "app/scene/scene_equivalence.h"
 #include "sim/hash.h"
 
 namespace fs = std::filesystem;
@@ -18,8 +20,42 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-constexpr const char* kFormat = "sawtooth sensitivity point record 2";
+constexpr const char* kFormat = "sawtooth sensitivity point record 3";
+constexpr const char* kFormat2 = "sawtooth sensitivity point record 2";
 constexpr const char* kFormat1 = "sawtooth sensitivity point record 1";
+
+// Per sweep of the point: its frozen scene reduced to what decides the series (app/scene/scene_equivalence.h)
+// and its runs' folders (axis values and seeds), so a later version can tell whether it plans the same runs.
+nlohmann::ordered_json pointScenes(const SensitivityPoint& point, nlohmann::ordered_json& folders) {
+  nlohmann::ordered_json scenes = nlohmann::ordered_json::object();
+  folders = nlohmann::ordered_json::object();
+  for (const auto& [stem, s] : point.ctx.sweeps) {
+    scenes[stem] = seriesSceneJson(s.plan.frozenText);
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const ChildRun& c : s.plan.children) list.push_back(fs::path(c.dir).filename().string());
+    folders[stem] = list;
+  }
+  return scenes;
+}
+
+// Whether the record's runs are the point's planned runs although the key differs: the same sweeps and run
+// folders, and each recorded scene the planned one but for keys added since at their defaults. Empty: they
+// are; else what differs.
+std::string recordedRunsDiffer(const nlohmann::json& j, const SensitivityPoint& point, std::vector<std::string>& added) {
+  if (!j.contains("scenes") || !j.contains("run_folders")) return "the record keeps no scenes to compare";
+  nlohmann::ordered_json folders;
+  const nlohmann::ordered_json planned = pointScenes(point, folders);
+  const nlohmann::ordered_json recorded = nlohmann::ordered_json(j.at("scenes"));
+  if (nlohmann::ordered_json(j.at("run_folders")) != folders) return "other runs (sweeps, axis values or seeds)";
+  for (const auto& [stem, scene] : planned.items()) {
+    if (!recorded.contains(stem)) return "no recorded scene of " + stem;
+    const SceneComparison c = compareRecordedScene(recorded.at(stem), scene);
+    if (!c.difference.empty()) return stem + ": " + c.difference;
+    for (const std::string& a : c.added)
+      if (std::find(added.begin(), added.end(), a) == added.end()) added.push_back(a);
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -46,6 +82,9 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
   j["runs"] = r.runsTotal;
   j["run_commits"] = r.commits;
   j["run_seconds"] = r.runSeconds;
+  nlohmann::ordered_json folders;
+  j["scenes"] = pointScenes(*r.point, folders);
+  j["run_folders"] = folders;
   nlohmann::ordered_json claims = nlohmann::ordered_json::object();
   for (const auto& [id, c] : r.claims) {
     nlohmann::ordered_json cj;
@@ -83,13 +122,15 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
   };
   if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > (1u << 20)) throw bad("no regular file under 1 MB");
   PointRecord rec;
+  nlohmann::json json;
   try {
-    const nlohmann::json j = nlohmann::json::parse(readFileOrEmpty(path));
+    json = nlohmann::json::parse(readFileOrEmpty(path));
+    const nlohmann::json& j = json;
     const std::string format = j.at("format").get<std::string>();
     if (format == kFormat1)
       throw bad("a record of format 1, which keeps its numbers in text only (convert it with "
                 "docs/sensitivity/records_format2.py)");
-    if (format != kFormat) throw bad("format '" + format + "'");
+    if (format != kFormat && format != kFormat2) throw bad("format '" + format + "'");
     rec.folder = j.at("point").get<std::string>();
     rec.key = j.at("key").get<std::string>();
     rec.runs = j.at("runs").get<int>();
@@ -119,8 +160,16 @@ std::optional<PointRecord> readPointRecord(const std::string& recordDir, const S
   }
   if (rec.folder != point.folder) throw bad("the record of point '" + rec.folder + "'");
   if (rec.key != pointKey(point)) {
-    why = "stale record " + path + " (its runs' scenes differ from this plan's): the point runs again";
-    return std::nullopt;
+    // Another program version plans the point's runs with other scene hashes; the same runs still count.
+    std::vector<std::string> added;
+    const std::string differs = recordedRunsDiffer(json, point, added);
+    if (!differs.empty()) {
+      why = "stale record " + path + " (its runs differ from this plan's: " + differs + "): the point runs again";
+      return std::nullopt;
+    }
+    std::string list;
+    for (const std::string& a : added) list += (list.empty() ? "" : ", ") + a;
+    why = "record " + path + " kept: the same runs" + (list.empty() ? std::string() : "; keys added since, at their defaults: " + list);
   }
   return rec;
 }

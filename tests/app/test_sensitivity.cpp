@@ -510,7 +510,8 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   fs::remove(records / "baseline.json");
   ASSERT_EQ(sawtooth(common(d) + " --resume --only gap --jobs 1", d / "resumed.txt"), 0) << readAll(d / "resumed.txt");
   EXPECT_TRUE(fs::exists(records / "baseline.json")) << readAll(d / "resumed.txt");
-  // A record of other runs (its key no longer matches the plan's scenes) is stale: the point runs again.
+  // A record whose key differs (another program version hashes its scene text differently) but whose
+  // recorded scenes are the plan's is the same runs: it is kept, and nothing runs.
   {
     std::string text = readAll(records / "gap=7.2_mm.json");
     const std::size_t at = text.find("\"key\": \"");
@@ -519,9 +520,22 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
     std::ofstream(records / "gap=7.2_mm.json") << text;
   }
   fs::remove_all(d / "elsewhere");
+  ASSERT_EQ(sawtooth(other, d / "kept.txt"), 0) << readAll(d / "kept.txt");
+  const std::string kept = readAll(d / "kept.txt");
+  EXPECT_NE(kept.find("gap=7.2_mm.json kept: the same runs"), std::string::npos) << kept;
+  EXPECT_NE(kept.find("0 one-at-a-time runs"), std::string::npos) << kept;
+  // A record of other runs (a recorded scene value differs from the plan's) is stale: the point runs again.
+  {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(readAll(records / "gap=7.2_mm.json"));
+    ASSERT_TRUE(j.contains("scenes")) << j.dump();
+    for (auto& [stem, scene] : j["scenes"].items()) scene["container"]["gap"] = 0.0073;
+    std::ofstream(records / "gap=7.2_mm.json") << j.dump(2);
+  }
+  fs::remove_all(d / "elsewhere");
   ASSERT_EQ(sawtooth(other, d / "third.txt"), 0) << readAll(d / "third.txt");
   const std::string third = readAll(d / "third.txt");
   EXPECT_NE(third.find("stale record"), std::string::npos) << third;
+  EXPECT_NE(third.find("container.gap: recorded 0.0073, planned 0.0072"), std::string::npos) << third;
   EXPECT_NE(third.find("4 one-at-a-time runs"), std::string::npos) << third;  // gap=7.2 mm's 2 values x 2 seeds
   // A file that is not a record is an error naming it, not a silent rerun.
   std::ofstream(records / "baseline.json") << "{\"format\": 7}";
