@@ -123,7 +123,9 @@ TEST(ContactStress, StaticColumnCarriesItsWeight) {
   ASSERT_TRUE(w.recordsContacts());
   for (int c = 0; c < columns; ++c)
     for (int k = 0; k < layers; ++k) w.addBead(test::kSteel, Vec3(spacing * (c + 0.5), R + k * d, s.container.gap / 2));
-  w.advanceTo(test::slowBuild() ? 0.05 : 0.2);
+  // 0.2 s in every build: the column is still ringing at 0.05 s (4 % above the weight), and 192 beads for
+  // 0.2 s take seconds even under the sanitizers.
+  w.advanceTo(0.2);
   ASSERT_FALSE(w.aborted()) << w.abortReason();
   const FrameView f = w.frame({});
   ASSERT_TRUE(f.contactsRecorded);
