@@ -188,24 +188,11 @@ int runBenchCommand(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  if (o->scale) {
-    BenchScaleOptions sc;
-    sc.sizes = o->sizes;
-    sc.steps = o->steps;
-    sc.threads = o->threads;
-    sc.json = o->json;
-    return runBenchScale(sc);
-  }
-  if (o->againstLiggghts) {
-    BenchAgainstOptions a;
-    a.sizes = o->sizes;
-    a.steps = o->steps;
-    a.rounds = o->rounds;
-    a.outDir = o->outDir;
-    a.sets = o->sets;
-    a.json = o->json;
-    return runBenchAgainstLiggghts(a);
-  }
+  if (o->scale)
+    return runBenchScale({.sizes = o->sizes, .steps = o->steps, .threads = o->threads, .json = o->json});
+  if (o->againstLiggghts)
+    return runBenchAgainstLiggghts(
+        {.sizes = o->sizes, .steps = o->steps, .rounds = o->rounds, .outDir = o->outDir, .sets = o->sets, .json = o->json});
   std::vector<BenchRow> rows;
   for (int n : o->sizes) {
     try {
