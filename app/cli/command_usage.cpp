@@ -202,10 +202,12 @@ const std::vector<CommandUsage> kCommands = {
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
     {"field",
-     "sawtooth field RUN_DIR [MORE_DIR]... --out FILE.png|.svg|.pdf [--quantity Q] [--file NAME]\n"
-     "    [--labels a,b,...] [--title T] [--min-packing F] [--arrow-key MM_PER_S]",
+     "sawtooth field RUN_DIR[+RUN_DIR]... [MORE_DIR]... --out FILE.png|.svg|.pdf [--quantity Q]\n"
+     "    [--file NAME] [--labels a,b,...] [--title T] [--min-packing F] [--arrow-key MM_PER_S]",
      "  Maps of the coarse-grained fields of runs with output.fields (docs/OBSERVABLES.md): a colour map\n"
-     "  with its colour bar, the container outline and velocity arrows, one panel per run folder.\n"
+     "  with its colour bar, the container outline and velocity arrows, one panel per run folder. A\n"
+     "  panel of several runs joined by '+' (seed1+seed2+seed3) draws their node-wise mean: velocities\n"
+     "  and temperatures weighted by each run's density, other columns plain means.\n"
      "  --out FILE             the map; PNG, SVG or PDF by extension (required)\n"
      "  --quantity Q           speed (default; with arrows), vx, vy, packing_fraction, concentration,\n"
      "                         granular_temperature, density, species (heavy and light packing fractions\n"

@@ -8,45 +8,20 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
+#include "app/tools/field_table.h"
 #include "render/field_map.h"
 #include "render/series_table.h"
 
 namespace saw {
 namespace {
 
-// One run's field file as a grid: the node spacing and counts from its x and y columns.
-struct FieldTable {
-  SeriesTable table;
-  int nx = 0, ny = 0;
-  double cell = 0;
-  std::vector<std::pair<double, double>> outline;
-};
-
-const std::vector<double>& columnOf(const FieldTable& f, const std::string& name) {
-  const int k = f.table.column(name);
-  if (k < 0) throw std::runtime_error(f.table.source + ": no column '" + name + "' (the scene's output.fields.quantities leave it out?)");
-  return f.table.values[static_cast<std::size_t>(k)];
-}
-
-FieldTable readFieldTable(const std::string& runDir, const std::string& file) {
-  FieldTable f;
-  const std::string path = runDir + "/fields/" + file;
-  f.table = readSeriesCsv(path);
-  const std::vector<double>& x = columnOf(f, "x");
-  const std::vector<double>& y = columnOf(f, "y");
-  if (x.size() < 2) throw std::runtime_error(path + ": fewer than two grid nodes");
-  f.cell = 2 * x[0];
-  f.nx = 0;
-  while (static_cast<std::size_t>(f.nx) < x.size() && y[static_cast<std::size_t>(f.nx)] == y[0]) ++f.nx;
-  if (!(f.cell > 0) || x.size() % static_cast<std::size_t>(f.nx) != 0)
-    throw std::runtime_error(path + ": the x, y columns are not a grid written by output.fields");
-  f.ny = static_cast<int>(x.size() / static_cast<std::size_t>(f.nx));
-  const SeriesTable outline = readSeriesCsv(runDir + "/fields/outline.csv");
-  const int ox = outline.column("x"), oy = outline.column("y");
-  if (ox < 0 || oy < 0) throw std::runtime_error(runDir + "/fields/outline.csv: expected columns x and y");
-  for (std::size_t i = 0; i < outline.rows(); ++i)
-    f.outline.emplace_back(outline.values[static_cast<std::size_t>(ox)][i], outline.values[static_cast<std::size_t>(oy)][i]);
-  return f;
+std::vector<std::string> splitOn(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (std::size_t at; (at = text.find(separator, from)) != std::string::npos; from = at + 1)
+    out.push_back(text.substr(from, at - from));
+  out.push_back(text.substr(from));
+  return out;
 }
 
 // What one quantity draws: the colour column, its scale to the bar's unit and label, and the arrows.
@@ -76,22 +51,22 @@ FieldMapPanel panelOf(const FieldTable& f, const MapQuantity& q, const std::stri
   p.outline = f.outline;
   const std::size_t n = f.table.rows();
   const bool hasPacking = f.table.column("packing_fraction") >= 0;
-  const std::vector<double>* nu = hasPacking ? &columnOf(f, "packing_fraction") : nullptr;
+  const std::vector<double>* nu = hasPacking ? &fieldColumn(f, "packing_fraction") : nullptr;
   // Velocity and temperature only where the bed is: a node of a dilute gas above it averages a few beads.
   auto inBed = [&](std::size_t k) { return !nu || (*nu)[k] >= minPacking; };
   p.value.resize(n);
   if (q.speed) {
-    const std::vector<double>& vx = columnOf(f, "vx");
-    const std::vector<double>& vy = columnOf(f, "vy");
+    const std::vector<double>& vx = fieldColumn(f, "vx");
+    const std::vector<double>& vy = fieldColumn(f, "vy");
     for (std::size_t k = 0; k < n; ++k) p.value[k] = inBed(k) ? q.scale * std::hypot(vx[k], vy[k]) : NAN;
   } else {
-    const std::vector<double>& v = columnOf(f, q.column);
+    const std::vector<double>& v = fieldColumn(f, q.column);
     const bool masked = q.column != "packing_fraction" && q.column.rfind("packing_fraction", 0) != 0 && q.column != "density";
     for (std::size_t k = 0; k < n; ++k) p.value[k] = !masked || inBed(k) ? q.scale * v[k] : NAN;
   }
   if (q.arrows) {
-    const std::vector<double>& vx = columnOf(f, "vx");
-    const std::vector<double>& vy = columnOf(f, "vy");
+    const std::vector<double>& vx = fieldColumn(f, "vx");
+    const std::vector<double>& vy = fieldColumn(f, "vy");
     p.u.resize(n);
     p.v.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -150,7 +125,8 @@ int runFieldCommand(const std::vector<std::string>& args) {
   // species: each run's heavy and light packing fractions side by side; else one panel per run.
   const bool species = quantity == "species";
   for (std::size_t i = 0; i < p.positional.size(); ++i) {
-    const FieldTable f = readFieldTable(p.positional[i], file);
+    // A panel of several runs joined by '+' (the seeds of one setting) draws their mean field.
+    const FieldTable f = meanFieldTable(splitOn(p.positional[i], '+'), file);
     if (species) {
       spec.columns = 2;
       spec.panels.push_back(panelOf(f, mapQuantity("packing_fraction_heavy"), labels[i] + ": heavy", minPacking));
