@@ -198,6 +198,18 @@ bool addConfirmations(const SensitivityOptions& o, const SensitivityPlan& plan, 
   return true;
 }
 
+// The report of the whole plan, whatever --only chose to run: every point from its runs or its record,
+// so a pass over a few parameters never replaces the study's report with a partial one.
+void writeWholePlanReport(const SensitivityOptions& o, const std::string& scenes) {
+  SensitivityPlan plan = readSensitivityPlan(o.planPath, o.quick, figureSceneTable());
+  std::vector<SensitivityPoint> points = expandSensitivityPoints(plan, {});
+  planSensitivityPoints(points, plan, scenes, o.outDir);
+  std::vector<std::optional<PointRecord>> records = loadRecords(o, points);
+  addChosenCrosses(o, plan, points, records, scenes, false);
+  addConfirmations(o, plan, points, records, scenes, false);
+  writeReport(o, plan, points, records);
+}
+
 bool allRunsDone(const SensitivityPoint& p) {
   for (const auto& [stem, s] : p.ctx.sweeps)
     for (const ChildRun& c : s.plan.children)
@@ -290,7 +302,10 @@ int runSensitivityCommand(const std::vector<std::string>& raw) {
                  r1.failed + r2.failed + r3.failed,
                  formatDuration(r1.wallSeconds + r2.wallSeconds + r3.wallSeconds).c_str());
   }
-  writeReport(o, plan, points, records);
+  if (o.only.empty())
+    writeReport(o, plan, points, records);
+  else
+    writeWholePlanReport(o, scenes);
   if (r1.interrupted || r2.interrupted || r3.interrupted) return exitForSignal(SIGINT);
   return (r1.failed + r2.failed + r3.failed) ? kExitNumericalAbort : kExitOk;
 }

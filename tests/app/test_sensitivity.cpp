@@ -510,6 +510,8 @@ TEST(SensitivityStudy, FinishedPointsAreRecordedAndNotRunAgainInAFreshStudyFolde
   fs::remove(records / "baseline.json");
   ASSERT_EQ(sawtooth(common(d) + " --resume --only gap --jobs 1", d / "resumed.txt"), 0) << readAll(d / "resumed.txt");
   EXPECT_TRUE(fs::exists(records / "baseline.json")) << readAll(d / "resumed.txt");
+  // A pass limited by --only still writes the whole plan's report: the points it did not run are in it.
+  EXPECT_NE(readAll(d / "SENSITIVITY.md").find("law=bogus: not run: "), std::string::npos) << readAll(d / "SENSITIVITY.md");
   // A record whose key differs (another program version hashes its scene text differently) but whose
   // recorded scenes are the plan's is the same runs: it is kept, and nothing runs.
   {
