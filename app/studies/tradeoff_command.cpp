@@ -17,6 +17,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/exit_codes.h"
 #include "app/scene/enum_names.h"
+#include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/figures_plan.h"
@@ -350,6 +351,7 @@ void runStudy(const Scene& base, const StudyConfig& cfg, const std::string& dir,
     info.studyWallSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
     writeFileAtomic(dir + "/tradeoff.csv", resultsCsv(results));
     writeFileAtomic(dir + "/tradeoff.md", resultsMarkdown(results, info));
+    writeFileAtomic(dir + "/tradeoff.json", jsonFileText(resultsJson(results, info)));
     if (!plot) return;
     try {
       paretoPlot(results, dir + "/pareto.png");
@@ -391,7 +393,7 @@ int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
 
   StudyInfo info = studyInfo(args, quick, dir, cfg, base, baseText);
   runStudy(base, cfg, dir, resume, baseText, info);
-  std::fprintf(stderr, "sawtooth tradeoff: done in %.0f s; %s/tradeoff.md, tradeoff.csv, pareto.png\n",
+  std::fprintf(stderr, "sawtooth tradeoff: done in %.0f s; %s/tradeoff.md, tradeoff.json, tradeoff.csv, pareto.png\n",
                info.studyWallSeconds, dir.c_str());
   // The compact plot that docs/TRADEOFF.md links (outputs/ is not committed).
   if (const std::string docs = args.value("--docs-figures", ""); !docs.empty()) {

@@ -348,9 +348,7 @@ void appendRecommendation(std::string& s, const std::vector<TradeoffResult>& res
   s += "\n\n";
 }
 
-void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& results,
-                        const std::vector<std::size_t>& order) {
-  s += "## Results\n\n";
+Table resultsTable(const std::vector<TradeoffResult>& results, const std::vector<std::size_t>& order) {
   Table t;
   t.columns = {{"candidate", "candidate", {}}, {"n", "N", {}}, {"dt", "dt [s]", {}}, {"cap", "E'_cap [Pa]", {}},
                {"model", "model", {}}, {"damping", "damping", {}}, {"e_err_max", "max |Δe|", {}},
@@ -370,12 +368,18 @@ void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& resul
               textCell(fmt(r.particleStepsPerSecond / 1e6, g3)), textCell(fmt(r.costPerSimSecond, g3)),
               textCell(fmt(r.score, g2)), textCell(r.limitedBy), textCell(r.onFront ? "yes" : "", true), textCell(status(r))});
   }
-  s += markdownTable(t);
+  return t;
+}
+
+void appendResultsTable(std::string& s, const std::vector<TradeoffResult>& results,
+                        const std::vector<std::size_t>& order) {
+  s += "## Results\n\n";
+  s += markdownTable(resultsTable(results, order));
   s += "\nN: a-priori steps per shortest collision at the expected impact speed. max δ/d: the larger of the "
        "cell run's and the collision tests' peak overlap over the diameter. Energy residual: "
        "|[E(t) − E(0)] − W + D| / (|W| + D) at the end of the cell run (the CSV also has the maximum over "
        "the run, which the first samples dominate, where |W| + D is still small). Files: tradeoff.csv (every column, per-pair e), "
-       "pareto.png, cells/<name>.json (cache).\n";
+       "tradeoff.json (this table and the study's provenance), pareto.png, cells/<name>.json (cache).\n";
 }
 
 }  // namespace
@@ -390,6 +394,19 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
   appendRecommendation(s, results, order);
   appendResultsTable(s, results, order);
   return s;
+}
+
+nlohmann::ordered_json resultsJson(const std::vector<TradeoffResult>& results, const StudyInfo& info) {
+  nlohmann::ordered_json j;
+  j["format"] = "sawtooth tradeoff report 1";
+  j["commit"] = info.commit;
+  j["machine"] = info.machine;
+  j["started"] = info.started;
+  j["wall_s"] = info.studyWallSeconds;
+  j["command"] = info.command;
+  j["beads"] = info.beads;
+  j["results"] = jsonTable(resultsTable(results, reportOrder(results)));
+  return j;
 }
 
 void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& path) {

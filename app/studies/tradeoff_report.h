@@ -1,5 +1,5 @@
 // The result of one candidate of the speed/accuracy study, its cache file, its error score, and the
-// study's outputs: tradeoff.csv, tradeoff.md (table and recommendation) and pareto.png.
+// study's outputs: tradeoff.csv, tradeoff.md (table and recommendation), its twin tradeoff.json and pareto.png.
 #pragma once
 
 #include <string>
@@ -85,6 +85,9 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
 // Cheapest resolved, completed candidate with score <= 1; -1 if none.
 int recommendedIndex(const std::vector<TradeoffResult>& results);
 // Error score against cost on log10 axes, Pareto front as a line (PlotBackend has no log axes).
+// tradeoff.md's twin, tradeoff.json: the results table (app/report/json_table.h) and the provenance.
+nlohmann::ordered_json resultsJson(const std::vector<TradeoffResult>& results, const StudyInfo& info);
+
 void paretoPlot(const std::vector<TradeoffResult>& results, const std::string& path);
 
 }  // namespace saw

@@ -233,7 +233,7 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   const fs::path dir = fs::temp_directory_path() / ("sawtooth_tradeoff_quick_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string()}), 0);
-  for (const char* f : {"tradeoff.csv", "tradeoff.md", "pareto.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"tradeoff.csv", "tradeoff.md", "tradeoff.json", "pareto.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   const std::string csv = readFileOrEmpty((dir / "tradeoff.csv").string());
   int rows = 0;
   for (char ch : csv) rows += ch == '\n';
@@ -241,6 +241,13 @@ TEST(TradeoffQuick, WritesReportAndResumes) {
   EXPECT_NE(csv.find("reference_gear5_n100_real_slab_cal"), std::string::npos);
   EXPECT_NE(csv.find("verlet_dt1e-5_real_slab_cal"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "cells" / "verlet_dt1e-5_real_slab_cal.json"));
+  // The twin holds the same rows as the report's table, by column key.
+  const nlohmann::json twin = nlohmann::json::parse(readFileOrEmpty((dir / "tradeoff.json").string()));
+  EXPECT_EQ(twin["format"], "sawtooth tradeoff report 1");
+  ASSERT_EQ(twin["results"].size(), 6u) << twin.dump(2);
+  int references = 0;
+  for (const auto& row : twin["results"]) references += row["candidate"] == "reference_gear5_n100_real_slab_cal";
+  EXPECT_EQ(references, 1) << twin.dump(2);
   // The resumed study also writes the compact plot for the docs: same text chunks, at most 1600 px wide.
   ASSERT_EQ(runTradeoffCommand({"--quick", "--out", dir.string(), "--resume", "--docs-figures", (dir / "docs").string()}), 0);
   EXPECT_EQ(readFileOrEmpty((dir / "tradeoff.csv").string()), csv);
