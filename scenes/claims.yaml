@@ -10,6 +10,10 @@
 #
 # q and <q>_t are in per cent (paper eq. 4), so differences of q are in percentage points.
 
+# earlier: the verdict each claim had in the report composed before this file existed, under the rule
+# that report wrote in code, so that the report can say which rule changed a verdict.
+earlier_report: "REPRODUCTION.md of commit cc805dd (43 runs of commit 54afcb8)"
+
 claims:
   saturation:
     quote: "Δx_cm starts to grow relatively fast with time and after a few seconds the separation becomes complete."
@@ -27,6 +31,9 @@ claims:
       reason: >-
         "After a few seconds" read as under 5 s for both drives: longer than the 1-2 s of a transient, shorter
         than the 10 s at which the figure runs start to average
+    earlier:
+      verdict: disagrees
+      rule: "growth g > 2 SE for both drives and mean t90 < 5 s agrees; g > 2 SE with t90 >= 5 s, or g < -2 SE, disagrees"
 
   dx_sign:
     quote: "The difference between the sign of Δx_cm at any time during the simulation is indicated by the formation of clusters of heavy grains in the opposite sides of the container during horizontal and vertical shaking."
@@ -39,6 +46,9 @@ claims:
       kind: opposite_signs
       unit: mm
       reason: "A sign needs no margin: each interval must exclude 0, and the two must lie on opposite sides"
+    earlier:
+      verdict: agrees
+      rule: "the two means of opposite signs, each more than 2 SE from 0"
 
   growth_same:
     quote: "The growth of q in time is roughly the same for both vertical and horizontal shaking."
@@ -71,6 +81,9 @@ claims:
       reason: >-
         "Slightly larger" read as above 0 and at most 10 points, a tenth of the range of q: a difference of tens
         of points (a factor in q) is not slight
+    earlier:
+      verdict: agrees
+      rule: "d > 2 SE agrees, d < -2 SE disagrees"
 
   kappa_trend:
     quote: "<q>_t slightly increases by increasing κ."
@@ -89,6 +102,9 @@ claims:
       reason: >-
         "Slightly increases" read as the claim above: a rise above 0 and at most 10 points over the range of
         asymmetric teeth
+    earlier:
+      verdict: disagrees
+      rule: "the slope of <q>_t on κ over κ <= 0.4 above 2 SE agrees, below -2 SE disagrees"
 
   symmetric_teeth:
     quote: "However, the separation suddenly vanishes for the symmetric system, (i.e., κ = 0.5), which indicates the role of symmetry breaking in the separation process."
@@ -104,6 +120,9 @@ claims:
       reason: >-
         "Vanishes" read as no more than the chance level of a random mixture: q of 500 beads split at random
         into two halves is of order 100/√500 ≈ 4.5 points
+    earlier:
+      verdict: agrees
+      rule: "the excess at κ = 0.5 below 25 % of the mean excess over κ <= 0.4 agrees, above 50 % disagrees"
 
   plate_friction:
     quote: "The segregation quality q is approximately constant for a wide range of friction coefficients, indicating the irrelevance of the side wall friction in the separation process."
@@ -121,6 +140,9 @@ claims:
       reason: >-
         "Approximately constant" read as an equivalence within ±5 points over the whole range: half the
         10 points that "slightly" allows, so that "constant" is stricter than "slightly"
+    earlier:
+      verdict: disagrees
+      rule: "|Δ| < 20 % of the mean <q>_t agrees; |Δ| >= 20 % and > 2 SE disagrees"
 
   wall_friction:
     quote: "Our computational results show that the friction between the container walls and the grains has no effect on the segregation mechanism but the geometry of the sawtooth base will influence the segregation efficiency."
@@ -171,3 +193,7 @@ claims:
       reason: >-
         "A constant rate" read as a change between the halves below a tenth of the rate, the precision at which
         a rate is read off a plot of counts against time
+    earlier:
+      verdict: disagrees
+      rule: "exit rate > 2 SE above 0 with |r2 - r1| <= 2 SE and |Δq_exit_window| <= 2 SE agrees; either change above 2 SE disagrees"
+

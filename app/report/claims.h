@@ -4,6 +4,7 @@
 // values reduced by app/report/statistics); judgeClaim applies the rule. No YAML, no I/O.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,13 @@ struct ClaimRule {
   std::string reason;      // why this margin: the claim's words read as a number
 };
 
+// The verdict a claim had under the rules the reports used before this claims file (the rules that were
+// written in code), and that rule in words: the report says which rule changed a verdict.
+struct EarlierVerdict {
+  Verdict verdict = Verdict::not_measured;
+  std::string rule;
+};
+
 struct PaperClaim {
   std::string id;                      // "horizontal_above_vertical"
   std::string quote;                   // the paper's words
@@ -38,11 +46,13 @@ struct PaperClaim {
   std::string statistic;               // what is measured, per seed, and how it is reduced
   std::vector<std::string> quantities; // the names of the quantities the rule reads, in order
   ClaimRule rule;
+  std::optional<EarlierVerdict> earlier;  // absent: the earlier rules did not test the claim
   int line = 0;                        // of the claim in its file
 };
 
 struct ClaimsFile {
   std::string path;
+  std::string earlierReport;           // the report whose verdicts the claims' `earlier` entries hold
   std::vector<PaperClaim> claims;      // in the file's order (the paper's)
   const PaperClaim* find(const std::string& id) const;
   std::vector<std::string> ids() const;

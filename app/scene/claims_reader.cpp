@@ -15,7 +15,9 @@ namespace {
 using detail::MapReader;
 using detail::SceneBuilder;
 
-const std::vector<std::string> kClaimKeys = {"quote", "section", "figures", "scenes", "statistic", "quantities", "rule"};
+const std::vector<std::string> kClaimKeys = {"quote",      "section", "figures", "scenes", "statistic",
+                                             "quantities", "rule",    "earlier"};
+const std::vector<std::string> kEarlierKeys = {"verdict", "rule"};
 const std::vector<std::string> kRuleKeys = {"kind", "lo", "hi", "margin", "unit", "reason"};
 const std::vector<std::string> kFigures = {"fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8"};
 
@@ -97,7 +99,8 @@ ClaimRule readRule(MapReader r, std::size_t quantities) {
   return rule;
 }
 
-PaperClaim readClaim(MapReader& claims, const std::string& id) {
+// earlierReport: the file's earlier_report ("" : none, and an `earlier` entry is refused).
+PaperClaim readClaim(MapReader& claims, const std::string& id, const std::string& earlierReport) {
   MapReader c = claims.sub(id, kClaimKeys);
   PaperClaim claim;
   claim.id = id;
@@ -110,6 +113,17 @@ PaperClaim readClaim(MapReader& claims, const std::string& id) {
   claim.quantities = wordList(c, "quantities", true);
   if (!c.has("rule")) c.fail("rule", "a map with keys kind, unit, reason and the kind's bounds");
   claim.rule = readRule(c.sub("rule", kRuleKeys), claim.quantities.size());
+  if (c.has("earlier") && earlierReport.empty())
+    c.fail("earlier", "no 'earlier' without the top-level earlier_report that names the report it comes from");
+  if (c.has("earlier")) {
+    MapReader e = c.sub("earlier", kEarlierKeys);
+    EarlierVerdict earlier;
+    if (!e.choice("verdict", earlier.verdict, wordTable<Verdict>()))
+      e.fail("verdict", "one of " + saw::wordList(wordsOf<Verdict>()));
+    earlier.rule = requiredText(e, "rule");
+    expectAllRead(e);
+    claim.earlier = earlier;
+  }
   expectAllRead(c);
   return claim;
 }
@@ -125,17 +139,19 @@ bool plainId(const std::string& s) {
 ClaimsFile readClaimsFromString(const std::string& text, const std::string& displayName) {
   const YAML::Node doc = loadYamlDocument(text, displayName);
   SceneBuilder b(displayName);
-  MapReader root(b, doc, "", {"claims"});
+  MapReader root(b, doc, "", {"claims", "earlier_report"});
   if (!root.has("claims")) root.fail("claims", "a map of claims by id");
   MapReader claims = root.sub("claims", {});
   ClaimsFile file;
   file.path = displayName;
+  root.text("earlier_report", file.earlierReport);
   if (claims.node().size() == 0) root.fail("claims", "one claim or more");
   for (auto it = claims.node().begin(); it != claims.node().end(); ++it) {
     const std::string id = it->first.Scalar();
     if (!plainId(id)) claims.fail(id, "a claim id of lower-case letters, digits and '_'");
-    file.claims.push_back(readClaim(claims, id));
+    file.claims.push_back(readClaim(claims, id, file.earlierReport));
   }
+  expectAllRead(root);
   return file;
 }
 

@@ -189,8 +189,8 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
                           linkPrefix(reportPath, ctx.outDir)};
   const ReportProvenance provenance = reportProvenance(ctx);
   const std::string claimsName = args.value("--claims", "scenes/claims.yaml");
-  writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, provenance, claimsName, wall), ctx.sets));
-  writeFileAtomic(twinPath(reportPath), jsonFileText(reproductionJson(ctx, claims, provenance)));
+  writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, provenance, claimsName, claimsFile.earlierReport, wall), ctx.sets));
+  writeFileAtomic(twinPath(reportPath), jsonFileText(reproductionJson(ctx, claims, provenance, claimsFile.earlierReport)));
   std::fprintf(stderr, "figures: wrote %s and %s (%zu claims) in %s total\n", reportPath.c_str(),
                twinPath(reportPath).c_str(), claims.size(), formatDuration(wall).c_str());
   for (const ClaimResult& c : claims)

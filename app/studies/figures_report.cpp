@@ -1,6 +1,7 @@
 #include "app/studies/figures_report.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -14,6 +15,8 @@
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_runner.h"
 #include "sim/contact_params.h"
+
+namespace fs = std::filesystem;
 
 namespace saw {
 namespace {
@@ -49,6 +52,34 @@ void writeClaims(std::ostringstream& o, const std::vector<ClaimResult>& claims, 
        "a bound, **not_measured** without runs. SD is the standard deviation over seeds, SE = SD/√n. q is eq. (4) "
        "in per cent (0: mixed halves, 100: fully separated); a random mixture of 500 beads shows q of a few per "
        "cent by chance, which is why growth and excess are measured from q(t < 0.2 s). " << marginsNote(claimsPath) << "\n";
+}
+
+// Each claim's verdict under the earlier rules (the claims file's `earlier` entries) beside its verdict
+// under its rule, and what changed it.
+void writeRuleChanges(std::ostringstream& o, const std::vector<ClaimResult>& claims, const std::string& earlierReport) {
+  if (earlierReport.empty()) return;
+  o << "\n## What the rules change\n\nThe verdicts of " << earlierReport
+    << " (kept in the claims file as each claim's `earlier` entry), beside the verdicts above. Where the two "
+       "differ, the last column names the rule that changed it.\n\n"
+    << markdownTable(ruleChangesTable(claims));
+}
+
+// The mechanism the paper gives for the segregation, measured by the coarse-grained fields: the figure
+// is committed (docs/OBSERVABLES.md §4 says how it is made) and linked when the report lies above it.
+void writeMechanism(std::ostringstream& o, const FiguresContext& ctx) {
+  const fs::path reportDir = fs::absolute(ctx.reportPath).parent_path();
+  const fs::path figure = fs::absolute("docs/figures/convection_rolls.png");  // in the tree figures runs in
+  o << "\n## What the paper asserts, measured\n\n"
+       "The paper explains the horizontal segregation by light beads pushed upwards, a net drift of the heavy "
+       "beads along the teeth, and a granular convection in the whole bed that stops once the bed is separated; "
+       "with symmetric teeth the separation vanishes. None of this is a figure of the paper. Sawtooth measures "
+       "each statement with the observables of docs/OBSERVABLES.md (Δy_cm, q_signed, the species' drift "
+       "velocities, Lacey's index, the coarse-grained velocity field); §4 of that document gives the runs, "
+       "the numbers and the verdict on each statement.\n\n";
+  std::error_code ec;
+  const fs::path rel = fs::relative(figure, reportDir, ec);
+  if (!ec && fs::exists(figure) && !rel.empty() && rel.begin()->string() != "..")
+    o << "![The time-averaged velocity field at κ = 0 and κ = 0.5](" << rel.generic_string() << ")\n";
 }
 
 void writeFigures(std::ostringstream& o, const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
@@ -162,6 +193,11 @@ void writeDeviations(std::ostringstream& o, const FiguresContext& ctx) {
        "the paper, which does not state them. <q>_t is averaged over the second part of each run.\n"
        "- **Fig. 7** varies the bead–plate (front/back side wall) friction, static = dynamic, both species "
        "together; the paper's drive for Fig. 7 is not stated and the Fig. 2–4 drive is used.\n"
+       "- **The windows of Figs. 5–7.** Their runs (8 s and 6 s, averaged from 4 s and 3 s; the table above) end "
+       "before q saturates (compare the saturation claim's t90), so their ⟨q⟩_t measure the growth as much as the "
+       "level. The sensitivity study's `window` point measures the plateau instead (30 s averaged from 15 s); "
+       "there the plate-friction drop shrinks to a few points, and docs/SENSITIVITY.md gives that claim's "
+       "verdict at both windows and both settings.\n"
        "- **Fig. 2(a)** is the settled state at t = 0 of the horizontal run, not a separate scene.\n"
        "- Unspecified choices (bead count, cell height, gap, wall material, Table 2 friction, gate reading): "
        "`scenes/paper_common.yaml`.\n";
@@ -184,6 +220,28 @@ ReportProvenance reportProvenance(const FiguresContext& ctx) {
   std::vector<std::string> written = {ctx.reportPath, twinPath(ctx.reportPath)};
   if (!ctx.docsFiguresDir.empty()) written.push_back(ctx.docsFiguresDir);
   return currentProvenance(ctx.runCommits, written);
+}
+
+Table ruleChangesTable(const std::vector<ClaimResult>& claims) {
+  Table t;
+  t.columns = {{"claim", "claim", {}},
+               {"earlier_rule", "earlier rule", {}},
+               {"earlier_verdict", "earlier verdict", {}},
+               {"verdict", "verdict", {}},
+               {"changed_by", "what changed it", {}}};
+  for (const ClaimResult& r : claims) {
+    const PaperClaim& c = *r.claim;
+    const Verdict now = r.judgement.verdict;
+    std::string changedBy;
+    if (!c.earlier) changedBy = "a claim the earlier rules did not test";
+    else if (c.earlier->verdict == now) changedBy = "unchanged";
+    else if (now == Verdict::not_measured) changedBy = "not measured by these runs";
+    else changedBy = "the margin of the rule (" + ruleText(c) + "): " + c.rule.reason;
+    t.addRow({textCell("**" + c.id + "**"), textCell(c.earlier ? c.earlier->rule : "—"),
+              textCell(c.earlier ? nameOf(c.earlier->verdict) : "—"), textCell(nameOf(now), true),
+              textCell(changedBy)});
+  }
+  return t;
 }
 
 Table claimsTable(const std::vector<ClaimResult>& claims) {
@@ -231,6 +289,8 @@ nlohmann::ordered_json claimsJson(const std::vector<ClaimResult>& claims) {
       samples[name] = v;
     }
     j["per_seed"] = samples;
+    if (r.claim->earlier)
+      j["earlier"] = {{"verdict", nameOf(r.claim->earlier->verdict)}, {"rule", r.claim->earlier->rule}};
     j["measured"] = r.measurement.measured;
     if (!r.note.empty()) j["note"] = r.note;
     out.push_back(j);
@@ -239,11 +299,15 @@ nlohmann::ordered_json claimsJson(const std::vector<ClaimResult>& claims) {
 }
 
 nlohmann::ordered_json reproductionJson(const FiguresContext& ctx, const std::vector<ClaimResult>& claims,
-                                        const ReportProvenance& p) {
+                                        const ReportProvenance& p, const std::string& earlierReport) {
   nlohmann::ordered_json j;
   j["format"] = "sawtooth reproduction report 1";
   j["quick"] = ctx.quick;
   j["claims"] = claimsJson(claims);
+  if (!earlierReport.empty()) {
+    j["earlier_report"] = earlierReport;
+    j["rule_changes"] = jsonTable(ruleChangesTable(claims));
+  }
   j["settings"] = jsonTable(settingsTable(ctx));
   j["provenance"] = provenanceJson(p);
   return j;
@@ -251,10 +315,13 @@ nlohmann::ordered_json reproductionJson(const FiguresContext& ctx, const std::ve
 
 std::string reproductionReport(const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
                                const std::vector<ClaimResult>& claims, const FigureLinks& links,
-                               const ReportProvenance& p, const std::string& claimsPath, double totalWall) {
+                               const ReportProvenance& p, const std::string& claimsPath,
+                               const std::string& earlierReport, double totalWall) {
   std::ostringstream o;
   writeIntroduction(o, ctx);
   writeClaims(o, claims, claimsPath);
+  writeRuleChanges(o, claims, earlierReport);
+  writeMechanism(o, ctx);
   writeFigures(o, ctx, figures, links);
   writeSettings(o, ctx);
   writeDeviations(o, ctx);

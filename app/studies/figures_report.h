@@ -32,15 +32,20 @@ ReportProvenance reportProvenance(const FiguresContext& ctx);
 // statistic, its interval, the verdict, the rule with its margin and reason.
 Table claimsTable(const std::vector<ClaimResult>& claims);
 
-// The whole report; claimsPath: the claims file as the report names it.
+// One row per claim: its verdict under the earlier rules (the claims file's `earlier` entry), under its
+// rule, and what changed it (unchanged, a claim not tested before, or the margin of the rule).
+Table ruleChangesTable(const std::vector<ClaimResult>& claims);
+
+// The whole report; claimsPath: the claims file as the report names it; earlierReport: the report whose
+// verdicts the claims' `earlier` entries hold ("": no such section).
 std::string reproductionReport(const FiguresContext& ctx, const std::vector<FigureOutput>& figures,
                                const std::vector<ClaimResult>& claims, const FigureLinks& links,
                                const ReportProvenance& provenance, const std::string& claimsPath,
-                               double totalWallSeconds);
+                               const std::string& earlierReport, double totalWallSeconds);
 
 // The twin: every claim with its verdict, rule, statistic, interval, quantities and per-seed values;
-// the settings table; the provenance block.
+// the earlier rules' verdicts (rule_changes); the settings table; the provenance block.
 nlohmann::ordered_json reproductionJson(const FiguresContext& ctx, const std::vector<ClaimResult>& claims,
-                                        const ReportProvenance& provenance);
+                                        const ReportProvenance& provenance, const std::string& earlierReport);
 
 }  // namespace saw

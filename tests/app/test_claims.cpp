@@ -37,6 +37,11 @@ TEST(ClaimsFile, HoldsEveryClaimOfThePaperWithAReasonedMargin) {
   EXPECT_EQ(slightly->rule.lo, 0);
   EXPECT_EQ(slightly->rule.hi, 10);
   EXPECT_EQ(f.find("nonsense"), nullptr);
+  // The claims the earlier rules tested keep their earlier verdict; the ones added with the file have none.
+  EXPECT_FALSE(f.earlierReport.empty());
+  EXPECT_TRUE(slightly->earlier.has_value());
+  EXPECT_EQ(slightly->earlier->verdict, Verdict::agrees);
+  EXPECT_FALSE(f.find("growth_same")->earlier.has_value());
 }
 
 std::string oneClaim(const std::string& rule, const std::string& extra = "") {
@@ -71,6 +76,17 @@ TEST(ClaimsFile, BadInputNamesTheLineTheKeyAndWhatWasExpected) {
   expectError(oneClaim(within) + "  c:\n", 12, "claims.c", "each key once");
   expectError("claims:\n  Bad-Id: {}\n", 2, "claims.Bad-Id", "a claim id");
   expectError("claim: {}\n", 1, "claim", "did you mean 'claims'?");
+  // An earlier verdict is a verdict word, with its rule, and needs the report it comes from.
+  const std::string earlier = "    earlier:\n      verdict: agres\n      rule: r\n";
+  expectError("earlier_report: \"R\"\n" + oneClaim(within) + earlier, 14, "claims.c.earlier.verdict", "did you mean 'agrees'?");
+  expectError("earlier_report: \"R\"\n" + oneClaim(within) + "    earlier:\n      verdict: agrees\n", 14, "claims.c.earlier.rule",
+              "a text");
+  expectError(oneClaim(within) + "    earlier:\n      verdict: agrees\n      rule: r\n", 13, "claims.c.earlier", "earlier_report");
+  const ClaimsFile ok =
+      readClaimsFromString("earlier_report: \"R\"\n" + oneClaim(within) + "    earlier:\n      verdict: disagrees\n      rule: r\n", "c.yaml");
+  ASSERT_TRUE(ok.claims[0].earlier.has_value());
+  EXPECT_EQ(ok.claims[0].earlier->verdict, Verdict::disagrees);
+  EXPECT_EQ(ok.earlierReport, "R");
 }
 
 PaperClaim claimOf(RuleKind kind, double lo, double hi, double margin, std::vector<std::string> quantities) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "app/studies/figures_compose.h"
 #include "app/studies/figures_plan.h"
@@ -73,6 +74,35 @@ TEST(Figures, EveryClaimOfTheFileIsReportedAndTheTwinHoldsItsQuantities) {
   const std::string md = markdownTable(t);
   EXPECT_NE(md.find("| **agrees** |"), std::string::npos) << md;
   EXPECT_NE(md.find("95 % interval of q_difference inside (0, 10) percentage points"), std::string::npos) << md;
+}
+
+// The rule-changes table names, per claim, what changed its verdict from the earlier rules' verdict.
+TEST(Figures, RuleChangesNameTheMarginThatChangedAVerdict) {
+  const ClaimsFile file = readClaimsFile(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/claims.yaml");
+  ASSERT_FALSE(file.earlierReport.empty());
+  std::map<std::string, ClaimMeasurement> measured;
+  // "Slightly larger" with d = 51 points: the earlier rule (d > 2 SE) agreed, the (0, 10) margin disagrees.
+  measured["horizontal_above_vertical"].quantities = {{"q_difference", stats::meanOf({49, 51, 53}, "percentage points")}};
+  // Opposite signs, far from 0: agrees under both rules.
+  measured["dx_sign"].quantities = {{"dx_horizontal", stats::meanOf({-190, -192, -194}, "mm")},
+                                    {"dx_vertical", stats::meanOf({70, 75, 80}, "mm")}};
+  const std::vector<ClaimResult> r = judgeClaims(file, measured);
+  const Table t = ruleChangesTable(r);
+  ASSERT_EQ(t.rows.size(), file.claims.size());
+  std::map<std::string, std::string> changedBy, earlier;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    changedBy[r[i].claim->id] = t.rows[i].back().text;
+    earlier[r[i].claim->id] = t.rows[i][2].text;
+  }
+  EXPECT_EQ(earlier["horizontal_above_vertical"], "agrees");
+  EXPECT_EQ(changedBy["horizontal_above_vertical"].rfind("the margin of the rule (95 % interval of q_difference inside (0, 10)", 0), 0u)
+      << changedBy["horizontal_above_vertical"];
+  EXPECT_NE(changedBy["horizontal_above_vertical"].find("\"Slightly larger\""), std::string::npos);  // its reason
+  EXPECT_EQ(changedBy["dx_sign"], "unchanged");
+  EXPECT_EQ(changedBy["growth_same"], "a claim the earlier rules did not test");
+  EXPECT_EQ(changedBy["kappa_trend"], "not measured by these runs");
+  const nlohmann::ordered_json twin = jsonTable(t);
+  EXPECT_FALSE(twin.empty());
 }
 
 TEST(Figures, MeanOverRunsGivesMeanAndStdPerSampledRow) {
