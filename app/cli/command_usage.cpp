@@ -233,14 +233,16 @@ const std::vector<CommandUsage> kCommands = {
      "  --tolerance N          pixels allowed to differ (default 8)\n"
      "  --threshold T          per-channel difference, 0..255, that makes a pixel differ (default 48)\n"
      "  --diff DIFF.png        write an image of the differing pixels\n"},
-    {"keys", "sawtooth keys [--markdown] [--regress | --sensitivity]",
+    {"keys", "sawtooth keys [--markdown] [--regress | --sensitivity | --claims]",
      "  Lists every scene key with its Scene member, type, unit, allowed values and default, one per line\n"
      "  (tab-separated), from the table the scene reader uses; the `sweep:` block's keys among them.\n"
      "  --markdown             the key reference as Markdown (the text of docs/SCENES.md)\n"
      "  --regress              the keys of a regression suite file instead (with --markdown: the text of\n"
      "                         docs/REGRESS_SUITE.md)\n"
      "  --sensitivity          the keys of a sensitivity plan file instead (with --markdown: the text of\n"
-     "                         docs/SENSITIVITY_PLAN.md)\n"},
+     "                         docs/SENSITIVITY_PLAN.md)\n"
+     "  --claims               the keys of the claims file instead (with --markdown: the text of\n"
+     "                         docs/CLAIMS_FILE.md)\n"},
     {"export", "sawtooth export liggghts SCENE.yaml --out DIR [--set key.path=value]...",
      "  Writes the scene as LIGGGHTS 3.8 input into DIR: in.sawtooth (the deck), initial_state.data (the\n"
      "  beads the drive starts from, settled by Sawtooth for solver.settle_time; as read with\n"

@@ -7,6 +7,8 @@
 
 #include "app/scene/enum_names.h"
 #include "app/scene/scene_input.h"
+#include "app/scene/scene_key_rows.h"
+#include "app/scene/scene_keys_reference.h"
 #include "app/scene/scene_reader_internal.h"
 
 namespace saw {
@@ -15,11 +17,34 @@ namespace {
 using detail::MapReader;
 using detail::SceneBuilder;
 
-const std::vector<std::string> kClaimKeys = {"quote",      "section", "figures", "scenes", "statistic",
-                                             "quantities", "rule",    "earlier"};
-const std::vector<std::string> kEarlierKeys = {"verdict", "rule"};
-const std::vector<std::string> kRuleKeys = {"kind", "lo", "hi", "margin", "unit", "reason"};
 const std::vector<std::string> kFigures = {"fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8"};
+
+// One claim being read; the file's earlier_report decides whether an `earlier` entry may stand.
+struct ClaimReading {
+  PaperClaim claim;
+  const ClaimsFile* file = nullptr;
+};
+
+// Rows are read, never written: a claims file is not part of a resolved scene.
+template <class O, class R>
+SceneKey claimRow(const char* name, const char* type, const char* meaning, R read) {
+  SceneKey k = detail::customKey<O>(name, "", type, meaning, read, [](std::string&, int, const O&, const Scene&) {});
+  k.inResolvedScene = false;
+  return k;
+}
+
+// A row whose map the parent row reads itself: its keys are listed for the reference and the
+// did-you-mean, and read with the checks that involve several of them.
+SceneKey withKeys(SceneKey k, std::vector<SceneKey> keys) {
+  k.keys = std::move(keys);
+  for (SceneKey& c : k.keys) c.inResolvedScene = false;
+  return k;
+}
+
+template <class O>
+SceneKey documented(const char* name, const char* type, const char* meaning) {
+  return claimRow<O>(name, type, meaning, [](MapReader&, O&, SceneBuilder&) {});
+}
 
 std::string requiredText(MapReader& m, const std::string& key) {
   std::string s;
@@ -61,11 +86,6 @@ double ruleNumber(MapReader& r, const std::string& key, detail::Range range) {
   return v;
 }
 
-// Every key of m read: the unread-key check of the scene reader (a key of the list that no row read).
-void expectAllRead(const MapReader& m) {
-  for (const std::string& k : m.unqueried()) m.fail(k, "no '" + k + "' here (nothing reads it)");
-}
-
 // The keys each kind reads, beyond kind, unit and reason; a key of another kind is refused.
 ClaimRule readRule(MapReader r, std::size_t quantities) {
   ClaimRule rule;
@@ -95,37 +115,75 @@ ClaimRule readRule(MapReader r, std::size_t quantities) {
   if (needs == 2 && quantities != 2)
     r.fail("kind", "a kind for " + std::to_string(quantities) + (quantities == 1 ? " quantity" : " quantities") + " (" +
                        nameOf(rule.kind) + " compares two quantities)");
-  expectAllRead(r);
   return rule;
 }
 
-// earlierReport: the file's earlier_report ("" : none, and an `earlier` entry is refused).
-PaperClaim readClaim(MapReader& claims, const std::string& id, const std::string& earlierReport) {
-  MapReader c = claims.sub(id, kClaimKeys);
-  PaperClaim claim;
-  claim.id = id;
-  claim.line = claims.locOf(id).line;
-  claim.quote = requiredText(c, "quote");
-  claim.section = requiredText(c, "section");
-  claim.figures = wordList(c, "figures", false, kFigures);
-  claim.scenes = wordList(c, "scenes", false);
-  claim.statistic = requiredText(c, "statistic");
-  claim.quantities = wordList(c, "quantities", true);
-  if (!c.has("rule")) c.fail("rule", "a map with keys kind, unit, reason and the kind's bounds");
-  claim.rule = readRule(c.sub("rule", kRuleKeys), claim.quantities.size());
-  if (c.has("earlier") && earlierReport.empty())
-    c.fail("earlier", "no 'earlier' without the top-level earlier_report that names the report it comes from");
-  if (c.has("earlier")) {
-    MapReader e = c.sub("earlier", kEarlierKeys);
+SceneKey ruleRow() {
+  SceneKey k = claimRow<ClaimReading>(
+      "rule", "map", "how the statistic decides: the kind, its bounds and the reason for them; required",
+      [](MapReader&, ClaimReading&, SceneBuilder&) {});
+  k = withKeys(std::move(k),
+               {documented<ClaimReading>("kind", "one of", "how the interval is compared with the region (docs/CLAIMS.md); required"),
+                documented<ClaimReading>("lo", "number", "between: the lower bound of the region"),
+                documented<ClaimReading>("hi", "number", "between, below: the upper bound (above lo)"),
+                documented<ClaimReading>("margin", "number", "within: ±margin (> 0); ratio_within: the factor (> 1)"),
+                documented<ClaimReading>("unit", "text", "the unit of lo, hi and margin"),
+                documented<ClaimReading>("reason", "text", "why this margin: the claim's words read as a number; required")});
+  k.keys[0].words = wordsOf<RuleKind>();
+  k.read = [](const SceneKey& self, MapReader& m, void* o, SceneBuilder&) {
+    ClaimReading& c = detail::ownerAs<ClaimReading>(o);
+    if (!m.has("rule")) m.fail("rule", "a map with keys kind, unit, reason and the kind's bounds");
+    c.claim.rule = readRule(m.sub("rule", detail::keyNames(self)), c.claim.quantities.size());
+  };
+  return k;
+}
+
+SceneKey earlierRow() {
+  SceneKey k = withKeys(
+      claimRow<ClaimReading>("earlier", "map",
+                             "the verdict under the rule of the report earlier_report names, and that rule in words",
+                             [](MapReader&, ClaimReading&, SceneBuilder&) {}),
+      {documented<ClaimReading>("verdict", "one of", "the verdict under the earlier rule; required"),
+       documented<ClaimReading>("rule", "text", "the earlier rule in words; required")});
+  k.keys[0].words = wordsOf<Verdict>();
+  k.read = [](const SceneKey& self, MapReader& m, void* o, SceneBuilder&) {
+    ClaimReading& c = detail::ownerAs<ClaimReading>(o);
+    if (!m.has("earlier")) return;
+    if (c.file->earlierReport.empty())
+      m.fail("earlier", "no 'earlier' without the top-level earlier_report that names the report it comes from");
+    MapReader e = m.sub("earlier", detail::keyNames(self));
     EarlierVerdict earlier;
     if (!e.choice("verdict", earlier.verdict, wordTable<Verdict>()))
       e.fail("verdict", "one of " + saw::wordList(wordsOf<Verdict>()));
     earlier.rule = requiredText(e, "rule");
-    expectAllRead(e);
-    claim.earlier = earlier;
-  }
-  expectAllRead(c);
-  return claim;
+    c.claim.earlier = earlier;
+  };
+  return k;
+}
+
+std::vector<SceneKey> claimRows() {
+  return {
+      claimRow<ClaimReading>("quote", "text", "the paper's words; required",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) { c.claim.quote = requiredText(m, "quote"); }),
+      claimRow<ClaimReading>("section", "text", "the paper's section (\"3.1\"); required",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) { c.claim.section = requiredText(m, "section"); }),
+      claimRow<ClaimReading>("figures", "list of figures", "the figure runs the claim reads (fig2 ... fig8)",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) {
+                               c.claim.figures = wordList(m, "figures", false, kFigures);
+                             }),
+      claimRow<ClaimReading>("scenes", "list of names", "the scene stems or study points that measure it",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) { c.claim.scenes = wordList(m, "scenes", false); }),
+      claimRow<ClaimReading>("statistic", "text", "what is measured per seed and how it is reduced; required",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) {
+                               c.claim.statistic = requiredText(m, "statistic");
+                             }),
+      claimRow<ClaimReading>("quantities", "list of names", "the quantities the rule reads, in order; required",
+                             [](MapReader& m, ClaimReading& c, SceneBuilder&) {
+                               c.claim.quantities = wordList(m, "quantities", true);
+                             }),
+      ruleRow(),
+      earlierRow(),
+  };
 }
 
 bool plainId(const std::string& s) {
@@ -134,24 +192,68 @@ bool plainId(const std::string& s) {
   });
 }
 
+void readClaims(const SceneKey& self, MapReader& m, ClaimsFile& file, SceneBuilder& b) {
+  if (!m.has("claims")) m.fail("claims", "a map of claims by id");
+  MapReader claims = m.sub("claims", {});
+  if (claims.node().size() == 0) m.fail("claims", "one claim or more");
+  for (auto it = claims.node().begin(); it != claims.node().end(); ++it) {
+    const std::string id = it->first.Scalar();
+    if (!plainId(id)) claims.fail(id, "a claim id of lower-case letters, digits and '_'");
+    ClaimReading c;
+    c.claim.id = id;
+    c.claim.line = claims.locOf(id).line;
+    c.file = &file;
+    MapReader cm = claims.sub(id, detail::keyNames(self));
+    detail::readKeys(self, cm, &c, b);
+    file.claims.push_back(std::move(c.claim));
+  }
+}
+
+SceneKey buildClaimsTable() {
+  SceneKey root = detail::keyRow<ClaimsFile>("", "", "map", "a claims file");
+  root.childOwner = typeid(ClaimsFile);
+  root.inResolvedScene = false;
+  SceneKey claims = claimRow<ClaimsFile>("claims", "map by id",
+                                         "the claims, by id (lower-case letters, digits, '_'), in the paper's order; "
+                                         "required",
+                                         [](MapReader&, ClaimsFile&, SceneBuilder&) {});
+  claims.keys = claimRows();
+  claims.childOwner = typeid(ClaimReading);
+  claims.read = [](const SceneKey& self, MapReader& m, void* o, SceneBuilder& b) {
+    readClaims(self, m, detail::ownerAs<ClaimsFile>(o), b);
+  };
+  root.keys = {
+      claimRow<ClaimsFile>("earlier_report", "text",
+                           "the report whose verdicts the claims' earlier entries hold (needed by any earlier:)",
+                           [](MapReader& m, ClaimsFile& f, SceneBuilder&) { m.text("earlier_report", f.earlierReport); }),
+      std::move(claims),
+  };
+  return root;
+}
+
+constexpr const char* kClaimsIntro =
+    "Every key of the claims file (scenes/claims.yaml; the rules are explained in docs/CLAIMS.md),\n"
+    "generated from the reader's own key table by `sawtooth keys --claims --markdown` (a test fails when\n"
+    "this file differs from it). `<id>` is a claim's id. A key the table does not hold (with \"did you\n"
+    "mean\"), a wrong value, a rule key its kind does not read, is exit 2 naming the file, line, column and\n"
+    "key path, before anything runs.";
+
 }  // namespace
+
+const SceneKey& claimsFileKeys() {
+  static const SceneKey table = buildClaimsTable();
+  return table;
+}
+
+std::string claimsFileKeysMarkdown() { return inputKeysMarkdown(claimsFileKeys(), "Claims file keys", kClaimsIntro); }
 
 ClaimsFile readClaimsFromString(const std::string& text, const std::string& displayName) {
   const YAML::Node doc = loadYamlDocument(text, displayName);
   SceneBuilder b(displayName);
-  MapReader root(b, doc, "", {"claims", "earlier_report"});
-  if (!root.has("claims")) root.fail("claims", "a map of claims by id");
-  MapReader claims = root.sub("claims", {});
   ClaimsFile file;
   file.path = displayName;
-  root.text("earlier_report", file.earlierReport);
-  if (claims.node().size() == 0) root.fail("claims", "one claim or more");
-  for (auto it = claims.node().begin(); it != claims.node().end(); ++it) {
-    const std::string id = it->first.Scalar();
-    if (!plainId(id)) claims.fail(id, "a claim id of lower-case letters, digits and '_'");
-    file.claims.push_back(readClaim(claims, id, file.earlierReport));
-  }
-  expectAllRead(root);
+  MapReader root(b, doc, "", detail::keyNames(claimsFileKeys()));
+  detail::readKeys(claimsFileKeys(), root, &file, b);
   return file;
 }
 

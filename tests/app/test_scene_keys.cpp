@@ -15,6 +15,7 @@
 
 #include "app/scene/scene_key_rows.h"
 #include "app/scene/scene_keys.h"
+#include "app/scene/claims_reader.h"
 #include "app/scene/regress_suite_reader.h"
 #include "app/scene/scene_keys_reference.h"
 #include "app/scene/scene_reader.h"
@@ -219,6 +220,20 @@ TEST(SceneKeys, DocsSensitivityPlanMdIsTheGeneratedReference) {
   EXPECT_EQ(committed.str(), sensitivityPlanKeysMarkdown())
       << "docs/SENSITIVITY_PLAN.md differs from the key table; regenerate it with: "
          "sawtooth keys --sensitivity --markdown > docs/SENSITIVITY_PLAN.md";
+}
+
+// So have the claims file's, with each claim's keys under claims.<id>.
+TEST(SceneKeys, DocsClaimsFileMdIsTheGeneratedReference) {
+  std::ifstream in(kRepo + "/docs/CLAIMS_FILE.md", std::ios::binary);
+  ASSERT_TRUE(in) << "write it with: sawtooth keys --claims --markdown > docs/CLAIMS_FILE.md";
+  std::ostringstream committed;
+  committed << in.rdbuf();
+  const std::string generated = inputKeysText(claimsFileKeys());
+  for (const char* path : {"earlier_report\t", "claims.<id>.quote\t", "claims.<id>.rule.margin\t", "claims.<id>.earlier.verdict\t"})
+    EXPECT_NE(generated.find(path), std::string::npos) << path << " not in\n" << generated;
+  EXPECT_EQ(committed.str(), claimsFileKeysMarkdown())
+      << "docs/CLAIMS_FILE.md differs from the key table; regenerate it with: "
+         "sawtooth keys --claims --markdown > docs/CLAIMS_FILE.md";
 }
 
 }  // namespace
