@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "app/cli/cli_args.h"
-#include "app/run/json_file.h"
+#include "app/run/run_record.h"
 #include "app/cli/exit_codes.h"
 #include "app/run/output_files.h"
 #include "app/run/particle_state_io.h"
@@ -104,9 +104,10 @@ std::string commonSceneHash(std::vector<std::string> hashes) {
 // or a sweep's aggregate.csv with its sweep_scene.json has none of its own).
 std::string sceneHashOfRunFiles(const std::vector<std::string>& files) {
   std::vector<std::string> hashes;
-  for (const std::string& f : files)
-    hashes.push_back(jsonString(readJsonFileOrNull((std::filesystem::path(f).parent_path() / "run.json").string()),
-                                {"scene_hash"}));
+  for (const std::string& f : files) {
+    const std::optional<RunRecord> record = readRunRecord(std::filesystem::path(f).parent_path().string());
+    hashes.push_back(record ? record->sceneHash : std::string());
+  }
   return commonSceneHash(hashes);
 }
 

@@ -146,7 +146,8 @@ TEST(PlotCommand, WritesAndRejects) {
                UsageError);
   // A PNG plot carries the provenance chunks, the scene hash from the run.json beside the series, and
   // comes with its SVG.
-  std::ofstream(dir + "/run.json") << R"({"scene_hash": "00000000deadbeef"})";
+  // (read by the one run.json reader, app/run/run_record.h: a record has a status word).
+  std::ofstream(dir + "/run.json") << R"({"status": "completed", "scene_hash": "00000000deadbeef"})";
   EXPECT_EQ(runPlotCommand({dir + "/series.csv", "--y", "q", "--out", dir + "/p.png"}), 0);
   std::map<std::string, std::string> text;
   for (const auto& [k, v] : readPng(dir + "/p.png").text) text[k] = v;
