@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "app/cli/cli_args.h"
 #include "app/cli/usage_error.h"
@@ -24,25 +25,7 @@ std::vector<std::string> splitOn(const std::string& text, char separator) {
   return out;
 }
 
-// What one quantity draws: the colour column, its scale to the bar's unit and label, and the arrows.
-struct MapQuantity {
-  std::string column, label;
-  double scale = 1;
-  bool speed = false, arrows = false;
-};
-
-MapQuantity mapQuantity(const std::string& q) {
-  if (q == "speed") return {"", "|V| [mm/s]", 1000, true, true};
-  if (q == "vx" || q == "vy") return {q, q == "vx" ? "V#dx#u [mm/s]" : "V#dy#u [mm/s]", 1000, false, true};
-  if (q == "packing_fraction" || q == "packing_fraction_heavy" || q == "packing_fraction_light")
-    return {q, "packing fraction ν", 1, false, false};
-  if (q == "concentration" || q == "concentration_light") return {"concentration_light", "light fraction of the solids", 1, false, false};
-  if (q == "granular_temperature") return {q, "T [mm#u2#d/s#u2#d]", 1e6, false, false};
-  if (q == "density") return {q, "ρ [kg/m#u3#d]", 1, false, false};
-  return {q, q, 1, false, false};
-}
-
-FieldMapPanel panelOf(const FieldTable& f, const MapQuantity& q, const std::string& title, double minPacking) {
+FieldMapPanel panelOf(const FieldTable& f, const FieldMapQuantity& q, const std::string& title, double minPacking) {
   FieldMapPanel p;
   p.title = title;
   p.nx = f.nx;
@@ -129,13 +112,13 @@ int runFieldCommand(const std::vector<std::string>& args) {
     const FieldTable f = meanFieldTable(splitOn(p.positional[i], '+'), file);
     if (species) {
       spec.columns = 2;
-      spec.panels.push_back(panelOf(f, mapQuantity("packing_fraction_heavy"), labels[i] + ": heavy", minPacking));
-      spec.panels.push_back(panelOf(f, mapQuantity("packing_fraction_light"), labels[i] + ": light", minPacking));
+      spec.panels.push_back(panelOf(f, fieldMapQuantity("packing_fraction_heavy"), labels[i] + ": heavy", minPacking));
+      spec.panels.push_back(panelOf(f, fieldMapQuantity("packing_fraction_light"), labels[i] + ": light", minPacking));
     } else {
-      spec.panels.push_back(panelOf(f, mapQuantity(quantity), labels[i], minPacking));
+      spec.panels.push_back(panelOf(f, fieldMapQuantity(quantity), labels[i], minPacking));
     }
   }
-  const MapQuantity q = mapQuantity(species ? "packing_fraction" : quantity);
+  const FieldMapQuantity q = fieldMapQuantity(species ? "packing_fraction" : quantity);
   spec.colourLabel = species ? "packing fraction of the species" : q.label;
   if (q.arrows) spec.arrowKey = arrowKey;
   cropToBed(spec);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace saw {
 
@@ -71,5 +72,26 @@ FieldTable meanFieldTable(const std::vector<std::string>& runDirs, const std::st
   mean.table.source = "the mean of " + std::to_string(runDirs.size()) + " runs' " + file;
   return mean;
 }
+
+FieldMapQuantity fieldMapQuantity(const std::string& q) {
+  if (q == "speed") return {"", "|V| [mm/s]", 1000, true, true};
+  if (q == "vx" || q == "vy") return {q, q == "vx" ? "V#dx#u [mm/s]" : "V#dy#u [mm/s]", 1000, false, true};
+  if (q == "packing_fraction" || q == "packing_fraction_heavy" || q == "packing_fraction_light")
+    return {q, "packing fraction ν", 1, false, false};
+  if (q == "concentration" || q == "concentration_light") return {"concentration_light", "light fraction of the solids", 1, false, false};
+  if (q == "granular_temperature") return {q, "T [mm#u2#d/s#u2#d]", 1e6, false, false};
+  if (q == "density") return {q, "ρ [kg/m#u3#d]", 1, false, false};
+  // A species' velocity component, and the stresses (positive in compression, docs/OBSERVABLES.md §2).
+  for (const char* species : {"heavy", "light"})
+    for (const char* c : {"x", "y"})
+      if (q == std::string("v") + c + "_" + species)
+        return {q, std::string("V#d") + c + "#u of the " + species + " beads [mm/s]", 1000, false, false};
+  for (const auto& [prefix, kind] : {std::pair<std::string, std::string>{"kinetic_stress_", "kinetic "},
+                                     {"contact_stress_", "contact "}, {"stress_", ""}})
+    if (q.rfind(prefix, 0) == 0 && q.size() == prefix.size() + 2)
+      return {q, kind + "σ#d" + q.substr(prefix.size()) + "#u [Pa]", 1, false, false};
+  return {q, q, 1, false, false};
+}
+
 
 }  // namespace saw

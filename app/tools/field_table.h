@@ -1,5 +1,6 @@
 // A coarse-grained field file (RUN_DIR/fields/*.csv, written by output.fields) read back as a grid, and
-// the node-wise mean of several runs' files (the seeds of one setting) that `sawtooth field` draws.
+// the node-wise mean of several runs' files (the seeds of one setting) that `sawtooth field` draws, and
+// what a map of each quantity draws.
 #pragma once
 
 #include <string>
@@ -33,5 +34,15 @@ std::string fieldWeightColumn(const std::string& column);
 // value is finite and its weight positive (NaN where none is). Every run must have the first run's grid
 // and columns, else std::runtime_error names the run that differs.
 FieldTable meanFieldTable(const std::vector<std::string>& runDirs, const std::string& file);
+
+// What a map of one quantity draws: the column (none for speed, |V| from vx and vy), its scale to the
+// colour bar's unit, the bar's label with that unit (PLplot text escapes), and whether arrows are drawn.
+// An unknown name is drawn as its own column, labelled by its name.
+struct FieldMapQuantity {
+  std::string column, label;
+  double scale = 1;
+  bool speed = false, arrows = false;
+};
+FieldMapQuantity fieldMapQuantity(const std::string& quantity);
 
 }  // namespace saw

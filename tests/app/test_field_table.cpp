@@ -98,6 +98,23 @@ TEST(FieldTable, RunsOnAnotherGridAreRefusedByName) {
   fs::remove_all(d);
 }
 
+// Every map's colour bar names its quantity and unit: no bare column identifier for a quantity we write.
+TEST(FieldTable, EveryWrittenQuantityHasAColourBarLabelWithItsUnit) {
+  EXPECT_EQ(fieldMapQuantity("stress_yy").label, "σ#dyy#u [Pa]");
+  EXPECT_EQ(fieldMapQuantity("contact_stress_xy").label, "contact σ#dxy#u [Pa]");
+  EXPECT_EQ(fieldMapQuantity("kinetic_stress_xx").label, "kinetic σ#dxx#u [Pa]");
+  const FieldMapQuantity heavy = fieldMapQuantity("vx_heavy");
+  EXPECT_EQ(heavy.label, "V#dx#u of the heavy beads [mm/s]");
+  EXPECT_EQ(heavy.scale, 1000);  // m/s to mm/s
+  // Dimensional quantities carry their unit; every written column gets words, never its identifier.
+  for (const char* q : {"speed", "vx", "vy", "granular_temperature", "density", "vy_light", "stress_xy", "stress_yx",
+                        "contact_stress_yy"})
+    EXPECT_NE(fieldMapQuantity(q).label.find('['), std::string::npos) << q << ": " << fieldMapQuantity(q).label;
+  for (const char* q : {"packing_fraction", "packing_fraction_heavy", "packing_fraction_light", "concentration_light",
+                        "vx_light", "kinetic_stress_xy", "stress_yy"})
+    EXPECT_EQ(fieldMapQuantity(q).label.find(q), std::string::npos) << q << ": " << fieldMapQuantity(q).label;
+}
+
 std::string readAll(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream s;
