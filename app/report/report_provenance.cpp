@@ -55,9 +55,12 @@ std::string provenanceMarkdown(const ReportProvenance& p) {
 }
 
 std::string marginsNote(const std::string& claimsPath) {
-  const std::string commit = shellOutput("git log -1 --format=%h -- " + shellQuote(claimsPath) + " 2>/dev/null");
+  // The last commit whose diff touches a rule's kind or bounds: edits of quotes, statistics or the earlier
+  // verdicts do not move the margins.
+  const std::string commit = shellOutput("git log -1 --format=%h -G '^ *(kind|lo|hi|margin): ' -- " +
+                                         shellQuote(claimsPath) + " 2>/dev/null");
   return "The margins are those of " + (commit.empty() ? std::string("the claims file") : "commit " + commit) +
-         " (the last change of " + claimsPath + "); they were fixed before any run or record was judged by them, "
+         " (the last change of a rule's kind or bounds in " + claimsPath + "); they were fixed before any run or record was judged by them, "
          "when the numbers of the reports made under the earlier two-standard-error rules were known, and no "
          "parameter of the model was tuned towards them.";
 }
