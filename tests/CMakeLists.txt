@@ -28,3 +28,7 @@ foreach(tool slurm parallel)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${tool}_sweep.sh $<TARGET_FILE:sawtooth> ${CMAKE_SOURCE_DIR})
   set_tests_properties(Cluster${first}${rest}.SweepResumesAfterAStoppedRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 endforeach()
+# The Slurm job of `export liggghts --slurm`: LIGGGHTS on two ranks in a real allocation, its dumps imported.
+add_test(NAME ClusterSlurm.LiggghtsExportJobRunsOnTwoRanks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_slurm_liggghts.sh $<TARGET_FILE:sawtooth> ${CMAKE_SOURCE_DIR})
+set_tests_properties(ClusterSlurm.LiggghtsExportJobRunsOnTwoRanks PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)

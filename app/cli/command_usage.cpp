@@ -243,7 +243,8 @@ const std::vector<CommandUsage> kCommands = {
      "                         docs/SENSITIVITY_PLAN.md)\n"
      "  --claims               the keys of the claims file instead (with --markdown: the text of\n"
      "                         docs/CLAIMS_FILE.md)\n"},
-    {"export", "sawtooth export liggghts SCENE.yaml --out DIR [--set key.path=value]...",
+    {"export", "sawtooth export liggghts SCENE.yaml --out DIR [--set key.path=value]... [--slurm FILE [--ranks N]\n"
+               "    [--slurm-time T]]",
      "  Writes the scene as LIGGGHTS 3.8 input into DIR: in.sawtooth (the deck), initial_state.data (the\n"
      "  beads the drive starts from, settled by Sawtooth for solver.settle_time; as read with\n"
      "  initial_state.skip_settling), STL meshes of the base, end walls, gate panels, plates and lid, and\n"
@@ -253,7 +254,11 @@ const std::vector<CommandUsage> kCommands = {
      "  LIGGGHTS cannot express are mapped to the nearest law and listed in the output and the deck\n"
      "  (docs/LIGGGHTS.md).\n"
      "  --out DIR              the folder for the deck and its files (required)\n"
-     "  --set key.path=value   override one scene key, as for run; repeatable\n"},
+     "  --set key.path=value   override one scene key, as for run; repeatable\n"
+     "  --slurm FILE           also write a Slurm job that runs the deck on N MPI ranks (absolute paths;\n"
+     "                         --time estimated from the particle-steps; docs/LIGGGHTS.md)\n"
+     "  --ranks N              the job's MPI ranks (default 2)\n"
+     "  --slurm-time T         the job's --time instead of the estimate (e.g. 4:00:00)\n"},
     {"import",
      "sawtooth import liggghts DUMP_PATTERN_OR_DIR --scene SCENE.yaml --out DIR [--set key.path=value]...\n"
      "    [--scene-mismatch-ok]",

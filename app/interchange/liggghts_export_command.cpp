@@ -12,9 +12,11 @@
 #include "app/cli/command_usage.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/shell_text.h"
 #include "app/cli/usage_error.h"
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_inlet.h"
+#include "app/interchange/liggghts_slurm.h"
 #include "app/run/initial_state.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
@@ -40,7 +42,7 @@ std::string initialSource(const Scene& scene) {
 int runExportCommand(const std::vector<std::string>& raw) {
   CliArgs args;
   try {
-    args = parseCliArgs(raw, {"--out", "--set"}, {});
+    args = parseCliArgs(raw, {"--out", "--set", "--slurm", "--ranks", "--slurm-time"}, {});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -50,6 +52,15 @@ int runExportCommand(const std::vector<std::string>& raw) {
   const std::string outDir = args.value("--out", "");
   if (outDir.empty()) throw UsageError("--out DIR is required");
   const std::vector<std::string> sets = args.all("--set");
+  const std::string slurmFile = args.value("--slurm", "");
+  if (slurmFile.empty() && (args.options.count("--ranks") || args.options.count("--slurm-time")))
+    throw UsageError("--ranks and --slurm-time belong to --slurm FILE");
+  int ranks = 2;
+  try {
+    ranks = static_cast<int>(integerOption("--ranks", args.value("--ranks", "2"), 1, 100000));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   const Scene scene = readScene(args.positional[1], sets);
 
   // The state the drive starts from: Sawtooth's settling (drive off, gates closed).
@@ -117,6 +128,26 @@ int runExportCommand(const std::vector<std::string>& raw) {
   std::printf("run: cd %s && %s   (or, on 2 ranks: %s)\n", outDir.c_str(),
               liggghtsRunCommand(files.steps, 1, root).c_str(), liggghtsRunCommand(files.steps, 2, root).c_str());
   std::printf("then: sawtooth import liggghts %s --scene %s --out DIR\n", outDir.c_str(), args.positional[1].c_str());
+  if (!slurmFile.empty()) {
+    LiggghtsSlurmJob job;
+    job.exportDir = std::filesystem::absolute(outDir).lexically_normal().string();
+    job.importHint = "sawtooth import liggghts " + shellQuote(job.exportDir) + " --scene " +
+                     shellQuote(std::filesystem::absolute(args.positional[1]).lexically_normal().string()) + " --out DIR";
+    job.ranks = ranks;
+    job.steps = files.steps;
+    job.beads = beads.size();
+    job.time = args.value("--slurm-time", "");
+    std::string script;
+    try {
+      script = liggghtsSlurmScript(job);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--slurm: ") + e.what());
+    }
+    writeFileAtomic(slurmFile, script);
+    std::printf("slurm: %s, a job of %d ranks (--time %s); submit with: sbatch %s\n", slurmFile.c_str(), ranks,
+                job.time.empty() ? liggghtsSlurmTime(job.steps, job.beads, ranks).c_str() : job.time.c_str(),
+                shellQuote(std::filesystem::absolute(slurmFile).string()).c_str());
+  }
   return kExitOk;
 }
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "app/run/provenance.h"
-#include "app/studies/sweep_job_files.h"
+#include "app/cli/shell_text.h"
 
 namespace saw {
 

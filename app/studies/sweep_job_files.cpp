@@ -6,34 +6,6 @@
 #include <stdexcept>
 
 namespace saw {
-namespace {
-
-// A value in an #SBATCH line: sbatch splits the line at blanks except inside double quotes, which it
-// takes off; it knows no escape for a double quote itself.
-std::string sbatchQuote(const std::string& s) {
-  if (s.find_first_of("\"\n\r") != std::string::npos)
-    throw std::invalid_argument("a Slurm script cannot name the path '" + s +
-                                "' (it holds a double quote or a line break): choose another --out");
-  return "\"" + s + "\"";
-}
-
-// --output is a filename pattern: a literal % is written %%.
-std::string slurmPatternLiteral(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '%' ? std::string("%%") : std::string(1, c);
-  return o;
-}
-
-}  // namespace
-
-std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-+=./:,@%") ==
-                        std::string::npos)
-    return s;
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return o + "'";
-}
 
 std::string commandLine(const std::string& exe, const ChildRun& run) {
   std::string o = shellQuote(exe);
@@ -48,15 +20,6 @@ std::string parallelJobList(const SweepPlan& plan, const std::string& exe) {
   std::string o;
   for (const ChildRun& c : plan.children) o += commandLine(exe, c) + "\n";
   return o;
-}
-
-std::string slurmDuration(double seconds) {
-  const long minutes = std::max(1L, static_cast<long>(std::ceil(std::max(seconds, 0.0) / 60 - 1e-6)));
-  const long d = minutes / 1440, h = (minutes % 1440) / 60, m = minutes % 60;
-  char b[40];
-  if (d > 0) std::snprintf(b, sizeof b, "%ld-%02ld:%02ld:00", d, h, m);
-  else std::snprintf(b, sizeof b, "%ld:%02ld:00", h, m);
-  return b;
 }
 
 std::string slurmMemory(std::size_t beads, bool render) {

@@ -7,12 +7,11 @@
 
 #include <string>
 
+#include "app/cli/shell_text.h"
 #include "app/studies/sweep_plan.h"
 
 namespace saw {
 
-// POSIX shell quoting ('...' with ' escaped) where needed.
-std::string shellQuote(const std::string& s);
 // "EXE run SCENE --out DIR --continue --set k=v ... --log DIR/log.txt --quiet", shell-quoted.
 std::string commandLine(const std::string& exe, const ChildRun& run);
 // One command per line, for `parallel --jobs N < FILE`.
@@ -31,8 +30,6 @@ struct SlurmResources {
 constexpr double kSlurmTimeMargin = 3;
 constexpr int kSlurmMinMinutes = 10;
 SlurmResources slurmResources(const SweepPlan& plan, double secondsPerStepFirstRun, const SlurmResources& given);
-// "[D-]HH:MM:SS" for a number of seconds, rounded up to whole minutes.
-std::string slurmDuration(double seconds);
 // Megabytes a run of this many beads needs, with a margin: "600M".
 std::string slurmMemory(std::size_t beads, bool render);
 

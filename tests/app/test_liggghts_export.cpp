@@ -13,11 +13,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_inlet.h"
 #include "app/interchange/liggghts_materials.h"
+#include "app/interchange/liggghts_slurm.h"
 #include "sim/contact_params.h"
 
 namespace saw {
@@ -86,6 +88,32 @@ TEST(LiggghtsExport, RefusesAMissingFormatOrFolder) {
     const int status = std::system((bin + args + " >/dev/null 2>&1").c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << args;
   }
+}
+
+// The Slurm job of `export --slurm`: N ranks, the export's absolute folder quoted for sbatch and the
+// shell, and a --time of 3 × steps × beads / (ranks × 2 M particle-steps/s), at least 10 minutes. The
+// cluster test (tests/cluster/test_slurm_liggghts.sh) runs such a job on a real Slurm.
+TEST(LiggghtsSlurm, JobNamesTheRanksTheFolderAndAnEstimatedTime) {
+  LiggghtsSlurmJob job;
+  job.exportDir = "/data/my runs/cell";
+  job.importHint = "sawtooth import liggghts '/data/my runs/cell' --scene s.yaml --out DIR";
+  job.ranks = 8;
+  job.steps = 1000000;
+  job.beads = 100000;
+  const std::string s = liggghtsSlurmScript(job);
+  EXPECT_NE(s.find("#SBATCH --ntasks=8\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("#SBATCH --chdir=\"/data/my runs/cell\"\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("#SBATCH --output=\"/data/my runs/cell/slurm-%j.out\"\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("cd '/data/my runs/cell'\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("-np \"${SLURM_NTASKS:-8}\" liggghts -in in.sawtooth -var nsteps 1000000\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("# Afterwards: " + job.importHint), std::string::npos) << s;
+  // 1e11 particle-steps / (8 × 2e6 /s) = 6250 s, × 3 = 18750 s = 312.5 min, rounded up: 5:13:00.
+  EXPECT_NE(s.find("#SBATCH --time=5:13:00\n"), std::string::npos) << s;
+  EXPECT_EQ(liggghtsSlurmTime(100, 30, 2), "0:10:00");  // a tiny run still gets the 10-minute floor
+  job.time = "2-00:00:00";
+  EXPECT_NE(liggghtsSlurmScript(job).find("#SBATCH --time=2-00:00:00\n"), std::string::npos);
+  job.exportDir = "/data/a\"b";
+  EXPECT_THROW(liggghtsSlurmScript(job), std::invalid_argument);
 }
 
 TEST(LiggghtsMaterials, ModuliReproduceEveryContactWithoutACap) {
