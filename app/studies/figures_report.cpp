@@ -58,9 +58,9 @@ void writeClaims(std::ostringstream& o, const std::vector<ClaimResult>& claims, 
 // under its rule, and what changed it.
 void writeRuleChanges(std::ostringstream& o, const std::vector<ClaimResult>& claims, const std::string& earlierReport) {
   if (earlierReport.empty()) return;
-  o << "\n## What the rules change\n\nThe verdicts of " << earlierReport
-    << " (kept in the claims file as each claim's `earlier` entry), beside the verdicts above. Where the two "
-       "differ, the last column names the rule that changed it.\n\n"
+  o << "\n## What the rules change\n\nThe verdicts that " << earlierReport
+    << " gave, kept in the claims file as each claim's `earlier` entry, beside the verdicts above. Where the "
+       "two differ, the last column names the rule that changed it.\n\n"
     << markdownTable(ruleChangesTable(claims));
 }
 
