@@ -160,6 +160,9 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   // gets compact copies under docs/figures (next to it); any other report links outputs/ directly.
   const bool topReport = !args.options.count("--report") && !ctx.quick && allFigures;
   ctx.docsFiguresDir = args.value("--docs-figures", topReport ? "docs/figures" : "");
+  // The top level of the repository holds the report alone (the design's layout); its twin joins the
+  // other reports' twins in docs/. Any other report's twin lies beside it.
+  ctx.twinPath = topReport ? std::string("docs/REPRODUCTION.json") : twinPath(reportPath);
 
   // Plan everything first: a bad scene or claims file fails here, before any run starts.
   const ClaimsFile claimsFile = readClaimsFile(args.value("--claims", defaultClaimsPath()));
@@ -190,9 +193,10 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   const ReportProvenance provenance = reportProvenance(ctx);
   const std::string claimsName = args.value("--claims", "scenes/claims.yaml");
   writeFileAtomic(reportPath, withOverrides(reproductionReport(ctx, figs, claims, links, provenance, claimsName, claimsFile.earlierReport, wall), ctx.sets));
-  writeFileAtomic(twinPath(reportPath), jsonFileText(reproductionJson(ctx, claims, provenance, claimsFile.earlierReport)));
+  fs::create_directories(fs::absolute(ctx.twinPath).parent_path());
+  writeFileAtomic(ctx.twinPath, jsonFileText(reproductionJson(ctx, claims, provenance, claimsFile.earlierReport)));
   std::fprintf(stderr, "figures: wrote %s and %s (%zu claims) in %s total\n", reportPath.c_str(),
-               twinPath(reportPath).c_str(), claims.size(), formatDuration(wall).c_str());
+               ctx.twinPath.c_str(), claims.size(), formatDuration(wall).c_str());
   for (const ClaimResult& c : claims)
     std::fprintf(stderr, "  %-13s %s\n", nameOf(c.judgement.verdict), c.claim->id.c_str());
   if (r.failed) return runnerExitCode(r);

@@ -43,6 +43,7 @@ struct FiguresContext {
   std::string lastRunPhase;        // the last invocation that simulated runs (last_run_phase.json), or empty
   std::string docsFiguresDir;      // compact copies of the PNG figures for the committed report; empty: none
   std::string reportPath;          // the report this invocation writes (REPRODUCTION.md)
+  std::string twinPath;            // its JSON twin (docs/REPRODUCTION.json for the top-level report)
 };
 
 // Width limit of the compact copies in FiguresContext::docsFiguresDir [pixels].

@@ -35,6 +35,10 @@ void writeIntroduction(std::ostringstream& o, const FiguresContext& ctx) {
        "```\ncmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2\n"
        "./build/sawtooth figures --jobs 2            # full (this report), reuses finished runs\n"
        "./build/sawtooth figures --quick             # smoke test, outputs/paper-quick\n```\n\n";
+  std::error_code ec;
+  const fs::path twin = fs::relative(fs::absolute(ctx.twinPath), fs::absolute(ctx.reportPath).parent_path(), ec);
+  o << "Its machine-readable twin, every claim with its rule, statistic, interval, quantities and per-seed values, "
+       "is `" << (ec || twin.empty() ? ctx.twinPath : twin.generic_string()) << "`.\n\n";
 }
 
 std::string sectionText(const PaperClaim& c) {
@@ -217,7 +221,7 @@ void writeProvenance(std::ostringstream& o, const FiguresContext& ctx, const Rep
 
 ReportProvenance reportProvenance(const FiguresContext& ctx) {
   // What this command writes (the report, its twin, its compact figures) is not a change of the tree it describes.
-  std::vector<std::string> written = {ctx.reportPath, twinPath(ctx.reportPath)};
+  std::vector<std::string> written = {ctx.reportPath, ctx.twinPath};
   if (!ctx.docsFiguresDir.empty()) written.push_back(ctx.docsFiguresDir);
   return currentProvenance(ctx.runCommits, written);
 }
