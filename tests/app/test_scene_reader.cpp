@@ -60,6 +60,43 @@ TEST(SceneReader, MinimalSceneIsThePaperDefault) {
   EXPECT_EQ(s.sourcePath, "t.yaml");
 }
 
+// Every scene the repository ships reads (the claims file and the sensitivity plan are other inputs;
+// paper_common.yaml is the part the figure scenes include, read through them).
+TEST(SceneReader, EveryShippedSceneReads) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes")) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".yaml" || name == "claims.yaml" || name == "sensitivity.yaml" ||
+        name == "paper_common.yaml")
+      continue;
+    EXPECT_NO_THROW(readScene(e.path().string())) << name;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 10);
+}
+
+// The paper's experiment (§4): 3 mm beads of Table 1's densities, kappa = 0, horizontal 1 cm at 5.7 Hz,
+// the PMMA cell of the simulations, a gap of 1.1 d, the gates open from the start.
+TEST(SceneReader, TheExperimentSceneIsTheExperimentsSetUp) {
+  const Scene s = readScene(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/experiment_3mm.yaml");
+  ASSERT_EQ(s.species.size(), 2u);
+  for (const Species& sp : s.species) {
+    EXPECT_DOUBLE_EQ(sp.diameter, 0.003) << sp.name;
+    EXPECT_EQ(sp.count, 1000) << sp.name;
+  }
+  EXPECT_DOUBLE_EQ(s.species[0].density, 7714);
+  EXPECT_DOUBLE_EQ(s.species[1].density, 822);
+  EXPECT_DOUBLE_EQ(s.container.gap, 0.0033);
+  EXPECT_DOUBLE_EQ(s.container.asymmetry, 0);
+  EXPECT_DOUBLE_EQ(s.container.wallYoungs, 3.2e9);
+  EXPECT_EQ(s.drive.direction, DriveDirection::Horizontal);
+  EXPECT_DOUBLE_EQ(s.drive.frequency, 5.7);
+  EXPECT_DOUBLE_EQ(s.drive.amplitude, 0.01);
+  EXPECT_DOUBLE_EQ(s.container.left.openTime, 0);
+  EXPECT_DOUBLE_EQ(s.container.right.openTime, 0);
+  EXPECT_TRUE(s.inlet.enabled);
+}
+
 TEST(SceneReader, UnitsAndSentinels) {
   Scene s = read(R"(name: t
 container: {period: 43 mm, height: 0.25, wall: {youngs: rigid, restitution: 0.9}}
