@@ -65,16 +65,18 @@ long integerOption(const std::string& option, const std::string& text, long lo, 
   return v;
 }
 
-std::vector<std::string> splitCommaList(const std::string& text) {
+std::vector<std::string> splitList(const std::string& text, char separator) {
   std::vector<std::string> out;
   std::size_t from = 0;
   while (from <= text.size() && !text.empty()) {
-    const std::size_t comma = text.find(',', from);
-    out.push_back(text.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
-    if (comma == std::string::npos) break;
-    from = comma + 1;
+    const std::size_t at = text.find(separator, from);
+    out.push_back(text.substr(from, at == std::string::npos ? std::string::npos : at - from));
+    if (at == std::string::npos) break;
+    from = at + 1;
   }
   return out;
 }
+
+std::vector<std::string> splitCommaList(const std::string& text) { return splitList(text, ','); }
 
 }  // namespace saw

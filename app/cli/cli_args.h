@@ -28,6 +28,8 @@ CliArgs parseCliArgs(const std::vector<std::string>& args, const std::set<std::s
 long integerOption(const std::string& option, const std::string& text, long lo, long hi);
 
 // The items of a comma-separated option value ("500,1000" -> {"500", "1000"}; "" -> {}).
+// text split at every separator ("a+b" -> {a, b}); empty text: no items.
+std::vector<std::string> splitList(const std::string& text, char separator);
 std::vector<std::string> splitCommaList(const std::string& text);
 
 }  // namespace saw

@@ -14,6 +14,9 @@ std::string shellQuote(const std::string& s);
 std::string sbatchQuote(const std::string& s);
 // An #SBATCH --output pattern naming s literally (% written %%).
 std::string slurmPatternLiteral(const std::string& s);
+// Every Slurm job's --time estimate is this many times the expected run time, and at least this long.
+constexpr double kSlurmTimeMargin = 3;
+constexpr int kSlurmMinMinutes = 10;
 // "[D-]HH:MM:SS" for a number of seconds, rounded up to whole minutes.
 std::string slurmDuration(double seconds);
 

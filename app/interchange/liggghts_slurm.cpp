@@ -6,17 +6,11 @@
 #include "app/interchange/liggghts_deck.h"
 
 namespace saw {
-namespace {
-
-constexpr double kTimeMargin = 3;
-constexpr double kMinSeconds = 600;
-
-}  // namespace
 
 std::string liggghtsSlurmTime(long steps, std::size_t beads, int ranks) {
   const double seconds = static_cast<double>(steps) * static_cast<double>(beads) /
                          (std::max(ranks, 1) * kLiggghtsRankRate);
-  return slurmDuration(std::max(kTimeMargin * seconds, kMinSeconds));
+  return slurmDuration(std::max(kSlurmTimeMargin * seconds, 60.0 * kSlurmMinMinutes));
 }
 
 std::string liggghtsSlurmScript(const LiggghtsSlurmJob& j) {

@@ -32,8 +32,8 @@ ReportProvenance currentProvenance(const std::map<std::string, int>& runCommits,
 // "- runs made by: commit abc (43 runs)", "- report composed at commit: …", machine, date, load.
 std::string provenanceMarkdown(const ReportProvenance& p);
 
-// Which commit fixed the margins of a claims file (its last change, from git log) and how they were
-// chosen: one sentence for every report that judges claims.
+// Which commit fixed the margins of a claims file (the last commit that changed a rule's kind or bounds,
+// from git log) and how they were chosen: one sentence for every report that judges claims.
 std::string marginsNote(const std::string& claimsPath);
 nlohmann::ordered_json provenanceJson(const ReportProvenance& p);
 

@@ -27,8 +27,6 @@ struct SlurmResources {
 // The Slurm defaults for a plan: --cpus-per-task the largest solver.threads; --time the longest
 // run's estimate (its steps at secondsPerStep measured on the first run, scaled by its bead count)
 // with kSlurmTimeMargin and at least kSlurmMinMinutes; --mem from the bead count (slurmMemory).
-constexpr double kSlurmTimeMargin = 3;
-constexpr int kSlurmMinMinutes = 10;
 SlurmResources slurmResources(const SweepPlan& plan, double secondsPerStepFirstRun, const SlurmResources& given);
 // Megabytes a run of this many beads needs, with a margin: "600M".
 std::string slurmMemory(std::size_t beads, bool render);

@@ -8,6 +8,7 @@
 
 #include "app/report/json_table.h"
 #include "app/report/number_format.h"
+#include "app/report/report_provenance.h"
 #include "app/report/table.h"
 #include "app/scene/enum_names.h"
 #include "render/plot_backend.h"
@@ -399,9 +400,9 @@ std::string resultsMarkdown(const std::vector<TradeoffResult>& results, const St
 nlohmann::ordered_json resultsJson(const std::vector<TradeoffResult>& results, const StudyInfo& info) {
   nlohmann::ordered_json j;
   j["format"] = "sawtooth tradeoff report 1";
-  j["commit"] = info.commit;
-  j["machine"] = info.machine;
-  j["started"] = info.started;
+  // The one provenance block: every candidate was measured by this study's commit, on this machine.
+  j["provenance"] = provenanceJson({{{info.commit, static_cast<int>(results.size())}}, info.commit, info.machine,
+                                    info.started, "unknown"});
   j["wall_s"] = info.studyWallSeconds;
   j["command"] = info.command;
   j["beads"] = info.beads;

@@ -16,15 +16,6 @@
 namespace saw {
 namespace {
 
-std::vector<std::string> splitOn(const std::string& text, char separator) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  for (std::size_t at; (at = text.find(separator, from)) != std::string::npos; from = at + 1)
-    out.push_back(text.substr(from, at - from));
-  out.push_back(text.substr(from));
-  return out;
-}
-
 FieldMapPanel panelOf(const FieldTable& f, const FieldMapQuantity& q, const std::string& title, double minPacking) {
   FieldMapPanel p;
   p.title = title;
@@ -109,7 +100,7 @@ int runFieldCommand(const std::vector<std::string>& args) {
   const bool species = quantity == "species";
   for (std::size_t i = 0; i < p.positional.size(); ++i) {
     // A panel of several runs joined by '+' (the seeds of one setting) draws their mean field.
-    const FieldTable f = meanFieldTable(splitOn(p.positional[i], '+'), file);
+    const FieldTable f = meanFieldTable(splitList(p.positional[i], '+'), file);
     if (species) {
       spec.columns = 2;
       spec.panels.push_back(panelOf(f, fieldMapQuantity("packing_fraction_heavy"), labels[i] + ": heavy", minPacking));
