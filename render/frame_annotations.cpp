@@ -172,7 +172,8 @@ AnnotationLayout annotateFrame(Image& img, const FrameView& view, TextOverlay& t
                              (std::isfinite(q) ? format("%.1f", q) + " %" : std::string("–"));
   const std::string gate = view.outline ? gateLegendText(*view.outline, style) : std::string();
   const bool legend = view.look.legend && !view.look.species.empty();
-  const bool scaleBar = view.look.scaleBar && view.outline;
+  // A length bar holds at one depth only: the perspective view draws none.
+  const bool scaleBar = view.look.scaleBar && view.outline && style.view == Output::View::Side;
   const int rows = 1 + (legend || scaleBar ? 1 : 0);
 
   // The font: as large as the default, shrunk until the rows fit the free area's height and width.

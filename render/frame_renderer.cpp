@@ -7,6 +7,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "render/box_view.h"
+#include "render/cell_cosmetics.h"
 #include "render/gl_context.h"
 
 namespace saw {
@@ -14,23 +16,6 @@ namespace saw {
 namespace {
 
 constexpr int kBeadTextureSize = 128;  // texels across the bead sprite; mipmapped down for small beads
-
-// Drawn geometry that the outline leaves open [m].
-struct Cosmetics {
-  Real wall = 0;    // end-wall and top thickness
-  Real floor = 0;   // the base solid reaches down to y = -floor
-  Real margin = 0;  // empty space around the cell
-};
-
-Cosmetics cosmeticsFor(const ContainerOutline& o) {
-  Real toothHeight = 0;
-  for (const Vec2& p : o.base) toothHeight = std::max(toothHeight, p.y());
-  Cosmetics c;
-  c.wall = o.wallThickness > 0 ? o.wallThickness : 0.006;
-  c.floor = std::max(0.3 * toothHeight, 2 * c.wall);
-  c.margin = std::max(0.04 * o.length, 3 * c.wall);
-  return c;
-}
 
 void colour(const Rgb& c, float scale = 1.0f) {
   glColor3f(std::min(1.0f, c.r * scale), std::min(1.0f, c.g * scale), std::min(1.0f, c.b * scale));
@@ -68,23 +53,6 @@ void arrow(Real x, Real y, Real dir, Real length, Real width) {
   glEnd();
 }
 
-// The y intervals of one end wall between floor and top that are not gate openings.
-std::vector<std::pair<Real, Real>> wallPieces(const ContainerOutline& o, const FrameStyle& style, bool left, Real bottom,
-                                              Real top) {
-  std::vector<std::pair<Real, Real>> gaps;
-  for (const GateView& g : o.gates)
-    if (g.left == left && !style.gateIsWall[left ? 0 : 1]) gaps.emplace_back(g.lower, g.upper);
-  std::sort(gaps.begin(), gaps.end());
-  std::vector<std::pair<Real, Real>> pieces;
-  Real y = bottom;
-  for (const auto& [lo, hi] : gaps) {
-    if (lo > y) pieces.emplace_back(y, lo);
-    y = std::max(y, hi);
-  }
-  if (top > y) pieces.emplace_back(y, top);
-  return pieces;
-}
-
 }  // namespace
 
 FrameStyle FrameStyle::fromScene(const Scene& scene) {
@@ -115,6 +83,8 @@ FrameStyle FrameStyle::fromLook(const FrameLook& look) {
   s.reserveInset = look.qInset && look.movie;
   s.insetCorner = look.insetCorner;
   s.insetSize = look.insetSize;
+  s.view = look.view;
+  s.layered = look.layered;
   return s;
 }
 
@@ -136,6 +106,10 @@ struct Extent {
   Real x0, x1, y0, y1;
 };
 Extent worldExtent(const ContainerOutline& o, const FrameStyle& style) {
+  if (style.view == Output::View::Perspective) {
+    const ProjectedExtent p = projectedExtent(o, style, boxCamera(o));
+    return {p.x0, p.x1, p.y0, p.y1};
+  }
   const Cosmetics c = cosmeticsFor(o);
   const Real padX = style.labFrame && style.driveHorizontal ? style.driveAmplitude : 0;
   const Real padY = style.labFrame && !style.driveHorizontal ? style.driveAmplitude : 0;
@@ -173,6 +147,12 @@ ViewBox fitView(const ContainerOutline& o, const FrameStyle& style) {
 }
 
 PixelRect cellSweptRect(const ContainerOutline& o, const FrameStyle& style, const ViewBox& v) {
+  if (style.view == Output::View::Perspective) {
+    // The projected box over its travel; the margin around it is where the gate arrows would be.
+    const ProjectedExtent e = projectedExtent(o, style, boxCamera(o));
+    return {static_cast<int>(std::floor(v.px(e.x0))), static_cast<int>(std::floor(v.py(e.y1, style.height))),
+            static_cast<int>(std::ceil(v.px(e.x1))), static_cast<int>(std::ceil(v.py(e.y0, style.height)))};
+  }
   const Cosmetics c = cosmeticsFor(o);
   const Real padX = style.labFrame && style.driveHorizontal ? style.driveAmplitude : 0;
   const Real padY = style.labFrame && !style.driveHorizontal ? style.driveAmplitude : 0;
@@ -300,6 +280,10 @@ void FrameRenderer::drawContainer(const ContainerOutline& o) {
 void FrameRenderer::drawBeads(const FrameView& view) {
   const std::size_t n = view.x.size();
   if (n == 0) return;
+  if (style_.layered || style_.view == Output::View::Perspective) {
+    drawBeadsInDepthOrder(view);
+    return;
+  }
   const FrameLook& look = view.look;
   glEnable(GL_TEXTURE_2D);
   glEnable(GL_BLEND);
@@ -339,6 +323,75 @@ void FrameRenderer::drawBeads(const FrameView& view) {
   glDisable(GL_TEXTURE_2D);
 }
 
+void FrameRenderer::drawBeadsInDepthOrder(const FrameView& view) {
+  // Far beads first, so that nearer ones cover them (ties, and a monolayer's beads at equal z, in id
+  // order: the picture never depends on the solver's bead order). Farther beads are darker, down to
+  // 55 % at the back plate. In the side view depth is z (the camera looks at the front plate z = G); in
+  // perspective it is the distance from the camera, and each sprite faces the camera.
+  const std::size_t n = view.x.size();
+  const bool perspective = style_.view == Output::View::Perspective;
+  const BoxCamera cam = boxCamera(*view.outline);
+  const Vec3 lab = style_.labFrame ? Vec3(view.containerOffset.x(), view.containerOffset.y(), 0) : Vec3::Zero();
+  depthKey_.resize(n);
+  Real nearest = -1e300, farthest = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 p(view.x[i], view.y[i], view.z.size() == n ? view.z[i] : view.outline->gap / 2);
+    depthKey_[i] = perspective ? -cam.depth(p + lab) : p.z();
+    nearest = std::max(nearest, depthKey_[i]);
+    farthest = std::min(farthest, depthKey_[i]);
+  }
+  if (!perspective) nearest = view.outline->gap, farthest = 0;
+  const Real span = std::max(nearest - farthest, Real(1e-12));
+  drawOrder_.resize(n);
+  std::iota(drawOrder_.begin(), drawOrder_.end(), std::size_t{0});
+  const bool ids = view.id.size() == n;
+  std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::size_t a, std::size_t b) {
+    if (depthKey_[a] != depthKey_[b]) return depthKey_[a] < depthKey_[b];
+    return ids ? view.id[a] < view.id[b] : a < b;
+  });
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  const Vec3 right = perspective ? cam.right : Vec3(1, 0, 0), up = perspective ? cam.up : Vec3(0, 1, 0);
+  // Runs of consecutive beads of one species share a draw call with that species' sprite.
+  for (std::size_t k = 0; k < n;) {
+    const int s = view.species[drawOrder_[k]];
+    vertices_.clear();
+    texcoords_.clear();
+    colours_.clear();
+    for (; k < n && view.species[drawOrder_[k]] == s; ++k) {
+      const std::size_t i = drawOrder_[k];
+      // The side view draws in the plane (its projection clips at |z| = 1 m; depth is in the order).
+      const Vec3 c(view.x[i], view.y[i], perspective && view.z.size() == n ? view.z[i] : 0);
+      const Real r = view.radius[i];
+      const Vec3 corners[4] = {c - r * right - r * up, c + r * right - r * up, c + r * right + r * up,
+                               c - r * right + r * up};
+      for (const Vec3& v : corners)
+        vertices_.insert(vertices_.end(), {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
+      const float uv[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+      texcoords_.insert(texcoords_.end(), uv, uv + 8);
+      const float shade = static_cast<float>(1 - 0.45 * (nearest - depthKey_[i]) / span);
+      for (int v = 0; v < 4; ++v) colours_.insert(colours_.end(), {shade, shade, shade, 1.0f});
+    }
+    if (s < 0 || s >= static_cast<int>(view.look.species.size())) continue;
+    glBindTexture(GL_TEXTURE_2D, textureFor(view.look.species[static_cast<std::size_t>(s)].colour));
+    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords_.data());
+    glColorPointer(4, GL_FLOAT, 0, colours_.data());
+    glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(vertices_.size() / 3));
+  }
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_BLEND);
+  glDisable(GL_TEXTURE_2D);
+  glColor4f(1, 1, 1, 1);
+}
+
 Image FrameRenderer::render(const FrameView& view) {
   if (!view.outline) throw std::invalid_argument("FrameRenderer: view without outline");
   const int ss = style_.supersample;
@@ -348,6 +401,28 @@ Image FrameRenderer::render(const FrameView& view) {
   // Camera: an orthographic window on the lab frame; in the lab frame the container is shifted by
   // its offset, in the container frame it stays put.
   glViewport(0, 0, style_.width * ss, style_.height * ss);
+  glDisable(GL_LIGHTING);
+  glLineWidth(std::max(1.0f, 1.4f * ss * style_.height / 720.0f));
+  glClearColor(style_.background.r, style_.background.g, style_.background.b, 1);
+  if (style_.view == Output::View::Perspective) {
+    // The box in 3D: the base hides what is behind its teeth (depth test); beads and the translucent
+    // walls blend in back-to-front order and write no depth.
+    loadBoxCamera(boxCamera(*view.outline), box, view.containerOffset, style_.labFrame);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    drawBoxBehindBeads(*view.outline, style_);
+    glDepthMask(GL_FALSE);
+    drawBeads(view);
+    glEnable(GL_BLEND);
+    drawBoxInFrontOfBeads(*view.outline, style_);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    return gl_->readRgb(ss);
+  }
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(box.x0, box.x1, box.y0, box.y1, -1, 1);
@@ -355,9 +430,6 @@ Image FrameRenderer::render(const FrameView& view) {
   glLoadIdentity();
   if (style_.labFrame) glTranslated(view.containerOffset.x(), view.containerOffset.y(), 0);
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glLineWidth(std::max(1.0f, 1.4f * ss * style_.height / 720.0f));
-  glClearColor(style_.background.r, style_.background.g, style_.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT);
 
   drawContainer(*view.outline);

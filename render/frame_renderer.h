@@ -1,5 +1,6 @@
 // Draws one frame of the cell (base, end walls, top, gates, inlet, beads) into an off-screen OSMesa
-// buffer and reads it back. Orthographic front view; anti-aliasing by supersampling (the frame is drawn
+// buffer and reads it back. Orthographic front view, or the box in perspective (output.view); a
+// layered cell's beads are drawn far to near and darkened with depth. Anti-aliasing by supersampling (the frame is drawn
 // at supersample x the output size and box-filtered on the CPU), which works on Mesa's software
 // rasteriser without multisample support. Beads are textured quads carrying a shaded, alpha-edged disc
 // of the bead's true radius, so they are smooth even at supersample 1.
@@ -31,6 +32,8 @@ struct FrameStyle {
   std::array<Real, 2> gateOpenTime{0, 0};
   Real driveAmplitude = 0;            // [m]; the lab-frame view is padded by it along the drive
   bool driveHorizontal = true;
+  Output::View view = Output::View::Side;  // side (orthographic) or perspective (render/box_camera.h)
+  bool layered = false;               // beads overlap across the gap: drawn in depth order, depth-shaded
   float topBand = 0.09f;              // fraction of the height kept free above the cell for the captions
   // The q(t) inset's corner rectangle, which fitView keeps clear of the cell (and of its travel).
   bool reserveInset = false;
@@ -60,7 +63,8 @@ struct ViewBox {
 
 // Fit the cell, its walls and margins (and, in the lab frame, the drive amplitude) into the image below
 // the caption band, aspect preserved and centred; with a reserved inset, into the larger of the areas
-// below (or above) and beside the inset.
+// below (or above) and beside the inset. In perspective the window is in the camera's projected units
+// (metres in the plane through the box centre, render/box_camera.h).
 ViewBox fitView(const ContainerOutline& outline, const FrameStyle& style);
 
 // An output pixel rectangle [x0, x1) x [y0, y1), top-left origin.
@@ -99,11 +103,13 @@ class FrameRenderer {
   unsigned textureFor(const Rgb& colour);
   void drawContainer(const ContainerOutline& outline);
   void drawBeads(const FrameView& view);
+  void drawBeadsInDepthOrder(const FrameView& view);
 
   FrameStyle style_;
   std::unique_ptr<GlContext> gl_;
   std::vector<SpeciesTexture> textures_;
-  std::vector<float> vertices_, texcoords_;  // scratch for the bead quads, reused every frame
+  std::vector<float> vertices_, texcoords_, colours_;  // scratch for the bead quads, reused every frame
+  std::vector<Real> depthKey_;                          // per bead: far (low) to near (high)
   std::vector<std::size_t> drawOrder_;       // bead indices in id order, reused every frame
 };
 

@@ -118,6 +118,7 @@ output:
   slow_motion: auto          # movie seconds per simulated second; auto: played at 30 frames per second
   quality: 23                # H.264 CRF
   frame: lab                 # 'lab': the container visibly shakes; 'container': it stands still
+  view: side                 # 'side': the front view; 'perspective': the box from above and to the left
   q_inset: true              # the q(t) plot in a corner of the movie
   inset: {corner: top_left, size: 0.25}  # its corner and width (fraction of the frame width), kept clear of the cell
   legend: true               # species colour key in the captions

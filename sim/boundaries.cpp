@@ -58,7 +58,11 @@ Boundaries::Insertion Boundaries::nextInsertion(const Scene& scene, const Contai
   const Real r = scene.species[sp].diameter / 2;
   const Real x0 = outline.inlet.x(), y0 = outline.inlet.y();
   std::uniform_real_distribution<Real> jit(-scene.inlet.jitter, scene.inlet.jitter);
-  return {sp, Vec3(std::clamp(x0 + jit(rng), r, c.length() - r), std::min(y0, c.height - r), c.gap / 2)};
+  const Real x = std::clamp(x0 + jit(rng), r, c.length() - r), y = std::min(y0, c.height - r);
+  if (!layeredCell(scene)) return {sp, Vec3(x, y, c.gap / 2)};
+  // A layered cell's inlet spans its width: z uniform over the gap, clear of the plates.
+  std::uniform_real_distribution<Real> across(r, c.gap - r);
+  return {sp, Vec3(x, y, across(rng))};
 }
 
 bool Boundaries::roomFor(const Particles& p, const Vec3& pos, Real r) {

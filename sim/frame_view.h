@@ -52,6 +52,8 @@ struct FrameLook {
   Real insetSize = 0.25;                   // inset width / frame width
   Real driveAmplitude = 0;                 // [m], for the lab frame's travel
   bool driveHorizontal = true;
+  Output::View view = Output::View::Side;  // output.view
+  bool layered = false;                    // a layered (3D) cell: beads overlap in the side view
 };
 
 inline FrameLook lookOf(const Scene& s) {
@@ -71,6 +73,8 @@ inline FrameLook lookOf(const Scene& s) {
   l.insetSize = o.insetSize;
   l.driveAmplitude = s.drive.amplitude;
   l.driveHorizontal = s.drive.direction == DriveDirection::Horizontal;
+  l.view = o.view;
+  l.layered = layeredCell(s);
   return l;
 }
 

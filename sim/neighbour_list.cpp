@@ -13,7 +13,18 @@ void NeighbourList::configure(Real xMin, Real xMax, Real yMin, Real yMax, Real m
   yMin_ = yMin - cellSize_;
   nx_ = std::max(1, static_cast<int>(std::ceil((xMax - xMin) / cellSize_)) + 2);
   ny_ = std::max(1, static_cast<int>(std::ceil((yMax - yMin) / cellSize_)) + 2);
+  nz_ = 1;
   cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  valid_ = false;
+}
+
+void NeighbourList::configureDepth(Real gap) {
+  // Cells at least one cutoff deep, so that every partner within the cutoff is in the 3 cells around a
+  // bead's own; a bead outside [0, gap] (overlapping a plate) is clamped into the edge cell, whose
+  // partners are then still in reach.
+  nz_ = std::max(1, static_cast<int>(std::floor(gap / cutoff_)));
+  zCell_ = gap / nz_;
+  cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_ + 1, 0);
   valid_ = false;
 }
 
@@ -40,19 +51,23 @@ void NeighbourList::sortIntoCells(const Particles& p) {
   const std::size_t n = p.size();
   const Real* x = p.pos[0].data();
   const Real* y = p.pos[1].data();
+  const Real* z = p.pos[2].data();
   cellOf_.resize(n);
   sorted_.resize(n);
   std::fill(cellStart_.begin(), cellStart_.end(), 0);
   // Counting sort of beads into cells (clamped, so an escaping bead never indexes out of range).
-  auto cellIndex = [&](Real px, Real py) {
+  auto cellIndex = [&](Real px, Real py, Real pz) {
     const int cx = std::clamp(static_cast<int>((px - xMin_) / cellSize_), 0, nx_ - 1);
     const int cy = std::clamp(static_cast<int>((py - yMin_) / cellSize_), 0, ny_ - 1);
-    return cx * ny_ + cy;  // column-major: see spatialOrder
+    if (nz_ == 1) return cx * ny_ + cy;  // column-major: see spatialOrder
+    const int cz = std::clamp(static_cast<int>(pz / zCell_), 0, nz_ - 1);
+    return (cx * ny_ + cy) * nz_ + cz;
   };
   for (std::size_t i = 0; i < n; ++i) {
     // A NaN position maps to cell 0 instead of undefined behaviour; the monitor stops the run.
     const Real px = std::isfinite(x[i]) ? x[i] : xMin_, py = std::isfinite(y[i]) ? y[i] : yMin_;
-    cellOf_[i] = cellIndex(px, py);
+    const Real pz = std::isfinite(z[i]) ? z[i] : 0;
+    cellOf_[i] = cellIndex(px, py, pz);
     ++cellStart_[cellOf_[i] + 1];
   }
   for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
@@ -69,23 +84,25 @@ void NeighbourList::build(const Particles& p) {
   const Real* y = p.pos[1].data();
   const Real* z = p.pos[2].data();
   sortIntoCells(p);
-  // Half list: scan the 3x3 block of cells around each bead, in a fixed order, keeping j > i.
+  // Half list: scan the 3x3 (3D grid: 3x3x3) block of cells around each bead, in a fixed order, keeping
+  // j > i. With one cell in z the z loop runs once and the scan is the x-y grid's.
   start_.resize(n + 1);
   list_.clear();
   const Real cut2 = cutoff_ * cutoff_;
   for (std::size_t i = 0; i < n; ++i) {
     start_[i] = static_cast<int>(list_.size());
-    const int c = cellOf_[i], cx = c / ny_, cy = c % ny_;
+    const int c = cellOf_[i], column = c / nz_, cz = c % nz_, cx = column / ny_, cy = column % ny_;
     for (int ox = std::max(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox)
-      for (int oy = std::max(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy) {
-        const int cell = ox * ny_ + oy;
-        for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
-          const int j = sorted_[k];
-          if (j <= static_cast<int>(i)) continue;
-          const Real dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-          if (dx * dx + dy * dy + dz * dz < cut2) list_.push_back(j);
+      for (int oy = std::max(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
+        for (int oz = std::max(0, cz - 1); oz <= std::min(nz_ - 1, cz + 1); ++oz) {
+          const int cell = (ox * ny_ + oy) * nz_ + oz;
+          for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+            const int j = sorted_[k];
+            if (j <= static_cast<int>(i)) continue;
+            const Real dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+            if (dx * dx + dy * dy + dz * dz < cut2) list_.push_back(j);
+          }
         }
-      }
   }
   start_[n] = static_cast<int>(list_.size());
   owner_.resize(list_.size());

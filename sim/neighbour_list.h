@@ -1,9 +1,11 @@
-// O(N) neighbour search: a uniform cell grid in the x-y plane (the slab is one bead thick) builds a
-// half Verlet list (each pair once, j > i) with a skin, stored as CSR, plus the partner lists that tell
+// O(N) neighbour search: a uniform cell grid builds a half Verlet list (each pair once, j > i) with a skin, stored as CSR, plus the partner lists that tell
 // each bead which slots it is the second bead of. Pair forces are computed once per slot by the slot's
 // owner, which sums its own side on the way; each bead then adds its partner shares in slot order, so the
 // result does not depend on the thread count.
 // The list is rebuilt only when some bead has moved more than skin/2 since the last build.
+// The grid is in the x-y plane for a monolayer (one bead across the gap: one cell in z), and 3D for a
+// layered cell whose gap holds at least two cells (configureDepth): a wide box does not scan its whole
+// depth for every bead.
 #pragma once
 
 #include <vector>
@@ -19,6 +21,10 @@ class NeighbourList {
  public:
   // domain: the container's x-y extent [m] (beads slightly outside are clamped into edge cells).
   void configure(Real xMin, Real xMax, Real yMin, Real yMax, Real maxDiameter, Real skin);
+  // Cells across z in [0, gap] (after configure): as many as fit at the cutoff, one below two cutoffs,
+  // which keeps a monolayer's grid, scan order and slots exactly those of the x-y grid.
+  void configureDepth(Real gap);
+  int depthCells() const { return nz_; }
   // True when the list must be rebuilt because of the beads of r (one moved more than skin/2), or
   // because the bead set changed. Each thread asks for its block; the list is stale if any block is.
   bool movedTooFar(const Particles& p, BeadRange r) const;
@@ -36,7 +42,8 @@ class NeighbourList {
     fn(y0_, 1, Real(0));
     fn(z0_, 1, Real(0));
   }
-  // The beads in cell order, columns left to right and each column bottom to top: order[k] is the bead
+  // The beads in cell order, columns left to right, each column bottom to top (and, in a 3D grid, each
+  // cell of the x-y grid back to front): order[k] is the bead
   // that should sit at index k. Applied before a build (World), beads that touch sit close in memory and
   // each thread's block of beads is a vertical strip of the cell, which it shares with the next thread
   // only along one edge.
@@ -58,7 +65,8 @@ class NeighbourList {
 
  private:
   Real xMin_ = 0, yMin_ = 0, cellSize_ = 0, cutoff_ = 0, skin_ = 0;
-  int nx_ = 1, ny_ = 1;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  Real zCell_ = 1;  // cell depth across the gap [m] (nz_ > 1)
   bool valid_ = false;
   int builds_ = 0;
   std::vector<int> cellStart_, cellOf_, sorted_;  // counting sort of beads by cell

@@ -32,4 +32,11 @@ Scene paperDefaultScene() {
   return s;
 }
 
+bool layeredCell(const Scene& s) {
+  if (s.species.empty()) return false;
+  Real dmin = s.species[0].diameter;
+  for (const Species& sp : s.species) dmin = sp.diameter < dmin ? sp.diameter : dmin;
+  return s.container.gap >= 2 * dmin;
+}
+
 }  // namespace saw

@@ -207,6 +207,10 @@ struct Output {
   enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
   Corner insetCorner = Corner::TopLeft;  // where the q(t) inset sits, kept clear of the cell
   Real insetSize = 0.25;          // inset width as a fraction of the frame width (height: 0.4 of it)
+  // The camera. side: the orthographic front view (a layered cell's beads in depth order, nearer in
+  // front, farther ones darker); perspective: the box seen from the front, above and to the left.
+  enum class View { Side, Perspective };
+  View view = View::Side;
   bool legend = true;             // species colour key in the frame captions
   bool scaleBar = true;           // a length bar in the frame captions
   Rgb background{1, 1, 1};
@@ -247,5 +251,10 @@ struct Scene {
 
 // The paper's two species (Table 1) with the friction defaults of docs/MODEL.md §1.10.
 Scene paperDefaultScene();
+
+// A layered (3D) cell: the gap takes two of the smallest beads side by side (G >= 2 d_min), so the beads
+// form layers across it. Below that the cell is a monolayer, the paper's Hele-Shaw cell (G < 2 d_min).
+// Layered cells fill, insert and search neighbours in 3D; monolayers keep their one-layer paths.
+bool layeredCell(const Scene& s);
 
 }  // namespace saw

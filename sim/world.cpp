@@ -96,6 +96,7 @@ void World::setUpModel() {
   const Container& c = scene_.container;
   neighbours_.configure(-maxDiameter_, c.length() + maxDiameter_, -maxDiameter_, c.height + maxDiameter_,
                         maxDiameter_, 0.2 * maxDiameter_);
+  if (layeredCell(scene_)) neighbours_.configureDepth(c.gap);
   // Runaway guard: far above any speed the drive or a fall through the cell can produce.
   s_.speedLimit = 10 * std::max(stability_.impactSpeed, 2 * drivePeakSpeed(scene_.drive) +
                                                       std::sqrt(2 * std::abs(scene_.model.gravity) * c.height)) + 1;
@@ -198,17 +199,24 @@ void World::forEachBeadArray(Fn&& fn) {
 void World::fillRandomLattice() {
   // Hexagonal lattice sites above the teeth, filled from the bottom; species assigned by a seeded
   // shuffle, so the mixture is random but reproducible. 10 % spacing slack leaves room for jitter.
+  // A layered cell stacks the rows across the gap too (each layer shifted by half a spacing), and fills
+  // every layer of a row before the next row.
   const Container& c = scene_.container;
   const Real d = maxDiameter_, spacing = 1.1 * d, rowStep = spacing * std::sqrt(3.0) / 2;
+  const bool layered = layeredCell(scene_);
+  const int layers = layered ? std::max(1, static_cast<int>(std::floor(c.gap / spacing))) : 1;
   std::vector<Vec3> sites;
   int total = 0;
   for (const Species& s : scene_.species) total += s.count;
   for (int row = 0; static_cast<int>(sites.size()) < total; ++row) {
     const Real y = c.toothHeight + 0.6 * d + row * rowStep;
     if (y > c.height - 1.5 * d) break;
-    const Real x0 = 0.55 * d + (row % 2) * spacing / 2;
-    for (Real x = x0; x <= c.length() - 0.55 * d && static_cast<int>(sites.size()) < total; x += spacing)
-      sites.emplace_back(x, y, c.gap / 2);
+    for (int layer = 0; layer < layers && static_cast<int>(sites.size()) < total; ++layer) {
+      const Real z = c.gap / 2 + (layer - 0.5 * (layers - 1)) * spacing;
+      const Real x0 = 0.55 * d + ((row + layer) % 2) * spacing / 2;
+      for (Real x = x0; x <= c.length() - 0.55 * d && static_cast<int>(sites.size()) < total; x += spacing)
+        sites.emplace_back(x, y, z);
+    }
   }
   if (static_cast<int>(sites.size()) < total)
     throw SimError(fmt("%.0f beads do not fit in the initial lattice above the teeth (room for %.0f): "
@@ -219,7 +227,9 @@ void World::fillRandomLattice() {
     labels.insert(labels.end(), scene_.species[s].count, s);
   std::shuffle(labels.begin(), labels.end(), s_.rng);
   std::uniform_real_distribution<Real> jitter(-0.03 * d, 0.03 * d);
-  const Real zRoom = 0.3 * std::max(Real(0), c.gap - d) / 2;
+  // A monolayer's one row sits mid-gap with 30 % of the room to the plates as z jitter; a layered
+  // cell's rows jitter in z as in x and y.
+  const Real zRoom = layered ? 0.03 * d : 0.3 * std::max(Real(0), c.gap - d) / 2;
   std::uniform_real_distribution<Real> zJitter(-zRoom, zRoom);
   const bool slab = scene_.model.dimension == Dimension::Slab;
   for (int k = 0; k < total; ++k) {

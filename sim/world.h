@@ -102,6 +102,8 @@ class World {
   const RunDiagnostics& diagnostics() const { return s_.diagnostics; }
   const BeadCounts& counts() const { return s_.exits.counts; }
   const ForceKernelChoice& kernel() const { return kernel_; }
+  // Cells of the neighbour grid across the gap: 1 for a monolayer, more for a layered cell.
+  int neighbourGridDepth() const { return neighbours_.depthCells(); }
   int heavySpecies() const { return heavy_; }
   int lightSpecies() const { return light_; }
   // Energy in the container frame: kinetic + rotational + gravitational + elastic [J].

@@ -22,6 +22,8 @@ RunEstimate estimateRun(const Scene& scene, World& world, int probeSteps) {
   // Below kMinBeadsPerThreadedLoop beads the step runs on one thread whatever solver.threads says.
   e.threads = static_cast<long>(e.beads) < kMinBeadsPerThreadedLoop ? 1 : scene.solver.threads;
   e.cpuShare = cpu / std::max(wall * e.threads, 1e-12);
+  e.layered = layeredCell(scene);
+  e.packedBedSlowdown = e.layered ? kLayeredBedSlowdown : kMonolayerBedSlowdown;
   return e;
 }
 

@@ -11,6 +11,11 @@ namespace saw {
 
 class World;
 
+// The burst's rate over the whole run's for the quickstart at the fast setting (dt 1e-5 s, E' capped at
+// 2e7 Pa, 2 s): 300 beads in its monolayer, and 1360 beads (the same per unit width) in a 5 d gap.
+constexpr double kMonolayerBedSlowdown = 1.4;
+constexpr double kLayeredBedSlowdown = 1.9;
+
 struct RunEstimate {
   int probeSteps = 0;          // steps timed
   double secondsPerStep = 0;   // wall
@@ -18,7 +23,12 @@ struct RunEstimate {
   double steps = 0;            // (settle_time + duration) / dt
   int threads = 1;             // threads the step runs on (one below kMinBeadsPerThreadedLoop beads)
   std::size_t beads = 0;
-  double solverSeconds() const { return steps * secondsPerStep; }
+  // A packed, shaken bed has more contacts per bead than the probe's beads falling from the lattice,
+  // and a layered (3D) bed more than a monolayer: the burst's rate over a whole run's, measured on
+  // scenes/quickstart.yaml at the fast setting (docs/PERFORMANCE.md, "What check assumes").
+  double packedBedSlowdown = 1;
+  bool layered = false;
+  double solverSeconds() const { return steps * secondsPerStep * packedBedSlowdown; }
 };
 
 // Advances world by probeSteps steps (world is the scene's freshly built initial state).

@@ -118,6 +118,15 @@ std::string describeDerived(const Scene& s, const World& w) {
                 s.name.c_str(), total, nameOf(s.model.dimension), nameOf(s.solver.integrator), s.solver.dt,
                 normal.c_str(), s.solver.settleTime, s.solver.duration);
   o += b;
+  if (layeredCell(s)) {
+    Real dmax = 0;
+    for (const Species& sp : s.species) dmax = std::max(dmax, sp.diameter);
+    std::snprintf(b, sizeof b,
+                  "cell: layered (3D), G = %.4g m = %.3g d: the beads form layers across the gap; neighbour grid %d "
+                  "cells deep\n",
+                  s.container.gap, s.container.gap / dmax, w.neighbourGridDepth());
+    o += b;
+  }
   std::snprintf(b, sizeof b,
                 "drive %s f = %.4g Hz, x0 = %.4g m: omega = %.4g rad/s, a0 = %.4g m/s^2, Gamma = %.4g, V_max = %.4g m/s\n",
                 nameOf(s.drive.direction), s.drive.frequency,

@@ -105,6 +105,12 @@ struct EnumNames<Output::Corner> {
 };
 
 template <>
+struct EnumNames<Output::View> {
+  static constexpr std::array<EnumWord<Output::View>, 2> table{{{Output::View::Side, "side"},
+                                                                {Output::View::Perspective, "perspective"}}};
+};
+
+template <>
 struct EnumNames<FieldQuantity> {
   static constexpr std::array<EnumWord<FieldQuantity>, 5> table{
       {{FieldQuantity::PackingFraction, "packing_fraction"},

@@ -80,7 +80,8 @@ SceneKey containerKeys() {
        quantityKey<Container>("height", MEMBER(Container, height), Quantity::Length, kPositive,
                               "cell height above the lowest point of the base"),
        quantityKey<Container>("gap", MEMBER(Container, gap), Quantity::Length, kPositive,
-                              "distance G between the front and back plates"),
+                              "distance G between the front and back plates, >= the largest diameter; below 2 x the "
+                              "smallest: a monolayer (the paper's cell), from there on a layered (3D) cell"),
        mapKey<Container, Container>(
            "wall", [](Container& c) -> Container& { return c; }, "the material of the walls and plates",
            {quantityKey<Container>("youngs", MEMBER(Container, wallYoungs), Quantity::Pressure, kPositive,
@@ -377,6 +378,9 @@ SceneKey outputKeys() {
        integerKey<Output>("quality", MEMBER(Output, quality), 0, 51, "H.264 CRF (lower: better)"),
        wordKey<Output, bool>("frame", MEMBER(Output, labFrame), {{"lab", true}, {"container", false}},
                              "lab: the container visibly shakes; container: it stands still"),
+       enumKey<Output>("view", MEMBER(Output, view),
+                       "side: the orthographic front view (a layered cell's beads far to near, farther ones "
+                       "darker); perspective: the box from the front, above and to the left (no scale bar)"),
        booleanKey<Output>("q_inset", MEMBER(Output, qInset), "the q(t) plot in a corner of the movie"),
        [] {
          SceneKey inset = mapKey<Output, Output>(

@@ -61,16 +61,26 @@ void checkSpecies(const SceneBuilder& b, size_t i) {
   coulomb("plate_friction", sp[i].plateStatic, sp[i].plateDynamic);
 }
 
-// Monolayer: the gap must take the largest bead but not two of the smallest side by side.
+// The gap must take the largest bead. Below two of the smallest side by side the cell is a monolayer
+// (the paper's); from there on it is layered (3D), which the planar model, one bead in the mid-plane,
+// cannot describe.
 void checkGap(const SceneBuilder& b) {
   const Container& c = b.scene.container;
   const Real dmax = largestDiameter(b.scene), dmin = smallestDiameter(b.scene);
-  if (c.gap >= dmax && c.gap < 2 * dmin) return;
-  auto [path, at] = b.blame(with(diameterPaths(b.scene), {"container.gap"}));
-  b.fail(at, path,
-         "a gap G with largest diameter (" + showMm(dmax) + ") <= G < 2 x smallest diameter (" +
-             showMm(2 * dmin) + "), so that the beads form a monolayer",
-         "G = " + showMm(c.gap));
+  if (c.gap < dmax) {
+    auto [path, at] = b.blame(with(diameterPaths(b.scene), {"container.gap"}));
+    b.fail(at, path,
+           "a gap G >= the largest diameter (" + showMm(dmax) + "): a monolayer for G < 2 x smallest diameter (" +
+               showMm(2 * dmin) + "), layers across the gap above",
+           "G = " + showMm(c.gap));
+  }
+  if (b.scene.model.dimension == Dimension::Planar && layeredCell(b.scene)) {
+    auto [path, at] = b.blame(with(diameterPaths(b.scene), {"model.dimension", "container.gap"}));
+    b.fail(at, path,
+           "model.dimension: slab for a layered cell, or a monolayer gap G < 2 x smallest diameter (" +
+               showMm(2 * dmin) + ") for planar (its beads sit in the mid-plane)",
+           "planar with G = " + showMm(c.gap));
+  }
 }
 
 void checkCellHeight(const SceneBuilder& b) {
@@ -120,26 +130,36 @@ void checkInlet(const SceneBuilder& b) {
   }
 }
 
-// Room for the beads: monolayer packing at most 0.80 of the area above the mean base height.
-void checkBeadArea(const SceneBuilder& b) {
+// Room for the beads above the mean base height: a monolayer's beads cover at most 0.80 of the area (a
+// hexagonal monolayer covers 0.91); a layered cell's fill at most 0.58 of the volume (random loose
+// packing, about 0.56-0.60: the filling lattice cannot place a denser bed).
+void checkBeadRoom(const SceneBuilder& b) {
   const Scene& s = b.scene;
   const Container& c = s.container;
-  Real beadArea = 0;
+  const bool layered = layeredCell(s);
+  Real beadSize = 0;  // area (monolayer) or volume (layered)
   long long beads = 0;
   for (const Species& x : s.species) {
-    beadArea += x.count * std::numbers::pi * x.diameter * x.diameter / 4;
+    beadSize += x.count * (layered ? std::numbers::pi * x.diameter * x.diameter * x.diameter / 6
+                                   : std::numbers::pi * x.diameter * x.diameter / 4);
     beads += x.count;
   }
-  const Real usable = c.length() * (c.height - c.toothHeight / 2);
-  if (beadArea <= 0.80 * usable) return;
+  const Real area = c.length() * (c.height - c.toothHeight / 2), usable = layered ? area * c.gap : area;
+  const Real bound = layered ? 0.58 : 0.80;
+  if (beadSize <= bound * usable) return;
   Paths cands{"species", "container.height", "container.teeth", "container.period", "container.tooth_height"};
+  if (layered) cands.push_back("container.gap");
   for (size_t i = 0; i < s.species.size(); ++i) cands.push_back(speciesPath(i) + ".count");
   auto [path, at] = b.blame(cands);
+  const char* unit = layered ? "m^3" : "m^2";
+  const std::string room = showSi(c.length(), "m") + " x (" + showSi(c.height, "m") + " - tooth_height/2)" +
+                           (layered ? " x gap " + showSi(c.gap, "m") : "");
   b.fail(at, path,
-         "beads covering at most 0.80 of the usable area " + showSi(c.length(), "m") + " x (" +
-             showSi(c.height, "m") + " - tooth_height/2) = " + showSi(usable, "m^2") + ", i.e. " +
-             showSi(0.80 * usable, "m^2") + " (monolayer packing bound)",
-         std::to_string(beads) + " beads covering " + showSi(beadArea, "m^2") + " (sum of count x pi d^2/4)");
+         std::string(layered ? "beads filling at most 0.58 of the usable volume " : "beads covering at most 0.80 of the usable area ") +
+             room + " = " + showSi(usable, unit) + ", i.e. " + showSi(bound * usable, unit) +
+             (layered ? " (random loose packing bound)" : " (monolayer packing bound)"),
+         std::to_string(beads) + " beads " + (layered ? "filling " : "covering ") + showSi(beadSize, unit) +
+             (layered ? " (sum of count x pi d^3/6)" : " (sum of count x pi d^2/4)"));
 }
 
 void checkSeriesRows(const SceneBuilder& b) {
@@ -240,7 +260,7 @@ void SceneBuilder::checkFinal() {
   checkGate(*this, "left", scene.container.left);
   checkGate(*this, "right", scene.container.right);
   checkInlet(*this);
-  checkBeadArea(*this);
+  checkBeadRoom(*this);
   checkSeriesRows(*this);
   checkSnapshotTimes(*this);
   checkTrajectory(*this);

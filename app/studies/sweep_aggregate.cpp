@@ -13,6 +13,7 @@
 #include "app/run/run_record.h"
 #include "app/scene/enum_names.h"
 #include "app/run/provenance.h"
+#include "app/studies/figures_claims.h"
 #include "app/studies/sweep_runner.h"
 #include "app/scene/units.h"
 #include "render/series_table.h"
@@ -64,7 +65,7 @@ bool RunSummary::completed() const { return status == nameOf(RunStatus::Complete
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
-  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = kNaN;
+  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = s.t90 = kNaN;
   s.bedMeans.assign(aggregatedBedColumns().size(), kNaN);
   const std::optional<RunRecord> record = readRunRecord(dir);
   s.status = record ? nameOf(record->status) : "incomplete";
@@ -90,6 +91,8 @@ RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   if (iq >= 0) {
     s.qMean = windowMean(t, tab.values[iq], averageFrom);
     s.qFinal = lastFinite(tab.values[iq]);
+    // t90 as the figures' saturation claim measures it: towards this run's own window mean.
+    s.t90 = growthOf(t, tab.values[iq], s.qMean).tSat;
   }
   if (idx >= 0) {
     s.dxMean = windowMean(t, tab.values[idx], averageFrom);
@@ -116,7 +119,7 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
       if (record && record->sceneHash != expectedHashes[i]) s.status = "other_scene";
     }
     if (!s.completed() && !includeIncomplete) {
-      s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = kNaN;
+      s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.t90 = kNaN;
       s.bedMeans.assign(s.bedMeans.size(), kNaN);
     }
     s.axisValues = r.axisValues;
@@ -189,7 +192,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
   }
   o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status";
   for (const std::string& c : aggregatedBedColumns()) o.append(",").append(c).append("_mean");
-  o += "\n";
+  o += ",dx_cm_mean,t90_s\n";
   for (const RunSummary& r : rows) {
     for (std::size_t k = 0; k < r.axisValues.size(); ++k) {
       o += cell(r.axisValues[k]) + ",";
@@ -203,7 +206,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
          num(r.qExitFinal) + "," + num(r.runtime) + "," + r.status;
     for (std::size_t k = 0; k < aggregatedBedColumns().size(); ++k)
       o.append(",").append(num(k < r.bedMeans.size() ? r.bedMeans[k] : kNaN));  // append: GCC 12 warns falsely on "," + string
-    o += "\n";
+    o.append(",").append(num(r.dxMean)).append(",").append(num(r.t90)).append("\n");
   }
   return o;
 }

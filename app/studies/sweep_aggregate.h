@@ -17,6 +17,8 @@ struct RunSummary {
   std::string folder;
   double qMean = 0, qFinal = 0, dxFinal = 0, qExitFinal = 0;  // NaN where unavailable; dx in m
   double dxMean = 0;             // dx_cm averaged over the same window [m]
+  double t90 = 0;                // saturation time: the 0.5 s running mean of q first 90 % of the way
+                                 // from q(0) to q_mean (figures_claims.h growthOf) [s]; NaN if never
   double runtime = 0;            // wall_time_s of run.json; NaN without one
   std::vector<double> bedMeans;  // each of aggregatedBedColumns() averaged over the window; NaN if absent
   std::string commit;            // the commit of the program that made the run (run.json), or empty
@@ -52,7 +54,8 @@ std::vector<std::string> describeUnfinished(const std::vector<RunSummary>& rows,
 // aggregate.csv text: one column per axis with its values as written ("15 Hz"), followed, for an axis
 // whose values carry a unit, by the same values as SI numbers in a column named <axis>_<SI unit>
 // ("drive.frequency_Hz": 15; "container.tooth_length_m": 0.043); then seed, q_mean, q_final,
-// dx_cm_final, q_exit_final, runtime_s, status; then <column>_mean for each of aggregatedBedColumns().
+// dx_cm_final, q_exit_final, runtime_s, status; then <column>_mean for each of aggregatedBedColumns();
+// then dx_cm_mean [m] over the window and t90_s.
 std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& rows);
 
 // A swept value as a number in SI, and its SI unit symbol ("" for a plain number): "15 Hz" gives

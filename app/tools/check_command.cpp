@@ -31,8 +31,8 @@ void printRunEstimate(const Scene& scene, World& world) {
   const double sec = e.secondsPerStep, steps = e.steps, share = e.cpuShare;
   const int probe = e.probeSteps, threads = e.threads;
   const unsigned cores = std::thread::hardware_concurrency();
-  std::printf("estimated solver time: %.3g s (%.3g steps at %.3g ms per step, rendering extra)\n", steps * sec,
-              steps, 1e3 * sec);
+  std::printf("estimated solver time: %.3g s (%.3g steps at %.3g ms per step in a packed bed, rendering extra)\n",
+              e.solverSeconds(), steps, 1e3 * sec * e.packedBedSlowdown);
   // The rate, where it was measured, and how much of the threads' time the process actually ran.
   const std::size_t beads = e.beads;
   const std::string serialNote = " (serial below " + std::to_string(kMinBeadsPerThreadedLoop) + " beads)";
@@ -45,8 +45,11 @@ void printRunEstimate(const Scene& scene, World& world) {
     std::printf("  the machine was busy: the process ran only %.0f %% of that time on its %d thread(s), so an "
                 "idle machine runs faster than estimated\n",
                 100 * share, threads);
-  std::printf("  a packed, shaken bed has more contacts per bead than this burst, and other work on this "
-              "machine takes cores from the run: either makes the run slower than estimated\n");
+  std::printf("  a packed, shaken %s has more contacts per bead than this burst: %.1fx its time per step, as "
+              "measured on the quickstart (a monolayer %.1fx, a layered cell %.1fx)\n",
+              e.layered ? "layered (3D) bed" : "monolayer", e.packedBedSlowdown, kMonolayerBedSlowdown,
+              kLayeredBedSlowdown);
+  std::printf("  other work on this machine takes cores from the run and makes it slower than estimated\n");
 }
 
 }  // namespace

@@ -206,5 +206,55 @@ TEST(LiggghtsRun, LongCellsRunOnTwoRanksAndImport) {
   }
 }
 
+// A layered (3D) box, scenes/layered_cell.yaml (G = 5 d, 1360 beads): exported, run 300 steps on two
+// ranks without a mesh error or a lost bead, imported with every bead; the last dump's beads span the
+// gap (the lattice's four layers: some within 1.5 d of each plate, all inside it).
+TEST(LiggghtsRun, ALayeredBoxRunsOnTwoRanksAndImports) {
+  if (!onPath("liggghts") || !onPath("mpirun"))
+    GTEST_SKIP() << "liggghts or mpirun is not on PATH (Debian: apt-get install liggghts openmpi-bin)";
+  const std::string scene = std::string(SAWTOOTH_TEST_DATA) + "/../scenes/layered_cell.yaml";
+  const fs::path dir = fs::temp_directory_path() / ("sawtooth_liggghts_layered_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string sets = " --set 'solver.settle_time=2 ms' --set 'output.sample_interval=0.2 ms'";
+  ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' export liggghts '" + scene + "' --out '" + dir.string() + "'" +
+                  sets + " >/dev/null 2>&1"),
+            0);
+  const int rc = shell("cd '" + dir.string() +
+                       "' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.sawtooth -var nsteps 300 "
+                       ">screen.txt 2>&1");
+  const std::string screen = slurp(dir / "screen.txt");
+  ASSERT_EQ(rc, 0) << screen;
+  EXPECT_NE(screen.find("2 by 1 by 1 MPI processor grid"), std::string::npos) << screen;
+  EXPECT_EQ(screen.find("Bad mesh"), std::string::npos) << screen;
+  EXPECT_EQ(screen.find("WARNING: Lost"), std::string::npos) << screen;
+  // z of every bead in the last dump (columns: id type x y z ...).
+  std::istringstream dump(slurp(dir / "dump.300.liggghts"));
+  std::string line;
+  while (std::getline(dump, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+  }
+  const double gap = 0.03, d = 0.006;
+  int beads = 0, nearBack = 0, nearFront = 0;
+  for (double id, type, x, y, z; dump >> id >> type >> x >> y >> z;) {
+    std::getline(dump, line);
+    ++beads;
+    EXPECT_GT(z, 0.45 * d);
+    EXPECT_LT(z, gap - 0.45 * d);
+    nearBack += z < 1.5 * d;
+    nearFront += z > gap - 1.5 * d;
+  }
+  EXPECT_EQ(beads, 1360);
+  EXPECT_GT(nearBack, 100);
+  EXPECT_GT(nearFront, 100);
+  const fs::path out = dir / "imported";
+  ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' import liggghts '" + dir.string() + "' --scene '" + scene + "'" +
+                  sets + " --out '" + out.string() + "' >/dev/null"),
+            0);
+  const SeriesTable s = readCsvTable((out / "series.csv").string());
+  ASSERT_EQ(s.rows(), 4u);  // steps 0, 100, 200, 300
+  const int n = s.column("n_beads");
+  for (std::size_t r = 0; r < s.rows(); ++r) EXPECT_EQ(s.values[n][r], 1360) << "row " << r;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace saw

@@ -351,11 +351,13 @@ TEST(SceneErrors, StaticBelowDynamicFriction) {
 
 // ---- errors: geometry and capacity ------------------------------------------------------------
 
-TEST(SceneErrors, GapMustHoldAMonolayer) {
+TEST(SceneErrors, GapMustTakeTheLargestBead) {
   expectMessage("name: t\ncontainer:\n  gap: 5 mm\n",
-                {"t.yaml:3:", "container.gap:", "largest diameter (6 mm) <= G < 2 x smallest diameter (12 mm)",
-                 "found G = 5 mm"});
-  expectMessage("name: t\ncontainer:\n  gap: 12 mm\n", {"t.yaml:3:", "container.gap:", "found G = 12 mm"});
+                {"t.yaml:3:", "container.gap:", "a gap G >= the largest diameter (6 mm)",
+                 "a monolayer for G < 2 x smallest diameter (12 mm)", "found G = 5 mm"});
+  // A layered cell is a slab: the planar model keeps one bead across the gap.
+  expectMessage("name: t\ncontainer:\n  gap: 12 mm\nmodel:\n  dimension: planar\n",
+                {"t.yaml:5:", "model.dimension:", "slab for a layered cell", "found planar with G = 12 mm"});
   // The value set last is blamed: here the diameter.
   expectMessage("name: t\nspecies:\n  - {name: steel, count: 1, diameter: 7 mm}\n",
                 {"t.yaml:3:", "species[0].diameter:", "monolayer", "G = 6.6 mm"});

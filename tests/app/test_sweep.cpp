@@ -216,9 +216,26 @@ TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
   std::string bed, bedNan;
   for (const std::string& c : aggregatedBedColumns()) bed += "," + c + "_mean", bedNan += ",nan";
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status" + bed);
-  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed" + bedNan + "\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing" + bedNan + "\n"), std::string::npos) << csv;
+            "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status" + bed +
+                ",dx_cm_mean,t90_s");
+  // dx_cm over t >= 0.5: (0.002 + 0.003 + 0.004) / 3; q never has a full 0.5 s window at 90 % of the
+  // way from q(0) = 2 to 30 (27.2): t90 is NaN.
+  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed" + bedNan + ",0.003,nan\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing" + bedNan + ",nan,nan\n"), std::string::npos) << csv;
+}
+
+// t90 from its definition: q(0) = 0 (the rows with t <= 0.2 s), a plateau of 50 from t = 0.25 s, the
+// window [1 s, 3 s]: the 0.5 s running mean first reaches 45 in the window starting at 0.25 s, whose
+// middle is 0.5 s.
+TEST(SweepAggregate, SaturationTimeFromItsDefinition) {
+  const fs::path d = tempDir("aggregate_t90");
+  std::string series = "t,q\n0,0\n";
+  for (int k = 1; k <= 12; ++k) series += std::to_string(0.25 * k) + ",50\n";
+  writeText(d / "run/series.csv", series);
+  writeText(d / "run/run.json", "{\"status\": \"completed\"}\n");
+  const RunSummary s = summarizeRun((d / "run").string(), 1.0);
+  EXPECT_DOUBLE_EQ(s.qMean, 50);
+  EXPECT_DOUBLE_EQ(s.t90, 0.5);
 }
 
 // A swept value with a unit keeps its column as written and gains its SI number in <axis>_<unit>.

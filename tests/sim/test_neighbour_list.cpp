@@ -252,3 +252,35 @@ TEST(NeighbourList, ExactAfterSpatialResort) {
 
 }  // namespace
 }  // namespace saw
+
+namespace saw {
+namespace {
+
+// A layered cell 5 d deep: the grid gets cells across z (configureDepth) and the slots are still exactly
+// the pairs within the cutoff, beads beyond the plates included (clamped into the edge cells), before and
+// after a spatial re-sort; a monolayer's gap keeps one cell.
+TEST(NeighbourList, A3DGridFindsExactlyThePairsWithinTheCutoff) {
+  constexpr Real gap = 5 * kMaxDiameter;
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<Real> ux(kXMin, kXMax), uy(kYMin, kYMax), uz(-0.5 * kMaxDiameter, gap + 0.5 * kMaxDiameter),
+      u01(0, 1);
+  Particles p;
+  for (int i = 0; i < 3000; ++i) p.add(0, i, u01(rng) < 0.5 ? kMaxDiameter / 2 : 2e-3, 1e-3, Vec3(ux(rng), uy(rng), uz(rng)));
+  NeighbourList nl = configured();
+  nl.configureDepth(gap);
+  EXPECT_EQ(nl.depthCells(), 4);  // 30 mm over a 7.2 mm cutoff
+  nl.build(p);
+  expectExact(nl, p);
+  std::vector<int> order;
+  nl.spatialOrder(p, order);
+  p.permute(order);
+  nl.build(p);
+  expectExact(nl, p);
+
+  NeighbourList mono = configured();
+  mono.configureDepth(kGap);
+  EXPECT_EQ(mono.depthCells(), 1);
+}
+
+}  // namespace
+}  // namespace saw
