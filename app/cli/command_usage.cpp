@@ -145,8 +145,9 @@ const std::vector<CommandUsage> kCommands = {
     {"bench",
      "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar]\n"
      "    [--sizes 500,1000,2000,4000]\n"
-     "sawtooth bench --against liggghts [--sizes LIST] [--steps S] [--rounds R] [--out DIR] [--set key.path=value]...\n"
-     "sawtooth bench --scale [--sizes 1000,10000,100000,1000000] [--steps S] [--threads N] [--json]",
+     "sawtooth bench --against liggghts [--sizes LIST] [--steps S] [--rounds R] [--out DIR] [--scene FILE]\n"
+     "    [--set key.path=value]...\n"
+     "sawtooth bench --scale [--sizes 1000,10000,100000,1000000] [--steps S] [--threads N] [--gap G] [--json]",
      "  Particle-steps per second (per wall second and per CPU second) and the share of each stage on\n"
      "  the LIGGGHTS peer scene (10 teeth, 43 cm, 6.6 mm gap, half steel / half plastic, dt = 1e-5 s).\n"
      "  --json                 one JSON object per size instead of the table\n"
@@ -163,9 +164,13 @@ const std::vector<CommandUsage> kCommands = {
      "  --out DIR              with --against: the exports and logs (default outputs/bench-liggghts)\n"
      "  --set key.path=value   with --against: a scene key on top of the bench scene, for both codes\n"
      "                         (e.g. model.tangential=mindlin; repeatable)\n"
+     "  --scene FILE           with --against: this scene instead of the bench scene, in its own cell, at\n"
+     "                         its own bead count (--sizes: these totals, split between its first two species)\n"
      "  --scale                time per particle-step and memory per bead at N = 10^3 ... 10^6 (default\n"
      "                         sizes) in the bench cell widened with N, 200 steps (default) after 0.02 s of\n"
-     "                         falling from the lattice (docs/PERFORMANCE.md)\n"},
+     "                         falling from the lattice (docs/PERFORMANCE.md)\n"
+     "  --gap G                with --scale: a layered (3D) box of gap G (>= 12 mm), 10 teeth per\n"
+     "                         2000 x G / 6.6 mm beads (docs/SCALE_OUT.md)\n"},
     {"bench-observers", "sawtooth bench-observers [--sizes 500,2000] [--rounds R]",
      "  Microseconds per call of a time step, a series sample, its bed-state columns, a coarse-grained field\n"
      "  frame and its files on the bench scene, medians of R interleaved rounds (default 15), and each\n"

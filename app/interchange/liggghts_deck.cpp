@@ -295,7 +295,8 @@ LiggghtsFiles liggghtsFiles(const Scene& scene, const std::vector<LiggghtsBead>&
   d += "units si\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
        "communicate single vel yes\n";
   d += "hard_particles yes  # LIGGGHTS refuses E > 1e9 Pa in SI units without it\n";
-  d += "processors * * 1    # decompose along x and y only: the gap is one bead wide\n";
+  d += layeredCell(scene) ? "processors * * *    # a layered (3D) cell: LIGGGHTS may decompose across the gap too\n"
+                           : "processors * * 1    # decompose along x and y only: the gap is one bead wide\n";
   d += std::string("read_data ") + kLiggghtsData + "\n";
   d += "neighbor " + num(dMax / 6) + " bin\nneigh_modify delay 0\n\n";
   d += liggghtsMaterialFixes(scene, mat);

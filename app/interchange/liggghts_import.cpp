@@ -16,6 +16,7 @@
 #include "app/interchange/liggghts_export_command.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
+#include "app/run/particle_state_io.h"
 #include "app/run/provenance.h"
 #include "app/scene/scene_error.h"
 #include "app/run/run_record.h"
@@ -261,9 +262,29 @@ int runImportCommand(const std::vector<std::string>& raw) {
                                    {"export", nlohmann::ordered_json::parse(d.exported == "absent" ? "null" : d.exported)},
                                    {"import", nlohmann::ordered_json::parse(d.imported == "absent" ? "null" : d.imported)}});
   }
+  // The last dump's beads in the container frame, as a run's particles_final.csv, so that `sawtooth
+  // render` draws what LIGGGHTS left (inside the cell or not: a bead beyond a wall is drawn there).
+  {
+    const DumpFrame& last = frames.back();
+    const Real t = static_cast<Real>(last.step) * scene.solver.dt;
+    const Vec3 offset = liggghtsContainerOffset(scene.drive, t);
+    ParticleState state;
+    state.time = t;
+    for (const DumpAtom& a : last.atoms) {
+      if (a.type < 1 || a.type > static_cast<int>(scene.species.size())) continue;  // refused above
+      const Vec3 p = a.pos - offset;
+      state.id.push_back(a.id);
+      state.species.push_back(a.type - 1);
+      state.x.push_back(p.x());
+      state.y.push_back(p.y());
+      state.z.push_back(p.z());
+      state.radius.push_back(scene.species[static_cast<std::size_t>(a.type - 1)].diameter / 2);
+    }
+    writeParticleState(outDir + "/particles_final.csv", state, scene);
+  }
   writeRunRecord(outDir, rec);
-  std::printf("wrote %s/series.csv (%zu rows, t = %g .. %g s) and run.json from %zu dump files; beads %d at the "
-              "start, %d at the end, %d left through the gates\n",
+  std::printf("wrote %s/series.csv (%zu rows, t = %g .. %g s), particles_final.csv and run.json from %zu dump files; "
+              "beads %d at the start, %d at the end, %d left through the gates\n",
               outDir.c_str(), im.series.size(), im.series.front().t, im.series.back().t, files.size(), im.initialBeads,
               im.series.back().nBeads, im.exited);
   return kExitOk;

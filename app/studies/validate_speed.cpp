@@ -30,12 +30,13 @@ namespace fs = std::filesystem;
 namespace saw {
 namespace {
 
-// The sets of one size: the bench's cell (0.20 m high, 0.40 m above 2000 beads), a deck of `steps` steps.
+// The sets of one size: the bench's cell (0.20 m high, 0.40 m above 2000 beads, unless the setup keeps the
+// scene's height), a deck of `steps` steps.
 std::vector<std::string> sizeSets(const SpeedSetup& su, int n) {
   std::vector<std::string> s = su.sets;
   s.push_back("species[0].count=" + std::to_string(n / 2));
   s.push_back("species[1].count=" + std::to_string(n - n / 2));
-  s.push_back(std::string("container.height=") + (n <= 2000 ? "0.20" : "0.40") + " m");
+  if (!su.keepHeight) s.push_back(std::string("container.height=") + (n <= 2000 ? "0.20" : "0.40") + " m");
   s.push_back("solver.seed=1");
   return s;
 }
@@ -125,6 +126,7 @@ std::vector<SpeedRow> measureSpeed(const SpeedSetup& su, std::string& measuredOn
     sets.push_back("initial_state.file=" + fs::absolute(d).string() + "/" + kLiggghtsData);
     sets.push_back("initial_state.skip_settling=true");
     sets.push_back("initial_state.types=[steel, plastic]");
+    sets.push_back("solver.threads=1");  // a scene of its own may ask for more
     one.push_back(readScene(su.scenePath, sets));
     SpeedRow r;
     r.n = n;

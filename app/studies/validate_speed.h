@@ -27,6 +27,7 @@ struct SpeedSetup {
   std::string liggghts, mpirun;           // absolute paths; empty: that column is not measured
   bool cacheOnly = false;                 // read the cache, measure nothing (no cache: no rows)
   std::string command = "validate";      // the command its progress lines on stderr are labelled with
+  bool keepHeight = false;                // true: the scene's own cell height at every size (a user's scene)
 };
 
 // Measures (or reads the cache). Progress lines go to stderr.

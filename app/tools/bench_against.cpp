@@ -72,7 +72,8 @@ double smallestRoundRatio(const std::vector<SpeedRow>& rows) {
 
 std::string benchAgainstTable(const std::vector<SpeedRow>& rows, const BenchAgainstOptions& o,
                               const std::string& measuredOn) {
-  std::string text = "sawtooth bench --against liggghts: the bench scene (LIGGGHTS peer scene), dt = 1e-5 s, " +
+  std::string text = "sawtooth bench --against liggghts: " +
+                     (o.scene.empty() ? std::string("the bench scene (LIGGGHTS peer scene), dt = 1e-5 s") : o.scene) + ", " +
                      std::to_string(o.steps) + " steps per measurement from the same exported beads, " +
                      std::to_string(o.rounds) + " interleaved rounds; measured " + measuredOn + "\n";
   text += "Million particle-steps per wall second. LIGGGHTS runs the exported deck (`tangential history` where "
@@ -92,8 +93,11 @@ int runBenchAgainstLiggghts(const BenchAgainstOptions& o) {
   fs::create_directories(o.outDir);
   // The bench scene as a scene file, so `export liggghts` exports what `bench` measures; the size's bead
   // counts and cell height are set per size by the speed measurement.
-  const std::string scenePath = fs::absolute(o.outDir).string() + "/bench_scene.json";
-  writeFileAtomic(scenePath, resolvedSceneJson(benchScene(o.sizes.front(), Integrator::Verlet, Dimension::Slab, 1)) + "\n");
+  std::string scenePath = fs::absolute(o.outDir).string() + "/bench_scene.json";
+  if (o.scene.empty())
+    writeFileAtomic(scenePath, resolvedSceneJson(benchScene(o.sizes.front(), Integrator::Verlet, Dimension::Slab, 1)) + "\n");
+  else
+    scenePath = fs::absolute(o.scene).string();
   try {
     readScene(scenePath, o.sets);  // a bad --set is the user's: say so before anything runs
   } catch (const SceneError& e) {
@@ -110,6 +114,16 @@ int runBenchAgainstLiggghts(const BenchAgainstOptions& o) {
   su.liggghts = liggghts;
   su.mpirun = mpirun;
   su.command = "bench";
+  if (!o.scene.empty()) {
+    // A user's scene keeps its cell; without --sizes it is measured at its own bead count.
+    su.keepHeight = true;
+    if (!o.sizesGiven) {
+      const Scene s = readScene(scenePath, o.sets);
+      int total = 0;
+      for (const Species& sp : s.species) total += sp.count;
+      su.sizes = {total};
+    }
+  }
   // A bench measures now: the cache the validation study keeps is not reused.
   fs::remove(su.outDir + "/speed/speed.json");
   std::string measuredOn;

@@ -20,6 +20,9 @@ struct BenchAgainstOptions {
   std::string outDir = "outputs/bench-liggghts";
   std::vector<std::string> sets;  // --set on top of the bench scene, for both codes
   bool json = false;
+  std::string scene;              // a scene file to measure instead of the bench scene, in its own cell; its
+                                  // bead counts are set per size (without sizesGiven: its own total)
+  bool sizesGiven = true;
 };
 
 // Runs the comparison; progress lines go to stderr, the table (or JSON) to stdout. Returns the exit code.

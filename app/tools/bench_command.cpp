@@ -12,6 +12,7 @@
 #include "app/cli/exit_codes.h"
 #include "app/run/cpu_clock.h"
 #include "app/scene/enum_names.h"
+#include "app/scene/units.h"
 #include "app/tools/bench_against.h"
 #include "app/tools/bench_scale.h"
 #include "app/cli/usage_error.h"
@@ -96,13 +97,16 @@ struct BenchOptions {
   int rounds = 3;
   std::string outDir = "outputs/bench-liggghts";
   std::vector<std::string> sets;
+  std::string scene;  // --against: a scene file instead of the bench scene
+  double gap = 0;     // --scale --gap: a layered box of this gap [m]; 0: the bench cell's
+  bool sizesGiven = false;
 };
 
 // The options of `sawtooth bench`. Throws std::invalid_argument naming the bad argument.
 BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
   BenchOptions o;
   const CliArgs args = parseCliArgs(
-      rawArgs, {"--threads", "--steps", "--integrator", "--sizes", "--against", "--rounds", "--out", "--set"},
+      rawArgs, {"--threads", "--steps", "--integrator", "--sizes", "--against", "--rounds", "--out", "--set", "--scene", "--gap"},
       {"--json", "--planar", "--scale"});
   if (!args.positional.empty()) throw std::invalid_argument("unexpected argument '" + args.positional[0] + "'");
   o.json = args.has("--json");
@@ -126,9 +130,23 @@ BenchOptions parseBenchArgs(const std::vector<std::string>& rawArgs) {
     if (!args.options.count("--sizes")) o.sizes = {1000, 10000, 100000, 1000000};
   }
   if (!o.againstLiggghts) {
-    for (const char* only : {"--rounds", "--out", "--set"})
+    for (const char* only : {"--rounds", "--out", "--set", "--scene"})
       if (args.options.count(only)) throw std::invalid_argument(std::string(only) + " needs --against liggghts");
   }
+  if (args.options.count("--gap")) {
+    if (!o.scale) throw std::invalid_argument("--gap needs --scale");
+    const std::string g = args.value("--gap", "");
+    try {
+      o.gap = parseQuantity(g, Quantity::Length);
+    } catch (const QuantityError&) {
+      throw std::invalid_argument("--gap expects a length (e.g. 60 mm), found '" + g + "'");
+    }
+    if (!(o.gap >= 0.012) || o.gap > 10)
+      throw std::invalid_argument("--gap expects a layered box's gap, at least 2 bead diameters (12 mm) and at most "
+                                  "10 m, found '" + g + "'");
+  }
+  o.scene = args.value("--scene", "");
+  o.sizesGiven = args.options.count("--sizes") > 0;
   o.rounds = static_cast<int>(integerOption("--rounds", args.value("--rounds", "3"), 1, 1000));
   o.outDir = args.value("--out", o.outDir);
   o.sets = args.all("--set");
@@ -189,10 +207,11 @@ int runBenchCommand(const std::vector<std::string>& args) {
     throw UsageError(e.what());
   }
   if (o->scale)
-    return runBenchScale({.sizes = o->sizes, .steps = o->steps, .threads = o->threads, .json = o->json});
+    return runBenchScale({.sizes = o->sizes, .steps = o->steps, .threads = o->threads, .json = o->json, .gap = o->gap});
   if (o->againstLiggghts)
     return runBenchAgainstLiggghts(
-        {.sizes = o->sizes, .steps = o->steps, .rounds = o->rounds, .outDir = o->outDir, .sets = o->sets, .json = o->json});
+        {.sizes = o->sizes, .steps = o->steps, .rounds = o->rounds, .outDir = o->outDir, .sets = o->sets, .json = o->json,
+         .scene = o->scene, .sizesGiven = o->sizesGiven});
   std::vector<BenchRow> rows;
   for (int n : o->sizes) {
     try {

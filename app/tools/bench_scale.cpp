@@ -15,6 +15,7 @@
 #include "app/cli/command_usage.h"
 #include "app/cli/exit_codes.h"
 #include "app/report/json_table.h"
+#include "app/report/number_format.h"
 #include "app/report/table.h"
 #include "app/tools/bench_command.h"
 #include "sim/world.h"
@@ -58,7 +59,10 @@ Table scaleTable(const std::vector<BenchScaleRow>& rows) {
 
 BenchScaleRow measureScale(int n, const BenchScaleOptions& o) {
   Scene s = benchScene(n, Integrator::Verlet, Dimension::Slab, o.threads);
-  const int tens = std::max(1, (n + kBeadsPerTenTeeth - 1) / kBeadsPerTenTeeth);
+  const double monolayerGap = s.container.gap;
+  if (o.gap > 0) s.container.gap = o.gap;
+  const long perTen = std::max(1L, std::lround(kBeadsPerTenTeeth * s.container.gap / monolayerGap));
+  const int tens = static_cast<int>(std::max(1L, (n + perTen - 1) / perTen));
   s.container.teeth = 10 * tens;
   s.container.height = 0.20;
   s.solver.settleTime = 1;  // the timed steps fall inside settling: the drive stays off
@@ -95,14 +99,20 @@ int runBenchScale(const BenchScaleOptions& o) {
   }
   if (o.json) {
     std::printf("%s\n", nlohmann::ordered_json{{"threads", o.threads}, {"steps", o.steps}, {"warmup_s", o.warmup},
+                                               {"gap_m", o.gap > 0 ? o.gap : 6.6e-3},
                                                {"rows", jsonTable(scaleTable(rows))}}
                             .dump(1)
                             .c_str());
     return kExitOk;
   }
-  std::printf("sawtooth bench --scale: the bench scene widened with N (10 teeth per %d beads), %ld timed steps after "
-              "%.3g s of falling from the lattice, %d thread(s), dt = 1e-5 s\n\n",
-              kBeadsPerTenTeeth, o.steps, o.warmup, o.threads);
+  const std::string cell = o.gap > 0 ? "a layered box of gap " + formatNumber(1e3 * o.gap, significantDigits(3)) +
+                                            " mm, 10 teeth per " + std::to_string(std::lround(kBeadsPerTenTeeth * o.gap / 6.6e-3)) +
+                                            " beads"
+                                      : "the bench scene widened with N (10 teeth per " + std::to_string(kBeadsPerTenTeeth) +
+                                            " beads)";
+  std::printf("sawtooth bench --scale: %s, %ld timed steps after %.3g s of falling from the lattice, %d thread(s), "
+              "dt = 1e-5 s\n\n",
+              cell.c_str(), o.steps, o.warmup, o.threads);
   std::printf("%s", markdownTable(scaleTable(rows)).c_str());
   return kExitOk;
 }

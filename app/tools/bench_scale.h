@@ -18,6 +18,9 @@ struct BenchScaleOptions {
   double warmup = 0.02;  // simulated seconds of falling before the timed steps
   int threads = 1;
   bool json = false;
+  // > 0: a layered (3D) box of this gap [m], its beads per 10 teeth grown with the gap (2000 x G / 6.6 mm),
+  // so the bed keeps the bench cell's depth; 0: the bench cell's monolayer.
+  double gap = 0;
 };
 
 struct BenchScaleRow {

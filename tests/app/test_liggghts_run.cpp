@@ -224,7 +224,12 @@ TEST(LiggghtsRun, ALayeredBoxRunsOnTwoRanksAndImports) {
                        ">screen.txt 2>&1");
   const std::string screen = slurp(dir / "screen.txt");
   ASSERT_EQ(rc, 0) << screen;
-  EXPECT_NE(screen.find("2 by 1 by 1 MPI processor grid"), std::string::npos) << screen;
+  // The layered deck lets LIGGGHTS split any axis (processors * * *): two ranks in some direction.
+  const bool twoRanks = screen.find("2 by 1 by 1 MPI processor grid") != std::string::npos ||
+                        screen.find("1 by 2 by 1 MPI processor grid") != std::string::npos ||
+                        screen.find("1 by 1 by 2 MPI processor grid") != std::string::npos;
+  EXPECT_TRUE(twoRanks) << screen;
+  EXPECT_NE(slurp(dir / "in.sawtooth").find("processors * * *"), std::string::npos);
   EXPECT_EQ(screen.find("Bad mesh"), std::string::npos) << screen;
   EXPECT_EQ(screen.find("WARNING: Lost"), std::string::npos) << screen;
   // z of every bead in the last dump (columns: id type x y z ...).
@@ -253,6 +258,11 @@ TEST(LiggghtsRun, ALayeredBoxRunsOnTwoRanksAndImports) {
   ASSERT_EQ(s.rows(), 4u);  // steps 0, 100, 200, 300
   const int n = s.column("n_beads");
   for (std::size_t r = 0; r < s.rows(); ++r) EXPECT_EQ(s.values[n][r], 1360) << "row " << r;
+  // The last dump as a particle file that `render` draws (here in perspective, the scene's view).
+  ASSERT_EQ(shell(std::string("'") + SAWTOOTH_BINARY + "' render '" + (out / "particles_final.csv").string() + "' --scene '" +
+                  scene + "'" + sets + " --out '" + (out / "last.png").string() + "' >/dev/null"),
+            0);
+  EXPECT_TRUE(fs::exists(out / "last.png"));
   fs::remove_all(dir);
 }
 
