@@ -71,6 +71,8 @@ class NeighbourList {
   int builds_ = 0;
   std::vector<int> cellStart_, cellOf_, sorted_;  // counting sort of beads by cell
   void sortIntoCells(const Particles& p);
+  template <bool kDepth>
+  void scanCells(const Real* x, const Real* y, const Real* z, std::size_t n);  // the slots, into list_
   std::vector<int> start_, list_, owner_;         // CSR half neighbour list, owner of each slot
   std::vector<int> partnerStart_, partnerSlots_, partnerFill_;  // CSR partner lists
   std::vector<Real> x0_, y0_, z0_;                // positions at the last build
