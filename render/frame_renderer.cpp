@@ -53,6 +53,27 @@ void arrow(Real x, Real y, Real dir, Real length, Real width) {
   glEnd();
 }
 
+// GL state for batches of textured bead sprites (texture colours replaced, or modulated by a per-vertex
+// shade), and back.
+void beginSprites(bool shaded) {
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, shaded ? GL_MODULATE : GL_REPLACE);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  if (shaded) glEnableClientState(GL_COLOR_ARRAY);
+}
+
+void endSprites(bool shaded) {
+  if (shaded) glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_BLEND);
+  glDisable(GL_TEXTURE_2D);
+  if (shaded) glColor4f(1, 1, 1, 1);
+}
+
 }  // namespace
 
 FrameStyle FrameStyle::fromScene(const Scene& scene) {
@@ -285,12 +306,7 @@ void FrameRenderer::drawBeads(const FrameView& view) {
     return;
   }
   const FrameLook& look = view.look;
-  glEnable(GL_TEXTURE_2D);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  beginSprites(false);
   // Beads overlap in projection (the gap is wider than a bead) and blend at their edges, so they are
   // drawn in id order: the picture must not depend on the solver's internal bead order, which it
   // re-sorts spatially.
@@ -317,10 +333,7 @@ void FrameRenderer::drawBeads(const FrameView& view) {
     glTexCoordPointer(2, GL_FLOAT, 0, texcoords_.data());
     glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(vertices_.size() / 2));
   }
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisable(GL_BLEND);
-  glDisable(GL_TEXTURE_2D);
+  endSprites(false);
 }
 
 void FrameRenderer::drawBeadsInDepthOrder(const FrameView& view) {
@@ -349,13 +362,7 @@ void FrameRenderer::drawBeadsInDepthOrder(const FrameView& view) {
     if (depthKey_[a] != depthKey_[b]) return depthKey_[a] < depthKey_[b];
     return ids ? view.id[a] < view.id[b] : a < b;
   });
-  glEnable(GL_TEXTURE_2D);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  beginSprites(true);
   const Vec3 right = perspective ? cam.right : Vec3(1, 0, 0), up = perspective ? cam.up : Vec3(0, 1, 0);
   // Runs of consecutive beads of one species share a draw call with that species' sprite.
   for (std::size_t k = 0; k < n;) {
@@ -384,12 +391,7 @@ void FrameRenderer::drawBeadsInDepthOrder(const FrameView& view) {
     glColorPointer(4, GL_FLOAT, 0, colours_.data());
     glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(vertices_.size() / 3));
   }
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisable(GL_BLEND);
-  glDisable(GL_TEXTURE_2D);
-  glColor4f(1, 1, 1, 1);
+  endSprites(true);
 }
 
 Image FrameRenderer::render(const FrameView& view) {
