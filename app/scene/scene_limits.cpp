@@ -1,6 +1,8 @@
 #include "app/scene/scene_limits.h"
 #include "app/cli/text_format.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/scene/scene_reader_internal.h"
@@ -53,6 +55,22 @@ void checkSceneLimits(const SceneBuilder& b) {
            "at most " + general(kMaxSolverSteps) + " steps ((settle_time + duration) / dt)",
            general(steps) + " steps (dt = " + general(s.solver.dt) + " s)",
            "a step of the paper's scenes is about 1e-6 s; see docs/LIMITS.md");
+
+  // The neighbour grid (sim/neighbour_list.cpp): cells of 1.2 largest diameters over the cell and a
+  // diameter around it, and across the gap in a layered cell. Its offsets are an array of that size.
+  double dmax = 0;
+  for (const Species& sp : s.species) dmax = std::max(dmax, sp.diameter);
+  if (dmax > 0) {
+    const double cut = 1.2 * dmax;
+    const double nx = std::ceil((s.container.length() + 2 * dmax) / cut) + 2;
+    const double ny = std::ceil((s.container.height + 2 * dmax) / cut) + 2;
+    const double nz = layeredCell(s) ? std::max(1.0, std::floor(s.container.gap / cut)) : 1;
+    if (!(nx * ny * nz <= kMaxGridCells))
+      refuse({"container.teeth", "container.period", "container.height", "container.gap"},
+             "a neighbour grid of at most " + general(kMaxGridCells) + " cells (1.2 largest diameters each)",
+             general(nx) + " x " + general(ny) + " x " + general(nz) + " = " + general(nx * ny * nz) + " cells",
+             "a cell this large in diameters needs more memory than its beads; see docs/LIMITS.md");
+  }
 
   // Movie frames and their size, when a movie is made.
   if (s.output.render && s.output.movie) {

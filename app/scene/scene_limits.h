@@ -14,6 +14,7 @@ namespace saw {
 
 inline constexpr double kMaxSolverSteps = 1e11;     // (settle_time + duration) / dt
 inline constexpr double kMaxMovieFrames = 1e6;      // duration x fps, when a movie is rendered
+inline constexpr double kMaxGridCells = 2e8;        // the neighbour grid's cells (4 bytes each, 0.8 GB)
 inline constexpr double kMaxSnapshots = 1e5;       // output.snapshots "every T": a CSV (and a PNG) each
 inline constexpr double kMaxTrajectoryFrames = 1e6;  // duration / output.trajectory.every: a file per format each
 inline constexpr int kMaxFrameSide = 8192;          // output.width, output.height, render --width/--height

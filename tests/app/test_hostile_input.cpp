@@ -215,6 +215,18 @@ TEST(SceneLimits, MovieFramesAndFrameSize) {
   EXPECT_NO_THROW(readSceneFromString("name: t\n", "t.yaml", {"output.width=3840", "output.height=2160"}));
 }
 
+// The neighbour grid: a layered cell 2 km deep needs 64 x 32 x 277 777 cells of 7.2 mm (5.7e8), a cell
+// 1 km long and 100 m high 1.4e5 x 1.4e4 (1.9e9); both are refused before any memory is taken. A 10 m
+// deep box (2.8e6 cells) reads.
+TEST(SceneLimits, NeighbourGridCells) {
+  const std::string deep = limitText({"container.gap=2000 m"});
+  EXPECT_TRUE(contains(deep, "container.gap: expected a neighbour grid of at most 2e+08 cells")) << deep;
+  EXPECT_TRUE(contains(deep, "64 x 32 x 2.78e+05")) << deep;
+  const std::string wide = limitText({"container.teeth=1000", "container.period=1 m", "container.height=100 m"});
+  EXPECT_TRUE(contains(wide, "expected a neighbour grid of at most 2e+08 cells")) << wide;
+  EXPECT_NO_THROW(readSceneFromString("name: t\n", "t.yaml", {"container.gap=10 m"}));
+}
+
 TEST(SceneLimits, AtLeastOneBead) {
   const std::string what =
       limitText({}, "name: t\nspecies:\n  - {name: steel, count: 0}\n  - {name: plastic, count: 0}\n");
