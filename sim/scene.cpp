@@ -32,11 +32,18 @@ Scene paperDefaultScene() {
   return s;
 }
 
-bool layeredCell(const Scene& s) {
-  if (s.species.empty()) return false;
-  Real dmin = s.species[0].diameter;
-  for (const Species& sp : s.species) dmin = sp.diameter < dmin ? sp.diameter : dmin;
-  return s.container.gap >= 2 * dmin;
+Real largestDiameter(const Scene& s) {
+  Real d = 0;
+  for (const Species& sp : s.species) d = sp.diameter > d ? sp.diameter : d;
+  return d;
 }
+
+Real smallestDiameter(const Scene& s) {
+  Real d = 1e300;
+  for (const Species& sp : s.species) d = sp.diameter < d ? sp.diameter : d;
+  return d;
+}
+
+bool layeredCell(const Scene& s) { return !s.species.empty() && s.container.gap >= 2 * smallestDiameter(s); }
 
 }  // namespace saw

@@ -257,4 +257,8 @@ Scene paperDefaultScene();
 // Layered cells fill, insert and search neighbours in 3D; monolayers keep their one-layer paths.
 bool layeredCell(const Scene& s);
 
+// The largest and the smallest bead diameter of the scene's species [m] (0 and +inf without species).
+Real largestDiameter(const Scene& s);
+Real smallestDiameter(const Scene& s);
+
 }  // namespace saw

@@ -119,8 +119,7 @@ std::string describeDerived(const Scene& s, const World& w) {
                 normal.c_str(), s.solver.settleTime, s.solver.duration);
   o += b;
   if (layeredCell(s)) {
-    Real dmax = 0;
-    for (const Species& sp : s.species) dmax = std::max(dmax, sp.diameter);
+    const Real dmax = largestDiameter(s);
     std::snprintf(b, sizeof b,
                   "cell: layered (3D), G = %.4g m = %.3g d: the beads form layers across the gap; neighbour grid %d "
                   "cells deep\n",

@@ -58,8 +58,7 @@ void checkSceneLimits(const SceneBuilder& b) {
 
   // The neighbour grid (sim/neighbour_list.cpp): cells of 1.2 largest diameters over the cell and a
   // diameter around it, and across the gap in a layered cell. Its offsets are an array of that size.
-  double dmax = 0;
-  for (const Species& sp : s.species) dmax = std::max(dmax, sp.diameter);
+  const double dmax = largestDiameter(s);
   if (dmax > 0) {
     const double cut = 1.2 * dmax;
     const double nx = std::ceil((s.container.length() + 2 * dmax) / cut) + 2;

@@ -30,18 +30,6 @@ Paths diameterPaths(const Scene& s) {
   return p;
 }
 
-Real largestDiameter(const Scene& s) {
-  Real d = 0;
-  for (const Species& x : s.species) d = std::max(d, x.diameter);
-  return d;
-}
-
-Real smallestDiameter(const Scene& s) {
-  Real d = 1e300;
-  for (const Species& x : s.species) d = std::min(d, x.diameter);
-  return d;
-}
-
 // Names unique (a --set may rename one into another's), and static >= dynamic friction (Coulomb).
 void checkSpecies(const SceneBuilder& b, size_t i) {
   const auto& sp = b.scene.species;
