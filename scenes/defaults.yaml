@@ -88,6 +88,7 @@ model:
   gravity: 9.81 m/s2
   tangential: haff_werner    # bead-bead friction: the paper's eq. (2); 'mindlin': Hertz-Mindlin spring with history
   wall_tangential: kondic    # walls, lid and plates: Kondic's law; 'mindlin': the same spring as between beads
+  wall_contact_order: as_found  # Kondic: a bead's wall contacts base first, plates last; 'reversed' (docs/MODEL.md §1.7)
   rolling: none              # rolling resistance: none, 'cdt' (constant torque) or 'epsd2' (spring-dashpot)
   rolling_friction: 0        # mu_r of the rolling law (dimensionless)
 

@@ -191,6 +191,18 @@ parameters:
       - {value: scenes}
       - {value: 15 Hz 0.5 cm, set: ["drive.frequency=15 Hz", "drive.amplitude=0.5 cm"]}
       - {value: 10 Hz 1 cm, set: ["drive.frequency=10 Hz", "drive.amplitude=1 cm"]}
+    # The order in which Kondic's law treats a bead's simultaneous wall contacts (base and both plates, frequent
+  # at a gap of 1.1 d): where it could matter, plate friction matters most, so Fig. 7.
+  wall_contact_order:
+    reason: >-
+      Kondic's law treats a bead's several wall contacts one after another, each seeing the friction of those
+      before it (docs/MODEL.md §1.7, item 5); a bead touching the base and both plates at once is frequent in a
+      gap of 1.1 d, so the order is a choice of the method that Fig. 7's plate friction could reveal
+    figures: [fig7]
+    cross: false
+    keys: [model.wall_contact_order]
+    baseline: as_found
+    values: [as_found, reversed]
   # A choice of how Figs. 5-7 were measured rather than of the model: the paper gives neither their run
   # length nor their averaging window. Its points run those figures only, and the automatic crosses, which
   # combine the model's choices, leave it out.

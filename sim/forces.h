@@ -26,6 +26,7 @@ struct ForceContext {
   Real dt = 0, invDt = 0;
   Real clampFloor = 0;             // 0: no attraction; -inf: attraction allowed
   Real slipRelaxation = 0;         // Kondic: time over which residual wall slip is removed [s]
+  bool reverseWallContacts = false;  // Kondic: treat a bead's wall contacts last found first (model.wall_contact_order)
   ContactHistory* history = nullptr;  // history of the laws that keep one (read committed, write next)
   ContactLog* contactLog = nullptr;   // non-null in a step whose wall contacts are recorded (sim/contact_list.h)
 };

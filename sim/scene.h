@@ -52,6 +52,13 @@ enum class WallTangentialLaw {
   Mindlin,        // model.wall_tangential: mindlin
   CundallStrack,  // model.wall_tangential: cundall_strack
 };
+// The order in which Kondic's law treats one bead's several wall contacts (docs/MODEL.md §1.7, item 5):
+// each contact's rolling force sees the friction of the contacts before it, so a bead touching the base
+// and both plates at once (frequent in a gap of 1.1 d) can depend on the order.
+enum class WallContactOrder {
+  AsFound,   // model.wall_contact_order: as_found (default): base, end walls and lid, then the plates
+  Reversed,  // model.wall_contact_order: reversed: the plates first, then the lid, end walls and base
+};
 // Rolling resistance torque (beads and walls), as LIGGGHTS' `rolling_friction`.
 enum class RollingLaw {
   None,            // model.rolling: none (default, the paper)
@@ -140,6 +147,7 @@ struct Model {
   Real gravity = 9.81;            // [m/s^2], along -y
   TangentialLaw tangential = TangentialLaw::HaffWerner;
   WallTangentialLaw wallTangential = WallTangentialLaw::Kondic;
+  WallContactOrder wallContactOrder = WallContactOrder::AsFound;
   RollingLaw rolling = RollingLaw::None;
   Real rollingFriction = 0;       // mu_r (dimensionless), used when rolling != None
   // Mindlin's single Coulomb coefficient (LIGGGHTS: one coefficientFriction per type pair) is the dynamic

@@ -87,6 +87,7 @@ void World::setUpModel() {
   // corrector a feedback of gain 1/dt is linearly unstable (stable only below ~0.1/dt): rolling beads
   // chatter between stick and slip at ~3.5 mu_s g dt. Gear removes residual slip over 20 steps instead.
   forceCtx_.slipRelaxation = scene_.solver.dt * (scene_.solver.integrator == Integrator::Gear5 ? 20 : 1);
+  forceCtx_.reverseWallContacts = scene_.model.wallContactOrder == WallContactOrder::Reversed;
   movedFlags_.assign(static_cast<std::size_t>(scene_.solver.threads), 0);
   balancer_ = BlockBalancer(scene_.solver.threads);
 

@@ -85,6 +85,11 @@ struct EnumNames<RollingLaw> {
 };
 
 template <>
+struct EnumNames<WallContactOrder> {
+  static constexpr std::array<EnumWord<WallContactOrder>, 2> table{
+      {{WallContactOrder::AsFound, "as_found"}, {WallContactOrder::Reversed, "reversed"}}};
+};
+template <>
 struct EnumNames<KnReading> {
   static constexpr std::array<EnumWord<KnReading>, 2> table{
       {{KnReading::Hertz, "hertz"}, {KnReading::LiteralOcr, "literal_ocr"}}};

@@ -270,6 +270,9 @@ SceneKey modelKeys() {
                       "hertz, cundall_strack with hooke)"),
        enumKey<Model>("wall_tangential", MEMBER(Model, wallTangential),
                       "tangential force at the base, walls, lid and plates: Kondic's law, or a spring per contact"),
+       enumKey<Model>("wall_contact_order", MEMBER(Model, wallContactOrder),
+                      "the order Kondic's law treats a bead's wall contacts in, each seeing the friction of those "
+                      "before it: as_found (base, end walls, lid, plates) or reversed"),
        enumKey<Model>("rolling", MEMBER(Model, rolling),
                       "rolling resistance torque: none, constant directional torque, or elastic-plastic spring"),
        quantityKey<Model>("rolling_friction", MEMBER(Model, rollingFriction), Quantity::Dimensionless, kFriction,

@@ -217,5 +217,61 @@ TEST(T10ShakenFloor, SlipsAboveTheLimit) {
   }
 }
 
+
+// Simultaneous contacts (a gap of 1.1 d makes a bead touching the base and both plates frequent): a steel
+// bead pinched between the plates with overlap delta_p at each (normal force N_p = K delta_p^1.5, the
+// plate contact's Hertz K), rolling along x on the floor (omega_z = -v/R). The plates' contact points slip
+// at v, since the spin is about their normal, so both slide, mu_d N_p each against v; their torques
+// cancel, so together they act as F_p = 2 mu_d N_p through the centre, and rolling on the floor gives
+// m a = -F_p + f, I alpha = R f with a = -R alpha: a = -5/7 F_p / m. Kondic's law treats the three contacts
+// one after another (docs/MODEL.md §1.7, item 5). Reversed (plates first), the floor's rolling force sees
+// the plates' friction in the same step and the floor never slips (< 1e-9 m/s). In the order found (floor
+// first), it sees it one step late, through its deadbeat slip removal: the floor slips by the one step's
+// (F_p/m) dt and the centre lags by 2/7 of it, without accumulating. Both orders follow the analytic
+// velocity within (F_p/m) dt over 40 ms (as found: 0.29 of it, the 2/7; reversed: 1e-8 of it), and agree
+// with each other within the same bound.
+TEST(WallContactOrder, APinchedBeadRollsAlikeInEitherOrder) {
+  const Real deltaP = 1e-7, v0 = 0.3, muP = 0.3, tEnd = 0.04;
+  Real vEnd[2] = {0, 0}, bound = 0;
+  for (WallContactOrder order : {WallContactOrder::AsFound, WallContactOrder::Reversed}) {
+    const bool reversed = order == WallContactOrder::Reversed;
+    SCOPED_TRACE(reversed ? "reversed" : "as_found");
+    Scene s = test::flatFloorScene(Dimension::Slab);
+    s.model.wallContactOrder = order;
+    s.solver.integrator = Integrator::Verlet;
+    s.solver.dt = 1e-6;
+    Species& st = s.species[kSteel];
+    st.plateDynamic = muP;
+    st.plateStatic = muP + 0.1;
+    st.wallDynamic = 0.5;  // the floor's rolling force, 2/7 F_p, is far below mu_s m g
+    st.wallStatic = 0.6;
+    const Real R = st.diameter / 2;
+    s.container.gap = st.diameter - 2 * deltaP;
+    World w(s, InitialFill::Empty);
+    w.addBead(kSteel, Vec3(0.05, R - staticOverlap(s, kSteel, 1), s.container.gap / 2), Vec3(v0, 0, 0),
+              Vec3(0, 0, -v0 / R));
+    const auto& p = w.particles();
+    const Real m = p.mass[0];
+    const Real fP = 2 * muP * test::hertzWall(s, kSteel).K * std::pow(deltaP, 1.5);
+    const Real a = 5.0 / 7.0 * fP / m;
+    bound = fP / m * s.solver.dt;
+    ASSERT_GT(a * tEnd, 10000 * bound);  // the plates' friction is a clear signal against the bound
+    Real maxSlip = 0, maxError = 0;
+    while (w.time() < tEnd - 0.5 * s.solver.dt) {
+      w.step();
+      maxSlip = std::max(maxSlip, std::abs(floorSlip(w)));
+      maxError = std::max(maxError, std::abs(p.vel[0][0] - (v0 - a * w.time())));
+    }
+    ASSERT_FALSE(w.aborted()) << w.abortReason();
+    test::record(std::string("WallContactOrder_") + (reversed ? "reversed" : "as_found") + "_maxError_over_bound",
+                 maxError / bound);
+    EXPECT_LT(maxError, bound);
+    EXPECT_LT(maxSlip, reversed ? 1e-9 : 1.5 * bound);  // as found: one step's (F_p/m) dt, with room for rounding
+    EXPECT_NEAR(p.vel[2][0], 0, 1e-9);  // the plates press symmetrically
+    vEnd[reversed ? 1 : 0] = p.vel[0][0];
+  }
+  EXPECT_NEAR(vEnd[0], vEnd[1], bound);
+}
+
 }  // namespace
 }  // namespace saw
