@@ -19,6 +19,7 @@
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
 #include "app/tools/field_command.h"
+#include "app/tools/map_command.h"
 #include "app/tools/keys_command.h"
 #include "app/tools/observer_bench.h"
 #include "app/tools/regress_command.h"
@@ -54,7 +55,7 @@ const Command kCommands[] = {
     {"regress", saw::runRegressCommand},
     {"sensitivity", saw::runSensitivityCommand},
     {"validate", saw::runValidateCommand},
-    {"field", saw::runFieldCommand},
+    {"field", saw::runFieldCommand},       {"map", saw::runMapCommand},
     {"bench-observers", saw::runObserverBenchCommand},
 };
 

@@ -3,13 +3,13 @@
 #include <plplot/plstream.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 
+#include "render/colour_map.h"
 #include "render/io_error.h"
 #include "render/plot_backend.h"
 #include "render/plot_stream.h"
@@ -18,33 +18,9 @@
 namespace saw {
 namespace {
 
-// Viridis (matplotlib's perceptually uniform map) at five control points, linear in RGB between them.
-constexpr std::array<std::array<double, 4>, 5> kViridis = {{{0.00, 0.267, 0.005, 0.329},
-                                                           {0.25, 0.229, 0.322, 0.546},
-                                                           {0.50, 0.128, 0.567, 0.551},
-                                                           {0.75, 0.369, 0.789, 0.383},
-                                                           {1.00, 0.993, 0.906, 0.144}}};
-
 // Page layout in pixels (PNG) or points scaled alike.
 constexpr double kMarginLeft = 0.075, kBarGap = 0.03, kBarWidth = 0.018, kBarRoom = 0.13;
 constexpr double kTitlePx = 80, kPanelTitlePx = 50, kAxisPx = 95;
-
-void setViridis(plstream& pls) {
-  PLFLT pos[5], r[5], g[5], b[5];
-  for (std::size_t k = 0; k < kViridis.size(); ++k) {
-    pos[k] = kViridis[k][0];
-    r[k] = kViridis[k][1];
-    g[k] = kViridis[k][2];
-    b[k] = kViridis[k][3];
-  }
-  pls.scmap1n(256);
-  pls.scmap1l(true, 5, pos, r, g, b, nullptr);
-}
-
-void fillRect(plstream& pls, double x0, double y0, double x1, double y1) {
-  PLFLT xs[4] = {x0, x1, x1, x0}, ys[4] = {y0, y0, y1, y1};
-  pls.fill(4, xs, ys);
-}
 
 // An arrow from (x, y) by (dx, dy), plot units, with a head of 30 % of its length at +-25 degrees.
 void arrow(plstream& pls, double x, double y, double dx, double dy) {
@@ -181,16 +157,7 @@ FieldMapLayout drawFieldMap(const FieldMapSpec& spec, const std::string& path) {
     // The colour bar beside the panels, over the height of all rows.
     const double bx0 = (1 - kBarRoom) * pageW, bx1 = bx0 + kBarWidth * pageW;
     const double by0 = kTitlePx + kPanelTitlePx, by1 = kTitlePx + rows * rowH - kAxisPx;
-    pls.vpor(bx0 / pageW, bx1 / pageW, 1 - by1 / pageH, 1 - by0 / pageH);
-    pls.wind(0, 1, sc.lo, sc.hi);
-    constexpr int kSteps = 128;
-    for (int k = 0; k < kSteps; ++k) {
-      pls.col1((k + 0.5) / kSteps);
-      fillRect(pls, 0, sc.lo + (sc.hi - sc.lo) * k / kSteps, 1, sc.lo + (sc.hi - sc.lo) * (k + 1) / kSteps);
-    }
-    pls.col0(1);
-    pls.box("bc", 0, 0, "bcmstv", 0, 0);
-    pls.mtex("r", 4.2, 0.5, 0.5, spec.colourLabel.c_str());
+    drawColourBar(pls, pageW, pageH, bx0, by0, bx1, by1, sc.lo, sc.hi, spec.colourLabel);
   }
   publishPlotFile(tmp, path, device);
   return L;

@@ -35,8 +35,8 @@ const std::vector<CommandUsage> kCommands = {
     {"sweep",
      "sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
      "    [--slurm-time T] [--slurm-mem M] [--aggregate-only] [--include-incomplete] [--quick] [--quiet]\n"
-     "    [--set key.path=value]...\n"
-     "       sawtooth sweep --aggregate-only --out DIR [--include-incomplete]",
+     "    [--records DIR] [--set key.path=value]...\n"
+     "       sawtooth sweep --aggregate-only --out DIR [--include-incomplete] [--records DIR]",
      "  Runs the scene's top-level 'sweep:' block as parallel, resumable runs, e.g.\n"
      "    sweep: {vary: {container.asymmetry: [0, 0.25, 0.5]}, seeds: 3, average_from: 5 s}\n"
      "  (seeds: a list, or a count N for 1..N; linked keys: NAME: {keys: [k1, k2], values: [...]};\n"
@@ -45,6 +45,10 @@ const std::vector<CommandUsage> kCommands = {
      "  collects <q>_t over [average_from, end], final q, dx_cm, q_exit and run time of the completed runs.\n"
      "  --jobs N               runs at once (default: the number of cores)\n"
      "  --out DIR              sweep folder (default outputs/<scene file name>-sweep)\n"
+     "  --records DIR          keep a small record of each completed run in DIR/<run folder>.json (its\n"
+     "                         aggregate.csv row, scene hash and commit), to commit: a recorded run of the\n"
+     "                         same scene hash is not run again and stands for its folder in aggregate.csv,\n"
+     "                         so the sweep resumes in a checkout without outputs/\n"
      "  --slurm FILE           write a Slurm array job for the runs instead of running them (resubmitting\n"
      "                         it is safe: finished runs are skipped, interrupted ones continue)\n"
      "  --slurm-time T         the tasks' --time (default: the estimate of `check`, x3, at least 10 min)\n"
@@ -206,6 +210,28 @@ const std::vector<CommandUsage> kCommands = {
      "  --err COLUMN           +- error bar sizes from this column (sweep tables)\n"
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
+    {"map",
+     "sawtooth map AGGREGATE.csv [MORE.csv]... --x COLUMN --y COLUMN --value COLUMN --out FILE.png|.svg|.pdf\n"
+     "    [--labels a,b,...] [--title T] [--x-unit U] [--y-unit U] [--value-scale F] [--value-label L]\n"
+     "    [--gamma G,...] [--speed V,...] [--mark X,Y[,LABEL]]... [--table FILE.md]",
+     "  A colour map of a sweep over two of its axes (a phase diagram): --value's mean over the seeds of the\n"
+     "  completed runs in each cell of the --x by --y grid, written in the cell; one panel per file, on one\n"
+     "  colour scale (symmetric about 0, white at 0, for a signed value) with a colour bar. A .png is also\n"
+     "  written as an .svg beside it.\n"
+     "  --x, --y COLUMN        swept columns holding numbers: the SI columns (drive.frequency_Hz,\n"
+     "                         drive.amplitude_m) for values with units (required)\n"
+     "  --value COLUMN         the mapped column: q_mean, dx_cm_mean, dy_cm_mean, t90_s, ... (required)\n"
+     "  --out FILE             the map; PNG, SVG or PDF by extension (required)\n"
+     "  --labels a,b,...       one panel title per file (default: the file names)\n"
+     "  --title T              the map's title\n"
+     "  --x-unit U, --y-unit U show an SI column in this unit (cm for an amplitude in m)\n"
+     "  --value-scale F        multiply the values by F (100: metres to centimetres)\n"
+     "  --value-label L        the colour bar's label with its unit (default: the column)\n"
+     "  --gamma G,...          lines of constant Gamma = A (2 pi f)^2 / g (x a frequency, y an amplitude)\n"
+     "  --speed V,...          lines of constant peak drive speed 2 pi f A = V [m/s] (the same axes)\n"
+     "  --mark X,Y[,LABEL]     a ring at a point, written as the sweep writes values (15 Hz,0.5 cm,Fig. 2);\n"
+     "                         repeatable\n"
+     "  --table FILE.md        the cells' mean +- SD (n) as a Markdown table, one per file\n"},
     {"field",
      "sawtooth field RUN_DIR[+RUN_DIR]... [MORE_DIR]... --out FILE.png|.svg|.pdf [--quantity Q]\n"
      "    [--file NAME] [--labels a,b,...] [--title T] [--min-packing F] [--arrow-key MM_PER_S]",

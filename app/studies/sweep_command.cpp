@@ -20,6 +20,7 @@
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/sweep_job_files.h"
 #include "app/studies/sweep_plan.h"
+#include "app/studies/sweep_records.h"
 #include "render/io_error.h"
 #include "sim/sim_error.h"
 #include "sim/world.h"
@@ -94,7 +95,7 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
   int jobs = 1;
   SlurmResources slurmGiven;
   try {
-    args = parseCliArgs(rawArgs, {"--jobs", "--out", "--slurm", "--parallel", "--set", "--slurm-time", "--slurm-mem"},
+    args = parseCliArgs(rawArgs, {"--jobs", "--out", "--slurm", "--parallel", "--set", "--slurm-time", "--slurm-mem", "--records"},
                         {"--dry-run", "--aggregate-only", "--include-incomplete", "--quick", "--quiet"});
     const bool aggregateFromFolder = args.has("--aggregate-only") && args.positional.empty() && args.options.count("--out");
     if (args.positional.size() != 1 && !aggregateFromFolder)
@@ -109,10 +110,12 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
   const std::string outDefault = "outputs/" + std::filesystem::path(scenePath).stem().string() + "-sweep";
   const std::string outDir = args.value("--out", outDefault);
   const bool includeIncomplete = args.has("--include-incomplete");
+  const std::string recordsDir = args.value("--records", "");
 
   if (args.has("--aggregate-only")) {
     const SweepPlan plan = frozenPlanChecked(scenePath, outDir, args);
-    const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete);
+    if (!recordsDir.empty()) requireRecordsOfThisSweep(recordsDir, plan.frozenText);
+    const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete, recordsDir);
     const std::vector<std::string> unfinished = describeUnfinished(rows, plan.outDir);
     std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %zu not completed)\n", plan.outDir.c_str(), rows.size(),
                  unfinished.size());
@@ -131,9 +134,35 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
                plan.runs.size(), plan.runs.size() / std::max<std::size_t>(plan.spec.seeds.size(), 1),
                plan.spec.seeds.size(), plan.outDir.c_str());
 
+  // The runs to start: not done in their folders, and not recorded in recordsDir with their scene hash.
+  std::vector<ChildRun> toRun;
+  std::vector<std::size_t> planIndex;
+  std::vector<bool> recorded(plan.children.size(), false);
+  int staleRecords = 0;
+  if (!recordsDir.empty()) requireRecordsOfThisSweep(recordsDir, plan.frozenText);
+  const bool sameSweep = !recordsDir.empty() && recordsOfThisSweep(recordsDir, plan.frozenText);
+  for (std::size_t i = 0; i < plan.children.size(); ++i) {
+    const ChildRun& c = plan.children[i];
+    bool stale = false;
+    if (!recordsDir.empty() && !runIsDone(c) &&
+        readSweepRecord(recordsDir, plan.runs[i].folder, c.expectedHash, sameSweep, &stale)) {
+      recorded[i] = true;
+      continue;
+    }
+    staleRecords += stale ? 1 : 0;
+    toRun.push_back(c);
+    planIndex.push_back(i);
+  }
+  if (!recordsDir.empty())
+    std::fprintf(stderr, "sweep: %zu runs recorded in %s (not run again)%s\n", plan.children.size() - toRun.size(),
+                 recordsDir.c_str(),
+                 staleRecords ? (", " + std::to_string(staleRecords) + " records of another scene hash (run again)").c_str()
+                              : "");
   if (args.has("--dry-run")) {
-    for (const ChildRun& c : plan.children)
-      std::printf("%s%s\n", runIsDone(c) ? "# done: " : "", commandLine(exe, c).c_str());
+    for (std::size_t i = 0; i < plan.children.size(); ++i) {
+      const ChildRun& c = plan.children[i];
+      std::printf("%s%s\n", recorded[i] ? "# recorded: " : runIsDone(c) ? "# done: " : "", commandLine(exe, c).c_str());
+    }
     return kExitOk;
   }
   const bool slurm = args.options.count("--slurm") > 0, parallel = args.options.count("--parallel") > 0;
@@ -162,10 +191,23 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
     return kExitOk;
   }
   writeFrozenScene(plan);
-  const RunnerResult r = runChildren(plan.children, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep");
+  // Each run's record is written as soon as it completes, so an interrupted batch keeps its finished runs.
+  const ChildCompleted record = [&](std::size_t k) {
+    if (recordsDir.empty()) return;
+    const std::size_t i = planIndex[k];
+    RunSummary s = summarizeRun(plan.outDir + "/" + plan.runs[i].folder, plan.spec.averageFrom);
+    s.axisValues = plan.runs[i].axisValues;
+    s.seed = plan.runs[i].seed;
+    s.folder = plan.runs[i].folder;
+    if (!s.completed()) return;
+    writeRecordsScene(recordsDir, plan.frozenText);
+    writeSweepRecord(recordsDir, s, plan.children[i].expectedHash);
+  };
+  const RunnerResult r =
+      runChildren(toRun, jobs, "/proc/self/exe", args.has("--quiet") ? nullptr : stderr, "sweep", record);
   std::fprintf(stderr, "sweep: %d completed, %d reused, %d failed in %s\n", r.completed, r.reused, r.failed,
                formatDuration(r.wallSeconds).c_str());
-  const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete);
+  const std::vector<RunSummary> rows = writeAggregate(plan, includeIncomplete, recordsDir);
   const std::vector<std::string> unfinished = describeUnfinished(rows, plan.outDir);
   std::fprintf(stderr, "wrote %s/aggregate.csv (%zu rows, %zu not completed)\n", plan.outDir.c_str(), rows.size(),
                unfinished.size());

@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
 #include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_aggregate.h"
+#include "app/studies/sweep_records.h"
 #include "sim/hash.h"
 
 namespace saw {
@@ -142,10 +144,21 @@ SweepPlan readFrozenPlan(const std::string& outDir) {
   return p;
 }
 
-std::vector<RunSummary> writeAggregate(const SweepPlan& plan, bool includeIncomplete) {
+std::vector<RunSummary> writeAggregate(const SweepPlan& plan, bool includeIncomplete, const std::string& recordsDir) {
   std::vector<std::string> expected;
   for (const ChildRun& c : plan.children) expected.push_back(c.expectedHash);
   std::vector<RunSummary> rows = aggregateSweep(plan.spec, plan.runs, plan.outDir, expected, includeIncomplete);
+  const bool sameSweep = !recordsDir.empty() && recordsOfThisSweep(recordsDir, plan.frozenText);
+  for (std::size_t i = 0; !recordsDir.empty() && i < rows.size(); ++i) {
+    const std::string hash = i < expected.size() ? expected[i] : std::string();
+    if (rows[i].completed()) {
+      writeRecordsScene(recordsDir, plan.frozenText);
+      writeSweepRecord(recordsDir, rows[i], hash);
+    } else if (std::optional<RunSummary> recorded = readSweepRecord(recordsDir, rows[i].folder, hash, sameSweep)) {
+      recorded->axisValues = rows[i].axisValues;
+      rows[i] = std::move(*recorded);
+    }
+  }
   std::filesystem::create_directories(plan.outDir);
   writeFileAtomic(plan.outDir + "/aggregate.csv", aggregateCsv(plan.spec, rows));
   return rows;

@@ -40,7 +40,9 @@ std::string frozenSceneHash(const SweepPlan& plan);
 
 // Write outDir/aggregate.csv from the run folders and return the rows. A run whose run.json carries
 // another scene hash than the plan expects counts as "other_scene"; the means of a run that did not
-// complete are left out (nan) unless includeIncomplete.
-std::vector<struct RunSummary> writeAggregate(const SweepPlan& plan, bool includeIncomplete = false);
+// complete are left out (nan) unless includeIncomplete. With a recordsDir (sweep_records.h), each
+// completed run's record is written there, and a run without a completed folder takes its record's row.
+std::vector<struct RunSummary> writeAggregate(const SweepPlan& plan, bool includeIncomplete = false,
+                                              const std::string& recordsDir = {});
 
 }  // namespace saw

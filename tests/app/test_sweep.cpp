@@ -1,17 +1,23 @@
 // The sweep command's pieces: spec parsing and validation (errors before any run), expansion,
 // resume, aggregation from hand-written run folders, and the Slurm / GNU parallel job files.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "app/scene/scene_error.h"
 #include "app/scene/scene_reader.h"
 #include "app/studies/sweep_aggregate.h"
 #include "app/studies/sweep_job_files.h"
 #include "app/studies/sweep_plan.h"
+#include "app/studies/sweep_records.h"
 #include "app/studies/sweep_runner.h"
 #include "app/studies/sweep_spec.h"
 
@@ -323,6 +329,104 @@ TEST(SweepRunner, OneTinyRealRunThroughTheBinary) {
   EXPECT_TRUE(runIsDone(plan.children[0]));  // the hash we expect is the one the run wrote
   const RunnerResult again = runChildren(plan.children, 1, SAWTOOTH_BINARY, nullptr, "test");
   EXPECT_EQ(again.reused, 1);
+}
+
+
+std::string slurpFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// `sawtooth ARGS`, stderr into ERR; the exit code.
+int sawtoothInto(const std::string& args, const fs::path& err) {
+  const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The data row of aggregate.csv for a seed (the line starting with "<seed>,").
+std::string rowOfSeed(const std::string& csv, int seed) {
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(std::to_string(seed) + ",", 0) == 0) return line;
+  return {};
+}
+
+// The records stand for run folders a fresh checkout lacks: a second sweep into an empty folder runs only
+// the seed that has no record, and its aggregate.csv carries the recorded seed's row exactly as the first
+// sweep wrote it from the run's own folder. A records folder of another sweep scene is refused; a damaged
+// record is refused, naming its file.
+TEST(SweepRecords, ACheckoutWithoutRunFoldersResumesFromTheRecords) {
+  const fs::path d = tempDir("records");
+  const std::string tiny =
+      "name: tiny\ninclude: " + std::string(SAWTOOTH_SOURCE_DIR) +
+      "/scenes/defaults.yaml\ncontainer: {teeth: 2, height: 8 cm}\n"
+      "gates: {left: {open_time: never}, right: {open_time: never}}\n"
+      "species: [{name: steel, count: 10}, {name: plastic, count: 10}]\n"
+      "solver: {integrator: verlet, dt: 1e-5 s, stiffness_cap: 2e7 Pa, duration: 0.002 s, settle_time: 0.001 s}\n"
+      "output: {render: false, snapshots: []}\nsweep: {seeds: 1, average_from: 0.001 s}\n";
+  writeText(d / "tiny.yaml", tiny);
+  const std::string scenePath = "'" + (d / "tiny.yaml").string() + "'";
+  const std::string records = "'" + (d / "records").string() + "'";
+  ASSERT_EQ(sawtoothInto("sweep " + scenePath + " --jobs 1 --quiet --out '" + (d / "a").string() + "' --records " + records,
+                         d / "err1.txt"), 0) << slurpFile(d / "err1.txt");
+  const fs::path rec = d / "records" / "seed1.json";
+  ASSERT_TRUE(fs::exists(rec)) << slurpFile(d / "err1.txt");
+  const std::string first = rowOfSeed(slurpFile(d / "a/aggregate.csv"), 1);
+  ASSERT_NE(first.find(",completed,"), std::string::npos) << first;
+
+  ASSERT_EQ(sawtoothInto("sweep " + scenePath + " --jobs 1 --quiet --set sweep.seeds=2 --out '" + (d / "b").string() +
+                             "' --records " + records, d / "err2.txt"), 0) << slurpFile(d / "err2.txt");
+  EXPECT_NE(slurpFile(d / "err2.txt").find("1 runs recorded in"), std::string::npos) << slurpFile(d / "err2.txt");
+  EXPECT_FALSE(fs::exists(d / "b" / "seed1"));  // not run again
+  EXPECT_TRUE(fs::exists(d / "b" / "seed2" / "run.json"));
+  const std::string csv = slurpFile(d / "b/aggregate.csv");
+  EXPECT_EQ(rowOfSeed(csv, 1), first);
+  EXPECT_NE(rowOfSeed(csv, 2).find(",completed,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(d / "records" / "seed2.json"));
+
+  // A program version that adds a scene key (at the default that keeps the earlier runs) changes every
+  // scene hash: the records still count, since the recorded sweep scene is the planned one but for that
+  // key. Simulated: the recorded sweep scene lacks solver.allow_unresolved, the records carry another hash.
+  {
+    nlohmann::json scene = nlohmann::json::parse(slurpFile(d / "records" / "sweep_scene.json"));
+    ASSERT_TRUE(scene["solver"].contains("allow_unresolved"));
+    scene["solver"].erase("allow_unresolved");
+    std::ofstream(d / "records" / "sweep_scene.json") << scene.dump(2);
+    for (const char* f : {"seed1.json", "seed2.json"}) {
+      nlohmann::json r = nlohmann::json::parse(slurpFile(d / "records" / f));
+      r["scene_hash"] = "0123456789abcdef";
+      std::ofstream(d / "records" / f) << r.dump(2);
+    }
+  }
+  ASSERT_EQ(sawtoothInto("sweep " + scenePath + " --jobs 1 --quiet --set sweep.seeds=2 --out '" + (d / "v").string() +
+                             "' --records " + records, d / "err3.txt"), 0) << slurpFile(d / "err3.txt");
+  EXPECT_NE(slurpFile(d / "err3.txt").find("2 runs recorded in"), std::string::npos) << slurpFile(d / "err3.txt");
+  EXPECT_FALSE(fs::exists(d / "v" / "seed1"));
+  EXPECT_EQ(rowOfSeed(slurpFile(d / "v/aggregate.csv"), 1), first);
+
+  // Another sweep scene (another duration) is refused: its records would overwrite these.
+  EXPECT_EQ(sawtoothInto("sweep " + scenePath + " --jobs 1 --quiet --set 'solver.duration=0.003 s' --out '" +
+                             (d / "c").string() + "' --records " + records, d / "err4.txt"), 2);
+  EXPECT_NE(slurpFile(d / "err4.txt").find("holds the records of another sweep (solver.duration"), std::string::npos)
+      << slurpFile(d / "err4.txt");
+  EXPECT_FALSE(fs::exists(d / "c" / "seed1"));
+
+  writeText(rec, "{\"format\": \"sawtooth-sweep-record-1\", \"folder\": \"seed1\"}\n");
+  EXPECT_THROW(
+      {
+        try {
+          readSweepRecord((d / "records").string(), "seed1", "");
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find(rec.string() + ": not a sweep record (a damaged file"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      std::runtime_error);
 }
 
 }  // namespace

@@ -1,0 +1,228 @@
+#include "app/tools/map_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+#include "app/cli/cli_args.h"
+#include "app/cli/exit_codes.h"
+#include "app/cli/usage_error.h"
+#include "app/report/number_format.h"
+#include "app/report/statistics.h"
+#include "app/report/table.h"
+#include "app/run/output_files.h"
+#include "app/scene/units.h"
+#include "app/studies/sweep_aggregate.h"
+#include "render/phase_map.h"
+#include "render/plot_backend.h"
+#include "render/series_table.h"
+
+namespace saw {
+namespace {
+
+constexpr double kStandardGravity = 9.80665;  // [m/s^2], the g of Gamma
+
+// One file's cells: the value of every completed run, by (x, y) in SI.
+struct Cells {
+  std::map<std::pair<double, double>, std::vector<double>> values;
+};
+
+// The quantity of an SI column by its unit suffix ("drive.frequency_Hz": Frequency), for a display unit.
+Quantity quantityOfColumn(const std::string& column) {
+  const auto ends = [&](const std::string& s) {
+    return column.size() > s.size() && column.compare(column.size() - s.size(), s.size(), s) == 0;
+  };
+  if (ends("_Hz")) return Quantity::Frequency;
+  if (ends("_m")) return Quantity::Length;
+  if (ends("_s")) return Quantity::Time;
+  if (ends("_Pa")) return Quantity::Pressure;
+  throw UsageError("a display unit needs a column in SI units (drive.frequency_Hz, drive.amplitude_m, ..._s, ..._Pa); '" +
+                   column + "' is none");
+}
+
+// The factor from a column's SI values to the display unit ("cm" for a _m column: 100).
+double displayFactor(const std::string& column, const std::string& unit) {
+  if (unit.empty()) return 1;
+  try {
+    return 1 / parseQuantity("1 " + unit, quantityOfColumn(column));
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw UsageError("unit '" + unit + "' for column '" + column + "': " + e.what());
+  }
+}
+
+double numberOption(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v == 0)
+    throw UsageError(option + " expects a finite, nonzero number, found '" + text + "'");
+  return v;
+}
+
+Cells readCells(const std::string& file, const std::string& x, const std::string& y, const std::string& value) {
+  const SeriesTable t = readCsvTable(file);
+  if (!isAggregateTable(t)) throw UsageError(file + ": not a sweep's aggregate.csv (no seed and status columns)");
+  for (const std::string& c : {x, y, value})
+    if (t.column(c) < 0) throw UsageError(file + ": no column '" + c + "'");
+  const int ix = t.column(x), iy = t.column(y), iv = t.column(value), is = t.column("status");
+  Cells cells;
+  const std::size_t rows = t.values.empty() ? 0 : t.values[0].size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (t.text[is][r] != "completed") continue;
+    const double xv = t.values[ix][r], yv = t.values[iy][r];
+    if (!std::isfinite(xv) || !std::isfinite(yv))
+      throw UsageError(file + ": row " + std::to_string(r + 2) + " has no number in '" + x + "' or '" + y +
+                       "' (map the SI columns of the axes, e.g. drive.frequency_Hz)");
+    cells.values[{xv, yv}].push_back(t.values[iv][r]);
+  }
+  if (cells.values.empty()) throw UsageError(file + ": no completed run");
+  return cells;
+}
+
+// An axis label: the column, or, shown in a unit, the column without its SI suffix and the unit
+// ("drive.amplitude_m" in cm: "drive.amplitude [cm]").
+std::string withUnit(const std::string& column, const std::string& unit) {
+  if (unit.empty()) return column;
+  std::string out = column.substr(0, column.rfind('_'));
+  out.append(" [").append(unit).append("]");
+  return out;
+}
+
+std::vector<double> sortedUnique(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+// A cell's text: the mean to two significant digits below 10 in magnitude, else to the unit.
+std::string cellText(double mean) {
+  if (!std::isfinite(mean)) return {};
+  return formatNumber(mean, std::abs(mean) >= 10 ? fixedDigits(0) : significantDigits(2));
+}
+
+// "15 Hz,0.5 cm,Figs. 2-4": a marked point in SI and its label.
+PhaseMapMark parseMark(const std::string& text, double fx, double fy) {
+  const std::vector<std::string> parts = splitCommaList(text);
+  double x = 0, y = 0;
+  std::string ux, uy;
+  if (parts.size() < 2 || !sweptValueSi(parts[0], x, ux) || !sweptValueSi(parts[1], y, uy))
+    throw UsageError("--mark expects X,Y[,LABEL] with X and Y as the sweep writes them (15 Hz,0.5 cm,Fig. 2), found '" +
+                     text + "'");
+  PhaseMapMark m{x * fx, y * fy, {}};
+  for (std::size_t k = 2; k < parts.size(); ++k) m.label += (k > 2 ? "," : "") + parts[k];
+  return m;
+}
+
+}  // namespace
+
+int runMapCommand(const std::vector<std::string>& rawArgs) {
+  CliArgs a;
+  try {
+    a = parseCliArgs(rawArgs,
+                     {"--x", "--y", "--value", "--out", "--labels", "--title", "--x-unit", "--y-unit", "--value-scale",
+                      "--value-label", "--gamma", "--speed", "--mark", "--table"},
+                     {});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (a.positional.empty()) throw UsageError("expected at least one aggregate.csv");
+  for (const char* o : {"--x", "--y", "--value", "--out"})
+    if (!a.options.count(o)) throw UsageError(std::string("--x, --y, --value and --out are required; ") + o + " is missing");
+  const std::string xc = a.value("--x", ""), yc = a.value("--y", ""), vc = a.value("--value", "");
+  const std::string xUnit = a.value("--x-unit", ""), yUnit = a.value("--y-unit", "");
+  const double fx = displayFactor(xc, xUnit), fy = displayFactor(yc, yUnit);
+  const double fv = a.options.count("--value-scale") ? numberOption("--value-scale", a.value("--value-scale", "")) : 1;
+  std::vector<std::string> labels = a.options.count("--labels") ? splitCommaList(a.value("--labels", "")) : a.positional;
+  if (labels.size() != a.positional.size())
+    throw UsageError(std::string("--labels has ").append(std::to_string(labels.size())) + " entries for " +
+                     std::to_string(a.positional.size()) + " files");
+
+  std::vector<Cells> files;
+  std::vector<double> xs, ys;
+  for (const std::string& f : a.positional) {
+    files.push_back(readCells(f, xc, yc, vc));
+    for (const auto& [key, v] : files.back().values) xs.push_back(key.first), ys.push_back(key.second);
+  }
+  xs = sortedUnique(xs);
+  ys = sortedUnique(ys);
+
+  PhaseMapSpec spec;
+  spec.title = a.value("--title", vc + " over " + xc + " and " + yc);
+  spec.xLabel = withUnit(xc, xUnit);
+  spec.yLabel = withUnit(yc, yUnit);
+  spec.colourLabel = a.value("--value-label", vc);
+  std::string tables;
+  bool negative = false, positive = false;
+  for (std::size_t p = 0; p < files.size(); ++p) {
+    PhaseMapPanel panel;
+    panel.title = labels[p];
+    for (double x : xs) panel.x.push_back(x * fx);
+    for (double y : ys) panel.y.push_back(y * fy);
+    Table table;
+    table.columns.push_back({"y", spec.yLabel + " \\ " + spec.xLabel, {}});
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      table.columns.push_back({std::string("x").append(std::to_string(i + 1)), formatNumber(xs[i] * fx, significantDigits(3)), {}});
+    for (double y : ys) {
+      std::vector<TableCell> row{numberCell(y * fy)};
+      for (double x : xs) {
+        const auto it = files[p].values.find({x, y});
+        std::vector<double> v = it == files[p].values.end() ? std::vector<double>{} : it->second;
+        for (double& e : v) e *= fv;
+        const stats::SampleSummary s = stats::summarize(v);
+        panel.value.push_back(s.mean);
+        panel.cellText.push_back(cellText(s.mean));
+        negative = negative || s.mean < 0;
+        positive = positive || s.mean > 0;
+        row.push_back(textCell(s.n == 0   ? std::string("(no run)")
+                               : s.n == 1 ? formatNumber(s.mean, significantDigits(3)) + " (n = 1)"
+                                          : formatNumber(s.mean, significantDigits(3)) + " ± " +
+                                                formatNumber(s.sd, significantDigits(2)) + " (n = " +
+                                                std::to_string(s.n) + ")"));
+      }
+      table.addRow(std::move(row));
+    }
+    spec.panels.push_back(std::move(panel));
+    tables += (files.size() > 1 ? "**" + labels[p] + "** (" + a.positional[p] + "): " : "") + spec.colourLabel +
+              ", mean ± SD over seeds (n runs)\n\n" + markdownTable(table) + "\n";
+  }
+  spec.diverging = negative && positive;
+
+  // Over a frequency-amplitude grid: Gamma = A (2 pi f)^2 / g, so A = Gamma g / (2 pi f)^2, and the peak
+  // drive speed V = 2 pi f A, so A = V / (2 pi f); each over the frequency axis, in the display units.
+  const auto addCurves = [&](const char* option, const std::string& symbol, auto amplitudeOf) {
+    for (const std::string& text : splitCommaList(a.value(option, ""))) {
+      if (quantityOfColumn(xc) != Quantity::Frequency || quantityOfColumn(yc) != Quantity::Length)
+        throw UsageError(std::string(option) + " needs --x a frequency column (_Hz) and --y an amplitude column (_m)");
+      const double v = numberOption(option, text);
+      PhaseMapCurve c;
+      c.label = symbol + " = " + text;
+      const double f0 = 0.5 * xs.front(), f1 = 1.5 * xs.back();
+      for (int k = 0; k <= 400; ++k) {
+        const double f = f0 + (f1 - f0) * k / 400.0;
+        c.x.push_back(f * fx);
+        c.y.push_back(amplitudeOf(v, 2 * std::numbers::pi * f) * fy);
+      }
+      spec.curves.push_back(std::move(c));
+    }
+  };
+  addCurves("--gamma", "#gG", [](double gamma, double w) { return gamma * kStandardGravity / (w * w); });
+  addCurves("--speed", "2#gpfA", [](double speed, double w) { return speed / w; });
+  for (const std::string& m : a.all("--mark")) spec.marks.push_back(parseMark(m, fx, fy));
+
+  const std::string out = a.value("--out", "");
+  drawPhaseMap(spec, out);
+  if (const std::string twin = PlotBackend::vectorTwin(out); !twin.empty()) drawPhaseMap(spec, twin);
+  if (a.options.count("--table")) writeFileAtomic(a.value("--table", ""), tables);
+  if (const std::string twin = PlotBackend::vectorTwin(out); !twin.empty())
+    std::printf("wrote %s and %s\n", out.c_str(), twin.c_str());
+  else
+    std::printf("wrote %s\n", out.c_str());
+  if (a.options.count("--table")) std::printf("wrote %s\n", a.value("--table", "").c_str());
+  return kExitOk;
+}
+
+}  // namespace saw
