@@ -19,7 +19,7 @@ struct PhaseMapPanel {
 
 struct PhaseMapCurve {
   std::vector<double> x, y;  // in the axes' units; clipped to the panel
-  std::string label;         // written at the curve's last point inside the panel
+  std::string label;         // in the key under the panels, beside a sample of its line style
 };
 
 struct PhaseMapMark {
@@ -31,7 +31,7 @@ struct PhaseMapSpec {
   std::string title, xLabel, yLabel, colourLabel;  // PLplot text escapes allowed
   std::vector<PhaseMapPanel> panels;               // side by side
   std::vector<PhaseMapCurve> curves;
-  std::vector<PhaseMapMark> marks;
+  std::vector<PhaseMapMark> marks;   // rings; their labels are listed in the key under the panels
   bool diverging = false;  // a signed quantity: a scale symmetric about 0, white at 0
   int widthPx = 1600;
 };

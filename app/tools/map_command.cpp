@@ -193,13 +193,13 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
 
   // Over a frequency-amplitude grid: Gamma = A (2 pi f)^2 / g, so A = Gamma g / (2 pi f)^2, and the peak
   // drive speed V = 2 pi f A, so A = V / (2 pi f); each over the frequency axis, in the display units.
-  const auto addCurves = [&](const char* option, const std::string& symbol, auto amplitudeOf) {
+  const auto addCurves = [&](const char* option, const std::string& symbol, const std::string& unit, auto amplitudeOf) {
     for (const std::string& text : splitCommaList(a.value(option, ""))) {
       if (quantityOfColumn(xc) != Quantity::Frequency || quantityOfColumn(yc) != Quantity::Length)
         throw UsageError(std::string(option) + " needs --x a frequency column (_Hz) and --y an amplitude column (_m)");
       const double v = numberOption(option, text);
       PhaseMapCurve c;
-      c.label = symbol + " = " + text;
+      c.label = symbol + " = " + text + unit;
       const double f0 = 0.5 * xs.front(), f1 = 1.5 * xs.back();
       for (int k = 0; k <= 400; ++k) {
         const double f = f0 + (f1 - f0) * k / 400.0;
@@ -209,8 +209,8 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
       spec.curves.push_back(std::move(c));
     }
   };
-  addCurves("--gamma", "#gG", [](double gamma, double w) { return gamma * kStandardGravity / (w * w); });
-  addCurves("--speed", "2#gpfA", [](double speed, double w) { return speed / w; });
+  addCurves("--gamma", "#gG", "", [](double gamma, double w) { return gamma * kStandardGravity / (w * w); });
+  addCurves("--speed", "2#gpfA", " m/s", [](double speed, double w) { return speed / w; });
   for (const std::string& m : a.all("--mark")) spec.marks.push_back(parseMark(m, fx, fy));
 
   const std::string out = a.value("--out", "");
