@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/run/checkpoint_file.h"
+#include "app/run/exit_log_observer.h"
 #include "app/run/field_observer.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/command_usage.h"
@@ -370,6 +371,8 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   for (const auto& o : trajectory) observers.push_back(o.get());
   std::optional<FieldObserver> fields;
   if (scene.output.fields.every > 0) observers.push_back(&fields.emplace(scene, outDir));
+  std::optional<ExitLogObserver> exits;
+  if (sceneHasExits(scene)) observers.push_back(&exits.emplace(outDir, scene));
   RunProgress progress;
   if (resumed) {
     progress = resumed->progress;
