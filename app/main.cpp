@@ -18,6 +18,7 @@
 #include "app/interchange/liggghts_import.h"
 #include "app/run/particle_csv.h"
 #include "app/run/provenance.h"
+#include "app/tools/exits_command.h"
 #include "app/tools/field_command.h"
 #include "app/tools/map_command.h"
 #include "app/tools/keys_command.h"
@@ -56,6 +57,7 @@ const Command kCommands[] = {
     {"sensitivity", saw::runSensitivityCommand},
     {"validate", saw::runValidateCommand},
     {"field", saw::runFieldCommand},       {"map", saw::runMapCommand},
+    {"exits", saw::runExitsCommand},
     {"bench-observers", saw::runObserverBenchCommand},
 };
 

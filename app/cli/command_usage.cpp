@@ -210,6 +210,17 @@ const std::vector<CommandUsage> kCommands = {
      "  --err COLUMN           +- error bar sizes from this column (sweep tables)\n"
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
+    {"exits",
+     "sawtooth exits RUN_DIR [MORE_DIR]... --out DIR [--from T] [--bin S] [--title T]",
+     "  The exit streams of continuous separation from the runs' exits.csv (a run whose gates open): the\n"
+     "  exit rate and purity of each gate's stream against time, for all beads and for the inlet-born ones,\n"
+     "  the residence-time distribution of the inlet-born beads per species, and over [T, end] the rates,\n"
+     "  purities, q of the exit streams (eq. 4), inlet-born share and mean residence times, as mean +- SE\n"
+     "  over the runs (DIR/exit_streams.md and .csv; DIR/exit_rate.png, purity.png, residence.png).\n"
+     "  --out DIR              where the plots and tables go (required)\n"
+     "  --from T               the start of the steady window [s] (default: the gates' opening)\n"
+     "  --bin S                the bin of the plots against time and of the residence times [s] (default 5)\n"
+     "  --title T              the plots' title (default: Exit streams)\n"},
     {"map",
      "sawtooth map AGGREGATE.csv [MORE.csv]... --x COLUMN --y COLUMN --value COLUMN --out FILE.png|.svg|.pdf\n"
      "    [--labels a,b,...] [--title T] [--x-unit U] [--y-unit U] [--value-scale F] [--value-label L]\n"
