@@ -211,7 +211,7 @@ const std::vector<CommandUsage> kCommands = {
      "  --labels a,b,...       one legend label per file\n"
      "  --title T              plot title\n"},
     {"exits",
-     "sawtooth exits RUN_DIR [MORE_DIR]... --out DIR [--from T] [--bin S] [--title T]",
+     "sawtooth exits RUN_DIR [MORE_DIR]... --out DIR [--from T] [--bin S] [--title T] [--claims FILE]",
      "  The exit streams of continuous separation from the runs' exits.csv (a run whose gates open): the\n"
      "  exit rate and purity of each gate's stream against time, for all beads and for the inlet-born ones,\n"
      "  the residence-time distribution of the inlet-born beads per species, and over [T, end] the rates,\n"
@@ -220,7 +220,10 @@ const std::vector<CommandUsage> kCommands = {
      "  --out DIR              where the plots and tables go (required)\n"
      "  --from T               the start of the steady window [s] (default: the gates' opening)\n"
      "  --bin S                the bin of the plots against time and of the residence times [s] (default 5)\n"
-     "  --title T              the plots' title (default: Exit streams)\n"},
+     "  --title T              the plots' title (default: Exit streams)\n"
+     "  --claims FILE          judge the paper's claims on continuous separation (steady_state,\n"
+     "                         final_value_immediately) by this file's rules, for all beads and for the\n"
+     "                         inlet-born ones (default scenes/claims.yaml, when it exists)\n"},
     {"map",
      "sawtooth map AGGREGATE.csv [MORE.csv]... --x COLUMN --y COLUMN --value COLUMN --out FILE.png|.svg|.pdf\n"
      "    [--labels a,b,...] [--title T] [--x-unit U] [--y-unit U] [--value-scale F] [--value-label L]\n"

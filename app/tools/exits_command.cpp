@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,9 @@
 #include "app/report/table.h"
 #include "app/run/json_file.h"
 #include "app/run/output_files.h"
+#include "app/scene/claims_reader.h"
+#include "app/scene/enum_names.h"
+#include "app/studies/figures_claims.h"
 #include "render/plot_backend.h"
 #include "render/series_table.h"
 #include "sim/observables.h"
@@ -37,6 +41,7 @@ struct RunExits {
   std::string dir;
   std::vector<Exit> exits;
   double open = 0, end = 0;  // the first gate's opening and the run's end [s]
+  double sampleInterval = 0.01, exitWindow = 2;  // output.sample_interval and output.exit_window [s]
 };
 
 double numberOr(const nlohmann::json& j, const char* key, double fallback) {
@@ -61,6 +66,10 @@ RunExits readRun(const std::string& dir) {
     if (gate.at("open_time").is_number()) r.open = std::min(r.open, gate["open_time"].get<double>());
   }
   r.end = numberOr(run, "time_simulated_s", kNaN);
+  if (scene.contains("output")) {
+    r.sampleInterval = numberOr(scene["output"], "sample_interval", r.sampleInterval);
+    r.exitWindow = numberOr(scene["output"], "exit_window", r.exitWindow);
+  }
   if (!std::isfinite(r.open) || !std::isfinite(r.end))
     throw UsageError(dir + "/run.json: a run whose gates never open or that has no simulated time");
   const std::string path = dir + "/exits.csv";
@@ -112,12 +121,33 @@ double meanOfFinite(const std::vector<double>& v) {
 
 std::string gateName(int g) { return g == 0 ? "left" : "right"; }
 
+// The series a run's continuous-separation claims read (figures_claims.h exitHalves), rebuilt from its
+// exits on its sample grid from the gates' opening: the cumulative exits at each sample time, and q over
+// the beads that left within the last output.exit_window (q_exit_window), all beads or the inlet-born.
+ExitHalves halvesOf(const RunExits& r, double from, bool inletOnly) {
+  std::vector<double> ts, exited, qWindow;
+  const long first = static_cast<long>(std::ceil(r.open / r.sampleInterval - 1e-9));
+  for (long k = first; k * r.sampleInterval <= r.end + 1e-9; ++k) {
+    const double t = k * r.sampleInterval;
+    int cumulative = 0, window[2][2] = {{0, 0}, {0, 0}};
+    for (const Exit& e : r.exits) {
+      if ((inletOnly && !e.inlet) || e.exited > t + 1e-9) continue;
+      ++cumulative;
+      if (e.exited > t - r.exitWindow + 1e-9) ++window[e.gate][e.heavy ? 0 : 1];
+    }
+    ts.push_back(t);
+    exited.push_back(cumulative);
+    qWindow.push_back(separationFactor(window));
+  }
+  return exitHalves(ts, exited, qWindow, from);
+}
+
 }  // namespace
 
 int runExitsCommand(const std::vector<std::string>& rawArgs) {
   CliArgs a;
   try {
-    a = parseCliArgs(rawArgs, {"--out", "--from", "--bin", "--title"}, {});
+    a = parseCliArgs(rawArgs, {"--out", "--from", "--bin", "--title", "--claims"}, {});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -270,9 +300,43 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
                          formatNumber(end, significantDigits(4)) + " s] of " + std::to_string(runs.size()) + " run" +
                          (runs.size() == 1 ? "" : "s") + " (gates open from " +
                          formatNumber(open, significantDigits(4)) + " s); SE over runs.\n\n" + markdownTable(table);
-  writeFileAtomic(out + "/exit_streams.md", md);
+  // The paper's claims on continuous separation (steady_state, final_value_immediately), judged by the
+  // rules of the claims file on the same statistics the figures study computes from series.csv.
+  std::string claimsText;
+  const std::string claimsPath = a.value("--claims", "scenes/claims.yaml");
+  if (std::filesystem::exists(claimsPath)) {
+    const ClaimsFile claims = readClaimsFile(claimsPath);
+    Table verdicts;
+    verdicts.columns = {{"claim", "claim", {}}, {"beads", "exits of", {}}, {"statistic", "statistic (mean ± SE over runs)", {}},
+                        {"interval", "interval (the rule's level)", {}}, {"rule", "rule", {}}, {"verdict", "verdict", {}}};
+    for (int inletOnly = 0; inletOnly < 2; ++inletOnly) {
+      std::vector<double> drift, dq;
+      for (const RunExits& r : runs) {
+        const ExitHalves h = halvesOf(r, from, inletOnly == 1);
+        drift.push_back(h.valid && h.rate > 0 ? (h.r2 - h.r1) / h.rate : kNaN);
+        dq.push_back(h.valid ? h.dq : kNaN);
+      }
+      for (const auto& [id, values, unit] :
+           {std::tuple<std::string, std::vector<double>, std::string>{"steady_state", drift, "share of the rate"},
+            {"final_value_immediately", dq, "percentage points"}}) {
+        const PaperClaim* c = claims.find(id);
+        if (!c || c->quantities.empty()) continue;
+        const ClaimJudgement j = judgeClaim(*c, {{c->quantities[0], stats::meanOf(values, unit)}});
+        verdicts.addRow({textCell(id), textCell(inletOnly ? "inlet-born beads" : "all beads"),
+                         textCell(formatValueSe(j.statistic, significantDigits(3)) + " " + unit),
+                         textCell(formatInterval(j.interval, significantDigits(3))), textCell(ruleText(*c)),
+                         textCell(std::string(nameOf(j.verdict)), true)});
+      }
+    }
+    claimsText = "\nThe paper's claims on these streams, by the rules of " + claimsPath +
+                 " (the statistics of the figures study, from the exits on the runs' sample grid):\n\n" +
+                 markdownTable(verdicts);
+  } else {
+    claimsText = "\nClaims not judged: no claims file " + claimsPath + " (--claims FILE).\n";
+  }
+  writeFileAtomic(out + "/exit_streams.md", md + claimsText);
   writeFileAtomic(out + "/exit_streams.csv", csvTable(table));
-  std::fputs(md.c_str(), stdout);
+  std::fputs((md + claimsText).c_str(), stdout);
   std::printf("wrote %s/exit_rate.png, purity.png, residence.png (each with its .svg), exit_streams.md and .csv\n",
               out.c_str());
   return kExitOk;

@@ -41,6 +41,9 @@ void writeRun(const fs::path& dir, const std::string& exits) {
 //   q, all (eq. 4): a (|1 - 4| + |3 - 1|) / 9 = 55.6 %, b 100 %: 77.8 +- 22.2
 //   inlet-born share: a 8/9 = 88.9 %, b 100 %
 //   residence of inlet-born heavy beads: a 12, b 14: 13 +- 1; light: a (4 x 8 + 6) / 5 = 7.6, b 10
+//   steady_state's drift (r2 - r1) / r over the halves (20, 25] and (25, 30] of the window: a has its 9
+//   exits in the first, r1 = 1.8, r2 = 0, r = 0.9 beads/s: -2; b 0.4, 0.4: 0; mean -1 +- 1, whose 90 %
+//   interval (t = 6.31) straddles the rule's +-0.1: inconclusive
 TEST(ExitsCommand, RatesPuritiesQAndResidenceByHand) {
   const fs::path d = fs::temp_directory_path() / "sawtooth_test_exits_command";
   fs::remove_all(d);
@@ -55,7 +58,7 @@ TEST(ExitsCommand, RatesPuritiesQAndResidenceByHand) {
   writeRun(d / "a", a);
   writeRun(d / "b", b);
   ASSERT_EQ(sawtooth("exits '" + (d / "a").string() + "' '" + (d / "b").string() + "' --out '" + (d / "out").string() +
-                     "' --from 20 --bin 5", d / "err.txt"), 0)
+                     "' --from 20 --bin 5 --claims '" + SAWTOOTH_SOURCE_DIR + "/scenes/claims.yaml'", d / "err.txt"), 0)
       << slurp(d / "err.txt");
   const std::string md = slurp(d / "out" / "exit_streams.md");
   EXPECT_NE(md.find("over [20 s, 30 s] of 2 runs (gates open from 10 s)"), std::string::npos) << md;
@@ -65,6 +68,8 @@ TEST(ExitsCommand, RatesPuritiesQAndResidenceByHand) {
   EXPECT_NE(md.find("| inlet-born share of the exits | % | 94.4 ± 5.56 | 2 | 88.9 | 100 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| mean residence of inlet-born heavy beads | s | 13 ± 1 | 2 | 12 | 14 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| mean residence of inlet-born light beads | s | 8.8 ± 1.2 | 2 | 7.6 | 10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| steady_state | all beads | -1 ± 1 share of the rate |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **inconclusive** |"), std::string::npos) << md;
   for (const char* f : {"exit_rate.png", "exit_rate.svg", "purity.png", "residence.png", "exit_streams.csv"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
 }
