@@ -42,6 +42,7 @@ struct RunExits {
   std::vector<Exit> exits;
   double open = 0, end = 0;  // the first gate's opening and the run's end [s]
   double sampleInterval = 0.01, exitWindow = 2;  // output.sample_interval and output.exit_window [s]
+  std::string heavy, light;                      // the species' names
 };
 
 double numberOr(const nlohmann::json& j, const char* key, double fallback) {
@@ -56,10 +57,13 @@ RunExits readRun(const std::string& dir) {
   const nlohmann::json run = readJsonFileOrNull(dir + "/run.json");
   if (!run.is_object() || !run.contains("scene")) throw UsageError(dir + "/run.json: missing or not a run record");
   const nlohmann::json& scene = run["scene"];
-  std::string heavy;
-  double densest = -1;
-  for (const nlohmann::json& s : scene.at("species"))
-    if (s.at("density").get<double>() > densest) densest = s["density"].get<double>(), heavy = s["name"].get<std::string>();
+  std::string& heavy = r.heavy;
+  double densest = -1, lightest = std::numeric_limits<double>::infinity();
+  for (const nlohmann::json& s : scene.at("species")) {
+    const double rho = s.at("density").get<double>();
+    if (rho > densest) densest = rho, heavy = s["name"].get<std::string>();
+    if (rho < lightest) lightest = rho, r.light = s["name"].get<std::string>();
+  }
   r.open = std::numeric_limits<double>::infinity();
   for (const char* g : {"left", "right"}) {
     const nlohmann::json& gate = scene.at("gates").at(g);
@@ -171,7 +175,7 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
   const std::string out = a.value("--out", "");
   std::filesystem::create_directories(out);
   const std::array<int, 2> target = gateTargets(runs);
-  const char* speciesWord[2] = {"heavy", "light"};
+  const std::string speciesWord[2] = {runs[0].heavy, runs[0].light};
 
   // Against time: bins of `bin` seconds from the opening, each the mean over runs.
   std::vector<double> centres;
@@ -276,7 +280,7 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
     return na > 0 ? 100.0 * (inl[0][0] + inl[0][1] + inl[1][0] + inl[1][1]) / na : kNaN;
   });
   for (int s = 0; s < 2; ++s)
-    add(std::string("residence_") + speciesWord[s], std::string("mean residence of inlet-born ") + speciesWord[s] + " beads",
+    add("residence_" + std::string(s == 0 ? "heavy" : "light"), "mean residence of inlet-born " + speciesWord[s] + " beads",
         "s", [&](const RunExits& r) {
           std::vector<double> v;
           for (const Exit& e : r.exits)

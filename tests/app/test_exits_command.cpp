@@ -40,7 +40,7 @@ void writeRun(const fs::path& dir, const std::string& exits) {
 //   right purity, all: a 3/4 = 75 %, b 100 %: 87.5 +- 12.5
 //   q, all (eq. 4): a (|1 - 4| + |3 - 1|) / 9 = 55.6 %, b 100 %: 77.8 +- 22.2
 //   inlet-born share: a 8/9 = 88.9 %, b 100 %
-//   residence of inlet-born heavy beads: a 12, b 14: 13 +- 1; light: a (4 x 8 + 6) / 5 = 7.6, b 10
+//   residence of inlet-born steel beads: a 12, b 14: 13 +- 1; light: a (4 x 8 + 6) / 5 = 7.6, b 10
 //   steady_state's drift (r2 - r1) / r over the halves (20, 25] and (25, 30] of the window: a has its 9
 //   exits in the first, r1 = 1.8, r2 = 0, r = 0.9 beads/s: -2; b 0.4, 0.4: 0; mean -1 +- 1, whose 90 %
 //   interval (t = 6.31) straddles the rule's +-0.1: inconclusive
@@ -63,11 +63,11 @@ TEST(ExitsCommand, RatesPuritiesQAndResidenceByHand) {
   const std::string md = slurp(d / "out" / "exit_streams.md");
   EXPECT_NE(md.find("over [20 s, 30 s] of 2 runs (gates open from 10 s)"), std::string::npos) << md;
   EXPECT_NE(md.find("| left gate's exit rate, all | beads/s | 0.35 ± 0.15 | 2 | 0.5 | 0.2 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| right gate's purity (heavy), all | % | 87.5 ± 12.5 | 2 | 75 | 100 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| right gate's purity (steel), all | % | 87.5 ± 12.5 | 2 | 75 | 100 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| q of the exit streams (eq. 4), all | % | 77.8 ± 22.2 | 2 | 55.6 | 100 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| inlet-born share of the exits | % | 94.4 ± 5.56 | 2 | 88.9 | 100 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| mean residence of inlet-born heavy beads | s | 13 ± 1 | 2 | 12 | 14 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| mean residence of inlet-born light beads | s | 8.8 ± 1.2 | 2 | 7.6 | 10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mean residence of inlet-born steel beads | s | 13 ± 1 | 2 | 12 | 14 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mean residence of inlet-born plastic beads | s | 8.8 ± 1.2 | 2 | 7.6 | 10 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| steady_state | all beads | -1 ± 1 share of the rate |"), std::string::npos) << md;
   EXPECT_NE(md.find("| **inconclusive** |"), std::string::npos) << md;
   for (const char* f : {"exit_rate.png", "exit_rate.svg", "purity.png", "residence.png", "exit_streams.csv"})
