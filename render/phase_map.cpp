@@ -3,17 +3,14 @@
 #include <plplot/plstream.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "render/colour_map.h"
-#include "render/io_error.h"
 #include "render/plot_backend.h"
 #include "render/plot_stream.h"
-#include "render/write_faults.h"
 
 namespace saw {
 namespace {
@@ -107,9 +104,7 @@ PhaseMapLayout drawPhaseMap(const PhaseMapSpec& spec, const std::string& path) {
   L.valueHi = hi;
 
   std::lock_guard<std::mutex> lock(plplotMutex());
-  const std::string tmp = path + ".tmp";
-  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) std::fclose(probe);
-  else throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
+  const std::string tmp = createPlotTempFile(path);
   {
     plstream pls;
     openPlotStream(pls, device, tmp, static_cast<int>(pageW), static_cast<int>(pageH));

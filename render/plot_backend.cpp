@@ -225,6 +225,13 @@ std::mutex& plplotMutex() {
 }
 
 // Device, page and colours: white background, black ink, the palette from index 2.
+std::string createPlotTempFile(const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) std::fclose(probe);
+  else throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
+  return tmp;
+}
+
 void openPlotStream(plstream& pls, const std::string& device, const std::string& file, int pageW, int pageH) {
   pls.sdev(device.c_str());
   pls.sfnam(file.c_str());
@@ -486,10 +493,7 @@ PlotLayout PlotBackend::drawOne(const PlotSpec& spec, const std::string& path) {
     L.legend = {legendBox.x0 * pageW, (1 - legendBox.y1) * pageH, legendBox.x1 * pageW, (1 - legendBox.y0) * pageH};
   }
 
-  const std::string tmp = path + ".tmp";
-  // PLplot ends the program when it cannot open its file: find out first, and say why.
-  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) std::fclose(probe);
-  else throw IoError("cannot write " + tmp + ": " + describeErrno(errno));
+  const std::string tmp = createPlotTempFile(path);
   {
     plstream pls;  // a new PLplot stream, ended (and its file closed) when it goes out of scope
     openPlotStream(pls, device, tmp, pageW, pageH);

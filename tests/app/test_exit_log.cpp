@@ -17,17 +17,14 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/app/binary_test_support.h"
+
 namespace fs = std::filesystem;
 
 namespace saw {
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 std::vector<std::vector<std::string>> csvRows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;

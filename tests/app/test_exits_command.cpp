@@ -8,23 +8,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/app/binary_test_support.h"
+
 namespace fs = std::filesystem;
 
 namespace saw {
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int sawtooth(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::slurp;
+int sawtooth(const std::string& args, const fs::path& err) { return test::sawtoothWithStderr(args, err); }
 
 void writeRun(const fs::path& dir, const std::string& exits) {
   fs::create_directories(dir);

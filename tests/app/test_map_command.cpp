@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "render/phase_map.h"
+#include "tests/app/binary_test_support.h"
 
 namespace fs = std::filesystem;
 
@@ -25,19 +26,8 @@ fs::path tempDir(const std::string& name) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int sawtooth(const std::string& args, const fs::path& err) {
-  const std::string cmd =
-      std::string("'") + SAWTOOTH_BINARY + "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::slurp;
+int sawtooth(const std::string& args, const fs::path& err) { return test::sawtoothWithStderr(args, err); }
 
 // A 2 x 2 grid of frequency and amplitude, two seeds each; one run interrupted, which the map leaves out.
 const char* kAggregate =

@@ -20,6 +20,7 @@
 #include "app/studies/sweep_records.h"
 #include "app/studies/sweep_runner.h"
 #include "app/studies/sweep_spec.h"
+#include "tests/app/binary_test_support.h"
 
 namespace fs = std::filesystem;
 
@@ -332,19 +333,8 @@ TEST(SweepRunner, OneTinyRealRunThroughTheBinary) {
 }
 
 
-std::string slurpFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// `sawtooth ARGS`, stderr into ERR; the exit code.
-int sawtoothInto(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+std::string slurpFile(const fs::path& p) { return test::slurp(p); }
+int sawtoothInto(const std::string& args, const fs::path& err) { return test::sawtoothWithStderr(args, err); }
 
 // The data row of aggregate.csv for a seed (the line starting with "<seed>,").
 std::string rowOfSeed(const std::string& csv, int seed) {
