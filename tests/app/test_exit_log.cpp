@@ -41,12 +41,12 @@ std::vector<std::vector<std::string>> csvRows(const std::string& text) {
   return rows;
 }
 
-// A 4-tooth cell of 120 beads, both gates open from t = 0 and the inlet refilling: beads leave from the
-// first tenths of a second on, and inlet beads leave again within the run.
+// A 4-tooth cell of 160 beads, both gates open from t = 0 with their lower edges at 20 mm and the inlet
+// refilling: 50-64 beads leave within 2 s, 6 of them born at the inlet (g++ and clang builds alike).
 const std::vector<std::string> kSets = {
-    "container.teeth=4", "species.steel.count=60", "species.plastic.count=60", "solver.dt=1e-5 s",
+    "container.teeth=4", "species.steel.count=80", "species.plastic.count=80", "solver.dt=1e-5 s",
     "solver.stiffness_cap=2e7 Pa", "solver.settle_time=0.2 s", "gates.left.open_time=0 s",
-    "gates.right.open_time=0 s", "output.render=false"};
+    "gates.right.open_time=0 s", "gates.left.lower=20 mm", "gates.right.lower=20 mm", "output.render=false"};
 
 std::string command(const fs::path& out, const std::string& duration) {
   std::string cmd = std::string("'") + SAWTOOTH_BINARY + "' run '" + SAWTOOTH_SOURCE_DIR +
@@ -88,20 +88,20 @@ TEST(ExitLog, RowsAgreeWithTheSolversCountsAndTheInletsIds) {
     if (e[2] == "inlet") {
       ++inletRows;
       const double in = std::stod(e[3]);
-      EXPECT_GE(std::stoi(e[0]), 120) << "an inlet bead has an id above the 120 of the initial fill";
+      EXPECT_GE(std::stoi(e[0]), 160) << "an inlet bead has an id above the 160 of the initial fill";
       EXPECT_LT(in, exitT) << r;
       EXPECT_NEAR(residence, exitT - in, 1e-9) << r;
       EXPECT_NEAR(in * 100, std::round(in * 100), 1e-6) << r;
     } else {
       EXPECT_EQ(e[2], "initial");
-      EXPECT_LT(std::stoi(e[0]), 120) << "an initial bead has an id of the initial fill";
+      EXPECT_LT(std::stoi(e[0]), 160) << "an initial bead has an id of the initial fill";
       EXPECT_EQ(e[3], "");
       EXPECT_NEAR(residence, exitT, 1e-9) << "from the first sample, t = 0";
     }
   }
   for (const char* c : {"exited_left_heavy", "exited_left_light", "exited_right_heavy", "exited_right_light"})
     EXPECT_EQ(counted[c], std::stoi(last[col.at(c)])) << c;
-  EXPECT_GT(static_cast<int>(exits.size()) - 1, 10) << "a test that sees few exits shows little";
+  EXPECT_GT(static_cast<int>(exits.size()) - 1, 30) << "a test that sees few exits shows little";
   EXPECT_GT(inletRows, 0) << "no inlet bead left within the run: lengthen it";
   fs::remove_all(d);
 }
