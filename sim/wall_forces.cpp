@@ -182,6 +182,10 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, Wall
   // The wall tangential law, last: Kondic's rolling force needs every other force and torque on the bead;
   // the spring laws queue their contacts in the batch, evaluated after the bead is stored.
   WallBead bead{i, ri, mi, vi, wi, f, torque, dissipation};
+  // model.wall_contact_order: reversed hands Kondic's law the contacts last found first. Decided here,
+  // outside the law: a choice inside its loop cost the wall stage 4-5 % (bench, N = 1000).
+  if constexpr (std::is_same_v<WallLaw, KondicWallLaw>)
+    if (ctx.reverseWallContacts && nWalls > 1) std::reverse(walls, walls + nWalls);
   WallLaw::evaluate(bead, walls, nWalls, ctx, springs);
   if (ctx.contactLog) recordWallContacts(*ctx.contactLog, i, ri, walls, nWalls);
 

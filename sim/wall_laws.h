@@ -71,12 +71,12 @@ struct FrictionlessWallLaw {
 
 // Kondic (1999) wall friction with the general rolling force (docs/MODEL.md §1.7): last of the bead's
 // forces, since the rolling force needs every other force and torque on the bead. Several wall contacts
-// are treated one after another (§1.7, item 5), in the order found or reversed (model.wall_contact_order).
+// are treated one after another (§1.7, item 5), in the order of `walls` (model.wall_contact_order: the
+// wall pass hands them over reversed).
 struct KondicWallLaw : KondicWall {
   static constexpr bool kBatched = false;
   static void evaluate(WallBead& b, WallContact* walls, int nWalls, const ForceContext& ctx, WallSpringBatch*) {
-    for (int m = 0; m < nWalls; ++m) {
-      const int k = ctx.reverseWallContacts ? nWalls - 1 - m : m;
+    for (int k = 0; k < nWalls; ++k) {
       const WallContact& wc = walls[k];
       const Vec3& n = wc.normal;
       const Vec3 slip = wallSlip(b, n);
