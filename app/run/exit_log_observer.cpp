@@ -59,16 +59,18 @@ void ExitLogObserver::onTime(const RunView& view) {
   std::vector<int> ids, species;
   std::vector<Real> inserted, xs;
   std::size_t old = 0;
+  // Bead `old` of the last sample is gone: it left since, through the gate on its side.
+  const auto left = [&](std::size_t o) {
+    s_.rowId.push_back(s_.presentIds[o]);
+    s_.rowSpecies.push_back(s_.presentSpecies[o]);
+    s_.rowGate.push_back(s_.presentX[o] < halfLength_ ? 0 : 1);
+    s_.rowInserted.push_back(s_.presentInserted[o]);
+    s_.rowExited.push_back(t);
+  };
   for (std::size_t k : order) {
     const int id = f.id[k];
-    // Beads of the last sample with a smaller id are gone: they left since.
-    for (; old < s_.presentIds.size() && s_.presentIds[old] < id; ++old) {
-      s_.rowId.push_back(s_.presentIds[old]);
-      s_.rowSpecies.push_back(s_.presentSpecies[old]);
-      s_.rowGate.push_back(s_.presentX[old] < halfLength_ ? 0 : 1);
-      s_.rowInserted.push_back(s_.presentInserted[old]);
-      s_.rowExited.push_back(t);
-    }
+    // Beads of the last sample with a smaller id than any now present are gone.
+    for (; old < s_.presentIds.size() && s_.presentIds[old] < id; ++old) left(old);
     Real born = first ? kNaN : t;  // new since the last sample: an inlet bead
     if (old < s_.presentIds.size() && s_.presentIds[old] == id) born = s_.presentInserted[old++];
     ids.push_back(id);
@@ -76,13 +78,7 @@ void ExitLogObserver::onTime(const RunView& view) {
     inserted.push_back(born);
     xs.push_back(f.x[k]);
   }
-  for (; old < s_.presentIds.size(); ++old) {
-    s_.rowId.push_back(s_.presentIds[old]);
-    s_.rowSpecies.push_back(s_.presentSpecies[old]);
-    s_.rowGate.push_back(s_.presentX[old] < halfLength_ ? 0 : 1);
-    s_.rowInserted.push_back(s_.presentInserted[old]);
-    s_.rowExited.push_back(t);
-  }
+  for (; old < s_.presentIds.size(); ++old) left(old);
   s_.presentIds = std::move(ids);
   s_.presentSpecies = std::move(species);
   s_.presentInserted = std::move(inserted);
