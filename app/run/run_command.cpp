@@ -401,7 +401,7 @@ int runRunCommand(const std::vector<std::string>& rawArgs) {
   const RunReportInputs rep{&scene, world.get(), resolved, hash, out.status, world->abortReason(), code,
                             out.wallSeconds, out.settleWallSeconds, out.settleSteps, &renderer, out.checkpoints,
                             out.checkpointSeconds, loop.progress().resumes, out.duringSettling, out.writeError,
-                            restart ? &*restart : nullptr, out.processes};
+                            restart ? &*restart : nullptr, out.processes, out.cpuSeconds};
   lock->releaseReserve();
   return reportRun(rep, req, outDir, runLog, out.signal);
 }

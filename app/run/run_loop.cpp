@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "app/run/cpu_clock.h"
 #include "render/io_error.h"
 #include "sim/sim_state.h"
 #include "sim/world.h"
@@ -70,6 +71,7 @@ RunProcessRecord RunLoop::thisProcess() const {
 
 RunOutcome RunLoop::run() {
   startWall_ = lastCheckpointWall_ = lastProgressWall_ = nowSeconds();
+  const double startCpu = processCpuSeconds();
   startSteps_ = world_.steps();
   try {
     settle();
@@ -106,6 +108,7 @@ RunOutcome RunLoop::run() {
   outcome_.processes.push_back(thisProcess());
   outcome_.settleWallSeconds = progress_.settleWallSeconds;
   outcome_.settleSteps = std::max(0L, progress_.settleSteps);
+  outcome_.cpuSeconds = processCpuSeconds() - startCpu;
   return outcome_;
 }
 

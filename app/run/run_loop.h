@@ -43,6 +43,7 @@ struct RunOutcome {
   std::vector<RunProcessRecord> processes;  // the earlier processes of a resumed run, then this one
   int checkpoints = 0;               // written by this process
   double checkpointSeconds = 0;      // wall time they took
+  double cpuSeconds = 0;             // this process's CPU time (every thread), settling included
 };
 
 class RunLoop {

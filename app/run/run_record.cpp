@@ -62,6 +62,7 @@ void putSolver(Json& o, const SolverRunRecord& s) {
   o["settle_wall_time_s"] = jnum(s.settleWallSeconds);
   o["solver_time_s"] = jnum(s.solverSeconds);
   o["particle_steps_per_s"] = jnum(s.particleStepsPerSecond);
+  o["cpu_time_s"] = jnum(s.cpuSeconds);
   o["processes"] = processesJson(s.processes);
   Json& stages = o["stage_seconds"] = Json::object();
   for (const auto& [name, seconds] : s.stageSeconds) stages[name] = jnum(seconds);
@@ -176,6 +177,7 @@ SolverRunRecord readSolver(const Fields& f) {
   s.settleWallSeconds = f.num({"settle_wall_time_s"});
   s.solverSeconds = f.num({"solver_time_s"});
   s.particleStepsPerSecond = f.num({"particle_steps_per_s"});
+  s.cpuSeconds = f.num({"cpu_time_s"});
   s.processes = readProcesses(f.at({"processes"}));
   if (const Json* st = f.at({"stage_seconds"}); st && st->is_object())
     for (const auto& [name, v] : st->items()) s.stageSeconds.emplace_back(name, v.is_number() ? v.get<double>() : kNaN);
@@ -226,6 +228,9 @@ ImportedRunRecord readImported(const Fields& f) {
 }  // namespace
 
 double RunRecord::wallSeconds() const { return solver ? solver->wallSeconds : kNaN; }
+double RunRecord::cpuSeconds() const {
+  return solver && solver->processes.size() == 1 ? solver->cpuSeconds : kNaN;
+}
 
 std::string runRecordJson(const RunRecord& r) {
   Json o;

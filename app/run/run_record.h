@@ -69,6 +69,7 @@ struct SolverRunRecord {
   int continues = 0;              // earlier processes the last one continued
   double solverSeconds = 0;       // the last process's
   double particleStepsPerSecond = 0;  // the last process's
+  double cpuSeconds = 0;          // the last process's CPU time, every thread (NaN in records without it)
   std::vector<std::pair<std::string, double>> stageSeconds;  // the last process's, kStageNames order
   std::optional<RunRenderRecord> render;
   RunDiagnosticsRecord diagnostics;
@@ -100,6 +101,9 @@ struct RunRecord {
 
   bool completed() const { return status == RunStatus::Completed; }
   double wallSeconds() const;  // solver->wallSeconds; NaN for an import
+  // CPU seconds of the whole run: the one process's; NaN for a run of several processes (a resumed
+  // run's earlier ones are not recorded), an import or a record without it.
+  double cpuSeconds() const;
 };
 
 // The text of run.json. Numbers carry 10 significant digits (the precision of series.csv); NaN and

@@ -76,6 +76,7 @@ RunRecord runRecordOf(const RunReportInputs& r) {
   o.solverSeconds = w.profile().total();
   o.particleStepsPerSecond = runParticleStepsPerSecond(r);
   o.processes = r.processes;
+  o.cpuSeconds = r.cpuSeconds;
   for (int k = 0; k < static_cast<int>(Stage::Count); ++k) o.stageSeconds.emplace_back(kStageNames[k], w.profile().seconds[k]);
   if (r.renderer) {
     const auto& t = r.renderer->timing();

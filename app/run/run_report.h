@@ -33,6 +33,7 @@ struct RunReportInputs {
   std::string writeError;          // the first output that could not be written, and why; empty if none
   const Restart* restart = nullptr;  // the checkpoint the run started from (initial_state.checkpoint), if any
   std::vector<RunProcessRecord> processes;  // every process of the run, this one last
+  double cpuSeconds = 0;           // this process's CPU time
 };
 
 // One line for people: "completed", "interrupted during settling (SIGINT)", "aborted at t = ... s: ...",

@@ -65,12 +65,13 @@ bool RunSummary::completed() const { return status == nameOf(RunStatus::Complete
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
-  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.tEnd = s.t90 = kNaN;
+  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.cpuSeconds = s.tEnd = s.t90 = kNaN;
   s.bedMeans.assign(aggregatedBedColumns().size(), kNaN);
   const std::optional<RunRecord> record = readRunRecord(dir);
   s.status = record ? nameOf(record->status) : "incomplete";
   if (record) {
     s.runtime = record->wallSeconds();
+    s.cpuSeconds = record->cpuSeconds();
     s.commit = record->commit;
   }
   if (!std::filesystem::exists(dir + "/series.csv")) {
@@ -192,7 +193,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
   }
   o += "seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status";
   for (const std::string& c : aggregatedBedColumns()) o.append(",").append(c).append("_mean");
-  o += ",dx_cm_mean,t90_s\n";
+  o += ",dx_cm_mean,t90_s,cpu_s\n";
   for (const RunSummary& r : rows) {
     for (std::size_t k = 0; k < r.axisValues.size(); ++k) {
       o += cell(r.axisValues[k]) + ",";
@@ -206,7 +207,7 @@ std::string aggregateCsv(const SweepSpec& spec, const std::vector<RunSummary>& r
          num(r.qExitFinal) + "," + num(r.runtime) + "," + r.status;
     for (std::size_t k = 0; k < aggregatedBedColumns().size(); ++k)
       o.append(",").append(num(k < r.bedMeans.size() ? r.bedMeans[k] : kNaN));  // append: GCC 12 warns falsely on "," + string
-    o.append(",").append(num(r.dxMean)).append(",").append(num(r.t90)).append("\n");
+    o.append(",").append(num(r.dxMean)).append(",").append(num(r.t90)).append(",").append(num(r.cpuSeconds)).append("\n");
   }
   return o;
 }

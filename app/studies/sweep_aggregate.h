@@ -20,6 +20,7 @@ struct RunSummary {
   double t90 = 0;                // saturation time: the 0.5 s running mean of q first 90 % of the way
                                  // from q(0) to q_mean (figures_claims.h growthOf) [s]; NaN if never
   double runtime = 0;            // wall_time_s of run.json; NaN without one
+  double cpuSeconds = 0;         // the run's CPU time (RunRecord::cpuSeconds); NaN where unknown
   std::vector<double> bedMeans;  // each of aggregatedBedColumns() averaged over the window; NaN if absent
   std::string commit;            // the commit of the program that made the run (run.json), or empty
   double tEnd = 0;               // last series time [s]

@@ -73,6 +73,7 @@ void writeSweepRecord(const std::string& recordsDir, const RunSummary& row, cons
   j["dx_cm_mean"] = jsonNumberOrNull(row.dxMean);
   j["t90_s"] = jsonNumberOrNull(row.t90);
   j["runtime_s"] = jsonNumberOrNull(row.runtime);
+  j["cpu_s"] = jsonNumberOrNull(row.cpuSeconds);
   j["t_end_s"] = jsonNumberOrNull(row.tEnd);
   nlohmann::ordered_json bed = nlohmann::ordered_json::object();
   const std::vector<std::string>& columns = aggregatedBedColumns();
@@ -114,6 +115,7 @@ std::optional<RunSummary> readSweepRecord(const std::string& recordsDir, const s
     s.dxMean = numberAt(j, "dx_cm_mean");
     s.t90 = numberAt(j, "t90_s");
     s.runtime = numberAt(j, "runtime_s");
+    s.cpuSeconds = j.contains("cpu_s") ? numberAt(j, "cpu_s") : std::numeric_limits<double>::quiet_NaN();
     s.tEnd = numberAt(j, "t_end_s");
     const nlohmann::json& bed = j.at("bed_means");
     for (const std::string& c : aggregatedBedColumns())

@@ -1,10 +1,13 @@
 // run.json (app/run/run_report.cpp builds the record, app/run/run_record.cpp writes it): the contract keys at every level, in
 // their order, with the values of the world they describe; numbers at 10 significant digits, NaN as null.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "app/run/output_files.h"
+#include "app/run/run_record.h"
 #include "app/run/run_report.h"
 #include "app/scene/scene_reader.h"
 #include "sim/hash.h"
@@ -36,6 +39,8 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   in.sceneHash = sceneHashHex(in.resolvedJson);
   in.status = RunStatus::Completed;
   in.wallSeconds = 1.0 / 3.0;
+  in.cpuSeconds = 0.25;
+  in.processes = {RunProcessRecord{10, 1.0 / 3.0, 0.2, 400}};
   const std::string text = runRecordJson(runRecordOf(in));
   ASSERT_EQ(text.back(), '\n');
   const auto j = nlohmann::ordered_json::parse(text);
@@ -44,7 +49,7 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
                            "commit", "status", "exit_code", "abort_reason", "status_detail", "write_error",  // restart: null unless the run starts from another run's checkpoint
                            "restart", "stopped_during", "model", "time_simulated_s", "settle_time_simulated_s", "steps",
                            "settle_steps", "wall_time_s", "checkpoints", "settle_wall_time_s", "solver_time_s", "particle_steps_per_s",
-                           "processes", "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
+                           "cpu_time_s", "processes", "stage_seconds", "diagnostics", "counts", "stability", "scene"}));
   EXPECT_EQ(j["status_detail"], "completed");
   EXPECT_TRUE(j["write_error"].is_null());
   EXPECT_EQ(j["stopped_during"], "drive");
@@ -71,6 +76,12 @@ TEST(RunReport, KeysAndValuesOfTheContract) {
   EXPECT_EQ(j["counts"]["initial"], 8);
   EXPECT_EQ(j["model"]["clamp_attractive"], s.model.clampAttractive);
   EXPECT_EQ(j["wall_time_s"].get<double>(), 0.3333333333);  // 10 significant digits
+  // The CPU time reads back as the run's: one process made it. A run of two processes has no whole-run
+  // CPU time (the earlier process's is not recorded), so it reads as NaN rather than as a part of it.
+  EXPECT_EQ(j["cpu_time_s"].get<double>(), 0.25);
+  EXPECT_EQ(parseRunRecord(text)->cpuSeconds(), 0.25);
+  in.processes.push_back(in.processes[0]);
+  EXPECT_TRUE(std::isnan(parseRunRecord(runRecordJson(runRecordOf(in)))->cpuSeconds()));
   // The scene member is the resolved scene itself, so its text hashes to scene_hash.
   EXPECT_EQ(j["scene"], nlohmann::ordered_json::parse(in.resolvedJson));
 }

@@ -224,11 +224,11 @@ TEST(SweepAggregate, WindowMeanAndFinalsFromHandWrittenSeries) {
   for (const std::string& c : aggregatedBedColumns()) bed += "," + c + "_mean", bedNan += ",nan";
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "container.asymmetry,seed,q_mean,q_final,dx_cm_final,q_exit_final,runtime_s,status" + bed +
-                ",dx_cm_mean,t90_s");
+                ",dx_cm_mean,t90_s,cpu_s");
   // dx_cm over t >= 0.5: (0.002 + 0.003 + 0.004) / 3; q never has a full 0.5 s window at 90 % of the
   // way from q(0) = 2 to 30 (27.2): t90 is NaN.
-  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed" + bedNan + ",0.003,nan\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing" + bedNan + ",nan,nan\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,1,30,40,0.004,60,12.5,completed" + bedNan + ",0.003,nan,nan\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,2,nan,nan,nan,nan,nan,missing" + bedNan + ",nan,nan,nan\n"), std::string::npos) << csv;
 }
 
 // t90 from its definition: q(0) = 0 (the rows with t <= 0.2 s), a plateau of 50 from t = 0.25 s, the
