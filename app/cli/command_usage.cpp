@@ -27,11 +27,15 @@ const std::vector<CommandUsage> kCommands = {
      "  --no-render            no movie, snapshots or plots (output.render: false)\n"
      "  --quiet                only warnings and errors on stderr\n"
      "  --log FILE             append every line (progress and the final line too, even with --quiet) to FILE\n"},
-    {"check", "sawtooth check SCENE.yaml [--set key.path=value]...",
+    {"check", "sawtooth check SCENE.yaml [--set key.path=value]... [--tolerance NAME=VALUE]... [--evidence FILE]",
      "  Validates the scene and prints what a run would face: the contact time and steps per collision\n"
      "  of every contact type, Gamma, the bead count, warnings, and a run time estimated from a short\n"
      "  timed burst of the scene's own steps. Exit 2 when the scene is invalid or a run would be refused.\n"
-     "  --set key.path=value   override one scene key, as for run; repeatable\n"},
+     "  --set key.path=value   override one scene key, as for run; repeatable\n"
+     "  --tolerance NAME=VALUE the cheapest numerical setting whose NAME (q, t90, dx; exit_rate, q_exit for\n"
+     "                         a scene with open gates) lies within VALUE of the real-moduli reference for\n"
+     "                         this kind of scene, from the observable trade-off study; repeatable\n"
+     "  --evidence FILE        that study's evidence (default docs/tradeoff/observables/evidence.json)\n"},
     {"sweep",
      "sawtooth sweep SCENE.yaml [--jobs N] [--out DIR] [--slurm FILE] [--parallel FILE] [--dry-run]\n"
      "    [--slurm-time T] [--slurm-mem M] [--aggregate-only] [--include-incomplete] [--quick] [--quiet]\n"
@@ -137,7 +141,9 @@ const std::vector<CommandUsage> kCommands = {
      "  --from-records         run nothing, read no run: judge the records beside the report again and\n"
      "                         rewrite the report and its twin (the plots stay as they are)\n"
      "  --set key.path=value   override a key of the matched scene in every run of both codes (repeatable)\n"},
-    {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume] [--docs-figures DIR]",
+    {"tradeoff", "sawtooth tradeoff [SCENE.yaml] [--quick] [--out DIR] [--resume] [--docs-figures DIR]\n"
+                 "sawtooth tradeoff observables [--run] [--jobs N] [--settings A,B] [--scenes A,B] [--out DIR]\n"
+                 "    [--records DIR] [--docs FILE] [--docs-figures DIR] [--quick]",
      "  The speed-against-accuracy study: every candidate setting (integrator, steps per collision,\n"
      "  stiffness cap) against a converged reference; writes DIR/tradeoff.csv, tradeoff.md, pareto.png and\n"
      "  the cell cache DIR/cells/. Without SCENE.yaml the base is the paper's materials in a 6-tooth cell.\n"
@@ -145,7 +151,15 @@ const std::vector<CommandUsage> kCommands = {
      "  --out DIR              output folder (default outputs/tradeoff, with --quick outputs/tradeoff_quick)\n"
      "  --resume               reuse the cells already measured in DIR/cells/\n"
      "  --docs-figures DIR     also write a compact copy (<= 1600 px wide) of pareto.png there (the\n"
-     "                         report docs/TRADEOFF.md links docs/figures/pareto.png)\n"},
+     "                         report docs/TRADEOFF.md links docs/figures/pareto.png)\n"
+     "  observables: the same trade-off on the paper's observables (<q>_t, t90, <dx_cm>_t, exit rate, q of\n"
+     "  the exits): each numerical setting runs scenes/tradeoff/*.yaml over 3 seeds, one records folder per\n"
+     "  scene and setting (default docs/tradeoff/observables), compared with the real-moduli reference.\n"
+     "  Writes DIR/observables.md, observables.csv, observables_pareto.png and RECORDS/evidence.json (what\n"
+     "  `check --tolerance` reads).\n"
+     "  --run                  run what the plan still lacks first (else: report on the records)\n"
+     "  --settings, --scenes   which of the plan's settings and scenes --run runs (comma lists)\n"
+     "  --docs FILE            rewrite FILE's section between <!-- observables:begin --> and :end -->\n"},
     {"bench",
      "sawtooth bench [--json] [--threads N] [--steps S] [--integrator verlet|gear5] [--planar]\n"
      "    [--sizes 500,1000,2000,4000]\n"

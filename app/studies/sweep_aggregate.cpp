@@ -65,7 +65,7 @@ bool RunSummary::completed() const { return status == nameOf(RunStatus::Complete
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom) {
   RunSummary s;
-  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.cpuSeconds = s.tEnd = s.t90 = kNaN;
+  s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.runtime = s.cpuSeconds = s.tEnd = s.t90 = s.q0 = kNaN;
   s.bedMeans.assign(aggregatedBedColumns().size(), kNaN);
   const std::optional<RunRecord> record = readRunRecord(dir);
   s.status = record ? nameOf(record->status) : "incomplete";
@@ -93,7 +93,9 @@ RunSummary summarizeRun(const std::string& dir, double averageFrom) {
     s.qMean = windowMean(t, tab.values[iq], averageFrom);
     s.qFinal = lastFinite(tab.values[iq]);
     // t90 as the figures' saturation claim measures it: towards this run's own window mean.
-    s.t90 = growthOf(t, tab.values[iq], s.qMean).tSat;
+    const Growth g = growthOf(t, tab.values[iq], s.qMean);
+    s.t90 = g.tSat;
+    s.q0 = g.q0;
   }
   if (idx >= 0) {
     s.dxMean = windowMean(t, tab.values[idx], averageFrom);
@@ -120,7 +122,7 @@ std::vector<RunSummary> aggregateSweep(const SweepSpec& spec, const std::vector<
       if (record && record->sceneHash != expectedHashes[i]) s.status = "other_scene";
     }
     if (!s.completed() && !includeIncomplete) {
-      s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.t90 = kNaN;
+      s.qMean = s.qFinal = s.dxFinal = s.qExitFinal = s.dxMean = s.t90 = s.q0 = kNaN;
       s.bedMeans.assign(s.bedMeans.size(), kNaN);
     }
     s.axisValues = r.axisValues;

@@ -21,6 +21,7 @@ struct RunSummary {
                                  // from q(0) to q_mean (figures_claims.h growthOf) [s]; NaN if never
   double runtime = 0;            // wall_time_s of run.json; NaN without one
   double cpuSeconds = 0;         // the run's CPU time (RunRecord::cpuSeconds); NaN where unknown
+  double q0 = 0;                 // q near t = 0, the mean over t <= 0.2 s (growthOf); NaN where unknown
   std::vector<double> bedMeans;  // each of aggregatedBedColumns() averaged over the window; NaN if absent
   std::string commit;            // the commit of the program that made the run (run.json), or empty
   double tEnd = 0;               // last series time [s]

@@ -72,6 +72,7 @@ void writeSweepRecord(const std::string& recordsDir, const RunSummary& row, cons
   j["q_exit_final"] = jsonNumberOrNull(row.qExitFinal);
   j["dx_cm_mean"] = jsonNumberOrNull(row.dxMean);
   j["t90_s"] = jsonNumberOrNull(row.t90);
+  j["q0"] = jsonNumberOrNull(row.q0);
   j["runtime_s"] = jsonNumberOrNull(row.runtime);
   j["cpu_s"] = jsonNumberOrNull(row.cpuSeconds);
   j["t_end_s"] = jsonNumberOrNull(row.tEnd);
@@ -114,6 +115,7 @@ std::optional<RunSummary> readSweepRecord(const std::string& recordsDir, const s
     s.qExitFinal = numberAt(j, "q_exit_final");
     s.dxMean = numberAt(j, "dx_cm_mean");
     s.t90 = numberAt(j, "t90_s");
+    s.q0 = j.contains("q0") ? numberAt(j, "q0") : std::numeric_limits<double>::quiet_NaN();
     s.runtime = numberAt(j, "runtime_s");
     s.cpuSeconds = j.contains("cpu_s") ? numberAt(j, "cpu_s") : std::numeric_limits<double>::quiet_NaN();
     s.tEnd = numberAt(j, "t_end_s");

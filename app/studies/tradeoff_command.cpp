@@ -2,6 +2,7 @@
 #include "app/report/number_format.h"
 #include "app/report/report_provenance.h"
 #include "app/studies/tradeoff_command.h"
+#include "app/studies/tradeoff_observables_command.h"
 
 #include <chrono>
 #include <cmath>
@@ -369,6 +370,8 @@ void runStudy(const Scene& base, const StudyConfig& cfg, const std::string& dir,
 }  // namespace
 
 int runTradeoffCommand(const std::vector<std::string>& rawArgs) {
+  if (!rawArgs.empty() && rawArgs[0] == "observables")
+    return runTradeoffObservablesCommand(std::vector<std::string>(rawArgs.begin() + 1, rawArgs.end()));
   CliArgs args;
   try {
     args = parseCliArgs(rawArgs, {"--out", "--docs-figures"}, {"--quick", "--resume"});

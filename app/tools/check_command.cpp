@@ -16,6 +16,9 @@
 #include "app/scene/scene_reader.h"
 #include "app/scene/scene_warnings.h"
 #include "app/cli/usage_error.h"
+#include "app/report/number_format.h"
+#include "app/run/provenance.h"
+#include "app/studies/tradeoff_observables.h"
 #include "sim/contact_law_table.h"
 #include "sim/sim_error.h"
 #include "sim/threading.h"
@@ -52,12 +55,83 @@ void printRunEstimate(const Scene& scene, World& world) {
   std::printf("  other work on this machine takes cores from the run and makes it slower than estimated\n");
 }
 
+// --tolerance NAME=VALUE: the cheapest setting of the observable trade-off study (docs/TRADEOFF.md) whose
+// difference from the real-moduli reference lies within VALUE for the scene's nearest study scene, from
+// the study's evidence file. Throws UsageError when the evidence or a tolerance cannot be read.
+void printRecommendations(const Scene& scene, const std::vector<std::string>& tolerances, const std::string& evidencePath) {
+  const std::string text = readFileOrEmpty(evidencePath);
+  if (text.empty())
+    throw UsageError("--evidence: cannot read " + evidencePath +
+                     " (the trade-off study's evidence file, written by `sawtooth tradeoff observables`)");
+  ObservablesResults results;
+  std::string made;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    results = resultsFromEvidence(j);
+    if (j.contains("provenance") && j["provenance"].contains("run_commits"))
+      for (const auto& [commit, n] : j["provenance"]["run_commits"].items())
+        made += (made.empty() ? "" : ", ") + commit + " (" + std::to_string(n.get<int>()) + " runs)";
+  } catch (const std::exception& e) {
+    throw UsageError(evidencePath + ": " + e.what());
+  }
+  const ObservablesPlan& plan = observablesPlan();
+  const std::string nearest = nearestObservableScene(scene);
+  std::vector<std::pair<std::string, double>> asked;
+  for (const std::string& t : tolerances) {
+    const std::size_t eq = t.find('=');
+    char* end = nullptr;
+    const double tol = eq == std::string::npos ? 0 : std::strtod(t.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || end == t.c_str() + eq + 1 || *end != '\0' || !(tol > 0))
+      throw UsageError("--tolerance expects NAME=VALUE with a positive number (q=2, t90=0.5, dx=1), found '" + t + "'");
+    asked.emplace_back(t.substr(0, eq), tol);
+  }
+  // Every name is checked before anything is printed.
+  std::vector<const ObservableStatistic*> statistics;
+  for (const auto& [name, tol] : asked) {
+    statistics.push_back(statisticFor(plan, nearest, name));
+    if (!statistics.back()) {
+      std::string have;
+      for (const ObservableScene& s : plan.scenes)
+        if (s.name == nearest)
+          for (const ObservableStatistic& x : s.statistics)
+            have += (have.empty() ? "" : ", ") +
+                    (x.name.ends_with("_" + nearest) ? x.name.substr(0, x.name.size() - nearest.size() - 1) : x.name);
+      throw UsageError("--tolerance " + name + ": the study measures no '" + name + "' for a " + nearest +
+                       " scene (it measures " + have + ")");
+    }
+  }
+  std::printf("setting for a tolerance (the trade-off study's '%s' scene stands for this one; evidence %s, runs of "
+              "commit %s):\n",
+              nearest.c_str(), evidencePath.c_str(), made.empty() ? "unknown" : made.c_str());
+  for (std::size_t k = 0; k < asked.size(); ++k) {
+    const double tol = asked[k].second;
+    const ObservableStatistic* st = statistics[k];
+    const std::string best = cheapestWithin(plan, results, st->name, tol);
+    if (best.empty()) {
+      std::printf("  %s within %g %s: no setting is shown to meet it by the recorded seeds\n", st->label.c_str(), tol,
+                  st->unit.c_str());
+      continue;
+    }
+    std::string label, sets;
+    for (const NumericalSetting& s : plan.settings)
+      if (s.name == best) {
+        label = s.label;
+        for (const std::string& x : s.sets) sets += " --set '" + x + "'";
+      }
+    const StatisticResult* r = results.find(st->name, best);
+    std::printf("  %s within %g %s: %s (%s); difference from the reference %s %s, 90 %% interval %s;%s\n",
+                st->label.c_str(), tol, st->unit.c_str(), best.c_str(), label.c_str(),
+                formatNumber(r->difference.value, withSign(significantDigits(3))).c_str(), st->unit.c_str(),
+                formatInterval(r->interval, significantDigits(3)).c_str(), sets.c_str());
+  }
+}
+
 }  // namespace
 
 int runCheckCommand(const std::vector<std::string>& raw) {
   CliArgs args;
   try {
-    args = parseCliArgs(raw, {"--set"}, {});
+    args = parseCliArgs(raw, {"--set", "--tolerance", "--evidence"}, {});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -82,6 +156,9 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   std::printf("contact laws: %s\n", describeLaws(scene.model).c_str());
   for (const std::string& w : sceneWarnings(scene)) std::printf("warning: %s\n", w.c_str());
   printRunEstimate(scene, world);
+  if (const std::vector<std::string> tolerances = args.all("--tolerance"); !tolerances.empty())
+    printRecommendations(scene, tolerances,
+                         args.value("--evidence", sourceTreeFile("docs/tradeoff/observables/evidence.json")));
   const StabilityReport& st = world.stability();
   if (st.refuse() && !scene.solver.allowUnresolved) {
     std::printf("verdict: REFUSED: %s\n", st.describeWorst(scene.solver.dt).c_str());

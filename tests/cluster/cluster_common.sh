@@ -37,10 +37,10 @@ wait_for() {
 # A run folder that a run has checkpointed in but not finished.
 mid_run() { [ -f "$1/checkpoint.bin" ] && [ -f "$1/run.lock" ] && ! grep -q '"status": "completed"' "$1/run.json" 2>/dev/null; }
 
-# aggregate.csv without its wall-time column (the only one that differs between two machines' runs).
+# aggregate.csv without its timing columns, wall and CPU time (the only ones that differ between two runs).
 results_of() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "runtime_s") c = i }
-           { o = ""; for (i = 1; i <= NF; i++) if (i != c) o = o (o == "" ? "" : ",") $i; print o }' "$1"
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "runtime_s" || $i == "cpu_s") skip[i] = 1 }
+           { o = ""; for (i = 1; i <= NF; i++) if (!(i in skip)) o = o (o == "" ? "" : ",") $i; print o }' "$1"
 }
 
 # run.json's checkpoints.continues: how many earlier processes the run continues.
