@@ -155,8 +155,8 @@ const std::vector<CommandUsage> kCommands = {
      "  observables: the same trade-off on the paper's observables (<q>_t, t90, <dx_cm>_t, exit rate, q of\n"
      "  the exits): each numerical setting runs scenes/tradeoff/*.yaml over 3 seeds, one records folder per\n"
      "  scene and setting (default docs/tradeoff/observables), compared with the real-moduli reference.\n"
-     "  Writes DIR/observables.md, observables.csv, observables_pareto.png and RECORDS/evidence.json (what\n"
-     "  `check --tolerance` reads).\n"
+     "  Writes DIR/observables.md, observables.csv, observables.json, observables_pareto.png and\n"
+     "  RECORDS/evidence.json (the JSON again, where `check --tolerance` reads it).\n"
      "  --run                  run what the plan still lacks first (else: report on the records)\n"
      "  --settings, --scenes   which of the plan's settings and scenes --run runs (comma lists)\n"
      "  --docs FILE            rewrite FILE's section between <!-- observables:begin --> and :end -->\n"},

@@ -175,10 +175,13 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   const std::string md = observablesMarkdown(plan, results, claims, info);
   writeFileAtomic(outRoot + "/observables.md", md);
   writeFileAtomic(outRoot + "/observables.csv", observablesCsv(plan, results));
+  // The JSON twin of the report is the evidence itself; the copy beside the records is what check reads.
+  const std::string evidence = observablesEvidence(plan, results, info.provenance).dump(2) + "\n";
+  writeFileAtomic(outRoot + "/observables.json", evidence);
   fs::create_directories(recordsRoot);
-  writeFileAtomic(recordsRoot + "/evidence.json", observablesEvidence(plan, results, info.provenance).dump(2) + "\n");
+  writeFileAtomic(recordsRoot + "/evidence.json", evidence);
   if (!docs.empty()) replaceObservablesSection(docs, md);
-  std::fprintf(stderr, "tradeoff observables: %d of %d runs recorded; wrote %s/observables.md, observables.csv, %s/evidence.json%s\n",
+  std::fprintf(stderr, "tradeoff observables: %d of %d runs recorded; wrote %s/observables.md, observables.csv, observables.json, %s/evidence.json%s\n",
                results.runsDone, results.runsPlanned, outRoot.c_str(), recordsRoot.c_str(),
                docs.empty() ? "" : (" and the section of " + docs).c_str());
   return code;

@@ -44,7 +44,8 @@ std::vector<const NumericalSetting*> byCost(const ObservablesPlan& plan, const O
 std::string glanceTable(const ObservablesPlan& plan, const ObservablesResults& r) {
   Table t;
   t.columns = {{"observable", "observable"}, {"margin", "smallest difference that matters"}};
-  for (int k = 0; k < 4; ++k) t.columns.push_back({"tolerance_" + std::to_string(k + 1), "within …: use"});
+  const char* headings[4] = {"within (tightest): use", "within: use", "within: use", "within (loosest): use"};
+  for (int k = 0; k < 4; ++k) t.columns.push_back({"tolerance_" + std::to_string(k + 1), headings[k]});
   for (const ObservableScene& scene : plan.scenes)
     for (const ObservableStatistic& st : scene.statistics) {
       std::vector<TableCell> row{textCell(st.label), textCell(formatNumber(st.margin, significantDigits(2)) + " " + st.unit)};
