@@ -25,6 +25,11 @@ const ObservableStatistic* statisticNamed(const ObservablesPlan& plan, const std
   return nullptr;
 }
 
+// "1 point", "2 points": the ladder's tolerances read as words.
+std::string amount(double v, const std::string& unit) {
+  return formatNumber(v, significantDigits(2)) + " " + (v == 1 && unit == "points" ? std::string("point") : unit);
+}
+
 std::string costText(double perBead) {
   return std::isfinite(perBead) ? formatNumber(perBead * kCellBeads, significantDigits(3)) + " s" : kNotMeasuredText;
 }
@@ -55,8 +60,7 @@ std::string glanceTable(const ObservablesPlan& plan, const ObservablesResults& r
           continue;
         }
         const std::string best = cheapestWithin(plan, r, st.name, st.ladder[k]);
-        row.push_back(textCell(formatNumber(st.ladder[k], significantDigits(2)) + " " + st.unit + ": " +
-                               (best.empty() ? "not shown yet" : best)));
+        row.push_back(textCell(amount(st.ladder[k], st.unit) + ": " + (best.empty() ? "not shown yet" : best)));
       }
       t.addRow(std::move(row));
     }
@@ -181,16 +185,22 @@ std::vector<SettingClaim> judgeClaimsPerSetting(const ObservablesPlan& plan,
 
 ObservablesRecommendation recommendSetting(const ObservablesPlan& plan, const ObservablesResults& r) {
   ObservablesRecommendation best, fallback;
+  // The observables the reference is measured on; a setting is a candidate once every one of them is
+  // measured at it too, so that a setting is never chosen for lack of evidence against it.
+  std::vector<std::string> basis;
+  for (const StatisticResult& res : r.statistics)
+    if (res.setting == plan.reference().name && res.verdict != Verdict::not_measured) basis.push_back(res.statistic);
   for (const NumericalSetting* s : byCost(plan, r)) {
     if (!std::isfinite(r.costOf(s->name))) continue;
     int measured = 0, agree = 0, disagree = 0;
-    for (const StatisticResult& res : r.statistics) {
-      if (res.setting != s->name || res.verdict == Verdict::not_measured) continue;
+    for (const std::string& statistic : basis) {
+      const StatisticResult* res = r.find(statistic, s->name);
+      if (!res || res->verdict == Verdict::not_measured) break;
       ++measured;
-      agree += res.verdict == Verdict::agrees;
-      disagree += res.verdict == Verdict::disagrees;
+      agree += res->verdict == Verdict::agrees;
+      disagree += res->verdict == Verdict::disagrees;
     }
-    if (measured == 0) continue;
+    if (measured == 0 || measured < static_cast<int>(basis.size())) continue;
     if (agree == measured && best.setting.empty())
       best = {s->name, true, "every one of its " + std::to_string(measured) +
                                  " measured observables agrees with the reference within its margin"};
@@ -200,9 +210,16 @@ ObservablesRecommendation recommendSetting(const ObservablesPlan& plan, const Ob
                                       std::to_string(measured - agree) +
                                       " cannot be shown to lie within it with these seeds"};
   }
-  if (!best.setting.empty() && (fallback.setting.empty() || r.costOf(best.setting) <= r.costOf(fallback.setting)))
-    return best;
-  return fallback.setting.empty() ? best : fallback;
+  ObservablesRecommendation& chosen =
+      !best.setting.empty() && (fallback.setting.empty() || r.costOf(best.setting) <= r.costOf(fallback.setting))
+          ? best
+          : fallback.setting.empty() ? best : fallback;
+  if (!chosen.setting.empty()) {
+    std::string names;
+    for (const std::string& b : basis) names += (names.empty() ? "" : ", ") + b;
+    chosen.why += " (the observables the reference is measured on: " + names + ")";
+  }
+  return chosen;
 }
 
 std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesResults& r,
@@ -228,7 +245,7 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
   const ObservablesRecommendation rec = recommendSetting(plan, r);
   o += "\n### Recommendation\n\n";
   if (rec.setting.empty()) {
-    o += "No setting is measured yet.\n";
+    o += "None yet: no setting is measured on every observable that the reference is measured on.\n";
   } else {
     o += "- **" + rec.setting + "** is the cheapest setting for the paper's observables: " + rec.why + ".\n";
     o += "- The figure scenes run **" + info.defaultSetting + "**" +
@@ -244,6 +261,9 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
   o += "- Settings (each about 20 steps per shortest collision at the 1.71 m/s impact speed, so they differ "
        "in stiffness and integrator, not in resolution):\n";
   for (const NumericalSetting& s : plan.settings) o += "  - `" + s.name + "`: " + s.label + ".\n";
+  o += "- Planar against slab: every scene of the plan has the front and back plates' friction, which the "
+       "planar model leaves out, so no scene allows the planar model; the collision-level study below compares "
+       "the two.\n";
   o += "- Margins (the smallest difference that matters), fixed in " + info.marginsCommit +
        " before any record of this study was read:\n";
   // One line per kind of observable (the drives share their margins).
@@ -312,20 +332,23 @@ void observablesParetoPlot(const ObservablesPlan& plan, const ObservablesResults
   margin.label = "the margin (smallest difference that matters)";
   verlet.markers = gear.markers = ref.markers = true;
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo;
+  std::vector<std::pair<double, double>> points;  // (cost, error) per plotted setting
   for (const NumericalSetting& s : plan.settings) {
     const double cost = r.costOf(s.name);
     if (!std::isfinite(cost)) continue;
     double worst = s.reference ? 0 : -1, bar = 0;
     for (const StatisticResult& res : r.statistics) {
-      if (res.setting != s.name || s.reference || !res.difference.measured()) continue;
+      // A difference without an SE yet (one seed of either) still places the point; it has no bar.
+      if (res.setting != s.name || s.reference || !std::isfinite(res.difference.value)) continue;
       const ObservableStatistic* st = statisticNamed(plan, res.statistic);
       const double e = std::fabs(res.difference.value) / st->margin;
       if (e > worst) {
         worst = e;
-        bar = (res.interval.hi - res.interval.lo) / 2 / st->margin;
+        bar = res.interval.finite() ? (res.interval.hi - res.interval.lo) / 2 / st->margin : 0;
       }
     }
     if (worst < 0) continue;
+    points.push_back({cost, worst});
     PlotCurve& c = s.reference ? ref : s.sets[0] == "solver.integrator=gear5" ? gear : verlet;
     const double x = std::log10(cost * kCellBeads);
     // A NaN after each point keeps a markers-only curve from joining its points.
@@ -336,15 +359,26 @@ void observablesParetoPlot(const ObservablesPlan& plan, const ObservablesResults
     xhi = std::max(xhi, x);
   }
   if (!(xlo <= xhi)) throw std::runtime_error("cannot plot " + path + ": no setting is measured");
+  // The Pareto front: the settings no other setting beats in both cost and error, by cost.
+  PlotCurve front;
+  front.label = "Pareto front";
+  std::sort(points.begin(), points.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [cost, error] : points)
+    if (error < best) {
+      best = error;
+      front.x.push_back(std::log10(cost * kCellBeads));
+      front.y.push_back(error);
+    }
   const double pad = 0.05 * std::max(xhi - xlo, 0.5);
   margin.x = {xlo - pad, xhi + pad};
   margin.y = {1, 1};
   PlotSpec spec;
-  spec.title = "Error on the paper's observables against cost (worst observable per setting)";
+  spec.title = "Error on the paper's observables against cost";
   spec.xLabel = "log₁₀ cost [CPU s per simulated s, 500 beads]";
-  spec.yLabel = "largest |difference from reference| / margin";
+  spec.yLabel = "worst observable's |difference| / margin";
   spec.zeroLine = true;
-  for (PlotCurve* c : {&verlet, &gear, &ref, &margin})
+  for (PlotCurve* c : {&verlet, &gear, &ref, &front, &margin})
     if (!c->x.empty()) {
       if (c->yErr.size() != c->y.size()) c->yErr.clear();
       spec.curves.push_back(*c);

@@ -58,19 +58,36 @@ void printRunEstimate(const Scene& scene, World& world) {
 // --tolerance NAME=VALUE: the cheapest setting of the observable trade-off study (docs/TRADEOFF.md) whose
 // difference from the real-moduli reference lies within VALUE for the scene's nearest study scene, from
 // the study's evidence file. Throws UsageError when the evidence or a tolerance cannot be read.
-void printRecommendations(const Scene& scene, const std::vector<std::string>& tolerances, const std::string& evidencePath) {
+// The plan's setting this scene runs at (its integrator, dt and stiffness cap those of the setting's
+// overrides), or empty.
+std::string studySettingOf(const std::string& path, std::vector<std::string> sets, const Scene& scene) {
+  for (const NumericalSetting& s : observablesPlan().settings) {
+    std::vector<std::string> with = sets;
+    with.insert(with.end(), s.sets.begin(), s.sets.end());
+    const Scene at = readScene(path, with);
+    if (at.solver.integrator == scene.solver.integrator && at.solver.dt == scene.solver.dt &&
+        at.solver.stiffnessCap == scene.solver.stiffnessCap)
+      return s.name;
+  }
+  return "";
+}
+
+void printRecommendations(const Scene& scene, const std::vector<std::string>& tolerances, const std::string& evidencePath,
+                          const std::string& ownSetting) {
   const std::string text = readFileOrEmpty(evidencePath);
   if (text.empty())
     throw UsageError("--evidence: cannot read " + evidencePath +
                      " (the trade-off study's evidence file, written by `sawtooth tradeoff observables`)");
   ObservablesResults results;
-  std::string made;
+  std::string made, composed = "unknown";
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     results = resultsFromEvidence(j);
     if (j.contains("provenance") && j["provenance"].contains("run_commits"))
       for (const auto& [commit, n] : j["provenance"]["run_commits"].items())
         made += (made.empty() ? "" : ", ") + commit + " (" + std::to_string(n.get<int>()) + " runs)";
+    if (j.contains("provenance") && j["provenance"].contains("composed_at") && j["provenance"]["composed_at"].is_string())
+      composed = j["provenance"]["composed_at"].get<std::string>();
   } catch (const std::exception& e) {
     throw UsageError(evidencePath + ": " + e.what());
   }
@@ -100,9 +117,12 @@ void printRecommendations(const Scene& scene, const std::vector<std::string>& to
                        " scene (it measures " + have + ")");
     }
   }
-  std::printf("setting for a tolerance (the trade-off study's '%s' scene stands for this one; evidence %s, runs of "
-              "commit %s):\n",
-              nearest.c_str(), evidencePath.c_str(), made.empty() ? "unknown" : made.c_str());
+  std::printf("setting for a tolerance (the trade-off study's '%s' scene stands for this one; evidence %s, composed "
+              "at commit %s from runs of commit %s):\n",
+              nearest.c_str(), evidencePath.c_str(), composed.c_str(), made.empty() ? "unknown" : made.c_str());
+  std::printf("  this scene runs at: %s\n",
+              ownSetting.empty() ? "none of the study's settings (its integrator, dt or stiffness cap differ)"
+                                 : ("the study's '" + ownSetting + "'").c_str());
   for (std::size_t k = 0; k < asked.size(); ++k) {
     const double tol = asked[k].second;
     const ObservableStatistic* st = statistics[k];
@@ -158,7 +178,8 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   printRunEstimate(scene, world);
   if (const std::vector<std::string> tolerances = args.all("--tolerance"); !tolerances.empty())
     printRecommendations(scene, tolerances,
-                         args.value("--evidence", sourceTreeFile("docs/tradeoff/observables/evidence.json")));
+                         args.value("--evidence", sourceTreeFile("docs/tradeoff/observables/evidence.json")),
+                         studySettingOf(args.positional[0], args.all("--set"), scene));
   const StabilityReport& st = world.stability();
   if (st.refuse() && !scene.solver.allowUnresolved) {
     std::printf("verdict: REFUSED: %s\n", st.describeWorst(scene.solver.dt).c_str());

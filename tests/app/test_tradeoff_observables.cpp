@@ -99,6 +99,21 @@ TEST(TradeoffObservables, WithoutAnyAgreementTheRecommendationSaysSo) {
   EXPECT_FALSE(rec.allAgree);
 }
 
+// A setting is recommended only once it is measured on every observable the reference is: the cheap
+// setting that agrees on <q>_t but has no t90 runs is passed over for the one measured on both.
+TEST(TradeoffObservables, ARecommendationRestsOnEveryObservableTheReferenceHas) {
+  ObservablesPlan plan = tinyPlan();
+  plan.scenes[0].statistics.push_back({"t90_horizontal", "t90", "s", ObservableField::t90, 1, "", {0.5, 1, 2, 5}});
+  std::vector<std::vector<SettingRuns>> runs = tinyRuns();
+  runs[0][0] = runsOf({50, 50.5, 51}, 0.1);  // cheap_wrong now agrees on <q>_t ...
+  for (RunSummary& row : runs[0][0].rows) row.t90 = kNotANumber;  // ... but has no t90
+  for (std::size_t k = 1; k < 4; ++k)
+    for (std::size_t i = 0; i < 3; ++i) runs[0][k].rows[i].t90 = 8 + 0.1 * i;
+  const ObservablesRecommendation rec = recommendSetting(plan, reduceObservables(plan, runs));
+  EXPECT_EQ(rec.setting, "mid_right");
+  EXPECT_NE(rec.why.find("q_horizontal, t90_horizontal"), std::string::npos) << rec.why;
+}
+
 TEST(TradeoffObservables, NotMeasuredWithoutSeeds) {
   const ObservablesPlan plan = tinyPlan();
   std::vector<std::vector<SettingRuns>> runs = tinyRuns();
@@ -173,6 +188,8 @@ TEST(TradeoffObservables, TheCommandRecordsReportsAndCheckReadsItsEvidence) {
   ASSERT_EQ(std::system(check.c_str()), 0) << test::slurp(out);
   EXPECT_NE(test::slurp(out).find("<q>_t, horizontal drive within 5 points: no setting is shown"), std::string::npos)
       << test::slurp(out);
+  // The figure scenes run at the plan's production setting (paper_common.yaml), and check names it.
+  EXPECT_NE(test::slurp(out).find("this scene runs at: the study's 'production'"), std::string::npos) << test::slurp(out);
   // A statistic the study does not measure for the scene, and a tolerance that is not a number: exit 2,
   // naming what was asked and what is there.
   EXPECT_EQ(test::sawtoothWithStderr("check '" + scene + "' --tolerance exit_rate=1 --evidence '" + evidence + "'", err), 2);
