@@ -88,6 +88,32 @@ SweepPlan frozenPlanChecked(const std::string& scenePath, const std::string& out
   return frozen;
 }
 
+// --slurm FILE / --parallel FILE: the job files that run the plan's command lines, and how to aggregate
+// afterwards. Everything that can fail is checked before the first file is written.
+void writeJobFiles(const SweepPlan& plan, const CliArgs& args, const std::string& exe, const SlurmResources& slurmGiven) {
+  const bool slurm = args.options.count("--slurm") > 0, parallel = args.options.count("--parallel") > 0;
+  if (slurm) requireWritableFolderOf(args.value("--slurm", ""), "--slurm");
+  if (parallel) requireWritableFolderOf(args.value("--parallel", ""), "--parallel");
+  const std::string hint = aggregateCommand(exe, plan, args);
+  std::string script;
+  if (slurm) {
+    const bool measure = slurmGiven.time.empty();
+    script = slurmScript(plan, exe, slurmResources(plan, measure ? probeFirstRun(plan) : 0, slurmGiven), hint);
+  }
+  writeFrozenScene(plan);
+  if (slurm) writeFileAtomic(args.value("--slurm", ""), script);
+  if (parallel) writeFileAtomic(args.value("--parallel", ""), parallelJobList(plan, exe));
+  std::fprintf(stderr, "wrote job files for %zu runs", plan.runs.size());
+  if (slurm)
+    std::fprintf(stderr, "; submit: sbatch %s",
+                 shellQuote(std::filesystem::absolute(args.value("--slurm", "")).string()).c_str());
+  if (parallel)
+    std::fprintf(stderr, "; run: parallel --jobs N < %s",
+                 shellQuote(std::filesystem::absolute(args.value("--parallel", "")).string()).c_str());
+  std::fprintf(stderr, "\nresubmitting is safe (finished runs are skipped); afterwards aggregate with:\n  %s\n",
+               hint.c_str());
+}
+
 }  // namespace
 
 int runSweepCommand(const std::vector<std::string>& rawArgs) {
@@ -165,29 +191,8 @@ int runSweepCommand(const std::vector<std::string>& rawArgs) {
     }
     return kExitOk;
   }
-  const bool slurm = args.options.count("--slurm") > 0, parallel = args.options.count("--parallel") > 0;
-  if (slurm || parallel) {
-    // Everything that can fail is done before the first file is written.
-    if (slurm) requireWritableFolderOf(args.value("--slurm", ""), "--slurm");
-    if (parallel) requireWritableFolderOf(args.value("--parallel", ""), "--parallel");
-    const std::string hint = aggregateCommand(exe, plan, args);
-    std::string script;
-    if (slurm) {
-      const bool measure = slurmGiven.time.empty();
-      script = slurmScript(plan, exe, slurmResources(plan, measure ? probeFirstRun(plan) : 0, slurmGiven), hint);
-    }
-    writeFrozenScene(plan);
-    if (slurm) writeFileAtomic(args.value("--slurm", ""), script);
-    if (parallel) writeFileAtomic(args.value("--parallel", ""), parallelJobList(plan, exe));
-    std::fprintf(stderr, "wrote job files for %zu runs", plan.runs.size());
-    if (slurm)
-      std::fprintf(stderr, "; submit: sbatch %s",
-                   shellQuote(std::filesystem::absolute(args.value("--slurm", "")).string()).c_str());
-    if (parallel)
-      std::fprintf(stderr, "; run: parallel --jobs N < %s",
-                   shellQuote(std::filesystem::absolute(args.value("--parallel", "")).string()).c_str());
-    std::fprintf(stderr, "\nresubmitting is safe (finished runs are skipped); afterwards aggregate with:\n  %s\n",
-                 hint.c_str());
+  if (args.options.count("--slurm") || args.options.count("--parallel")) {
+    writeJobFiles(plan, args, exe, slurmGiven);
     return kExitOk;
   }
   writeFrozenScene(plan);

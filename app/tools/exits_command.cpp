@@ -146,43 +146,24 @@ ExitHalves halvesOf(const RunExits& r, double from, bool inletOnly) {
   return exitHalves(ts, exited, qWindow, from);
 }
 
-}  // namespace
-
-int runExitsCommand(const std::vector<std::string>& rawArgs) {
-  CliArgs a;
-  try {
-    a = parseCliArgs(rawArgs, {"--out", "--from", "--bin", "--title", "--claims"}, {});
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  if (a.positional.empty() || !a.options.count("--out")) throw UsageError("expected run folders and --out DIR");
-  const auto seconds = [&](const char* o, double fallback) {
-    if (!a.options.count(o)) return fallback;
-    char* end = nullptr;
-    const std::string text = a.value(o, "");
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
-      throw UsageError(std::string(o) + " expects a time in seconds >= 0, found '" + text + "'");
-    return v;
-  };
+// What every part of the reduction reads: the runs, the window, the binning and the gates' targets. Each
+// part binds the fields by name (a structured binding), so that its code reads as one command.
+struct ExitsContext {
   std::vector<RunExits> runs;
-  for (const std::string& d : a.positional) runs.push_back(readRun(d));
-  double open = runs[0].open, end = runs[0].end;
-  for (const RunExits& r : runs) open = std::min(open, r.open), end = std::min(end, r.end);
-  const double from = seconds("--from", open), bin = seconds("--bin", 5);
-  if (!(bin > 0)) throw UsageError("--bin must be above 0 s");
-  if (!(from < end)) throw UsageError("--from must lie before the runs' end (" + formatNumber(end, significantDigits(4)) + " s)");
-  const std::string out = a.value("--out", "");
-  std::filesystem::create_directories(out);
-  const std::array<int, 2> target = gateTargets(runs);
-  const std::string speciesWord[2] = {runs[0].heavy, runs[0].light};
+  double open = 0, end = 0, from = 0, bin = 5;
+  std::array<int, 2> target{};
+  std::string speciesWord[2];
+  std::string title, out;
+};
 
+void plotAgainstTime(const ExitsContext& c) {
+  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
   // Against time: bins of `bin` seconds from the opening, each the mean over runs.
   std::vector<double> centres;
   for (double t0 = open; t0 + bin <= end + 1e-9; t0 += bin) centres.push_back(t0 + 0.5 * bin);
   PlotSpec rate, pure;
-  rate.title = a.value("--title", "Exit streams") + ": exit rate";
-  pure.title = a.value("--title", "Exit streams") + ": purity";
+  rate.title = title + ": exit rate";
+  pure.title = title + ": purity";
   rate.xLabel = pure.xLabel = "t [s]";
   rate.yLabel = "exit rate [beads/s]";
   pure.yLabel = "purity [%]";
@@ -212,9 +193,13 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
   PlotBackend::draw(rate, out + "/exit_rate.png");
   PlotBackend::draw(pure, out + "/purity.png");
 
+}
+
+void plotResidenceTimes(const ExitsContext& c) {
+  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
   // Residence times of the inlet-born beads that left in the window, per species: the fraction per bin.
   PlotSpec rtd;
-  rtd.title = a.value("--title", "Exit streams") + ": residence times of inlet-born beads";
+  rtd.title = title + ": residence times of inlet-born beads";
   rtd.xLabel = "residence time [s]";
   rtd.yLabel = "fraction per " + formatNumber(bin, significantDigits(3)) + " s";
   double longest = 0;
@@ -238,7 +223,11 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
   }
   PlotBackend::draw(rtd, out + "/residence.png");
 
-  // The window [from, end]: per run, then mean +- SE over runs.
+}
+
+// The window [from, end]: per run, then mean +- SE over runs.
+Table windowTable(const ExitsContext& c) {
+  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
   struct Row {
     std::string key, what, unit;
     std::vector<double> perRun;
@@ -300,14 +289,14 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
     for (double v : r.perRun) cells.push_back(numberCell(v));
     table.addRow(std::move(cells));
   }
-  const std::string md = "Exit streams over [" + formatNumber(from, significantDigits(4)) + " s, " +
-                         formatNumber(end, significantDigits(4)) + " s] of " + std::to_string(runs.size()) + " run" +
-                         (runs.size() == 1 ? "" : "s") + " (gates open from " +
-                         formatNumber(open, significantDigits(4)) + " s); SE over runs.\n\n" + markdownTable(table);
+  return table;
+}
+
+std::string claimsSection(const ExitsContext& c, const std::string& claimsPath) {
+  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
   // The paper's claims on continuous separation (steady_state, final_value_immediately), judged by the
   // rules of the claims file on the same statistics the figures study computes from series.csv.
   std::string claimsText;
-  const std::string claimsPath = a.value("--claims", "scenes/claims.yaml");
   if (std::filesystem::exists(claimsPath)) {
     const ClaimsFile claims = readClaimsFile(claimsPath);
     Table verdicts;
@@ -338,6 +327,51 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
   } else {
     claimsText = "\nClaims not judged: no claims file " + claimsPath + " (--claims FILE).\n";
   }
+  return claimsText;
+}
+
+}  // namespace
+
+int runExitsCommand(const std::vector<std::string>& rawArgs) {
+  CliArgs a;
+  try {
+    a = parseCliArgs(rawArgs, {"--out", "--from", "--bin", "--title", "--claims"}, {});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (a.positional.empty() || !a.options.count("--out")) throw UsageError("expected run folders and --out DIR");
+  const auto seconds = [&](const char* o, double fallback) {
+    if (!a.options.count(o)) return fallback;
+    char* end = nullptr;
+    const std::string text = a.value(o, "");
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+      throw UsageError(std::string(o) + " expects a time in seconds >= 0, found '" + text + "'");
+    return v;
+  };
+  ExitsContext c;
+  for (const std::string& d : a.positional) c.runs.push_back(readRun(d));
+  c.open = c.runs[0].open, c.end = c.runs[0].end;
+  for (const RunExits& r : c.runs) c.open = std::min(c.open, r.open), c.end = std::min(c.end, r.end);
+  c.from = seconds("--from", c.open), c.bin = seconds("--bin", 5);
+  if (!(c.bin > 0)) throw UsageError("--bin must be above 0 s");
+  if (!(c.from < c.end))
+    throw UsageError("--from must lie before the runs' end (" + formatNumber(c.end, significantDigits(4)) + " s)");
+  c.out = a.value("--out", "");
+  std::filesystem::create_directories(c.out);
+  c.target = gateTargets(c.runs);
+  c.speciesWord[0] = c.runs[0].heavy, c.speciesWord[1] = c.runs[0].light;
+  c.title = a.value("--title", "Exit streams");
+  plotAgainstTime(c);
+  plotResidenceTimes(c);
+  const Table table = windowTable(c);
+  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+
+  const std::string md = "Exit streams over [" + formatNumber(from, significantDigits(4)) + " s, " +
+                         formatNumber(end, significantDigits(4)) + " s] of " + std::to_string(runs.size()) + " run" +
+                         (runs.size() == 1 ? "" : "s") + " (gates open from " +
+                         formatNumber(open, significantDigits(4)) + " s); SE over runs.\n\n" + markdownTable(table);
+  const std::string claimsText = claimsSection(c, a.value("--claims", "scenes/claims.yaml"));
   writeFileAtomic(out + "/exit_streams.md", md + claimsText);
   writeFileAtomic(out + "/exit_streams.csv", csvTable(table));
   std::fputs((md + claimsText).c_str(), stdout);
