@@ -27,13 +27,13 @@ const char* const kDxReason =
     "a third of a bead diameter (6 mm): a shift of the centres of mass smaller than a snapshot of the bed shows";
 
 ObservableStatistic qStatistic(const std::string& name, const std::string& what) {
-  return {name, "<q>_t, " + what, "points", ObservableField::q_mean, 5, kQReason, {1, 2, 5, 10}};
+  return {name, "⟨q⟩_t, " + what, "points", ObservableField::q_mean, 5, kQReason, {1, 2, 5, 10}};
 }
 ObservableStatistic t90Statistic(const std::string& name, const std::string& what) {
   return {name, "t90, " + what, "s", ObservableField::t90, 1, kT90Reason, {0.5, 1, 2, 5}};
 }
 ObservableStatistic dxStatistic(const std::string& name, const std::string& what) {
-  return {name, "<Δx_cm>_t, " + what, "mm", ObservableField::dx_mean_mm, 2, kDxReason, {0.5, 1, 2, 5}};
+  return {name, "⟨Δx_cm⟩_t, " + what, "mm", ObservableField::dx_mean_mm, 2, kDxReason, {0.5, 1, 2, 5}};
 }
 
 ObservablesPlan makePlan() {

@@ -24,7 +24,7 @@ ObservablesPlan tinyPlan() {
                 {"mid_right", "", {"solver.integrator=verlet"}},
                 {"noisy", "", {"solver.integrator=verlet"}},
                 {"ref", "", {"solver.integrator=verlet"}, true}};
-  p.scenes = {{"horizontal", "", {{"q_horizontal", "<q>_t", "points", ObservableField::q_mean, 5, "", {1, 2, 5, 10}}}}};
+  p.scenes = {{"horizontal", "", {{"q_horizontal", "⟨q⟩_t", "points", ObservableField::q_mean, 5, "", {1, 2, 5, 10}}}}};
   return p;
 }
 
@@ -186,7 +186,7 @@ TEST(TradeoffObservables, TheCommandRecordsReportsAndCheckReadsItsEvidence) {
   const std::string check = std::string("'") + SAWTOOTH_BINARY + "' check '" + scene + "' --tolerance q=5 --evidence '" +
                             evidence + "' >'" + out.string() + "' 2>&1";
   ASSERT_EQ(std::system(check.c_str()), 0) << test::slurp(out);
-  EXPECT_NE(test::slurp(out).find("<q>_t, horizontal drive within 5 points: no setting is shown"), std::string::npos)
+  EXPECT_NE(test::slurp(out).find("⟨q⟩_t, horizontal drive within 5 points: no setting is shown"), std::string::npos)
       << test::slurp(out);
   // The figure scenes run at the plan's production setting (paper_common.yaml), and check names it.
   EXPECT_NE(test::slurp(out).find("this scene runs at: the study's 'production'"), std::string::npos) << test::slurp(out);
