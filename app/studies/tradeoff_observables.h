@@ -31,10 +31,10 @@ struct NumericalSetting {
 // What a statistic reads from a run's summary.
 enum class ObservableField { q_mean, t90, dx_mean_mm, exit_rate, q_exit_final };
 
-// One number a user reads off a scene: <q>_t, t90, <Δx_cm>_t, an exit rate.
+// One number a user reads off a scene: ⟨q⟩_t, t90, ⟨Δx_cm⟩_t, an exit rate.
 struct ObservableStatistic {
   std::string name;          // "q_horizontal"
-  std::string label;         // "<q>_t, horizontal drive"
+  std::string label;         // "⟨q⟩_t, horizontal drive"
   std::string unit;          // of the value and of the margin
   ObservableField field = ObservableField::q_mean;
   double margin = 0;         // the smallest difference that matters, in unit
