@@ -72,11 +72,15 @@ SettingRuns gatherRuns(const Paths& p, const NumericalSetting& setting, bool qui
   for (const ChildRun& c : plan.children) expected.push_back(c.expectedHash);
   const std::vector<RunSummary> rows = aggregateSweep(plan.spec, plan.runs, plan.outDir, expected);
   const bool sameSweep = recordsOfThisSweep(p.records, plan.frozenText);
+  // A records folder of another sweep scene is read (its records count as stale), never written.
+  const bool ours = sameSweep || !fs::exists(p.records + "/sweep_scene.json");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].completed()) {
       // A finished folder refreshes its record (older records lack later fields, such as q0).
-      writeRecordsScene(p.records, plan.frozenText);
-      writeSweepRecord(p.records, rows[i], expected[i]);
+      if (ours) {
+        writeRecordsScene(p.records, plan.frozenText);
+        writeSweepRecord(p.records, rows[i], expected[i]);
+      }
       r.rows.push_back(rows[i]);
       continue;
     }
