@@ -17,7 +17,12 @@ std::vector<std::string> settingSets(const char* integrator, const char* dt, con
 }
 
 // The margins and their reasons are fixed here, before the study's first record was read; changing one
-// is a change of the study, which the report's provenance (the commit of this file) shows.
+// is a change of the study, which the report names: the last commit that changed a line "kXxxMargin = "
+// (git log -G, tradeoff_observables_command.cpp).
+constexpr double kQMargin = 5;         // percentage points
+constexpr double kT90Margin = 1;       // s
+constexpr double kDxMargin = 2;        // mm
+constexpr double kExitRateMargin = 2;  // beads/s
 const char* const kQReason =
     "half of the narrowest region a claim gives q (the \"slightly larger\" claim's 0 to 10 points): a numerical "
     "error of half that region can move the verdict";
@@ -27,13 +32,13 @@ const char* const kDxReason =
     "a third of a bead diameter (6 mm): a shift of the centres of mass smaller than a snapshot of the bed shows";
 
 ObservableStatistic qStatistic(const std::string& name, const std::string& what) {
-  return {name, "⟨q⟩_t, " + what, "points", ObservableField::q_mean, 5, kQReason, {1, 2, 5, 10}};
+  return {name, "⟨q⟩_t, " + what, "points", ObservableField::q_mean, kQMargin, kQReason, {1, 2, 5, 10}};
 }
 ObservableStatistic t90Statistic(const std::string& name, const std::string& what) {
-  return {name, "t90, " + what, "s", ObservableField::t90, 1, kT90Reason, {0.5, 1, 2, 5}};
+  return {name, "t90, " + what, "s", ObservableField::t90, kT90Margin, kT90Reason, {0.5, 1, 2, 5}};
 }
 ObservableStatistic dxStatistic(const std::string& name, const std::string& what) {
-  return {name, "⟨Δx_cm⟩_t, " + what, "mm", ObservableField::dx_mean_mm, 2, kDxReason, {0.5, 1, 2, 5}};
+  return {name, "⟨Δx_cm⟩_t, " + what, "mm", ObservableField::dx_mean_mm, kDxMargin, kDxReason, {0.5, 1, 2, 5}};
 }
 
 ObservablesPlan makePlan() {
@@ -56,11 +61,11 @@ ObservablesPlan makePlan() {
       {"kappa", "Figs. 5-6 at kappa = 0.3 (10 Hz, 1 cm horizontal), 20 s, window from 10 s",
        {qStatistic("q_kappa", "kappa = 0.3"), dxStatistic("dx_kappa", "kappa = 0.3")}},
       {"continuous", "Fig. 8's continuous flow (gates open at 30 s, inlet on), 140 s, window from 60 s",
-       {{"exit_rate", "exit rate, both gates", "beads/s", ObservableField::exit_rate, 2,
+       {{"exit_rate", "exit rate, both gates", "beads/s", ObservableField::exit_rate, kExitRateMargin,
          "a tenth of the flow through the gates that Fig. 8's scene gives at the fast setting (23 beads/s, "
          "docs/CONTINUOUS.md)",
          {0.5, 1, 2, 5}},
-        {"q_exit", "q of everything that left", "points", ObservableField::q_exit_final, 5, kQReason, {1, 2, 5, 10}}}},
+        {"q_exit", "q of everything that left", "points", ObservableField::q_exit_final, kQMargin, kQReason, {1, 2, 5, 10}}}},
   };
   return p;
 }

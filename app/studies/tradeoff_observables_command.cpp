@@ -157,9 +157,14 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   info.provenance = currentProvenance(commits, written);
   info.command = "sawtooth tradeoff observables --run --jobs 2 --docs docs/TRADEOFF.md --docs-figures docs/figures";
   info.defaultSetting = "production";
-  const std::string marginsCommit =
-      shellOutput("git log -1 --format=%h -- " + sourceTreeFile("app/studies/tradeoff_observables.cpp") + " 2>/dev/null");
-  info.marginsCommit = marginsCommit.empty() ? "app/studies/tradeoff_observables.cpp" : "commit " + marginsCommit;
+  // The margins were first fixed with the plan (the commit that added its file); a later change of one
+  // is a commit that changed a "kXxxMargin = " line.
+  const std::string planFile = sourceTreeFile("app/studies/tradeoff_observables.cpp");
+  const std::string changed = shellOutput("git log -1 --format=%h -G 'k[A-Za-z0-9]*Margin = ' -- " + planFile + " 2>/dev/null");
+  const std::string added = shellOutput("git log --diff-filter=A --format=%h -- " + planFile + " 2>/dev/null | tail -1");
+  info.marginsCommit = added.empty() ? "app/studies/tradeoff_observables.cpp"
+                       : changed.empty() ? "commit " + added
+                                         : "commit " + added + " (changed last in commit " + changed + ")";
 
   fs::create_directories(outRoot);
   const std::string plot = outRoot + "/observables_pareto.png";
