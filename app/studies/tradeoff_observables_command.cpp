@@ -160,11 +160,15 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   // The margins were first fixed with the plan (the commit that added its file); a later change of one
   // is a commit that changed a "kXxxMargin = " line.
   const std::string planFile = sourceTreeFile("app/studies/tradeoff_observables.cpp");
-  const std::string changed = shellOutput("git log -1 --format=%h -G 'k[A-Za-z0-9]*Margin = ' -- " + planFile + " 2>/dev/null");
+  const std::string touched =
+      shellOutput("git log --format=%h -G 'k[A-Za-z0-9]*Margin = ' -- " + planFile + " 2>/dev/null | tr '\\n' ' '");
   const std::string added = shellOutput("git log --diff-filter=A --format=%h -- " + planFile + " 2>/dev/null | tail -1");
   info.marginsCommit = added.empty() ? "app/studies/tradeoff_observables.cpp"
-                       : changed.empty() ? "commit " + added
-                                         : "commit " + added + " (changed last in commit " + changed + ")";
+                       : "commit " + added + ", when the plan was added" +
+                             (touched.empty() ? std::string()
+                                              : " (the commits that touched a margin's line since, which `git log -p "
+                                                "-G 'Margin = '` on app/studies/tradeoff_observables.cpp shows: " +
+                                                    touched + ")");
 
   fs::create_directories(outRoot);
   const std::string plot = outRoot + "/observables_pareto.png";

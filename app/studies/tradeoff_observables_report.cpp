@@ -265,7 +265,7 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
        "planar model leaves out, so no scene allows the planar model; the collision-level study below compares "
        "the two.\n";
   o += "- Margins (the smallest difference that matters), fixed in " + info.marginsCommit +
-       " before any record of this study was read:\n";
+       ", before any record of this study was read:\n";
   // One line per kind of observable (the drives share their margins).
   std::vector<ObservableField> listed;
   for (const ObservableScene& scene : plan.scenes)
