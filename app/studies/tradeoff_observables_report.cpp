@@ -183,43 +183,37 @@ std::vector<SettingClaim> judgeClaimsPerSetting(const ObservablesPlan& plan,
   return out;
 }
 
+SettingStanding standingOf(const ObservablesResults& r, const std::string& setting, const std::vector<std::string>& basis) {
+  SettingStanding st;
+  for (const std::string& statistic : basis) {
+    const StatisticResult* res = r.find(statistic, setting);
+    const Verdict v = res ? res->verdict : Verdict::not_measured;
+    if (v == Verdict::disagrees) st.disagrees.push_back(statistic);
+    if (v == Verdict::inconclusive) st.inconclusive.push_back(statistic);
+    if (v == Verdict::not_measured) st.unmeasured.push_back(statistic);
+  }
+  return st;
+}
+
 ObservablesRecommendation recommendSetting(const ObservablesPlan& plan, const ObservablesResults& r) {
-  ObservablesRecommendation best, fallback;
-  // The observables the reference is measured on; a setting is a candidate once every one of them is
-  // measured at it too, so that a setting is never chosen for lack of evidence against it.
-  std::vector<std::string> basis;
+  ObservablesRecommendation rec;
   for (const StatisticResult& res : r.statistics)
-    if (res.setting == plan.reference().name && res.verdict != Verdict::not_measured) basis.push_back(res.statistic);
+    if (res.setting == plan.reference().name && res.verdict != Verdict::not_measured) rec.basis.push_back(res.statistic);
+  if (rec.basis.empty()) return rec;
   for (const NumericalSetting* s : byCost(plan, r)) {
     if (!std::isfinite(r.costOf(s->name))) continue;
-    int measured = 0, agree = 0, disagree = 0;
-    for (const std::string& statistic : basis) {
-      const StatisticResult* res = r.find(statistic, s->name);
-      if (!res || res->verdict == Verdict::not_measured) break;
-      ++measured;
-      agree += res->verdict == Verdict::agrees;
-      disagree += res->verdict == Verdict::disagrees;
+    const SettingStanding st = standingOf(r, s->name, rec.basis);
+    if (!st.unmeasured.empty() || !st.disagrees.empty()) continue;
+    if (st.inconclusive.empty()) {
+      rec.setting = s->name;
+      break;  // by cost: nothing cheaper is shown within every margin
     }
-    if (measured == 0 || measured < static_cast<int>(basis.size())) continue;
-    if (agree == measured && best.setting.empty())
-      best = {s->name, true, "every one of its " + std::to_string(measured) +
-                                 " measured observables agrees with the reference within its margin"};
-    if (disagree == 0 && fallback.setting.empty())
-      fallback = {s->name, false, "none of its " + std::to_string(measured) +
-                                      " measured observables differs from the reference by more than its margin, but " +
-                                      std::to_string(measured - agree) +
-                                      " cannot be shown to lie within it with these seeds"};
+    if (rec.unrefuted.empty()) {
+      rec.unrefuted = s->name;
+      rec.inconclusive = st.inconclusive;
+    }
   }
-  ObservablesRecommendation& chosen =
-      !best.setting.empty() && (fallback.setting.empty() || r.costOf(best.setting) <= r.costOf(fallback.setting))
-          ? best
-          : fallback.setting.empty() ? best : fallback;
-  if (!chosen.setting.empty()) {
-    std::string names;
-    for (const std::string& b : basis) names += (names.empty() ? "" : ", ") + b;
-    chosen.why += " (the observables the reference is measured on: " + names + ")";
-  }
-  return chosen;
+  return rec;
 }
 
 std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesResults& r,
@@ -243,17 +237,30 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
        "measured setting but the reference can be shown to lie within it with the seeds recorded so far.\n\n";
   o += glanceTable(plan, r);
   const ObservablesRecommendation rec = recommendSetting(plan, r);
+  const auto list = [](const std::vector<std::string>& v) {
+    std::string o;
+    for (const std::string& x : v) o += (o.empty() ? "" : ", ") + x;
+    return o;
+  };
   o += "\n### Recommendation\n\n";
   if (rec.setting.empty()) {
-    o += "None yet: no setting is measured on every observable that the reference is measured on.\n";
+    o += "None yet: the reference is not measured on any observable with two seeds or more.\n";
   } else {
-    o += "- **" + rec.setting + "** is the cheapest setting for the paper's observables: " + rec.why + ".\n";
-    o += "- The figure scenes run **" + info.defaultSetting + "**" +
-         (rec.setting == info.defaultSetting
-              ? ", the setting this study recommends.\n"
-              : "; the study recommends " + rec.setting +
-                    ". The scenes keep their setting until every observable of the recommended one is measured "
-                    "with the reference (see what is still to run above).\n");
+    o += "Over the observables the reference is measured on (" + list(rec.basis) + "):\n\n";
+    o += "- **" + rec.setting + "** is the cheapest setting shown within every margin" +
+         (rec.setting == plan.reference().name ? " (the reference itself: no cheaper setting is)" : "") + ".\n";
+    if (!rec.unrefuted.empty())
+      o += "- **" + rec.unrefuted + "** is the cheapest setting shown outside none; the seeds cannot place it "
+           "within the margin on " + list(rec.inconclusive) + ".\n";
+    const SettingStanding d = standingOf(r, info.defaultSetting, rec.basis);
+    o += "- The figure scenes run **" + info.defaultSetting + "**";
+    if (info.defaultSetting == rec.setting) o += ", the setting this study recommends.\n";
+    else if (!d.disagrees.empty())
+      o += ", which differs from the reference by more than the margin on " + list(d.disagrees) +
+           (d.inconclusive.empty() ? "" : " and is not placed on " + list(d.inconclusive)) + ".\n";
+    else if (!d.inconclusive.empty())
+      o += ", which the seeds cannot place within the margin on " + list(d.inconclusive) + ".\n";
+    else o += ".\n";
   }
   o += "\n### Setup\n\n";
   o += "- Scenes (`scenes/tradeoff/`, 500 beads, 3 seeds each):\n";

@@ -27,14 +27,24 @@ std::vector<SettingClaim> judgeClaimsPerSetting(const ObservablesPlan& plan,
                                                 const std::vector<std::vector<SettingRuns>>& runs,
                                                 const ClaimsFile& claims);
 
-// The cheapest setting whose every measured statistic agrees with the reference within its margin, or,
-// when none does, the cheapest none of whose statistics disagrees; empty when nothing is measured.
+// What the study recommends, over the observables the reference is measured on (the basis; a setting is
+// a candidate once it is measured on all of them, so that none is chosen for lack of evidence):
+// `setting`, the cheapest one shown within every margin (the reference qualifies, so there is one as
+// soon as the reference is measured), and `unrefuted`, the cheapest one shown outside none (some of its
+// differences inconclusive), when it is cheaper.
 struct ObservablesRecommendation {
   std::string setting;
-  bool allAgree = false;  // false: chosen because nothing disagrees (the seeds cannot show agreement)
-  std::string why;        // one sentence
+  std::string unrefuted;                 // empty: none cheaper than `setting`
+  std::vector<std::string> inconclusive; // unrefuted's statistics that the seeds cannot place
+  std::vector<std::string> basis;
 };
 ObservablesRecommendation recommendSetting(const ObservablesPlan& plan, const ObservablesResults& r);
+
+// One setting's standing on the basis: the statistics on which it disagrees and those it leaves open.
+struct SettingStanding {
+  std::vector<std::string> disagrees, inconclusive, unmeasured;
+};
+SettingStanding standingOf(const ObservablesResults& r, const std::string& setting, const std::vector<std::string>& basis);
 
 struct ObservablesReportInfo {
   ReportProvenance provenance;

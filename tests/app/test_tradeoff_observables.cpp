@@ -86,17 +86,21 @@ TEST(TradeoffObservables, TheCheapestSettingThatIsShownWithinTheTolerance) {
   EXPECT_EQ(cheapestWithin(plan, r, "no_such_statistic", 5), "");
   const ObservablesRecommendation rec = recommendSetting(plan, r);
   EXPECT_EQ(rec.setting, "mid_right");
-  EXPECT_TRUE(rec.allAgree);
+  EXPECT_EQ(rec.unrefuted, "");  // the one cheaper setting is refuted (20 points off)
 }
 
-TEST(TradeoffObservables, WithoutAnyAgreementTheRecommendationSaysSo) {
+TEST(TradeoffObservables, WithoutAnAgreeingSettingTheReferenceIsRecommended) {
   ObservablesPlan plan = tinyPlan();
   std::vector<std::vector<SettingRuns>> runs = tinyRuns();
   runs[0][1] = runsOf({30, 31, 32}, 0.2);  // mid_right now disagrees too
   const ObservablesRecommendation rec = recommendSetting(plan, reduceObservables(plan, runs));
-  // noisy is the cheapest setting that nothing shows wrong, but nothing shows it right either.
-  EXPECT_EQ(rec.setting, "noisy");
-  EXPECT_FALSE(rec.allAgree);
+  // Only the reference is shown within the margin; noisy is the cheapest setting that nothing shows
+  // wrong, but nothing shows it right either, and the recommendation says which statistic leaves it open.
+  EXPECT_EQ(rec.setting, "ref");
+  EXPECT_EQ(rec.unrefuted, "noisy");
+  EXPECT_EQ(rec.inconclusive, std::vector<std::string>{"q_horizontal"});
+  const SettingStanding mid = standingOf(reduceObservables(plan, runs), "mid_right", rec.basis);
+  EXPECT_EQ(mid.disagrees, std::vector<std::string>{"q_horizontal"});
 }
 
 // A setting is recommended only once it is measured on every observable the reference is: the cheap
@@ -111,7 +115,7 @@ TEST(TradeoffObservables, ARecommendationRestsOnEveryObservableTheReferenceHas) 
     for (std::size_t i = 0; i < 3; ++i) runs[0][k].rows[i].t90 = 8 + 0.1 * i;
   const ObservablesRecommendation rec = recommendSetting(plan, reduceObservables(plan, runs));
   EXPECT_EQ(rec.setting, "mid_right");
-  EXPECT_NE(rec.why.find("q_horizontal, t90_horizontal"), std::string::npos) << rec.why;
+  EXPECT_EQ(rec.basis, (std::vector<std::string>{"q_horizontal", "t90_horizontal"}));
 }
 
 TEST(TradeoffObservables, NotMeasuredWithoutSeeds) {
