@@ -137,7 +137,14 @@ std::string claimsTable(const ObservablesPlan& plan, const std::vector<SettingCl
     }
     t.addRow(std::move(row));
   }
-  return markdownTable(t);
+  std::string rules = "\nThe rules (scenes/claims.yaml):\n\n";
+  for (const std::string& id : ids)
+    for (const SettingClaim& c : claims)
+      if (c.claim == id) {
+        rules += "- " + id + ": " + c.rule + ".\n";
+        break;
+      }
+  return markdownTable(t) + rules;
 }
 
 // A claim's quantities from one setting's runs of the two drives, as figures_claims measures them.
@@ -178,7 +185,8 @@ std::vector<SettingClaim> judgeClaimsPerSetting(const ObservablesPlan& plan,
     const PaperClaim* claim = claims.find(id);
     if (!claim) continue;
     for (std::size_t k = 0; k < plan.settings.size() && k < runs[h].size() && k < runs[v].size(); ++k)
-      out.push_back({id, plan.settings[k].name, judgeClaim(*claim, driveQuantities(runs[h][k].rows, runs[v][k].rows))});
+      out.push_back({id, plan.settings[k].name, judgeClaim(*claim, driveQuantities(runs[h][k].rows, runs[v][k].rows)),
+                     ruleText(*claim)});
   }
   return out;
 }

@@ -19,6 +19,7 @@ namespace saw {
 struct SettingClaim {
   std::string claim, setting;
   ClaimJudgement judgement;
+  std::string rule;  // ruleText of the claim
 };
 
 // The claims that read Figs. 2-4's two drives (saturation, dx_sign, growth_same,

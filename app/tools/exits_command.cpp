@@ -146,8 +146,7 @@ ExitHalves halvesOf(const RunExits& r, double from, bool inletOnly) {
   return exitHalves(ts, exited, qWindow, from);
 }
 
-// What every part of the reduction reads: the runs, the window, the binning and the gates' targets. Each
-// part binds the fields by name (a structured binding), so that its code reads as one command.
+// What every part of the reduction reads: the runs, the window, the binning and the gates' targets.
 struct ExitsContext {
   std::vector<RunExits> runs;
   double open = 0, end = 0, from = 0, bin = 5;
@@ -157,7 +156,12 @@ struct ExitsContext {
 };
 
 void plotAgainstTime(const ExitsContext& c) {
-  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+  const std::vector<RunExits>& runs = c.runs;
+  const double open = c.open, end = c.end, bin = c.bin;
+  const std::array<int, 2>& target = c.target;
+  const std::string* speciesWord = c.speciesWord;
+  const std::string& title = c.title;
+  const std::string& out = c.out;
   // Against time: bins of `bin` seconds from the opening, each the mean over runs.
   std::vector<double> centres;
   for (double t0 = open; t0 + bin <= end + 1e-9; t0 += bin) centres.push_back(t0 + 0.5 * bin);
@@ -196,7 +200,11 @@ void plotAgainstTime(const ExitsContext& c) {
 }
 
 void plotResidenceTimes(const ExitsContext& c) {
-  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+  const std::vector<RunExits>& runs = c.runs;
+  const double end = c.end, from = c.from, bin = c.bin;
+  const std::string* speciesWord = c.speciesWord;
+  const std::string& title = c.title;
+  const std::string& out = c.out;
   // Residence times of the inlet-born beads that left in the window, per species: the fraction per bin.
   PlotSpec rtd;
   rtd.title = title + ": residence times of inlet-born beads";
@@ -227,7 +235,10 @@ void plotResidenceTimes(const ExitsContext& c) {
 
 // The window [from, end]: per run, then mean +- SE over runs.
 Table windowTable(const ExitsContext& c) {
-  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+  const std::vector<RunExits>& runs = c.runs;
+  const double end = c.end, from = c.from;
+  const std::array<int, 2>& target = c.target;
+  const std::string* speciesWord = c.speciesWord;
   struct Row {
     std::string key, what, unit;
     std::vector<double> perRun;
@@ -293,7 +304,8 @@ Table windowTable(const ExitsContext& c) {
 }
 
 std::string claimsSection(const ExitsContext& c, const std::string& claimsPath) {
-  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+  const std::vector<RunExits>& runs = c.runs;
+  const double from = c.from;
   // The paper's claims on continuous separation (steady_state, final_value_immediately), judged by the
   // rules of the claims file on the same statistics the figures study computes from series.csv.
   std::string claimsText;
@@ -365,7 +377,9 @@ int runExitsCommand(const std::vector<std::string>& rawArgs) {
   plotAgainstTime(c);
   plotResidenceTimes(c);
   const Table table = windowTable(c);
-  const auto& [runs, open, end, from, bin, target, speciesWord, title, out] = c;
+  const std::vector<RunExits>& runs = c.runs;
+  const double open = c.open, end = c.end, from = c.from;
+  const std::string& out = c.out;
 
   const std::string md = "Exit streams over [" + formatNumber(from, significantDigits(4)) + " s, " +
                          formatNumber(end, significantDigits(4)) + " s] of " + std::to_string(runs.size()) + " run" +
