@@ -7,6 +7,7 @@
 
 #include "app/report/json_table.h"
 #include "app/scene/enum_names.h"
+#include "app/scene/scene_reader.h"
 
 namespace saw {
 namespace {
@@ -227,6 +228,18 @@ std::string nearestObservableScene(const Scene& scene) {
   if (scene.inlet.enabled || gateOpens) return "continuous";
   if (scene.container.asymmetry > 0) return "kappa";
   return scene.drive.direction == DriveDirection::Vertical ? "vertical" : "horizontal";
+}
+
+std::string settingOfScene(const std::string& scenePath, const std::vector<std::string>& sets, const Scene& scene) {
+  for (const NumericalSetting& s : observablesPlan().settings) {
+    std::vector<std::string> with = sets;
+    with.insert(with.end(), s.sets.begin(), s.sets.end());
+    const Scene at = readScene(scenePath, with);
+    if (at.solver.integrator == scene.solver.integrator && at.solver.dt == scene.solver.dt &&
+        at.solver.stiffnessCap == scene.solver.stiffnessCap)
+      return s.name;
+  }
+  return "";
 }
 
 const ObservableStatistic* statisticFor(const ObservablesPlan& plan, const std::string& sceneName,

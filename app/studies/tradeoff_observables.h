@@ -118,6 +118,10 @@ ObservablesResults resultsFromEvidence(const nlohmann::json& evidence);
 // runs or a gate opens within the run, else "kappa" for asymmetric teeth, else the drive's direction.
 std::string nearestObservableScene(const Scene& scene);
 
+// The plan's setting a scene runs at: the one whose overrides, applied to the scene file (with the
+// user's own `sets` first), leave its integrator, dt and stiffness cap unchanged; empty for none.
+std::string settingOfScene(const std::string& scenePath, const std::vector<std::string>& sets, const Scene& scene);
+
 // The statistic a user names for a scene of the plan ("q", "t90", "dx", "exit_rate", "q_exit"), or
 // nullptr when the plan measures no such number there.
 const ObservableStatistic* statisticFor(const ObservablesPlan& plan, const std::string& sceneName,

@@ -156,7 +156,10 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   if (!docs.empty()) written.push_back(docs);
   info.provenance = currentProvenance(commits, written);
   info.command = "sawtooth tradeoff observables --run --jobs 2 --docs docs/TRADEOFF.md --docs-figures docs/figures";
-  info.defaultSetting = "production";
+  // The figure scenes' setting, read from one of them (paper_common.yaml sets it for all).
+  const std::string figureScene = sourceTreeFile("scenes/fig2_horizontal.yaml");
+  info.defaultSetting = settingOfScene(figureScene, {}, readScene(figureScene));
+  if (info.defaultSetting.empty()) info.defaultSetting = "none of the plan's settings";
   // The margins were first fixed with the plan (the commit that added its file); a later change of one
   // is a commit that changed a "kXxxMargin = " line.
   const std::string planFile = sourceTreeFile("app/studies/tradeoff_observables.cpp");

@@ -58,20 +58,6 @@ void printRunEstimate(const Scene& scene, World& world) {
 // --tolerance NAME=VALUE: the cheapest setting of the observable trade-off study (docs/TRADEOFF.md) whose
 // difference from the real-moduli reference lies within VALUE for the scene's nearest study scene, from
 // the study's evidence file. Throws UsageError when the evidence or a tolerance cannot be read.
-// The plan's setting this scene runs at (its integrator, dt and stiffness cap those of the setting's
-// overrides), or empty.
-std::string studySettingOf(const std::string& path, std::vector<std::string> sets, const Scene& scene) {
-  for (const NumericalSetting& s : observablesPlan().settings) {
-    std::vector<std::string> with = sets;
-    with.insert(with.end(), s.sets.begin(), s.sets.end());
-    const Scene at = readScene(path, with);
-    if (at.solver.integrator == scene.solver.integrator && at.solver.dt == scene.solver.dt &&
-        at.solver.stiffnessCap == scene.solver.stiffnessCap)
-      return s.name;
-  }
-  return "";
-}
-
 void printRecommendations(const Scene& scene, const std::vector<std::string>& tolerances, const std::string& evidencePath,
                           const std::string& ownSetting) {
   const std::string text = readFileOrEmpty(evidencePath);
@@ -179,7 +165,7 @@ int runCheckCommand(const std::vector<std::string>& raw) {
   if (const std::vector<std::string> tolerances = args.all("--tolerance"); !tolerances.empty())
     printRecommendations(scene, tolerances,
                          args.value("--evidence", sourceTreeFile("docs/tradeoff/observables/evidence.json")),
-                         studySettingOf(args.positional[0], args.all("--set"), scene));
+                         settingOfScene(args.positional[0], args.all("--set"), scene));
   const StabilityReport& st = world.stability();
   if (st.refuse() && !scene.solver.allowUnresolved) {
     std::printf("verdict: REFUSED: %s\n", st.describeWorst(scene.solver.dt).c_str());
