@@ -125,10 +125,13 @@ void printRecommendations(const Scene& scene, const std::vector<std::string>& to
         for (const std::string& x : s.sets) sets += " --set '" + x + "'";
       }
     const StatisticResult* r = results.find(st->name, best);
-    std::printf("  %s within %g %s: %s (%s); difference from the reference %s %s, 90 %% interval %s;%s\n",
-                st->label.c_str(), tol, st->unit.c_str(), best.c_str(), label.c_str(),
-                formatNumber(r->difference.value, withSign(significantDigits(3))).c_str(), st->unit.c_str(),
-                formatInterval(r->interval, significantDigits(3)).c_str(), sets.c_str());
+    const std::string evidence =
+        best == plan.reference().name
+            ? std::string("the reference itself: no cheaper setting is shown within it")
+            : "difference from the reference " + formatNumber(r->difference.value, withSign(significantDigits(3))) +
+                  " " + st->unit + ", 90 % interval " + formatInterval(r->interval, significantDigits(3));
+    std::printf("  %s within %g %s: %s (%s); %s;%s\n", st->label.c_str(), tol, st->unit.c_str(), best.c_str(),
+                label.c_str(), evidence.c_str(), sets.c_str());
   }
 }
 
