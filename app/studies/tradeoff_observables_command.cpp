@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <thread>
 
 #include "app/cli/cli_args.h"
@@ -29,18 +28,10 @@ namespace saw {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<std::string> commaList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // Which names of `all` the option selects (all of them without it); an unknown name is a usage error.
 std::vector<bool> selection(const CliArgs& args, const std::string& option, const std::vector<std::string>& all) {
   std::vector<bool> chosen(all.size(), !args.options.count(option));
-  for (const std::string& name : commaList(args.value(option, ""))) {
+  for (const std::string& name : splitCommaList(args.value(option, ""))) {
     bool found = false;
     for (std::size_t k = 0; k < all.size(); ++k)
       if (all[k] == name) chosen[k] = found = true;
