@@ -55,23 +55,31 @@ ObservablesPlan makePlan() {
   p.scenes = {
       {"horizontal", "Figs. 2-4, horizontal drive (15 Hz, 0.5 cm, kappa = 0), 30 s, window from 15 s",
        {qStatistic("q_horizontal", "horizontal drive"), t90Statistic("t90_horizontal", "horizontal drive"),
-        dxStatistic("dx_horizontal", "horizontal drive")}},
+        dxStatistic("dx_horizontal", "horizontal drive")}, {}, ""},
       {"vertical", "Figs. 2-4, vertical drive (15 Hz, 0.5 cm, kappa = 0), 40 s, window from 25 s",
        {qStatistic("q_vertical", "vertical drive"), t90Statistic("t90_vertical", "vertical drive"),
-        dxStatistic("dx_vertical", "vertical drive")}},
+        dxStatistic("dx_vertical", "vertical drive")}, {}, ""},
       {"kappa", "Figs. 5-6 at kappa = 0.3 (10 Hz, 1 cm horizontal), 20 s, window from 10 s",
-       {qStatistic("q_kappa", "kappa = 0.3"), dxStatistic("dx_kappa", "kappa = 0.3")}},
+       {qStatistic("q_kappa", "kappa = 0.3"), dxStatistic("dx_kappa", "kappa = 0.3")}, {}, ""},
       {"continuous", "Fig. 8's continuous flow (gates open at 30 s, inlet on), 140 s, window from 60 s",
        {{"exit_rate", "exit rate, both gates", "beads/s", ObservableField::exit_rate, kExitRateMargin,
          "a tenth of the flow through the gates that Fig. 8's scene gives at the fast setting (23 beads/s, "
          "docs/CONTINUOUS.md)",
          {0.5, 1, 2, 5}},
-        {"q_exit", "q of everything that left", "points", ObservableField::q_exit_final, kQMargin, kQReason, {1, 2, 5, 10}}}},
+        {"q_exit", "q of everything that left", "points", ObservableField::q_exit_final, kQMargin, kQReason, {1, 2, 5, 10}}},
+       {"gear_production", "gear_real"},
+       "Gear costs 2.6 times Verlet per step (the cost table), which puts one Gear ensemble of the 140 s flow "
+       "at 5 to 13 CPU-hours; whether the integrator moves an observable is asked on the three batch scenes, "
+       "whose bead-bead and bead-wall contacts are the flow's (the inlet and the gates add none)"},
   };
   return p;
 }
 
 }  // namespace
+
+bool ObservableScene::runsAt(const std::string& setting) const {
+  return std::find(settingsLeftOut.begin(), settingsLeftOut.end(), setting) == settingsLeftOut.end();
+}
 
 const NumericalSetting& ObservablesPlan::reference() const {
   for (const NumericalSetting& s : settings)

@@ -47,6 +47,9 @@ struct ObservableScene {
   std::string name;          // "horizontal": scenes/tradeoff/<name>.yaml, records under <records>/<name>/
   std::string description;
   std::vector<ObservableStatistic> statistics;
+  std::vector<std::string> settingsLeftOut;  // settings the plan does not run on this scene
+  std::string leftOutReason;                 // why, for the report
+  bool runsAt(const std::string& setting) const;
 };
 
 struct ObservablesPlan {

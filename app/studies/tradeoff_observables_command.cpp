@@ -114,7 +114,7 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   if (args.has("--run"))
     for (std::size_t s = 0; s < plan.scenes.size(); ++s)
       for (std::size_t k = 0; k < plan.settings.size(); ++k) {
-        if (!useScene[s] || !useSetting[k]) continue;
+        if (!useScene[s] || !useSetting[k] || !plan.scenes[s].runsAt(plan.settings[k].name)) continue;
         const Paths p = pathsOf(plan.scenes[s].name, plan.settings[k].name, outRoot, recordsRoot);
         std::vector<std::string> sweepArgs{p.scene, "--jobs", std::to_string(jobs), "--out", p.out, "--records", p.records,
                                            "--quiet"};
@@ -131,6 +131,10 @@ int runTradeoffObservablesCommand(const std::vector<std::string>& rawArgs) {
   ObservablesReportInfo info;
   for (std::size_t s = 0; s < plan.scenes.size(); ++s)
     for (const NumericalSetting& setting : plan.settings) {
+      if (!plan.scenes[s].runsAt(setting.name)) {
+        runs[s].push_back({});  // not in the plan: no runs planned, none missing
+        continue;
+      }
       runs[s].push_back(gatherRuns(pathsOf(plan.scenes[s].name, setting.name, outRoot, recordsRoot), setting, quick));
       const SettingRuns& r = runs[s].back();
       if (static_cast<int>(r.rows.size()) < r.planned)

@@ -276,6 +276,10 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
   o += "- Settings (each about 20 steps per shortest collision at the 1.71 m/s impact speed, so they differ "
        "in stiffness and integrator, not in resolution):\n";
   for (const NumericalSetting& s : plan.settings) o += "  - `" + s.name + "`: " + s.label + ".\n";
+  for (const ObservableScene& s : plan.scenes)
+    if (!s.settingsLeftOut.empty())
+      o += "- Not run on `" + s.name + "`: " + list(s.settingsLeftOut) + ". " + s.leftOutReason +
+           ". These settings are therefore never the recommendation, which needs every observable.\n";
   o += "- Planar against slab: every scene of the plan has the front and back plates' friction, which the "
        "planar model leaves out, so no scene allows the planar model; the collision-level study below compares "
        "the two.\n";

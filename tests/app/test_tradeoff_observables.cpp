@@ -24,7 +24,7 @@ ObservablesPlan tinyPlan() {
                 {"mid_right", "", {"solver.integrator=verlet"}},
                 {"noisy", "", {"solver.integrator=verlet"}},
                 {"ref", "", {"solver.integrator=verlet"}, true}};
-  p.scenes = {{"horizontal", "", {{"q_horizontal", "⟨q⟩_t", "points", ObservableField::q_mean, 5, "", {1, 2, 5, 10}}}}};
+  p.scenes = {{"horizontal", "", {{"q_horizontal", "⟨q⟩_t", "points", ObservableField::q_mean, 5, "", {1, 2, 5, 10}}}, {}, ""}};
   return p;
 }
 
@@ -170,6 +170,20 @@ TEST(TradeoffObservables, EverySettingIsAcceptedAndResolvesTheShortestCollision)
     }
 }
 
+// A scene without its reference has no difference to report: the plan may leave out any setting but it.
+TEST(TradeoffObservables, ASceneLeavesOutOnlySettingsOfThePlanAndNeverTheReference) {
+  const ObservablesPlan& plan = observablesPlan();
+  for (const ObservableScene& scene : plan.scenes) {
+    EXPECT_TRUE(scene.runsAt(plan.reference().name)) << scene.name;
+    EXPECT_EQ(scene.settingsLeftOut.empty(), scene.leftOutReason.empty()) << scene.name;
+    for (const std::string& name : scene.settingsLeftOut) {
+      bool known = false;
+      for (const NumericalSetting& s : plan.settings) known = known || s.name == name;
+      EXPECT_TRUE(known) << scene.name << " leaves out '" << name << "', which is not a setting of the plan";
+    }
+  }
+}
+
 TEST(TradeoffObservables, TheCommandRecordsReportsAndCheckReadsItsEvidence) {
   const fs::path d = fs::temp_directory_path() / "sawtooth_test_tradeoff_observables";
   fs::remove_all(d);
@@ -183,6 +197,10 @@ TEST(TradeoffObservables, TheCommandRecordsReportsAndCheckReadsItsEvidence) {
   const std::string md = test::slurp(d / "observables.md");
   EXPECT_NE(md.find("| fast |"), std::string::npos) << md;
   EXPECT_NE(md.find("horizontal at real: 0 of 1 runs"), std::string::npos) << md;  // what is still to run
+  // A setting the plan leaves out of a scene is neither run nor listed as still to run; the report says why.
+  EXPECT_FALSE(fs::exists(d / "records/continuous/gear_real"));
+  EXPECT_EQ(md.find("continuous at gear_real"), std::string::npos) << md;
+  EXPECT_NE(md.find("Not run on `continuous`: gear_production, gear_real."), std::string::npos) << md;
   const std::string scene = std::string(SAWTOOTH_TEST_DATA) + "/../scenes/fig2_horizontal.yaml";
   const std::string evidence = (d / "records/evidence.json").string();
   // Without a reference run nothing can be shown within any tolerance, and check says so.
