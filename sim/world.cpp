@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
+#include "sim/base_height_bound.h"
 #include "sim/bed_observables.h"
 #include "sim/drive.h"
 #include "sim/hash.h"
@@ -414,32 +416,64 @@ void World::endStep(int teamSize) {
 
 void World::monitorBlock(BeadRange r, const Vec3& A) {
   // Per chunk of kBeadChunk beads (blocks are whole chunks), so observe() sums the same partial sums in
-  // the same order for any thread count.
+  // the same order for any thread count. The arrays are read through local pointers, which the compiler
+  // then keeps in registers.
   const std::size_t n = p_.size();
+  const Real *vxs = p_.vel[0].data(), *vys = p_.vel[1].data(), *vzs = p_.vel[2].data();
+  const Real *xs = p_.pos[0].data(), *ys = p_.pos[1].data(), *radius = p_.radius.data();
+  const Real *mass = p_.mass.data(), *dissipation = p_.dissipation.data();
+  const Real *overlap = p_.maxOverlap.data(), *steps = p_.minStepsPerCollision.data();
+  const Container& container = scene_.container;
+  const Real length = geometry_.length, height = geometry_.height, teeth = container.toothHeight;
+  const BaseHeightBound baseBound(container);
+  constexpr Real kInf = std::numeric_limits<Real>::infinity();
   for (long c = r.begin / kBeadChunk; c * kBeadChunk < r.end; ++c) {
-    ChunkMonitor m;
-    const std::size_t end = std::min(n, static_cast<std::size_t>((c + 1) * kBeadChunk));
-    for (std::size_t i = static_cast<std::size_t>(c * kBeadChunk); i < end; ++i) {
-      const Real vx = p_.vel[0][i], vy = p_.vel[1][i], vz = p_.vel[2][i];
-      m.power -= p_.mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
-      m.dissipation += p_.dissipation[i];
-      m.maxOverlap = std::max(m.maxOverlap, p_.maxOverlap[i]);
-      m.minSteps = std::min(m.minSteps, p_.minStepsPerCollision[i]);
+    Real power = 0, diss = 0, maxOverlap = 0, minSteps = kInf, maxV2 = 0;
+    bool finite = true, outside = false;
+    std::size_t low[kBeadChunk];  // beads below the teeth's apex, whose centre may be under the base
+    int lows = 0;
+    const std::size_t begin = static_cast<std::size_t>(c * kBeadChunk);
+    const std::size_t end = std::min(n, begin + static_cast<std::size_t>(kBeadChunk));
+    for (std::size_t i = begin; i < end; ++i) {
+      const Real vx = vxs[i], vy = vys[i], vz = vzs[i];
+      power -= mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
+      diss += dissipation[i];
+      maxOverlap = std::max(maxOverlap, overlap[i]);
+      minSteps = std::min(minSteps, steps[i]);
       const Real v2 = vx * vx + vy * vy + vz * vz;
-      // NaN fails every comparison: !(v2 <= maxV2) keeps it.
-      if (!(v2 <= m.maxV2)) m.maxV2 = v2;
-      m.outside = m.outside || Boundaries::outsideCell(scene_.container, geometry_, p_.pos[0][i], p_.pos[1][i],
-                                                       p_.radius[i]);
+      maxV2 = std::max(maxV2, v2);
+      // NaN fails every comparison and inf fails this one: a non-finite speed is kept apart, so no later
+      // finite speed of the chunk can replace it in the maximum.
+      finite = finite & (v2 < kInf);
+      // Whether some centre may be outside the cell (Boundaries::outsideCell, which boundaries() applies
+      // to a flagged chunk): the cheap tests here, without branches (which beads sit low in the teeth is
+      // random, so a branch mispredicts), and the base test after the loop for the low beads only, with
+      // a bound on the base height. With the local pointers this took the stage from 10.8 % of a step to
+      // 7.0 % (medians of 5 interleaved bench rounds, N = 1000, 2-core development VM, busy).
+      const Real x = xs[i], y = ys[i], ri = radius[i];
+      outside = outside | (x < 0) | (x > length) | (y > height + ri);
+      low[lows] = i;
+      lows += y < teeth - ri;
     }
-    monitors_[static_cast<std::size_t>(c)] = m;
+    for (int k = 0; k < lows; ++k) {
+      const std::size_t i = low[k];
+      outside = outside | (ys[i] < baseBound(xs[i]) - radius[i]);
+    }
+    // observe() reads a non-finite maximum as the abort it is.
+    monitors_[static_cast<std::size_t>(c)] = {power, diss, maxOverlap, minSteps, finite ? maxV2 : kInf, outside};
   }
 }
 
 void World::boundaries() {
   updateGates();
   // The step's monitors flagged every chunk holding a centre outside the cell; most steps have none.
-  bool anyOutside = false;
-  for (const ChunkMonitor& m : monitors_) anyOutside = anyOutside || m.outside;
+  bool anyOutside = false, finite = true;
+  for (const ChunkMonitor& m : monitors_) {
+    anyOutside = anyOutside || m.outside;
+    finite = finite && m.maxV2 < std::numeric_limits<Real>::infinity();
+  }
+  // A non-finite velocity: observe() stops the run with that reason, not as a bead lost through a wall.
+  if (!finite) return;
   // A bead leaves through an open gate inside its opening; a centre outside the cell anywhere else has
   // tunnelled through a wall: an error.
   for (std::size_t k = anyOutside ? p_.size() : 0; k-- > 0;) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "sim/base_height_bound.h"
 #include "sim/container_geometry.h"
 #include "sim/world.h"
 #include "tests/sim/sim_test_support.h"
@@ -216,6 +218,37 @@ TEST(Geometry, ApexBeadGetsRadialVertexContact) {
   const Vec3 f2 = wallForceAt(s.scene, s.apex + (R - delta) * u2);
   EXPECT_NEAR(f2.x() / f2.norm(), u2.x(), 1e-9);
   EXPECT_NEAR(f2.y() / f2.norm(), u2.y(), 1e-9);
+}
+
+// The per-step test whether a bead may be under the base uses a bound on the base height, and only a
+// flagged chunk gets the exact test: a bound below the true height anywhere would let a bead that
+// tunnelled through the base go unreported. Checked against baseHeight() at 20,000 points per cell and
+// at every period end and its neighbouring doubles (where the bound's period index may be an ulp off),
+// for each kappa and orientation; away from the period ends it exceeds the height by at most 1e-11 m,
+// so it flags nothing the exact test would not.
+TEST(Geometry, TheBaseHeightBoundIsNeverBelowTheBase) {
+  for (Real kappa : {0.0, 0.1, 0.3, 0.5})
+    for (ToothOrientation o : kOrientations) {
+      const Container c = container(kappa, o);
+      const BaseHeightBound bound(c);
+      const Real len = c.length();
+      std::vector<Real> xs;
+      for (int k = 0; k <= 20000; ++k) xs.push_back(len * k / 20000);
+      for (int t = 0; t <= c.teeth; ++t) {
+        const Real x0 = std::min(len, t * c.period);
+        for (Real x : {x0, std::nextafter(x0, 0.0), std::nextafter(x0, len), x0 + 5e-10, x0 - 5e-10,
+                       x0 + kappa * c.period, std::nextafter(x0 + kappa * c.period, 0.0)})
+          if (x >= 0 && x <= len) xs.push_back(x);
+      }
+      for (Real x : xs) {
+        const Real h = baseHeight(c, x), b = bound(x);
+        ASSERT_GE(b, h) << "kappa " << kappa << " x = " << x;
+        const Real u = std::fmod(mirrored(c, x), c.period);
+        if (u > 2e-9 && u < c.period - 2e-9) {
+          EXPECT_LT(b - h, 1e-11) << "kappa " << kappa << " x = " << x;
+        }
+      }
+    }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "sim/contact_params.h"
 #include "sim/stability.h"
@@ -244,6 +245,26 @@ TEST(Extremes, BeadLeavesThroughGateEdgeCleanly) {
   EXPECT_EQ(w.particles().size(), 0u);
   EXPECT_EQ(w.counts().exited[0][0], 1);
   EXPECT_LT(w.diagnostics().maxOverlapOverD, 0.02);
+}
+
+// A bead whose velocity is not finite stops the run at the step it appears, wherever it stands in its
+// chunk of beads: the monitors keep a non-finite speed against every finite one after it. (A running
+// maximum that let a later finite speed replace the NaN would miss it, and the NaN would spread through
+// the contacts into positions the neighbour list then bins.)
+TEST(Extremes, ANonFiniteVelocityAbortsWhereverTheBeadStands) {
+  for (const Real bad : {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()})
+    for (int at = 0; at < 3; ++at) {
+      Scene s = test::flatFloorScene();
+      World w(s, InitialFill::Empty);
+      const Real d = s.species[0].diameter;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 v = k == at ? Vec3(bad, 0, 0) : Vec3(0.01, 0, 0);
+        w.addBead(test::kSteel, Vec3((2 + 3 * k) * d, 3 * d, s.container.gap / 2), v);
+      }
+      w.step();
+      ASSERT_TRUE(w.aborted()) << "bead " << at << " of 3 with v_x = " << bad;
+      EXPECT_NE(w.abortReason().find("NaN or infinite"), std::string::npos) << w.abortReason();
+    }
 }
 
 }  // namespace
