@@ -241,7 +241,7 @@ const std::vector<CommandUsage> kCommands = {
     {"map",
      "sawtooth map AGGREGATE.csv [MORE.csv]... --x COLUMN --y COLUMN --value COLUMN --out FILE.png|.svg|.pdf\n"
      "    [--labels a,b,...] [--title T] [--x-unit U] [--y-unit U] [--value-scale F] [--value-label L]\n"
-     "    [--gamma G,...] [--speed V,...] [--mark X,Y[,LABEL]]... [--table FILE.md]",
+     "    [--gamma G,...] [--speed V,...] [--mark X,Y[,LABEL]]... [--table FILE.md] [--classes FILE.md]",
      "  A colour map of a sweep over two of its axes (a phase diagram): --value's mean over the seeds of the\n"
      "  completed runs in each cell of the --x by --y grid, written in the cell; one panel per file, on one\n"
      "  colour scale (symmetric about 0, white at 0, for a signed value) with a colour bar. A .png is also\n"
@@ -259,7 +259,10 @@ const std::vector<CommandUsage> kCommands = {
      "  --speed V,...          lines of constant peak drive speed 2 pi f A = V [m/s] (the same axes)\n"
      "  --mark X,Y[,LABEL]     a ring at a point, written as the sweep writes values (15 Hz,0.5 cm,Fig. 2);\n"
      "                         repeatable\n"
-     "  --table FILE.md        the cells' mean +- SD (n) as a Markdown table, one per file\n"},
+     "  --table FILE.md        the cells' mean +- SD (n) as a Markdown table, one per file\n"
+     "  --classes FILE.md      each cell's segregation state (separates, layered, neither) from the seeds'\n"
+     "                         q_mean, dx_cm_mean and dy_cm_mean with their 95 % intervals\n"
+     "                         (docs/PHASE.md), one table per file\n"},
     {"field",
      "sawtooth field RUN_DIR[+RUN_DIR]... [MORE_DIR]... --out FILE.png|.svg|.pdf [--quantity Q]\n"
      "    [--file NAME] [--labels a,b,...] [--title T] [--min-packing F] [--arrow-key MM_PER_S]",

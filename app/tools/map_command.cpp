@@ -16,6 +16,7 @@
 #include "app/run/output_files.h"
 #include "app/scene/units.h"
 #include "app/studies/sweep_aggregate.h"
+#include "app/tools/phase_classes.h"
 #include "render/phase_map.h"
 #include "render/plot_backend.h"
 #include "render/series_table.h"
@@ -117,6 +118,45 @@ PhaseMapMark parseMark(const std::string& text, double fx, double fy) {
   return m;
 }
 
+// The states of every cell (app/tools/phase_classes.h) as one grid table per file, from the runs' ⟨q⟩_t,
+// ⟨Δx_cm⟩_t and ⟨Δy_cm⟩_t whatever --value maps.
+std::string classesTables(const std::vector<std::string>& files, const std::vector<std::string>& labels,
+                          const std::string& xc, const std::string& yc, const std::vector<double>& xs,
+                          const std::vector<double>& ys, double fx, double fy, const std::string& xLabel,
+                          const std::string& yLabel) {
+  std::string out =
+      "The state of each cell from its seeds' means and their 95 % Student-t intervals: **separates** where "
+      "⟨q⟩_t lies above " + formatNumber(kSeparatesQ, fixedDigits(0)) + " % and |⟨Δx_cm⟩_t| above " +
+      formatNumber(kSeparatesDxMm, fixedDigits(0)) + " mm, **layered** where ⟨Δy_cm⟩_t lies above " +
+      formatNumber(kLayeredDyMm, fixedDigits(0)) + " mm, **neither** where every interval lies short of its "
+      "threshold; \"undecided\" names the class whose interval straddles its threshold, \"one seed\" gives the "
+      "state by the values alone, without an interval.\n\n";
+  for (std::size_t p = 0; p < files.size(); ++p) {
+    const Cells q = readCells(files[p], xc, yc, "q_mean"), dx = readCells(files[p], xc, yc, "dx_cm_mean"),
+                dy = readCells(files[p], xc, yc, "dy_cm_mean");
+    Table table;
+    table.columns.push_back({"y", yLabel + " \\ " + xLabel, {}});
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      table.columns.push_back({std::string("x").append(std::to_string(i + 1)), formatNumber(xs[i] * fx, significantDigits(3)), {}});
+    for (double y : ys) {
+      std::vector<TableCell> row{numberCell(y * fy)};
+      for (double x : xs) {
+        const auto values = [&](const Cells& c, double scale) {
+          std::vector<double> v;
+          if (auto it = c.values.find({x, y}); it != c.values.end())
+            for (double e : it->second) v.push_back(e * scale);
+          return v;
+        };
+        const PhaseCell cell{values(q, 1), values(dx, 1000), values(dy, 1000)};
+        row.push_back(textCell(phaseStateText(cell, classifyCell(cell))));
+      }
+      table.addRow(std::move(row));
+    }
+    out += (files.size() > 1 ? "**" + labels[p] + "** (" + files[p] + ")\n\n" : std::string()) + markdownTable(table) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int runMapCommand(const std::vector<std::string>& rawArgs) {
@@ -124,7 +164,7 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
   try {
     a = parseCliArgs(rawArgs,
                      {"--x", "--y", "--value", "--out", "--labels", "--title", "--x-unit", "--y-unit", "--value-scale",
-                      "--value-label", "--gamma", "--speed", "--mark", "--table"},
+                      "--value-label", "--gamma", "--speed", "--mark", "--table", "--classes"},
                      {});
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
@@ -217,11 +257,15 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
   drawPhaseMap(spec, out);
   if (const std::string twin = PlotBackend::vectorTwin(out); !twin.empty()) drawPhaseMap(spec, twin);
   if (a.options.count("--table")) writeFileAtomic(a.value("--table", ""), tables);
+  if (a.options.count("--classes"))
+    writeFileAtomic(a.value("--classes", ""),
+                    classesTables(a.positional, labels, xc, yc, xs, ys, fx, fy, spec.xLabel, spec.yLabel));
   if (const std::string twin = PlotBackend::vectorTwin(out); !twin.empty())
     std::printf("wrote %s and %s\n", out.c_str(), twin.c_str());
   else
     std::printf("wrote %s\n", out.c_str());
   if (a.options.count("--table")) std::printf("wrote %s\n", a.value("--table", "").c_str());
+  if (a.options.count("--classes")) std::printf("wrote %s\n", a.value("--classes", "").c_str());
   return kExitOk;
 }
 

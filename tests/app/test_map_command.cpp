@@ -59,6 +59,39 @@ TEST(MapCommand, CellsAreMeansOverTheCompletedSeeds) {
   EXPECT_NE(md.find("| 1 | 40 (n = 1) | 6 ± 1.4 (n = 2) |"), std::string::npos) << md;
 }
 
+// --classes: each cell's state from its seeds (app/tools/phase_classes.h, whose rules
+// test_phase_classes.cpp checks verdict by verdict), read from the same runs as the map.
+TEST(MapCommand, ClassesGiveEachCellItsStateFromTheSeeds) {
+  const fs::path d = tempDir("classes");
+  std::ofstream(d / "aggregate.csv")
+      << "drive.frequency,drive.frequency_Hz,drive.amplitude,drive.amplitude_m,seed,q_mean,status,dx_cm_mean,dy_cm_mean\n"
+         // 10 Hz, 0.5 cm: q 80 +- 2.48, dx -190 +- 12.4 mm, dy 2 +- 2.48 mm (95 %, 3 seeds): separates.
+         "10 Hz,10,0.5 cm,0.005,1,80,completed,-0.190,0.002\n"
+         "10 Hz,10,0.5 cm,0.005,2,81,completed,-0.195,0.003\n"
+         "10 Hz,10,0.5 cm,0.005,3,79,completed,-0.185,0.001\n"
+         // 15 Hz, 0.5 cm: q 11, dy 20 +- 4.97 mm: layered.
+         "15 Hz,15,0.5 cm,0.005,1,10,completed,0.060,0.020\n"
+         "15 Hz,15,0.5 cm,0.005,2,12,completed,0.065,0.022\n"
+         "15 Hz,15,0.5 cm,0.005,3,11,completed,0.055,0.018\n"
+         // 10 Hz, 1 cm: one completed seed (the second was interrupted): no interval.
+         "10 Hz,10,1 cm,0.01,1,70,completed,-0.150,0.001\n"
+         "10 Hz,10,1 cm,0.01,2,99,interrupted,0.5,0.5\n";
+  ASSERT_EQ(sawtooth("map '" + (d / "aggregate.csv").string() + "' --x drive.frequency_Hz --y drive.amplitude_m "
+                     "--y-unit cm --value q_mean --out '" + (d / "q.png").string() + "' --classes '" +
+                     (d / "classes.md").string() + "'", d / "err.txt"), 0)
+      << slurp(d / "err.txt");
+  const std::string md = slurp(d / "classes.md");
+  EXPECT_NE(md.find("| 0.5 | separates | layered |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | one seed: separates | (no run) |"), std::string::npos) << md;
+  // An aggregate without the columns a state needs: exit 2, naming the file and the column.
+  std::ofstream(d / "bare.csv") << kAggregate;
+  EXPECT_EQ(sawtooth("map '" + (d / "bare.csv").string() + "' --x drive.frequency_Hz --y drive.amplitude_m --value "
+                     "q_mean --out '" + (d / "b.png").string() + "' --classes '" + (d / "b.md").string() + "'",
+                     d / "err.txt"),
+            2);
+  EXPECT_NE(slurp(d / "err.txt").find("no column 'dy_cm_mean'"), std::string::npos) << slurp(d / "err.txt");
+}
+
 TEST(MapCommand, ErrorsNameTheFileAndWhatIsWrong) {
   const fs::path d = tempDir("errors");
   std::ofstream(d / "aggregate.csv") << kAggregate;
