@@ -1,7 +1,9 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <limits>
@@ -414,53 +416,88 @@ void World::endStep(int teamSize) {
   observe();
 }
 
+namespace {
+
+// The arrays the monitors read, through local pointers (the compiler then keeps them in registers).
+struct MonitorArrays {
+  const Real *vx, *vy, *vz, *x, *y, *radius, *mass, *dissipation, *overlap, *steps;
+};
+
+// The bit patterns of doubles that are never negative order as their values, +inf above every finite
+// value and every NaN (its sign bit cleared) above +inf: maxima and minima over the bits are exact, keep
+// a NaN or inf apart from every finite value, and vectorise, which floating-point ones do not.
+constexpr std::uint64_t kMagnitude = 0x7fffffffffffffffULL;
+constexpr std::uint64_t kInfBits = 0x7ff0000000000000ULL;
+std::uint64_t magnitudeBits(Real v) { return std::bit_cast<std::uint64_t>(v) & kMagnitude; }
+
+// The order-free reductions of one chunk: the largest speed² and overlap, the fewest steps per collision,
+// and whether some centre may have left the cell. kCount: a whole chunk, a count the vectoriser sees; 0:
+// `count` beads.
+struct ChunkExtremes {
+  std::uint64_t maxV2 = 0, maxOverlap = 0, minSteps = kInfBits;
+  bool outside = false, anyLow = false;
+};
+
+template <std::size_t kCount>
+ChunkExtremes chunkExtremes(const MonitorArrays& a, std::size_t begin, std::size_t count, Real length, Real height,
+                            Real teeth) {
+  const std::size_t n = kCount > 0 ? kCount : count;
+  const Real *vx = a.vx + begin, *vy = a.vy + begin, *vz = a.vz + begin, *x = a.x + begin, *y = a.y + begin;
+  const Real *radius = a.radius + begin, *overlap = a.overlap + begin, *steps = a.steps + begin;
+  std::uint64_t maxV2 = 0, maxOverlap = 0, minSteps = kInfBits;
+  unsigned outside = 0, low = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    maxV2 = std::max(maxV2, magnitudeBits(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+    maxOverlap = std::max(maxOverlap, magnitudeBits(overlap[i]));
+    minSteps = std::min(minSteps, magnitudeBits(steps[i]));  // a NaN's bits lie above +inf's: never the least
+    // The cheap tests of Boundaries::outsideCell; the base test follows for a chunk with a bead low in
+    // the teeth.
+    const Real ri = radius[i];
+    outside |= unsigned(x[i] < 0) | unsigned(x[i] > length) | unsigned(y[i] > height + ri);
+    low |= unsigned(y[i] < teeth - ri);
+  }
+  return {maxV2, maxOverlap, minSteps, outside != 0, low != 0};
+}
+
+}  // namespace
+
 void World::monitorBlock(BeadRange r, const Vec3& A) {
   // Per chunk of kBeadChunk beads (blocks are whole chunks), so observe() sums the same partial sums in
-  // the same order for any thread count. The arrays are read through local pointers, which the compiler
-  // then keeps in registers.
+  // the same order for any thread count. Two passes over a chunk (docs/PERFORMANCE.md, "observers"):
+  // - the sums (pseudo-force power, dissipation), bead by bead in index order: the energy ledger's bits;
+  // - the extremes and whether some centre may be outside the cell (Boundaries::outsideCell, which
+  //   boundaries() applies to a flagged chunk), vectorised; the base test only in a chunk with a bead low
+  //   in the teeth, against a bound of the base height instead of the exact profile's fmod.
   const std::size_t n = p_.size();
-  const Real *vxs = p_.vel[0].data(), *vys = p_.vel[1].data(), *vzs = p_.vel[2].data();
-  const Real *xs = p_.pos[0].data(), *ys = p_.pos[1].data(), *radius = p_.radius.data();
-  const Real *mass = p_.mass.data(), *dissipation = p_.dissipation.data();
-  const Real *overlap = p_.maxOverlap.data(), *steps = p_.minStepsPerCollision.data();
+  const MonitorArrays a{p_.vel[0].data(),     p_.vel[1].data(),  p_.vel[2].data(), p_.pos[0].data(),
+                        p_.pos[1].data(),     p_.radius.data(),  p_.mass.data(),   p_.dissipation.data(),
+                        p_.maxOverlap.data(), p_.minStepsPerCollision.data()};
   const Container& container = scene_.container;
   const Real length = geometry_.length, height = geometry_.height, teeth = container.toothHeight;
   const BaseHeightBound baseBound(container);
-  constexpr Real kInf = std::numeric_limits<Real>::infinity();
   for (long c = r.begin / kBeadChunk; c * kBeadChunk < r.end; ++c) {
-    Real power = 0, diss = 0, maxOverlap = 0, minSteps = kInf, maxV2 = 0;
-    bool finite = true, outside = false;
-    std::size_t low[kBeadChunk];  // beads below the teeth's apex, whose centre may be under the base
-    int lows = 0;
     const std::size_t begin = static_cast<std::size_t>(c * kBeadChunk);
-    const std::size_t end = std::min(n, begin + static_cast<std::size_t>(kBeadChunk));
-    for (std::size_t i = begin; i < end; ++i) {
-      const Real vx = vxs[i], vy = vys[i], vz = vzs[i];
-      power -= mass[i] * (A.x() * vx + A.y() * vy + A.z() * vz);
-      diss += dissipation[i];
-      maxOverlap = std::max(maxOverlap, overlap[i]);
-      minSteps = std::min(minSteps, steps[i]);
-      const Real v2 = vx * vx + vy * vy + vz * vz;
-      maxV2 = std::max(maxV2, v2);
-      // NaN fails every comparison and inf fails this one: a non-finite speed is kept apart, so no later
-      // finite speed of the chunk can replace it in the maximum.
-      finite = finite & (v2 < kInf);
-      // Whether some centre may be outside the cell (Boundaries::outsideCell, which boundaries() applies
-      // to a flagged chunk): the cheap tests here, without branches (which beads sit low in the teeth is
-      // random, so a branch mispredicts), and the base test after the loop for the low beads only, with
-      // a bound on the base height. With the local pointers this took the stage from 10.8 % of a step to
-      // 7.0 % (medians of 5 interleaved bench rounds, N = 1000, 2-core development VM, busy).
-      const Real x = xs[i], y = ys[i], ri = radius[i];
-      outside = outside | (x < 0) | (x > length) | (y > height + ri);
-      low[lows] = i;
-      lows += y < teeth - ri;
+    const std::size_t count = std::min(n, begin + static_cast<std::size_t>(kBeadChunk)) - begin;
+    Real power = 0, diss = 0;
+    for (std::size_t i = begin; i < begin + count; ++i) {
+      power -= a.mass[i] * (A.x() * a.vx[i] + A.y() * a.vy[i] + A.z() * a.vz[i]);
+      diss += a.dissipation[i];
     }
-    for (int k = 0; k < lows; ++k) {
-      const std::size_t i = low[k];
-      outside = outside | (ys[i] < baseBound(xs[i]) - radius[i]);
-    }
-    // observe() reads a non-finite maximum as the abort it is.
-    monitors_[static_cast<std::size_t>(c)] = {power, diss, maxOverlap, minSteps, finite ? maxV2 : kInf, outside};
+    const ChunkExtremes e = count == static_cast<std::size_t>(kBeadChunk)
+                                ? chunkExtremes<kBeadChunk>(a, begin, count, length, height, teeth)
+                                : chunkExtremes<0>(a, begin, count, length, height, teeth);
+    bool outside = e.outside;
+    for (std::size_t i = begin; e.anyLow && !outside && i < begin + count; ++i)
+      outside = a.y[i] < teeth - a.radius[i] && a.y[i] < baseBound(a.x[i]) - a.radius[i];
+    // A speed or an overlap that is not finite leaves +inf in the speed, which observe() reads as the
+    // abort it is.
+    const bool finite = e.maxV2 < kInfBits && e.maxOverlap < kInfBits;
+    monitors_[static_cast<std::size_t>(c)] = {power,
+                                              diss,
+                                              finite ? std::bit_cast<Real>(e.maxOverlap) : 0,
+                                              std::bit_cast<Real>(e.minSteps),
+                                              finite ? std::bit_cast<Real>(e.maxV2) : std::numeric_limits<Real>::infinity(),
+                                              outside};
   }
 }
 
@@ -580,7 +617,7 @@ void World::observe() {
   s_.diagnostics.minStepsPerCollision = std::min(s_.diagnostics.minStepsPerCollision, minSteps);
   s_.diagnostics.neighbourBuilds = neighbours_.builds();
   if (!std::isfinite(maxV2)) {
-    abort(fmt("a bead velocity became NaN or infinite at t = %.6g s (step %.0f): the contacts are not "
+    abort(fmt("a bead velocity or overlap became NaN or infinite at t = %.6g s (step %.0f): the contacts are not "
               "resolved; reduce solver.dt or set solver.stiffness_cap",
               s_.time, static_cast<double>(s_.steps)));
     return;
