@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/clamped_index.h"
+
 namespace saw {
 
 void NeighbourList::configure(Real xMin, Real xMax, Real yMin, Real yMax, Real maxDiameter, Real skin) {
@@ -57,10 +59,10 @@ void NeighbourList::sortIntoCells(const Particles& p) {
   std::fill(cellStart_.begin(), cellStart_.end(), 0);
   // Counting sort of beads into cells (clamped, so an escaping bead never indexes out of range).
   auto cellIndex = [&](Real px, Real py, Real pz) {
-    const int cx = std::clamp(static_cast<int>((px - xMin_) / cellSize_), 0, nx_ - 1);
-    const int cy = std::clamp(static_cast<int>((py - yMin_) / cellSize_), 0, ny_ - 1);
+    const int cx = clampedIndex((px - xMin_) / cellSize_, nx_);
+    const int cy = clampedIndex((py - yMin_) / cellSize_, ny_);
     if (nz_ == 1) return cx * ny_ + cy;  // column-major: see spatialOrder
-    const int cz = std::clamp(static_cast<int>(pz / zCell_), 0, nz_ - 1);
+    const int cz = clampedIndex(pz / zCell_, nz_);
     return (cx * ny_ + cy) * nz_ + cz;
   };
   for (std::size_t i = 0; i < n; ++i) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "sim/clamped_index.h"
 #include "sim/wall_laws.h"
 
 namespace saw {
@@ -111,8 +112,7 @@ void wallForcesOnBead(Particles& p, const ForceContext& ctx, std::size_t i, Wall
   const ContactParams& wallParams = table.wall[si];
   const Vec2 c2(xi.x(), xi.y());
   if (g.nearWall(c2.x(), c2.y(), ri)) {
-    const int bucket = std::clamp(static_cast<int>(xi.x() / g.bucketWidth), 0,
-                                  static_cast<int>(g.bucketFaces.size()) - 1);
+    const int bucket = clampedIndex(xi.x() / g.bucketWidth, static_cast<int>(g.bucketFaces.size()));
     const std::vector<int>& faces = g.bucketFaces[bucket];
     for (int fIndex : faces) {
       const WallFace& face = g.faces[fIndex];
