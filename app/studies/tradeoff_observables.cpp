@@ -68,9 +68,10 @@ ObservablesPlan makePlan() {
          {0.5, 1, 2, 5}},
         {"q_exit", "q of everything that left", "points", ObservableField::q_exit_final, kQMargin, kQReason, {1, 2, 5, 10}}},
        {"gear_production", "gear_real"},
-       "Gear costs 2.6 times Verlet per step (the cost table), which puts one Gear ensemble of the 140 s flow "
-       "at 5 to 13 CPU-hours; whether the integrator moves an observable is asked on the three batch scenes, "
-       "whose bead-bead and bead-wall contacts are the flow's (the inlet and the gates add none)"},
+       "Gear costs 2.6 times Verlet per step at the production setting (the cost table), which puts one Gear "
+       "ensemble of the 140 s flow (3 seeds) at about 2.5 CPU-hours there and 6 at the real moduli; whether "
+       "the integrator moves an observable is asked on the three batch scenes, whose bead-bead and "
+       "bead-wall contacts are the flow's (the inlet and the gates add none)"},
   };
   return p;
 }
