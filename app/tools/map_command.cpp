@@ -64,13 +64,17 @@ double numberOption(const std::string& option, const std::string& text) {
   return v;
 }
 
-Cells readCells(const std::string& file, const std::string& x, const std::string& y, const std::string& value) {
+// The cells of each of `values`, read in one pass over the file.
+std::vector<Cells> readCells(const std::string& file, const std::string& x, const std::string& y,
+                             const std::vector<std::string>& values) {
   const SeriesTable t = readCsvTable(file);
   if (!isAggregateTable(t)) throw UsageError(file + ": not a sweep's aggregate.csv (no seed and status columns)");
-  for (const std::string& c : {x, y, value})
+  std::vector<std::string> needed{x, y};
+  needed.insert(needed.end(), values.begin(), values.end());
+  for (const std::string& c : needed)
     if (t.column(c) < 0) throw UsageError(file + ": no column '" + c + "'");
-  const int ix = t.column(x), iy = t.column(y), iv = t.column(value), is = t.column("status");
-  Cells cells;
+  const int ix = t.column(x), iy = t.column(y), is = t.column("status");
+  std::vector<Cells> cells(values.size());
   const std::size_t rows = t.values.empty() ? 0 : t.values[0].size();
   for (std::size_t r = 0; r < rows; ++r) {
     if (t.text[is][r] != "completed") continue;
@@ -78,9 +82,9 @@ Cells readCells(const std::string& file, const std::string& x, const std::string
     if (!std::isfinite(xv) || !std::isfinite(yv))
       throw UsageError(file + ": row " + std::to_string(r + 2) + " has no number in '" + x + "' or '" + y +
                        "' (map the SI columns of the axes, e.g. drive.frequency_Hz)");
-    cells.values[{xv, yv}].push_back(t.values[iv][r]);
+    for (std::size_t v = 0; v < values.size(); ++v) cells[v].values[{xv, yv}].push_back(t.values[t.column(values[v])][r]);
   }
-  if (cells.values.empty()) throw UsageError(file + ": no completed run");
+  if (cells.empty() || cells[0].values.empty()) throw UsageError(file + ": no completed run");
   return cells;
 }
 
@@ -132,8 +136,8 @@ std::string classesTables(const std::vector<std::string>& files, const std::vect
       "threshold; \"undecided\" names the class whose interval straddles its threshold, \"one seed\" gives the "
       "state by the values alone, without an interval.\n\n";
   for (std::size_t p = 0; p < files.size(); ++p) {
-    const Cells q = readCells(files[p], xc, yc, "q_mean"), dx = readCells(files[p], xc, yc, "dx_cm_mean"),
-                dy = readCells(files[p], xc, yc, "dy_cm_mean");
+    const std::vector<Cells> c = readCells(files[p], xc, yc, {"q_mean", "dx_cm_mean", "dy_cm_mean"});
+    const Cells &q = c[0], &dx = c[1], &dy = c[2];
     Table table;
     table.columns.push_back({"y", yLabel + " \\ " + xLabel, {}});
     for (std::size_t i = 0; i < xs.size(); ++i)
@@ -184,7 +188,7 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
   std::vector<Cells> files;
   std::vector<double> xs, ys;
   for (const std::string& f : a.positional) {
-    files.push_back(readCells(f, xc, yc, vc));
+    files.push_back(readCells(f, xc, yc, std::vector<std::string>{vc})[0]);
     for (const auto& [key, v] : files.back().values) xs.push_back(key.first), ys.push_back(key.second);
   }
   xs = sortedUnique(xs);
