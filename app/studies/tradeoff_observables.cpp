@@ -142,9 +142,12 @@ ObservablesResults reduceObservables(const ObservablesPlan& plan, const std::vec
       out.runsPlanned += r.planned;
       out.runsDone += static_cast<int>(r.rows.size());
       out.stale += r.stale;
+      // Costs from the scenes every setting runs, so that each setting's median is over the same mix of
+      // scenes (the continuous flow costs more per bead than the closed cell, and not every setting runs it).
+      const bool everySetting = scene.settingsLeftOut.empty();
       for (const RunSummary& row : r.rows) {
         out.runCommits.push_back(row.commit);
-        if (std::isfinite(row.cpuSeconds) && r.beads > 0 && r.simulatedSecondsPerRun > 0)
+        if (everySetting && std::isfinite(row.cpuSeconds) && r.beads > 0 && r.simulatedSecondsPerRun > 0)
           costSamples[k].push_back(row.cpuSeconds / (r.beads * r.simulatedSecondsPerRun));
       }
     }

@@ -82,7 +82,8 @@ struct StatisticResult {
   std::vector<double> perSeed;
 };
 
-// A setting's cost: median over its runs of CPU seconds per simulated second per bead.
+// A setting's cost: median over its runs of CPU seconds per simulated second per bead, on the scenes
+// every setting runs (a scene that leaves settings out does not count), so every median has one mix.
 struct SettingCost {
   std::string setting;
   double cpuPerSimSecondPerBead = kNotANumber;

@@ -298,9 +298,13 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
        "wholly outside, inconclusive when it straddles a bound. With 3 seeds a side the interval's half-width "
        "is about 1.7 times the seed-to-seed standard deviation, so a margin below that spread cannot be shown "
        "to hold.\n";
+  std::vector<std::string> partial;  // scenes not every setting runs, left out of the costs
+  for (const ObservableScene& s : plan.scenes)
+    if (!s.settingsLeftOut.empty()) partial.push_back("`" + s.name + "`");
   o += "- Cost: each run's own CPU time (run.json `cpu_time_s`, settling included) over its beads and simulated "
-       "seconds, the median over the setting's runs; one thread per run, two runs side by side on the machine "
-       "above.\n";
+       "seconds, the median over the setting's runs of the scenes every setting runs" +
+       (partial.empty() ? std::string() : " (not " + list(partial) + ", so that every median has one mix of scenes)") +
+       "; one thread per run, two runs side by side on the machine above.\n";
   o += "\n### Cost\n\n" + costTable(plan, r);
   o += "\n### The claims at each setting\n\n";
   o += "The claims that read Figs. 2-4's two drives, judged by the rules of scenes/claims.yaml on each "

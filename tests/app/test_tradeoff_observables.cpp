@@ -170,6 +170,28 @@ TEST(TradeoffObservables, EverySettingIsAcceptedAndResolvesTheShortestCollision)
     }
 }
 
+// Every setting's cost is a median over the same mix of scenes: the runs of a scene that leaves a setting
+// out (here: 100 times dearer per bead-second) do not count, so they cannot make the settings that run it
+// look dearer than the one that does not.
+TEST(TradeoffObservables, CostsCountOnlyTheScenesEverySettingRuns) {
+  ObservablesPlan p = tinyPlan();
+  ObservableScene partial = p.scenes[0];
+  partial.name = "continuous";
+  partial.statistics[0].name = "q_continuous";
+  partial.settingsLeftOut = {"noisy"};
+  partial.leftOutReason = "a test";
+  p.scenes.push_back(partial);
+  std::vector<std::vector<SettingRuns>> runs = tinyRuns();
+  runs.push_back({runsOf({69, 70, 71}, 10), runsOf({50, 50.5, 51}, 20), SettingRuns{}, runsOf({49, 50, 51}, 100)});
+  const ObservablesResults r = reduceObservables(p, runs);
+  EXPECT_DOUBLE_EQ(r.costOf("cheap_wrong"), 1e-4);
+  EXPECT_DOUBLE_EQ(r.costOf("noisy"), 3e-4);
+  EXPECT_DOUBLE_EQ(r.costOf("ref"), 1e-3);
+  // Its statistics are still reduced: mid_right against ref on the continuous scene.
+  EXPECT_EQ(r.find("q_continuous", "mid_right")->verdict, Verdict::agrees);
+  EXPECT_EQ(r.find("q_continuous", "noisy")->verdict, Verdict::not_measured);
+}
+
 // A scene without its reference has no difference to report: the plan may leave out any setting but it.
 TEST(TradeoffObservables, ASceneLeavesOutOnlySettingsOfThePlanAndNeverTheReference) {
   const ObservablesPlan& plan = observablesPlan();
