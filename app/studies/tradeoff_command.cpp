@@ -8,10 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -80,14 +78,6 @@ TradeoffCandidate settleCandidate(Dimension dim) {
   return c;
 }
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string machineDescription() {
   return cpuModel() + ", nproc " + std::to_string(std::thread::hardware_concurrency()) + ", one thread per run";
 }
@@ -115,7 +105,7 @@ class Study {
     const std::string path = cells_ + "/initial_" + key + "_" + studyKey_ + ".csv";
     if (resume_ && fs::exists(path)) {
       try {
-        return initial_[key] = parseBeadStatesCsv(readTextFile(path), base_, path);
+        return initial_[key] = parseBeadStatesCsv(readFileOrEmpty(path), base_, path);
       } catch (const std::exception& e) {
         log("  cache %s unreadable (%s): settling again", path.c_str(), e.what());
       }
@@ -143,7 +133,7 @@ class Study {
     const std::string json = cells_ + "/" + name + ".json", series = cells_ + "/" + name + "_series.csv";
     if (resume_ && fs::exists(json) && fs::exists(series)) {
       try {
-        const nlohmann::json j = nlohmann::json::parse(readTextFile(json));
+        const nlohmann::json j = nlohmann::json::parse(readFileOrEmpty(json));
         if (j.value("study_key", std::string()) == studyKey_) {
           TradeoffResult r = resultFromJson(j);
           series_[name] = samplesFromTable(readSeriesCsv(series));

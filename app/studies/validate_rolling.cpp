@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "app/interchange/liggghts_deck.h"
 #include "app/interchange/liggghts_materials.h"
 #include "app/run/output_files.h"
+#include "app/run/provenance.h"
 #include "app/studies/validate_impacts.h"
 #include "sim/contact_params.h"
 #include "sim/world.h"
@@ -34,13 +34,6 @@ RollingStart rollingStart(const Scene& s, const RollingCase& c) {
   const double R = sp.diameter / 2, K = table.wall[c.species].hertz;
   const double overlap = std::pow(speciesMass(sp) * s.model.gravity / K, 2.0 / 3.0);
   return {Vec3(c.x0, R - overlap, 0), Vec3(c.speed, 0, 0), Vec3(0, 0, -c.speed / R)};
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -144,7 +137,7 @@ std::string runLiggghtsDeckOnce(const std::string& liggghts, const std::string& 
                                 const std::string& output) {
   fs::create_directories(dir);
   const std::string out = dir + "/" + output;
-  if (readText(dir + "/" + deckName) == deck && fs::exists(out)) return "";
+  if (readFileOrEmpty(dir + "/" + deckName) == deck && fs::exists(out)) return "";
   fs::remove(out);
   writeFileAtomic(dir + "/" + dataName, data);
   writeFileAtomic(dir + "/" + deckName, deck);
@@ -177,7 +170,7 @@ RollingRow rollingComparison(const Scene& matched, const std::string& liggghts, 
     row.liggghts.error = error;
     return row;
   }
-  row.liggghts = rollingResultOf(liggghtsRollingTrace(readText(dir + "/" + kRollingTrace), s.solver.dt), row.c.x0);
+  row.liggghts = rollingResultOf(liggghtsRollingTrace(readFileOrEmpty(dir + "/" + kRollingTrace), s.solver.dt), row.c.x0);
   return row;
 }
 
