@@ -122,6 +122,23 @@ PhaseMapMark parseMark(const std::string& text, double fx, double fy) {
   return m;
 }
 
+// A grid's table: a row per y, a column per x, headed in the display units.
+Table gridTable(const std::vector<double>& xs, double fx, const std::string& xLabel, const std::string& yLabel) {
+  Table table;
+  table.columns.push_back({"y", yLabel + " \\ " + xLabel, {}});
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    table.columns.push_back({std::string("x").append(std::to_string(i + 1)), formatNumber(xs[i] * fx, significantDigits(3)), {}});
+  return table;
+}
+
+// A cell's values (one per completed run), times `scale`; none where the cell has no run.
+std::vector<double> cellValues(const Cells& cells, double x, double y, double scale) {
+  std::vector<double> v;
+  if (auto it = cells.values.find({x, y}); it != cells.values.end())
+    for (double e : it->second) v.push_back(e * scale);
+  return v;
+}
+
 // The states of every cell (app/tools/phase_classes.h) as one grid table per file, from the runs' ⟨q⟩_t,
 // ⟨Δx_cm⟩_t and ⟨Δy_cm⟩_t whatever --value maps.
 std::string classesTables(const std::vector<std::string>& files, const std::vector<std::string>& labels,
@@ -138,20 +155,11 @@ std::string classesTables(const std::vector<std::string>& files, const std::vect
   for (std::size_t p = 0; p < files.size(); ++p) {
     const std::vector<Cells> c = readCells(files[p], xc, yc, {"q_mean", "dx_cm_mean", "dy_cm_mean"});
     const Cells &q = c[0], &dx = c[1], &dy = c[2];
-    Table table;
-    table.columns.push_back({"y", yLabel + " \\ " + xLabel, {}});
-    for (std::size_t i = 0; i < xs.size(); ++i)
-      table.columns.push_back({std::string("x").append(std::to_string(i + 1)), formatNumber(xs[i] * fx, significantDigits(3)), {}});
+    Table table = gridTable(xs, fx, xLabel, yLabel);
     for (double y : ys) {
       std::vector<TableCell> row{numberCell(y * fy)};
       for (double x : xs) {
-        const auto values = [&](const Cells& c, double scale) {
-          std::vector<double> v;
-          if (auto it = c.values.find({x, y}); it != c.values.end())
-            for (double e : it->second) v.push_back(e * scale);
-          return v;
-        };
-        const PhaseCell cell{values(q, 1), values(dx, 1000), values(dy, 1000)};
+        const PhaseCell cell{cellValues(q, x, y, 1), cellValues(dx, x, y, 1000), cellValues(dy, x, y, 1000)};
         row.push_back(textCell(phaseStateText(cell, classifyCell(cell))));
       }
       table.addRow(std::move(row));
@@ -206,17 +214,11 @@ int runMapCommand(const std::vector<std::string>& rawArgs) {
     panel.title = labels[p];
     for (double x : xs) panel.x.push_back(x * fx);
     for (double y : ys) panel.y.push_back(y * fy);
-    Table table;
-    table.columns.push_back({"y", spec.yLabel + " \\ " + spec.xLabel, {}});
-    for (std::size_t i = 0; i < xs.size(); ++i)
-      table.columns.push_back({std::string("x").append(std::to_string(i + 1)), formatNumber(xs[i] * fx, significantDigits(3)), {}});
+    Table table = gridTable(xs, fx, spec.xLabel, spec.yLabel);
     for (double y : ys) {
       std::vector<TableCell> row{numberCell(y * fy)};
       for (double x : xs) {
-        const auto it = files[p].values.find({x, y});
-        std::vector<double> v = it == files[p].values.end() ? std::vector<double>{} : it->second;
-        for (double& e : v) e *= fv;
-        const stats::SampleSummary s = stats::summarize(v);
+        const stats::SampleSummary s = stats::summarize(cellValues(files[p], x, y, fv));
         panel.value.push_back(s.mean);
         panel.cellText.push_back(cellText(s.mean));
         negative = negative || s.mean < 0;
