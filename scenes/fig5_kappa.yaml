@@ -5,13 +5,13 @@ name: fig5_kappa
 include: paper_common.yaml
 gates: {left: {open_time: never}, right: {open_time: never}}
 drive: {direction: horizontal, frequency: 10 Hz, amplitude: 1 cm}
-solver: {duration: 8 s}
+solver: {duration: 30 s}      # to the plateau: q saturates after about 8 s at these drives
 output: {movie: false}       # snapshots only
 sweep:
   vary:
     container.asymmetry: [0, 0.1, 0.2, 0.3, 0.4, 0.5]
   seeds: 3
-  average_from: 4 s          # the paper does not state its averaging window: the second half of the run
+  average_from: 15 s         # the paper does not state its window: the plateau, as Fig. 2's second half
   render: true
   # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
   # keeps it under 10 minutes.

@@ -6,14 +6,14 @@ name: fig7_plate_friction
 include: paper_common.yaml
 gates: {left: {open_time: never}, right: {open_time: never}}
 drive: {direction: horizontal, frequency: 15 Hz, amplitude: 0.5 cm}
-solver: {duration: 6 s}
+solver: {duration: 30 s}      # to the plateau: q saturates after about 8 s at this drive
 sweep:
   vary:
     plate_friction:
       keys: ["species[*].plate_friction.static", "species[*].plate_friction.dynamic"]
       values: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 1.0]
   seeds: 2
-  average_from: 3 s
+  average_from: 15 s         # the paper does not state its window: the plateau, as Fig. 2's second half
   # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
   # keeps it under 10 minutes.
   quick:
