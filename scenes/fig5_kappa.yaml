@@ -12,7 +12,8 @@ sweep:
     container.asymmetry: [0, 0.1, 0.2, 0.3, 0.4, 0.5]
   seeds: 3
   average_from: 15 s         # the paper does not state its window: the plateau, as Fig. 2's second half
+  early_window: [4 s, 8 s]   # the window of 8 s runs, before q saturates: shown beside, decides nothing
   render: true
   # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
   # keeps it under 10 minutes.
-  quick: {seeds: 1, average_from: 0.5 s, set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=1 s"]}
+  quick: {seeds: 1, average_from: 0.5 s, early_window: [0.25 s, 0.5 s], set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=1 s"]}

@@ -14,11 +14,13 @@ sweep:
       values: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 1.0]
   seeds: 2
   average_from: 15 s         # the paper does not state its window: the plateau, as Fig. 2's second half
+  early_window: [3 s, 6 s]   # the window of 6 s runs, before q saturates: shown beside, decides nothing
   # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)
   # keeps it under 10 minutes.
   quick:
     seeds: 1
     average_from: 0.5 s
+    early_window: [0.25 s, 0.5 s]
     set: ["solver.dt=1e-5 s", "solver.stiffness_cap=2e7 Pa", "solver.duration=1 s"]
     vary:
       plate_friction:

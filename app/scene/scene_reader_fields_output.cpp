@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "app/scene/enum_names.h"
 #include "app/scene/interval_times.h"
@@ -31,30 +33,35 @@ void SceneBuilder::applyDiameterMultiple(MapReader& m, const std::string& key, R
   record(m.pathOf(key), m.locOf(key));
 }
 
-void SceneBuilder::applyFieldAverage(MapReader& m, FieldOutput& f) {
-  if (!m.has("average")) return;
-  m.markRead("average");
-  const std::string path = m.pathOf("average");
-  const std::string expected = "[from, to]: two times with from < to, to a time or 'end'";
-  const YAML::Node list = m.value("average");
-  if (!list.IsSequence() || list.size() != 2) fail(m.locOf("average"), path, expected, describeFound(list));
+std::pair<Real, Real> SceneBuilder::readTimeWindow(MapReader& m, const std::string& key, bool toMayBeEnd) {
+  m.markRead(key);
+  const std::string path = m.pathOf(key);
+  const std::string expected =
+      std::string("[from, to]: two times with from < to") + (toMayBeEnd ? ", to a time or 'end'" : "");
+  const YAML::Node list = m.value(key);
+  if (!list.IsSequence() || list.size() != 2) fail(m.locOf(key), path, expected, describeFound(list));
   Real t[2] = {0, -1};
   for (std::size_t i = 0; i < 2; ++i) {
     const Loc at = locOf(list[i], list);
     const std::string item = path + "[" + std::to_string(i) + "]";
     if (!list[i].IsScalar()) fail(at, item, expected, describeFound(list[i]));
-    if (i == 1 && list[i].Scalar() == "end") continue;
+    if (toMayBeEnd && i == 1 && list[i].Scalar() == "end") continue;
     try {
       t[i] = parseQuantity(list[i].Scalar(), Quantity::Time);
     } catch (const QuantityError& e) {
-      fail(at, item, e.expected() + (i == 1 ? " or 'end'" : ""), "'" + list[i].Scalar() + "'", e.detail());
+      fail(at, item, e.expected() + (toMayBeEnd && i == 1 ? " or 'end'" : ""), "'" + list[i].Scalar() + "'", e.detail());
     }
     if (!(t[i] >= 0)) fail(at, item, "a time >= 0", "'" + list[i].Scalar() + "'");
   }
-  if (t[1] >= 0 && !(t[0] < t[1])) fail(m.locOf("average"), path, expected, describeFound(list));
-  f.averageFrom = t[0];
-  f.averageTo = t[1];
-  record(path, m.locOf("average"));
+  if (t[1] >= 0 && !(t[0] < t[1]))
+    fail(m.locOf(key), path, expected, "[" + list[0].Scalar() + ", " + list[1].Scalar() + "]");
+  record(path, m.locOf(key));
+  return {t[0], t[1]};
+}
+
+void SceneBuilder::applyFieldAverage(MapReader& m, FieldOutput& f) {
+  if (!m.has("average")) return;
+  std::tie(f.averageFrom, f.averageTo) = readTimeWindow(m, "average", true);
 }
 
 void SceneBuilder::applyFieldQuantities(MapReader& m, FieldOutput& f) {

@@ -144,6 +144,8 @@ class SceneBuilder {
   void applyTrajectoryFormats(MapReader& m, Trajectory& t);
   void applyDiameterMultiple(MapReader& m, const std::string& key, Real& out);
   void applyFieldAverage(MapReader& m, FieldOutput& f);
+  // A window [from, to] of two times, from < to; with toMayBeEnd, to may be 'end' (returned as -1).
+  std::pair<Real, Real> readTimeWindow(MapReader& m, const std::string& key, bool toMayBeEnd);
   void applyFieldQuantities(MapReader& m, FieldOutput& f);
 
   // Provenance.

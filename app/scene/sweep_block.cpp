@@ -1,6 +1,7 @@
 #include "app/scene/sweep_block.h"
 
 #include <charconv>
+#include <tuple>
 
 #include "app/scene/scene_input.h"
 #include "app/scene/scene_key_rows.h"
@@ -107,6 +108,15 @@ void readVary(MapReader& m, SweepBlock& block, SceneBuilder& b) {
     block.axes.push_back(readAxis(vary, it->first.Scalar(), b));
 }
 
+// early_window: [from, to], two times, both inside the runs (sweep_spec checks the end against the duration).
+void readEarlyWindow(MapReader& m, SweepBlock& block, SceneBuilder& b) {
+  if (!m.has("early_window")) return;
+  std::tie(block.earlyFrom, block.earlyTo) = b.readTimeWindow(m, "early_window", false);
+  const detail::Loc at = m.locOf("early_window");
+  block.earlyWindowLine = at.line;
+  block.earlyWindowColumn = at.column;
+}
+
 SceneKey sweepRow(const char* name, const char* type, const char* meaning,
                   void (*read)(MapReader&, SweepBlock&, SceneBuilder&)) {
   return detail::customKey<SweepBlock>(name, "", type, meaning, read,
@@ -124,6 +134,10 @@ std::vector<SceneKey> blockRows() {
       sweepRow("seeds", "list or count", "the seeds of each parameter point: a list, or a count N for 1..N", readSeeds),
       quantityKey<SweepBlock>("average_from", &SweepBlock::averageFrom, "", Quantity::Time, Range::nonNegative(),
                               "the start of the <q>_t window (to the end of each run)"),
+      sweepRow("early_window", "[time, time]",
+               "a second, earlier <q>_t window [from, to] inside each run, whose numbers and verdicts `sawtooth "
+               "figures` shows beside the main window's (none by default)",
+               readEarlyWindow),
       booleanKey<SweepBlock>("render", &SweepBlock::render, "",
                              "the runs render their snapshots and movie (false: --no-render)"),
       sweepRow("set", "list of overrides", "'key.path=value' overrides applied to every run", readSets),

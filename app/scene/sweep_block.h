@@ -29,12 +29,16 @@ struct SweepBlock {
   std::vector<SweepAxis> axes;      // empty: a seed ensemble of one parameter point
   std::vector<std::uint64_t> seeds{1};
   Real averageFrom = 0;             // [s] start of the <q>_t window; the window ends at the run's end
+  // [s] early_window: a second, earlier window inside each run whose numbers a report shows beside the
+  // main window's (Figs. 5-7: the window of shorter runs); earlyTo <= 0: none.
+  Real earlyFrom = 0, earlyTo = 0;
+  int earlyWindowLine = 0, earlyWindowColumn = 0;  // of early_window in the scene file
   bool render = false;              // children render (snapshots, movie) instead of --no-render
   std::vector<std::string> sets;    // sweep.set: overrides applied to every run
   bool applyQuick = false;          // read: apply the block's quick: map over it (--quick)
 };
 
-// The keys of the `sweep:` map: vary, seeds, average_from, render, set, quick.
+// The keys of the `sweep:` map: vary, seeds, average_from, early_window, render, set, quick.
 const SceneKey& sweepBlockKeys();
 
 // Overlays the scene text's top-level `sweep:` map onto block (and its quick: map over it when

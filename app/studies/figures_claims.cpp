@@ -6,6 +6,7 @@
 
 #include "app/report/number_format.h"
 #include "app/studies/figures_compose.h"
+#include "app/studies/sweep_aggregate.h"
 
 namespace saw {
 namespace {
@@ -41,20 +42,28 @@ void add(ClaimMeasurement& m, const std::string& name, const std::vector<double>
   m.samples.emplace_back(name, perSeed);
 }
 
+// A run's mean of a series column over the window: the sweep's main window is its aggregate row's mean
+// (mainValue), its early window the mean of the series over [early_from, early_to].
+double overWindow(const FigureSweep& s, ClaimWindow w, const SeriesTable& t, const char* column, double mainValue) {
+  if (w == ClaimWindow::main) return mainValue;
+  return windowMean(columnOf(t, "t"), columnOf(t, column), s.plan.spec.earlyFrom, s.plan.spec.earlyTo);
+}
+
 // The closed-gate drives of Figs. 2-4, per seed.
 struct DriveRuns {
   std::vector<double> t90, growth, dx, q;
 };
 
-DriveRuns driveRuns(const FigureSweep& s) {
+DriveRuns driveRuns(const FigureSweep& s, ClaimWindow w) {
   DriveRuns d;
   for (std::size_t i : allCompleted(s)) {
     const SeriesTable t = loadSeries(s, i);
-    const Growth g = growthOf(columnOf(t, "t"), columnOf(t, "q"), s.rows[i].qMean);
+    const double q = overWindow(s, w, t, "q", s.rows[i].qMean);
+    const Growth g = growthOf(columnOf(t, "t"), columnOf(t, "q"), q);
     d.t90.push_back(g.tSat);
-    d.growth.push_back(s.rows[i].qMean - g.q0);
-    d.dx.push_back(s.rows[i].dxMean * 1000);
-    d.q.push_back(s.rows[i].qMean);
+    d.growth.push_back(q - g.q0);
+    d.dx.push_back(overWindow(s, w, t, "dx_cm", s.rows[i].dxMean) * 1000);
+    d.q.push_back(q);
   }
   return d;
 }
@@ -69,9 +78,11 @@ ClaimMeasurement& bothDrives(ClaimMeasurement& m, const std::string& name, const
   return m;
 }
 
-void measureDrives(const FigureSweep& hs, const FigureSweep& vs, std::map<std::string, ClaimMeasurement>& out) {
-  const DriveRuns h = driveRuns(hs), v = driveRuns(vs);
-  bothDrives(out["saturation"], "t90", h.t90, v.t90, "s", "t90", 2, "s");
+void measureDrives(const FigureSweep& hs, const FigureSweep& vs, ClaimWindow w,
+                   std::map<std::string, ClaimMeasurement>& out) {
+  const DriveRuns h = driveRuns(hs, w), v = driveRuns(vs, w);
+  // t90 is the time to reach the level of the main window; an earlier window has no saturation to time.
+  if (w == ClaimWindow::main) bothDrives(out["saturation"], "t90", h.t90, v.t90, "s", "t90", 2, "s");
   bothDrives(out["dx_sign"], "dx", h.dx, v.dx, "mm", "<Δx_cm>_t", 1, "mm");
   bothDrives(out["growth_same"], "growth", h.growth, v.growth, "percentage points", "growth", 1, "points");
   ClaimMeasurement& above = bothDrives(out["horizontal_above_vertical"], "q", h.q, v.q, "%", "<q>_t", 1, "%");
@@ -85,16 +96,17 @@ struct AxisRuns {
   std::string perPoint;
 };
 
-AxisRuns axisRuns(const FigureSweep& s, const char* symbol) {
+AxisRuns axisRuns(const FigureSweep& s, const char* symbol, ClaimWindow w) {
   AxisRuns r;
   for (const auto& g : runsByPoint(s)) {
     std::vector<double> qs;
     for (std::size_t i : completedRuns(s, g)) {
       const SeriesTable t = loadSeries(s, i);
+      const double q = overWindow(s, w, t, "q", s.rows[i].qMean);
       r.x.push_back(std::atof(s.plan.runs[i].axisValues[0].c_str()));
-      r.q.push_back(s.rows[i].qMean);
-      r.q0.push_back(growthOf(columnOf(t, "t"), columnOf(t, "q"), s.rows[i].qMean).q0);
-      qs.push_back(s.rows[i].qMean);
+      r.q.push_back(q);
+      r.q0.push_back(growthOf(columnOf(t, "t"), columnOf(t, "q"), q).q0);
+      qs.push_back(q);
     }
     if (!g.empty()) r.perPoint += std::string(symbol) + " = " + s.plan.runs[g[0]].axisValues[0] + ": " + spreadText(qs, 1) + "; ";
   }
@@ -109,8 +121,8 @@ stats::Quantity changeOver(const AxisRuns& r, double lo, double hi, std::vector<
   return stats::scaled(stats::fitLine(x, q, "%").slope, hi - lo, "percentage points");
 }
 
-void measureKappa(const FigureSweep& s, std::map<std::string, ClaimMeasurement>& out) {
-  const AxisRuns r = axisRuns(s, "κ");
+void measureKappa(const FigureSweep& s, ClaimWindow w, std::map<std::string, ClaimMeasurement>& out) {
+  const AxisRuns r = axisRuns(s, "κ", w);
   ClaimMeasurement& trend = out["kappa_trend"];
   std::vector<double> used;
   trend.quantities.emplace_back("kappa_rise", changeOver(r, 0, 0.4, used));
@@ -125,8 +137,8 @@ void measureKappa(const FigureSweep& s, std::map<std::string, ClaimMeasurement>&
   sym.measured = "excess at κ = 0.5: " + spreadText(excess, 1) + " points";
 }
 
-void measurePlateFriction(const FigureSweep& s, std::map<std::string, ClaimMeasurement>& out) {
-  const AxisRuns r = axisRuns(s, "μ");
+void measurePlateFriction(const FigureSweep& s, ClaimWindow w, std::map<std::string, ClaimMeasurement>& out) {
+  const AxisRuns r = axisRuns(s, "μ", w);
   ClaimMeasurement& m = out["plate_friction"];
   if (r.x.empty()) return;
   std::vector<double> used;
@@ -162,6 +174,13 @@ void measureContinuous(const FigureSweep& s, std::map<std::string, ClaimMeasurem
 }
 
 }  // namespace
+
+std::string windowText(const FigureSweep& s, ClaimWindow w) {
+  const auto t = [](double v) { return formatNumber(v, significantDigits(3)) + " s"; };
+  const SweepSpec& spec = s.plan.spec;
+  if (w == ClaimWindow::early) return spec.earlyTo > 0 ? "[" + t(spec.earlyFrom) + ", " + t(spec.earlyTo) + "]" : "";
+  return "[" + t(spec.averageFrom) + ", end]";
+}
 
 Growth growthOf(const std::vector<double>& ts, const std::vector<double>& q, double qStat) {
   Growth g;
@@ -202,21 +221,42 @@ ExitHalves exitHalves(const std::vector<double>& ts, const std::vector<double>& 
   return h;
 }
 
-std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx) {
+std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx, ClaimWindow w) {
   std::map<std::string, ClaimMeasurement> out;
-  const auto sweep = [&](const char* stem) { return ctx.sweeps.count(stem) ? &ctx.sweeps.at(stem) : nullptr; };
-  if (sweep("fig2_horizontal") && sweep("fig2_vertical")) measureDrives(*sweep("fig2_horizontal"), *sweep("fig2_vertical"), out);
-  if (sweep("fig5_kappa")) measureKappa(*sweep("fig5_kappa"), out);
-  if (sweep("fig7_plate_friction")) measurePlateFriction(*sweep("fig7_plate_friction"), out);
-  if (sweep("fig8_continuous")) measureContinuous(*sweep("fig8_continuous"), out);
+  // A sweep measures over its early window only where it has one.
+  const auto sweep = [&](const char* stem) -> const FigureSweep* {
+    const auto it = ctx.sweeps.find(stem);
+    if (it == ctx.sweeps.end() || (w == ClaimWindow::early && !(it->second.plan.spec.earlyTo > 0))) return nullptr;
+    return &it->second;
+  };
+  // Each new measurement gets the window it was averaged over.
+  const auto stamp = [&](const std::string& text) {
+    for (auto& [id, m] : out)
+      if (m.windowText.empty()) m.window = w, m.windowText = text;
+  };
+  if (const FigureSweep *h = sweep("fig2_horizontal"), *v = sweep("fig2_vertical"); h && v) {
+    measureDrives(*h, *v, w, out);
+    const std::string a = windowText(*h, w), b = windowText(*v, w);
+    stamp(a == b ? a : a + " horizontal, " + b + " vertical");
+  }
+  if (const FigureSweep* s = sweep("fig5_kappa")) measureKappa(*s, w, out), stamp(windowText(*s, w));
+  if (const FigureSweep* s = sweep("fig7_plate_friction")) measurePlateFriction(*s, w, out), stamp(windowText(*s, w));
+  // The exit flow's halves are of its own window; it has no early one.
+  if (const FigureSweep* s = sweep("fig8_continuous"); s && w == ClaimWindow::main)
+    measureContinuous(*s, out), stamp(windowText(*s, w));
   return out;
 }
 
-std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured) {
+std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured,
+                                     const std::map<std::string, ClaimMeasurement>& early) {
   std::vector<ClaimResult> out;
   for (const PaperClaim& c : file.claims) {
     ClaimResult r;
     r.claim = &c;
+    if (const auto it = early.find(c.id); it != early.end()) {
+      r.early = it->second;
+      r.earlyJudgement = judgeClaim(c, it->second.quantities);
+    }
     if (const auto it = measured.find(c.id); it != measured.end()) {
       r.measurement = it->second;
       r.judgement = judgeClaim(c, r.measurement.quantities);

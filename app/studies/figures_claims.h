@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,16 +15,27 @@
 
 namespace saw {
 
+// The window a measurement averages over: each sweep's main window ([average_from, end]) or its
+// sweep.early_window, the window of shorter runs, whose numbers the report shows beside the main ones.
+enum class ClaimWindow { main, early };
+
 // A claim's measurement: the quantities its rule reads and the others it shows, the per-seed values
 // behind each (a slope's are its points' <q>_t), and one line for people.
 struct ClaimMeasurement {
   ClaimQuantities quantities;
   std::vector<std::pair<std::string, std::vector<double>>> samples;
   std::string measured;
+  ClaimWindow window = ClaimWindow::main;
+  std::string windowText;  // "[15 s, end]", "[4 s, 8 s]"
 };
 
-// Every claim the context's sweeps measure, by claim id (a claim whose sweeps are absent is left out).
-std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx);
+// A sweep's window as the report writes it: "[15 s, end]" (main), "[4 s, 8 s]" (early; "" without one).
+std::string windowText(const FigureSweep& s, ClaimWindow w);
+
+// Every claim the context's sweeps measure over the window, by claim id (a claim whose sweeps are absent
+// is left out). Over the early window: the claims of the sweeps that have one, but for the saturation
+// time (timed to the main window's level) and the exit flow (which has no early window).
+std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx, ClaimWindow w = ClaimWindow::main);
 
 // A claim as a report shows it: the paper's claim, what was measured and the rule's judgement.
 struct ClaimResult {
@@ -31,11 +43,15 @@ struct ClaimResult {
   ClaimMeasurement measurement;
   ClaimJudgement judgement;
   std::string note;  // why it is not measured, where it is not
+  // Over the early window, where its sweeps have one: the same rule on the same runs' earlier window.
+  std::optional<ClaimMeasurement> early;
+  ClaimJudgement earlyJudgement;
 };
 
 // Every claim of the file, in its order, judged on the measurements (a claim measured elsewhere or not
-// at all: not_measured, with a note).
-std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured);
+// at all: not_measured, with a note), and on the early-window measurements where there are some.
+std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured,
+                                     const std::map<std::string, ClaimMeasurement>& early = {});
 
 // Per run of the closed-gate scenes: q near t = 0 (mean over [0, 0.2 s]) and t90, the time at which the
 // 0.5 s running mean of q first reaches 90 % of the way from there to qStat. NaN where not reached.

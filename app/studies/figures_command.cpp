@@ -186,7 +186,7 @@ int runFiguresCommand(const std::vector<std::string>& rawArgs) {
   std::vector<FigureOutput> figs;
   int problems = aggregateAndCompose(ctx, figs);
   problems += writeDocsFigures(ctx, figs);
-  const std::vector<ClaimResult> claims = judgeClaims(claimsFile, measureClaims(ctx));
+  const std::vector<ClaimResult> claims = judgeClaims(claimsFile, measureClaims(ctx), measureClaims(ctx, ClaimWindow::early));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const FigureLinks links{linkPrefix(reportPath, ctx.docsFiguresDir.empty() ? ctx.outDir : ctx.docsFiguresDir),
                           linkPrefix(reportPath, ctx.outDir)};

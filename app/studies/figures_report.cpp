@@ -58,6 +58,19 @@ void writeClaims(std::ostringstream& o, const std::vector<ClaimResult>& claims, 
        "cent by chance, which is why growth and excess are measured from q(t < 0.2 s). " << marginsNote(claimsPath) << "\n";
 }
 
+// The claims whose sweeps have an early window: the same rule over that window of the same runs, beside
+// the verdict of the main window, which is the one each rule reads.
+void writeEarlyWindows(std::ostringstream& o, const std::vector<ClaimResult>& claims) {
+  const Table t = earlyWindowsTable(claims);
+  if (t.rows.empty()) return;
+  o << "\n## Over the early windows\n\nEvery rule reads the main window, the plateau: the claims are about the "
+       "level q reaches (against κ, against the plate friction, between the drives), which the plateau "
+       "measures. The same runs averaged over an earlier window, that of shorter runs, end before q saturates "
+       "(compare the saturation claim's t90) and measure the growth as much as the level. Their numbers, under "
+       "the same rules, are kept here for comparison; they decide nothing.\n\n"
+    << markdownTable(t);
+}
+
 // Each claim's verdict under the earlier rules (the claims file's `earlier` entries) beside its verdict
 // under its rule, and what changed it.
 void writeRuleChanges(std::ostringstream& o, const std::vector<ClaimResult>& claims, const std::string& earlierReport) {
@@ -127,7 +140,9 @@ std::vector<TableCell> settingsRow(const std::string& stem, const FigureSweep& s
   const std::string runs = std::to_string(s.plan.runs.size()) +
                            (stopped ? " (**" + std::to_string(stopped) + " not completed**, excluded)" : std::string());
   return {textCell("`scenes/" + stem + ".yaml`"), textCell(runs), numberCell(static_cast<double>(s.plan.spec.seeds.size())),
-          textCell("[" + g3(s.plan.spec.averageFrom) + " s, end]"), textCell(text)};
+          textCell(windowText(s, ClaimWindow::main) +
+                   (s.plan.spec.earlyTo > 0 ? "; early " + windowText(s, ClaimWindow::early) : std::string())),
+          textCell(text)};
 }
 
 Table settingsTable(const FiguresContext& ctx) {
@@ -176,6 +191,29 @@ NumericsAsRun numericsAsRun(const FiguresContext& ctx) {
   return n;
 }
 
+// The paper states neither the run length nor the window of Figs. 5-7: what these runs use, from their sweeps.
+std::string windowsOfFigs5to7(const FiguresContext& ctx) {
+  std::string main, early;
+  for (const char* stem : {"fig5_kappa", "fig7_plate_friction"}) {
+    const auto it = ctx.sweeps.find(stem);
+    if (it == ctx.sweeps.end()) continue;
+    const FigureSweep& s = it->second;
+    const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);
+    const std::string figs = std::string(stem) == "fig5_kappa" ? "Figs. 5–6" : "Fig. 7";
+    main += (main.empty() ? "" : "; ") + figs + " run " + formatNumber(sc.solver.duration, significantDigits(3)) +
+            " s, averaged over " + windowText(s, ClaimWindow::main);
+    if (s.plan.spec.earlyTo > 0) early += (early.empty() ? "" : "; ") + figs + " " + windowText(s, ClaimWindow::early);
+  }
+  if (main.empty()) return "";
+  std::string text = "- **The windows of Figs. 5–7.** The paper states neither their run length nor their averaging "
+                     "window. Here " + main + "; each claim's rule reads that window.";
+  if (!early.empty())
+    text += " The earlier windows of shorter runs (" + early + ") end before q saturates (compare the saturation "
+            "claim's t90), so they measure the growth as much as the level; their numbers, from the same runs, are "
+            "in \"Over the early windows\" above.";
+  return text + "\n";
+}
+
 void writeDeviations(std::ostringstream& o, const FiguresContext& ctx) {
   const NumericsAsRun n = numericsAsRun(ctx);
   o << "\n## Deviations from the paper and why\n\n"
@@ -193,15 +231,11 @@ void writeDeviations(std::ostringstream& o, const FiguresContext& ctx) {
        "(E'/E'_cap)^(2/3). Dense, slowly sheared packings (the separated state, the flow through the "
        "gates) are where such softening could matter most; docs/REPRODUCING.md (\"Sensitivity to the numerical setting\") compares these "
        "verdicts with a run at a 60× softer setting.\n"
-       "- **Run lengths and seeds** are set by the 2-hour budget on 2 cores (see the table above), not by "
-       "the paper, which does not state them. <q>_t is averaged over the second part of each run.\n"
+       "- **Run lengths and seeds** are this project's choice (the table above), within a few hours on 2 cores; "
+       "the paper does not state them. <q>_t is averaged over the second part of each run.\n"
        "- **Fig. 7** varies the bead–plate (front/back side wall) friction, static = dynamic, both species "
        "together; the paper's drive for Fig. 7 is not stated and the Fig. 2–4 drive is used.\n"
-       "- **The windows of Figs. 5–7.** Their runs (8 s and 6 s, averaged from 4 s and 3 s; the table above) end "
-       "before q saturates (compare the saturation claim's t90), so their ⟨q⟩_t measure the growth as much as the "
-       "level. The sensitivity study's `window` point measures the plateau instead (30 s averaged from 15 s); "
-       "there the plate-friction drop shrinks to a few points, and docs/SENSITIVITY.md gives that claim's "
-       "verdict at both windows and both settings.\n"
+    << windowsOfFigs5to7(ctx) <<
        "- **Fig. 2(a)** is the settled state at t = 0 of the horizontal run, not a separate scene.\n"
        "- Unspecified choices (bead count, cell height, gap, wall material, Table 2 friction, gate reading): "
        "`scenes/paper_common.yaml`.\n";
@@ -248,6 +282,52 @@ Table ruleChangesTable(const std::vector<ClaimResult>& claims) {
   return t;
 }
 
+namespace {
+
+std::string statisticText(const ClaimJudgement& j) {
+  const std::string unit = j.statistic.unit.empty() ? "" : " " + j.statistic.unit;
+  return std::isfinite(j.statistic.value) ? formatValueSe(j.statistic, significantDigits(3)) + unit : kNotMeasuredText;
+}
+
+std::string intervalText(const ClaimJudgement& j) {
+  return j.interval.finite() ? formatInterval(j.interval, significantDigits(3)) + " (" +
+                                   formatNumber(100 * j.interval.level, fixedDigits(0)) + " %)"
+                             : kNotMeasuredText;
+}
+
+// One measurement in the twin: its window, quantities, per-seed values and line.
+void measurementJson(nlohmann::ordered_json& j, const ClaimMeasurement& m) {
+  j["window"] = m.windowText;
+  nlohmann::ordered_json q = nlohmann::ordered_json::object();
+  for (const auto& [name, quantity] : m.quantities) q[name] = jsonQuantity(quantity);
+  j["quantities"] = q;
+  nlohmann::ordered_json samples = nlohmann::ordered_json::object();
+  for (const auto& [name, values] : m.samples) {
+    nlohmann::ordered_json v = nlohmann::ordered_json::array();
+    for (double x : values) v.push_back(jsonNumberOrNull(x));
+    samples[name] = v;
+  }
+  j["per_seed"] = samples;
+}
+
+}  // namespace
+
+Table earlyWindowsTable(const std::vector<ClaimResult>& claims) {
+  Table t;
+  t.columns = {{"claim", "claim", {}},         {"window", "early window", {}},
+               {"measured", "Sawtooth measured", {}}, {"statistic", "statistic ± SE", {}},
+               {"interval", "interval", {}},   {"verdict", "verdict over it", {}},
+               {"main_verdict", "verdict on the plateau", {}}};
+  for (const ClaimResult& r : claims) {
+    if (!r.early) continue;
+    t.addRow({textCell("**" + r.claim->id + "**"), textCell(r.early->windowText), textCell(r.early->measured),
+              textCell(statisticText(r.earlyJudgement)), textCell(intervalText(r.earlyJudgement)),
+              textCell(nameOf(r.earlyJudgement.verdict), true),
+              textCell(nameOf(r.judgement.verdict) + std::string(" over ") + r.measurement.windowText)});
+  }
+  return t;
+}
+
 Table claimsTable(const std::vector<ClaimResult>& claims) {
   Table t;
   t.columns = {{"claim", "claim", {}},          {"paper", "the paper (§, figures)", {}},
@@ -258,12 +338,7 @@ Table claimsTable(const std::vector<ClaimResult>& claims) {
   for (const ClaimResult& r : claims) {
     const PaperClaim& c = *r.claim;
     const ClaimJudgement& j = r.judgement;
-    const NumberFormat f = significantDigits(3);
-    const std::string unit = j.statistic.unit.empty() ? "" : " " + j.statistic.unit;
-    const std::string stat = std::isfinite(j.statistic.value) ? formatValueSe(j.statistic, f) + unit : kNotMeasuredText;
-    const std::string interval = j.interval.finite() ? formatInterval(j.interval, f) + " (" +
-                                                           formatNumber(100 * j.interval.level, fixedDigits(0)) + " %)"
-                                                     : kNotMeasuredText;
+    const std::string stat = statisticText(j), interval = intervalText(j);
     const std::string measured = r.measurement.measured.empty() ? r.note
                                  : r.note.empty()                ? r.measurement.measured
                                                                  : r.measurement.measured + " (" + r.note + ")";
@@ -283,16 +358,16 @@ nlohmann::ordered_json claimsJson(const std::vector<ClaimResult>& claims) {
     j["rule"] = ruleText(*r.claim);
     j["statistic"] = jsonQuantity(r.judgement.statistic);
     j["interval"] = jsonInterval(r.judgement.interval);
-    nlohmann::ordered_json q = nlohmann::ordered_json::object();
-    for (const auto& [name, quantity] : r.measurement.quantities) q[name] = jsonQuantity(quantity);
-    j["quantities"] = q;
-    nlohmann::ordered_json samples = nlohmann::ordered_json::object();
-    for (const auto& [name, values] : r.measurement.samples) {
-      nlohmann::ordered_json v = nlohmann::ordered_json::array();
-      for (double x : values) v.push_back(jsonNumberOrNull(x));
-      samples[name] = v;
+    measurementJson(j, r.measurement);
+    if (r.early) {
+      nlohmann::ordered_json e;
+      e["verdict"] = nameOf(r.earlyJudgement.verdict);
+      e["statistic"] = jsonQuantity(r.earlyJudgement.statistic);
+      e["interval"] = jsonInterval(r.earlyJudgement.interval);
+      measurementJson(e, *r.early);
+      e["measured"] = r.early->measured;
+      j["early_window"] = e;
     }
-    j["per_seed"] = samples;
     if (r.claim->earlier)
       j["earlier"] = {{"verdict", nameOf(r.claim->earlier->verdict)}, {"rule", r.claim->earlier->rule}};
     j["measured"] = r.measurement.measured;
@@ -312,6 +387,7 @@ nlohmann::ordered_json reproductionJson(const FiguresContext& ctx, const std::ve
     j["earlier_report"] = earlierReport;
     j["rule_changes"] = jsonTable(ruleChangesTable(claims));
   }
+  if (const Table early = earlyWindowsTable(claims); !early.rows.empty()) j["early_windows"] = jsonTable(early);
   j["settings"] = jsonTable(settingsTable(ctx));
   j["provenance"] = provenanceJson(p);
   return j;
@@ -324,6 +400,7 @@ std::string reproductionReport(const FiguresContext& ctx, const std::vector<Figu
   std::ostringstream o;
   writeIntroduction(o, ctx);
   writeClaims(o, claims, claimsPath);
+  writeEarlyWindows(o, claims);
   writeRuleChanges(o, claims, earlierReport);
   writeMechanism(o, ctx);
   writeFigures(o, ctx, figures, links);

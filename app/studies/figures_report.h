@@ -32,6 +32,10 @@ ReportProvenance reportProvenance(const FiguresContext& ctx);
 // statistic, its interval, the verdict, the rule with its margin and reason.
 Table claimsTable(const std::vector<ClaimResult>& claims);
 
+// One row per claim measured over an early window (sweep.early_window): that window, what was measured,
+// the statistic, interval and verdict under the claim's rule, and the verdict of the main window.
+Table earlyWindowsTable(const std::vector<ClaimResult>& claims);
+
 // One row per claim: its verdict under the earlier rules (the claims file's `earlier` entry), under its
 // rule, and what changed it (unchanged, a claim not tested before, or the margin of the rule).
 Table ruleChangesTable(const std::vector<ClaimResult>& claims);

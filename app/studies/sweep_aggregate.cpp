@@ -36,11 +36,11 @@ std::string num(double v) {
 
 }  // namespace
 
-double windowMean(const std::vector<double>& t, const std::vector<double>& y, double averageFrom) {
+double windowMean(const std::vector<double>& t, const std::vector<double>& y, double averageFrom, double averageTo) {
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < t.size() && i < y.size(); ++i) {
-    if (t[i] >= averageFrom - 1e-9 && std::isfinite(y[i])) {
+    if (t[i] >= averageFrom - 1e-9 && t[i] <= averageTo + 1e-9 && std::isfinite(y[i])) {
       sum += y[i];
       ++n;
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,11 @@ struct RunSummary {
 // aggregate.csv carries as <column>_mean, each averaged over [average_from, end] like q_mean.
 const std::vector<std::string>& aggregatedBedColumns();
 
-// Mean over rows with t >= averageFrom of a column, ignoring NaN; NaN when no row qualifies.
-double windowMean(const std::vector<double>& t, const std::vector<double>& y, double averageFrom);
+// Mean over rows with averageFrom <= t <= averageTo of a column, ignoring NaN; NaN when no row qualifies.
+// The bounds are inclusive (1e-9 s slack): [4 s, 8 s] of a longer run averages the rows an 8 s run
+// averages from 4 s.
+double windowMean(const std::vector<double>& t, const std::vector<double>& y, double averageFrom,
+                  double averageTo = std::numeric_limits<double>::infinity());
 
 RunSummary summarizeRun(const std::string& dir, double averageFrom);
 

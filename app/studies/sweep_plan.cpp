@@ -28,6 +28,8 @@ nlohmann::ordered_json planJson(const SweepPlan& p) {
   nlohmann::ordered_json j;
   j["scene_hash"] = frozenSceneHash(p);
   j["average_from_s"] = p.spec.averageFrom;
+  // Only where set, so that the plans (and hashes) of sweeps without it are what they were.
+  if (p.spec.earlyTo > 0) j["early_window_s"] = {p.spec.earlyFrom, p.spec.earlyTo};
   j["render"] = p.spec.render;
   j["axes"] = nlohmann::ordered_json::array();
   for (const SweepAxis& a : p.spec.axes) j["axes"].push_back({{"name", a.name}, {"keys", a.keys}, {"values", a.values}});
@@ -115,6 +117,10 @@ SweepPlan readFrozenPlan(const std::string& outDir) {
     p.spec.scenePath = j.at("scene").get<std::string>();
     p.spec.overrides = j.at("overrides").get<std::vector<std::string>>();
     p.spec.averageFrom = j.at("average_from_s").get<double>();
+    if (j.contains("early_window_s")) {
+      p.spec.earlyFrom = j.at("early_window_s").at(0).get<double>();
+      p.spec.earlyTo = j.at("early_window_s").at(1).get<double>();
+    }
     p.spec.render = j.at("render").get<bool>();
     p.spec.hasSweepBlock = true;
     for (const auto& a : j.at("axes"))

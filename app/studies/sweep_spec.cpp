@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "app/report/number_format.h"
 #include "app/scene/scene_input.h"
 #include "app/scene/scene_reader.h"
 #include "app/scene/units.h"
@@ -30,6 +31,8 @@ std::string blankSweepBlock(const std::string& text) {
   }
   return out;
 }
+
+std::string seconds(double t) { return formatNumber(t, significantDigits(6)) + " s"; }
 
 }  // namespace
 
@@ -66,6 +69,15 @@ SweepSpec readSweepSpecFromString(const std::string& text, const std::string& di
 
   // The scene itself, with the command line's and the sweep's overrides: its species name species[*].
   const Scene base = readSceneFromString(spec.sceneText, displayName, spec.overrides);
+  // A window past the end of the runs would average nothing: refused here rather than reported as NaN.
+  const Real end = base.solver.duration;
+  if (spec.averageFrom >= end)
+    throw SceneError(displayName, 0, 0, "sweep.average_from", "a time before the end of each run (solver.duration = " +
+                     seconds(end) + ")", seconds(spec.averageFrom));
+  if (spec.earlyTo > 0 && spec.earlyTo > end * (1 + 1e-12))
+    throw SceneError(displayName, spec.earlyWindowLine, spec.earlyWindowColumn, "sweep.early_window",
+                     "a window that ends by the end of each run (solver.duration = " + seconds(end) + ")",
+                     "[" + seconds(spec.earlyFrom) + ", " + seconds(spec.earlyTo) + "]");
   for (SweepAxis& a : spec.axes) {
     std::vector<std::string> keys;
     for (const std::string& k : a.keys) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "app/studies/figures_compose.h"
@@ -130,6 +132,70 @@ TEST(Figures, SetOverridesReachEveryFrozenSceneAndUnknownKeysAreRefused) {
   bad.sweeps.clear();
   bad.sets = {"container.gapp=7.2 mm"};
   EXPECT_THROW(planFigures(bad), SceneError);
+}
+
+// A Fig. 7 sweep of two plate frictions x two seeds whose q is one level before t = 10 s and another
+// after: the early window [3 s, 6 s] reads the first level, the main window [15 s, end] the second
+// (its aggregate row). The change over mu in [0, 1] is then, by hand, the difference of the two points'
+// means: early (40 + 42) / 2 - (60 + 62) / 2 = -20 points, main (79 + 80) / 2 - (80 + 81) / 2 = -1.
+TEST(Figures, TheEarlyWindowMeasuresTheSameRunsOverTheirEarlierWindow) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sawtooth_figures_early_window";
+  fs::remove_all(dir);
+  FigureSweep s;
+  s.stem = "fig7_plate_friction";
+  s.plan.outDir = dir.string();
+  s.plan.spec.averageFrom = 15;
+  s.plan.spec.earlyFrom = 3;
+  s.plan.spec.earlyTo = 6;
+  const struct {
+    const char* mu;
+    int seed;
+    double early, plateau;
+  } runs[] = {{"0", 1, 60, 80}, {"0", 2, 62, 81}, {"1", 1, 40, 79}, {"1", 2, 42, 80}};
+  for (const auto& r : runs) {
+    SweepRun run;
+    run.folder = std::string("plate_friction=") + r.mu + "_seed" + std::to_string(r.seed);
+    run.axisValues = {r.mu};
+    run.seed = static_cast<std::uint64_t>(r.seed);
+    s.plan.runs.push_back(run);
+    fs::create_directories(dir / run.folder);
+    std::ofstream csv(dir / run.folder / "series.csv");
+    csv << "t,q,dx_cm\n";
+    for (int i = 0; i <= 60; ++i) csv << 0.5 * i << "," << (0.5 * i < 10 ? r.early : r.plateau) << ",0.01\n";
+    RunSummary row;
+    row.status = "completed";
+    row.qMean = r.plateau;
+    row.axisValues = run.axisValues;
+    s.rows.push_back(row);
+  }
+  FiguresContext ctx;
+  ctx.sweeps[s.stem] = s;
+  const auto main = measureClaims(ctx), early = measureClaims(ctx, ClaimWindow::early);
+  ASSERT_TRUE(main.count("plate_friction") && early.count("plate_friction"));
+  EXPECT_NEAR(main.at("plate_friction").quantities.at(0).second.value, -1, 1e-9);
+  EXPECT_NEAR(early.at("plate_friction").quantities.at(0).second.value, -20, 1e-9);
+  EXPECT_EQ(main.at("plate_friction").windowText, "[15 s, end]");
+  EXPECT_EQ(early.at("plate_friction").windowText, "[3 s, 6 s]");
+  EXPECT_EQ(early.at("plate_friction").window, ClaimWindow::early);
+
+  // Judged by the same rule (within +-5 points): the early window's -20 lies wholly outside.
+  const ClaimsFile file = readClaimsFile(std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/claims.yaml");
+  const std::vector<ClaimResult> r = judgeClaims(file, main, early);
+  const Table t = earlyWindowsTable(r);
+  ASSERT_EQ(t.rows.size(), 1u);
+  for (const ClaimResult& c : r) {
+    if (c.claim->id == "plate_friction") {
+      EXPECT_EQ(c.earlyJudgement.verdict, Verdict::disagrees);
+    }
+  }
+  EXPECT_EQ(t.rows[0][1].text, "[3 s, 6 s]");
+
+  // A sweep without an early window measures nothing over one.
+  ctx.sweeps[s.stem].plan.spec.earlyTo = 0;
+  EXPECT_TRUE(measureClaims(ctx, ClaimWindow::early).empty());
+  EXPECT_TRUE(earlyWindowsTable(judgeClaims(file, main, {})).rows.empty());
+  fs::remove_all(dir);
 }
 
 }  // namespace

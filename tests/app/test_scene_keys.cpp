@@ -185,7 +185,7 @@ TEST(SceneKeys, DocsScenesMdIsTheGeneratedReference) {
 // The sweep block's keys are rows of the same table: the reference lists them, with their quick: copies.
 TEST(SceneKeys, TheReferenceListsTheSweepBlocksKeys) {
   const std::string text = sceneKeysText();
-  for (const char* path : {"sweep.vary\t", "sweep.seeds\t", "sweep.average_from\t", "sweep.render\t", "sweep.set\t",
+  for (const char* path : {"sweep.vary\t", "sweep.seeds\t", "sweep.average_from\t", "sweep.early_window\t", "sweep.render\t", "sweep.set\t",
                            "sweep.quick\t", "sweep.quick.seeds\t", "sweep.quick.average_from\t"})
     EXPECT_NE(text.find(std::string("\n") + path), std::string::npos) << path << " not in\n" << text;
   EXPECT_EQ(text.find("sweep.quick.quick"), std::string::npos);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,49 @@ TEST(SweepSpec, ParsesAxesSeedsAndWindow) {
   EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{3, 7}));
   EXPECT_DOUBLE_EQ(s.averageFrom, 0.5);
   EXPECT_FALSE(s.render);
+}
+
+// sweep.early_window: two times inside the runs (defaults.yaml runs 5 s), frozen with the plan so that
+// --aggregate-only and the figures report read it back; a window past the end, or backwards, is refused
+// at its line, as is an average_from at or past the end (it would average nothing).
+TEST(SweepSpec, TheEarlyWindowIsReadCheckedAgainstTheRunsAndFrozenInThePlan) {
+  const SweepSpec s = readSweepSpecFromString(scene("sweep:\n  average_from: 3 s\n  early_window: [1 s, 2 s]\n"), kScenePath);
+  EXPECT_DOUBLE_EQ(s.earlyFrom, 1);
+  EXPECT_DOUBLE_EQ(s.earlyTo, 2);
+  EXPECT_EQ(s.earlyWindowLine, 6);
+  const auto refused = [](const std::string& block, const std::string& where, const std::string& expected) {
+    try {
+      readSweepSpecFromString(scene(block), kScenePath);
+      ADD_FAILURE() << block << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused("sweep:\n  early_window: [2 s, 1 s]\n", ":5:", "from < to, found [2 s, 1 s]");
+  refused("sweep:\n  early_window: [1 s, 6 s]\n", ":5:", "ends by the end of each run (solver.duration = 5 s), found [1 s, 6 s]");
+  refused("sweep:\n  early_window: [1 s]\n", "sweep.early_window", "two times");
+  refused("sweep:\n  average_from: 5 s\n", "sweep.average_from", "before the end of each run");
+
+  const fs::path dir = tempDir("early_window");
+  const auto fileScene = [](const std::string& block) {
+    std::string text = scene(block);
+    text.replace(text.find("defaults.yaml"), 13, std::string(SAWTOOTH_SOURCE_DIR) + "/scenes/defaults.yaml");
+    return text;
+  };
+  writeText(dir / "s.yaml", fileScene("sweep:\n  average_from: 3 s\n  early_window: [1 s, 2 s]\n"));
+  const SweepPlan plan = planSweep((dir / "s.yaml").string(), (dir / "out").string(), {}, false);
+  writeFrozenScene(plan);
+  const SweepPlan back = readFrozenPlan((dir / "out").string());
+  EXPECT_DOUBLE_EQ(back.spec.earlyFrom, 1);
+  EXPECT_DOUBLE_EQ(back.spec.earlyTo, 2);
+  // A sweep without one freezes the plan it froze before the key existed: no early_window_s.
+  writeText(dir / "plain.yaml", fileScene("sweep:\n  average_from: 3 s\n"));
+  writeFrozenScene(planSweep((dir / "plain.yaml").string(), (dir / "plain").string(), {}, false));
+  std::ifstream in(dir / "plain" / "sweep_plan.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("\"early_window_s\""), std::string::npos) << text;
+  EXPECT_FALSE(readFrozenPlan((dir / "plain").string()).spec.earlyTo > 0);
 }
 
 TEST(SweepSpec, SeedCountMeansOneToN) {

@@ -209,7 +209,8 @@ TEST(SweepFrozenPlan, AggregationReadsTheFrozenPlanAndRefusesAnotherScene) {
 TEST(SweepFrozenPlan, UnfinishedRunsFailTheAggregationAndStayOutOfTheMeans) {
   const fs::path d = tempDir("unfinished");
   writeText(d / "s.yaml", tinyScene("sweep: {seeds: 4, average_from: 0.5 s}\n"));
-  const SweepPlan plan = planSweep((d / "s.yaml").string(), (d / "sw").string(), {}, false);
+  // Runs as long as the series below (1 s), so that the window [0.5 s, end] lies inside them.
+  const SweepPlan plan = planSweep((d / "s.yaml").string(), (d / "sw").string(), {"solver.duration=1 s"}, false);
   writeFrozenScene(plan);
   const std::string series = "t,q,q_exit,dx_cm\n0,10,nan,0\n0.5,20,nan,0.001\n1,30,nan,0.002\n";
   const auto runJson = [&](std::size_t i, const std::string& status, const std::string& hash) {
