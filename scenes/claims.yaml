@@ -30,7 +30,7 @@ claims:
       unit: s
       reason: >-
         "After a few seconds" read as under 5 s for both drives: longer than the 1-2 s of a transient, shorter
-        than the 10 s at which the figure runs start to average
+        than the 10 s at which a 20 s run's second half begins
     earlier:
       verdict: disagrees
       rule: "growth g > 2 SE for both drives and mean t90 < 5 s agrees; g > 2 SE with t90 >= 5 s, or g < -2 SE, disagrees"

@@ -59,7 +59,16 @@ DriveRuns driveRuns(const FigureSweep& s, ClaimWindow w) {
   for (std::size_t i : allCompleted(s)) {
     const SeriesTable t = loadSeries(s, i);
     const double q = overWindow(s, w, t, "q", s.rows[i].qMean);
-    const Growth g = growthOf(columnOf(t, "t"), columnOf(t, "q"), q);
+    // Over the early window, the run as if it had ended there: t90 is timed to that window's level
+    // within it, as a run of that length would time it.
+    std::vector<double> ts = columnOf(t, "t"), qs = columnOf(t, "q");
+    if (w == ClaimWindow::early) {
+      std::size_t n = 0;
+      while (n < ts.size() && ts[n] <= s.plan.spec.earlyTo + 1e-9) ++n;
+      ts.resize(n);
+      qs.resize(std::min(n, qs.size()));
+    }
+    const Growth g = growthOf(ts, qs, q);
     d.t90.push_back(g.tSat);
     d.growth.push_back(q - g.q0);
     d.dx.push_back(overWindow(s, w, t, "dx_cm", s.rows[i].dxMean) * 1000);
@@ -81,8 +90,7 @@ ClaimMeasurement& bothDrives(ClaimMeasurement& m, const std::string& name, const
 void measureDrives(const FigureSweep& hs, const FigureSweep& vs, ClaimWindow w,
                    std::map<std::string, ClaimMeasurement>& out) {
   const DriveRuns h = driveRuns(hs, w), v = driveRuns(vs, w);
-  // t90 is the time to reach the level of the main window; an earlier window has no saturation to time.
-  if (w == ClaimWindow::main) bothDrives(out["saturation"], "t90", h.t90, v.t90, "s", "t90", 2, "s");
+  bothDrives(out["saturation"], "t90", h.t90, v.t90, "s", "t90", 2, "s");
   bothDrives(out["dx_sign"], "dx", h.dx, v.dx, "mm", "<Δx_cm>_t", 1, "mm");
   bothDrives(out["growth_same"], "growth", h.growth, v.growth, "percentage points", "growth", 1, "points");
   ClaimMeasurement& above = bothDrives(out["horizontal_above_vertical"], "q", h.q, v.q, "%", "<q>_t", 1, "%");

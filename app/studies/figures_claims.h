@@ -33,8 +33,8 @@ struct ClaimMeasurement {
 std::string windowText(const FigureSweep& s, ClaimWindow w);
 
 // Every claim the context's sweeps measure over the window, by claim id (a claim whose sweeps are absent
-// is left out). Over the early window: the claims of the sweeps that have one, but for the saturation
-// time (timed to the main window's level) and the exit flow (which has no early window).
+// is left out). Over the early window: the claims of the sweeps that have one, each run read as if it
+// ended with that window (t90 timed to its level within it), but the exit flow, which has none.
 std::map<std::string, ClaimMeasurement> measureClaims(const FiguresContext& ctx, ClaimWindow w = ClaimWindow::main);
 
 // A claim as a report shows it: the paper's claim, what was measured and the rule's judgement.

@@ -77,7 +77,8 @@ void writeRuleChanges(std::ostringstream& o, const std::vector<ClaimResult>& cla
   if (earlierReport.empty()) return;
   o << "\n## What the rules change\n\nThe verdicts that " << earlierReport
     << " gave, kept in the claims file as each claim's `earlier` entry, beside the verdicts above. Where the "
-       "two differ, the last column names the rule that changed it.\n\n"
+       "two differ, the last column names what changed it: the margin of the rule, or the averaging window, "
+       "since that report's runs ended with what are the early windows here.\n\n"
     << markdownTable(ruleChangesTable(claims));
 }
 
@@ -270,11 +271,21 @@ Table ruleChangesTable(const std::vector<ClaimResult>& claims) {
   for (const ClaimResult& r : claims) {
     const PaperClaim& c = *r.claim;
     const Verdict now = r.judgement.verdict;
+    // The earlier report read the early windows (its runs were that long): where a claim has one, the rule
+    // changed the verdict there, and the window changed it from there to the plateau.
+    const std::string rule = "the margin of the rule (" + ruleText(c) + "): " + c.rule.reason;
+    const auto window = [&](Verdict from) {
+      return std::string("the window: ") + nameOf(from) + " over " + r.early->windowText + ", " + nameOf(now) +
+             " over " + r.measurement.windowText;
+    };
     std::string changedBy;
     if (!c.earlier) changedBy = "a claim the earlier rules did not test";
     else if (c.earlier->verdict == now) changedBy = "unchanged";
     else if (now == Verdict::not_measured) changedBy = "not measured by these runs";
-    else changedBy = "the margin of the rule (" + ruleText(c) + "): " + c.rule.reason;
+    else if (!r.early) changedBy = rule;
+    else if (r.earlyJudgement.verdict == c.earlier->verdict) changedBy = window(c.earlier->verdict);
+    else if (r.earlyJudgement.verdict == now) changedBy = rule;
+    else changedBy = rule + "; then " + window(r.earlyJudgement.verdict);
     t.addRow({textCell("**" + c.id + "**"), textCell(c.earlier ? c.earlier->rule : "—"),
               textCell(c.earlier ? nameOf(c.earlier->verdict) : "—"), textCell(nameOf(now), true),
               textCell(changedBy)});

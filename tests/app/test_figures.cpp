@@ -184,10 +184,15 @@ TEST(Figures, TheEarlyWindowMeasuresTheSameRunsOverTheirEarlierWindow) {
   const std::vector<ClaimResult> r = judgeClaims(file, main, early);
   const Table t = earlyWindowsTable(r);
   ASSERT_EQ(t.rows.size(), 1u);
-  for (const ClaimResult& c : r) {
-    if (c.claim->id == "plate_friction") {
-      EXPECT_EQ(c.earlyJudgement.verdict, Verdict::disagrees);
-    }
+  // The main window's -1 +- 0.71 (SE of the slope through four points with residuals +-0.5) has its
+  // 90 % interval (t = 2.92, 2 dof) inside +-5: agrees. The earlier report (disagrees) read the early
+  // window, so the window, not the margin, changed the verdict.
+  const Table changes = ruleChangesTable(r);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r[i].claim->id != "plate_friction") continue;
+    EXPECT_EQ(r[i].earlyJudgement.verdict, Verdict::disagrees);
+    EXPECT_EQ(r[i].judgement.verdict, Verdict::agrees);
+    EXPECT_EQ(changes.rows[i].back().text, "the window: disagrees over [3 s, 6 s], agrees over [15 s, end]");
   }
   EXPECT_EQ(t.rows[0][1].text, "[3 s, 6 s]");
 
