@@ -200,9 +200,11 @@ std::string windowsOfFigs5to7(const FiguresContext& ctx) {
     if (it == ctx.sweeps.end()) continue;
     const FigureSweep& s = it->second;
     const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);
-    const std::string figs = std::string(stem) == "fig5_kappa" ? "Figs. 5–6" : "Fig. 7";
-    main += (main.empty() ? "" : "; ") + figs + " run " + formatNumber(sc.solver.duration, significantDigits(3)) +
-            " s, averaged over " + windowText(s, ClaimWindow::main);
+    const bool fig5 = std::string(stem) == "fig5_kappa";
+    const std::string figs = fig5 ? "Figs. 5–6" : "Fig. 7";
+    main += (main.empty() ? "" : "; ") + figs + (fig5 ? " run " : " runs ") +
+            formatNumber(sc.solver.duration, significantDigits(3)) + " s, averaged over " +
+            windowText(s, ClaimWindow::main);
     if (s.plan.spec.earlyTo > 0) early += (early.empty() ? "" : "; ") + figs + " " + windowText(s, ClaimWindow::early);
   }
   if (main.empty()) return "";
@@ -328,7 +330,7 @@ Table earlyWindowsTable(const std::vector<ClaimResult>& claims) {
   t.columns = {{"claim", "claim", {}},         {"window", "early window", {}},
                {"measured", "Sawtooth measured", {}}, {"statistic", "statistic ± SE", {}},
                {"interval", "interval", {}},   {"verdict", "verdict over it", {}},
-               {"main_verdict", "verdict on the plateau", {}}};
+               {"main_verdict", "the main window's verdict", {}}};
   for (const ClaimResult& r : claims) {
     if (!r.early) continue;
     t.addRow({textCell("**" + r.claim->id + "**"), textCell(r.early->windowText), textCell(r.early->measured),
