@@ -308,8 +308,8 @@ std::string observablesMarkdown(const ObservablesPlan& plan, const ObservablesRe
   o += "\n### Cost\n\n" + costTable(plan, r);
   o += "\n### The claims at each setting\n\n";
   o += "The claims that read Figs. 2-4's two drives, judged by the rules of scenes/claims.yaml on each "
-       "setting's runs (statistic ± SE in brackets). These runs are longer than REPRODUCTION.md's (30 s and "
-       "40 s, windows from 15 s and 25 s), so their numbers are the plateau's.\n\n";
+       "setting's runs (statistic ± SE in brackets). These runs (30 s and 40 s, averaged from 15 s and 25 s) "
+       "measure the plateau, as REPRODUCTION.md's do, but they are this study's own runs, not its.\n\n";
   o += claimsTable(plan, claims);
   o += "\n### The error of every observable\n\nEvery setting with runs; the difference is the setting's mean "
        "minus the reference's (Welch), its interval the 90 % Student-t interval of the two one-sided tests.\n\n" +
