@@ -6,11 +6,11 @@ include: paper_common.yaml
 container: {asymmetry: 0.0}
 gates: {left: {open_time: never}, right: {open_time: never}}
 drive: {direction: horizontal, frequency: 15 Hz, amplitude: 0.5 cm}
-solver: {duration: 40 s}     # Fig. 3 saturates "after a few seconds"; 40 s reaches the plateau of both drives
+solver: {duration: 40 s}     # Fig. 3 saturates "after a few seconds"; the horizontal q does by 15 s, the vertical still rises at 40 s
 output: {movie: true}
 sweep:
   seeds: 3                   # spread over repetitions for the horizontal-vs-vertical claims
-  average_from: 20 s         # the plateau [20 s, 40 s]: the vertical drive still rises at 20 s
+  average_from: 20 s         # [20 s, 40 s]: the horizontal plateau; a lower bound of the vertical level
   early_window: [10 s, 20 s] # the window of 20 s runs: shown beside, decides nothing
   render: true               # snapshots for Fig. 2 and the movie fig2b.mp4
   # --quick is a smoke test of the pipeline, not evidence: the fast setting (dt 1e-5 s, cap 2e7 Pa)

@@ -13,6 +13,7 @@
 #include "app/scene/enum_names.h"
 #include "app/run/run_record.h"
 #include "app/scene/scene_reader.h"
+#include "app/studies/figures_compose.h"
 #include "app/studies/sweep_runner.h"
 #include "sim/contact_params.h"
 
@@ -63,9 +64,9 @@ void writeClaims(std::ostringstream& o, const std::vector<ClaimResult>& claims, 
 void writeEarlyWindows(std::ostringstream& o, const std::vector<ClaimResult>& claims) {
   const Table t = earlyWindowsTable(claims);
   if (t.rows.empty()) return;
-  o << "\n## Over the early windows\n\nEvery rule reads the main window, the plateau: the claims are about the "
-       "level q reaches (against κ, against the plate friction, between the drives), which the plateau "
-       "measures. The same runs averaged over an earlier window, that of shorter runs, end before q saturates "
+  o << "\n## Over the early windows\n\nEvery rule reads the main window, set on the plateau where the runs reach "
+       "one (the settings table gives q's rise over each window): the claims are about the level q reaches "
+       "(against κ, against the plate friction, between the drives), which the plateau measures. The same runs averaged over an earlier window, that of shorter runs, end before q saturates "
        "(compare the saturation claim's t90) and measure the growth as much as the level. Their numbers, under "
        "the same rules, are kept here for comparison; they decide nothing.\n\n"
     << markdownTable(t);
@@ -117,6 +118,26 @@ void writeFigures(std::ostringstream& o, const FiguresContext& ctx, const std::v
   }
 }
 
+// How far q still rises over a sweep's main window: the least-squares slope of each completed run's q(t)
+// there times the window's length, the mean over runs. A window on the plateau rises by a few points at
+// most (the scatter of q); more says that the runs end before q saturates.
+double riseOverWindow(const FigureSweep& s) {
+  std::vector<double> rises;
+  for (std::size_t i = 0; i < s.rows.size() && i < s.plan.runs.size(); ++i) {
+    if (!s.rows[i].completed()) continue;
+    const SeriesTable t = loadSeries(s, i);
+    const int ct = t.column("t"), cq = t.column("q");
+    if (ct < 0 || cq < 0) continue;
+    std::vector<double> x, y;
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.values[ct][r] >= s.plan.spec.averageFrom - 1e-9 && std::isfinite(t.values[cq][r]))
+        x.push_back(t.values[ct][r]), y.push_back(t.values[cq][r]);
+    if (x.size() < 3) continue;
+    rises.push_back(stats::fitLine(x, y, "%/s").slope.value * (x.back() - x.front()));
+  }
+  return stats::summarize(rises).mean;
+}
+
 // One row of the settings table: the scene's solver, drive, run length and gates, then its sweep axes.
 std::vector<TableCell> settingsRow(const std::string& stem, const FigureSweep& s) {
   const Scene sc = readSceneFromString(s.plan.frozenText, s.plan.frozenPath);
@@ -143,13 +164,15 @@ std::vector<TableCell> settingsRow(const std::string& stem, const FigureSweep& s
   return {textCell("`scenes/" + stem + ".yaml`"), textCell(runs), numberCell(static_cast<double>(s.plan.spec.seeds.size())),
           textCell(windowText(s, ClaimWindow::main) +
                    (s.plan.spec.earlyTo > 0 ? "; early " + windowText(s, ClaimWindow::early) : std::string())),
-          textCell(text)};
+          numberCell(riseOverWindow(s)), textCell(text)};
 }
 
 Table settingsTable(const FiguresContext& ctx) {
   Table t;
   t.columns = {{"scene", "scene", {}}, {"runs", "runs", {}}, {"seeds", "seeds", fixedDigits(0)},
-               {"averaging_window", "averaging window", {}}, {"settings", "settings", {}}};
+               {"averaging_window", "averaging window", {}},
+               {"rise_over_window", "q's rise over it [points]", withSign(significantDigits(2))},
+               {"settings", "settings", {}}};
   for (const auto& [stem, s] : ctx.sweeps) t.addRow(settingsRow(stem, s));
   return t;
 }
@@ -157,7 +180,10 @@ Table settingsTable(const FiguresContext& ctx) {
 void writeSettings(std::ostringstream& o, const FiguresContext& ctx) {
   o << "\n## Settings\n\n";
   o << "Shared by all figure scenes: `scenes/paper_common.yaml` (every choice the paper leaves open, with the "
-       "reasoning of docs/MODEL.md §1.10). Per figure:\n\n"
+       "reasoning of docs/MODEL.md §1.10). Per figure, with q's rise over the averaging window (the "
+       "least-squares change of each run's q(t) over it, mean over runs): a window on the plateau rises by a "
+       "few points at most, the scatter of q; more means that the runs end before q saturates and <q>_t is a "
+       "lower bound of its level.\n\n"
     << markdownTable(settingsTable(ctx));
 }
 
