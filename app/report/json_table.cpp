@@ -25,6 +25,22 @@ nlohmann::ordered_json jsonQuantity(const stats::Quantity& q) {
           {"dof", jsonNumberOrNull(q.dof)}, {"unit", q.unit}};
 }
 
+nlohmann::ordered_json jsonQuantities(const std::vector<std::pair<std::string, stats::Quantity>>& quantities) {
+  nlohmann::ordered_json q = nlohmann::ordered_json::object();
+  for (const auto& [name, quantity] : quantities) q[name] = jsonQuantity(quantity);
+  return q;
+}
+
+nlohmann::ordered_json jsonSamples(const std::vector<std::pair<std::string, std::vector<double>>>& samples) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [name, values] : samples) {
+    nlohmann::ordered_json v = nlohmann::ordered_json::array();
+    for (double x : values) v.push_back(jsonNumberOrNull(x));
+    out[name] = v;
+  }
+  return out;
+}
+
 stats::Quantity quantityFromJson(const nlohmann::json& j) {
   const auto number = [&](const char* key) {
     return j.contains(key) && !j.at(key).is_null() ? j.at(key).get<double>() : kNotANumber;

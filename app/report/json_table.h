@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +19,10 @@ nlohmann::ordered_json jsonTable(const Table& table);
 nlohmann::ordered_json jsonNumberOrNull(double v);
 // {"value", "se", "n", "dof", "unit"}.
 nlohmann::ordered_json jsonQuantity(const stats::Quantity& q);
+// {name: jsonQuantity(q), ...} of named quantities, in their order.
+nlohmann::ordered_json jsonQuantities(const std::vector<std::pair<std::string, stats::Quantity>>& quantities);
+// {name: [value or null, ...], ...}: named per-seed values, a value that is not finite null.
+nlohmann::ordered_json jsonSamples(const std::vector<std::pair<std::string, std::vector<double>>>& samples);
 // The Quantity of jsonQuantity's object (null members: NaN); throws nlohmann::json::exception on a
 // member of the wrong type.
 stats::Quantity quantityFromJson(const nlohmann::json& j);

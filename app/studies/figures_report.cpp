@@ -337,16 +337,8 @@ std::string intervalText(const ClaimJudgement& j) {
 // One measurement in the twin: its window, quantities, per-seed values and line.
 void measurementJson(nlohmann::ordered_json& j, const ClaimMeasurement& m) {
   j["window"] = m.windowText;
-  nlohmann::ordered_json q = nlohmann::ordered_json::object();
-  for (const auto& [name, quantity] : m.quantities) q[name] = jsonQuantity(quantity);
-  j["quantities"] = q;
-  nlohmann::ordered_json samples = nlohmann::ordered_json::object();
-  for (const auto& [name, values] : m.samples) {
-    nlohmann::ordered_json v = nlohmann::ordered_json::array();
-    for (double x : values) v.push_back(jsonNumberOrNull(x));
-    samples[name] = v;
-  }
-  j["per_seed"] = samples;
+  j["quantities"] = jsonQuantities(m.quantities);
+  j["per_seed"] = jsonSamples(m.samples);
 }
 
 }  // namespace

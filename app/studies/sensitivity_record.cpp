@@ -91,16 +91,8 @@ void writePointRecord(const std::string& recordDir, const PointResult& r) {
     // The verdict and the rule it was decided by; a later rule judges the quantities again.
     cj["verdict"] = nameOf(c.verdict);
     if (r.rules.count(id)) cj["rule"] = r.rules.at(id);
-    nlohmann::ordered_json q = nlohmann::ordered_json::object();
-    for (const auto& [name, quantity] : c.quantities) q[name] = jsonQuantity(quantity);
-    cj["quantities"] = q;
-    nlohmann::ordered_json samples = nlohmann::ordered_json::object();
-    for (const auto& [name, values] : c.samples) {
-      nlohmann::ordered_json v = nlohmann::ordered_json::array();
-      for (double x : values) v.push_back(jsonNumberOrNull(x));
-      samples[name] = v;
-    }
-    if (!samples.empty()) cj["per_seed"] = samples;
+    cj["quantities"] = jsonQuantities(c.quantities);
+    if (!c.samples.empty()) cj["per_seed"] = jsonSamples(c.samples);
     if (!c.measured.empty()) cj["measured"] = c.measured;
     claims[id] = cj;
   }
