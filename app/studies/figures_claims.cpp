@@ -190,6 +190,23 @@ std::string windowText(const FigureSweep& s, ClaimWindow w) {
   return "[" + t(spec.averageFrom) + ", end]";
 }
 
+double riseOverWindow(const FigureSweep& s) {
+  std::vector<double> rises;
+  for (std::size_t i = 0; i < s.rows.size() && i < s.plan.runs.size(); ++i) {
+    if (!s.rows[i].completed()) continue;
+    const SeriesTable t = loadSeries(s, i);
+    const int ct = t.column("t"), cq = t.column("q");
+    if (ct < 0 || cq < 0) continue;
+    std::vector<double> x, y;
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.values[ct][r] >= s.plan.spec.averageFrom - 1e-9 && std::isfinite(t.values[cq][r]))
+        x.push_back(t.values[ct][r]), y.push_back(t.values[cq][r]);
+    if (x.size() < 3) continue;
+    rises.push_back(stats::fitLine(x, y, "%/s").slope.value * (x.back() - x.front()));
+  }
+  return stats::summarize(rises).mean;
+}
+
 Growth growthOf(const std::vector<double>& ts, const std::vector<double>& q, double qStat) {
   Growth g;
   if (ts.empty() || q.size() != ts.size()) return g;

@@ -53,6 +53,11 @@ struct ClaimResult {
 std::vector<ClaimResult> judgeClaims(const ClaimsFile& file, const std::map<std::string, ClaimMeasurement>& measured,
                                      const std::map<std::string, ClaimMeasurement>& early = {});
 
+// How far q still rises over a sweep's main window: the least-squares slope of each completed run's q(t)
+// there times the window's length, the mean over runs [points]. A window on the plateau rises by a few
+// points at most (the scatter of q); more says that the runs end before q saturates.
+double riseOverWindow(const FigureSweep& s);
+
 // Per run of the closed-gate scenes: q near t = 0 (mean over [0, 0.2 s]) and t90, the time at which the
 // 0.5 s running mean of q first reaches 90 % of the way from there to qStat. NaN where not reached.
 struct Growth {

@@ -13,7 +13,6 @@
 #include "app/scene/enum_names.h"
 #include "app/run/run_record.h"
 #include "app/scene/scene_reader.h"
-#include "app/studies/figures_compose.h"
 #include "app/studies/sweep_runner.h"
 #include "sim/contact_params.h"
 
@@ -66,7 +65,8 @@ void writeEarlyWindows(std::ostringstream& o, const std::vector<ClaimResult>& cl
   if (t.rows.empty()) return;
   o << "\n## Over the early windows\n\nEvery rule reads the main window, set on the plateau where the runs reach "
        "one (the settings table gives q's rise over each window): the claims are about the level q reaches "
-       "(against κ, against the plate friction, between the drives), which the plateau measures. The same runs averaged over an earlier window, that of shorter runs, end before q saturates "
+       "(against κ, against the plate friction, between the drives), which the plateau measures. The same "
+       "runs averaged over an earlier window, that of shorter runs, end before q saturates "
        "(compare the saturation claim's t90) and measure the growth as much as the level. Their numbers, under "
        "the same rules, are kept here for comparison; they decide nothing.\n\n"
     << markdownTable(t);
@@ -116,26 +116,6 @@ void writeFigures(std::ostringstream& o, const FiguresContext& ctx, const std::v
     }
     for (const std::string& p : f.problems) o << "- " << f.figure << ": not drawn: " << p << "\n";
   }
-}
-
-// How far q still rises over a sweep's main window: the least-squares slope of each completed run's q(t)
-// there times the window's length, the mean over runs. A window on the plateau rises by a few points at
-// most (the scatter of q); more says that the runs end before q saturates.
-double riseOverWindow(const FigureSweep& s) {
-  std::vector<double> rises;
-  for (std::size_t i = 0; i < s.rows.size() && i < s.plan.runs.size(); ++i) {
-    if (!s.rows[i].completed()) continue;
-    const SeriesTable t = loadSeries(s, i);
-    const int ct = t.column("t"), cq = t.column("q");
-    if (ct < 0 || cq < 0) continue;
-    std::vector<double> x, y;
-    for (std::size_t r = 0; r < t.rows(); ++r)
-      if (t.values[ct][r] >= s.plan.spec.averageFrom - 1e-9 && std::isfinite(t.values[cq][r]))
-        x.push_back(t.values[ct][r]), y.push_back(t.values[cq][r]);
-    if (x.size() < 3) continue;
-    rises.push_back(stats::fitLine(x, y, "%/s").slope.value * (x.back() - x.front()));
-  }
-  return stats::summarize(rises).mean;
 }
 
 // One row of the settings table: the scene's solver, drive, run length and gates, then its sweep axes.
