@@ -470,7 +470,7 @@ std::string studySceneYaml(const std::string& sourcePath, const SensitivityScene
   YAML::Node sw = n["sweep"];
   if (!sw || !sw.IsMap()) sw = n["sweep"] = YAML::Node(YAML::NodeType::Map);
   sw.remove("quick");
-  sw.remove("early_window");  // the figures report's second window: a point's runs are read by the study's own
+  sw.remove("early_window");  // the figures report's second window; the study reads its runs over its own
   sw["render"] = false;
   if (sc && sc->seeds > 0) sw["seeds"] = sc->seeds;
   if (sc && !sc->averageFrom.empty()) sw["average_from"] = sc->averageFrom;

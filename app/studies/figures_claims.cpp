@@ -43,10 +43,11 @@ void add(ClaimMeasurement& m, const std::string& name, const std::vector<double>
 }
 
 // A run's mean of a series column over the window: the sweep's main window is its aggregate row's mean
-// (mainValue), its early window the mean of the series over [early_from, early_to].
-double overWindow(const FigureSweep& s, ClaimWindow w, const SeriesTable& t, const char* column, double mainValue) {
+// (mainValue), its early window the mean of the series over [early_from, early_to] (ts: its t column).
+double overWindow(const FigureSweep& s, ClaimWindow w, const std::vector<double>& ts, const SeriesTable& t,
+                  const char* column, double mainValue) {
   if (w == ClaimWindow::main) return mainValue;
-  return windowMean(columnOf(t, "t"), columnOf(t, column), s.plan.spec.earlyFrom, s.plan.spec.earlyTo);
+  return windowMean(ts, columnOf(t, column), s.plan.spec.earlyFrom, s.plan.spec.earlyTo);
 }
 
 // The closed-gate drives of Figs. 2-4, per seed.
@@ -58,10 +59,11 @@ DriveRuns driveRuns(const FigureSweep& s, ClaimWindow w) {
   DriveRuns d;
   for (std::size_t i : allCompleted(s)) {
     const SeriesTable t = loadSeries(s, i);
-    const double q = overWindow(s, w, t, "q", s.rows[i].qMean);
+    std::vector<double> ts = columnOf(t, "t"), qs = columnOf(t, "q");
+    const double q = overWindow(s, w, ts, t, "q", s.rows[i].qMean);
+    const double dx = overWindow(s, w, ts, t, "dx_cm", s.rows[i].dxMean);
     // Over the early window, the run as if it had ended there: t90 is timed to that window's level
     // within it, as a run of that length would time it.
-    std::vector<double> ts = columnOf(t, "t"), qs = columnOf(t, "q");
     if (w == ClaimWindow::early) {
       std::size_t n = 0;
       while (n < ts.size() && ts[n] <= s.plan.spec.earlyTo + 1e-9) ++n;
@@ -71,7 +73,7 @@ DriveRuns driveRuns(const FigureSweep& s, ClaimWindow w) {
     const Growth g = growthOf(ts, qs, q);
     d.t90.push_back(g.tSat);
     d.growth.push_back(q - g.q0);
-    d.dx.push_back(overWindow(s, w, t, "dx_cm", s.rows[i].dxMean) * 1000);
+    d.dx.push_back(dx * 1000);
     d.q.push_back(q);
   }
   return d;
@@ -110,10 +112,11 @@ AxisRuns axisRuns(const FigureSweep& s, const char* symbol, ClaimWindow w) {
     std::vector<double> qs;
     for (std::size_t i : completedRuns(s, g)) {
       const SeriesTable t = loadSeries(s, i);
-      const double q = overWindow(s, w, t, "q", s.rows[i].qMean);
+      const std::vector<double> ts = columnOf(t, "t");
+      const double q = overWindow(s, w, ts, t, "q", s.rows[i].qMean);
       r.x.push_back(std::atof(s.plan.runs[i].axisValues[0].c_str()));
       r.q.push_back(q);
-      r.q0.push_back(growthOf(columnOf(t, "t"), columnOf(t, "q"), q).q0);
+      r.q0.push_back(growthOf(ts, columnOf(t, "q"), q).q0);
       qs.push_back(q);
     }
     if (!g.empty()) r.perPoint += std::string(symbol) + " = " + s.plan.runs[g[0]].axisValues[0] + ": " + spreadText(qs, 1) + "; ";
